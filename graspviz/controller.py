@@ -1,0 +1,500 @@
+"""The step-by-step controller: the state a student changes, the stages, the scene.
+
+Every widget action in the notebook app is one call on a :class:`Controller`
+(``set(object_x=0.1)``, ``set_joint("index_mcp", 0.4)``, ``step()``, ``run()``,
+``reset()``), and the view redraws from :meth:`Controller.scene`. A test makes exactly
+the same calls without widgets. The controller imports no widget and no viewer.
+
+Inputs (``Controller.INPUTS`` lists them with ranges and defaults):
+
+* ``hand`` (``"humanlike"``, ``"allegro"``) and ``robot`` (``None`` for the hand alone,
+  or ``"panda+allegro"``, ``"ur5+allegro"``, ``"panda+humanlike"``, ``"alex_psyonic"``);
+* ``object`` (``"cylinder"``, ``"box"``, ``"sphere"``, ``"mug"``) and ``object_size``
+  (a dict of that object's sizes in metres, e.g. ``{"radius": 0.03}``);
+* the object's pose ``object_x``, ``object_y``, ``object_z`` (metres, the centre of
+  mass) and ``object_yaw`` (radians, about the world ``z``);
+* ``grasp_type`` and ``synergy`` (five latent coordinates of the grasp space);
+* ``q``: the hand's joint configuration (radians), set directly or through the synergy;
+* ``options``: per-stage options, ``{"preshape": {"include_thumb": True}}``.
+
+Changing an input invalidates the results of the stages that read it, and of the stages
+after those; nothing else is recomputed.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from . import objects, robots
+from .pipeline import Progress, Stage, StageError
+from .scene import Scene
+
+
+@dataclass(frozen=True)
+class InputSpec:
+    """A controller input: default, allowed range (numbers) or choices, unit, meaning."""
+
+    name: str
+    default: Any
+    low: float | None = None
+    high: float | None = None
+    choices: tuple | None = None
+    unit: str = ""
+    doc: str = ""
+
+    def check(self, value: Any) -> Any:
+        """``value`` validated (``ValueError`` naming input, value and range) and normalised."""
+        if self.choices is not None:
+            if value not in self.choices:
+                raise ValueError(f"{self.name} must be one of {list(self.choices)}, got {value!r}")
+            return value
+        if self.low is not None:
+            try:
+                v = float(value)
+            except (TypeError, ValueError):
+                raise ValueError(f"{self.name} must be a number in [{self.low}, {self.high}] "
+                                 f"{self.unit}, got {value!r}") from None
+            if not math.isfinite(v) or not self.low <= v <= self.high:
+                raise ValueError(f"{self.name} must be in [{self.low}, {self.high}] {self.unit}, "
+                                 f"got {value!r}")
+            return v
+        return value
+
+
+ROBOT_CHOICES = (None, "panda+allegro", "ur5+allegro", "panda+humanlike", "ur5+humanlike",
+                 "alex_psyonic")
+
+INPUTS: dict[str, InputSpec] = {
+    spec.name: spec
+    for spec in (
+        InputSpec("hand", "humanlike", choices=robots.HAND_NAMES, doc="hand model"),
+        InputSpec("robot", None, choices=ROBOT_CHOICES, doc="arm carrying the hand, or None"),
+        InputSpec("object", "cylinder", choices=objects.OBJECT_TYPES, doc="object type"),
+        InputSpec("object_size", {}, doc="object sizes in metres, e.g. {'radius': 0.03}"),
+        InputSpec("object_x", 0.0, -0.6, 0.6, unit="m", doc="object centre of mass, world x"),
+        InputSpec("object_y", 0.0, -0.6, 0.6, unit="m", doc="object centre of mass, world y"),
+        InputSpec("object_z", 0.06, 0.0, 0.8, unit="m", doc="object centre of mass, world z"),
+        InputSpec("object_yaw", 0.0, -math.pi, math.pi, unit="rad", doc="rotation about z"),
+        InputSpec("grasp_type", "surrounding", doc="grasp type (graspviz.synergies)"),
+        InputSpec("synergy", (0.0,) * 5, doc="five latent coordinates of the grasp space"),
+        InputSpec("q", None, unit="rad", doc="hand joint configuration (nq,)"),
+        InputSpec("options", {}, doc="per-stage options {stage: {option: value}}"),
+    )
+}
+
+#: Where the hand alone sits when no robot carries it: palm facing down (world -z),
+#: fingers along world +x, the palm 15 cm above the table and 10 cm behind the origin.
+HAND_HEIGHT = 0.2
+#: Where a robot's base sits so that objects near the origin are in reach.
+ROBOT_BASE_X = -0.45
+
+
+def grasp_types() -> tuple[str, ...]:
+    """Grasp types known to the engine (empty until :mod:`graspviz.synergies` exists)."""
+    try:
+        from .synergies import GRASP_TYPES
+    except ImportError:
+        return ()
+    return tuple(GRASP_TYPES)
+
+
+def default_stages() -> list[Stage]:
+    """The default pipeline, in order (see :mod:`graspviz.stages`)."""
+    from .stages import default_stages as make
+
+    return make()
+
+
+def hand_pose_facing_down(hand: robots.Hand, height: float = HAND_HEIGHT) -> np.ndarray:
+    """``T_hand_to_world (4, 4)``: palm normal to world ``-z``, distal to world ``+x``."""
+    z_palm = -np.asarray(hand.palm_normal, dtype=float)   # world +z in palm coordinates
+    x_palm = np.asarray(hand.distal, dtype=float)
+    R_world_to_palm = np.column_stack([x_palm, np.cross(z_palm, x_palm), z_palm])
+    T = np.eye(4)
+    T[:3, :3] = R_world_to_palm.T
+    T[:3, 3] = [-0.10, 0.0, height]
+    return T
+
+
+class Controller:
+    """Headless state + pipeline of the app (see the module docstring).
+
+    Parameters
+    ----------
+    stages : sequence of Stage, optional
+        The pipeline; default :func:`default_stages`.
+    progress : callable, optional
+        ``progress(stage_name, fraction, message)`` for long stages (the view shows it).
+    **inputs
+        Initial inputs, validated like :meth:`set`.
+    """
+
+    INPUTS = INPUTS
+
+    def __init__(
+        self,
+        stages: Sequence[Stage] | None = None,
+        progress: Callable[[str, float, str], None] | None = None,
+        **inputs: Any,
+    ) -> None:
+        self._all_stages: list[Stage] = list(default_stages() if stages is None else stages)
+        names = [s.name for s in self._all_stages]
+        if len(set(names)) != len(names):
+            raise ValueError(f"stage names must be unique, got {names}")
+        self.progress = progress
+        self._inputs: dict[str, Any] = {k: spec.default for k, spec in INPUTS.items()}
+        self._inputs["object_size"] = {}
+        self._inputs["options"] = {}
+        self.results: dict[str, Any] = {}
+        self.timings: dict[str, float] = {}
+        self._cache: dict[str, Any] = {}
+        self._hand_q: np.ndarray | None = None
+        self.set(**inputs)
+
+    # ------------------------------------------------------------------ inputs
+    def __getattr__(self, name: str) -> Any:
+        # inputs read like attributes: controller.object_x
+        inputs = self.__dict__.get("_inputs")
+        if inputs is not None and name in inputs:
+            if name == "q":
+                return self.hand_q
+            if name == "synergy":
+                return np.asarray(inputs["synergy"], dtype=float)
+            return inputs[name]
+        raise AttributeError(name)
+
+    @property
+    def inputs(self) -> dict[str, Any]:
+        """A copy of the current inputs."""
+        out = dict(self._inputs)
+        out["q"] = self.hand_q.copy()
+        return out
+
+    def _check(self, name: str, value: Any) -> Any:
+        if name not in INPUTS:
+            raise ValueError(f"unknown input {name!r}; inputs are {sorted(INPUTS)}")
+        if name == "grasp_type":
+            choices = grasp_types() + tuple(self._custom_grasp_types())
+            if choices and value not in choices:
+                raise ValueError(f"grasp_type must be one of {list(choices)}, got {value!r}")
+            if not isinstance(value, str):
+                raise ValueError(f"grasp_type must be a string, got {value!r}")
+            return value
+        if name == "synergy":
+            g = np.asarray(value, dtype=float)
+            if g.shape != (5,) or not np.all(np.isfinite(g)):
+                raise ValueError(f"synergy must be five finite numbers, got {value!r}")
+            return tuple(float(v) for v in g)
+        if name == "object_size":
+            if not isinstance(value, dict):
+                raise ValueError(f"object_size must be a dict of sizes in metres, got {value!r}")
+            return dict(value)
+        if name == "options":
+            if not isinstance(value, dict):
+                raise ValueError(f"options must be a dict {{stage: {{option: value}}}}, "
+                                 f"got {value!r}")
+            by_name = {s.name: s for s in self._all_stages}
+            checked = {}
+            for stage_name, opts in value.items():
+                if stage_name not in by_name:
+                    raise ValueError(f"options for unknown stage {stage_name!r}; stages are "
+                                     f"{list(by_name)}")
+                stage = by_name[stage_name]
+                checked[stage_name] = {k: stage.check_option(k, v) for k, v in opts.items()}
+            return checked
+        if name == "q":
+            return None if value is None else self.hand.check_q(value)
+        return INPUTS[name].check(value)
+
+    def _custom_grasp_types(self) -> list[str]:
+        library = self._cache.get("grasp_library")
+        return list(getattr(library, "custom_types", lambda: [])())
+
+    def set(self, **inputs: Any) -> list[str]:
+        """Change inputs; return the names of the stages whose results were invalidated.
+
+        All values are validated before any is applied, so a bad value changes nothing.
+        """
+        checked = {name: self._check(name, value) for name, value in inputs.items()}
+        if "object_size" in checked or "object" in checked:
+            kind = checked.get("object", self._inputs["object"])
+            sizes = checked.get("object_size",
+                                {} if "object" in checked else self._inputs["object_size"])
+            self._make_object(kind, sizes)  # raises ValueError naming a bad size
+            checked["object_size"] = sizes
+        changed = [n for n, v in checked.items()
+                   if n != "q" and not _same(self._inputs.get(n), v)]
+        if "options" in checked:
+            changed_options = [s for s in set(checked["options"]) | set(self._inputs["options"])
+                               if checked["options"].get(s) != self._inputs["options"].get(s)]
+        else:
+            changed_options = []
+        for name in changed:
+            self._inputs[name] = checked[name]
+        if "hand" in changed or "robot" in changed:
+            self._cache.pop("hand", None)
+            self._cache.pop("robot", None)
+            self._hand_q = None
+        if "q" in checked and checked["q"] is not None:
+            self._hand_q = checked["q"].copy()
+            changed.append("q")
+            space = self.grasp_space
+            if space is not None and "synergy" not in checked:
+                self._inputs["synergy"] = tuple(float(v) for v in space.to_latent(self._hand_q))
+        if "synergy" in changed and self.grasp_space is not None:
+            self._apply_synergy()
+            changed.append("q")
+        if {"object", "object_size"} & set(changed):
+            self._cache.pop("object_mesh", None)
+        return self._invalidate(set(changed), set(changed_options))
+
+    def set_joint(self, joint_name: str, value: float) -> list[str]:
+        """Set one hand joint (radians; ``ValueError`` outside its limits)."""
+        hand = self.hand
+        i = hand.q_index(joint_name)
+        lo, hi = hand.lower[i], hand.upper[i]
+        v = float(value)
+        if not (math.isfinite(v) and lo - 1e-9 <= v <= hi + 1e-9):
+            raise ValueError(f"joint {joint_name} must be in [{lo:.4g}, {hi:.4g}] rad, "
+                             f"got {value!r}")
+        q = self.hand_q.copy()
+        q[i] = v
+        return self.set(q=q)
+
+    def _apply_synergy(self) -> None:
+        space = self.grasp_space
+        if space is None:
+            return
+        q, _clipped = self.hand.clip(space.to_joints(np.asarray(self._inputs["synergy"])))
+        self._hand_q = q
+
+    # ------------------------------------------------------------------ models
+    @property
+    def hand(self) -> robots.Hand:
+        """The current hand (for a robot: its hand on its own)."""
+        if "hand" not in self._cache:
+            robot = self.robot_model
+            self._cache["hand"] = robot.hand if robot is not None else robots.load_hand(
+                self._inputs["hand"])
+        return self._cache["hand"]
+
+    @property
+    def robot_model(self) -> robots.Robot | None:
+        """The current robot, or ``None`` when the hand is on its own."""
+        name = self._inputs["robot"]
+        if name is None:
+            return None
+        if "robot" not in self._cache:
+            self._cache["robot"] = robots.load(name)
+        return self._cache["robot"]
+
+    @property
+    def hand_model_name(self) -> str:
+        """The model name the scene uses for the hand alone."""
+        return self._inputs["hand"] if self._inputs["robot"] is None else self._inputs["robot"]
+
+    @property
+    def hand_q(self) -> np.ndarray:
+        """The hand configuration ``(nq,)`` radians (the open preshape until set)."""
+        if self._hand_q is None:
+            self._hand_q = self.hand.q_open.copy()
+        return self._hand_q
+
+    @property
+    def T_hand_to_world(self) -> np.ndarray:
+        """Pose of the hand's palm frame ``(4, 4)``."""
+        robot = self.robot_model
+        if robot is not None:
+            return self.T_robot_base_to_world @ robot.palm_pose(self.robot_q)
+        return hand_pose_facing_down(self.hand)
+
+    @property
+    def T_robot_base_to_world(self) -> np.ndarray:
+        """Pose of a robot's base ``(4, 4)``."""
+        T = np.eye(4)
+        T[0, 3] = ROBOT_BASE_X
+        return T
+
+    @property
+    def robot_q(self) -> np.ndarray:
+        """The whole robot's configuration with the current hand joints."""
+        robot = self.robot_model
+        if robot is None:
+            raise StageError("no robot is selected (robot=None)")
+        return robot.with_hand_q(robot.q_home, self.hand_q)
+
+    def _make_object(self, kind: str, sizes: dict) -> objects.Shape:
+        try:
+            return objects.make_object(kind, **sizes)
+        except TypeError as exc:
+            raise ValueError(f"object {kind!r} does not take sizes {sorted(sizes)}: {exc}") \
+                from None
+
+    @property
+    def object(self) -> objects.Shape:
+        """The current object as a :class:`graspviz.objects.Shape` at its pose."""
+        key = ("object", self._inputs["object"], tuple(sorted(self._inputs["object_size"].items())))
+        cached = self._cache.get("object_shape")
+        if cached is None or cached[0] != key:
+            cached = (key, self._make_object(self._inputs["object"], self._inputs["object_size"]))
+            self._cache["object_shape"] = cached
+        i = self._inputs
+        return cached[1].with_pose(objects.pose_xyz_yaw(i["object_x"], i["object_y"],
+                                                        i["object_z"], i["object_yaw"]))
+
+    @property
+    def grasp_space(self):
+        """The grasp space fitted by the ``grasp_space`` stage, or ``None`` before it ran."""
+        result = self.results.get("grasp_space")
+        return getattr(result, "space", result)
+
+    @property
+    def grasp_library(self):
+        """The demonstrations and grasp spaces per type (record-your-own lives here)."""
+        if "grasp_library" not in self._cache:
+            from .synergies import GraspLibrary
+
+            self._cache["grasp_library"] = GraspLibrary()
+        return self._cache["grasp_library"]
+
+    # ------------------------------------------------------------------ stages
+    @property
+    def stages(self) -> list[str]:
+        """Ordered names of the stages that apply to the current inputs."""
+        return [s.name for s in self._pipeline()]
+
+    def _pipeline(self) -> list[Stage]:
+        return [s for s in self._all_stages if s.applies(self)]
+
+    def stage(self, name: str) -> Stage:
+        """The stage object called ``name``."""
+        for s in self._all_stages:
+            if s.name == name:
+                return s
+        raise ValueError(f"unknown stage {name!r}; stages are {[s.name for s in self._all_stages]}")
+
+    @property
+    def next_stage(self) -> str | None:
+        """The stage ``step()`` would run, or ``None`` when all have run."""
+        for s in self._pipeline():
+            if s.name not in self.results:
+                return s.name
+        return None
+
+    @property
+    def done(self) -> list[str]:
+        """Stages whose results are current."""
+        return [s for s in self.stages if s in self.results]
+
+    def _invalidate(self, changed_inputs: set[str], changed_options: set[str]) -> list[str]:
+        dropped: set[str] = set()
+        for s in self._all_stages:  # in pipeline order, so "after" chains propagate
+            hit = (set(s.inputs) & changed_inputs or s.name in changed_options
+                   or set(s.after) & dropped)
+            if hit:
+                dropped.add(s.name)
+        invalidated = [n for n in self.results if n in dropped]
+        for name in invalidated:
+            del self.results[name]
+            self.timings.pop(name, None)
+        return invalidated
+
+    def options_for(self, stage_name: str) -> dict[str, Any]:
+        """The options a stage runs with (its defaults updated by ``options``)."""
+        stage = self.stage(stage_name)
+        return {**stage.options, **self._inputs["options"].get(stage_name, {})}
+
+    def step(self) -> Any:
+        """Run the next stage and return its result (``StageError`` when all have run)."""
+        name = self.next_stage
+        if name is None:
+            raise StageError(f"all stages have run ({self.stages}); change an input or reset()")
+        return self.run_stage(name)
+
+    def run_stage(self, name: str) -> Any:
+        """Run stage ``name`` (and, first, any earlier stage it needs that has not run)."""
+        stage = self.stage(name)
+        if not stage.applies(self):
+            raise StageError(f"stage {name!r} does not apply to the current inputs "
+                             f"(pipeline: {self.stages})")
+        for needed in stage.after:
+            if needed not in self.results and self.stage(needed).applies(self):
+                self.run_stage(needed)
+
+        def report(fraction: float, message: str = "") -> None:
+            if self.progress is not None:
+                self.progress(name, float(min(max(fraction, 0.0), 1.0)), message)
+
+        report(0.0, f"{stage.title}...")
+        start = time.perf_counter()
+        result = stage.run(self, self.options_for(name), report)
+        self.timings[name] = time.perf_counter() - start
+        self.results[name] = result
+        report(1.0, f"{stage.title}: done in {self.timings[name]:.2f} s")
+        if name == "grasp_space" and self.grasp_space is not None:
+            # the sliders start where the hand is: its posture's latent coordinates
+            g = self.grasp_space.to_latent(self.hand_q)
+            self._inputs["synergy"] = tuple(float(v) for v in np.ravel(g))
+        return result
+
+    def run(self) -> dict[str, Any]:
+        """Run every remaining stage; return all results by stage name."""
+        while self.next_stage is not None:
+            self.step()
+        return dict(self.results)
+
+    def reset(self) -> None:
+        """Forget every stage result (inputs stay)."""
+        self.results.clear()
+        self.timings.clear()
+
+    # ------------------------------------------------------------------ scene
+    def object_mesh(self) -> tuple[np.ndarray, np.ndarray]:
+        """The current object's display mesh in its own frame (cached)."""
+        if "object_mesh" not in self._cache:
+            self._cache["object_mesh"] = self.object.mesh()
+        return self._cache["object_mesh"]
+
+    def scene(self) -> Scene:
+        """Everything to draw now: the object, the hand (or robot) and each stage's result."""
+        scene = Scene()
+        vertices, faces = self.object_mesh()
+        obj = self.object
+        scene.add_mesh("object", vertices, faces, obj.T_object_to_world, color="object")
+        robot = self.robot_model
+        if robot is not None:
+            scene.add_robot("robot", self._inputs["robot"], self.robot_q,
+                            self.T_robot_base_to_world)
+        else:
+            scene.add_robot("hand", self._inputs["hand"], self.hand_q, self.T_hand_to_world)
+        for stage in self._pipeline():
+            if stage.name in self.results:
+                stage.draw(self, self.results[stage.name], scene)
+        return scene
+
+    def fingertips(self) -> np.ndarray:
+        """Fingertip positions ``(F, 3)`` metres in the world, ``hand.finger_names`` order."""
+        robot = self.robot_model
+        if robot is not None:
+            T = self.T_robot_base_to_world
+            return robot.fingertips(self.robot_q) @ T[:3, :3].T + T[:3, 3]
+        return self.hand.fingertips(self.hand_q, self.T_hand_to_world)
+
+    def __repr__(self) -> str:
+        return (f"Controller(hand={self._inputs['hand']!r}, robot={self._inputs['robot']!r}, "
+                f"object={self._inputs['object']!r}, stages={self.stages}, done={self.done})")
+
+
+def _same(a: Any, b: Any) -> bool:
+    if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
+        return a is not None and b is not None and np.array_equal(a, b)
+    return a == b
+
+
+__all__ = ["Controller", "InputSpec", "INPUTS", "Progress", "StageError"]

@@ -1,0 +1,15 @@
+"""The stages of the default pipeline, one module each (see :mod:`graspviz.pipeline`).
+
+Order follows the lessons: preshaping a power grasp (seed 000), fitting a grasp space
+(seed 001 A), then the stages later lessons add.
+"""
+
+from __future__ import annotations
+
+from ..pipeline import Stage
+
+
+def default_stages() -> list[Stage]:
+    """Fresh instances of the default pipeline's stages, in order."""
+    stages: list[Stage] = []
+    return stages
