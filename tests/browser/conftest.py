@@ -1,0 +1,59 @@
+"""Fixtures for real-browser tests: Voila serving the demo notebook, headless Chromium.
+
+Tests here are marked ``browser`` and skip only when ``/usr/bin/chromium`` is missing
+(CI installs it with ``apt-get install -y chromium``).
+"""
+
+from __future__ import annotations
+
+import os
+
+import pytest
+from harness import CHROMIUM, DEMO_NOTEBOOK, LESSON01, VoilaServer, launch_chromium
+
+NO_CHROMIUM = not os.path.exists(CHROMIUM)
+
+
+def pytest_collection_modifyitems(config, items):
+    here = os.path.dirname(__file__)
+    skip = pytest.mark.skip(reason=f"{CHROMIUM} not found (apt-get install -y chromium)")
+    required = os.environ.get("GRASPVIZ_REQUIRE_BROWSER") == "1"
+    if NO_CHROMIUM and required:  # CI must run these, never skip them
+        raise pytest.UsageError(f"GRASPVIZ_REQUIRE_BROWSER=1 but {CHROMIUM} is missing")
+    for item in items:
+        if str(item.fspath).startswith(here):
+            item.add_marker(pytest.mark.browser)
+            if NO_CHROMIUM:
+                item.add_marker(skip)
+
+
+@pytest.fixture(scope="module")
+def voila_server():
+    """Voila on 127.0.0.1:<free port> with ``viewer_demo.ipynb``; stopped by PID after."""
+    server = VoilaServer(DEMO_NOTEBOOK).start()
+    try:
+        yield server
+    finally:
+        server.stop()
+
+
+@pytest.fixture(scope="module")
+def lesson01_server():
+    """Voila serving lesson 01 (``notebooks/01_meet_the_hands.ipynb``); stopped by PID."""
+    server = VoilaServer(LESSON01).start()
+    try:
+        yield server
+    finally:
+        server.stop()
+
+
+@pytest.fixture(scope="module")
+def browser():
+    """Debian Chromium through Playwright (SwiftShader WebGL)."""
+    sync_api = pytest.importorskip("playwright.sync_api")
+    with sync_api.sync_playwright() as p:
+        b = launch_chromium(p)
+        try:
+            yield b
+        finally:
+            b.close()
