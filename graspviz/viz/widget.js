@@ -63,6 +63,7 @@ function render({ model, el }) {
   wrapper.style.position = "relative";
   wrapper.style.width = "100%";
   wrapper.style.height = model.get("height") || "480px";
+  wrapper.dataset.graspvizCreated = String(model.get("created_ms") || 0);
   wrapper.style.overflow = "hidden";
   const pane = document.createElement("div");
   pane.className = "graspviz-pane";

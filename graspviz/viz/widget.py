@@ -179,9 +179,11 @@ class MeshcatWidget(anywidget.AnyWidget):
 
     height = traitlets.Unicode("480px").tag(sync=True)
     report_renders = traitlets.Bool(False).tag(sync=True)
+    #: Epoch ms when this widget was created in the kernel (cold-start measurements).
+    created_ms = traitlets.Float(0.0).tag(sync=True)
 
     def __init__(self, height: str = "480px", max_rate: float = 60.0, **kwargs: Any) -> None:
-        super().__init__(height=height, **kwargs)
+        super().__init__(height=height, created_ms=time.time() * 1000.0, **kwargs)
         self.cache = CommandCache()
         self.min_interval = 1.0 / float(max_rate)  # seconds between two messages
         #: Flush synchronously once a batch has waited this long (s): the kernel's event

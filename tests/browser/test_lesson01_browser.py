@@ -19,9 +19,12 @@ def _open_lesson(browser, url):
     page.goto(url, timeout=120_000)
     page.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=120_000)
     goto_to_render = time.monotonic() - t0
+    viewer = page.locator(VIEWER).first
+    created = float(viewer.get_attribute("data-graspviz-created"))
+    first = float(viewer.get_attribute("data-graspviz-first-render"))
     page.wait_for_selector(".widget-slider .noUi-handle", timeout=60_000)
     page.wait_for_timeout(500)
-    return page, goto_to_render
+    return page, goto_to_render, (first - created) / 1000.0
 
 
 def _joint_handle(page, joint):
@@ -29,8 +32,10 @@ def _joint_handle(page, joint):
 
 
 def test_lesson01_shows_hand_and_joint_slider_redraws_allegro(lesson01_server, browser):
-    page, cold = _open_lesson(browser, lesson01_server.url)
-    print(f"\nlesson 01: page.goto -> first drawn hand {cold:.2f} s")
+    page, cold, from_widget = _open_lesson(browser, lesson01_server.url)
+    print(f"\nlesson 01: page.goto -> first drawn hand {cold:.2f} s (kernel start included); "
+          f"viewer created in the kernel -> first drawn hand {from_widget:.2f} s")
+    assert 0 < from_widget < cold
     human = viewer_pixels(page)
     h, w, _ = human.shape
     assert non_background_pixels(human) > 0.01 * h * w, "the canvas does not show the hand"
