@@ -267,6 +267,30 @@ class Controller:
         q[i] = v
         return self.set(q=q)
 
+    def record(self, grasp_type: str) -> list[str]:
+        """Record the human-like hand's current posture as a demonstration of ``grasp_type``.
+
+        A new name creates a custom grasp type. The grasp space is refitted on the spot
+        (the ``grasp_space`` stage reruns for that type) and ``grasp_type`` switches to it.
+        Returns the invalidated stages.
+        """
+        if self.hand.name != "humanlike":
+            raise ValueError(f"recording poses the human-like hand; the current hand is "
+                             f"{self.hand.name!r} (set hand='humanlike', robot=None)")
+        if not isinstance(grasp_type, str) or not grasp_type.strip():
+            raise ValueError(f"a recorded grasp type needs a non-empty name, got {grasp_type!r}")
+        name = grasp_type.strip()
+        self.grasp_library.record(name, self.hand_q.copy())
+        invalidated = self._invalidate({"library"}, set())
+        q = self.hand_q.copy()
+        invalidated += self.set(grasp_type=name)
+        if self.stage("grasp_space").applies(self):
+            self.run_stage("grasp_space")
+            self._hand_q = q  # the student's posture stays on screen
+            self._inputs["synergy"] = tuple(
+                float(v) for v in np.ravel(self.grasp_space.to_latent(q)))
+        return invalidated
+
     def _apply_synergy(self) -> None:
         space = self.grasp_space
         if space is None:
@@ -312,7 +336,20 @@ class Controller:
         robot = self.robot_model
         if robot is not None:
             return self.T_robot_base_to_world @ robot.palm_pose(self.robot_q)
+        placed = self._placed_by_stage()
+        if placed is not None:
+            return np.asarray(placed[1], dtype=float)
         return hand_pose_facing_down(self.hand)
+
+    def _placed_by_stage(self) -> tuple[Any, Any] | None:
+        """The hand state set by the latest current stage result that places the hand."""
+        placed = None
+        for s in self._pipeline():
+            if s.name in self.results:
+                state = s.hand_state(self, self.results[s.name])
+                if state is not None:
+                    placed = state
+        return placed
 
     @property
     def T_robot_base_to_world(self) -> np.ndarray:
@@ -436,6 +473,9 @@ class Controller:
         result = stage.run(self, self.options_for(name), report)
         self.timings[name] = time.perf_counter() - start
         self.results[name] = result
+        placed = stage.hand_state(self, result)
+        if placed is not None and self.robot_model is None:
+            self._hand_q = np.asarray(placed[0], dtype=float).copy()  # show the result
         report(1.0, f"{stage.title}: done in {self.timings[name]:.2f} s")
         if name == "grasp_space" and self.grasp_space is not None:
             # the sliders start where the hand is: its posture's latent coordinates

@@ -65,5 +65,13 @@ class Stage:
     def draw(self, controller: Controller, result: Any, scene: Scene) -> None:
         """Add what the result shows to ``scene`` (default: nothing)."""
 
+    def hand_state(self, controller: Controller, result: Any) -> tuple[Any, Any] | None:
+        """``(q, T_hand_to_world)`` this result puts the hand in, or ``None`` (default).
+
+        The controller shows the hand there while the result is current (e.g. the
+        preshape optimum); the latest such stage in the pipeline wins.
+        """
+        return None
+
     def __repr__(self) -> str:
         return f"<Stage {self.name}>"

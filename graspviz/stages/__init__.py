@@ -7,9 +7,12 @@ Order follows the lessons: preshaping a power grasp (seed 000), fitting a grasp 
 from __future__ import annotations
 
 from ..pipeline import Stage
+from .grasp_space import GraspSpaceResult, GraspSpaceStage
+from .preshape import PreshapeStage
+
+__all__ = ["GraspSpaceResult", "GraspSpaceStage", "PreshapeStage", "default_stages"]
 
 
 def default_stages() -> list[Stage]:
     """Fresh instances of the default pipeline's stages, in order."""
-    stages: list[Stage] = []
-    return stages
+    return [PreshapeStage(), GraspSpaceStage()]

@@ -116,6 +116,11 @@ class App:
                                     tooltip="save the current scene as a standalone page")
         self.save_name = W.Text(value="graspviz_scene.html", layout=W.Layout(width="200px"))
         self.save_result = W.HTML()
+        self.record_name = W.Text(value="my_grasp", description="new type", style=_STYLE,
+                                  layout=W.Layout(width="250px"))
+        self.record_button = W.Button(description="Record", icon="circle",
+                                      tooltip="record the hand's posture as a demonstration")
+        self.record_result = W.HTML()
 
         # -- bindings: each is one controller call, then a redraw --------------------------
         self.model.observe(self._guard(self._on_model), names="value")
@@ -129,6 +134,7 @@ class App:
         self.run_button.on_click(self._guard(lambda _: self._do(c.run)))
         self.reset_button.on_click(self._guard(lambda _: self._do(c.reset)))
         self.save_button.on_click(self._guard(self._on_save))
+        self.record_button.on_click(self._guard(self._on_record))
 
         self._build_size_sliders()
         self._build_joint_sliders()
@@ -136,6 +142,7 @@ class App:
         controls = W.VBox([
             self.model, self.object_kind, self.size_box, *self.pose.values(),
             W.HTML("<b>Grasp</b>"), self.grasp_type, self.synergy_note, *self.synergy,
+            W.HBox([self.record_name, self.record_button]), self.record_result,
             W.HBox([self.step_button, self.run_button, self.reset_button]),
             self.stage_view, self.progress, self.progress_text,
             W.Accordion(children=[self.joint_box], titles=("joints",), selected_index=0)
@@ -209,7 +216,27 @@ class App:
         self.redraw()
 
     def _on_grasp_type(self, change: dict) -> None:
-        self.controller.set(grasp_type=change["new"])
+        c = self.controller
+        had_space = c.grasp_space is not None
+        c.set(grasp_type=change["new"])
+        if had_space and "grasp_space" in c.stages:
+            c.run_stage("grasp_space")  # cheap (a cached PCA): keep the sliders alive
+        self._sync_synergy()
+        self._sync_joints()
+        self.redraw()
+
+    def _on_record(self, _button: Any) -> None:
+        c = self.controller
+        c.record(self.record_name.value)
+        n = c.grasp_library.n_recorded(c.grasp_type)
+        self._updating = True
+        try:
+            self.grasp_type.options = list(c.grasp_library.grasp_types())
+            self.grasp_type.value = c.grasp_type
+        finally:
+            self._updating = False
+        self.record_result.value = (f"recorded posture {n} of <b>{html.escape(c.grasp_type)}"
+                                    "</b>; grasp space refitted")
         self._sync_synergy()
         self.redraw()
 
@@ -280,9 +307,9 @@ class App:
                     "<b>Step</b> until the <code>grasp_space</code> stage has run.</i>")
                 return
             g = self.controller.synergy
-            low, high = getattr(space, "latent_bounds", (None, None))
+            low, high = space.latent_lower, space.latent_upper
             for k, s in enumerate(self.synergy):
-                if not values_only and low is not None:
+                if not values_only:
                     lo, hi = float(low[k]), float(high[k])
                     span = hi - lo if hi > lo else 1.0
                     s.min, s.max = -1e9, 1e9  # avoid min > max while moving both

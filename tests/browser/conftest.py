@@ -9,7 +9,7 @@ from __future__ import annotations
 import os
 
 import pytest
-from harness import CHROMIUM, DEMO_NOTEBOOK, LESSON01, VoilaServer, launch_chromium
+from harness import CHROMIUM, DEMO_NOTEBOOK, LESSON01, LESSON03, VoilaServer, launch_chromium
 
 NO_CHROMIUM = not os.path.exists(CHROMIUM)
 
@@ -27,24 +27,31 @@ def pytest_collection_modifyitems(config, items):
                 item.add_marker(skip)
 
 
-@pytest.fixture(scope="module")
-def voila_server():
-    """Voila on 127.0.0.1:<free port> with ``viewer_demo.ipynb``; stopped by PID after."""
-    server = VoilaServer(DEMO_NOTEBOOK).start()
+def _serve(notebook):
+    """Voila on 127.0.0.1:<free port> serving ``notebook``; stopped (with its kernels) by PID."""
+    server = VoilaServer(notebook).start()
     try:
         yield server
     finally:
         server.stop()
+
+
+@pytest.fixture(scope="module")
+def voila_server():
+    """``viewer_demo.ipynb`` (the viewer alone, one slider)."""
+    yield from _serve(DEMO_NOTEBOOK)
 
 
 @pytest.fixture(scope="module")
 def lesson01_server():
-    """Voila serving lesson 01 (``notebooks/01_meet_the_hands.ipynb``); stopped by PID."""
-    server = VoilaServer(LESSON01).start()
-    try:
-        yield server
-    finally:
-        server.stop()
+    """Lesson 01, ``notebooks/01_meet_the_hands.ipynb``."""
+    yield from _serve(LESSON01)
+
+
+@pytest.fixture(scope="module")
+def lesson03_server():
+    """Lesson 03, ``notebooks/03_synergies.ipynb``."""
+    yield from _serve(LESSON03)
 
 
 @pytest.fixture(scope="module")

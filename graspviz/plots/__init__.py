@@ -1,0 +1,1 @@
+"""Matplotlib figures for the lessons (headless-safe; each function returns its Figure)."""

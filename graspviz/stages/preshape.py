@@ -1,0 +1,86 @@
+"""Stage "preshape": seed 000's power-grasp preshape of the current hand on a cylinder.
+
+Runs :func:`graspviz.preshape.optimize_power_grasp` in its 3-D form on the controller's
+hand and cylinder; draws the hand at the optimum, its joint centres in the paper's
+Figure 4 colours and, as an animation, the hand at the best vertex of every Nelder-Mead
+iteration.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from ..pipeline import Stage, StageError
+from ..scene import COLORS, Animation, AnimationFrame
+
+#: Figure 4 of seed 000: CMC red; index green, middle blue, ring magenta, little black
+#: (the thumb, which the paper does not optimise, orange).
+FINGER_COLORS = {"thumb": COLORS["orange"], "index": COLORS["green"], "middle": COLORS["blue"],
+                 "ring": COLORS["magenta"], "little": COLORS["black"]}
+#: Seconds per Nelder-Mead iteration in the animation.
+FRAME_TIME = 0.08
+
+
+class PreshapeStage(Stage):
+    """Minimise Eq. 1 (sum of finger-joint distances to the axis) over ``(x, alpha)``."""
+
+    name = "preshape"
+    title = "Preshape optimisation (seed 000)"
+    inputs = ("hand", "robot", "object", "object_size", "object_x", "object_y", "object_z",
+              "object_yaw")
+    options = {"include_thumb": False, "animate": True}
+
+    def applies(self, controller) -> bool:
+        return controller.inputs["object"] == "cylinder"
+
+    def run(self, controller, options: dict[str, Any], progress) -> Any:
+        from ..preshape import optimize_power_grasp
+
+        obj = controller.object
+        if obj.kind != "cylinder":
+            raise StageError(f"the power-grasp preshape needs a cylinder, not a {obj.kind}")
+        progress(0.1, "Nelder-Mead over (x, alpha)...")
+        result = optimize_power_grasp(hand=controller.hand, obj=obj,
+                                      include_thumb=bool(options["include_thumb"]))
+        if options["animate"]:
+            from ..preshape3d import wrap_hand_3d
+
+            best = result.history.best
+            frames = []
+            for k, (x, alpha) in enumerate(best):
+                wrap = wrap_hand_3d(controller.hand, obj, float(x), float(alpha))
+                frames.append(AnimationFrame(time=k * FRAME_TIME, robots={"hand": wrap.q},
+                                             transforms={"hand": wrap.T_hand_to_world}))
+                if k % 10 == 0:
+                    progress(0.5 + 0.5 * k / len(best), f"animation frame {k}/{len(best)}")
+            result.animation = Animation(frames, title="Nelder-Mead: best vertex per iteration")
+        return result
+
+    def hand_state(self, controller, result):
+        # the hand alone moves to the optimum (an arm would need inverse kinematics)
+        if controller.robot is not None:
+            return None
+        return result.wrap.q, result.wrap.T_hand_to_world
+
+    def draw(self, controller, result, scene) -> None:
+        wrap = result.wrap
+        if controller.robot is not None and controller.hand.name in ("humanlike", "allegro"):
+            # a robot's arm stays put: show the optimum as a hand of its own
+            scene.add_robot("preshape/hand", controller.hand.name, wrap.q, wrap.T_hand_to_world)
+        points, colors = [], []
+        cmc = wrap.T_hand_to_world[:3, 3]
+        points.append(cmc)
+        colors.append(COLORS["red"])
+        for finger, chain in zip(wrap.finger_names, wrap.joints, strict=True):
+            for p in chain[:-1]:  # joint centres; the tip is not a joint
+                points.append(p)
+                colors.append(FINGER_COLORS.get(finger, COLORS["grey"]))
+        scene.add_points("preshape/joints", np.array(points), np.array(colors), size=0.004)
+        scene.add_label("preshape/label", f"objective {1000 * result.objective:.0f} mm, "
+                        f"{result.n_evaluations} evaluations",
+                        cmc + np.array([0.0, 0.0, 0.08]))
+        animation = getattr(result, "animation", None)
+        if animation is not None and controller.robot is None:
+            scene.animation = animation

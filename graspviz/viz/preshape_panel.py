@@ -1,0 +1,86 @@
+"""Lesson 02's live explorer of the paper's planar preshape model (seed 000).
+
+Sliders for the cylinder radius, the index finger's inclination and the palm thickness
+rerun :func:`graspviz.preshape.optimize_power_grasp` on every change and redraw the
+paper's Figure 3/4 and the wrap seen along the axis; the optimum's numbers are printed
+below. A radius the hand cannot wrap, or any other engine error, is shown in the panel.
+"""
+
+from __future__ import annotations
+
+import html
+import math
+from dataclasses import replace
+
+import ipywidgets as W
+import matplotlib.pyplot as plt
+
+from graspviz import preshape
+from graspviz.plots import preshape as plots
+
+#: Radius slider range of the lesson, metres (validated by the engine as well).
+RADIUS_RANGE = (0.010, 0.060)
+
+
+class PreshapeExplorer:
+    """Radius / inclination / palm-thickness sliders bound to the planar optimiser.
+
+    Parameters
+    ----------
+    radius : float
+        Initial cylinder radius, m (Table 1: 0.0255).
+    """
+
+    def __init__(self, radius: float = 0.0255) -> None:
+        style = {"description_width": "150px"}
+        layout = W.Layout(width="480px")
+        self.radius = W.FloatSlider(value=1000 * radius, min=1000 * RADIUS_RANGE[0],
+                                    max=1000 * RADIUS_RANGE[1], step=0.5,
+                                    description="radius (mm)", style=style, layout=layout,
+                                    continuous_update=False)
+        self.inclination = W.FloatSlider(value=0.0, min=-30.0, max=30.0, step=1.0,
+                                         description="index inclination (°)", style=style,
+                                         layout=layout, continuous_update=False)
+        self.palm = W.FloatSlider(value=25.0, min=10.0, max=40.0, step=0.5,
+                                  description="palm thickness (mm)", style=style,
+                                  layout=layout, continuous_update=False)
+        self.printed = W.Checkbox(value=False, description="Table 1's printed t3 = 25 mm")
+        self.summary = W.HTML()
+        self.error_area = W.HTML()
+        self.figure = W.Output()
+        self.result: preshape.PreshapeResult | None = None
+        for w in (self.radius, self.inclination, self.palm, self.printed):
+            w.observe(lambda _change: self.update(), names="value")
+        self.widget = W.VBox([self.radius, self.inclination, self.palm, self.printed,
+                              self.summary, self.error_area, self.figure])
+        self.update()
+
+    def _repr_mimebundle_(self, **kwargs):
+        return self.widget._repr_mimebundle_(**kwargs)
+
+    def update(self) -> preshape.PreshapeResult | None:
+        """Rerun the optimisation for the sliders' values and redraw (errors to the panel)."""
+        try:
+            params = replace(preshape.HandParams.table1(printed=self.printed.value),
+                             palm_thickness=self.palm.value / 1000)
+            result = preshape.optimize_power_grasp(
+                self.radius.value / 1000, params, inclination=math.radians(self.inclination.value))
+        except Exception as exc:  # noqa: BLE001 - every engine error reaches the panel
+            self.error_area.value = (f'<div style="color:#a00"><b>{type(exc).__name__}:</b> '
+                                     f"{html.escape(str(exc))}</div>")
+            return None
+        self.error_area.value = ""
+        self.result = result
+        flag = "" if result.converged else " <b style='color:#a00'>(did not converge)</b>"
+        self.summary.value = (
+            f"optimum <b>x = {1000 * result.x:.1f} mm</b>, <b>α = "
+            f"{math.degrees(result.alpha):.1f}°</b>, objective "
+            f"<b>{1000 * result.objective:.1f} mm</b>, {result.n_evaluations} evaluations"
+            f"{flag}")
+        with self.figure:
+            self.figure.clear_output(wait=True)
+            fig = plt.figure(figsize=(11, 4.5))
+            plots.joint_positions(result, ax=fig.add_subplot(1, 2, 1, projection="3d"))
+            plots.side_view(result, ax=fig.add_subplot(1, 2, 2))
+            plt.show()
+        return result
