@@ -25,27 +25,32 @@ Closing
     Rodrigues' formula (exact serial-chain kinematics). The thumb is closed too (the paper's
     future work); ``include_thumb`` adds its joints to the objective.
 
-    Two ways to find the contact angle (``method``):
+    Two ways to find the contact angle (``method="auto"``, the default, uses the first
+    wherever it applies and the second for the other fingers; ``method="sampling"`` uses
+    the second everywhere, as the reference):
 
-    * ``"planar"`` (closed form, used by ``"auto"`` wherever it applies): a finger whose
-      closing joints share one axis ``k``, whose joint centres and tip lie in one plane
-      normal to ``k`` and in a straight row at ``q_open``, is exactly the paper's planar
-      finger. Projected along the cylinder axis ``e`` (seed 000, Eqs. 6-7) its plane maps to
-      the plane perpendicular to ``e`` with ``c = |k · e|`` (``n_p · n_o``) along the
-      finger-plane direction ``A`` and 1 along ``B = ±(k × e)/|k × e|`` (``A = B × k``, so a
-      positive rotation about ``k`` turns ``A`` towards ``B``; for ``c = 1`` any ``B`` works
-      and we take the finger's closing direction). The closed-form wrap of
-      :mod:`graspviz.preshape` (``_wrap_chain``: tangent and law-of-cosines contacts,
-      bracketed Newton for ``c < 1``) then gives each flexion to about 1e-12 rad, just
-      outside the contact. Both hands' four fingers and the human-like thumb are planar;
-      the Allegro thumb is not (its joint 13 axis differs from joints 14 and 15), nor is a
-      finger whose plane contains the axis (``c < 1e-9``): those use sampling.
-    * ``"sampling"`` (the general fallback): the contact angle is bracketed by
-      ``n_rounds = 4`` rounds of vectorised sampling, 16 angles each (resolution
-      ``range / 15**4``, about 3e-5 rad), the reported angle being the last one free of
-      contact. About 2.6 ms per evaluation of the whole hand, against about 0.15 ms for the
-      closed form; it can miss a graze narrower than ``range / 15`` that the closed form
-      finds.
+    * closed form: a finger whose closing joints share one axis ``k`` (same sense), whose
+      joint centres and tip lie in one plane normal to ``k`` and in a straight row at
+      ``q_open`` (tolerance 1e-9), is exactly the paper's planar finger. Projected along the
+      cylinder axis ``e`` (seed 000, Eqs. 6-7) its plane maps to the plane perpendicular to
+      ``e`` with the factor ``c = |k · e|`` (``n_p · n_o``) along the finger-plane direction
+      ``A`` and 1 along ``B = ±(k × e)/|k × e|`` (``A = B × k``, so a positive rotation
+      about ``k`` turns ``A`` towards ``B``; for ``c = 1`` any ``B`` works and we take the
+      finger's closing direction). The closed-form wrap of :mod:`graspviz.preshape`
+      (``_wrap_chain``: tangent and law-of-cosines contacts, bracketed Newton for
+      ``c < 1``) then gives each flexion to about 1e-12 rad, just outside the contact.
+      Both hands' four fingers and the human-like thumb qualify. The Allegro thumb does not
+      (at ``q_open`` it is straight along joint 13's axis, which therefore differs from
+      joints 14 and 15), nor does a finger bent at ``q_open`` or one whose plane contains
+      the axis (``c < 1e-9``, where the projection degenerates): those are sampled.
+    * sampling (general): the contact angle is bracketed by four rounds of vectorised
+      sampling, 16 angles each (resolution ``range / 15**4``, about 3e-5 rad), the reported
+      angle being the last one free of contact; it can miss a graze narrower than
+      ``range / 15``. About 2.2-2.6 ms per evaluation of a four-finger hand whatever the
+      number of sampled fingers (numpy overhead), against about 0.1 ms in closed form.
+
+    While optimising, only the fingers in the objective are closed (the thumb only with
+    ``include_thumb``); :func:`wrap_hand_3d` and the returned ``wrap`` close them all.
 
 Objective (Eq. 1)
     The sum over fingers (thumb optional) of the distances of their closing joints' centres

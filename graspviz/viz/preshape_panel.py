@@ -9,11 +9,12 @@ below. A radius the hand cannot wrap, or any other engine error, is shown in the
 from __future__ import annotations
 
 import html
+import io
 import math
 from dataclasses import replace
 
 import ipywidgets as W
-import matplotlib.pyplot as plt
+from matplotlib.figure import Figure
 
 from graspviz import preshape
 from graspviz.plots import preshape as plots
@@ -47,7 +48,9 @@ class PreshapeExplorer:
         self.printed = W.Checkbox(value=False, description="Table 1's printed t3 = 25 mm")
         self.summary = W.HTML()
         self.error_area = W.HTML()
-        self.figure = W.Output()
+        # An Image widget, not an Output widget: capturing plt.show() in an Output widget
+        # sometimes left the cell's kernel status pending (seen with nbclient and Voila).
+        self.figure = W.Image(format="png", layout=W.Layout(max_width="100%"))
         self.result: preshape.PreshapeResult | None = None
         for w in (self.radius, self.inclination, self.palm, self.printed):
             w.observe(lambda _change: self.update(), names="value")
@@ -77,10 +80,10 @@ class PreshapeExplorer:
             f"{math.degrees(result.alpha):.1f}°</b>, objective "
             f"<b>{1000 * result.objective:.1f} mm</b>, {result.n_evaluations} evaluations"
             f"{flag}")
-        with self.figure:
-            self.figure.clear_output(wait=True)
-            fig = plt.figure(figsize=(11, 4.5))
-            plots.joint_positions(result, ax=fig.add_subplot(1, 2, 1, projection="3d"))
-            plots.side_view(result, ax=fig.add_subplot(1, 2, 2))
-            plt.show()
+        fig = Figure(figsize=(11, 4.5))
+        plots.joint_positions(result, ax=fig.add_subplot(1, 2, 1, projection="3d"))
+        plots.side_view(result, ax=fig.add_subplot(1, 2, 2))
+        buffer = io.BytesIO()
+        fig.savefig(buffer, format="png", dpi=80)
+        self.figure.value = buffer.getvalue()
         return result
