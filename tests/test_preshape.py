@@ -165,8 +165,10 @@ def check_no_penetration(wrap: ps.Wrap, radius: float, params: ps.HandParams):
 @pytest.mark.parametrize("radius", WRAPPABLE_RADII)
 def test_optimum_never_penetrates_and_wraps_every_finger(radius, printed):
     params = ps.HandParams.table1(printed=printed)
-    if radius > ps.largest_wrappable_radius(params):
-        pytest.skip("not wrappable with this thickness")
+    if radius > ps.largest_wrappable_radius(params):  # then it must say so, not wrap badly
+        with pytest.raises(ps.CannotWrapError):
+            ps.optimize_power_grasp(radius, params)
+        return
     res = ps.optimize_power_grasp(radius, params)
     check_no_penetration(res.wrap, radius, params)
     assert not np.any(res.wrap.contact == ps.PENETRATING)
