@@ -16,9 +16,13 @@ def test_notebook_runs_without_error(path):
     client = NotebookClient(nb, timeout=600, kernel_name="python3",
                             resources={"metadata": {"path": str(path.parent)}})
     client.execute()  # raises CellExecutionError on the first failing cell
-    errors = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", [])
-              if o.get("output_type") == "error"]
-    assert not errors
+    outputs = [o for c in nb.cells if c.cell_type == "code" for o in c.get("outputs", [])]
+    assert not [o for o in outputs if o.get("output_type") == "error"]
+    # a figure left as a cell's value must be drawn, not printed as "<Figure size ...>"
+    undrawn = [o for o in outputs if o.get("output_type") == "execute_result"
+               and str(o["data"].get("text/plain", "")).startswith("<Figure")
+               and "image/png" not in o["data"]]
+    assert not undrawn, f"{len(undrawn)} figure(s) shown as text only"
 
 
 def test_there_are_lessons():

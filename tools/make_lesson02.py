@@ -38,9 +38,9 @@ clean geometric model with the same ingredients (the full list is in
   6-8 mm); tick the box below to see the printed value's effect.
 * Eq. 1 alone keeps decreasing as the fingers turn along the axis (at 90° they lie on the
   cylinder and nothing wraps), so `|α|` is kept within 45°: a diagonal grasp."""),
-    code("""import math
+    code("""%matplotlib inline
+import math
 import numpy as np
-import matplotlib.pyplot as plt
 from graspviz import preshape
 from graspviz.plots import preshape as plots
 from graspviz.viz.preshape_panel import PreshapeExplorer
@@ -59,20 +59,21 @@ cylinder the hand cannot wrap is reported as such, with the largest radius that 
 The objective over a grid of `(x, α)` with every Nelder-Mead iteration's best vertex on it.
 The grid is also graspviz's independent test of the optimiser: its minimum and the
 Nelder-Mead optimum agree within 0.5 %."""),
-    code("""plots.landscape(result)
-plt.show()"""),
+    code("""plots.landscape(result)"""),
     md("""## The paper's Figures 3 and 4
 
 Figure 3: fingers perpendicular to the palm's edge; Figure 4: the index finger inclined by
 20°, its links projected into the plane perpendicular to the axis (Eqs. 6-7). Colours as in
 the paper: CMC red, index green, middle blue, ring magenta, little black."""),
-    code("""fig = plt.figure(figsize=(12, 5))
+    code("""from matplotlib.figure import Figure
+
+fig = Figure(figsize=(12, 5), layout="constrained")
 plots.joint_positions(result, "Figure 3: no inclination",
                       ax=fig.add_subplot(1, 2, 1, projection="3d"))
 inclined = preshape.optimize_power_grasp(radius=0.0255, inclination=preshape.FIGURE4_INCLINATION)
 plots.joint_positions(inclined, "Figure 4: index inclined 20°",
                       ax=fig.add_subplot(1, 2, 2, projection="3d"))
-plt.show()"""),
+fig"""),
     md("""## The same objective on a 3-D hand
 
 Beyond the paper, graspviz evaluates Eq. 1 with Pinocchio's forward kinematics of a real

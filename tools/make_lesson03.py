@@ -38,7 +38,8 @@ middle and ring joint angles copied directly, the thumb with an offset at its CM
 > couplings, subject-to-subject variation, minimum-jerk closing with the preshape at 75 % of
 > the movement and a bell-shaped wrist speed. Real recordings load with
 > `graspviz.demos.Demonstrations.load(path)` (`.npz` or CSV)."""),
-    code("""import numpy as np
+    code("""%matplotlib inline
+import numpy as np
 import matplotlib.pyplot as plt
 from graspviz import demos, robots, synergies
 from graspviz.plots import synergies as splots

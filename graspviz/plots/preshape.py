@@ -1,14 +1,13 @@
 """Plots for lesson 02 (seed 000): the objective landscape and the paper's Figures 3 and 4.
 
-Matplotlib only (works with the Agg back end, no display); each function returns its
-``Figure`` so a notebook shows it and a test can inspect it.
+Matplotlib only, without pyplot's global state (works with the Agg back end, no display);
+each function returns its ``Figure`` so a notebook shows it and a test can inspect it.
 """
 
 from __future__ import annotations
 
 import math
 
-import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.figure import Figure
 
@@ -54,7 +53,7 @@ def joint_positions(result: PreshapeResult, title: str = "", ax=None) -> Figure:
     Dots: CMC red; MCP, PIP, DIP (and tip) per finger in the Figure 4 colours; links as
     lines; the cylinder as a translucent surface around its axis.
     """
-    fig = ax.figure if ax is not None else plt.figure(figsize=(6.5, 5.5))
+    fig = ax.figure if ax is not None else Figure(figsize=(6.5, 5.5), layout="constrained")
     if ax is None:
         ax = fig.add_subplot(projection="3d")
     wrap = result.wrap
@@ -122,8 +121,8 @@ def side_view(result: PreshapeResult, ax=None) -> Figure:
 
 def _figure(ax, size):
     if ax is None:
-        fig, ax = plt.subplots(figsize=size)
-        return fig, ax
+        fig = Figure(figsize=size, layout="constrained")
+        return fig, fig.add_subplot()
     return ax.figure, ax
 
 
