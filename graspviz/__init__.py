@@ -7,7 +7,8 @@ describes what to draw as plain data (:mod:`graspviz.scene`). The notebook layer
 """
 
 from . import objects, robots, scene
+from .controller import Controller
 
 __version__ = "0.1.0"
 
-__all__ = ["objects", "robots", "scene", "__version__"]
+__all__ = ["Controller", "objects", "robots", "scene", "__version__"]

@@ -191,3 +191,19 @@ def test_robot_scene_and_fingertips_follow_base():
     assert tips.shape == (4, 3)
     palm = ctrl.T_hand_to_world
     assert np.allclose(ctrl.hand.fingertips(ctrl.hand_q, palm), tips, atol=1e-9)
+
+
+def test_controller_is_public_at_package_level_and_engine_imports_no_viewer():
+    import subprocess
+    import sys
+
+    import graspviz
+
+    assert graspviz.Controller is Controller
+    code = ("import sys, graspviz, graspviz.preshape, graspviz.synergies, graspviz.stages; "
+            "c = graspviz.Controller(); c.run(); c.scene(); "
+            "print(sorted(m for m in sys.modules if m.split('.')[0] in "
+            "('meshcat', 'ipywidgets', 'anywidget')))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout.strip()
+    assert out == "[]"
