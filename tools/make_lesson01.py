@@ -35,7 +35,7 @@ this is the familiar sum $x = a_0 + \\sum_i a_i \\cos(\\theta_1 + \\dots + \\the
 root of the palm), `+x` towards the fingertips, `+y` towards the thumb and `+z` out of the
 back of the hand, so the palm faces `-z` and flexing a finger curls it towards `-z`.
 Positions are always in metres."""),
-    md("## Play with the hands\n\nPick a model, move each joint (open the *joints* panel), "
+    md("## Play with the hands\n\nPick a model, move each joint (the *joints* panel), "
        "move the object, and read the fingertip positions under the controls."),
     code("""import numpy as np
 import graspviz as gv
@@ -86,6 +86,8 @@ print(check_meet_the_hands(solution))"""),
   (try *Panda + Allegro* above).
 * Joint limits matter: the sliders stop at each joint's limits from its URDF."""),
 ]
+for i, cell in enumerate(cells):  # stable ids: regenerating gives the same file
+    cell.id = f"cell-{i:02d}"
 nb = nbf.v4.new_notebook(cells=cells, metadata={
     "kernelspec": {"name": "python3", "display_name": "Python 3", "language": "python"},
     "language_info": {"name": "python"}})

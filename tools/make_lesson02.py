@@ -114,6 +114,8 @@ print(check_preshape_trend(my_prediction))"""),
 * The printed 25 mm distal thickness keeps the index fingertip from getting round the side of
   the cylinder: another sign it is a typo."""),
 ]
+for i, cell in enumerate(cells):  # stable ids: regenerating gives the same file
+    cell.id = f"cell-{i:02d}"
 nb = nbf.v4.new_notebook(cells=cells, metadata={
     "kernelspec": {"name": "python3", "display_name": "Python 3", "language": "python"},
     "language_info": {"name": "python"}})

@@ -119,6 +119,8 @@ print(check_record_exercise(ctrl.grasp_library, "my_hook", hand="allegro"))"""),
 * A robot hand inherits the human's synergies only through the joint mapping: look at the
   Allegro thumb, whose mapping needed an offset (and here a gain) at its base."""),
 ]
+for i, cell in enumerate(cells):  # stable ids: regenerating gives the same file
+    cell.id = f"cell-{i:02d}"
 nb = nbf.v4.new_notebook(cells=cells, metadata={
     "kernelspec": {"name": "python3", "display_name": "Python 3", "language": "python"},
     "language_info": {"name": "python"}})
