@@ -221,6 +221,10 @@ class Controller:
 
         All values are validated before any is applied, so a bad value changes nothing.
         """
+        if inputs.get("q") is not None and {"hand", "robot"} & set(inputs):
+            # q is checked against the current hand's joints: it cannot come with a new hand
+            raise ValueError("set hand/robot and q in separate calls (q has the new hand's "
+                             "nq only once the hand is chosen)")
         checked = {name: self._check(name, value) for name, value in inputs.items()}
         if "object_size" in checked or "object" in checked:
             kind = checked.get("object", self._inputs["object"])

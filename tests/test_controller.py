@@ -123,6 +123,7 @@ def test_progress_is_reported():
         ({"options": {"zz": {}}}, "unknown stage 'zz'"),
         ({"options": {"b": {"speed": 1}}}, "has no option 'speed'"),
         ({"colour": 1}, "unknown input 'colour'"),
+        ({"hand": "allegro", "q": np.zeros(16)}, "separate calls"),
     ],
 )
 def test_bad_inputs_name_input_value_and_range(inputs, match):

@@ -73,3 +73,17 @@ def test_bad_object_size_error_names_value(app):
     assert "radius must be a positive" in app.error_area.value and "-0.01" in app.error_area.value
     assert app.controller.object.radius > 0
     assert np.isfinite(app.controller.fingertips()).all()
+
+
+def test_step_syncs_joint_sliders_to_the_stage_result(tmp_path):
+    app = App(Controller(), Viewer(), html_dir=tmp_path)
+    app.step_button.click()  # preshape: the hand closes on the cylinder
+    assert app.controller.done == ["preshape"]
+    for name, value in zip(app.controller.hand.joint_names, app.controller.hand_q, strict=True):
+        assert app.joint_sliders[name].value == pytest.approx(value, abs=1e-9)
+    assert "&#10003; preshape" in app.stage_view.value
+
+
+def test_model_label_follows_a_robot_controller(tmp_path):
+    app = App(Controller(robot="alex_psyonic", stages=[]), Viewer(), html_dir=tmp_path)
+    assert app.model.value == "Alex (Psyonic hands)"

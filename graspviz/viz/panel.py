@@ -81,7 +81,8 @@ class App:
         self.progress_text = W.Label()
         self.fingertip_view = W.HTML()
 
-        model_label = next((k for k, v in MODELS.items() if v == (c.hand.name, c.robot)),
+        model_label = next((k for k, (hand, robot) in MODELS.items()
+                            if robot == c.robot and (robot is not None or hand == c.hand.name)),
                            "human-like hand")
         self.model = W.Dropdown(options=list(MODELS), value=model_label, description="model",
                                 style=_STYLE)
@@ -191,6 +192,7 @@ class App:
     def _do(self, action: Callable[[], Any]) -> None:
         action()
         self._sync_synergy()
+        self._sync_joints()  # a stage may have moved the hand (the preshape optimum)
         self.redraw()
 
     def _on_input(self, name: str, change: dict) -> None:
