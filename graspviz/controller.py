@@ -91,8 +91,11 @@ INPUTS: dict[str, InputSpec] = {
 #: Where the hand alone sits when no robot carries it: palm facing down (world -z),
 #: fingers along world +x, the palm 15 cm above the table and 10 cm behind the origin.
 HAND_HEIGHT = 0.2
-#: Where a robot's base sits so that objects near the origin are in reach.
-ROBOT_BASE_X = -0.45
+#: Where a robot's base sits (world x, y, z in metres) so that objects near the origin are
+#: in reach: arms stand behind the object; the humanoid's root (its hip) is raised so its
+#: right hand hangs beside the object.
+ROBOT_BASES: dict[str, tuple[float, float, float]] = {"alex_psyonic": (-0.3, 0.29, 0.4)}
+ROBOT_BASE_DEFAULT = (-0.45, 0.0, 0.0)
 
 
 def grasp_types() -> tuple[str, ...]:
@@ -359,7 +362,7 @@ class Controller:
     def T_robot_base_to_world(self) -> np.ndarray:
         """Pose of a robot's base ``(4, 4)``."""
         T = np.eye(4)
-        T[0, 3] = ROBOT_BASE_X
+        T[:3, 3] = ROBOT_BASES.get(self._inputs["robot"], ROBOT_BASE_DEFAULT)
         return T
 
     @property

@@ -41,11 +41,15 @@ _DATA_DIR = Path(__file__).resolve().parent / "data"
 
 # Where each arm's flange is and how a hand's palm frame sits on it: the hand's distal
 # axis along the flange's +z, its palm normal along the flange's +x.
+# ``home``: arm joint angles (rad) of ``Robot.q_home``, the hand pointing down in front of
+# the base (Franka's "ready" pose; UR5's usual home).
 _ARMS = {
     "panda": {"loader": "panda", "flange": "panda_link8",
               "remove_joints": ["panda_finger_joint1", "panda_finger_joint2"],
-              "remove_geometry": ["panda_hand", "panda_leftfinger", "panda_rightfinger"]},
-    "ur5": {"loader": "ur5", "flange": "tool0", "remove_joints": [], "remove_geometry": []},
+              "remove_geometry": ["panda_hand", "panda_leftfinger", "panda_rightfinger"],
+              "home": [0.0, -0.785, 0.0, -2.356, 0.0, 1.571, 0.785]},
+    "ur5": {"loader": "ur5", "flange": "tool0", "remove_joints": [], "remove_geometry": [],
+            "home": [0.0, -1.571, 1.571, -1.571, -1.571, 0.0]},
 }
 
 
@@ -480,6 +484,7 @@ def load_robot(arm: str, hand: str | None = None) -> Robot:
     model, visual, collision, arm_joints = _arm_with_hand_models(arm, hand_name)
     the_hand = load_hand(hand_name)
     q_home = pin.neutral(model)
+    q_home[[model.idx_qs[model.getJointId(j)] for j in arm_joints]] = _ARMS[arm]["home"]
     hand_joints = the_hand.joint_names
     idx = [model.idx_qs[model.getJointId(j)] for j in hand_joints]
     q_home[idx] = the_hand.q_open

@@ -22,7 +22,10 @@ import numpy as np
 
 from graspviz.controller import INPUTS, Controller, grasp_types
 
-from .viewer import Viewer
+from .viewer import DEFAULT_CAMERA, Viewer
+
+#: Camera position (world, m) that frames an arm standing behind the object.
+ROBOT_CAMERA = (0.65, -0.95, 0.65)
 
 #: The model dropdown: label -> (hand, robot) controller inputs.
 MODELS: dict[str, tuple[str, str | None]] = {
@@ -67,7 +70,8 @@ class App:
     def __init__(self, controller: Controller | None = None, viewer: Viewer | None = None,
                  joints: bool = True, html_dir: str | Path = ".") -> None:
         self.controller = controller or Controller()
-        self.viewer = viewer or Viewer()
+        self.viewer = viewer or Viewer(
+            camera_position=ROBOT_CAMERA if self.controller.robot is not None else DEFAULT_CAMERA)
         self.html_dir = Path(html_dir)
         self.errors: list[str] = []  # every message shown, for tests and the curious
         self.controller.progress = self._on_progress
@@ -202,6 +206,7 @@ class App:
     def _on_model(self, change: dict) -> None:
         hand, robot = MODELS[change["new"]]
         self.controller.set(hand=hand, robot=robot)
+        self.viewer.set_camera(ROBOT_CAMERA if robot is not None else DEFAULT_CAMERA)
         self._build_joint_sliders()
         self._sync_synergy()
         self.redraw()
