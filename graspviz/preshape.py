@@ -104,6 +104,7 @@ __all__ = [
     "HandParams",
     "NelderMeadHistory",
     "NelderMeadResult",
+    "OptimumFields",
     "PAPER_OBJECT_POSITION",
     "PreshapeConvergenceWarning",
     "PreshapeResult",
@@ -1060,7 +1061,25 @@ def nelder_mead(
 
 
 @dataclass
-class PreshapeResult:
+class OptimumFields:
+    """What every preshape optimum reports (planar :class:`PreshapeResult` and the 3-D
+    :class:`graspviz.preshape3d.PreshapeResult3D`): the optimum ``x`` (m) and ``alpha``
+    (rad), Eq. 1 there (m), the joints, the Nelder-Mead history and its counts."""
+
+    x: float
+    alpha: float
+    objective: float
+    joints: np.ndarray
+    joint_angles: np.ndarray
+    history: NelderMeadHistory
+    n_evaluations: int
+    n_iterations: int
+    converged: bool
+    message: str
+
+
+@dataclass
+class PreshapeResult(OptimumFields):
     """Optimal power-grasp preshape (seed 000, Figures 3 and 4), paper's CMC frame.
 
     Attributes
@@ -1095,16 +1114,6 @@ class PreshapeResult:
         The hand used.
     """
 
-    x: float
-    alpha: float
-    objective: float
-    joints: np.ndarray
-    joint_angles: np.ndarray
-    history: NelderMeadHistory
-    n_evaluations: int
-    n_iterations: int
-    converged: bool
-    message: str
     radius: float
     inclination: np.ndarray
     wrap: Wrap

@@ -74,7 +74,7 @@ from graspviz.preshape import (
     ALPHA_MAX,
     DEFAULT_ALPHA0,
     PAPER_OBJECT_POSITION,
-    NelderMeadHistory,
+    OptimumFields,
     PreshapeConvergenceWarning,
     _wrap_chain,
     nelder_mead,
@@ -414,7 +414,7 @@ class Hand3DWrap:
 
 
 @dataclass
-class PreshapeResult3D:
+class PreshapeResult3D(OptimumFields):
     """Optimal power-grasp preshape of a 3-D hand (see :class:`Hand3DWrap`).
 
     ``x`` (m) and ``alpha`` (rad) as in the planar model; ``objective`` (m); ``joints``
@@ -422,16 +422,6 @@ class PreshapeResult3D:
     Nelder-Mead simplex over ``(x, alpha)``; ``n_evaluations``; ``converged``.
     """
 
-    x: float
-    alpha: float
-    objective: float
-    joints: np.ndarray
-    joint_angles: np.ndarray
-    history: NelderMeadHistory
-    n_evaluations: int
-    n_iterations: int
-    converged: bool
-    message: str
     wrap: Hand3DWrap
     radius: float
 

@@ -1,8 +1,7 @@
 """Write notebooks/01_meet_the_hands.ipynb (outputs stripped). Run: python tools/make_lesson01.py"""
 
-import nbformat as nbf
+from lesson_writer import code, md, write
 
-md, code = nbf.v4.new_markdown_cell, nbf.v4.new_code_cell
 cells = [
     md("""# Lesson 01 · Meet the hands
 
@@ -86,9 +85,4 @@ print(check_meet_the_hands(solution))"""),
   (try *Panda + Allegro* above).
 * Joint limits matter: the sliders stop at each joint's limits from its URDF."""),
 ]
-for i, cell in enumerate(cells):  # stable ids: regenerating gives the same file
-    cell.id = f"cell-{i:02d}"
-nb = nbf.v4.new_notebook(cells=cells, metadata={
-    "kernelspec": {"name": "python3", "display_name": "Python 3", "language": "python"},
-    "language_info": {"name": "python"}})
-nbf.write(nb, "notebooks/01_meet_the_hands.ipynb")
+write(cells, "notebooks/01_meet_the_hands.ipynb")

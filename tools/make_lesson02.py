@@ -1,8 +1,7 @@
 """Write notebooks/02_preshaping.ipynb (outputs stripped). Run: python tools/make_lesson02.py"""
 
-import nbformat as nbf
+from lesson_writer import code, md, write
 
-md, code = nbf.v4.new_markdown_cell, nbf.v4.new_code_cell
 cells = [
     md("""# Lesson 02 · Preshaping a power grasp (seed 000)
 
@@ -114,9 +113,4 @@ print(check_preshape_trend(my_prediction))"""),
 * The printed 25 mm distal thickness keeps the index fingertip from getting round the side of
   the cylinder: another sign it is a typo."""),
 ]
-for i, cell in enumerate(cells):  # stable ids: regenerating gives the same file
-    cell.id = f"cell-{i:02d}"
-nb = nbf.v4.new_notebook(cells=cells, metadata={
-    "kernelspec": {"name": "python3", "display_name": "Python 3", "language": "python"},
-    "language_info": {"name": "python"}})
-nbf.write(nb, "notebooks/02_preshaping.ipynb")
+write(cells, "notebooks/02_preshaping.ipynb")

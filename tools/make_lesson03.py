@@ -1,8 +1,7 @@
 """Write notebooks/03_synergies.ipynb (outputs stripped). Run: python tools/make_lesson03.py"""
 
-import nbformat as nbf
+from lesson_writer import code, md, write
 
-md, code = nbf.v4.new_markdown_cell, nbf.v4.new_code_cell
 cells = [
     md("""# Lesson 03 · Synergies: grasp spaces from demonstrations (seed 001, Sec. II-A)
 
@@ -119,9 +118,4 @@ print(check_record_exercise(ctrl.grasp_library, "my_hook", hand="allegro"))"""),
 * A robot hand inherits the human's synergies only through the joint mapping: look at the
   Allegro thumb, whose mapping needed an offset (and here a gain) at its base."""),
 ]
-for i, cell in enumerate(cells):  # stable ids: regenerating gives the same file
-    cell.id = f"cell-{i:02d}"
-nb = nbf.v4.new_notebook(cells=cells, metadata={
-    "kernelspec": {"name": "python3", "display_name": "Python 3", "language": "python"},
-    "language_info": {"name": "python"}})
-nbf.write(nb, "notebooks/03_synergies.ipynb")
+write(cells, "notebooks/03_synergies.ipynb")
