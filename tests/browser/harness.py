@@ -184,6 +184,14 @@ def viewer_pixels(page: Any) -> Any:
     return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"))
 
 
+def changed_pixels(a: Any, b: Any, threshold: int = 30) -> int:
+    """Pixels whose summed RGB difference between two ``(H, W, 3)`` screenshots exceeds
+    ``threshold`` (ignores antialiasing noise)."""
+    import numpy as np
+
+    return int((np.abs(a.astype(int) - b.astype(int)).sum(axis=2) > threshold).sum())
+
+
 def non_background_pixels(rgb: Any) -> int:
     """Pixels that are not meshcat's blue backdrop (whatever colour the hand has).
 

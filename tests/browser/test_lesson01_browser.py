@@ -5,9 +5,15 @@ from __future__ import annotations
 import statistics
 import time
 
-import numpy as np
 import pytest
-from harness import VIEWER, measure_slider_latency, non_background_pixels, summary, viewer_pixels
+from harness import (
+    VIEWER,
+    changed_pixels,
+    measure_slider_latency,
+    non_background_pixels,
+    summary,
+    viewer_pixels,
+)
 
 pytestmark = pytest.mark.browser
 
@@ -45,7 +51,7 @@ def test_lesson01_shows_hand_and_joint_slider_redraws_allegro(lesson01_server, b
     page.wait_for_selector(".widget-slider:has-text('joint_1.0')", timeout=30_000)
     page.wait_for_timeout(800)
     allegro = viewer_pixels(page)
-    changed = int((np.abs(allegro.astype(int) - human.astype(int)).sum(axis=2) > 30).sum())
+    changed = changed_pixels(allegro, human)
     assert changed > 0.005 * h * w, "switching to the Allegro hand did not change the view"
 
     # move the index finger's proximal flexion joint with the keyboard, 20 steps
@@ -55,7 +61,7 @@ def test_lesson01_shows_hand_and_joint_slider_redraws_allegro(lesson01_server, b
     print(f"lesson 01, Allegro joint slider -> redraw: {summary(latencies)}")
     page.wait_for_timeout(400)
     moved = viewer_pixels(page)
-    changed = int((np.abs(moved.astype(int) - allegro.astype(int)).sum(axis=2) > 30).sum())
+    changed = changed_pixels(moved, allegro)
     assert changed > 0.001 * h * w, f"the finger did not move on screen ({changed} px)"
     assert statistics.median(latencies) < 500
     # no engine error reached the panel

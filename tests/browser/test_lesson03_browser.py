@@ -7,7 +7,7 @@ import time
 
 import numpy as np
 import pytest
-from harness import VIEWER, measure_slider_latency, non_background_pixels, summary
+from harness import VIEWER, changed_pixels, measure_slider_latency, non_background_pixels, summary
 
 pytestmark = pytest.mark.browser
 
@@ -37,7 +37,7 @@ def synergy_slider_latency(browser, url: str, moves: int = 20) -> tuple[list[flo
     latencies = measure_slider_latency(page, moves=moves, handle=handle)
     page.wait_for_timeout(400)
     after = pixels()
-    changed = int((np.abs(after.astype(int) - before.astype(int)).sum(axis=2) > 30).sum())
+    changed = changed_pixels(after, before)
     page.close()
     return latencies, changed, non_background_pixels(before)
 

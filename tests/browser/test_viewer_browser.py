@@ -6,7 +6,14 @@ import statistics
 
 import numpy as np
 import pytest
-from harness import hand_pixel_count, measure_slider_latency, open_demo, summary, viewer_pixels
+from harness import (
+    changed_pixels,
+    hand_pixel_count,
+    measure_slider_latency,
+    open_demo,
+    summary,
+    viewer_pixels,
+)
 from PIL import Image
 
 pytestmark = pytest.mark.browser
@@ -28,7 +35,7 @@ def test_hand_renders_and_follows_the_slider(voila_server, browser):
     print(f"slider -> redraw over {len(latencies)} moves: {summary(latencies)}")
     page.wait_for_timeout(300)
     after = viewer_pixels(page)
-    changed = int((np.abs(after.astype(int) - before.astype(int)).sum(axis=2) > 30).sum())
+    changed = changed_pixels(after, before)
     assert changed > 0.002 * h * w, f"the finger did not move on screen ({changed} px changed)"
     assert statistics.median(latencies) < 500
     value = float(page.locator(".widget-slider .widget-readout").inner_text())
@@ -64,7 +71,7 @@ def test_slider_burst_coalesces_and_ends_in_final_state(voila_server, browser):
     assert result.messages < result.events
     page.wait_for_timeout(300)
     final = viewer_pixels(page)
-    diff = int((np.abs(final.astype(int) - reference.astype(int)).sum(axis=2) > 30).sum())
+    diff = changed_pixels(final, reference)
     assert diff < 0.001 * final.shape[0] * final.shape[1], f"final frame differs ({diff} px)"
     # the kernel is still responsive: one more move redraws quickly
     again = measure_slider_latency(page, moves=3)
