@@ -72,6 +72,15 @@ def fk_placement(robot, q: np.ndarray, geom_index: int) -> np.ndarray:
     return gdata.oMg[geom_index].homogeneous
 
 
+def assert_front_end_ends_at(fe, robot, q: np.ndarray) -> None:
+    """Replaying every batch the front end got leaves the last geometry at FK of ``q``."""
+    final = FakeFrontEnd.apply(cmd for _, cmds in fe.batches() for cmd in cmds)
+    last = len(robot.visual_model.geometryObjects) - 1
+    g = robot.visual_model.geometryObjects[last]
+    np.testing.assert_allclose(as_matrix(final[f"/meshcat/hand/{g.name}"]["matrix"]),
+                               fk_placement(robot, q, last), atol=1e-12)
+
+
 def as_matrix(flat: list[float]) -> np.ndarray:
     return np.asarray(flat, dtype=float).reshape(4, 4).T  # meshcat matrices are column-major
 
@@ -210,11 +219,7 @@ def test_throttle_in_time(allegro):
     time.sleep(0.1)  # let the trailing timer fire
     n = len(fe.batches())
     assert n <= elapsed * 60 + 2, (n, elapsed)
-    final = FakeFrontEnd.apply(cmd for _, cmds in fe.batches() for cmd in cmds)
-    last = len(allegro.visual_model.geometryObjects) - 1
-    g = allegro.visual_model.geometryObjects[last]
-    np.testing.assert_allclose(as_matrix(final[f"/meshcat/hand/{g.name}"]["matrix"]),
-                               fk_placement(allegro, np.full(nq, 0.99), last), atol=1e-12)
+    assert_front_end_ends_at(fe, allegro, np.full(nq, 0.99))
     v.close()
 
 
@@ -306,11 +311,7 @@ def test_long_cell_still_streams(allegro):
 
     streamed = asyncio.run(long_cell())
     assert 3 <= streamed <= 40
-    final = FakeFrontEnd.apply(cmd for _, cmds in fe.batches() for cmd in cmds)
-    last = len(allegro.visual_model.geometryObjects) - 1
-    g = allegro.visual_model.geometryObjects[last]
-    np.testing.assert_allclose(as_matrix(final[f"/meshcat/hand/{g.name}"]["matrix"]),
-                               fk_placement(allegro, np.full(nq, 0.99), last), atol=1e-12)
+    assert_front_end_ends_at(fe, allegro, np.full(nq, 0.99))
     v.close()
 
 
