@@ -90,6 +90,8 @@ from pathlib import Path
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from .errors import DemoFileError
+
 #: Grasp types the synthetic generator models (``"multi"`` pools them).
 SYNTHETIC_TYPES: tuple[str, ...] = ("tripod", "surrounding", "lateral", "pinch", "sphere",
                                     "hook")
@@ -138,20 +140,6 @@ REST_DEG: dict[str, float] = {          # relaxed hand at the start of a reach
     **{f"{f}_mcp": 20.0 for f in FINGERS}, **{f"{f}_pip": 25.0 for f in FINGERS},
     **{f"{f}_dip": 15.0 for f in FINGERS}, **{f"{f}_mcp_abd": 0.0 for f in FINGERS},
     "thumb_cmc_abd": 20.0, "thumb_cmc_flex": 10.0, "thumb_mcp": 10.0, "thumb_ip": 10.0}
-
-
-class DemoFileError(ValueError):
-    """A malformed demonstrations file; the message names the file, line and column."""
-
-    def __init__(self, path: str | Path, message: str, line: int | None = None,
-                 column: int | str | None = None) -> None:
-        self.path, self.line, self.column = str(path), line, column
-        where = str(path)
-        if line is not None:
-            where += f", line {line}"
-        if column is not None:
-            where += f", column {column}"
-        super().__init__(f"{where}: {message}")
 
 
 @functools.cache

@@ -20,16 +20,16 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import TYPE_CHECKING, Any, ClassVar
 
+from .errors import StageError
+
 if TYPE_CHECKING:  # pragma: no cover
     from .controller import Controller
     from .scene import Scene
 
+__all__ = ["Progress", "Stage", "StageError"]
+
 #: ``progress(fraction in [0, 1], message)``, called by long stages.
 Progress = Callable[[float, str], None]
-
-
-class StageError(RuntimeError):
-    """A stage could not run with the current inputs (the message says why)."""
 
 
 class Stage:

@@ -96,6 +96,8 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from .errors import CannotWrapError
+
 __all__ = [
     "ALPHA_MAX",
     "CannotWrapError",
@@ -142,28 +144,6 @@ DEFAULT_DISTAL_THICKNESS = 0.007
 
 # Contact codes of one link (see PreshapeResult.contact).
 LIMIT, CONTACT, PENETRATING = 0, 1, 2
-
-
-class CannotWrapError(ValueError):
-    """The cylinder is too large for the hand to wrap.
-
-    Attributes
-    ----------
-    radius : float
-        The requested radius, metres.
-    largest_radius : float
-        The largest radius this hand wraps (see :func:`largest_wrappable_radius`), metres.
-    """
-
-    def __init__(self, radius: float, largest_radius: float):
-        self.radius = float(radius)
-        self.largest_radius = float(largest_radius)
-        super().__init__(
-            f"radius = {radius * 1e3:.2f} mm is too large for this hand to wrap: the largest "
-            f"radius it wraps (every link touching, fingertips past the cylinder's side) is "
-            f"{largest_radius * 1e3:.2f} mm; allowed range 0 < radius <= "
-            f"{largest_radius:.5f} m"
-        )
 
 
 class PreshapeConvergenceWarning(RuntimeWarning):

@@ -616,76 +616,10 @@ class GraspLibrary:
         return fit_space(data, hand, k, on, grasp_type, allow_fewer=True, notes=(note,))
 
 
-@dataclass(frozen=True)
-class ExerciseResult:
-    """Outcome of :func:`check_record_exercise`: ``passed`` and one message per check."""
+def __getattr__(name: str):
+    # compatible alias: the checker moved to graspviz.exercises (lesson helpers live there)
+    if name == "check_record_exercise":
+        from .exercises import check_record_exercise
 
-    passed: bool
-    messages: tuple[str, ...]
-    space: GraspSpace | None = None
-
-    def __str__(self) -> str:
-        head = "PASSED" if self.passed else "NOT YET"
-        return "\n".join([head, *("  " + m for m in self.messages)])
-
-    def __bool__(self) -> bool:
-        return self.passed
-
-
-def check_record_exercise(library: GraspLibrary, grasp_type: str, hand="allegro",
-                          min_recorded: int = 3, min_spread_deg: float = 5.0,
-                          max_error_deg: float = 5.0) -> ExerciseResult:
-    """Grade the record-your-own exercise: does ``grasp_type`` make a valid grasp space?
-
-    Checks, each with a message: the type is a custom one (not a built-in name); at least
-    ``min_recorded`` postures were recorded; they differ from one another (some joint varies
-    by ``min_spread_deg`` or more) and from the relaxed rest posture; a space with five
-    components fits for ``hand``; it reproduces every recorded final posture within
-    ``max_error_deg`` (RMS over joints); the mapping to the hand does not clip.
-    """
-    msgs: list[str] = []
-    ok = True
-
-    def check(cond: bool, good: str, bad: str) -> bool:
-        nonlocal ok
-        msgs.append(("ok: " if cond else "fix: ") + (good if cond else bad))
-        ok = ok and cond
-        return cond
-
-    if not check(grasp_type in library.custom_types(),
-                 f"{grasp_type!r} is a new grasp type",
-                 f"{grasp_type!r} is not a recorded custom type (custom types: "
-                 f"{library.custom_types()}; built-in names {GRASP_TYPES} do not count)"):
-        return ExerciseResult(False, tuple(msgs))
-    rec = library.recorded(grasp_type)
-    assert rec is not None
-    n = rec.n_demos
-    check(n >= min_recorded, f"{n} postures recorded",
-          f"only {n} posture(s) recorded; record at least {min_recorded}")
-    finals = np.degrees(rec.final_postures())
-    spread = float(np.max(finals.max(axis=0) - finals.min(axis=0))) if n > 1 else 0.0
-    check(spread >= min_spread_deg, f"the postures vary (largest joint range {spread:.1f} deg)",
-          f"the postures are (almost) identical (largest joint range {spread:.1f} deg); vary "
-          f"the grasp a little between recordings, e.g. for objects of different sizes")
-    rest = np.degrees(_demos.rest_posture())
-    far = float(np.min(np.max(np.abs(finals - rest), axis=1)))
-    check(far >= min_spread_deg, "every posture differs from the relaxed hand",
-          "a recorded posture is the relaxed rest posture; pose the hand into a grasp first")
-    try:
-        space = library.space(grasp_type, hand)
-    except ValueError as exc:
-        check(False, "", f"no grasp space could be fitted: {exc}")
-        return ExerciseResult(False, tuple(msgs))
-    check(space.n_components == DEFAULT_COMPONENTS,
-          f"a {space.n_components}-component space was fitted for {space.hand}",
-          f"only {space.n_components} component(s) could be fitted ({'; '.join(space.notes)})")
-    target = map_to_robot(rec.final_postures(), space.hand)
-    err = np.degrees(np.sqrt(np.mean((space.reconstruct(target) - target) ** 2, axis=1)))
-    check(float(err.max()) <= max_error_deg,
-          f"the space reproduces every recorded posture (worst RMS error {err.max():.2f} deg)",
-          f"recorded posture {int(err.argmax())} is {err.max():.1f} deg RMS away from the "
-          "space; record fewer, more consistent postures")
-    _, clipped = map_to_robot(rec.final_postures(), space.hand, return_clipped=True)
-    check(not clipped, f"the mapping to {space.hand} stays within its joint limits",
-          f"the mapping to {space.hand} clips joints {clipped}; avoid extreme postures there")
-    return ExerciseResult(ok, tuple(msgs), space)
+        return check_record_exercise
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

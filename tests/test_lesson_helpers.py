@@ -4,33 +4,10 @@ import numpy as np
 import pytest
 
 from graspviz import preshape
-from graspviz.exercises import ExerciseError, check_preshape_trend
-
-
-def _grid_tilts(radius):
-    """|alpha| at the grid minimum of each half (alpha < 0 and alpha > 0) of the landscape."""
-    xs = np.linspace(-0.02, 0.04, 61)
-    alphas = np.radians(np.linspace(1, 45, 45))
-    out = []
-    for sign in (-1, 1):
-        F = preshape.objective_grid(radius, None, xs, sign * alphas)
-        out.append(alphas[np.unravel_index(np.argmin(F), F.shape)[0]])
-    return np.array(out)
-
-
-def test_preshape_trend_checker_agrees_with_grid_search_on_both_minima():
-    t25, t45 = _grid_tilts(0.025), _grid_tilts(0.045)
-    assert np.all(t45 < t25 - np.radians(1.0))  # both mirror minima tilt less
-    assert check_preshape_trend("shrinks").startswith("Correct")
-    with pytest.raises(ExerciseError, match="not yet"):
-        check_preshape_trend("grows")
-    with pytest.raises(ExerciseError, match="answer one of"):
-        check_preshape_trend("sideways")
-    assert "not answered" in check_preshape_trend(None)
 
 
 def test_preshape_explorer_reruns_and_reports_unwrappable_radius():
-    from graspviz.viz.preshape_panel import PreshapeExplorer
+    from graspviz.viz.lessons import PreshapeExplorer
 
     explorer = PreshapeExplorer()
     first = explorer.result
@@ -48,7 +25,7 @@ def test_preshape_explorer_reruns_and_reports_unwrappable_radius():
 
 def test_synergy_comparison_first_slider_closes_both_hands():
     from graspviz import synergies
-    from graspviz.viz.synergy_panel import SynergyComparison
+    from graspviz.viz.lessons import SynergyComparison
 
     view = SynergyComparison("surrounding")
     view.sliders[0].value = -1.0

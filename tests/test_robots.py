@@ -186,17 +186,3 @@ def test_unknown_arm_and_model_names():
         robots.load("robotiq")
     with pytest.raises(ValueError, match="own Psyonic"):
         robots.load_robot("alex_psyonic", "allegro")
-
-
-def test_lesson01_exercise_checker_accepts_planar_chain_and_rejects_mistakes():
-    from graspviz.exercises import ExerciseError, check_meet_the_hands
-
-    c = np.cumsum(np.radians([30.0, 45.0, 20.0]))
-    x = A0 + A1 * math.cos(c[0]) + A2 * math.cos(c[1]) + A3 * math.cos(c[2])
-    z = -(A1 * math.sin(c[0]) + A2 * math.sin(c[1]) + A3 * math.sin(c[2]))
-    assert check_meet_the_hands([x, 0.025, z]).startswith("Correct")
-    assert "not answered" in check_meet_the_hands(None)
-    with pytest.raises(ExerciseError, match="sign of z"):
-        check_meet_the_hands([x, 0.025, -z])
-    with pytest.raises(ExerciseError, match="metres"):
-        check_meet_the_hands([1000 * x, 25.0, 1000 * z])

@@ -202,24 +202,6 @@ def test_library_rejects_bad_records():
         lib.space("nothing")
 
 
-def test_record_exercise_checker_passes_a_good_type_and_explains_a_bad_one():
-    lib = GraspLibrary()
-    d = demos.synthetic_demonstrations("sphere", n_subjects=2, n_per_subject=2)
-    assert not synergies.check_record_exercise(lib, "ball").passed
-    lib.record("ball", d.final_postures()[0])
-    result = synergies.check_record_exercise(lib, "ball")
-    assert not result.passed and "record at least 3" in str(result)
-    for q in d.final_postures()[1:]:
-        lib.record("ball", q)
-    result = synergies.check_record_exercise(lib, "ball")
-    assert result.passed, str(result)
-    assert result.space.n_components == 5
-    same = GraspLibrary()
-    for _ in range(3):
-        same.record("copy", d.final_postures()[0])
-    assert "almost) identical" in str(synergies.check_record_exercise(same, "copy"))
-
-
 def test_plots_return_figures_headless():
     from matplotlib.figure import Figure
 

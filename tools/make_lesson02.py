@@ -42,7 +42,7 @@ import math
 import numpy as np
 from graspviz import preshape
 from graspviz.plots import preshape as plots
-from graspviz.viz.preshape_panel import PreshapeExplorer
+from graspviz.viz.lessons import PreshapeExplorer
 
 result = preshape.optimize_power_grasp(radius=0.0255)   # Table 1's cylinder
 print(f"optimum x = {1000 * result.x:.2f} mm, alpha = {math.degrees(result.alpha):.2f} deg, "

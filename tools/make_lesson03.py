@@ -52,7 +52,7 @@ print("source of the data:", demos.synthetic_demonstrations("surrounding").sourc
 The same five synergy sliders drive the human-like hand (left) and the Allegro hand (right),
 each through its own grasp space. Move *synergy 1*: both hands open and close. Move
 *synergy 2*: the grasp changes shape. Switch the grasp type and compare."""),
-    code("""from graspviz.viz.synergy_panel import SynergyComparison
+    code("""from graspviz.viz.lessons import SynergyComparison
 
 SynergyComparison("surrounding")"""),
     md("""## The paper's Figure 3: hands along the first two components
@@ -90,7 +90,7 @@ from graspviz.viz import App
 
 app = App(Controller(hand="humanlike", object="box"))
 app"""),
-    code("""from graspviz.synergies import check_record_exercise
+    code("""from graspviz.exercises import check_record_exercise
 
 my_grasp_type = app.record_name.value   # the name you typed in the app
 result = check_record_exercise(app.controller.grasp_library, my_grasp_type, hand="allegro")

@@ -18,7 +18,7 @@ from graspviz import robots, synergies
 from graspviz.controller import hand_pose_facing_down
 from graspviz.scene import Scene
 
-from .viewer import Viewer
+from ..viewer import Viewer
 
 #: World x of each hand's palm origin in the shared view, metres (the camera looks along
 #: +y, so the human-like hand is on the left and the Allegro hand on the right).

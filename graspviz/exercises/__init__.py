@@ -1,0 +1,25 @@
+"""Exercise checkers for the lessons, one module per lesson; none lives in the engine.
+
+Every checker returns an :class:`ExerciseResult` (``passed``, a one-line ``summary``
+with a hint naming the mistake, per-check ``details``); none raises on a wrong answer,
+so a lesson runs top to bottom and a student sees a friendly message.
+
+========================  =================================================
+module                    lesson
+========================  =================================================
+:mod:`.meet_the_hands`    01: forward kinematics of the index finger
+:mod:`.preshaping`        02: seed 000, the optimal tilt against the radius
+:mod:`.synergies`         03: seed 001 A, record your own grasp type
+========================  =================================================
+
+The engine never imports this package.
+"""
+
+from .meet_the_hands import MEET_THE_HANDS_ANGLES, check_meet_the_hands
+from .preshaping import PRESHAPE_TREND_RADII, check_preshape_trend, preshape_trend
+from .result import ExerciseResult
+from .synergies import check_record_exercise
+
+__all__ = ["MEET_THE_HANDS_ANGLES", "PRESHAPE_TREND_RADII", "ExerciseResult",
+           "check_meet_the_hands", "check_preshape_trend", "check_record_exercise",
+           "preshape_trend"]

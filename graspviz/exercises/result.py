@@ -1,0 +1,57 @@
+"""The result every exercise checker returns (a checker never raises on a wrong answer)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+
+@dataclass(frozen=True)
+class ExerciseResult:
+    """Outcome of an exercise check.
+
+    Attributes
+    ----------
+    passed : bool
+        The answer is right (also the result's truth value).
+    summary : str
+        One line for the student: ``"Correct: ..."``, ``"Not yet: ..."`` (with a hint
+        naming the mistake) or ``"Not answered yet: ..."``.
+    details : tuple of str
+        One line per check, for checkers that make several (``"ok: ..."``/``"fix: ..."``).
+    answered : bool
+        ``False`` while the student's answer is still ``None``.
+    value : object
+        What the checker computed on the way (e.g. the fitted grasp space), or ``None``.
+    """
+
+    passed: bool
+    summary: str
+    details: tuple[str, ...] = ()
+    answered: bool = True
+    value: Any = None
+
+    @property
+    def messages(self) -> tuple[str, ...]:
+        """The summary followed by the details."""
+        return (self.summary, *self.details)
+
+    def __bool__(self) -> bool:
+        return self.passed
+
+    def __str__(self) -> str:
+        return "\n".join([self.summary, *("  " + m for m in self.details)])
+
+    def _repr_html_(self) -> str:
+        import html
+
+        color = "#1a7f37" if self.passed else ("#555" if not self.answered else "#b35900")
+        lines = "".join(f"<li>{html.escape(m)}</li>" for m in self.details)
+        return (f"<div style='border-left:4px solid {color};padding:4px 8px'>"
+                f"<b style='color:{color}'>{html.escape(self.summary)}</b>"
+                f"{'<ul>' + lines + '</ul>' if lines else ''}</div>")
+
+
+def not_answered(what: str) -> ExerciseResult:
+    """The result for an answer still left as ``None``."""
+    return ExerciseResult(False, f"Not answered yet: {what}", answered=False)

@@ -1,0 +1,79 @@
+"""Exercise checkers: right answers pass, each kind of mistake gets its own hint, none raises."""
+
+import math
+
+import numpy as np
+
+from graspviz import demos, preshape
+from graspviz.exercises import (
+    ExerciseResult,
+    check_meet_the_hands,
+    check_preshape_trend,
+    check_record_exercise,
+)
+from graspviz.synergies import GraspLibrary
+
+A0, A1, A2, A3 = 0.075, 0.045, 0.025, 0.023  # seed 000, Table 1
+
+
+def test_meet_the_hands_accepts_planar_chain_and_names_each_mistake():
+    c = np.cumsum(np.radians([30.0, 45.0, 20.0]))
+    x = A0 + A1 * math.cos(c[0]) + A2 * math.cos(c[1]) + A3 * math.cos(c[2])
+    z = -(A1 * math.sin(c[0]) + A2 * math.sin(c[1]) + A3 * math.sin(c[2]))
+    right = check_meet_the_hands([x, 0.025, z])
+    assert isinstance(right, ExerciseResult) and right.passed
+    assert str(right).startswith("Correct")
+    empty = check_meet_the_hands(None)
+    assert not empty.passed and not empty.answered and "Not answered" in str(empty)
+    sign = check_meet_the_hands([x, 0.025, -z])
+    assert not sign and "sign of z" in sign.summary
+    mm = check_meet_the_hands([1000 * x, 25.0, 1000 * z])
+    assert not mm and "metres" in mm.summary
+    junk = check_meet_the_hands("somewhere")
+    assert not junk and "three finite numbers" in junk.summary
+
+
+def _grid_tilts(radius):
+    """|alpha| at the grid minimum of each half (alpha < 0 and alpha > 0) of the landscape."""
+    xs = np.linspace(-0.02, 0.04, 61)
+    alphas = np.radians(np.linspace(1, 45, 45))
+    out = []
+    for sign in (-1, 1):
+        F = preshape.objective_grid(radius, None, xs, sign * alphas)
+        out.append(alphas[np.unravel_index(np.argmin(F), F.shape)[0]])
+    return np.array(out)
+
+
+def test_preshape_trend_checker_agrees_with_grid_search_on_both_minima():
+    t25, t45 = _grid_tilts(0.025), _grid_tilts(0.045)
+    assert np.all(t45 < t25 - np.radians(1.0))  # both mirror minima tilt less
+    assert check_preshape_trend("shrinks").passed
+    wrong = check_preshape_trend("grows")
+    assert not wrong and wrong.summary.startswith("Not yet")
+    odd = check_preshape_trend("sideways")
+    assert not odd and "answer one of" in odd.summary
+    assert not check_preshape_trend(None).answered
+
+
+def test_record_exercise_checker_passes_a_good_type_and_explains_a_bad_one():
+    lib = GraspLibrary()
+    d = demos.synthetic_demonstrations("sphere", n_subjects=2, n_per_subject=2)
+    assert not check_record_exercise(lib, "ball").passed
+    lib.record("ball", d.final_postures()[0])
+    result = check_record_exercise(lib, "ball")
+    assert not result.passed and "record at least 3" in str(result)
+    for q in d.final_postures()[1:]:
+        lib.record("ball", q)
+    result = check_record_exercise(lib, "ball")
+    assert result.passed, str(result)
+    assert result.value.n_components == 5
+    same = GraspLibrary()
+    for _ in range(3):
+        same.record("copy", d.final_postures()[0])
+    assert "almost) identical" in str(check_record_exercise(same, "copy"))
+
+
+def test_old_name_of_the_record_checker_still_works():
+    from graspviz import synergies
+
+    assert synergies.check_record_exercise is check_record_exercise
