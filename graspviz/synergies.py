@@ -614,12 +614,3 @@ class GraspLibrary:
         note = (f"padded {n} recorded demonstration(s) with {n_pad} jittered cop(ies) of "
                 f"them (structured noise of the synthetic model) to reach {n_min}")
         return fit_space(data, hand, k, on, grasp_type, allow_fewer=True, notes=(note,))
-
-
-def __getattr__(name: str):
-    # compatible alias: the checker moved to graspviz.exercises (lesson helpers live there)
-    if name == "check_record_exercise":
-        from .exercises import check_record_exercise
-
-        return check_record_exercise
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -71,9 +71,3 @@ def test_record_exercise_checker_passes_a_good_type_and_explains_a_bad_one():
     for _ in range(3):
         same.record("copy", d.final_postures()[0])
     assert "almost) identical" in str(check_record_exercise(same, "copy"))
-
-
-def test_old_name_of_the_record_checker_still_works():
-    from graspviz import synergies
-
-    assert synergies.check_record_exercise is check_record_exercise
