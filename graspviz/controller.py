@@ -13,59 +13,36 @@ Inputs (``Controller.INPUTS`` lists them with ranges and defaults):
   (a dict of that object's sizes in metres, e.g. ``{"radius": 0.03}``);
 * the object's pose ``object_x``, ``object_y``, ``object_z`` (metres, the centre of
   mass) and ``object_yaw`` (radians, about the world ``z``);
-* ``grasp_type`` and ``synergy`` (five latent coordinates of the grasp space);
-* ``q``: the hand's joint configuration (radians), set directly or through the synergy;
-* ``options``: per-stage options, ``{"preshape": {"include_thumb": True}}``.
+* ``q``: the hand's joint configuration (radians), set directly or through a stage
+  (the grasp space's synergy);
+* ``options``: per-stage settings, ``{"preshape": {"include_thumb": True}}``;
+* the inputs the stages add (:attr:`graspviz.pipeline.Stage.input_specs`): with the
+  default pipeline, ``grasp_type`` and ``synergy`` (five latent coordinates of the grasp
+  space), owned by the ``grasp_space`` stage.
 
 Changing an input invalidates the results of the stages that read it, and of the stages
-after those; nothing else is recomputed.
+after those; nothing else is recomputed. The controller knows no stage by name: what a
+stage's result does to the state (where the hand goes, which inputs follow), what it
+publishes (``controller.grasp_space``) and its actions (``controller.record(...)``) are
+the stage's hooks (:class:`graspviz.pipeline.Stage`).
 """
 
 from __future__ import annotations
 
+import functools
 import math
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
 from . import objects, robots
-from .pipeline import Progress, Stage, StageError
+from ._checks import check_real
+from .errors import InputError, StageError
+from .inputs import InputSpec
+from .pipeline import Progress, Stage
 from .scene import Scene
-
-
-@dataclass(frozen=True)
-class InputSpec:
-    """A controller input: default, allowed range (numbers) or choices, unit, meaning."""
-
-    name: str
-    default: Any
-    low: float | None = None
-    high: float | None = None
-    choices: tuple | None = None
-    unit: str = ""
-    doc: str = ""
-
-    def check(self, value: Any) -> Any:
-        """``value`` validated (``ValueError`` naming input, value and range) and normalised."""
-        if self.choices is not None:
-            if value not in self.choices:
-                raise ValueError(f"{self.name} must be one of {list(self.choices)}, got {value!r}")
-            return value
-        if self.low is not None:
-            try:
-                v = float(value)
-            except (TypeError, ValueError):
-                raise ValueError(f"{self.name} must be a number in [{self.low}, {self.high}] "
-                                 f"{self.unit}, got {value!r}") from None
-            if not math.isfinite(v) or not self.low <= v <= self.high:
-                raise ValueError(f"{self.name} must be in [{self.low}, {self.high}] {self.unit}, "
-                                 f"got {value!r}")
-            return v
-        return value
-
 
 ROBOT_CHOICES = (None, "panda+allegro", "ur5+allegro", "panda+humanlike", "ur5+humanlike",
                  "alex_psyonic")
@@ -81,8 +58,6 @@ INPUTS: dict[str, InputSpec] = {
         InputSpec("object_y", 0.0, -0.6, 0.6, unit="m", doc="object centre of mass, world y"),
         InputSpec("object_z", 0.06, 0.0, 0.8, unit="m", doc="object centre of mass, world z"),
         InputSpec("object_yaw", 0.0, -math.pi, math.pi, unit="rad", doc="rotation about z"),
-        InputSpec("grasp_type", "surrounding", doc="grasp type (graspviz.synergies)"),
-        InputSpec("synergy", (0.0,) * 5, doc="five latent coordinates of the grasp space"),
         InputSpec("q", None, unit="rad", doc="hand joint configuration (nq,)"),
         InputSpec("options", {}, doc="per-stage options {stage: {option: value}}"),
     )
@@ -96,15 +71,6 @@ HAND_HEIGHT = 0.2
 #: right hand hangs beside the object.
 ROBOT_BASES: dict[str, tuple[float, float, float]] = {"alex_psyonic": (-0.3, 0.29, 0.4)}
 ROBOT_BASE_DEFAULT = (-0.45, 0.0, 0.0)
-
-
-def grasp_types() -> tuple[str, ...]:
-    """Grasp types known to the engine (empty until :mod:`graspviz.synergies` exists)."""
-    try:
-        from .synergies import GRASP_TYPES
-    except ImportError:
-        return ()
-    return tuple(GRASP_TYPES)
 
 
 def default_stages() -> list[Stage]:
@@ -149,28 +115,46 @@ class Controller:
         self._all_stages: list[Stage] = list(default_stages() if stages is None else stages)
         names = [s.name for s in self._all_stages]
         if len(set(names)) != len(names):
-            raise ValueError(f"stage names must be unique, got {names}")
+            raise InputError(f"stage names must be unique, got {names}", "stages", names)
         self.progress = progress
-        self._inputs: dict[str, Any] = {k: spec.default for k, spec in INPUTS.items()}
-        self._inputs["object_size"] = {}
-        self._inputs["options"] = {}
         self.results: dict[str, Any] = {}
         self.timings: dict[str, float] = {}
         self._cache: dict[str, Any] = {}
+        self._stage_caches: dict[str, dict[str, Any]] = {}
         self._hand_q: np.ndarray | None = None
+        self.input_specs: dict[str, InputSpec] = dict(INPUTS)
+        self._input_owner: dict[str, Stage] = {}
+        for stage in self._all_stages:
+            for spec in stage.input_specs:
+                if spec.name in self.input_specs:
+                    raise InputError(f"stage {stage.name!r} declares input {spec.name!r}, "
+                                     f"which exists already", "stages", spec.name)
+                self.input_specs[spec.name] = spec
+                self._input_owner[spec.name] = stage
+        self._published = {a: s for s in self._all_stages for a in (*s.attributes, *s.actions)}
+        self._inputs: dict[str, Any] = {k: spec.default for k, spec in self.input_specs.items()}
+        self._inputs["object_size"] = {}
+        self._inputs["options"] = {}
+        for name, stage in self._input_owner.items():  # stored normalised, as set() would
+            self._inputs[name] = stage.check_input(self, name, self.input_specs[name].default)
         self.set(**inputs)
 
     # ------------------------------------------------------------------ inputs
     def __getattr__(self, name: str) -> Any:
-        # inputs read like attributes: controller.object_x
+        # inputs read like attributes (controller.object_x), and so do what stages publish
+        # (controller.grasp_space, controller.record(...))
         inputs = self.__dict__.get("_inputs")
         if inputs is not None and name in inputs:
-            if name == "q":
-                return self.hand_q
-            if name == "synergy":
-                return np.asarray(inputs["synergy"], dtype=float)
-            return inputs[name]
+            return self.hand_q if name == "q" else inputs[name]
+        stage = self.__dict__.get("_published", {}).get(name)
+        if stage is not None:
+            if name in stage.actions:
+                return functools.partial(getattr(stage, name), self)
+            return stage.attribute(self, name)
         raise AttributeError(name)
+
+    def __dir__(self) -> list[str]:
+        return sorted({*super().__dir__(), *self._inputs, *self._published})
 
     @property
     def inputs(self) -> dict[str, Any]:
@@ -179,55 +163,56 @@ class Controller:
         out["q"] = self.hand_q.copy()
         return out
 
+    def stage_cache(self, stage_name: str) -> dict[str, Any]:
+        """A dict a stage keeps state in across runs (e.g. the grasp library), per controller.
+
+        It survives :meth:`reset` and input changes; only the stage itself changes it.
+        """
+        return self._stage_caches.setdefault(stage_name, {})
+
     def _check(self, name: str, value: Any) -> Any:
-        if name not in INPUTS:
-            raise ValueError(f"unknown input {name!r}; inputs are {sorted(INPUTS)}")
-        if name == "grasp_type":
-            choices = grasp_types() + tuple(self._custom_grasp_types())
-            if choices and value not in choices:
-                raise ValueError(f"grasp_type must be one of {list(choices)}, got {value!r}")
-            if not isinstance(value, str):
-                raise ValueError(f"grasp_type must be a string, got {value!r}")
-            return value
-        if name == "synergy":
-            g = np.asarray(value, dtype=float)
-            if g.shape != (5,) or not np.all(np.isfinite(g)):
-                raise ValueError(f"synergy must be five finite numbers, got {value!r}")
-            return tuple(float(v) for v in g)
+        if not isinstance(name, str) or name not in self.input_specs:
+            raise InputError(f"unknown input {name!r}; inputs are {sorted(self.input_specs)}",
+                             str(name), value)
+        owner = self._input_owner.get(name)
+        if owner is not None:
+            return owner.check_input(self, name, value)
         if name == "object_size":
             if not isinstance(value, dict):
-                raise ValueError(f"object_size must be a dict of sizes in metres, got {value!r}")
+                raise InputError(f"object_size must be a dict of sizes in metres, got "
+                                 f"{value!r}", name, value)
             return dict(value)
         if name == "options":
             if not isinstance(value, dict):
-                raise ValueError(f"options must be a dict {{stage: {{option: value}}}}, "
-                                 f"got {value!r}")
+                raise InputError(f"options must be a dict {{stage: {{option: value}}}}, "
+                                 f"got {value!r}", name, value)
             by_name = {s.name: s for s in self._all_stages}
             checked = {}
             for stage_name, opts in value.items():
                 if stage_name not in by_name:
-                    raise ValueError(f"options for unknown stage {stage_name!r}; stages are "
-                                     f"{list(by_name)}")
+                    raise InputError(f"options for unknown stage {stage_name!r}; stages are "
+                                     f"{list(by_name)}", name, value)
+                if not isinstance(opts, dict):
+                    raise InputError(f"options[{stage_name!r}] must be a dict {{option: "
+                                     f"value}}, got {opts!r}", name, value)
                 stage = by_name[stage_name]
                 checked[stage_name] = {k: stage.check_option(k, v) for k, v in opts.items()}
             return checked
         if name == "q":
             return None if value is None else self.hand.check_q(value)
-        return INPUTS[name].check(value)
-
-    def _custom_grasp_types(self) -> list[str]:
-        library = self._cache.get("grasp_library")
-        return list(getattr(library, "custom_types", lambda: [])())
+        return self.input_specs[name].check(value)
 
     def set(self, **inputs: Any) -> list[str]:
         """Change inputs; return the names of the stages whose results were invalidated.
 
         All values are validated before any is applied, so a bad value changes nothing.
+        Then the stages whose results stay current may derive further inputs from the
+        change (:meth:`graspviz.pipeline.Stage.follow_inputs`: a synergy moves the hand).
         """
         if inputs.get("q") is not None and {"hand", "robot"} & set(inputs):
             # q is checked against the current hand's joints: it cannot come with a new hand
-            raise ValueError("set hand/robot and q in separate calls (q has the new hand's "
-                             "nq only once the hand is chosen)")
+            raise InputError("set hand/robot and q in separate calls (q has the new hand's "
+                             "nq only once the hand is chosen)", "q")
         checked = {name: self._check(name, value) for name, value in inputs.items()}
         if "object_size" in checked or "object" in checked:
             kind = checked.get("object", self._inputs["object"])
@@ -235,75 +220,59 @@ class Controller:
                                 {} if "object" in checked else self._inputs["object_size"])
             self._make_object(kind, sizes)  # raises ValueError naming a bad size
             checked["object_size"] = sizes
-        changed = [n for n, v in checked.items()
-                   if n != "q" and not _same(self._inputs.get(n), v)]
+        changed = {n: v for n, v in checked.items()
+                   if n != "q" and not _same(self._inputs.get(n), v)}
         if "options" in checked:
-            changed_options = [s for s in set(checked["options"]) | set(self._inputs["options"])
-                               if checked["options"].get(s) != self._inputs["options"].get(s)]
+            changed_options = {s for s in set(checked["options"]) | set(self._inputs["options"])
+                               if checked["options"].get(s) != self._inputs["options"].get(s)}
         else:
-            changed_options = []
-        for name in changed:
-            self._inputs[name] = checked[name]
+            changed_options = set()
+        self._inputs.update(changed)
         if "hand" in changed or "robot" in changed:
             self._cache.pop("hand", None)
             self._cache.pop("robot", None)
             self._hand_q = None
-        if "q" in checked and checked["q"] is not None:
+        if checked.get("q") is not None:
             self._hand_q = checked["q"].copy()
-            changed.append("q")
-            space = self.grasp_space
-            if space is not None and "synergy" not in checked:
-                self._inputs["synergy"] = tuple(float(v) for v in space.to_latent(self._hand_q))
-        if "synergy" in changed and self.grasp_space is not None:
-            self._apply_synergy()
-            changed.append("q")
+            changed["q"] = self._hand_q
         if {"object", "object_size"} & set(changed):
             self._cache.pop("object_mesh", None)
-        return self._invalidate(set(changed), set(changed_options))
+        invalidated = self._invalidate(set(changed), changed_options)
+        followed: dict[str, Any] = {}
+        for stage in self._pipeline():
+            if stage.name in self.results:
+                followed.update(stage.follow_inputs(self, self.results[stage.name], changed))
+        self._apply_derived(followed)
+        return invalidated + self._invalidate(set(followed) - set(changed), set())
+
+    def _apply_derived(self, values: dict[str, Any]) -> None:
+        """Apply inputs a stage derived (trusted values: no validation, no invalidation)."""
+        for name, value in values.items():
+            if name == "q":
+                self._hand_q = np.asarray(value, dtype=float).copy()
+            else:
+                self._inputs[name] = value
 
     def set_joint(self, joint_name: str, value: float) -> list[str]:
         """Set one hand joint (radians; ``ValueError`` outside its limits)."""
         hand = self.hand
+        if not isinstance(joint_name, str):
+            raise InputError(f"joint name must be a string, one of {list(hand.joint_names)}, "
+                             f"got {joint_name!r}", "joint", joint_name)
         i = hand.q_index(joint_name)
         lo, hi = hand.lower[i], hand.upper[i]
-        v = float(value)
-        if not (math.isfinite(v) and lo - 1e-9 <= v <= hi + 1e-9):
-            raise ValueError(f"joint {joint_name} must be in [{lo:.4g}, {hi:.4g}] rad, "
-                             f"got {value!r}")
+        v = check_real(joint_name, value, unit="rad")
+        if not lo - 1e-9 <= v <= hi + 1e-9:
+            raise InputError(f"joint {joint_name} must be in [{lo:.4g}, {hi:.4g}] rad, "
+                             f"got {value!r}", joint_name, value)
         q = self.hand_q.copy()
         q[i] = v
         return self.set(q=q)
 
-    def record(self, grasp_type: str) -> list[str]:
-        """Record the human-like hand's current posture as a demonstration of ``grasp_type``.
-
-        A new name creates a custom grasp type. The grasp space is refitted on the spot
-        (the ``grasp_space`` stage reruns for that type) and ``grasp_type`` switches to it.
-        Returns the invalidated stages.
-        """
-        if self.hand.name != "humanlike":
-            raise ValueError(f"recording poses the human-like hand; the current hand is "
-                             f"{self.hand.name!r} (set hand='humanlike', robot=None)")
-        if not isinstance(grasp_type, str) or not grasp_type.strip():
-            raise ValueError(f"a recorded grasp type needs a non-empty name, got {grasp_type!r}")
-        name = grasp_type.strip()
-        self.grasp_library.record(name, self.hand_q.copy())
-        invalidated = self._invalidate({"library"}, set())
-        q = self.hand_q.copy()
-        invalidated += self.set(grasp_type=name)
-        if self.stage("grasp_space").applies(self):
-            self.run_stage("grasp_space")
-            self._hand_q = q  # the student's posture stays on screen
-            self._inputs["synergy"] = tuple(
-                float(v) for v in np.ravel(self.grasp_space.to_latent(q)))
-        return invalidated
-
-    def _apply_synergy(self) -> None:
-        space = self.grasp_space
-        if space is None:
-            return
-        q, _clipped = self.hand.clip(space.to_joints(np.asarray(self._inputs["synergy"])))
-        self._hand_q = q
+    def invalidate(self, *names: str) -> list[str]:
+        """Drop the results of stages reading any of ``names`` (inputs, or pseudo-inputs a
+        stage declares, such as the grasp space's ``"library"``); return their names."""
+        return self._invalidate(set(names), set())
 
     # ------------------------------------------------------------------ models
     @property
@@ -392,21 +361,6 @@ class Controller:
         return cached[1].with_pose(objects.pose_xyz_yaw(i["object_x"], i["object_y"],
                                                         i["object_z"], i["object_yaw"]))
 
-    @property
-    def grasp_space(self):
-        """The grasp space fitted by the ``grasp_space`` stage, or ``None`` before it ran."""
-        result = self.results.get("grasp_space")
-        return getattr(result, "space", result)
-
-    @property
-    def grasp_library(self):
-        """The demonstrations and grasp spaces per type (record-your-own lives here)."""
-        if "grasp_library" not in self._cache:
-            from .synergies import GraspLibrary
-
-            self._cache["grasp_library"] = GraspLibrary()
-        return self._cache["grasp_library"]
-
     # ------------------------------------------------------------------ stages
     @property
     def stages(self) -> list[str]:
@@ -421,7 +375,8 @@ class Controller:
         for s in self._all_stages:
             if s.name == name:
                 return s
-        raise ValueError(f"unknown stage {name!r}; stages are {[s.name for s in self._all_stages]}")
+        raise InputError(f"unknown stage {name!r}; stages are "
+                         f"{[s.name for s in self._all_stages]}", "stage", name)
 
     @property
     def next_stage(self) -> str | None:
@@ -466,7 +421,7 @@ class Controller:
         stage = self.stage(name)
         if not stage.applies(self):
             raise StageError(f"stage {name!r} does not apply to the current inputs "
-                             f"(pipeline: {self.stages})")
+                             f"(pipeline: {self.stages})", stage=name)
         for needed in stage.after:
             if needed not in self.results and self.stage(needed).applies(self):
                 self.run_stage(needed)
@@ -483,11 +438,8 @@ class Controller:
         placed = stage.hand_state(self, result)
         if placed is not None and self.robot_model is None:
             self._hand_q = np.asarray(placed[0], dtype=float).copy()  # show the result
+        self._apply_derived(stage.inputs_after_run(self, result))
         report(1.0, f"{stage.title}: done in {self.timings[name]:.2f} s")
-        if name == "grasp_space" and self.grasp_space is not None:
-            # the sliders start where the hand is: its posture's latent coordinates
-            g = self.grasp_space.to_latent(self.hand_q)
-            self._inputs["synergy"] = tuple(float(v) for v in np.ravel(g))
         return result
 
     def run(self) -> dict[str, Any]:
@@ -544,4 +496,4 @@ def _same(a: Any, b: Any) -> bool:
     return a == b
 
 
-__all__ = ["Controller", "InputSpec", "INPUTS", "Progress", "StageError"]
+__all__ = ["Controller", "INPUTS", "InputSpec", "Progress", "StageError"]

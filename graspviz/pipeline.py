@@ -1,26 +1,36 @@
 """The building block of the controller's pipeline: a :class:`Stage`.
 
 A stage is one step of a grasp that a student can run on its own (``controller.step()``):
-preshape optimisation, fitting a grasp space, warping contacts, ... Each stage says
+preshape optimisation, fitting a grasp space, warping contacts, ... A stage says
 
 * which controller inputs it reads (``inputs``) and which earlier stages it needs
   (``after``), so that the controller reruns only what a change invalidates;
+* which inputs it adds to the controller (``input_specs``, validated by
+  ``check_input``; e.g. the grasp-space stage owns ``grasp_type`` and ``synergy``);
 * whether it applies to the current inputs (``applies``; e.g. the paper's power-grasp
   preshape needs a cylinder);
-* its options with defaults (``options``), validated by ``check_option``;
+* its own settings with defaults (``options``), validated by ``check_option``;
 * how to run (``run``, which may report progress) and how to draw its result into a
-  :class:`graspviz.scene.Scene` (``draw``).
+  :class:`graspviz.scene.Scene` (``draw``);
+* what its current result does to the rest of the state: where it puts the hand
+  (``hand_state``), which inputs running it sets (``inputs_after_run``), which inputs
+  follow when others change (``follow_inputs``: a synergy moves the hand, a moved hand
+  has new synergy coordinates);
+* what it publishes on the controller: read-only ``attributes`` (``controller.grasp_space``)
+  and ``actions`` (``controller.record(...)``), looked up by name, so the controller
+  never names a stage.
 
-Stages are small classes in :mod:`graspviz.stages`; later lessons add stages without
-touching the controller or the other stages.
+Stages are small classes in :mod:`graspviz.stages`, one file each; a new capability adds
+one file there and one line to :func:`graspviz.stages.default_stages`.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING, Any, ClassVar
 
-from .errors import StageError
+from .errors import InputError, StageError
+from .inputs import InputSpec
 
 if TYPE_CHECKING:  # pragma: no cover
     from .controller import Controller
@@ -37,26 +47,43 @@ class Stage:
 
     name: ClassVar[str] = "stage"
     title: ClassVar[str] = "Stage"
+    #: Controller inputs the result depends on (a change drops the result).
     inputs: ClassVar[tuple[str, ...]] = ()
+    #: Stages that must run first (their invalidation drops this result too).
     after: ClassVar[tuple[str, ...]] = ()
+    #: This stage's settings and their defaults (``controller.set(options={name: ...})``).
     options: ClassVar[dict[str, Any]] = {}
+    #: Inputs this stage adds to the controller (``controller.set(<name>=...)``).
+    input_specs: ClassVar[tuple[InputSpec, ...]] = ()
+    #: Names this stage publishes as read-only controller attributes (see ``attribute``).
+    attributes: ClassVar[tuple[str, ...]] = ()
+    #: Names of methods ``method(controller, *args)`` published as controller actions.
+    actions: ClassVar[tuple[str, ...]] = ()
 
     def applies(self, controller: Controller) -> bool:
         """Whether this stage is part of the pipeline for the current inputs."""
         return True
 
     def check_option(self, key: str, value: Any) -> Any:
-        """Validate one option value (``ValueError`` naming it); return it normalised."""
+        """Validate one option value (``InputError`` naming it); return it normalised."""
         if key not in self.options:
-            raise ValueError(f"stage {self.name!r} has no option {key!r}; "
-                             f"options are {sorted(self.options)}")
+            raise InputError(f"stage {self.name!r} has no option {key!r}; "
+                             f"options are {sorted(self.options)}", f"{self.name}.{key}", value)
         default = self.options[key]
         if isinstance(default, bool):
             if not isinstance(value, bool):
-                raise ValueError(f"option {self.name}.{key} must be True or False, got {value!r}")
-        elif isinstance(default, int | float) and not isinstance(value, int | float):
-            raise ValueError(f"option {self.name}.{key} must be a number, got {value!r}")
+                raise InputError(f"option {self.name}.{key} must be True or False, got "
+                                 f"{value!r}", f"{self.name}.{key}", value)
+        elif isinstance(default, int | float) and (
+                isinstance(value, bool) or not isinstance(value, int | float)):
+            raise InputError(f"option {self.name}.{key} must be a number, got {value!r}",
+                             f"{self.name}.{key}", value)
         return value
+
+    def check_input(self, controller: Controller, name: str, value: Any) -> Any:
+        """Validate a value for one of this stage's ``input_specs``; return it normalised."""
+        spec = next(s for s in self.input_specs if s.name == name)
+        return spec.check(value)
 
     def run(self, controller: Controller, options: dict[str, Any], progress: Progress) -> Any:
         """Compute the stage's result from the controller's inputs and earlier results."""
@@ -72,6 +99,28 @@ class Stage:
         preshape optimum); the latest such stage in the pipeline wins.
         """
         return None
+
+    def inputs_after_run(self, controller: Controller, result: Any) -> dict[str, Any]:
+        """Inputs the fresh result sets, without invalidating anything (default: none).
+
+        E.g. the grasp space sets ``synergy`` to the current posture's latent coordinates,
+        so the sliders start where the hand is.
+        """
+        return {}
+
+    def follow_inputs(self, controller: Controller, result: Any,
+                      changed: Mapping[str, Any]) -> dict[str, Any]:
+        """Inputs that follow from ``changed`` while this result is current (default: none).
+
+        ``changed`` maps the inputs just set to their new values. E.g. with a grasp space,
+        a new ``synergy`` gives a new hand posture ``q``, and a new ``q`` new synergy
+        coordinates. The returned values are applied as if set too.
+        """
+        return {}
+
+    def attribute(self, controller: Controller, name: str) -> Any:
+        """The value of one of this stage's published ``attributes``."""
+        raise AttributeError(name)  # pragma: no cover - only called for declared names
 
     def __repr__(self) -> str:
         return f"<Stage {self.name}>"

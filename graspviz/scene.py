@@ -37,6 +37,13 @@ COLORS: dict[str, Color] = {
     "skin": (0.93, 0.76, 0.64),
 }
 
+#: Seed 000, Figure 4: CMC red; index green, middle blue, ring magenta, little black (the
+#: thumb, which the paper does not optimise, orange). Plots and the 3-D view share these.
+FINGER_COLORS: dict[str, Color] = {
+    "cmc": COLORS["red"], "thumb": COLORS["orange"], "index": COLORS["green"],
+    "middle": COLORS["blue"], "ring": COLORS["magenta"], "little": COLORS["black"],
+}
+
 
 def _as_points(array: np.ndarray, what: str) -> np.ndarray:
     points = np.asarray(array, dtype=float)

@@ -3,24 +3,34 @@
 Fits (or fetches, when nothing changed) ``q = m + K g`` from the controller's grasp
 library: the built-in types from the **synthetic** demonstrations of
 :func:`graspviz.demos.synthetic_demonstrations` (seed 0), custom types from what the
-student recorded. Once it has run, the controller's ``synergy`` input moves the hand.
+student recorded (the ``record`` action). The stage owns the inputs ``grasp_type`` and
+``synergy``; once it has run, a new ``synergy`` moves the hand and a moved hand gets
+new synergy coordinates. It publishes ``controller.grasp_space`` (the fitted space or
+``None``) and ``controller.grasp_library``.
 """
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
+from ..errors import InputError
+from ..inputs import InputSpec
 from ..pipeline import Stage
+from ..synergies import FITTED_ON, GRASP_TYPES, GraspLibrary, GraspSpace, mapped_hands
+
+#: Number of synergy coordinates the ``synergy`` input holds (seed 001: five).
+N_SYNERGIES = 5
 
 
 @dataclass
 class GraspSpaceResult:
     """The fitted space, for which type and hand, and its explained variance."""
 
-    space: Any
+    space: GraspSpace
     grasp_type: str
     hand: str
 
@@ -30,36 +40,110 @@ class GraspSpaceResult:
         return np.asarray(self.space.explained_variance_ratio)
 
 
+def _latent(space: GraspSpace, q: np.ndarray) -> np.ndarray:
+    g = np.array(np.ravel(space.to_latent(q)), dtype=float)
+    g.flags.writeable = False
+    return g
+
+
 class GraspSpaceStage(Stage):
     """PCA grasp space (5 synergies) of the current grasp type for the current hand."""
 
     name = "grasp_space"
     title = "Grasp space (seed 001 A)"
-    # "library" changes when the student records a demonstration (Controller.record)
+    # "library" changes when the student records a demonstration (the record action)
     inputs = ("hand", "robot", "grasp_type", "library")
     options = {"fitted_on": "trajectory"}
+    input_specs = (
+        InputSpec("grasp_type", "surrounding", choices=GRASP_TYPES,
+                  doc="grasp type (graspviz.synergies.GRASP_TYPES, or one you recorded)"),
+        InputSpec("synergy", (0.0,) * N_SYNERGIES,
+                  doc="five latent coordinates of the grasp space"),
+    )
+    attributes = ("grasp_space", "grasp_library")
+    actions = ("record",)
 
     def applies(self, controller) -> bool:
-        from ..synergies import mapped_hands
-
         return controller.hand.name in mapped_hands()
 
     def check_option(self, key: str, value: Any) -> Any:
-        if key == "fitted_on":
-            from ..synergies import FITTED_ON
-
-            if value not in FITTED_ON:
-                raise ValueError(f"option grasp_space.fitted_on must be one of "
-                                 f"{list(FITTED_ON)}, got {value!r}")
-            return value
+        if key == "fitted_on" and value not in FITTED_ON:
+            raise InputError(f"option grasp_space.fitted_on must be one of {list(FITTED_ON)}, "
+                             f"got {value!r}", "grasp_space.fitted_on", value)
         return super().check_option(key, value)
 
+    def check_input(self, controller, name: str, value: Any) -> Any:
+        if name == "grasp_type":
+            choices = (*GRASP_TYPES, *self.library(controller).custom_types())
+            if not isinstance(value, str) or value not in choices:
+                raise InputError(f"grasp_type must be one of {list(choices)}, got {value!r}",
+                                 name, value)
+            return value
+        try:
+            g = np.array(value, dtype=float)
+        except (TypeError, ValueError):
+            g = np.empty(0)
+        if g.shape != (N_SYNERGIES,) or not np.all(np.isfinite(g)):
+            raise InputError(f"synergy must be five finite numbers, got {value!r}", name, value)
+        g.flags.writeable = False
+        return g
+
+    # ---------------------------------------------------------------- published state
+    def library(self, controller) -> GraspLibrary:
+        """The controller's grasp library (built-in types, and what the student recorded)."""
+        cache = controller.stage_cache(self.name)
+        if "library" not in cache:
+            cache["library"] = GraspLibrary()
+        return cache["library"]
+
+    def attribute(self, controller, name: str) -> Any:
+        if name == "grasp_library":
+            return self.library(controller)
+        result = controller.results.get(self.name)
+        return None if result is None else result.space
+
+    # ---------------------------------------------------------------- running
     def run(self, controller, options: dict[str, Any], progress) -> GraspSpaceResult:
         grasp_type = controller.grasp_type
         progress(0.2, f"fitting the {grasp_type} grasp space (synthetic demonstrations)")
-        space = controller.grasp_library.space(grasp_type, controller.hand.name,
+        space = self.library(controller).space(grasp_type, controller.hand.name,
                                                on=options["fitted_on"])
         return GraspSpaceResult(space, grasp_type, controller.hand.name)
+
+    def inputs_after_run(self, controller, result: GraspSpaceResult) -> dict[str, Any]:
+        # the sliders start where the hand is: its posture's latent coordinates
+        return {"synergy": _latent(result.space, controller.hand_q)}
+
+    def follow_inputs(self, controller, result: GraspSpaceResult,
+                      changed: Mapping[str, Any]) -> dict[str, Any]:
+        if "synergy" in changed:
+            q, _clipped = controller.hand.clip(result.space.to_joints(changed["synergy"]))
+            return {"q": q}
+        if "q" in changed:
+            return {"synergy": _latent(result.space, changed["q"])}
+        return {}
+
+    def record(self, controller, grasp_type: str) -> list[str]:
+        """Record the human-like hand's current posture as a demonstration of ``grasp_type``.
+
+        A new name creates a custom grasp type. The grasp space is refitted on the spot
+        and ``grasp_type`` switches to it; the student's posture stays. Returns the
+        invalidated stages.
+        """
+        if controller.hand.name != "humanlike":
+            raise InputError(f"recording poses the human-like hand; the current hand is "
+                             f"{controller.hand.name!r} (set hand='humanlike', robot=None)",
+                             "hand", controller.hand.name)
+        if not isinstance(grasp_type, str) or not grasp_type.strip():
+            raise InputError(f"a recorded grasp type needs a non-empty name, got "
+                             f"{grasp_type!r}", "grasp_type", grasp_type)
+        name = grasp_type.strip()
+        self.library(controller).record(name, controller.hand_q.copy())
+        invalidated = controller.invalidate("library")
+        invalidated += controller.set(grasp_type=name)
+        if self.applies(controller):
+            controller.run_stage(self.name)
+        return invalidated
 
     def draw(self, controller, result: GraspSpaceResult, scene) -> None:
         ratio = result.explained_variance_ratio

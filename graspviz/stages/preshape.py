@@ -1,26 +1,66 @@
 """Stage "preshape": seed 000's power-grasp preshape of the current hand on a cylinder.
 
-Runs :func:`graspviz.preshape.optimize_power_grasp` in its 3-D form on the controller's
-hand and cylinder; draws the hand at the optimum, its joint centres in the paper's
-Figure 4 colours and, as an animation, the hand at the best vertex of every Nelder-Mead
-iteration.
+Runs :func:`graspviz.preshape.optimize_power_grasp_3d` on the controller's hand and
+cylinder; draws the hand at the optimum, its joint centres in the paper's Figure 4
+colours and, as an animation, the hand at the best vertex of every Nelder-Mead iteration.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from ..pipeline import Stage, StageError
-from ..scene import COLORS, Animation, AnimationFrame
+from ..errors import StageError
+from ..pipeline import Stage
+from ..preshape3d import PreshapeResult3D, optimize_power_grasp_3d, wrap_hand_3d
+from ..scene import COLORS, FINGER_COLORS, Animation, AnimationFrame
 
-#: Figure 4 of seed 000: CMC red; index green, middle blue, ring magenta, little black
-#: (the thumb, which the paper does not optimise, orange).
-FINGER_COLORS = {"thumb": COLORS["orange"], "index": COLORS["green"], "middle": COLORS["blue"],
-                 "ring": COLORS["magenta"], "little": COLORS["black"]}
 #: Seconds per Nelder-Mead iteration in the animation.
 FRAME_TIME = 0.08
+
+
+@dataclass
+class PreshapeStageResult:
+    """The 3-D optimum and, when the ``animate`` option is on, its Nelder-Mead animation.
+
+    ``x`` (m), ``alpha`` (rad), ``objective`` (m), ``wrap``, ``history`` and
+    ``n_evaluations`` read through to :attr:`optimum`.
+    """
+
+    optimum: PreshapeResult3D
+    animation: Animation | None = None
+
+    @property
+    def wrap(self):
+        """The hand closed on the cylinder at the optimum (:class:`Hand3DWrap`)."""
+        return self.optimum.wrap
+
+    @property
+    def history(self):
+        """Every Nelder-Mead simplex (:class:`graspviz.preshape.NelderMeadHistory`)."""
+        return self.optimum.history
+
+    @property
+    def x(self) -> float:
+        """Optimal longitudinal position, m."""
+        return self.optimum.x
+
+    @property
+    def alpha(self) -> float:
+        """Optimal axis inclination, rad."""
+        return self.optimum.alpha
+
+    @property
+    def objective(self) -> float:
+        """Eq. 1 at the optimum, m."""
+        return self.optimum.objective
+
+    @property
+    def n_evaluations(self) -> int:
+        """Objective evaluations Nelder-Mead used."""
+        return self.optimum.n_evaluations
 
 
 class PreshapeStage(Stage):
@@ -35,19 +75,17 @@ class PreshapeStage(Stage):
     def applies(self, controller) -> bool:
         return controller.inputs["object"] == "cylinder"
 
-    def run(self, controller, options: dict[str, Any], progress) -> Any:
-        from ..preshape import optimize_power_grasp
-
+    def run(self, controller, options: dict[str, Any], progress) -> PreshapeStageResult:
         obj = controller.object
         if obj.kind != "cylinder":
-            raise StageError(f"the power-grasp preshape needs a cylinder, not a {obj.kind}")
+            raise StageError(f"the power-grasp preshape needs a cylinder, not a {obj.kind}",
+                             stage=self.name)
         progress(0.1, "Nelder-Mead over (x, alpha)...")
-        result = optimize_power_grasp(hand=controller.hand, obj=obj,
-                                      include_thumb=bool(options["include_thumb"]))
+        optimum = optimize_power_grasp_3d(controller.hand, obj,
+                                          include_thumb=bool(options["include_thumb"]))
+        animation = None
         if options["animate"]:
-            from ..preshape3d import wrap_hand_3d
-
-            best = result.history.best
+            best = optimum.history.best
             frames = []
             for k, (x, alpha) in enumerate(best):
                 wrap = wrap_hand_3d(controller.hand, obj, float(x), float(alpha))
@@ -55,16 +93,16 @@ class PreshapeStage(Stage):
                                              transforms={"hand": wrap.T_hand_to_world}))
                 if k % 10 == 0:
                     progress(0.5 + 0.5 * k / len(best), f"animation frame {k}/{len(best)}")
-            result.animation = Animation(frames, title="Nelder-Mead: best vertex per iteration")
-        return result
+            animation = Animation(frames, title="Nelder-Mead: best vertex per iteration")
+        return PreshapeStageResult(optimum, animation)
 
-    def hand_state(self, controller, result):
+    def hand_state(self, controller, result: PreshapeStageResult):
         # the hand alone moves to the optimum (an arm would need inverse kinematics)
         if controller.robot is not None:
             return None
         return result.wrap.q, result.wrap.T_hand_to_world
 
-    def draw(self, controller, result, scene) -> None:
+    def draw(self, controller, result: PreshapeStageResult, scene) -> None:
         wrap = result.wrap
         if controller.robot is not None and controller.hand.name in ("humanlike", "allegro"):
             # a robot's arm stays put: show the optimum as a hand of its own
@@ -72,7 +110,7 @@ class PreshapeStage(Stage):
         points, colors = [], []
         cmc = wrap.T_hand_to_world[:3, 3]
         points.append(cmc)
-        colors.append(COLORS["red"])
+        colors.append(FINGER_COLORS["cmc"])
         for finger, chain in zip(wrap.finger_names, wrap.joints, strict=True):
             for p in chain[:-1]:  # joint centres; the tip is not a joint
                 points.append(p)
@@ -81,6 +119,5 @@ class PreshapeStage(Stage):
         scene.add_label("preshape/label", f"objective {1000 * result.objective:.0f} mm, "
                         f"{result.n_evaluations} evaluations",
                         cmc + np.array([0.0, 0.0, 0.08]))
-        animation = getattr(result, "animation", None)
-        if animation is not None and controller.robot is None:
-            scene.animation = animation
+        if result.animation is not None and controller.robot is None:
+            scene.animation = result.animation

@@ -20,7 +20,7 @@ from typing import Any
 import ipywidgets as W
 import numpy as np
 
-from graspviz.controller import INPUTS, Controller, grasp_types
+from graspviz.controller import INPUTS, Controller
 
 from .viewer import DEFAULT_CAMERA, Viewer
 
@@ -102,9 +102,10 @@ class App:
             for name, step in (("object_x", 0.005), ("object_y", 0.005), ("object_z", 0.005),
                                ("object_yaw", 0.01))
         }
-        types = list(grasp_types()) or [c.inputs["grasp_type"]]
-        self.grasp_type = W.Dropdown(options=types, value=c.inputs["grasp_type"]
-                                     if c.inputs["grasp_type"] in types else types[0],
+        spec = c.input_specs.get("grasp_type")
+        types = list(spec.choices) if spec is not None else ["(no grasp space stage)"]
+        self.grasp_type = W.Dropdown(options=types, value=c.inputs.get("grasp_type", types[0])
+                                     if c.inputs.get("grasp_type") in types else types[0],
                                      description="grasp type", style=_STYLE)
         self.synergy = [_slider(f"synergy {k + 1}", 0.0, -1.0, 1.0, 0.01, disabled=True)
                         for k in range(5)]
@@ -224,7 +225,7 @@ class App:
 
     def _on_grasp_type(self, change: dict) -> None:
         c = self.controller
-        had_space = c.grasp_space is not None
+        had_space = getattr(c, "grasp_space", None) is not None
         c.set(grasp_type=change["new"])
         if had_space and "grasp_space" in c.stages:
             c.run_stage("grasp_space")  # cheap (a cached PCA): keep the sliders alive
@@ -238,7 +239,7 @@ class App:
         n = c.grasp_library.n_recorded(c.grasp_type)
         self._updating = True
         try:
-            self.grasp_type.options = list(c.grasp_library.grasp_types())
+            self.grasp_type.options = list(c.grasp_library.grasp_types)
             self.grasp_type.value = c.grasp_type
         finally:
             self._updating = False
@@ -303,7 +304,7 @@ class App:
             self._updating = False
 
     def _sync_synergy(self, values_only: bool = False) -> None:
-        space = self.controller.grasp_space
+        space = getattr(self.controller, "grasp_space", None)
         self._updating = True
         try:
             if space is None:

@@ -53,7 +53,7 @@ from graspviz.scene import (
     TrajectoryItem,
 )
 
-from .widget import CommandCache, MeshcatWidget, _key, static_html_from_commands
+from .widget import CommandCache, MeshcatWidget, command_key, static_html_from_commands
 
 try:  # Pinocchio 3+ ships coal; older builds call it hppfcl.
     import coal as _fcl
@@ -263,7 +263,7 @@ class _ServerWindow:
     def send(self, command: Any) -> None:
         cmd = command.lower()
         self.inner.send(command)
-        self.cache.record(_key(cmd), umsgpack.packb(cmd))
+        self.cache.record(command_key(cmd), umsgpack.packb(cmd))
 
     def send_lowered(self, cmd: dict[str, Any]) -> None:
         class _Lowered:

@@ -58,7 +58,7 @@ def meshcat_js() -> bytes:
     return _JS_CACHE
 
 
-def _key(cmd: dict[str, Any]) -> tuple[str, str, str]:
+def command_key(cmd: dict[str, Any]) -> tuple[str, str, str]:
     """Cache key of a lowered command: only the latest command per key matters."""
     kind = cmd["type"]
     path = cmd.get("path", "")
@@ -222,7 +222,7 @@ class MeshcatWidget(anywidget.AnyWidget):
     def send_lowered(self, cmd: dict[str, Any]) -> None:
         """Queue an already-lowered meshcat command ``{"type": ..., "path": ...}``."""
         data = umsgpack.packb(cmd)
-        key = _key(cmd)
+        key = command_key(cmd)
         with self._lock:
             self.cache.record(key, data)
             if key[0] == "delete":

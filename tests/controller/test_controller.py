@@ -118,7 +118,6 @@ def test_progress_is_reported():
         ({"object": "torus"}, "object must be one of"),
         ({"object_size": {"radius": -1}}, "radius must be a positive"),
         ({"object_size": {"side": 0.1}}, "does not take sizes"),
-        ({"synergy": [1, 2]}, "synergy must be five finite numbers"),
         ({"q": np.zeros(3)}, r"shape \(20,\)"),
         ({"options": {"zz": {}}}, "unknown stage 'zz'"),
         ({"options": {"b": {"speed": 1}}}, "has no option 'speed'"),
@@ -135,6 +134,32 @@ def test_bad_inputs_name_input_value_and_range(inputs, match):
     for key in before:  # a bad value changes nothing
         assert np.array_equal(np.asarray(before[key], dtype=object), np.asarray(after[key],
                                                                                dtype=object))
+
+
+@pytest.mark.parametrize(
+    "inputs, match",
+    [
+        ({"synergy": [1, 2]}, "synergy must be five finite numbers"),
+        ({"grasp_type": "karate_chop"}, "grasp_type must be one of"),
+    ],
+)
+def test_bad_stage_owned_inputs_are_rejected_by_their_stage(inputs, match):
+    ctrl = Controller()  # the grasp-space stage owns grasp_type and synergy
+    before = ctrl.inputs
+    with pytest.raises(ValueError, match=match):
+        ctrl.set(**inputs)
+    assert ctrl.inputs["grasp_type"] == before["grasp_type"]
+    assert np.array_equal(ctrl.inputs["synergy"], before["synergy"])
+
+
+def test_stage_owned_inputs_exist_only_with_their_stage():
+    with_stage, without = Controller(), Controller(stages=[])
+    assert "grasp_type" in with_stage.input_specs and "synergy" in with_stage.input_specs
+    assert "grasp_type" not in without.input_specs
+    with pytest.raises(ValueError, match="unknown input 'grasp_type'"):
+        without.set(grasp_type="tripod")
+    with pytest.raises(AttributeError):
+        without.grasp_space  # noqa: B018 - published by the grasp-space stage only
 
 
 def test_bad_value_in_a_batch_applies_nothing():

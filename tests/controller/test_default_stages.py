@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from graspviz.controller import Controller, hand_pose_facing_down
-from graspviz.stages.preshape import FINGER_COLORS
+from graspviz.scene import FINGER_COLORS
 
 
 @pytest.fixture(scope="module")
