@@ -311,7 +311,7 @@ class Controller:
         """Pose of the hand's palm frame ``(4, 4)``."""
         robot = self.robot_model
         if robot is not None:
-            return self.T_robot_base_to_world @ robot.palm_pose(self.robot_q)
+            return self.T_robot_base_to_world @ robot.T_palm_to_root(self.robot_q)
         placed = self._placed_by_stage()
         if placed is not None:
             return np.asarray(placed[1], dtype=float)

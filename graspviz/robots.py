@@ -225,11 +225,15 @@ class Hand:
             out[finger] = points[keep]
         return out
 
-    def palm_pose(self, q: np.ndarray | None = None) -> np.ndarray:
-        """``T_palm_to_root (4, 4)``: the palm frame in the model's root frame."""
+    def T_palm_to_root(self, q: np.ndarray | None = None) -> np.ndarray:
+        """``(4, 4)``: the palm frame in the hand model's root frame at ``q`` (default
+        ``q_open``). In the world, the palm frame is ``T_hand_to_world`` itself."""
         pin.framesForwardKinematics(self.model, self.data, self.check_q(
             self.q_open if q is None else q))
         return self.data.oMf[self._palm_id].homogeneous.copy()
+
+    #: Old name of :meth:`T_palm_to_root`.
+    palm_pose = T_palm_to_root
 
 
 def _make_hand(name: str, model, visual, collision, table: dict, q_open: np.ndarray) -> Hand:
@@ -383,10 +387,17 @@ class Robot:
         out[self._hand_idx] = self.hand.check_q(q_hand)
         return out
 
-    def palm_pose(self, q: np.ndarray) -> np.ndarray:
-        """``T_palm_to_world (4, 4)`` at configuration ``q``."""
+    def T_palm_to_root(self, q: np.ndarray) -> np.ndarray:
+        """``(4, 4)``: the hand's palm frame in the robot's root (base) frame at ``q``.
+
+        In the world: ``T_root_to_world @ T_palm_to_root(q)`` (the controller's
+        ``T_hand_to_world`` for a robot).
+        """
         pin.framesForwardKinematics(self.model, self.data, self._check_q(q))
         return self.data.oMf[self._palm_id].homogeneous.copy()
+
+    #: Old name of :meth:`T_palm_to_root`.
+    palm_pose = T_palm_to_root
 
     def fingertips(self, q: np.ndarray) -> np.ndarray:
         """Fingertip positions ``(F, 3)`` metres in the world, ``hand.finger_names`` order."""
@@ -400,7 +411,7 @@ def _mount_placement(hand: Hand) -> pin.SE3:
     x = hand.palm_normal - z * (hand.palm_normal @ z)
     x /= np.linalg.norm(x)
     R_palm_to_flange = np.column_stack([x, np.cross(z, x), z]).T
-    palm_in_root = pin.SE3(hand.palm_pose())
+    palm_in_root = pin.SE3(hand.T_palm_to_root())
     # root in flange = (palm in flange) * (root in palm)
     return pin.SE3(R_palm_to_flange, np.zeros(3)) * palm_in_root.inverse()
 

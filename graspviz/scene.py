@@ -22,6 +22,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ._checks import check_points
+
 Color = tuple[float, float, float]
 
 #: Named colours used across lessons (the paper's Figure 4 palette among them).
@@ -46,14 +48,7 @@ FINGER_COLORS: dict[str, Color] = {
 
 
 def _as_points(array: np.ndarray, what: str) -> np.ndarray:
-    points = np.asarray(array, dtype=float)
-    if points.ndim == 1 and points.size == 3:
-        points = points.reshape(1, 3)
-    if points.ndim != 2 or points.shape[1] != 3:
-        raise ValueError(f"{what} must have shape (N, 3), got {points.shape}")
-    if not np.all(np.isfinite(points)):
-        raise ValueError(f"{what} contains non-finite values")
-    return points
+    return check_points(what, array, min_rows=0)
 
 
 def _as_transform(T: np.ndarray | None, what: str) -> np.ndarray:

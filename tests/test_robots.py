@@ -141,19 +141,19 @@ def test_clip_reports_clipped_joints(human):
 def test_arm_hand_frame_follows_arm_and_fingers_do_not_move_palm(arm):
     robot = robots.load_robot(arm, "allegro")
     q = robot.q_home.copy()
-    palm0, tips0 = robot.palm_pose(q), robot.fingertips(q)
+    palm0, tips0 = robot.T_palm_to_root(q), robot.fingertips(q)
     # moving an arm joint moves the palm and the fingertips
     q_arm = q.copy()
     q_arm[robot.arm_q_indices[0]] += 0.3
     assert not np.allclose(robot.fingertips(q_arm), tips0, atol=1e-3)
-    assert not np.allclose(robot.palm_pose(q_arm), palm0, atol=1e-3)
+    assert not np.allclose(robot.T_palm_to_root(q_arm), palm0, atol=1e-3)
     # moving a finger moves its tip, not the palm
     q_hand = robot.with_hand_q(q, robot.hand.q_open + 0.2 * (robot.hand.upper > 0.5))
-    assert np.allclose(robot.palm_pose(q_hand), palm0, atol=1e-12)
+    assert np.allclose(robot.T_palm_to_root(q_hand), palm0, atol=1e-12)
     assert not np.allclose(robot.fingertips(q_hand), tips0, atol=1e-3)
     # the hand alone, placed at the palm pose, agrees with the mounted hand
     qh = robot.hand_q(q_hand)
-    T = robot.palm_pose(q_hand)
+    T = robot.T_palm_to_root(q_hand)
     assert np.allclose(robot.hand.fingertips(qh, T), robot.fingertips(q_hand), atol=1e-9)
 
 
@@ -171,7 +171,7 @@ def test_alex_psyonic_humanoid():
     assert robot.hand.finger_names == ["thumb", "index", "middle", "ring", "little"]
     assert "RightElbowPitch" in robot.arm_joint_names
     q = robot.q_home.copy()
-    T = robot.palm_pose(q)
+    T = robot.T_palm_to_root(q)
     assert np.allclose(robot.hand.fingertips(robot.hand_q(q), T), robot.fingertips(q), atol=1e-9)
     q[robot.arm_q_indices[robot.arm_joint_names.index("RightElbowPitch")]] = -0.5
     assert not np.allclose(robot.fingertips(q), robot.fingertips(robot.q_home), atol=1e-3)
