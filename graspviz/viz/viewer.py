@@ -25,7 +25,6 @@ Scene paths are ``/meshcat/<item name>``; a robot's visual geometries sit under
 from __future__ import annotations
 
 import warnings
-import zlib
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager, nullcontext
 from dataclasses import dataclass, field
@@ -39,8 +38,6 @@ import meshcat.geometry as mg
 import meshcat.path
 import numpy as np
 import pinocchio as pin
-import umsgpack
-from meshcat import transformations as mtf
 
 from graspviz.scene import (
     Animation,
@@ -53,7 +50,21 @@ from graspviz.scene import (
     TrajectoryItem,
 )
 
-from .widget import CommandCache, MeshcatWidget, command_key, static_html_from_commands
+from .geometry import (
+    MAX_SPHERE_POINTS,
+    MeshFile,
+    TextSprite,
+    ZCylinder,
+    capsule_mesh,
+    crc,
+    lower_matrix,
+    phong,
+    rgb_int,
+    spheres_mesh,
+    with_scale,
+)
+from .server import ServerWindow
+from .widget import CommandCache, MeshcatWidget, static_html_from_commands
 
 try:  # Pinocchio 3+ ships coal; older builds call it hppfcl.
     import coal as _fcl
@@ -69,166 +80,6 @@ ROOT = "/meshcat"
 DEFAULT_CAMERA = (0.3, -0.3, 0.25)
 
 RobotResolver = Callable[[str], Any]
-
-
-# -- small helpers ------------------------------------------------------------------------
-def _rgb_int(rgb: Any) -> int:
-    """``(r, g, b)`` in [0, 1] -> ``0xRRGGBB``."""
-    r, g, b = (int(round(float(np.clip(c, 0.0, 1.0)) * 255)) for c in list(rgb)[:3])
-    return (r << 16) + (g << 8) + b
-
-
-def _phong(rgb: Any, opacity: float = 1.0, vertex_colors: bool = False) -> mg.MeshPhongMaterial:
-    opacity = float(opacity)
-    return mg.MeshPhongMaterial(
-        color=_rgb_int(rgb) if not vertex_colors else 0xFFFFFF,
-        opacity=opacity,
-        transparent=opacity < 1.0,
-        vertexColors=vertex_colors,
-    )
-
-
-def _crc(array: np.ndarray) -> int:
-    """Cheap content hash of an array (about 1 GB/s)."""
-    a = np.ascontiguousarray(array)
-    return zlib.crc32(a.view(np.uint8).reshape(-1).data) if a.size else 0
-
-
-def _lower_matrix(T: np.ndarray) -> list[float]:
-    """Column-major float64 list, as three.js (and u-msgpack) want it."""
-    return [float(x) for x in np.asarray(T, dtype=float).T.reshape(-1)]
-
-
-def _with_scale(T: np.ndarray, scale: np.ndarray) -> np.ndarray:
-    """``T @ diag(scale, 1)``: meshcat does not apply Pinocchio's ``meshScale``."""
-    S = np.eye(4)
-    S[0, 0], S[1, 1], S[2, 2] = (float(s) for s in np.asarray(scale).reshape(3))
-    return T @ S
-
-
-class _MeshFile(mg.Geometry):
-    """A mesh file (``stl``/``obj``/``dae``) parsed by meshcat's loaders in the browser.
-
-    Lowered as ``_meshfile_geometry`` (not the deprecated ``_meshfile``), so it is drawn
-    with *our* material (geometry ``meshColor`` or the item's colour).
-    """
-
-    def __init__(self, path: str) -> None:
-        super().__init__()
-        suffix = Path(path).suffix.lower().lstrip(".")
-        self.format = suffix
-        if suffix == "stl":
-            # Binary STL: ship raw bytes as a msgpack Uint8Array extension.
-            self.data: Any = umsgpack.Ext(0x12, Path(path).read_bytes())
-        else:
-            self.data = Path(path).read_text(errors="replace")
-
-    def lower(self, object_data: Any) -> dict[str, Any]:
-        return {"uuid": self.uuid, "type": "_meshfile_geometry", "format": self.format,
-                "data": self.data}
-
-
-class _ZCylinder(mg.Cylinder):
-    """Cylinder along z (three.js cylinders run along y)."""
-
-    def intrinsic_transform(self) -> np.ndarray:
-        # Object.lower flattens row-major; three.js reads column-major: pass R^T.
-        return mtf.rotation_matrix(np.pi / 2, [1, 0, 0]).T
-
-
-def capsule_mesh(
-    length: float, radius: float, n_around: int = 24, n_cap: int = 6
-) -> tuple[np.ndarray, np.ndarray]:
-    """Triangle mesh of a capsule along z, centred at the origin.
-
-    Parameters
-    ----------
-    length : float
-        Length of the cylindrical part (m), i.e. ``2 * halfLength`` of a coal capsule.
-    radius : float
-        Radius (m).
-    n_around, n_cap : int
-        Segments around the axis and rings per hemispherical cap.
-
-    Returns
-    -------
-    vertices : ndarray, shape (V, 3)
-    faces : ndarray, shape (F, 3)
-    """
-    lat_bottom = np.linspace(-np.pi / 2, 0.0, n_cap + 1)
-    lat_top = np.linspace(0.0, np.pi / 2, n_cap + 1)
-    lats = np.concatenate([lat_bottom, lat_top])
-    offsets = np.concatenate([np.full(n_cap + 1, -length / 2), np.full(n_cap + 1, length / 2)])
-    phi = np.linspace(0.0, 2 * np.pi, n_around, endpoint=False)
-    ring_r = radius * np.cos(lats)[:, None]
-    x = ring_r * np.cos(phi)[None, :]
-    y = ring_r * np.sin(phi)[None, :]
-    z = (radius * np.sin(lats) + offsets)[:, None] * np.ones_like(phi)[None, :]
-    vertices = np.stack([x, y, z], axis=-1).reshape(-1, 3)
-    rings, cols = len(lats), n_around
-    i, j = np.meshgrid(np.arange(rings - 1), np.arange(cols), indexing="ij")
-    a = i * cols + j
-    b = i * cols + (j + 1) % cols
-    c = (i + 1) * cols + j
-    d = (i + 1) * cols + (j + 1) % cols
-    faces = np.concatenate([np.stack([a, b, d], -1), np.stack([a, d, c], -1)]).reshape(-1, 3)
-    return vertices, faces
-
-
-def _icosahedron() -> tuple[np.ndarray, np.ndarray]:
-    t = (1.0 + 5**0.5) / 2.0
-    v = np.array([[-1, t, 0], [1, t, 0], [-1, -t, 0], [1, -t, 0], [0, -1, t], [0, 1, t],
-                  [0, -1, -t], [0, 1, -t], [t, 0, -1], [t, 0, 1], [-t, 0, -1], [-t, 0, 1]],
-                 dtype=float)
-    f = np.array([[0, 11, 5], [0, 5, 1], [0, 1, 7], [0, 7, 10], [0, 10, 11], [1, 5, 9],
-                  [5, 11, 4], [11, 10, 2], [10, 7, 6], [7, 1, 8], [3, 9, 4], [3, 4, 2],
-                  [3, 2, 6], [3, 6, 8], [3, 8, 9], [4, 9, 5], [2, 4, 11], [6, 2, 10],
-                  [8, 6, 7], [9, 8, 1]])
-    return v / np.linalg.norm(v, axis=1, keepdims=True), f
-
-
-_ICO_V, _ICO_F = _icosahedron()
-#: Above this many points a point set is drawn as a PointCloud instead of spheres.
-MAX_SPHERE_POINTS = 5000
-
-
-def spheres_mesh(
-    centers: np.ndarray, radius: float, colors: np.ndarray
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """One merged mesh of small icosahedral spheres, coloured per vertex.
-
-    ``centers (N, 3)`` and ``radius`` in metres, ``colors (N, 3)`` in [0, 1]; returns
-    ``vertices (12N, 3)``, ``faces (20N, 3)``, ``vertex_colors (12N, 3)``.
-    """
-    n = len(centers)
-    v = (centers[:, None, :] + radius * _ICO_V[None, :, :]).reshape(-1, 3)
-    f = (_ICO_F[None, :, :] + 12 * np.arange(n)[:, None, None]).reshape(-1, 3)
-    c = np.repeat(np.asarray(colors, dtype=float), 12, axis=0)
-    return v, f, c
-
-
-class _TextSprite(mg.SceneElement):
-    """A camera-facing text label (three.js Sprite with meshcat's ``_text`` texture)."""
-
-    def __init__(self, text: str, height: float = 0.05, font_size: int = 48) -> None:
-        super().__init__()
-        self.text, self.height, self.font_size = text, height, font_size
-
-    def lower(self) -> dict[str, Any]:
-        tex = mg.SceneElement()
-        mat = mg.SceneElement()
-        s = float(self.height)
-        return {
-            "metadata": {"version": 4.5, "type": "Object"},
-            "geometries": [],
-            "textures": [{"uuid": tex.uuid, "type": "_text", "text": self.text,
-                          "font_size": self.font_size, "font_face": "sans-serif"}],
-            "images": [],
-            "materials": [{"uuid": mat.uuid, "type": "SpriteMaterial", "map": tex.uuid,
-                           "transparent": True, "depthTest": False}],
-            "object": {"uuid": self.uuid, "type": "Sprite", "material": mat.uuid,
-                       "matrix": _lower_matrix(np.diag([s, s, s, 1.0]))},
-        }
 
 
 # -- per-item bookkeeping -------------------------------------------------------------------
@@ -248,38 +99,6 @@ class _ItemState:
     kind: str
     fingerprint: tuple
     robot: _RobotState | None = None
-
-
-class _ServerWindow:
-    """meshcat's own zmq server as a window, plus our cache (for ``static_html``)."""
-
-    def __init__(self, zmq_url: str | None = None) -> None:
-        from meshcat.visualizer import ViewerWindow
-
-        self.inner = ViewerWindow(zmq_url=zmq_url, start_server=zmq_url is None, server_args=[])
-        self.web_url = self.inner.web_url
-        self.cache = CommandCache()
-
-    def send(self, command: Any) -> None:
-        cmd = command.lower()
-        self.inner.send(command)
-        self.cache.record(command_key(cmd), umsgpack.packb(cmd))
-
-    def send_lowered(self, cmd: dict[str, Any]) -> None:
-        class _Lowered:
-            def lower(self) -> dict[str, Any]:
-                return cmd
-
-        self.send(_Lowered())
-
-    def get_scene(self) -> str:
-        return static_html_from_commands(self.cache.commands())
-
-    def close(self) -> None:
-        proc = getattr(self.inner, "server_proc", None)
-        if proc is not None:
-            proc.kill()
-            proc.wait()
 
 
 def _default_resolver(name: str) -> Any:
@@ -328,12 +147,12 @@ class Viewer:
     ) -> None:
         self.backend = backend
         self.widget: MeshcatWidget | None = None
-        self._server: _ServerWindow | None = None
+        self._server: ServerWindow | None = None
         if backend == "widget":
             self.widget = MeshcatWidget(height=height, max_rate=max_rate)
             window: Any = self.widget
         elif backend == "server":
-            self._server = _ServerWindow(zmq_url)
+            self._server = ServerWindow(zmq_url)
             window = self._server
         else:
             raise ValueError(f"backend must be 'widget' or 'server', got {backend!r}")
@@ -376,7 +195,7 @@ class Viewer:
             return  # unchanged: nothing to send
         self._last_T[path] = np.array(T, dtype=float, copy=True)
         self.window.send_lowered(
-            {"type": "set_transform", "path": path, "matrix": _lower_matrix(T)}
+            {"type": "set_transform", "path": path, "matrix": lower_matrix(T)}
         )
 
     def _set_object(self, path: str, obj: Any, material: Any = None) -> None:
@@ -465,23 +284,23 @@ class Viewer:
         return True
 
     def _draw_mesh(self, item: MeshItem) -> None:
-        fp = (item.vertices.shape, item.faces.shape, _crc(item.vertices), _crc(item.faces),
+        fp = (item.vertices.shape, item.faces.shape, crc(item.vertices), crc(item.faces),
               tuple(item.color), item.opacity)
         path = self._path(item.name)
         if self._needs_object(item.name, "mesh", fp):
             geom = mg.TriangularMeshGeometry(item.vertices, item.faces)
-            self._set_object(path, geom, _phong(item.color, item.opacity))
+            self._set_object(path, geom, phong(item.color, item.opacity))
         self._set_transform(path, item.T_mesh_to_world)
 
     def _draw_points(self, item: PointsItem) -> None:
-        fp = (item.positions.shape, _crc(item.positions), _crc(item.colors), item.size)
+        fp = (item.positions.shape, crc(item.positions), crc(item.colors), item.size)
         if not self._needs_object(item.name, "points", fp):
             return
         path = self._path(item.name)
         if len(item.positions) <= MAX_SPHERE_POINTS:
             v, f, c = spheres_mesh(item.positions, item.size / 2.0, item.colors)
             geom = mg.TriangularMeshGeometry(v, f, color=c)
-            self._set_object(path, geom, _phong((1, 1, 1), 1.0, vertex_colors=True))
+            self._set_object(path, geom, phong((1, 1, 1), 1.0, vertex_colors=True))
         else:
             cloud = mg.PointCloud(item.positions.T.astype(np.float32),
                                   np.asarray(item.colors, dtype=np.float32).T, size=item.size)
@@ -489,29 +308,29 @@ class Viewer:
         self._set_transform(path, np.eye(4))
 
     def _draw_lines(self, item: LinesItem) -> None:
-        fp = (item.starts.shape, _crc(item.starts), _crc(item.ends), tuple(item.color))
+        fp = (item.starts.shape, crc(item.starts), crc(item.ends), tuple(item.color))
         if not self._needs_object(item.name, "lines", fp):
             return
         pts = np.empty((2 * len(item.starts), 3))
         pts[0::2], pts[1::2] = item.starts, item.ends
         obj = mg.LineSegments(mg.PointsGeometry(pts.T.astype(np.float32)),
-                              mg.LineBasicMaterial(color=_rgb_int(item.color)))
+                              mg.LineBasicMaterial(color=rgb_int(item.color)))
         self._set_object(self._path(item.name), obj)
         self._set_transform(self._path(item.name), np.eye(4))
 
     def _draw_trajectory(self, item: TrajectoryItem) -> None:
-        fp = (item.positions.shape, _crc(item.positions), tuple(item.color))
+        fp = (item.positions.shape, crc(item.positions), tuple(item.color))
         if not self._needs_object(item.name, "trajectory", fp):
             return
         obj = mg.Line(mg.PointsGeometry(item.positions.T.astype(np.float32)),
-                      mg.LineBasicMaterial(color=_rgb_int(item.color)))
+                      mg.LineBasicMaterial(color=rgb_int(item.color)))
         self._set_object(self._path(item.name), obj)
         self._set_transform(self._path(item.name), np.eye(4))
 
     def _draw_label(self, item: LabelItem) -> None:
         path = self._path(item.name)
         if self._needs_object(item.name, "label", (item.text,)):
-            self._set_object(path, _TextSprite(item.text))
+            self._set_object(path, TextSprite(item.text))
         T = np.eye(4)
         T[:3, 3] = item.position
         self._set_transform(path, T)
@@ -551,7 +370,7 @@ class Viewer:
         pin.framesForwardKinematics(state.model, state.data, q)
         pin.updateGeometryPlacements(state.model, state.data, state.visual_model,
                                      state.visual_data)
-        return [_with_scale(M.homogeneous, s)
+        return [with_scale(M.homogeneous, s)
                 for M, s in zip(state.visual_data.oMg, state.scales, strict=True)]
 
     def _load_geometry(self, path: str, gobj: Any, item: RobotItem) -> bool:
@@ -561,7 +380,7 @@ class Viewer:
         else:
             c = np.asarray(gobj.meshColor, dtype=float)
             rgba = (c[0], c[1], c[2], float(c[3]) * item.opacity)
-        material = _phong(rgba[:3], rgba[3])
+        material = phong(rgba[:3], rgba[3])
         mesh_path = str(gobj.meshPath or "")
         suffix = Path(mesh_path).suffix.lower()
         geom = gobj.geometry
@@ -577,7 +396,7 @@ class Viewer:
                 self.window.send_lowered(obj.lower())
                 return True
             if suffix in (".stl", ".obj") and Path(mesh_path).is_file():
-                self._set_object(path, _MeshFile(mesh_path), material)
+                self._set_object(path, MeshFile(mesh_path), material)
                 return True
             obj = self._primitive(geom)
             if obj is not None:
@@ -599,7 +418,7 @@ class Viewer:
             v, f = capsule_mesh(2.0 * geom.halfLength, geom.radius)
             return mg.TriangularMeshGeometry(v, f)
         if isinstance(geom, _fcl.Cylinder):
-            return _ZCylinder(2.0 * geom.halfLength, geom.radius)
+            return ZCylinder(2.0 * geom.halfLength, geom.radius)
         if isinstance(geom, _fcl.Box):
             return mg.Box([float(x) for x in 2.0 * np.asarray(geom.halfSide)])
         if isinstance(geom, _fcl.Sphere):
