@@ -21,46 +21,27 @@ from ..scene import COLORS, FINGER_COLORS, Animation, AnimationFrame
 FRAME_TIME = 0.08
 
 
+def _of_optimum(name: str, doc: str) -> property:
+    return property(lambda self: getattr(self.optimum, name), doc=doc)
+
+
 @dataclass
 class PreshapeStageResult:
     """The 3-D optimum and, when the ``animate`` option is on, its Nelder-Mead animation.
 
-    ``x`` (m), ``alpha`` (rad), ``objective`` (m), ``wrap``, ``history`` and
+    ``wrap``, ``history``, ``x`` (m), ``alpha`` (rad), ``objective`` (m) and
     ``n_evaluations`` read through to :attr:`optimum`.
     """
 
     optimum: PreshapeResult3D
     animation: Animation | None = None
 
-    @property
-    def wrap(self):
-        """The hand closed on the cylinder at the optimum (:class:`Hand3DWrap`)."""
-        return self.optimum.wrap
-
-    @property
-    def history(self):
-        """Every Nelder-Mead simplex (:class:`graspviz.preshape.NelderMeadHistory`)."""
-        return self.optimum.history
-
-    @property
-    def x(self) -> float:
-        """Optimal longitudinal position, m."""
-        return self.optimum.x
-
-    @property
-    def alpha(self) -> float:
-        """Optimal axis inclination, rad."""
-        return self.optimum.alpha
-
-    @property
-    def objective(self) -> float:
-        """Eq. 1 at the optimum, m."""
-        return self.optimum.objective
-
-    @property
-    def n_evaluations(self) -> int:
-        """Objective evaluations Nelder-Mead used."""
-        return self.optimum.n_evaluations
+    wrap = _of_optimum("wrap", "The hand closed on the cylinder at the optimum (Hand3DWrap).")
+    history = _of_optimum("history", "Every Nelder-Mead simplex (NelderMeadHistory).")
+    x = _of_optimum("x", "Optimal longitudinal position, m.")
+    alpha = _of_optimum("alpha", "Optimal axis inclination, rad.")
+    objective = _of_optimum("objective", "Eq. 1 at the optimum, m.")
+    n_evaluations = _of_optimum("n_evaluations", "Objective evaluations Nelder-Mead used.")
 
 
 class PreshapeStage(Stage):
