@@ -1,0 +1,40 @@
+"""Demonstrations of reach-and-grasp movements of the human-like hand (seed 001, Sec. II-A).
+
+Seed 001 fits its grasp spaces to recorded human grasps. This package holds those
+demonstrations: :mod:`~graspviz.demos.dataset` the :class:`Demonstrations` dataset
+(trajectories of the human-like hand's joint angles, radians, with time stamps, wrist pose,
+subject, object and grasp type; :func:`concatenate`, :func:`human_joints`);
+:mod:`~graspviz.demos.io` the ``.npz`` and CSV file formats behind :func:`load_npz`,
+:func:`load_csv`, :func:`load`, :meth:`Demonstrations.load` and the ``save_*`` methods;
+:mod:`~graspviz.demos.synthetic` the labelled generator of **synthetic** demonstrations
+(:func:`synthetic_demonstrations`: subjects, trials, minimum-jerk time course, wrist
+transport), whose per-grasp-type posture models are in :mod:`~graspviz.demos.postures`
+(:data:`SYNTHETIC_TYPES`, :data:`TAXONOMY`, :data:`OBJECTS`); and
+:mod:`~graspviz.demos.recording` the postures a student records (:func:`record_posture`,
+:func:`structured_jitter`). Seed 001 recorded nine subjects; no public recordings can be
+fetched at run time here, so the default data are synthetic, generated with a seed, and
+every demonstration's ``source`` says ``"synthetic ..."`` or ``"recorded ..."``.
+"""
+
+from ..errors import DemoFileError
+from ..humanlike import FINGERS
+from .dataset import HUMAN_HAND, Demonstrations, concatenate, human_joints, load, load_csv, load_npz
+from .io import CSV_COLUMNS, CSV_MAGIC, NPZ_KEYS
+from .postures import OBJECTS, SYNTHETIC_TYPES, TAXONOMY, THUMB
+from .recording import record_posture, structured_jitter
+from .synthetic import (
+    PRESHAPE_FRACTION,
+    REST_DEG,
+    minimum_jerk,
+    preshape_of,
+    rest_posture,
+    synthetic_demonstrations,
+)
+
+__all__ = [
+    "CSV_COLUMNS", "CSV_MAGIC", "FINGERS", "HUMAN_HAND", "NPZ_KEYS", "OBJECTS",
+    "PRESHAPE_FRACTION", "REST_DEG", "SYNTHETIC_TYPES", "TAXONOMY", "THUMB", "DemoFileError",
+    "Demonstrations", "concatenate", "human_joints", "load", "load_csv", "load_npz",
+    "minimum_jerk", "preshape_of", "record_posture", "rest_posture", "structured_jitter",
+    "synthetic_demonstrations",
+]

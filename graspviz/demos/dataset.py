@@ -1,0 +1,275 @@
+"""The demonstrations dataset: reach-and-grasp trajectories of the human hand (seed 001, II-A).
+
+A :class:`Demonstrations` dataset holds ``n_demos`` trajectories of the joint angles of
+graspviz's human-like hand (:func:`graspviz.robots.load_hand` ``("humanlike")``), all of
+``n_steps`` samples, with their time stamps, the wrist pose, the subject, the object and
+the grasp type. Every demonstration carries a ``source`` string: ``"synthetic ..."`` for
+generated data (:func:`graspviz.demos.synthetic_demonstrations`), ``"recorded ..."`` for
+postures a student recorded (:func:`graspviz.demos.record_posture`). Datasets are read and
+written with :func:`load_npz`, :func:`load_csv`, :func:`load` and the ``save_*`` methods;
+the file formats are in :mod:`graspviz.demos.io`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .io import read, read_csv, read_npz, write_csv, write_npz
+
+#: The hand the demonstrations are recorded on.
+HUMAN_HAND = "humanlike"
+
+
+@functools.cache
+def human_joints() -> tuple[tuple[str, ...], np.ndarray, np.ndarray]:
+    """Joint names (configuration order), lower and upper limits (radians) of the human hand."""
+    from ..robots import load_hand  # imported when first needed: it imports Pinocchio
+
+    hand = load_hand(HUMAN_HAND)
+    return tuple(hand.joint_names), hand.lower, hand.upper
+
+
+def _strings(values, n: int, what: str) -> tuple[str, ...]:
+    if isinstance(values, str):
+        values = [values] * n
+    out = tuple(str(v) for v in values)
+    if len(out) != n:
+        raise ValueError(f"{what} must have {n} entries (one per demonstration), got {len(out)}")
+    return out
+
+
+@dataclass(frozen=True)
+class Demonstrations:
+    """Reach-and-grasp trajectories of joint angles (seed 001, Sec. II-A).
+
+    Attributes
+    ----------
+    q : ndarray, shape (n_demos, n_steps, n_joints)
+        Joint angles, radians, in ``joint_names`` order.
+    t : ndarray, shape (n_demos, n_steps)
+        Time stamps, seconds, strictly increasing per demonstration.
+    wrist : ndarray, shape (n_demos, n_steps, 7)
+        Wrist (hand frame) pose in the object frame: ``x y z`` metres, then the unit
+        quaternion ``qx qy qz qw`` (Pinocchio's XYZQUAT).
+    subject : ndarray of int, shape (n_demos,)
+    grasp_type, object_name, source : tuple of str, length n_demos
+        ``source`` starts with ``"synthetic"`` or ``"recorded"``.
+    object_size : ndarray, shape (n_demos,)
+        Metres: the radius or half-width the hand closes on (``nan`` if unknown).
+    t_preshape : ndarray, shape (n_demos,)
+        Seconds: when the preshape is reached (``nan`` if unknown).
+    joint_names : tuple of str, length n_joints
+    hand : str
+        The hand the angles belong to (``"humanlike"``).
+    """
+
+    q: np.ndarray
+    t: np.ndarray
+    wrist: np.ndarray
+    subject: np.ndarray
+    grasp_type: tuple[str, ...]
+    object_name: tuple[str, ...]
+    object_size: np.ndarray
+    t_preshape: np.ndarray
+    source: tuple[str, ...]
+    joint_names: tuple[str, ...]
+    hand: str = HUMAN_HAND
+
+    def __post_init__(self) -> None:
+        q = np.array(self.q, dtype=float)
+        if q.ndim != 3 or q.shape[1] < 1:
+            raise ValueError(f"q must have shape (n_demos, n_steps, n_joints), got {q.shape}")
+        n, s, j = q.shape
+        names = tuple(str(x) for x in self.joint_names)
+        if len(names) != j or len(set(names)) != j:
+            raise ValueError(f"joint_names must be {j} unique names, got {len(names)}: {names}")
+        t = np.array(self.t, dtype=float)
+        wrist = np.array(self.wrist, dtype=float)
+        subject = np.array(self.subject)
+        size = np.array(self.object_size, dtype=float).reshape(-1)
+        t_pre = np.array(self.t_preshape, dtype=float).reshape(-1)
+        checks = {"t": (t, (n, s)), "wrist": (wrist, (n, s, 7)), "subject": (subject, (n,)),
+                  "object_size": (size, (n,)), "t_preshape": (t_pre, (n,))}
+        for name, (arr, shape) in checks.items():
+            if arr.shape != shape:
+                raise ValueError(f"{name} must have shape {shape}, got {arr.shape}")
+        for name, arr in (("q", q), ("t", t), ("wrist", wrist)):
+            if not np.all(np.isfinite(arr)):
+                bad = tuple(int(i) for i in np.argwhere(~np.isfinite(arr))[0])
+                raise ValueError(f"{name} contains a non-finite value at index {bad}")
+        if s > 1 and np.any(np.diff(t, axis=1) <= 0):
+            d = int(np.argwhere(np.diff(t, axis=1) <= 0)[0, 0])
+            raise ValueError(f"t must increase strictly within each demonstration (demo {d})")
+        if n and not np.issubdtype(subject.dtype, np.integer):
+            if not np.all(np.asarray(subject, dtype=float) % 1 == 0):
+                raise ValueError(f"subject must be integers, got {subject}")
+        sets = object.__setattr__
+        sets(self, "q", q)
+        sets(self, "t", t)
+        sets(self, "wrist", wrist)
+        sets(self, "subject", subject.astype(int))
+        sets(self, "object_size", size)
+        sets(self, "t_preshape", t_pre)
+        sets(self, "joint_names", names)
+        sets(self, "grasp_type", _strings(self.grasp_type, n, "grasp_type"))
+        sets(self, "object_name", _strings(self.object_name, n, "object_name"))
+        sets(self, "source", _strings(self.source, n, "source"))
+        for arr in (q, t, wrist, self.subject, size, t_pre):
+            arr.setflags(write=False)
+
+    # -- sizes and views ---------------------------------------------------------------
+    @property
+    def n_demos(self) -> int:
+        return self.q.shape[0]
+
+    @property
+    def n_steps(self) -> int:
+        return self.q.shape[1]
+
+    @property
+    def n_joints(self) -> int:
+        return self.q.shape[2]
+
+    @property
+    def is_synthetic(self) -> bool:
+        """True if every demonstration's ``source`` starts with ``"synthetic"``."""
+        return all(s.startswith("synthetic") for s in self.source)
+
+    def __len__(self) -> int:
+        return self.n_demos
+
+    def __repr__(self) -> str:
+        kinds = sorted(set(self.grasp_type))
+        srcs = sorted({s.split()[0] for s in self.source})
+        return (f"Demonstrations(n_demos={self.n_demos}, n_steps={self.n_steps}, "
+                f"n_joints={self.n_joints}, grasp_types={kinds}, source={srcs})")
+
+    def final_postures(self) -> np.ndarray:
+        """Last sample of each demonstration, shape ``(n_demos, n_joints)`` radians."""
+        return self.q[:, -1, :].copy()
+
+    def postures(self, on: str = "trajectory") -> np.ndarray:
+        """Postures to fit a grasp space on, shape ``(N, n_joints)`` radians.
+
+        ``on="trajectory"``: every sample of every demonstration (approach, preshape and
+        final grasp, as seed 001 Sec. II-C does), ``N = n_demos * n_steps``;
+        ``on="final"``: the final postures, ``N = n_demos``.
+        """
+        if on == "trajectory":
+            return self.q.reshape(-1, self.n_joints).copy()
+        if on == "final":
+            return self.final_postures()
+        raise ValueError(f"on must be 'trajectory' or 'final', got {on!r}")
+
+    def select(self, grasp_type: str | None = None, subject: int | None = None
+               ) -> Demonstrations:
+        """The demonstrations of one grasp type and/or subject (``ValueError`` if none)."""
+        keep = np.ones(self.n_demos, dtype=bool)
+        if grasp_type is not None:
+            keep &= np.array([g == grasp_type for g in self.grasp_type], dtype=bool)
+        if subject is not None:
+            keep &= self.subject == subject
+        if not keep.any():
+            raise ValueError(f"no demonstrations with grasp_type={grasp_type!r}, "
+                             f"subject={subject!r}; grasp types are {sorted(set(self.grasp_type))}"
+                             f", subjects {sorted(set(self.subject.tolist()))}")
+        return self._take(np.flatnonzero(keep))
+
+    def _take(self, idx: np.ndarray) -> Demonstrations:
+        return Demonstrations(
+            q=self.q[idx], t=self.t[idx], wrist=self.wrist[idx], subject=self.subject[idx],
+            grasp_type=[self.grasp_type[i] for i in idx],
+            object_name=[self.object_name[i] for i in idx], object_size=self.object_size[idx],
+            t_preshape=self.t_preshape[idx], source=[self.source[i] for i in idx],
+            joint_names=self.joint_names, hand=self.hand)
+
+    def add(self, other: Demonstrations) -> Demonstrations:
+        """A new dataset with ``other``'s demonstrations appended (same joints and steps)."""
+        return concatenate([self, other])
+
+    # -- files (formats in graspviz.demos.io) --------------------------------------------
+    def _field_values(self) -> dict[str, Any]:
+        return {f.name: getattr(self, f.name) for f in dataclasses.fields(self)}
+
+    def save_npz(self, path: str | Path) -> Path:
+        """Write the dataset to ``path`` (``.npz``, no pickles); returns the path."""
+        return write_npz(path, self._field_values())
+
+    def save_csv(self, path: str | Path) -> Path:
+        """Write the dataset as CSV, one row per time step (layout in :mod:`graspviz.demos.io`)."""
+        return write_csv(path, self._field_values())
+
+    @classmethod
+    def load(cls, path: str | Path) -> Demonstrations:
+        """Read a ``.npz`` or ``.csv`` dataset, chosen by the file's suffix (as :func:`load`).
+
+        Raises
+        ------
+        DemoFileError
+            If the file is missing or malformed (the message names the file, line, column).
+        """
+        return read(path, cls)
+
+
+def concatenate(datasets: Sequence[Demonstrations]) -> Demonstrations:
+    """Pool datasets with the same joints and number of steps (``ValueError`` otherwise)."""
+    if not datasets:
+        raise ValueError("concatenate needs at least one dataset")
+    first = datasets[0]
+    for d in datasets[1:]:
+        if d.joint_names != first.joint_names or d.hand != first.hand:
+            raise ValueError(f"cannot pool datasets of different hands or joints: "
+                             f"{first.hand} {first.n_joints} joints vs {d.hand} {d.n_joints}")
+        if d.n_steps != first.n_steps:
+            raise ValueError(f"cannot pool datasets with different n_steps: "
+                             f"{first.n_steps} and {d.n_steps} (resample one first)")
+    return Demonstrations(
+        q=np.concatenate([d.q for d in datasets]), t=np.concatenate([d.t for d in datasets]),
+        wrist=np.concatenate([d.wrist for d in datasets]),
+        subject=np.concatenate([d.subject for d in datasets]),
+        grasp_type=[g for d in datasets for g in d.grasp_type],
+        object_name=[g for d in datasets for g in d.object_name],
+        object_size=np.concatenate([d.object_size for d in datasets]),
+        t_preshape=np.concatenate([d.t_preshape for d in datasets]),
+        source=[g for d in datasets for g in d.source], joint_names=first.joint_names,
+        hand=first.hand)
+
+
+def load_npz(path: str | Path) -> Demonstrations:
+    """Read a dataset written by :meth:`Demonstrations.save_npz`.
+
+    Raises
+    ------
+    DemoFileError
+        If the file is missing, not an ``.npz``, lacks a key or holds arrays of the wrong
+        shape or non-finite values; the message names the file and the array (as column).
+    """
+    return read_npz(path, Demonstrations)
+
+
+def load_csv(path: str | Path) -> Demonstrations:
+    """Read a dataset in the CSV layout of :mod:`graspviz.demos.io`.
+
+    Raises
+    ------
+    DemoFileError
+        For a missing file, a bad header (wrong or missing columns), a row with the wrong
+        number of fields, a value that is not a finite number (``t_preshape`` and
+        ``object_size`` may be ``nan``), metadata that changes within a demonstration,
+        non-contiguous demonstrations, time stamps that do not increase, or demonstrations
+        of different lengths. The message names the file, the line (1-based) and the
+        column (1-based, with its name).
+    """
+    return read_csv(path, Demonstrations)
+
+
+def load(path: str | Path) -> Demonstrations:
+    """Read a ``.npz`` or ``.csv`` dataset, chosen by the file's suffix."""
+    return read(path, Demonstrations)
