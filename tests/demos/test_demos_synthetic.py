@@ -1,0 +1,97 @@
+"""The synthetic generator (graspviz.demos.synthetic): labels, seeding and its physiology."""
+
+import numpy as np
+import pytest
+
+from graspviz import demos
+from graspviz.demos import Demonstrations
+
+
+def _col(d: Demonstrations, name: str) -> int:
+    return d.joint_names.index(name)
+
+
+def test_synthetic_shapes_labels_and_joint_order():
+    d = demos.synthetic_demonstrations("surrounding")
+    names, lower, upper = demos.human_joints()
+    assert d.q.shape == (9 * 8, 50, 20)
+    assert d.t.shape == (72, 50) and d.wrist.shape == (72, 50, 7)
+    assert d.joint_names == names
+    assert d.is_synthetic and all("synthetic" in s and "not human" in s for s in d.source)
+    assert set(d.subject.tolist()) == set(range(9))
+    assert np.all(d.q >= lower - 1e-12) and np.all(d.q <= upper + 1e-12)
+    assert np.allclose(np.linalg.norm(d.wrist[..., 3:], axis=-1), 1.0)
+
+
+def test_synthetic_is_seeded():
+    a = demos.synthetic_demonstrations("lateral", seed=3)
+    b = demos.synthetic_demonstrations("lateral", seed=3)
+    c = demos.synthetic_demonstrations("lateral", seed=4)
+    assert np.array_equal(a.q, b.q) and np.array_equal(a.wrist, b.wrist)
+    assert not np.allclose(a.q, c.q)
+
+
+def test_multi_pools_every_type_exactly():
+    multi = demos.synthetic_demonstrations("multi", n_subjects=2, n_per_subject=2)
+    assert sorted(set(multi.grasp_type)) == sorted(demos.SYNTHETIC_TYPES)
+    alone = demos.synthetic_demonstrations("hook", n_subjects=2, n_per_subject=2)
+    assert np.array_equal(multi.select("hook").q, alone.q)
+
+
+def test_surrounding_wrap_follows_object_radius():
+    d = demos.synthetic_demonstrations("surrounding", n_per_subject=20)
+    flex = [_col(d, f"{f}_{j}") for f in demos.FINGERS for j in ("mcp", "pip")]
+    total = d.final_postures()[:, flex].sum(axis=1)
+    r = np.corrcoef(d.object_size, total)[0, 1]
+    assert r < -0.8  # smaller cylinders, tighter wrap
+
+
+def test_dip_follows_pip_and_neighbouring_fingers_move_together():
+    d = demos.synthetic_demonstrations("surrounding", n_per_subject=20)
+    f = np.degrees(d.final_postures())
+    pip, dip = f[:, _col(d, "middle_pip")], f[:, _col(d, "middle_dip")]
+    ratio = dip / pip
+    assert 0.5 < ratio.mean() < 0.85 and np.corrcoef(pip, dip)[0, 1] > 0.8
+    mcp = {g: f[:, _col(d, f"{g}_mcp")] for g in demos.FINGERS}
+    resid = {g: mcp[g] - np.polyval(np.polyfit(d.object_size, mcp[g], 2), d.object_size)
+             for g in demos.FINGERS}
+    near = np.corrcoef(resid["index"], resid["middle"])[0, 1]
+    far = np.corrcoef(resid["index"], resid["little"])[0, 1]
+    assert near > far and near > 0.5
+
+
+def test_preshape_reached_at_about_75_percent_then_minimum_jerk_closing():
+    d = demos.synthetic_demonstrations("tripod")
+    frac = d.t_preshape / d.t[:, -1]
+    assert abs(frac.mean() - 0.75) < 0.03 and frac.min() > 0.6 and frac.max() < 0.9
+    # aperture (mean finger flexion) is smallest (hand most open) near the preshape time
+    flex = [_col(d, f"{f}_mcp") for f in demos.FINGERS]
+    aperture_time = d.t[np.arange(d.n_demos), d.q[:, :, flex].mean(axis=2).argmin(axis=1)]
+    assert np.median(aperture_time / d.t[:, -1]) == pytest.approx(0.75, abs=0.08)
+    assert np.allclose(d.q[:, -1], d.final_postures())
+
+
+def test_wrist_speed_is_bell_shaped_minimum_jerk():
+    d = demos.synthetic_demonstrations("sphere", n_subjects=1, n_per_subject=1, n_steps=201)
+    p, t = d.wrist[0, :, :3], d.t[0]
+    speed = np.linalg.norm(np.gradient(p, t, axis=0), axis=1)
+    D, T = np.linalg.norm(p[-1] - p[0]), t[-1]
+    assert t[speed.argmax()] == pytest.approx(T / 2, abs=T / 100)
+    assert speed.max() == pytest.approx(1.875 * D / T, rel=1e-3)
+    assert max(speed[0], speed[-1]) < 1e-3 * speed.max()
+
+
+def test_minimum_jerk_profile_values():
+    s = demos.minimum_jerk(np.array([0.0, 0.5, 1.0, 2.0]))
+    assert np.allclose(s, [0.0, 0.5, 1.0, 1.0])
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    ({"grasp_type": "karate"}, "unknown grasp type 'karate'"),
+    ({"grasp_type": "tripod", "n_subjects": 0}, r"n_subjects must be an integer in \[1, 100\]"),
+    ({"grasp_type": "tripod", "n_per_subject": 2.5}, "n_per_subject"),
+    ({"grasp_type": "tripod", "n_steps": 2}, r"n_steps must be an integer in \[3, 10000\]"),
+])
+def test_synthetic_rejects_bad_arguments(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        demos.synthetic_demonstrations(**kwargs)
