@@ -1,8 +1,8 @@
 """Tests of graspviz.preshape: seed 000's planar power-grasp preshaping model.
 
-Independent references: MathWorks' fminsearch figures and scipy's Nelder-Mead, a dense
-grid over (x, alpha), hand-computed objective values, and a brute-force 3-D check of the
-wrap (no penetration, and no earlier contact) that does not use the module's 2-D geometry.
+Independent references: a dense grid over (x, alpha), hand-computed objective values, and
+a brute-force 3-D check of the wrap (no penetration, and no earlier contact) that does not
+use the module's 2-D geometry. Nelder-Mead itself is tested in tests/optim.
 """
 
 from __future__ import annotations
@@ -13,7 +13,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from scipy.optimize import minimize, rosen
 
 from graspviz import preshape as ps
 
@@ -63,36 +62,8 @@ def link_bounds(radius: float, params: ps.HandParams) -> np.ndarray:
 
 
 # ---------------------------------------------------------------------------------------
-# Nelder-Mead as fminsearch
+# The Nelder-Mead history of the optimum
 # ---------------------------------------------------------------------------------------
-
-
-def test_nelder_mead_reproduces_mathworks_rosenbrock_figures():
-    res = ps.nelder_mead(rosen, [-1.2, 1.0])
-    # MathWorks' fminsearch documentation: x = (1.0000, 1.0000), fval = 8.1777e-10;
-    # references.md: x = (1.000022, 1.000042), 85 iterations, 159 evaluations in scipy.
-    assert res.fun == pytest.approx(8.177661e-10, rel=1e-5)
-    np.testing.assert_allclose(res.x, [1.000022, 1.000042], atol=1e-6)
-    assert (res.nit, res.nfev) == (85, 159)
-    assert res.success
-
-
-@pytest.mark.parametrize(
-    "fun, x0",
-    [
-        (rosen, [-1.2, 1.0]),
-        (rosen, [0.0, 0.0]),  # zero coordinates: the 0.00025 initial steps
-        (lambda v: ps.objective(v[0], v[1], 0.0255), [0.0, 0.0]),
-        (lambda v: ps.objective(v[0], v[1], 0.035), [0.01, 0.2]),
-    ],
-)
-def test_nelder_mead_matches_scipy_step_for_step(fun, x0):
-    ours = ps.nelder_mead(fun, x0)
-    ref = minimize(fun, x0, method="Nelder-Mead", options={"xatol": 1e-4, "fatol": 1e-4})
-    np.testing.assert_array_equal(ours.x, ref.x)
-    assert ours.fun == ref.fun
-    assert (ours.nit, ours.nfev) == (ref.nit, ref.nfev)
-    np.testing.assert_array_equal(ours.history.simplices[-1], ref.final_simplex[0])
 
 
 def test_history_keeps_every_simplex_with_its_values():
