@@ -1,4 +1,5 @@
-"""Benchmark of graspviz.preshape: median time of optimize_power_grasp for the paper's case.
+"""Benchmark of graspviz.preshape: median time of optimize_power_grasp for the paper's case
+(planar model) and of optimize_power_grasp_3d (3-D hands).
 
 Targets: under 20 ms (planar model) and under 200 ms (3-D human-like hand). Also prints the
 number of objective evaluations against fminsearch's budget (200 n = 400) and the
@@ -21,6 +22,7 @@ import numpy as np
 from scipy.optimize import minimize, rosen
 
 from graspviz import preshape as ps
+from graspviz.optim import nelder_mead
 
 
 def times_ms(fn, repeat: int) -> tuple[float, float]:
@@ -47,6 +49,7 @@ def main() -> None:
         rows.append((label, med, best, 20.0, res))
     try:
         from graspviz.objects import Cylinder
+        from graspviz.preshape3d import optimize_power_grasp_3d
         from graspviz.robots import load_hand
 
         for name in ("humanlike", "allegro"):
@@ -55,10 +58,9 @@ def main() -> None:
             for thumb in (False, True):
                 for method, repeat in (("auto", 15), ("sampling", 3)):
                     kw = {"include_thumb": thumb, "method": method}
-                    res = ps.optimize_power_grasp(hand=hand, obj=obj, **kw)
+                    res = optimize_power_grasp_3d(hand, obj, **kw)
                     med, best = times_ms(
-                        lambda h=hand, o=obj, k=kw: ps.optimize_power_grasp(hand=h, obj=o, **k),
-                        repeat)
+                        lambda h=hand, o=obj, k=kw: optimize_power_grasp_3d(h, o, **k), repeat)
                     label = f"3-D {name}{', thumb' if thumb else ''}, {method}"
                     rows.append((label, med, best, 200.0, res))
     except ImportError as exc:  # pragma: no cover
@@ -70,7 +72,7 @@ def main() -> None:
               f"{res.n_evaluations:5d} {res.n_iterations:5d} "
               f"{1e3 * med / res.n_evaluations:7.0f}  {res.x * 1e3:6.2f}  "
               f"{np.degrees(res.alpha):8.2f}  {res.objective:.5f}")
-    ours = ps.nelder_mead(rosen, [-1.2, 1.0])
+    ours = nelder_mead(rosen, [-1.2, 1.0])
     ref = minimize(rosen, [-1.2, 1.0], method="Nelder-Mead",
                    options={"xatol": 1e-4, "fatol": 1e-4})
     print(f"fminsearch budget 200 n = 400 evaluations; Rosenbrock: ours {ours.nfev} "

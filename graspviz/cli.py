@@ -53,14 +53,14 @@ def preshape(radius: float, inclination_deg: float = 0.0, hand: str | None = Non
     """Seed 000's optimum as plain data (metres, degrees)."""
     import math
 
-    from . import preshape as ps
+    from .preshape import optimize_power_grasp
+    from .preshape3d import optimize_power_grasp_3d
 
     if hand is None:
-        res = ps.optimize_power_grasp(radius, inclination=math.radians(inclination_deg))
+        res = optimize_power_grasp(radius, inclination=math.radians(inclination_deg))
         extra = {"model": "planar (seed 000, Table 1)", "wrapped": res.wrap.wrapped}
     else:
-        res = ps.optimize_power_grasp(hand=robots.load_hand(hand),
-                                      obj=objects.Cylinder(radius=radius),
+        res = optimize_power_grasp_3d(robots.load_hand(hand), objects.Cylinder(radius=radius),
                                       include_thumb=include_thumb)
         extra = {"model": f"3-D {hand} hand"}
     return {"radius": radius, "x": res.x, "alpha_deg": math.degrees(res.alpha),

@@ -933,16 +933,16 @@ def optimize_power_grasp(
     inclination: float | Sequence[float] | np.ndarray = 0.0,
     x0: Sequence[float] | np.ndarray | None = None,
     *,
-    hand: object | None = None,
-    obj: object | None = None,
     object_position: Sequence[float] = PAPER_OBJECT_POSITION,
     alpha_max: float = ALPHA_MAX,
     fix_alpha: float | None = None,
     check_wrap: bool = True,
     maxiter: int | None = None,
-    **kwargs: object,
 ) -> PreshapeResult:
     """Minimise Eq. 1 over ``(x, alpha)`` with Nelder-Mead as ``fminsearch`` (seed 000).
+
+    The paper's planar model only; a Pinocchio hand in 3-D is
+    :func:`graspviz.preshape3d.optimize_power_grasp_3d`.
 
     Parameters
     ----------
@@ -957,10 +957,6 @@ def optimize_power_grasp(
         and a diagonal grasp half-way to ``-alpha_max`` (the axis from the hypothenar towards
         the index). ``alpha = 0`` is a saddle of Eq. 1 (symmetric fingers), on which
         Nelder-Mead from ``(0, 0)`` can stall.
-    hand, obj : optional
-        A :class:`graspviz.robots.Hand` and a cylinder: solve the 3-D version instead, see
-        :func:`graspviz.preshape3d.optimize_power_grasp_3d` (remaining keyword arguments go
-        there).
     object_position : sequence of 3 floats
         Object centre of rotation, paper's CMC frame, m.
     alpha_max : float
@@ -988,12 +984,6 @@ def optimize_power_grasp(
     CannotWrapError
         The cylinder is larger than :func:`largest_wrappable_radius`.
     """
-    if hand is not None:
-        from graspviz.preshape3d import optimize_power_grasp_3d
-
-        return optimize_power_grasp_3d(hand=hand, obj=obj, x0=x0, **kwargs)  # type: ignore[arg-type]
-    if kwargs:
-        raise TypeError(f"unexpected keyword arguments {sorted(kwargs)}")
     params = HandParams.table1() if params is None else params
     radius = _check_radius(radius)
     gammas = finger_inclinations(inclination)

@@ -31,6 +31,18 @@ def test_preshape_json_matches_engine(capsys):
     assert data["converged"] is True
 
 
+def test_preshape_with_a_hand_json_matches_the_3d_engine(capsys):
+    from graspviz.objects import Cylinder
+    from graspviz.preshape3d import optimize_power_grasp_3d
+    from graspviz.robots import load_hand
+
+    assert cli.main(["preshape", "--radius", "0.03", "--hand", "humanlike", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    res = optimize_power_grasp_3d(load_hand("humanlike"), Cylinder(radius=0.03))
+    assert data["x"] == res.x and data["objective"] == res.objective
+    assert data["model"] == "3-D humanlike hand" and data["converged"] is True
+
+
 def test_synergies_json_lists_five_ratios(capsys):
     assert cli.main(["synergies", "--grasp-type", "lateral", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)

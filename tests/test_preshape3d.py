@@ -52,7 +52,7 @@ def test_humanlike_hand_agrees_with_planar_model_within_2_mm(humanlike, radius):
 
 
 def test_humanlike_optimum_matches_planar_optimum(humanlike):
-    res3 = ps.optimize_power_grasp(hand=humanlike, obj=Cylinder(radius=0.0255))
+    res3 = p3.optimize_power_grasp_3d(humanlike, Cylinder(radius=0.0255))
     planar = ps.optimize_power_grasp(0.0255)
     assert res3.converged
     assert res3.objective == pytest.approx(planar.objective, rel=1e-3)

@@ -36,14 +36,14 @@ class PreshapeStage(Stage):
         return controller.inputs["object"] == "cylinder"
 
     def run(self, controller, options: dict[str, Any], progress) -> Any:
-        from ..preshape import optimize_power_grasp
+        from ..preshape3d import optimize_power_grasp_3d
 
         obj = controller.object
         if obj.kind != "cylinder":
             raise StageError(f"the power-grasp preshape needs a cylinder, not a {obj.kind}")
         progress(0.1, "Nelder-Mead over (x, alpha)...")
-        result = optimize_power_grasp(hand=controller.hand, obj=obj,
-                                      include_thumb=bool(options["include_thumb"]))
+        result = optimize_power_grasp_3d(controller.hand, obj,
+                                         include_thumb=bool(options["include_thumb"]))
         if options["animate"]:
             from ..preshape3d import wrap_hand_3d
 
