@@ -49,7 +49,6 @@ def main() -> None:
         rows.append((label, med, best, 20.0, res))
     try:
         from graspviz.objects import Cylinder
-        from graspviz.preshape3d import optimize_power_grasp_3d
         from graspviz.robots import load_hand
 
         for name in ("humanlike", "allegro"):
@@ -58,9 +57,9 @@ def main() -> None:
             for thumb in (False, True):
                 for method, repeat in (("auto", 15), ("sampling", 3)):
                     kw = {"include_thumb": thumb, "method": method}
-                    res = optimize_power_grasp_3d(hand, obj, **kw)
+                    res = ps.optimize_power_grasp_3d(hand, obj, **kw)
                     med, best = times_ms(
-                        lambda h=hand, o=obj, k=kw: optimize_power_grasp_3d(h, o, **k), repeat)
+                        lambda h=hand, o=obj, k=kw: ps.optimize_power_grasp_3d(h, o, **k), repeat)
                     label = f"3-D {name}{', thumb' if thumb else ''}, {method}"
                     rows.append((label, med, best, 200.0, res))
     except ImportError as exc:  # pragma: no cover

@@ -53,8 +53,7 @@ def preshape(radius: float, inclination_deg: float = 0.0, hand: str | None = Non
     """Seed 000's optimum as plain data (metres, degrees)."""
     import math
 
-    from .preshape import optimize_power_grasp
-    from .preshape3d import optimize_power_grasp_3d
+    from .preshape import optimize_power_grasp, optimize_power_grasp_3d
 
     if hand is None:
         res = optimize_power_grasp(radius, inclination=math.radians(inclination_deg))

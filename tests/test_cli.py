@@ -33,7 +33,7 @@ def test_preshape_json_matches_engine(capsys):
 
 def test_preshape_with_a_hand_json_matches_the_3d_engine(capsys):
     from graspviz.objects import Cylinder
-    from graspviz.preshape3d import optimize_power_grasp_3d
+    from graspviz.preshape import optimize_power_grasp_3d
     from graspviz.robots import load_hand
 
     assert cli.main(["preshape", "--radius", "0.03", "--hand", "humanlike", "--json"]) == 0

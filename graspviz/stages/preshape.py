@@ -36,7 +36,7 @@ class PreshapeStage(Stage):
         return controller.inputs["object"] == "cylinder"
 
     def run(self, controller, options: dict[str, Any], progress) -> Any:
-        from ..preshape3d import optimize_power_grasp_3d
+        from ..preshape import optimize_power_grasp_3d
 
         obj = controller.object
         if obj.kind != "cylinder":
@@ -45,7 +45,7 @@ class PreshapeStage(Stage):
         result = optimize_power_grasp_3d(controller.hand, obj,
                                          include_thumb=bool(options["include_thumb"]))
         if options["animate"]:
-            from ..preshape3d import wrap_hand_3d
+            from ..preshape import wrap_hand_3d
 
             best = result.history.best
             frames = []

@@ -1,4 +1,5 @@
-"""Tests of graspviz.preshape3d: seed 000's objective on Pinocchio hands."""
+"""Tests of graspviz.preshape.hand3d, .chains and .closing: seed 000's objective on
+Pinocchio hands."""
 
 from __future__ import annotations
 
@@ -6,8 +7,11 @@ import numpy as np
 import pytest
 
 from graspviz import preshape as ps
-from graspviz import preshape3d as p3
 from graspviz.objects import Cylinder
+from graspviz.preshape import chains as chains_module
+from graspviz.preshape.chains import hand_chains
+from graspviz.preshape.closing import close_sampling, close_thetas, closed_points, objective_3d
+from graspviz.preshape.hand3d import axis_in_palm
 from graspviz.robots import load_hand
 
 FINGERS = ["index", "middle", "ring", "little"]
@@ -39,7 +43,7 @@ def test_humanlike_hand_agrees_with_planar_model_within_2_mm(humanlike, radius):
     placements += [(rng.uniform(0.0, 0.03), rng.uniform(-0.6, 0.6)) for _ in range(4)]
     for x, alpha in placements:
         planar = ps.wrap_hand(x, alpha, radius)
-        w3 = p3.wrap_hand_3d(humanlike, obj, x, alpha)
+        w3 = ps.wrap_hand_3d(humanlike, obj, x, alpha)
         j3 = world_to_object(w3.joints, obj)
         jp = planar_in_object_frame(planar)
         for i, f in enumerate(FINGERS):
@@ -52,7 +56,7 @@ def test_humanlike_hand_agrees_with_planar_model_within_2_mm(humanlike, radius):
 
 
 def test_humanlike_optimum_matches_planar_optimum(humanlike):
-    res3 = p3.optimize_power_grasp_3d(humanlike, Cylinder(radius=0.0255))
+    res3 = ps.optimize_power_grasp_3d(humanlike, Cylinder(radius=0.0255))
     planar = ps.optimize_power_grasp(0.0255)
     assert res3.converged
     assert res3.objective == pytest.approx(planar.objective, rel=1e-3)
@@ -64,7 +68,7 @@ def test_humanlike_optimum_matches_planar_optimum(humanlike):
 def test_closed_hand_never_penetrates_and_touches(name):
     hand = load_hand(name)
     obj = Cylinder(radius=0.03)
-    res = p3.optimize_power_grasp_3d(hand, obj, include_thumb=True)
+    res = ps.optimize_power_grasp_3d(hand, obj, include_thumb=True)
     w = res.wrap
     assert w.joints.shape[0] == len(hand.finger_names)
     # every link centre segment at least r + t/2 from the axis (dense 3-D sampling)
@@ -87,7 +91,7 @@ def test_bad_object_radius_is_a_clear_error(humanlike):
         T_object_to_world = np.eye(4)
 
     with pytest.raises(ValueError, match="radius"):
-        p3.optimize_power_grasp_3d(humanlike, Bad())
+        ps.optimize_power_grasp_3d(humanlike, Bad())
 
 
 # ---------------------------------------------------------------------------------------
@@ -98,7 +102,7 @@ def test_bad_object_radius_is_a_clear_error(humanlike):
 @pytest.mark.parametrize("name", ["humanlike", "allegro"])
 def test_planar_fast_path_agrees_with_fine_sampling_on_random_placements(name):
     hand = load_hand(name)
-    chains = p3._chains_cached(hand)
+    chains = hand_chains(hand)
     planar = [k for k, pf in enumerate(chains.planar) if pf is not None]
     # both hands' four fingers are planar chains; so is the human-like thumb
     assert [chains.names[k] for k in planar] == [
@@ -110,25 +114,25 @@ def test_planar_fast_path_agrees_with_fine_sampling_on_random_placements(name):
         radius = rng.uniform(0.015, 0.045)
         obj = Cylinder(radius=radius)
         x, alpha = rng.uniform(-0.01, 0.08), rng.uniform(-0.8, 0.8)
-        c0, e = p3._axis_in_palm(hand, chains, radius, x, alpha)
-        fast, fast_contact = p3._close_thetas(chains, planar, c0, e, radius)
+        c0, e = axis_in_palm(hand, chains, radius, x, alpha)
+        fast, fast_contact = close_thetas(chains, planar, c0, e, radius)
         # the reference: sampling refined to (1/63)**6 of each joint's range (~1e-11 rad)
-        ref, ref_contact = p3._close_sampling(chains, planar, c0, e, radius, n_samples=64,
+        ref, ref_contact = close_sampling(chains, planar, c0, e, radius, n_samples=64,
                                               n_rounds=6)
         np.testing.assert_array_equal(fast_contact, ref_contact)
         np.testing.assert_allclose(fast, ref, atol=1e-8)
-        pts_fast = p3._apply(chains, fast, planar)
-        pts_ref = p3._apply(chains, ref, planar)
+        pts_fast = closed_points(chains, fast, planar)
+        pts_ref = closed_points(chains, ref, planar)
         assert np.max(np.linalg.norm(pts_fast - pts_ref, axis=-1)) < 1e-6
         # the objective without building points equals the distances of the 3-D points
         rel = pts_fast[:, :-1] - c0
         dist = np.linalg.norm(rel - (rel @ e)[..., None] * e, axis=-1)
-        assert p3._objective_3d(chains, planar, c0, e, radius) == pytest.approx(
+        assert objective_3d(chains, planar, c0, e, radius) == pytest.approx(
             dist.sum(), abs=1e-12)
         # and the public wrap agrees with the all-sampling one at its default resolution
         # (3e-5 rad per joint; an early joint's error moves where the next one touches)
-        w_auto = p3.wrap_hand_3d(hand, obj, x, alpha)
-        w_samp = p3.wrap_hand_3d(hand, obj, x, alpha, method="sampling")
+        w_auto = ps.wrap_hand_3d(hand, obj, x, alpha)
+        w_samp = ps.wrap_hand_3d(hand, obj, x, alpha, method="sampling")
         assert np.max(np.linalg.norm(w_auto.joints - w_samp.joints, axis=-1)) < 1e-4
         n_contacts += int(fast_contact.sum())
     assert n_contacts > 50  # the placements exercise contacts, not just joint limits
@@ -136,30 +140,30 @@ def test_planar_fast_path_agrees_with_fine_sampling_on_random_placements(name):
 
 def test_allegro_thumb_falls_back_to_sampling_and_optimum_matches_sampling():
     hand = load_hand("allegro")
-    chains = p3._chains_cached(hand)
+    chains = hand_chains(hand)
     assert chains.planar[chains.names.index("thumb")] is None  # joint 13's axis differs
     obj = Cylinder(radius=0.0255)
-    fast = p3.optimize_power_grasp_3d(hand, obj)
-    slow = p3.optimize_power_grasp_3d(hand, obj, method="sampling")
+    fast = ps.optimize_power_grasp_3d(hand, obj)
+    slow = ps.optimize_power_grasp_3d(hand, obj, method="sampling")
     assert fast.objective == pytest.approx(slow.objective, abs=1e-5)
     assert fast.x == pytest.approx(slow.x, abs=2e-4)
     assert fast.alpha == pytest.approx(slow.alpha, abs=np.radians(0.2))
     with pytest.raises(ValueError, match="method"):
-        p3.wrap_hand_3d(hand, obj, 0.0, 0.0, method="fast")
+        ps.wrap_hand_3d(hand, obj, 0.0, 0.0, method="fast")
 
 
 def test_chain_cache_is_not_fooled_by_a_reused_id_or_a_changed_hand():
     humanlike, allegro = load_hand("humanlike"), load_hand("allegro")
-    stale = p3._chains_cached(humanlike)
+    stale = hand_chains(humanlike)
     # what a garbage-collected hand whose id the Allegro now has would have left behind
-    p3._CACHE[id(allegro)] = p3._CACHE[id(humanlike)]
-    chains = p3._chains_cached(allegro)
+    chains_module._CACHE[id(allegro)] = chains_module._CACHE[id(humanlike)]
+    chains = hand_chains(allegro)
     assert chains is not stale and chains.names == allegro.finger_names
     assert chains.points.shape[0] == 4
     # a changed q_open is a changed hand
     humanlike.q_open = humanlike.q_open.copy()
     humanlike.q_open[humanlike.q_index("index_pip")] = 0.3
-    again = p3._chains_cached(humanlike)
+    again = hand_chains(humanlike)
     assert again is not stale
     assert again.planar[again.names.index("index")] is None  # bent at q_open: not straight
     # the entry goes away with its hand
@@ -168,4 +172,4 @@ def test_chain_cache_is_not_fooled_by_a_reused_id_or_a_changed_hand():
     import gc
 
     gc.collect()
-    assert key not in p3._CACHE or p3._CACHE[key][0]() is not None
+    assert key not in chains_module._CACHE or chains_module._CACHE[key][0]() is not None
