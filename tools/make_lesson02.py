@@ -29,8 +29,9 @@ $$ f(x, \\alpha) = \\sum_{i=1}^{4} \\sum_{j=1}^{3} \\operatorname{dist}^i_j(x, \
 where $\\operatorname{dist}^i_j$ is the distance from joint $j$ (MCP, PIP, DIP) of finger $i$
 (index to little) to the cylinder's axis."""),
     md("""**Our reading.** The paper's Eqs. 2-7 came out of the PDF garbled, so graspviz builds a
-clean geometric model with the same ingredients (the full list is in
-`graspviz.preshape`'s docstring). Two choices you should know about:
+clean geometric model with the same ingredients (`graspviz.preshape`'s docstring maps them;
+each choice is written beside its code in `graspviz/preshape/`). Two choices you should know
+about:
 
 * Table 1 prints the distal phalanx as **25 mm** thick, as thick as the palm and three times
   the medial phalanx: almost surely a typo. We use **7 mm** (a human distal phalanx is
