@@ -201,6 +201,7 @@ class HandParams:
         t = list(_TABLE1["link_thickness"])
         t[2] = TABLE1_PRINTED_DISTAL_THICKNESS if printed else DEFAULT_DISTAL_THICKNESS
         return cls(link_thickness=np.array(t))
+
     def with_distal_thickness(self, thickness: float) -> HandParams:
         """A copy with another distal link thickness ``t3``, m."""
         t = np.array(self.link_thickness)
