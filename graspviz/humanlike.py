@@ -5,7 +5,7 @@ proximal/medial/distal phalanges ``45 / 25 / 23 mm``, thicknesses ``10 / 7.5 / 7
 and a 25 mm thick palm. Table 1 prints the distal thickness as 25 mm, which cannot be
 right (thicker than the palm, three times the medial link); we read it as a typo for
 about 7 mm (a human distal phalanx is 6-8 mm thick) and use 7 mm. The printed value
-stays available as ``graspviz.preshape.HandParams.table1(distal_thickness="printed")``.
+stays available as ``graspviz.preshape.HandParams.table1(printed=True)``.
 
 Kinematics (all revolute):
 

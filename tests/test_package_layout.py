@@ -139,3 +139,10 @@ def test_engine_module_imports_no_view_and_no_lesson_code(module):
     targets = {t for t, _, _ in _imports(module)}
     assert not {t for t in targets if t.split(".")[0] in VIEW_LIBRARIES}
     assert not {t for t in targets if t.startswith(LESSON_PACKAGES)}
+
+
+def test_geometry_and_optimiser_layers_know_no_hand_and_no_optimiser():
+    # seed 000's 2-D contact geometry and the Nelder-Mead loop are the bottom layers
+    allowed = {"graspviz._checks", "graspviz.errors", "graspviz.humanlike"}
+    for module in ("graspviz.preshape.contact", "graspviz.optim.nelder_mead"):
+        assert set(GRAPH[module]) <= allowed, (module, GRAPH[module])

@@ -257,15 +257,8 @@ def load_npz(path: str | Path) -> Demonstrations:
 def load_csv(path: str | Path) -> Demonstrations:
     """Read a dataset in the CSV layout of :mod:`graspviz.demos.io`.
 
-    Raises
-    ------
-    DemoFileError
-        For a missing file, a bad header (wrong or missing columns), a row with the wrong
-        number of fields, a value that is not a finite number (``t_preshape`` and
-        ``object_size`` may be ``nan``), metadata that changes within a demonstration,
-        non-contiguous demonstrations, time stamps that do not increase, or demonstrations
-        of different lengths. The message names the file, the line (1-based) and the
-        column (1-based, with its name).
+    Raises :class:`DemoFileError` naming the file, the line (1-based) and the column
+    (1-based, with its name) for every defect :func:`graspviz.demos.io.read_csv` lists.
     """
     return read_csv(path, Demonstrations)
 

@@ -12,10 +12,10 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from graspviz.preshape import FINGER_NAMES, PreshapeResult, objective_grid
+from graspviz.scene import FINGER_COLORS
 
 #: The paper's Figure 4 colours: CMC red; index green, middle blue, ring magenta, little black.
-FIGURE4_COLORS = {"cmc": "red", "index": "green", "middle": "blue", "ring": "magenta",
-                  "little": "black"}
+FIGURE4_COLORS = FINGER_COLORS  # seed 000, Figure 4 (graspviz.scene holds the palette)
 
 
 def landscape(result: PreshapeResult, xs: np.ndarray | None = None,

@@ -17,14 +17,14 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 from matplotlib.figure import Figure
 
+from graspviz._checks import check_int
 from graspviz.demos import Demonstrations
+from graspviz.scene import COLORS, FINGER_COLORS
 from graspviz.synergies import GRASP_TYPES, GraspSpace, grasp_space, map_to_robot
 
 #: Santello et al. 1998, Table 2: mean variance explained by PC1+2 of 15 joint angles.
 SANTELLO_PC12 = 0.844
-#: Stick-figure colours per finger (the preshape lesson's Figure 4 colours, thumb orange).
-FINGER_COLORS = {"thumb": "darkorange", "index": "green", "middle": "blue", "ring": "magenta",
-                 "little": "black"}
+
 
 
 def _figure(ax, size: tuple[float, float]):
@@ -166,7 +166,7 @@ def draw_hand(ax, hand, q: np.ndarray, lw: float = 1.5) -> None:
     for finger, pts in centres.items():
         uv = pts @ P.T
         roots.append(uv[0])
-        ax.plot(uv[:, 0], uv[:, 1], "-o", color=FINGER_COLORS.get(finger, "grey"), lw=lw,
+        ax.plot(uv[:, 0], uv[:, 1], "-o", color=FINGER_COLORS.get(finger, COLORS["grey"]), lw=lw,
                 ms=2)
     wrist = np.zeros(2)
     palm = np.array([wrist, *roots, wrist])     # thumb root, finger roots, back to the wrist
@@ -195,8 +195,7 @@ def synergy_grid(space: GraspSpace, hand, n: int = 5, components: tuple[int, int
     if list(hand.joint_names) != list(space.joint_names):
         raise ValueError(f"hand {hand.name!r} does not match the space's joints "
                          f"(space is for {space.hand!r})")
-    if not (isinstance(n, int) and 2 <= n <= 9):
-        raise ValueError(f"n must be an integer in [2, 9], got {n!r}")
+    n = check_int("n", n, 2, 9)
     a, b = components
     if not (0 <= a < space.n_components and 0 <= b < space.n_components and a != b):
         raise ValueError(f"components must be two different indices in "

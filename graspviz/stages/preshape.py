@@ -14,7 +14,7 @@ import numpy as np
 
 from ..errors import StageError
 from ..pipeline import Stage
-from ..preshape3d import PreshapeResult3D, optimize_power_grasp_3d, wrap_hand_3d
+from ..preshape import PreshapeResult3D, optimize_power_grasp_3d, wrap_hand_3d
 from ..scene import COLORS, FINGER_COLORS, Animation, AnimationFrame
 
 #: Seconds per Nelder-Mead iteration in the animation.
