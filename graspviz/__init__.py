@@ -1,9 +1,44 @@
 """graspviz: an interactive, notebook-based teaching app for human-inspired robot grasping.
 
-The headless engine (this package minus :mod:`graspviz.viz`) models hands, arms and
-objects with Pinocchio and numpy, runs the grasping algorithms of the seed papers and
-describes what to draw as plain data (:mod:`graspviz.scene`). The notebook layer
-(:mod:`graspviz.viz`) binds widgets to the engine and draws scenes in Meshcat.
+The headless engine (this package minus :mod:`graspviz.viz`, :mod:`graspviz.exercises`
+and :mod:`graspviz.plots`) models hands, arms and objects with Pinocchio and numpy, runs
+the grasping algorithms of the seed papers and describes what to draw as plain data
+(:mod:`graspviz.scene`). The notebook layer (:mod:`graspviz.viz`) binds widgets to the
+engine and draws scenes in Meshcat. One package per algorithmic step, one idea per file,
+so a paper's algorithm is in the file named after it:
+
+=========================  ================================================  ============
+package / module           holds                                             paper
+=========================  ================================================  ============
+``errors``, ``_checks``,   one error hierarchy; shared number and array
+``inputs``                 checks; the controller's ``InputSpec``
+``robots``                 Pinocchio hands (``hand``, ``hands``) and arms    000 Table 1
+                           (``robot``, ``arms``), model ``catalog``;
+                           ``humanlike`` writes the human-like hand's URDF
+``objects``                ``shape`` base class, ``primitives`` (cylinder,
+                           sphere, box), parametric ``mug``, ``geometry``
+``optim``                  ``nelder_mead`` (MATLAB's ``fminsearch``)         000
+``preshape``               ``params`` (Table 1), ``contact`` (planar         000 Sec. 2-3
+                           contact, Eqs. 2-4, 6-7), ``planar`` (Eq. 1),
+                           ``minimize``/``optimize``, ``wrappable``,
+                           ``result``; 3-D hands in ``chains``,
+                           ``closing``, ``hand3d``
+``demos``                  ``dataset``, ``io`` (.npz/CSV), the labelled      001 Sec. II-A
+                           **synthetic** generator (``synthetic``,
+                           ``postures``), ``recording``
+``synergies``              ``space`` (PCA, q = m + K g), ``mapping``         001 Sec. II-A
+                           (human to robot), ``library`` (per grasp type,
+                           record your own)
+``pipeline``, ``stages``   the ``Stage`` base class; one file per stage
+``controller``             inputs, ``step()``/``run()``, ``scene()``; names
+                           no stage
+``scene``                  plain-data scenes and the shared colours
+``plots``                  matplotlib figures, one module per topic
+``exercises``              lesson checkers, one module per lesson
+``viz``                    viewer, widget, panel, ``lessons/`` panels (the
+                           only code importing meshcat / ipywidgets)
+``cli``                    ``graspviz ...`` headless commands
+=========================  ================================================  ============
 """
 
 from . import objects, robots, scene
