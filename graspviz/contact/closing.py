@@ -1,0 +1,218 @@
+"""Closing a hand's fingers on any object until they touch it, by its signed distance.
+
+This is how graspviz makes grasps with its own kinematics wherever it needs fingers on a
+surface (power-grasp demonstrations, reference contacts on a mug, grasp hypotheses):
+place the palm (``T_hand_to_world``), start from a preshape ``q_start``, then close each
+finger's joints in order, proximal to distal. Each joint turns the rest of its finger
+(held at ``q_start``) towards its upper limit until one of the finger's links, a capsule
+of diameter ``link_thickness`` around the segment between joint centres, touches the
+object (``signed_distance <= t / 2`` at any of ``n_link_samples`` points along a
+segment) or the joint reaches its limit. The first joint of each finger (an abduction,
+or the thumb's CMC rotation) keeps its value, as in seed 000's wrap.
+
+The contact angle is bracketed by rounds of vectorised sampling (the same scheme as
+:func:`graspviz.preshape.closing.close_sampling` for a cylinder's axis), and the reported
+angle is the last sample free of contact, so a finger stops just outside the surface:
+with the defaults (16 samples, 4 rounds) within ``range / 15**4`` (about 3e-5 rad) of the
+contact. Joint centres and axes come from Pinocchio (its world-frame joint Jacobian gives
+each revolute axis); a rotation is applied to the distal chain with Rodrigues' formula,
+which is exact for a serial chain. Metres, radians, world frame.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from .._checks import check_int, check_transform
+from ..errors import InputError
+from .surface import project_to_surface
+
+__all__ = ["ClosedHand", "close_hand", "rodrigues"]
+
+
+@dataclass(frozen=True)
+class ClosedHand:
+    """A hand closed on an object (see the module docstring).
+
+    Attributes
+    ----------
+    q : ndarray, shape (nq,)
+        The closed configuration, rad.
+    T_hand_to_world : ndarray, shape (4, 4)
+        The palm frame's pose it was closed at.
+    finger_names : tuple of str
+        The closed fingers, in the order of the arrays below.
+    fingertips : ndarray, shape (F, 3)
+        Fingertip positions, world frame, m.
+    clearance : ndarray, shape (F,)
+        Smallest ``signed_distance - t/2`` over each finger's links, m (about 0 when it
+        touches, negative if the start posture already penetrated).
+    tip_clearance : ndarray, shape (F,)
+        The same for the distal link alone, m.
+    touching : ndarray, shape (F,), bool
+        ``clearance <= tolerance``: the finger rests on the object.
+    contacts, normals : ndarray, shape (F, 3)
+        Per finger, the surface point nearest its distal link (the fingertip's contact
+        when it touches) and the outward normal there.
+    """
+
+    q: np.ndarray
+    T_hand_to_world: np.ndarray
+    finger_names: tuple[str, ...]
+    fingertips: np.ndarray
+    clearance: np.ndarray
+    tip_clearance: np.ndarray
+    touching: np.ndarray
+    contacts: np.ndarray
+    normals: np.ndarray
+
+
+def rodrigues(points: np.ndarray, pivot: np.ndarray, axis: np.ndarray,
+              theta: np.ndarray) -> np.ndarray:
+    """Rotate ``points (P, 3)`` about the line ``(pivot (3,), unit axis (3,))`` by each
+    angle of ``theta (S,)`` (radians): shape ``(S, P, 3)``."""
+    v = points - pivot
+    c = np.cos(theta)[:, None, None]
+    s = np.sin(theta)[:, None, None]
+    kxv = np.cross(axis, v)[None]
+    kdv = (v @ axis)[None, :, None]
+    return pivot + v[None] * c + kxv * s + axis * kdv * (1.0 - c)
+
+
+@dataclass
+class _Finger:
+    """One finger's closing chain at ``q_start`` in the world frame."""
+
+    name: str
+    q_index: list[int]      # (K,) indices in q of the closing joints
+    points: np.ndarray      # (K + 1, 3): closing joint centres then the tip
+    axes: np.ndarray        # (K, 3): unit joint axes (a positive rotation closes)
+    spans: np.ndarray       # (K,): upper limit - q_start, rad
+    half_t: np.ndarray      # (K,): half the thickness of the link each joint moves, m
+
+
+def _fingers(hand, q: np.ndarray, T_hand_to_world: np.ndarray,
+             names: Sequence[str]) -> list[_Finger]:
+    model = hand.model
+    data = model.createData()
+    pin.computeJointJacobians(model, data, q)  # also runs forward kinematics
+    pin.updateFramePlacements(model, data)
+    T_palm_to_root = data.oMf[model.getFrameId(hand.palm_frame)].homogeneous
+    T_root_to_world = T_hand_to_world @ np.linalg.inv(T_palm_to_root)
+    R, p = T_root_to_world[:3, :3], T_root_to_world[:3, 3]
+    upper = model.upperPositionLimit
+    out = []
+    for name in names:
+        joints = hand.finger_joints[name][1:]  # the first joint (abduction) keeps its value
+        ids = [model.getJointId(j) for j in joints]
+        centres = [R @ data.oMi[j].translation + p for j in ids]
+        tip = data.oMf[model.getFrameId(hand.fingertip_frames[hand.finger_names.index(name)])]
+        axes = np.array([R @ data.J[3:, model.idx_vs[j]] for j in ids])
+        q_index = [int(model.idx_qs[j]) for j in ids]
+        out.append(_Finger(
+            name=name, q_index=q_index,
+            points=np.array([*centres, R @ tip.translation + p]),
+            axes=axes / np.linalg.norm(axes, axis=1, keepdims=True),
+            spans=np.maximum(upper[q_index] - q[q_index], 0.0),
+            half_t=0.5 * np.asarray(hand.link_thickness[name][1:], dtype=float),
+        ))
+    return out
+
+
+def _clearance(obj, starts: np.ndarray, ends: np.ndarray, half_t: np.ndarray,
+               n_link_samples: int) -> np.ndarray:
+    """``min(signed_distance - t/2)`` over samples of segments ``(..., L, 3)``: ``(...)``."""
+    u = np.linspace(0.0, 1.0, n_link_samples)[:, None]
+    samples = starts[..., None, :] + (ends - starts)[..., None, :] * u  # (..., L, n, 3)
+    d = obj.signed_distance(samples.reshape(-1, 3)).reshape(samples.shape[:-1])
+    return np.min(d - half_t[:, None], axis=(-2, -1))
+
+
+def _close_finger(obj, f: _Finger, n_samples: int, n_rounds: int, n_link_samples: int
+                  ) -> np.ndarray:
+    """Closing angles ``(K,)`` rad relative to ``q_start`` (see the module docstring)."""
+    points, axes = f.points.copy(), f.axes.copy()
+    K = len(f.q_index)
+    thetas = np.zeros(K)
+    grid = np.linspace(0.0, 1.0, n_samples)
+    for j in range(K):
+        lo, hi, found = 0.0, float(f.spans[j]), False
+        for _ in range(n_rounds):
+            ts = lo + (hi - lo) * grid
+            moved = rodrigues(points[j + 1:], points[j], axes[j], ts)  # (S, P, 3)
+            starts = np.concatenate([np.broadcast_to(points[j], (len(ts), 1, 3)),
+                                     moved[:, :-1]], axis=1)
+            touch = _clearance(obj, starts, moved, f.half_t[j:], n_link_samples) <= 0.0
+            if not touch.any():
+                if not found:  # free over the whole range: the joint goes to its limit
+                    lo = hi = float(f.spans[j])
+                break
+            first = int(touch.argmax())
+            lo, hi, found = float(ts[max(first - 1, 0)]), float(ts[first]), True
+            if first == 0:  # touching at the start: the joint stays
+                break
+        thetas[j] = lo
+        points[j + 1:] = rodrigues(points[j + 1:], points[j], axes[j], np.array([lo]))[0]
+        axes[j + 1:] = rodrigues(axes[j + 1:], np.zeros(3), axes[j], np.array([lo]))[0]
+    return thetas
+
+
+def close_hand(hand, obj, T_hand_to_world: np.ndarray, q_start: np.ndarray | None = None,
+               fingers: Sequence[str] | None = None, tolerance: float = 1e-3,
+               n_samples: int = 16, n_rounds: int = 4, n_link_samples: int = 6
+               ) -> ClosedHand:
+    """Close ``fingers`` (default: all) of ``hand`` on ``obj`` until contact.
+
+    Parameters
+    ----------
+    hand : graspviz.robots.Hand
+    obj : graspviz.objects.Shape
+        Anything with ``signed_distance(points (N, 3)) -> (N,)`` in the world frame.
+    T_hand_to_world : ndarray, shape (4, 4)
+        The palm frame's pose.
+    q_start : ndarray, shape (nq,), optional
+        The preshape to close from (default ``hand.q_open``); joints not closed keep it.
+    fingers : sequence of str, optional
+        Names from ``hand.finger_names``.
+    tolerance : float
+        Clearance (m) up to which a finger counts as touching.
+    n_samples, n_rounds : int
+        Sampling of each joint's range (see the module docstring).
+    n_link_samples : int
+        Points per link segment at which the distance is tested.
+    """
+    T = check_transform("T_hand_to_world", T_hand_to_world)
+    q = hand.check_q(hand.q_open if q_start is None else q_start).copy()
+    names = list(hand.finger_names if fingers is None else fingers)
+    unknown = [n for n in names if n not in hand.finger_names]
+    if unknown:
+        raise InputError(f"unknown fingers {unknown}; the hand's fingers are "
+                         f"{hand.finger_names}", "fingers", unknown)
+    n_samples = check_int("n_samples", n_samples, 2, 1000)
+    n_rounds = check_int("n_rounds", n_rounds, 1, 20)
+    n_link_samples = check_int("n_link_samples", n_link_samples, 2, 100)
+    chains = _fingers(hand, q, T, names)
+    for f in chains:
+        q[f.q_index] += _close_finger(obj, f, n_samples, n_rounds, n_link_samples)
+    closed = _fingers(hand, q, T, names)
+    clearance, tip_clearance, tip_points = [], [], []
+    u = np.linspace(0.0, 1.0, n_link_samples)[:, None]
+    for f in closed:
+        starts, ends = f.points[:-1], f.points[1:]
+        clearance.append(_clearance(obj, starts[None], ends[None], f.half_t, n_link_samples)[0])
+        tip_clearance.append(_clearance(obj, starts[None, -1:], ends[None, -1:],
+                                        f.half_t[-1:], n_link_samples)[0])
+        distal = starts[-1] + (ends[-1] - starts[-1]) * u
+        tip_points.append(distal[int(np.argmin(obj.signed_distance(distal)))])
+    contacts, normals = project_to_surface(obj, np.array(tip_points))
+    clearance_a = np.array(clearance)
+    return ClosedHand(
+        q=q, T_hand_to_world=T, finger_names=tuple(names),
+        fingertips=np.array([f.points[-1] for f in closed]), clearance=clearance_a,
+        tip_clearance=np.array(tip_clearance), touching=clearance_a <= tolerance,
+        contacts=contacts, normals=normals,
+    )
