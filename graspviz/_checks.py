@@ -3,7 +3,9 @@
 Every check takes the value's ``name`` and raises :class:`graspviz.errors.InputError`
 (a ``ValueError``) whose message names the input, the value and the allowed range, or
 returns the value normalised (a Python ``float``/``int``, a float ``ndarray``). Booleans
-are never accepted as numbers: ``True`` is not 1 m.
+are never accepted as numbers (``True`` is not 1 m), nor are strings (``"0.1"``), complex
+numbers or ``None``; a seed is always an explicit non-negative integer (graspviz never
+draws unseeded random numbers).
 """
 
 from __future__ import annotations
@@ -16,7 +18,15 @@ import numpy as np
 
 from .errors import InputError
 
-__all__ = ["check_int", "check_points", "check_real", "check_transform"]
+__all__ = ["check_array", "check_int", "check_points", "check_real", "check_seed",
+           "check_transform", "short_repr"]
+
+
+def short_repr(value: Any, limit: int = 80) -> str:
+    """``repr(value)`` cut to ``limit`` characters (a message never prints a 300-digit number
+    or a whole array)."""
+    text = repr(value)
+    return text if len(text) <= limit else text[:limit - 5] + " ...)"
 
 
 def _range_text(low: float | None, high: float | None, low_open: bool) -> str:
@@ -34,12 +44,15 @@ def check_real(name: str, value: Any, low: float | None = None, high: float | No
     """
     allowed = _range_text(low, high, low_open) + (f" {unit}" if unit else "")
     if isinstance(value, bool | np.bool_) or not isinstance(value, Real):
-        raise InputError(f"{name} must be a real number in {allowed}, got {value!r}",
-                         name, value)
-    v = float(value)
+        raise InputError(f"{name} must be a real number in {allowed}, got "
+                         f"{short_repr(value)}", name, value)
+    try:
+        v = float(value)
+    except OverflowError:  # an int beyond the float range
+        v = math.inf
     if (not math.isfinite(v) or (low is not None and (v <= low if low_open else v < low))
             or (high is not None and v > high)):
-        raise InputError(f"{name} must be in {allowed}, got {value!r}", name, value)
+        raise InputError(f"{name} must be in {allowed}, got {short_repr(value)}", name, value)
     return v
 
 
@@ -47,11 +60,75 @@ def check_int(name: str, value: Any, low: int | None = None, high: int | None = 
     """``value`` as an ``int`` in ``[low, high]``; rejects booleans and floats."""
     allowed = _range_text(low, high, False)
     if isinstance(value, bool | np.bool_) or not isinstance(value, Integral):
-        raise InputError(f"{name} must be an integer in {allowed}, got {value!r}", name, value)
+        raise InputError(f"{name} must be an integer in {allowed}, got {short_repr(value)}",
+                         name, value)
     v = int(value)
     if (low is not None and v < low) or (high is not None and v > high):
-        raise InputError(f"{name} must be an integer in {allowed}, got {value!r}", name, value)
+        raise InputError(f"{name} must be an integer in {allowed}, got {short_repr(value)}",
+                         name, value)
     return v
+
+
+def check_seed(name: str, seed: Any) -> int:
+    """A random seed: an ``int >= 0`` (booleans and ``None`` are refused: graspviz never
+    draws unseeded random numbers, so a run always repeats under the same seed)."""
+    if seed is None:
+        raise InputError(f"{name} must be an integer >= 0, got None: graspviz never draws "
+                         f"unseeded random numbers (pass one, e.g. {name}=0)", name, seed)
+    return check_int(name, seed, low=0)
+
+
+def _is_real(v: Any) -> bool:
+    return isinstance(v, Real) and not isinstance(v, bool | np.bool_)
+
+
+def _real_array(name: str, value: Any, what: str) -> np.ndarray:
+    """``value`` as a float array if every entry is a real number (not a bool or string).
+
+    A list is inspected element by element (``[True, 0.5]`` would otherwise become
+    ``[1.0, 0.5]``); an ``ndarray`` by its dtype.
+    """
+    if value is None or isinstance(value, str | bytes | dict | set):
+        raise InputError(f"{name} must be {what}, got {short_repr(value)}", name, value)
+    refused = (f"{name} must be {what} (real numbers, not booleans, strings or complex "
+               f"numbers), got {short_repr(value)}")
+    try:
+        if isinstance(value, np.ndarray):
+            if value.dtype.kind == "O":
+                if not all(_is_real(v) for v in value.ravel()):
+                    raise InputError(refused, name, value)
+            elif value.dtype.kind not in "iuf":
+                raise InputError(refused, name, value)
+            return value.astype(float)
+        items = np.asarray(value, dtype=object)  # keeps Python objects: a bool stays a bool
+        if not all(_is_real(v) for v in items.ravel()):
+            raise InputError(refused, name, value)
+        return items.astype(float)
+    except (TypeError, ValueError, OverflowError) as exc:
+        if isinstance(exc, InputError):
+            raise
+        raise InputError(f"{name} must be {what}, got {short_repr(value)}", name, value) from None
+
+
+def check_array(name: str, value: Any, shape: tuple[int, ...] | None = None, unit: str = "",
+                finite: bool = True) -> np.ndarray:
+    """``value`` as a float array of exactly ``shape`` (any shape if ``None``), finite unless
+    ``finite=False``.
+
+    Every entry must be a real number: booleans, strings, complex numbers, ``None`` and
+    dicts are refused, not converted.
+    """
+    what = ("an array" + (f" of shape {tuple(shape)}" if shape is not None else "")
+            + " of " + ("finite " if finite else "") + "real numbers"
+            + (f" ({unit})" if unit else ""))
+    a = _real_array(name, value, what)
+    if shape is not None and a.shape != tuple(shape):
+        raise InputError(f"{name} must have shape {tuple(shape)}, got {a.shape}", name, value)
+    if finite and not np.all(np.isfinite(a)):
+        bad = [int(i) for i in np.flatnonzero(~np.isfinite(a.ravel()))[:5]]
+        raise InputError(f"{name} contains non-finite values (NaN or inf) at flat index "
+                         f"{bad}", name, value)
+    return a
 
 
 def check_points(name: str, points: Any, dim: int = 3, min_rows: int = 1) -> np.ndarray:
@@ -59,11 +136,7 @@ def check_points(name: str, points: Any, dim: int = 3, min_rows: int = 1) -> np.
 
     A single point of shape ``(dim,)`` becomes ``(1, dim)``.
     """
-    try:
-        p = np.array(points, dtype=float)
-    except (TypeError, ValueError):
-        raise InputError(f"{name} must be an array of shape (N, {dim}), got {points!r}",
-                         name, points) from None
+    p = _real_array(name, points, f"an array of shape (N, {dim})")
     if p.ndim == 1 and p.size == dim:
         p = p.reshape(1, dim)
     if p.ndim != 2 or p.shape[1] != dim or p.shape[0] < min_rows:
@@ -76,10 +149,7 @@ def check_points(name: str, points: Any, dim: int = 3, min_rows: int = 1) -> np.
 
 def check_transform(name: str, T: Any) -> np.ndarray:
     """``T`` as a finite ``(4, 4)`` homogeneous transform with a proper rotation."""
-    try:
-        M = np.array(T, dtype=float)
-    except (TypeError, ValueError):
-        raise InputError(f"{name} must be a (4, 4) transform, got {T!r}", name, T) from None
+    M = _real_array(name, T, "a (4, 4) transform")
     if M.shape != (4, 4) or not np.all(np.isfinite(M)):
         raise InputError(f"{name} must be a finite (4, 4) transform, got shape {M.shape}",
                          name, T)

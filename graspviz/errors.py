@@ -11,6 +11,7 @@ class                      raised when
 :class:`InputError`        a value is out of its range or of the wrong type (``ValueError``)
 :class:`CannotWrapError`   a cylinder is too large for the hand to wrap (seed 000)
 :class:`DemoFileError`     a demonstrations file is malformed (file, line, column)
+:class:`DemoDataError`     a demonstrations dataset holds a bad value (field, index)
 :class:`StageError`        a pipeline stage cannot run now (``RuntimeError``)
 =========================  ===============================================================
 
@@ -22,7 +23,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-__all__ = ["CannotWrapError", "DemoFileError", "GraspvizError", "InputError", "StageError"]
+__all__ = ["CannotWrapError", "DemoDataError", "DemoFileError", "GraspvizError", "InputError",
+           "StageError"]
 
 
 class GraspvizError(Exception):
@@ -92,6 +94,29 @@ class DemoFileError(InputError):
         if column is not None:
             where += f", column {column}"
         super().__init__(f"{where}: {message}", name=str(path))
+
+
+class DemoDataError(InputError):
+    """A demonstrations dataset holds a bad value: where it is, as the loaders need it.
+
+    The file readers turn it into a :class:`DemoFileError` naming the file, the line (from
+    ``index``) and the column (``column``).
+
+    Attributes
+    ----------
+    field : str
+        The dataset's field (``"q"``, ``"wrist"``, ``"object_size"``, ``"joint_names"``...).
+    index : tuple of int
+        Where in the field: ``(demo, step, ...)`` for per-sample fields, ``(demo,)`` for
+        per-demonstration fields, ``()`` for the whole field.
+    column : str or None
+        The CSV column the value comes from (a joint name, ``"wrist_qx"``), if one.
+    """
+
+    def __init__(self, message: str, field: str, index: tuple[int, ...] = (),
+                 column: str | None = None, value: object = None) -> None:
+        self.field, self.index, self.column = field, tuple(int(i) for i in index), column
+        super().__init__(message, name=field, value=value)
 
 
 class StageError(GraspvizError, RuntimeError):

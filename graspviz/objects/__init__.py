@@ -14,8 +14,10 @@ Each object offers
 * ``mesh() -> (vertices (V, 3), faces (F, 3))``: a display mesh in the *object* frame
   (the view applies ``T_object_to_world``).
 
-Sizes are metres and must be positive and finite; anything else raises ``ValueError``
-naming the parameter and the value.
+Sizes are metres in :data:`SIZE_RANGE` (0.1 mm to 1 m, a table-top object); anything
+else (booleans and strings included) raises :class:`~graspviz.errors.InputError` (a
+``ValueError``) naming the parameter, the value and the range. :func:`size_names` lists
+the sizes an object type takes.
 
 The package: :mod:`.shape` (the :class:`Shape` base class and size checks),
 :mod:`.primitives` (cylinder, sphere, box), :mod:`.mug` (the parametric mug), and
@@ -24,6 +26,7 @@ The package: :mod:`.shape` (the :class:`Shape` base class and size checks),
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -31,22 +34,42 @@ import numpy as np
 from ..errors import InputError
 from .mug import Mug
 from .primitives import Box, Cylinder, Sphere
-from .shape import Shape
+from .shape import MAX_SAMPLES, SIZE_RANGE, Shape
 
-__all__ = ["OBJECT_TYPES", "Box", "Cylinder", "Mug", "Shape", "Sphere", "make_object",
-           "pose_xyz_yaw"]
+__all__ = ["MAX_SAMPLES", "OBJECT_TYPES", "SIZE_RANGE", "Box", "Cylinder", "Mug", "Shape",
+           "Sphere", "make_object", "pose_xyz_yaw", "size_names"]
 
 OBJECT_TYPES: tuple[str, ...] = ("cylinder", "box", "sphere", "mug")
 
 _CLASSES = {"cylinder": Cylinder, "box": Box, "sphere": Sphere, "mug": Mug}
 
 
-def make_object(kind: str, **sizes: float) -> Shape:
-    """An object by type name (:data:`OBJECT_TYPES`) with its sizes as keywords."""
-    if kind not in _CLASSES:
+def _check_kind(kind: str) -> type[Shape]:
+    if not isinstance(kind, str) or kind not in _CLASSES:
         raise InputError(f"unknown object type {kind!r}; valid types are "
                          f"{', '.join(OBJECT_TYPES)}", "object", kind)
-    return _CLASSES[kind](**sizes)
+    return _CLASSES[kind]
+
+
+def size_names(kind: str) -> tuple[str, ...]:
+    """The sizes (metres) an object type takes, e.g. ``("radius", "height")``."""
+    cls = _check_kind(kind)
+    return tuple(f.name for f in dataclasses.fields(cls) if f.name != "T_object_to_world")
+
+
+def make_object(kind: str, **sizes: float) -> Shape:
+    """An object by type name (:data:`OBJECT_TYPES`) with its sizes as keywords.
+
+    Only sizes (:func:`size_names`) are keywords here; the pose is set with
+    :meth:`Shape.with_pose`. Raises :class:`InputError` naming an unknown size.
+    """
+    cls = _check_kind(kind)
+    names = size_names(kind)
+    unknown = [k for k in sizes if k not in names]
+    if unknown:
+        raise InputError(f"object {kind!r} has no size {unknown[0]!r}; its sizes are "
+                         f"{list(names)} (metres)", unknown[0], sizes[unknown[0]])
+    return cls(**sizes)
 
 
 def pose_xyz_yaw(x: float, y: float, z: float, yaw: float) -> np.ndarray:

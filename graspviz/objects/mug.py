@@ -7,6 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..errors import InputError
 from .geometry import cylinder_sdf, revolve, sample_cylinder_parts
 from .shape import Shape, positive_size, unit_vectors
 
@@ -40,19 +41,21 @@ class Mug(Shape):
             setattr(self, name, positive_size(name, getattr(self, name)))
         R, w, a = self.radius, self.wall, self.handle_thickness / 2
         if w >= R or w >= self.height:
-            raise ValueError(f"wall must be thinner than radius ({R}) and height "
-                             f"({self.height}), got {w}")
+            raise InputError(f"wall must be thinner than radius ({R}) and height "
+                             f"({self.height}), got {w}", "wall", w)
         x_cut = R - w / 2
         if x_cut**2 + a**2 > R**2:
-            raise ValueError(f"handle_thickness {self.handle_thickness} is too thick for the "
-                             f"wall ({w}) to hold it: at most {2 * math.sqrt(R**2 - x_cut**2):.4g}")
+            raise InputError(f"handle_thickness {self.handle_thickness} is too thick for the "
+                             f"wall ({w}) to hold it: at most "
+                             f"{2 * math.sqrt(R**2 - x_cut**2):.4g}", "handle_thickness",
+                             self.handle_thickness)
         if self.handle_radius + a > self.height / 2:
-            raise ValueError(f"handle_radius {self.handle_radius} (+ half thickness {a}) must "
+            raise InputError(f"handle_radius {self.handle_radius} (+ half thickness {a}) must "
                              f"fit the body height {self.height}: at most "
-                             f"{self.height / 2 - a:.4g}")
+                             f"{self.height / 2 - a:.4g}", "handle_radius", self.handle_radius)
         if self.handle_radius <= a:
-            raise ValueError(f"handle_radius {self.handle_radius} must exceed half the "
-                             f"handle_thickness ({a})")
+            raise InputError(f"handle_radius {self.handle_radius} must exceed half the "
+                             f"handle_thickness ({a})", "handle_radius", self.handle_radius)
         super().__post_init__()
         self.body_centre = -self._raw_com()
 

@@ -1,5 +1,11 @@
 """The base class of every object: :class:`Shape` (pose, world/local frames, the public
-API in the world frame) and the size and sample-count checks the shapes share."""
+API in the world frame) and the size, sample-count and seed checks the shapes share.
+
+Sizes are metres in :data:`SIZE_RANGE`, 0.1 mm to 1 m: a table-top object. graspviz's
+choice, not the papers': below 0.1 mm a surface sample is numerical noise, above 1 m no
+hand grasps it, and outside those bounds sampling and meshing fail deep inside numpy
+(1e-300 m gives NaN probabilities, 1e300 m an ``OverflowError``).
+"""
 
 from __future__ import annotations
 
@@ -10,19 +16,31 @@ from numbers import Real
 
 import numpy as np
 
-from .._checks import check_points, check_transform
+from .._checks import check_int, check_points, check_seed, check_transform, short_repr
 from ..errors import InputError
+
+#: Allowed object sizes (radius, height, edge length, wall...), metres: ``[low, high]``.
+SIZE_RANGE: tuple[float, float] = (1e-4, 1.0)
+#: Most surface samples one call draws (two ``(n, 3)`` float arrays: 48 MB at the limit).
+MAX_SAMPLES = 1_000_000
+#: Allowed mesh resolutions (vertices per ring).
+RESOLUTION_RANGE: tuple[int, int] = (3, 1024)
 
 
 def positive_size(name: str, value: float) -> float:
-    """A size in metres: a finite real number > 0 (booleans and strings are refused)."""
+    """A size in metres: a real number in :data:`SIZE_RANGE` (booleans, strings refused)."""
+    low, high = SIZE_RANGE
+    allowed = f"[{low:g}, {high:g}] m (a table-top object)"
     if isinstance(value, bool | np.bool_) or not isinstance(value, Real):
-        raise InputError(f"{name} must be a positive finite number of metres, got {value!r}",
-                         name, value)
-    v = float(value)
-    if not math.isfinite(v) or v <= 0.0:
-        raise InputError(f"{name} must be a positive finite number of metres (> 0), got "
-                         f"{value!r}", name, value)
+        raise InputError(f"{name} must be a positive size in {allowed}, a real number, got "
+                         f"{short_repr(value)}", name, value)
+    try:
+        v = float(value)
+    except OverflowError:
+        v = math.inf
+    if not (math.isfinite(v) and low <= v <= high):
+        raise InputError(f"{name} must be a positive size in {allowed}, got "
+                         f"{short_repr(value)}", name, value)
     return v
 
 
@@ -32,9 +50,11 @@ def check_pose(T: np.ndarray | None) -> np.ndarray:
 
 
 def check_sample_count(n: int) -> int:
-    """A number of surface samples: an integer >= 1."""
-    if isinstance(n, bool | np.bool_) or not isinstance(n, int | np.integer) or n < 1:
-        raise InputError(f"n (number of samples) must be a positive integer, got {n!r}", "n", n)
+    """A number of surface samples: an integer in ``[1, MAX_SAMPLES]``."""
+    if (isinstance(n, bool | np.bool_) or not isinstance(n, int | np.integer)
+            or not 1 <= n <= MAX_SAMPLES):
+        raise InputError(f"n (number of samples) must be a positive integer in [1, "
+                         f"{MAX_SAMPLES}], got {short_repr(n)}", "n", n)
     return int(n)
 
 
@@ -83,15 +103,18 @@ class Shape:
 
     def sample_surface(self, n: int, seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
         """``n`` area-uniform surface points ``(n, 3)`` and outward unit normals ``(n, 3)``,
-        world frame, reproducible for a given ``seed``."""
-        rng = np.random.default_rng(seed)
-        points, normals = self._sample(check_sample_count(n), rng)
+        world frame, reproducible for a given ``seed`` (an ``int >= 0``; ``None`` is refused:
+        sampling is never silently random)."""
+        n = check_sample_count(n)
+        rng = np.random.default_rng(check_seed("seed", seed))
+        points, normals = self._sample(n, rng)
         R = self.T_object_to_world[:3, :3]
         return self.to_world(points), normals @ R.T
 
     def mesh(self, resolution: int = 48) -> tuple[np.ndarray, np.ndarray]:
-        """Display mesh ``(vertices (V, 3), faces (F, 3))`` in the object frame."""
-        return self._mesh(int(resolution))
+        """Display mesh ``(vertices (V, 3), faces (F, 3))`` in the object frame;
+        ``resolution`` vertices per ring, an integer in :data:`RESOLUTION_RANGE`."""
+        return self._mesh(check_int("resolution", resolution, *RESOLUTION_RANGE))
 
     @property
     def size(self) -> float:

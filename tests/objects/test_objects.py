@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from graspviz import objects as O
+from graspviz.errors import InputError
 
 
 def _shapes():
@@ -126,3 +127,63 @@ def test_bad_mug_proportions_and_pose_and_sample_count():
         O.Cylinder().sample_surface(0)
     with pytest.raises(ValueError, match="unknown object type"):
         O.make_object("torus")
+
+
+# -- issue 11, item 5: numbers are real numbers, never booleans or strings; sizes bounded ---
+@pytest.mark.parametrize("kind", O.OBJECT_TYPES)
+@pytest.mark.parametrize("value", [True, False, np.bool_(True), "0.03", None, 0.03j,
+                                   np.array(0.03), 1e-300, 1e300, 10**400, 5e-5, 1.5])
+def test_every_size_of_every_object_refuses_non_numbers_and_out_of_range(kind, value):
+    for name in O.size_names(kind):
+        with pytest.raises(ValueError, match=name) as info:
+            O.make_object(kind, **{name: value})
+        assert isinstance(info.value, InputError) and info.value.name == name
+        assert "[0.0001, 1] m" in str(info.value)
+
+
+def test_sizes_at_the_stated_bounds_sample_and_mesh():
+    assert O.SIZE_RANGE == (1e-4, 1.0)
+    for radius in O.SIZE_RANGE:  # the bounds themselves are table-top sizes that work
+        c = O.Cylinder(radius=radius, height=radius)
+        points, normals = c.sample_surface(200, seed=0)
+        assert np.abs(c.signed_distance(points)).max() < 1e-9 * radius
+        assert np.allclose(np.linalg.norm(normals, axis=1), 1.0)
+        assert np.isfinite(c.mesh()[0]).all()
+
+
+def test_size_names_and_unknown_sizes():
+    assert O.size_names("cylinder") == ("radius", "height")
+    assert O.size_names("box") == ("size_x", "size_y", "size_z")
+    with pytest.raises(InputError, match="object 'cylinder' has no size 'T_object_to_world'"):
+        O.make_object("cylinder", T_object_to_world=np.eye(4))
+    with pytest.raises(InputError, match="unknown object type"):
+        O.size_names(np.array(["cylinder"]))
+
+
+@pytest.mark.parametrize("n", [True, np.bool_(True), 2.0, "10", None, 0, -3,
+                               O.MAX_SAMPLES + 1])
+def test_sample_count_is_a_bounded_integer(n):
+    with pytest.raises(InputError, match=r"n \(number of samples\) must be a positive integer "
+                       r"in \[1, 1000000\]"):
+        O.Sphere().sample_surface(n, seed=0)
+
+
+# -- issue 11, item 12: seeds are named, and never silently random --------------------------
+@pytest.mark.parametrize("seed, match", [
+    (None, "seed must be an integer >= 0, got None: graspviz never draws unseeded random"),
+    (-1, r"seed must be an integer in \[0, inf\), got -1"),
+    (True, "seed must be an integer"),
+    (1.5, "seed must be an integer"),
+    ("0", "seed must be an integer"),
+])
+def test_sample_surface_seed_is_checked(seed, match):
+    with pytest.raises(InputError, match=match) as info:
+        O.Cylinder().sample_surface(10, seed=seed)
+    assert info.value.name == "seed"
+
+
+def test_mesh_resolution_is_a_bounded_integer():
+    assert len(O.Cylinder().mesh(3)[0]) == 12
+    for bad in (2, 2.5, True, 10**6):
+        with pytest.raises(InputError, match="resolution must be an integer in"):
+            O.Cylinder().mesh(bad)
