@@ -6,8 +6,18 @@ graspviz's human-like hand (:func:`graspviz.robots.load_hand` ``("humanlike")``)
 the grasp type. Every demonstration carries a ``source`` string: ``"synthetic ..."`` for
 generated data (:func:`graspviz.demos.synthetic_demonstrations`), ``"recorded ..."`` for
 postures a student recorded (:func:`graspviz.demos.record_posture`). Datasets are read and
-written with :func:`load_npz`, :func:`load_csv`, :func:`load` and the ``save_*`` methods;
-the file formats are in :mod:`graspviz.demos.io`.
+written with :func:`load_npz`, :func:`load_csv`, :func:`load` (also
+:meth:`Demonstrations.load`) and the ``save_*`` methods; the file formats are in
+:mod:`graspviz.demos.io`.
+
+Every value is checked when a dataset is built, from a file or not: joint angles are
+matched to the human-like hand's joints **by name** (any column order; stored in the
+hand's configuration order, unknown or missing names refused) and must lie inside its
+joint limits; wrist quaternions must be unit quaternions; object sizes positive, in
+:data:`graspviz.objects.SIZE_RANGE`. A bad value raises
+:class:`~graspviz.errors.DemoDataError` (a ``ValueError``) naming the field, the index and
+the column, which the file readers turn into a :class:`~graspviz.errors.DemoFileError`
+naming the file, the line and the column.
 """
 
 from __future__ import annotations
@@ -21,10 +31,22 @@ from typing import Any
 
 import numpy as np
 
+from .._checks import check_array, short_repr
+from ..errors import DemoDataError, InputError
+from ..objects import SIZE_RANGE
 from .io import read, read_csv, read_npz, write_csv, write_npz
 
 #: The hand the demonstrations are recorded on.
 HUMAN_HAND = "humanlike"
+#: Subject numbers allowed (``-1`` marks the padding a grasp library adds).
+SUBJECT_RANGE: tuple[int, int] = (-1, 2**31 - 1)
+#: How far a wrist quaternion's norm may be from 1 (files print few digits).
+QUAT_TOLERANCE = 1e-3
+#: How far (radians) a joint angle may pass the hand's limits (rounding).
+LIMIT_TOLERANCE = 1e-9
+#: CSV column of each wrist coordinate (see :mod:`graspviz.demos.io`).
+WRIST_COLUMNS = ("wrist_x", "wrist_y", "wrist_z", "wrist_qx", "wrist_qy", "wrist_qz",
+                 "wrist_qw")
 
 
 @functools.cache
@@ -36,14 +58,62 @@ def human_joints() -> tuple[tuple[str, ...], np.ndarray, np.ndarray]:
     return tuple(hand.joint_names), hand.lower, hand.upper
 
 
-def _strings(values, n: int, what: str) -> tuple[str, ...]:
+def _strings(values: Any, n: int, what: str) -> tuple[str, ...]:
+    """``n`` strings (one ``str`` is repeated); a number is never turned into a name."""
     if isinstance(values, str):
         values = [values] * n
-    out = tuple(str(v) for v in values)
+    try:
+        out = tuple(values)
+    except TypeError:
+        raise DemoDataError(f"{what} must be {n} strings, got {short_repr(values)}",
+                            what, value=values) from None
+    for i, v in enumerate(out):
+        if not isinstance(v, str):
+            raise DemoDataError(f"{what}[{i}] must be a string, got {short_repr(v)}", what,
+                                (i,), column=what, value=v)
     if len(out) != n:
-        raise ValueError(f"{what} must have {n} entries (one per demonstration), got {len(out)}")
-    return out
+        raise DemoDataError(f"{what} must have {n} entries (one per demonstration), got "
+                            f"{len(out)}", what, value=values)
+    return tuple(str(v) for v in out)
 
+
+def _numbers(name: str, value: Any) -> np.ndarray:
+    """``value`` as a float array (NaN allowed here); booleans and strings are refused."""
+    try:
+        return check_array(name, value, finite=False)
+    except InputError as exc:
+        raise DemoDataError(str(exc), name, value=value) from None
+
+
+def _first(mask: np.ndarray) -> tuple[int, ...]:
+    return tuple(int(i) for i in np.argwhere(mask)[0])
+
+
+def _check_joint_names(names: Any, n_joints: int) -> list[int]:
+    """The columns of ``q`` in the human-like hand's joint order (names matched by name)."""
+    canon = human_joints()[0]
+    try:
+        names = tuple(names)
+    except TypeError:
+        raise DemoDataError(f"joint_names must be a sequence of names, got "
+                            f"{short_repr(names)}", "joint_names", value=names) from None
+    for i, x in enumerate(names):
+        if not isinstance(x, str):
+            raise DemoDataError(f"joint_names[{i}] must be a string, got {short_repr(x)}",
+                                "joint_names", (i,), value=x)
+        if x in names[:i]:
+            raise DemoDataError(f"joint {x!r} appears twice", "joint_names", (i,), column=x)
+        if x not in canon:
+            raise DemoDataError(f"{x!r} is not a joint of the human-like hand; its joints are "
+                                f"{list(canon)}", "joint_names", (i,), column=x)
+    missing = [x for x in canon if x not in names]
+    if missing:
+        raise DemoDataError(f"missing joint(s) {missing} of the human-like hand (every one "
+                            f"of its {len(canon)} joints needs a column)", "joint_names")
+    if len(names) != n_joints:
+        raise DemoDataError(f"joint_names has {len(names)} names but q has {n_joints} joints",
+                            "joint_names")
+    return [names.index(x) for x in canon]
 
 @dataclass(frozen=True)
 class Demonstrations:
@@ -52,22 +122,26 @@ class Demonstrations:
     Attributes
     ----------
     q : ndarray, shape (n_demos, n_steps, n_joints)
-        Joint angles, radians, in ``joint_names`` order.
+        Joint angles, radians, in ``joint_names`` order, inside the hand's joint limits.
     t : ndarray, shape (n_demos, n_steps)
         Time stamps, seconds, strictly increasing per demonstration.
     wrist : ndarray, shape (n_demos, n_steps, 7)
         Wrist (hand frame) pose in the object frame: ``x y z`` metres, then the unit
         quaternion ``qx qy qz qw`` (Pinocchio's XYZQUAT).
     subject : ndarray of int, shape (n_demos,)
+        In :data:`SUBJECT_RANGE` (``-1`` marks padding a grasp library adds).
     grasp_type, object_name, source : tuple of str, length n_demos
         ``source`` starts with ``"synthetic"`` or ``"recorded"``.
     object_size : ndarray, shape (n_demos,)
-        Metres: the radius or half-width the hand closes on (``nan`` if unknown).
+        Metres: the radius or half-width the hand closes on, in
+        :data:`graspviz.objects.SIZE_RANGE` (``nan`` if unknown).
     t_preshape : ndarray, shape (n_demos,)
         Seconds: when the preshape is reached (``nan`` if unknown).
     joint_names : tuple of str, length n_joints
+        The human-like hand's joint names in its configuration order. Given in another
+        order, they are matched by name and ``q``'s columns reordered with them.
     hand : str
-        The hand the angles belong to (``"humanlike"``).
+        The hand the angles belong to: ``"humanlike"`` (any other value is refused).
     """
 
     q: np.ndarray
@@ -83,33 +157,76 @@ class Demonstrations:
     hand: str = HUMAN_HAND
 
     def __post_init__(self) -> None:
-        q = np.array(self.q, dtype=float)
+        if not isinstance(self.hand, str) or self.hand != HUMAN_HAND:
+            raise DemoDataError(f"hand must be {HUMAN_HAND!r}: demonstrations are joint angles "
+                                f"of the human-like hand (seed 001 maps them to robot hands "
+                                f"afterwards), got {short_repr(self.hand)}", "hand",
+                                value=self.hand)
+        q = _numbers("q", self.q)
         if q.ndim != 3 or q.shape[1] < 1:
-            raise ValueError(f"q must have shape (n_demos, n_steps, n_joints), got {q.shape}")
+            raise DemoDataError(f"q must have shape (n_demos, n_steps, n_joints), got "
+                                f"{q.shape}", "q")
         n, s, j = q.shape
-        names = tuple(str(x) for x in self.joint_names)
-        if len(names) != j or len(set(names)) != j:
-            raise ValueError(f"joint_names must be {j} unique names, got {len(names)}: {names}")
-        t = np.array(self.t, dtype=float)
-        wrist = np.array(self.wrist, dtype=float)
-        subject = np.array(self.subject)
-        size = np.array(self.object_size, dtype=float).reshape(-1)
-        t_pre = np.array(self.t_preshape, dtype=float).reshape(-1)
+        order = _check_joint_names(self.joint_names, j)
+        names, lower, upper = human_joints()
+        q = q[:, :, order]  # by name: the hand's configuration order
+        t = _numbers("t", self.t)
+        wrist = _numbers("wrist", self.wrist)
+        subject = _numbers("subject", self.subject)
+        size = _numbers("object_size", self.object_size).reshape(-1)
+        t_pre = _numbers("t_preshape", self.t_preshape).reshape(-1)
         checks = {"t": (t, (n, s)), "wrist": (wrist, (n, s, 7)), "subject": (subject, (n,)),
                   "object_size": (size, (n,)), "t_preshape": (t_pre, (n,))}
         for name, (arr, shape) in checks.items():
             if arr.shape != shape:
-                raise ValueError(f"{name} must have shape {shape}, got {arr.shape}")
+                raise DemoDataError(f"{name} must have shape {shape}, got {arr.shape}", name)
         for name, arr in (("q", q), ("t", t), ("wrist", wrist)):
             if not np.all(np.isfinite(arr)):
-                bad = tuple(int(i) for i in np.argwhere(~np.isfinite(arr))[0])
-                raise ValueError(f"{name} contains a non-finite value at index {bad}")
+                bad = _first(~np.isfinite(arr))
+                column = {"q": names[bad[-1]], "t": "t",
+                          "wrist": WRIST_COLUMNS[bad[-1]]}[name]
+                raise DemoDataError(f"{name} contains a non-finite value at index {bad}",
+                                    name, bad, column=column)
+        outside = (q < lower - LIMIT_TOLERANCE) | (q > upper + LIMIT_TOLERANCE)
+        if outside.any():
+            d, k, i = _first(outside)
+            raise DemoDataError(f"q[{d}, {k}, {i}] = {q[d, k, i]:.6g} rad: joint {names[i]} "
+                                f"must be in [{lower[i]:.4g}, {upper[i]:.4g}] rad (the "
+                                f"human-like hand's limits)", "q", (d, k, i), column=names[i])
+        norms = np.linalg.norm(wrist[..., 3:], axis=-1)
+        if np.any(np.abs(norms - 1.0) > QUAT_TOLERANCE):
+            d, k = _first(np.abs(norms - 1.0) > QUAT_TOLERANCE)
+            quat = ", ".join(f"{v:.6g}" for v in wrist[d, k, 3:])
+            raise DemoDataError(f"wrist[{d}, {k}] quaternion (qx, qy, qz, qw) = ({quat}) has "
+                                f"norm {norms[d, k]:.6g}; it must be a unit quaternion "
+                                f"(norm within {QUAT_TOLERANCE:g} of 1)", "wrist", (d, k),
+                                column="wrist_qx")
         if s > 1 and np.any(np.diff(t, axis=1) <= 0):
-            d = int(np.argwhere(np.diff(t, axis=1) <= 0)[0, 0])
-            raise ValueError(f"t must increase strictly within each demonstration (demo {d})")
-        if n and not np.issubdtype(subject.dtype, np.integer):
-            if not np.all(np.asarray(subject, dtype=float) % 1 == 0):
-                raise ValueError(f"subject must be integers, got {subject}")
+            d, k = _first(np.diff(t, axis=1) <= 0)
+            raise DemoDataError(f"t must increase strictly within each demonstration (demo "
+                                f"{d})", "t", (d, k + 1), column="t")
+        lo, hi = SUBJECT_RANGE
+        bad_subject = ~np.isfinite(subject) | (subject % 1 != 0) | (subject < lo) | (subject > hi)
+        if bad_subject.any():
+            (d,) = _first(bad_subject)
+            raise DemoDataError(f"subject[{d}] must be an integer in [{lo}, {hi}] (-1: padding), "
+                                f"got {subject[d]:.6g}", "subject", (d,), column="subject")
+        lo, hi = SIZE_RANGE
+        bad_size = ~np.isnan(size) & ~((size >= lo) & (size <= hi))
+        if bad_size.any():
+            (d,) = _first(bad_size)
+            raise DemoDataError(f"object_size[{d}] must be a positive size in [{lo:g}, {hi:g}] m "
+                                f"or nan (unknown), got {size[d]:.6g}", "object_size", (d,),
+                                column="object_size")
+        if np.any(np.isinf(t_pre)):
+            (d,) = _first(np.isinf(t_pre))
+            raise DemoDataError(f"t_preshape[{d}] must be a finite time (s) or nan (unknown), "
+                                f"got {t_pre[d]}", "t_preshape", (d,), column="t_preshape")
+        grasp_type = _strings(self.grasp_type, n, "grasp_type")
+        for d, g in enumerate(grasp_type):
+            if not g.strip():
+                raise DemoDataError(f"grasp_type[{d}] must be a non-empty name", "grasp_type",
+                                    (d,), column="grasp_type")
         sets = object.__setattr__
         sets(self, "q", q)
         sets(self, "t", t)
@@ -118,7 +235,7 @@ class Demonstrations:
         sets(self, "object_size", size)
         sets(self, "t_preshape", t_pre)
         sets(self, "joint_names", names)
-        sets(self, "grasp_type", _strings(self.grasp_type, n, "grasp_type"))
+        sets(self, "grasp_type", grasp_type)
         sets(self, "object_name", _strings(self.object_name, n, "object_name"))
         sets(self, "source", _strings(self.source, n, "source"))
         for arr in (q, t, wrist, self.subject, size, t_pre):

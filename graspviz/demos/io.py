@@ -8,7 +8,10 @@ Malformed files raise :class:`~graspviz.errors.DemoFileError` (a ``ValueError``)
 the file, the line and the column.
 
 ``.npz`` (:func:`write_npz` / :func:`read_npz`): one array per field, keys as the field
-names, strings as unicode arrays, no pickles.
+names, strings as unicode arrays, no pickles. The reader opens only the arrays it needs
+(:data:`NPZ_KEYS`, ``hand``, ``format``) and refuses, before decompressing it, an array
+whose declared size exceeds :data:`MAX_ARRAY_BYTES` (256 MiB; a 1 MB file can declare
+gigabytes of zeros).
 
 CSV (:func:`write_csv` / :func:`read_csv`), one row per time step::
 
@@ -18,26 +21,34 @@ CSV (:func:`write_csv` / :func:`read_csv`), one row per time step::
     demo,subject,grasp_type,object,object_size,source,t_preshape,t,wrist_x,wrist_y,\
 wrist_z,wrist_qx,wrist_qy,wrist_qz,wrist_qw,<joint 1>,...,<joint n>
 
-Lines starting with ``#`` before the header are comments (``# hand: <name>`` is read).
-``demo`` is an integer; the rows of one demonstration are contiguous, in increasing ``t``,
-and repeat its ``subject``, ``grasp_type``, ``object``, ``object_size`` (metres: the
-radius or half-width the hand closes on), ``source`` and ``t_preshape`` (seconds, the time
-the preshape is reached; ``nan`` if unknown). Every demonstration has the same number of
-rows. The joint columns are the hand's joint names.
+The file is UTF-8 text (a byte-order mark is accepted). Lines starting with ``#`` before
+the header are comments (``# hand: <name>`` is read: it must be ``humanlike``). Columns are
+read **by name**, in any order: the fixed columns above and one column per joint of the
+human-like hand, each exactly once (an unknown or missing name is refused). ``demo`` is
+an integer; the rows of one demonstration are contiguous, in increasing ``t``, and repeat
+its ``subject``, ``grasp_type``, ``object``, ``object_size`` (metres: the radius or
+half-width the hand closes on), ``source`` and ``t_preshape`` (seconds, the time the
+preshape is reached; ``nan`` if unknown). Every demonstration has the same number of
+rows. The values are checked as :class:`graspviz.demos.Demonstrations` checks them (joint
+limits, unit quaternions, positive sizes), each error naming the file, line and column.
 """
 
 from __future__ import annotations
 
 import csv
+import io
 import math
+import struct
 import zipfile
-from collections.abc import Callable, Mapping
+import zlib
+from collections.abc import Callable, Iterator, Mapping
 from pathlib import Path
 from typing import Any, TypeVar
 
 import numpy as np
 
-from ..errors import DemoFileError
+from .._checks import short_repr
+from ..errors import DemoDataError, DemoFileError
 
 #: Fixed leading CSV columns, in order (then one column per joint).
 CSV_COLUMNS: tuple[str, ...] = (
@@ -47,6 +58,13 @@ CSV_MAGIC = "# graspviz demonstrations, format 1"
 #: Arrays every ``.npz`` dataset holds (``hand`` and ``format`` are optional).
 NPZ_KEYS: tuple[str, ...] = ("q", "t", "wrist", "subject", "grasp_type", "object_name",
                              "object_size", "t_preshape", "source", "joint_names")
+
+#: Largest array (declared uncompressed size, bytes) the ``.npz`` reader decompresses.
+MAX_ARRAY_BYTES = 256 * 2**20
+#: Largest CSV field, characters (the ``csv`` module's own default limit).
+MAX_FIELD_CHARS = 131072
+#: Longest CSV line, characters (a row of 50 joints needs about 2 000).
+MAX_LINE_CHARS = 2**20
 
 #: The dataset a reader builds (the class given as ``build``).
 D = TypeVar("D")
@@ -93,139 +111,287 @@ def write_csv(path: str | Path, fields: Mapping[str, Any]) -> Path:
     return path
 
 
-def read_npz(path: str | Path, build: Callable[..., D]) -> D:
+def _check_path(path: Path) -> None:
+    if not path.exists():
+        raise DemoFileError(path, "no such file")
+    if path.is_dir():
+        raise DemoFileError(path, "is a directory, not a file")
+
+
+def _read_bytes(path: Path) -> bytes:
+    _check_path(path)
+    try:
+        return path.read_bytes()
+    except OSError as exc:
+        raise DemoFileError(path, f"cannot be read ({exc.strerror or exc})") from None
+
+
+def _npz_member(path: Path, zf: zipfile.ZipFile, key: str, limit: int) -> np.ndarray:
+    """One array of an ``.npz``, its declared sizes checked before it is decompressed."""
+    info = zf.getinfo(key + ".npy")
+    if info.file_size > limit:
+        raise DemoFileError(path, f"array declares {info.file_size} bytes uncompressed, more "
+                            f"than the limit of {limit} bytes (graspviz.demos.io."
+                            f"MAX_ARRAY_BYTES); not decompressed", column=key)
+    with zf.open(info) as fh:
+        version = np.lib.format.read_magic(fh)
+        if version == (1, 0):
+            shape, _fortran, dtype = np.lib.format.read_array_header_1_0(fh)
+        elif version == (2, 0):
+            shape, _fortran, dtype = np.lib.format.read_array_header_2_0(fh)
+        else:
+            raise DemoFileError(path, f"unsupported .npy format version {version}", column=key)
+    if dtype.hasobject:
+        raise DemoFileError(path, "array holds Python objects (a pickle); graspviz never "
+                            "unpickles", column=key)
+    declared = math.prod(shape) * dtype.itemsize
+    if declared > limit or declared > info.file_size:
+        raise DemoFileError(path, f"array header declares shape {shape} of {dtype} "
+                            f"({declared} bytes) for {info.file_size} bytes of data (limit "
+                            f"{limit} bytes); not decompressed", column=key)
+    with zf.open(info) as fh:
+        return np.lib.format.read_array(fh, allow_pickle=False)
+
+
+#: What a damaged ``.npz`` can raise while it is read (zip, deflate, .npy header).
+_NPZ_ERRORS = (zipfile.BadZipFile, zipfile.LargeZipFile, zlib.error, EOFError, OSError,
+               ValueError, NotImplementedError, RuntimeError, struct.error, KeyError,
+               OverflowError, SyntaxError)
+
+
+def _npz_arrays(path: Path, limit: int) -> dict[str, np.ndarray]:
+    _check_path(path)
+    try:
+        with path.open("rb") as fh:
+            magic = fh.read(6)
+        if magic == b"\x93NUMPY":
+            raise DemoFileError(path, "is a single .npy array, not an .npz archive (save the "
+                                "dataset with Demonstrations.save_npz)")
+        with zipfile.ZipFile(path) as zf:
+            names = set(zf.namelist())
+            return {k: _npz_member(path, zf, k, limit)
+                    for k in (*NPZ_KEYS, "hand", "format") if k + ".npy" in names}
+    except DemoFileError:
+        raise
+    except _NPZ_ERRORS as exc:
+        raise DemoFileError(path, f"not a readable .npz file ({type(exc).__name__}: "
+                            f"{short_repr(str(exc), 200)})") from None
+
+
+def _kind(arr: np.ndarray, kinds: str) -> bool:
+    return arr.dtype.kind in kinds
+
+
+def read_npz(path: str | Path, build: Callable[..., D],
+             max_array_bytes: int = MAX_ARRAY_BYTES) -> D:
     """Read a dataset written by :func:`write_npz`: ``build(**fields)``.
 
     ``build`` is the dataset class (:class:`graspviz.demos.Demonstrations`); a
-    ``ValueError`` it raises becomes a :class:`DemoFileError` naming the array.
+    ``ValueError`` it raises becomes a :class:`DemoFileError` naming the array. Only the
+    arrays of :data:`NPZ_KEYS` (and ``hand``, ``format``) are read; an array whose
+    declared size exceeds ``max_array_bytes`` is refused before it is decompressed.
 
     Raises
     ------
     DemoFileError
-        If the file is missing, not an ``.npz``, lacks a key or holds arrays of the wrong
-        shape or non-finite values; the message names the file and the array (as column).
+        If the file is missing, not an ``.npz`` (a directory, a renamed ``.npy``, damaged),
+        lacks a key, holds an array too large, of the wrong type (numbers for names,
+        booleans or strings for numbers, pickles) or shape, or values the dataset refuses;
+        the message names the file and the array (as column).
     """
     path = Path(path)
-    if not path.exists():
-        raise DemoFileError(path, "no such file")
-    try:
-        with np.load(path, allow_pickle=False) as npz:
-            arrays = {k: npz[k] for k in npz.files}
-    except (zipfile.BadZipFile, OSError, ValueError, EOFError) as exc:
-        raise DemoFileError(path, f"not a readable .npz file ({exc})") from exc
+    arrays = _npz_arrays(path, max_array_bytes)
     missing = [k for k in NPZ_KEYS if k not in arrays]
     if missing:
         raise DemoFileError(path, f"missing array(s) {missing}; expected {list(NPZ_KEYS)}")
-    kw = {k: arrays[k] for k in NPZ_KEYS}
+    kw: dict[str, Any] = {}
     for k in ("grasp_type", "object_name", "source", "joint_names"):
-        kw[k] = [str(x) for x in np.atleast_1d(kw[k])]
-    for k in ("q", "t", "wrist", "object_size", "t_preshape"):
-        if not np.issubdtype(kw[k].dtype, np.number):
-            raise DemoFileError(path, f"array must be numeric, got dtype {kw[k].dtype}",
+        arr = arrays[k]
+        if not _kind(arr, "U") or arr.ndim != 1:
+            raise DemoFileError(path, f"array must be a 1-D array of strings, got dtype "
+                                f"{arr.dtype}, shape {arr.shape}", column=k)
+        kw[k] = [str(x) for x in arr]
+    for k in ("q", "t", "wrist", "subject", "object_size", "t_preshape"):
+        arr = arrays[k]
+        if not _kind(arr, "iuf"):
+            raise DemoFileError(path, f"array must hold real numbers, got dtype {arr.dtype}",
                                 column=k)
+        kw[k] = arr
+    if "format" in arrays:
+        fmt = arrays["format"]
+        if fmt.shape != () or not _kind(fmt, "iu") or int(fmt) != 1:
+            raise DemoFileError(path, f"unknown format {short_repr(fmt)}; this reader knows "
+                                "format 1", column="format")
     if "hand" in arrays:  # else the dataset's default hand
-        kw["hand"] = str(arrays["hand"])
+        hand = arrays["hand"]
+        if hand.shape != () or not _kind(hand, "U"):
+            raise DemoFileError(path, f"array must be one string, got dtype {hand.dtype}, "
+                                f"shape {hand.shape}", column="hand")
+        kw["hand"] = str(hand)
     try:
         return build(**kw)
+    except DemoDataError as exc:
+        raise DemoFileError(path, str(exc), column=exc.field) from exc
     except ValueError as exc:
         name = str(exc).split()[0]
         raise DemoFileError(path, str(exc), column=name if name in NPZ_KEYS else None) from exc
 
 
+def _csv_text(path: Path) -> str:
+    """The file's text: UTF-8 (a byte-order mark is dropped), else a clear DemoFileError."""
+    data = _read_bytes(path)
+    if data.startswith((b"\xff\xfe", b"\xfe\xff")):
+        raise DemoFileError(path, "is UTF-16 text; save it as UTF-8", line=1)
+    if b"\x00" in data:
+        line = data.count(b"\n", 0, data.index(b"\x00")) + 1
+        raise DemoFileError(path, "holds NUL bytes: a binary file (or UTF-16 text), not "
+                            "UTF-8 CSV text", line=line)
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = data.count(b"\n", 0, exc.start) + 1
+        col = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
+        raise DemoFileError(path, f"is not UTF-8 text (byte {data[exc.start]:#04x}; latin-1 "
+                            "or another encoding? save it as UTF-8)", line=line,
+                            column=f"byte {col}") from None
+
+
 def read_csv(path: str | Path, build: Callable[..., D]) -> D:
     """Read a dataset in the CSV layout above: ``build(**fields)``.
 
-    ``build`` is the dataset class (:class:`graspviz.demos.Demonstrations`); a
-    ``ValueError`` it raises becomes a :class:`DemoFileError` naming the file.
+    ``build`` is the dataset class (:class:`graspviz.demos.Demonstrations`); the values
+    it refuses (:class:`~graspviz.errors.DemoDataError`) become a :class:`DemoFileError`
+    naming the line and column they came from.
 
     Raises
     ------
     DemoFileError
-        For a missing file, a bad header (wrong or missing columns), a row with the wrong
-        number of fields, a value that is not a finite number (``t_preshape`` and
-        ``object_size`` may be ``nan``), metadata that changes within a demonstration,
-        non-contiguous demonstrations, time stamps that do not increase, or demonstrations
-        of different lengths. The message names the file, the line (1-based) and the
-        column (1-based, with its name).
+        For a missing file or a directory, text that is not UTF-8, a bad header (missing,
+        repeated or unknown columns), a line over :data:`MAX_LINE_CHARS` or a field over
+        :data:`MAX_FIELD_CHARS` characters, a
+        row with the wrong number of fields, a value that is not a finite number
+        (``t_preshape`` and ``object_size`` may be ``nan``), metadata that changes within
+        a demonstration, non-contiguous demonstrations, time stamps that do not increase,
+        demonstrations of different lengths, or a value the dataset refuses (joint limits,
+        unit quaternions, sizes, subjects). The message names the file, the line (1-based)
+        and the column (1-based, with its name).
     """
     path = Path(path)
-    if not path.exists():
-        raise DemoFileError(path, "no such file")
+    text = _csv_text(path)
+    lines = io.StringIO(text, newline="")
     hand: dict[str, str] = {}  # {"hand": name} from a "# hand:" comment; else the default
-    with path.open(newline="") as fh:
-        lines = fh.read().splitlines()
+    hand_line = None
     lineno = 0
-    while lineno < len(lines) and lines[lineno].startswith("#"):
-        text = lines[lineno][1:].strip()
-        if text.startswith("hand:"):
-            hand = {"hand": text.split(":", 1)[1].strip()}
+    first = ""
+    for raw in lines:
         lineno += 1
-    if lineno >= len(lines):
+        if len(raw) > MAX_LINE_CHARS:
+            raise DemoFileError(path, f"line is longer than {MAX_LINE_CHARS} characters",
+                                line=lineno)
+        if raw.startswith("#"):
+            comment = raw[1:].strip()
+            if comment.startswith("hand:"):
+                hand, hand_line = {"hand": comment.split(":", 1)[1].strip()}, lineno
+            continue
+        if raw.strip():
+            first = raw
+            break
+    if not first:
         raise DemoFileError(path, "no header row (expected columns "
                             f"{','.join(CSV_COLUMNS)},<joint names>)", line=lineno + 1)
-    header_line = lineno + 1
-    rows = list(csv.reader(lines[lineno:]))
-    header = [h.strip() for h in rows[0]]
-    for i, name in enumerate(CSV_COLUMNS):
-        if i >= len(header) or header[i] != name:
-            got = header[i] if i < len(header) else "nothing"
-            raise DemoFileError(path, f"header must start with {','.join(CSV_COLUMNS)}; "
-                                f"expected {name!r}, got {got!r}", line=header_line,
+    header_line = lineno
+    rows = csv.reader(_checked_lines(path, first, lines, header_line))
+
+    def where(col: int) -> str:
+        return f"{col + 1} ({header[col]})"
+
+    try:
+        header = [h.strip() for h in next(rows)]
+    except csv.Error as exc:
+        raise DemoFileError(path, f"unreadable header ({exc})", line=header_line) from None
+    index: dict[str, int] = {}
+    for i, name in enumerate(header):
+        if name in index:
+            raise DemoFileError(path, f"column {name!r} appears twice (columns "
+                                f"{index[name] + 1} and {i + 1})", line=header_line,
                                 column=f"{i + 1} ({name})")
-    joints = header[len(CSV_COLUMNS):]
+        index[name] = i
+    missing = [c for c in CSV_COLUMNS if c not in index]
+    if missing:
+        i = CSV_COLUMNS.index(missing[0])  # point at what stands where the layout has it
+        instead = header[i] if i < len(header) and header[i] not in CSV_COLUMNS else None
+        raise DemoFileError(path, f"header lacks column(s) {missing}: the columns are "
+                            f"{','.join(CSV_COLUMNS)},<joint names>, in any order"
+                            + (f"; column {i + 1} is {short_repr(instead)}" if instead is not
+                               None else ""), line=header_line,
+                            column=None if instead is None else f"{i + 1} ({instead})")
+    joints = [h for h in header if h not in CSV_COLUMNS]
     if not joints:
         raise DemoFileError(path, "no joint columns after the fixed columns",
                             line=header_line, column=len(header) + 1)
-    for i, name in enumerate(joints):
-        if not name or name in joints[:i]:
-            raise DemoFileError(path, f"joint column name {name!r} is empty or repeated",
-                                line=header_line, column=len(CSV_COLUMNS) + i + 1)
-    nan_ok = {"object_size", "t_preshape"}
+    for name in joints:
+        if not name:
+            raise DemoFileError(path, "a column has an empty name", line=header_line,
+                                column=index[name] + 1)
+    c = {name: index[name] for name in CSV_COLUMNS}
+    value_cols = [c["t"]] + [c[w] for w in CSV_COLUMNS[8:]] + [index[j] for j in joints]
+    nan_ok = {c["object_size"], c["t_preshape"]}
 
     def number(value: str, line: int, col: int, kind: type = float) -> float:
-        name = header[col]
         try:
-            v = kind(value) if kind is int else float(value)
+            v = int(value) if kind is int else float(value)
         except ValueError:
             what = "an integer" if kind is int else "a number"
-            raise DemoFileError(path, f"{value!r} is not {what}", line=line,
-                                column=f"{col + 1} ({name})") from None
-        if kind is float and not math.isfinite(v) and not (name in nan_ok and math.isnan(v)):
+            raise DemoFileError(path, f"{short_repr(value)} is not {what}", line=line,
+                                column=where(col)) from None
+        if kind is float and not math.isfinite(v) and not (col in nan_ok and math.isnan(v)):
             raise DemoFileError(path, f"{value!r} is not a finite number", line=line,
-                                column=f"{col + 1} ({name})")
+                                column=where(col))
         return v
 
+    meta_cols = [c[k] for k in ("subject", "grasp_type", "object", "object_size", "source",
+                                "t_preshape")]
     demos: list[dict] = []
     ids: list[int] = []
-    for k, row in enumerate(rows[1:]):
-        line = header_line + 1 + k
-        if not row or all(not c.strip() for c in row):
+    line = header_line
+    while True:
+        try:
+            row = next(rows)
+        except StopIteration:
+            break
+        except csv.Error as exc:
+            raise DemoFileError(path, f"unreadable CSV ({exc}; the limit is "
+                                f"{MAX_FIELD_CHARS} characters per field)",
+                                line=header_line + rows.line_num - 1) from None
+        line = header_line + rows.line_num - 1  # the line the row ends on
+        if not row or all(not f.strip() for f in row):
             continue
         if len(row) != len(header):
             raise DemoFileError(path, f"row has {len(row)} fields, the header has {len(header)}",
                                 line=line, column=min(len(row), len(header)) + 1)
-        demo = int(number(row[0], line, 0, int))
-        meta = (int(number(row[1], line, 1, int)), row[2], row[3], number(row[4], line, 4),
-                row[5], number(row[6], line, 6))
-        values = [number(v, line, 7 + i) for i, v in enumerate(row[7:])]
+        demo = int(number(row[c["demo"]], line, c["demo"], int))
+        meta = (int(number(row[c["subject"]], line, c["subject"], int)), row[c["grasp_type"]],
+                row[c["object"]], number(row[c["object_size"]], line, c["object_size"]),
+                row[c["source"]], number(row[c["t_preshape"]], line, c["t_preshape"]))
+        values = [number(row[k], line, k) for k in value_cols]
         if not ids or ids[-1] != demo:
             if demo in ids:
                 raise DemoFileError(path, f"rows of demo {demo} are not contiguous", line=line,
-                                    column="1 (demo)")
+                                    column=where(c["demo"]))
             ids.append(demo)
-            demos.append({"meta": meta, "meta_line": line, "rows": []})
+            demos.append({"meta": meta, "meta_line": line, "rows": [], "lines": []})
         current = demos[-1]
-        for j, (a, b) in enumerate(zip(meta, current["meta"], strict=True)):
+        for col, a, b in zip(meta_cols, meta, current["meta"], strict=True):
             same = (a == b) or (isinstance(a, float) and math.isnan(a) and math.isnan(b))
             if not same:
-                col = [1, 2, 3, 4, 5, 6][j]
                 raise DemoFileError(path, f"{header[col]} changes within demo {demo} "
                                     f"({b!r} on line {current['meta_line']}, {a!r} here)",
-                                    line=line, column=f"{col + 1} ({header[col]})")
+                                    line=line, column=where(col))
         if current["rows"] and values[0] <= current["rows"][-1][0]:
             raise DemoFileError(path, f"t must increase within demo {demo}", line=line,
-                                column="8 (t)")
+                                column=where(c["t"]))
         current["rows"].append(values)
+        current["lines"].append(line)
     if not demos:
         raise DemoFileError(path, "no data rows after the header", line=header_line + 1)
     n_steps = len(demos[0]["rows"])
@@ -233,7 +399,7 @@ def read_csv(path: str | Path, build: Callable[..., D]) -> D:
         if len(demo["rows"]) != n_steps:
             raise DemoFileError(path, f"demo {d} has {len(demo['rows'])} rows, demo {ids[0]} "
                                 f"has {n_steps}; all demonstrations need the same number",
-                                line=demo["meta_line"], column="1 (demo)")
+                                line=demo["meta_line"], column=where(c["demo"]))
     data = np.array([demo["rows"] for demo in demos], dtype=float)
     try:
         return build(
@@ -242,8 +408,34 @@ def read_csv(path: str | Path, build: Callable[..., D]) -> D:
             object_name=[m["meta"][2] for m in demos],
             object_size=[m["meta"][3] for m in demos], source=[m["meta"][4] for m in demos],
             t_preshape=[m["meta"][5] for m in demos], joint_names=joints, **hand)
+    except DemoDataError as exc:
+        if exc.field == "hand":
+            raise DemoFileError(path, str(exc), line=hand_line) from exc
+        if exc.field == "joint_names":
+            col = index.get(exc.column) if exc.column is not None else None
+            raise DemoFileError(path, str(exc), line=header_line,
+                                column=None if col is None else where(col)) from exc
+        at = None
+        if exc.index:
+            d = exc.index[0]
+            at = demos[d]["lines"][exc.index[1]] if len(exc.index) > 1 else demos[d]["meta_line"]
+        col = index.get(exc.column) if exc.column is not None else None
+        raise DemoFileError(path, str(exc), line=at,
+                            column=None if col is None else where(col)) from exc
     except ValueError as exc:
         raise DemoFileError(path, str(exc)) from exc
+
+
+def _checked_lines(path: Path, first: str, rest: Iterator[str], first_line: int
+                   ) -> Iterator[str]:
+    """``first`` then ``rest``, refusing a line over :data:`MAX_LINE_CHARS` characters
+    before the ``csv`` module splits it (a 50 MB line of commas is 25 million fields)."""
+    yield first
+    for lineno, line in enumerate(rest, start=first_line + 1):
+        if len(line) > MAX_LINE_CHARS:
+            raise DemoFileError(path, f"line is longer than {MAX_LINE_CHARS} characters",
+                                line=lineno)
+        yield line
 
 
 def read(path: str | Path, build: Callable[..., D]) -> D:

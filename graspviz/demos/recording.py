@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from .._checks import check_int, check_real
+from .._checks import check_int, check_real, check_seed
 from ..humanlike import FINGERS
 from .dataset import Demonstrations, human_joints
 from .postures import THUMB
@@ -38,10 +38,12 @@ def structured_jitter(q_final: np.ndarray, n: int, seed: int = 0) -> np.ndarray:
     neighbour-correlated finger noise on MCP and PIP, DIP following PIP with the coupling
     ratio of a random subject, and per-joint noise of 1 degree (:mod:`graspviz.demos.synthetic`,
     items 2-4). Used to pad a grasp type that has too few recorded postures to fit.
+    ``seed`` is an ``int >= 0`` (``None`` is refused: the padding always repeats).
     """
     names, lower, upper = human_joints()
     q_final = _check_human_q(q_final)
     n = check_int("n", n, low=1)
+    seed = check_seed("seed", seed)
     deg = dict(zip(names, np.degrees(q_final), strict=True))
     out = []
     for k in range(n):
