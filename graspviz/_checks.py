@@ -25,7 +25,11 @@ __all__ = ["check_array", "check_int", "check_points", "check_real", "check_seed
 def short_repr(value: Any, limit: int = 80) -> str:
     """``repr(value)`` cut to ``limit`` characters (a message never prints a 300-digit number
     or a whole array)."""
-    text = repr(value)
+    if isinstance(value, np.ndarray):  # no full repr of a big array first
+        with np.printoptions(threshold=8, edgeitems=2, precision=6):
+            text = repr(value)
+    else:
+        text = repr(value)
     return text if len(text) <= limit else text[:limit - 5] + " ...)"
 
 

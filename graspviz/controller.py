@@ -10,15 +10,23 @@ Inputs (``Controller.INPUTS`` lists them with ranges and defaults):
 * ``hand`` (``"humanlike"``, ``"allegro"``) and ``robot`` (``None`` for the hand alone,
   or ``"panda+allegro"``, ``"ur5+allegro"``, ``"panda+humanlike"``, ``"alex_psyonic"``);
 * ``object`` (``"cylinder"``, ``"box"``, ``"sphere"``, ``"mug"``) and ``object_size``
-  (a dict of that object's sizes in metres, e.g. ``{"radius": 0.03}``);
+  (a dict of that object's sizes in metres, e.g. ``{"radius": 0.03}``, each in
+  :data:`graspviz.objects.SIZE_RANGE`; the names are :func:`graspviz.objects.size_names`).
+  Setting ``object`` to the current type keeps its sizes; a new type starts from its
+  default sizes unless ``object_size`` comes in the same call;
 * the object's pose ``object_x``, ``object_y``, ``object_z`` (metres, the centre of
   mass) and ``object_yaw`` (radians, about the world ``z``);
-* ``q``: the hand's joint configuration (radians), set directly or through a stage
-  (the grasp space's synergy);
+* ``q``: the hand's joint configuration ``(nq,)`` (radians, each joint inside its limits),
+  set directly or through a stage (the grasp space's synergy);
 * ``options``: per-stage settings, ``{"preshape": {"include_thumb": True}}``;
 * the inputs the stages add (:attr:`graspviz.pipeline.Stage.input_specs`): with the
   default pipeline, ``grasp_type`` and ``synergy`` (five latent coordinates of the grasp
   space), owned by the ``grasp_space`` stage.
+
+Every value is validated before any is applied: numbers must be real numbers (never
+booleans or strings), arrays of real numbers of the right shape, names one of their
+choices. A bad value raises :class:`~graspviz.errors.InputError` (a ``ValueError``) whose
+message names the input, and leaves the state exactly as it was.
 
 Changing an input invalidates the results of the stages that read it, and of the stages
 after those; nothing else is recomputed. The controller knows no stage by name: what a
@@ -38,7 +46,7 @@ from typing import Any
 import numpy as np
 
 from . import objects, robots
-from ._checks import check_real
+from ._checks import check_array, check_real, short_repr
 from .errors import InputError, StageError
 from .inputs import InputSpec
 from .pipeline import Progress, Stage
@@ -116,6 +124,7 @@ class Controller:
         names = [s.name for s in self._all_stages]
         if len(set(names)) != len(names):
             raise InputError(f"stage names must be unique, got {names}", "stages", names)
+        self._progress: Callable[[str, float, str], None] | None = None
         self.progress = progress
         self.results: dict[str, Any] = {}
         self.timings: dict[str, float] = {}
@@ -138,6 +147,22 @@ class Controller:
         for name, stage in self._input_owner.items():  # stored normalised, as set() would
             self._inputs[name] = stage.check_input(self, name, self.input_specs[name].default)
         self.set(**inputs)
+
+    @property
+    def progress(self) -> Callable[[str, float, str], None] | None:
+        """``progress(stage_name, fraction, message)``, called by long stages, or ``None``.
+
+        Checked when set: a value that is not callable raises :class:`InputError` at
+        once, not when a stage first reports progress.
+        """
+        return self._progress
+
+    @progress.setter
+    def progress(self, value: Callable[[str, float, str], None] | None) -> None:
+        if value is not None and not callable(value):
+            raise InputError(f"progress must be a callable progress(stage, fraction, message) "
+                             f"or None, got {short_repr(value)}", "progress", value)
+        self._progress = value
 
     # ------------------------------------------------------------------ inputs
     def __getattr__(self, name: str) -> Any:
@@ -174,33 +199,59 @@ class Controller:
         if not isinstance(name, str) or name not in self.input_specs:
             raise InputError(f"unknown input {name!r}; inputs are {sorted(self.input_specs)}",
                              str(name), value)
+        try:
+            return self._check_value(name, value)
+        except (TypeError, ValueError) as exc:  # a stage's or a model's own check
+            if isinstance(exc, InputError) and name in str(exc):
+                raise
+            raise InputError(f"{name}: {exc}", name, value) from exc
+
+    def _check_value(self, name: str, value: Any) -> Any:
         owner = self._input_owner.get(name)
         if owner is not None:
             return owner.check_input(self, name, value)
         if name == "object_size":
-            if not isinstance(value, dict):
-                raise InputError(f"object_size must be a dict of sizes in metres, got "
-                                 f"{value!r}", name, value)
-            return dict(value)
+            if not isinstance(value, dict) or not all(isinstance(k, str) for k in value):
+                raise InputError(f"object_size must be a dict {{size name: metres}}, got "
+                                 f"{short_repr(value)}", name, value)
+            return dict(value)  # the sizes are checked with the object type, in set()
         if name == "options":
-            if not isinstance(value, dict):
-                raise InputError(f"options must be a dict {{stage: {{option: value}}}}, "
-                                 f"got {value!r}", name, value)
-            by_name = {s.name: s for s in self._all_stages}
-            checked = {}
-            for stage_name, opts in value.items():
-                if stage_name not in by_name:
-                    raise InputError(f"options for unknown stage {stage_name!r}; stages are "
-                                     f"{list(by_name)}", name, value)
-                if not isinstance(opts, dict):
-                    raise InputError(f"options[{stage_name!r}] must be a dict {{option: "
-                                     f"value}}, got {opts!r}", name, value)
-                stage = by_name[stage_name]
-                checked[stage_name] = {k: stage.check_option(k, v) for k, v in opts.items()}
-            return checked
+            return self._check_options(value)
         if name == "q":
-            return None if value is None else self.hand.check_q(value)
+            return self._check_q(value)
         return self.input_specs[name].check(value)
+
+    def _check_options(self, value: Any) -> dict[str, dict[str, Any]]:
+        name = "options"
+        if not isinstance(value, dict):
+            raise InputError(f"options must be a dict {{stage: {{option: value}}}}, "
+                             f"got {short_repr(value)}", name, value)
+        by_name = {s.name: s for s in self._all_stages}
+        checked = {}
+        for stage_name, opts in value.items():
+            if stage_name not in by_name:
+                raise InputError(f"options for unknown stage {stage_name!r}; stages are "
+                                 f"{list(by_name)}", name, value)
+            if not isinstance(opts, dict):
+                raise InputError(f"options[{stage_name!r}] must be a dict {{option: "
+                                 f"value}}, got {short_repr(opts)}", name, value)
+            stage = by_name[stage_name]
+            checked[stage_name] = {k: stage.check_option(k, v) for k, v in opts.items()}
+        return checked
+
+    def _check_q(self, value: Any) -> np.ndarray:
+        """``q`` for the current hand: ``(nq,)`` real numbers inside the joint limits."""
+        hand = self.hand
+        q = check_array("q", value, (hand.nq,), unit="rad")
+        lower, upper = np.asarray(hand.lower), np.asarray(hand.upper)
+        outside = np.flatnonzero((q < lower - 1e-9) | (q > upper + 1e-9))
+        if outside.size:
+            i = int(outside[0])
+            joint = hand.joint_names[i] if i < len(hand.joint_names) else f"index {i}"
+            raise InputError(f"q[{i}] ({joint}) must be in [{lower[i]:.4g}, {upper[i]:.4g}] "
+                             f"rad, got {q[i]:.6g} ({outside.size} joint(s) outside their "
+                             f"limits)", "q", value)
+        return q
 
     def set(self, **inputs: Any) -> list[str]:
         """Change inputs; return the names of the stages whose results were invalidated.
@@ -209,17 +260,20 @@ class Controller:
         Then the stages whose results stay current may derive further inputs from the
         change (:meth:`graspviz.pipeline.Stage.follow_inputs`: a synergy moves the hand).
         """
-        if inputs.get("q") is not None and {"hand", "robot"} & set(inputs):
+        if "q" in inputs and {"hand", "robot"} & set(inputs):
             # q is checked against the current hand's joints: it cannot come with a new hand
             raise InputError("set hand/robot and q in separate calls (q has the new hand's "
                              "nq only once the hand is chosen)", "q")
         checked = {name: self._check(name, value) for name, value in inputs.items()}
         if "object_size" in checked or "object" in checked:
             kind = checked.get("object", self._inputs["object"])
-            sizes = checked.get("object_size",
-                                {} if "object" in checked else self._inputs["object_size"])
-            self._make_object(kind, sizes)  # raises ValueError naming a bad size
-            checked["object_size"] = sizes
+            if "object_size" in checked:
+                sizes = checked["object_size"]
+            elif kind == self._inputs["object"]:  # the same type keeps its sizes
+                sizes = self._inputs["object_size"]
+            else:  # another type starts from its own default sizes
+                sizes = {}
+            checked["object_size"] = self._check_sizes(kind, sizes)
         changed = {n: v for n, v in checked.items()
                    if n != "q" and not _same(self._inputs.get(n), v)}
         if "options" in checked:
@@ -243,6 +297,8 @@ class Controller:
             if stage.name in self.results:
                 followed.update(stage.follow_inputs(self, self.results[stage.name], changed))
         self._apply_derived(followed)
+        for stage in self._all_stages:
+            stage.inputs_set(self, checked)
         return invalidated + self._invalidate(set(followed) - set(changed), set())
 
     def _apply_derived(self, values: dict[str, Any]) -> None:
@@ -256,9 +312,9 @@ class Controller:
     def set_joint(self, joint_name: str, value: float) -> list[str]:
         """Set one hand joint (radians; ``ValueError`` outside its limits)."""
         hand = self.hand
-        if not isinstance(joint_name, str):
-            raise InputError(f"joint name must be a string, one of {list(hand.joint_names)}, "
-                             f"got {joint_name!r}", "joint", joint_name)
+        if not isinstance(joint_name, str) or joint_name not in hand.joint_names:
+            raise InputError(f"hand {hand.name!r} has no joint {short_repr(joint_name)}; "
+                             f"joints are {list(hand.joint_names)}", "joint", joint_name)
         i = hand.q_index(joint_name)
         lo, hi = hand.lower[i], hand.upper[i]
         v = check_real(joint_name, value, unit="rad")
@@ -342,12 +398,16 @@ class Controller:
             raise StageError("no robot is selected (robot=None)")
         return robot.with_hand_q(robot.q_home, self.hand_q)
 
-    def _make_object(self, kind: str, sizes: dict) -> objects.Shape:
+    def _check_sizes(self, kind: str, sizes: dict[str, Any]) -> dict[str, float]:
+        """``sizes`` of an object type, checked (``InputError`` naming ``object_size``)."""
         try:
-            return objects.make_object(kind, **sizes)
-        except TypeError as exc:
-            raise ValueError(f"object {kind!r} does not take sizes {sorted(sizes)}: {exc}") \
-                from None
+            shape = objects.make_object(kind, **sizes)
+        except (TypeError, ValueError) as exc:
+            raise InputError(f"object_size: {exc}", "object_size", sizes) from None
+        return {k: float(getattr(shape, k)) for k in sizes}
+
+    def _make_object(self, kind: str, sizes: dict) -> objects.Shape:
+        return objects.make_object(kind, **sizes)
 
     @property
     def object(self) -> objects.Shape:
@@ -493,7 +553,10 @@ class Controller:
 def _same(a: Any, b: Any) -> bool:
     if isinstance(a, np.ndarray) or isinstance(b, np.ndarray):
         return a is not None and b is not None and np.array_equal(a, b)
-    return a == b
+    try:
+        return bool(a == b)
+    except (TypeError, ValueError):  # values that do not compare: treat as changed
+        return False
 
 
 __all__ = ["Controller", "INPUTS", "InputSpec", "Progress", "StageError"]

@@ -16,6 +16,8 @@ preshape optimisation, fitting a grasp space, warping contacts, ... A stage says
   (``hand_state``), which inputs running it sets (``inputs_after_run``), which inputs
   follow when others change (``follow_inputs``: a synergy moves the hand, a moved hand
   has new synergy coordinates);
+* what it notes when the user sets inputs, whether or not it has a result
+  (``inputs_set``: a synergy set before the grasp space exists is kept for its run);
 * what it publishes on the controller: read-only ``attributes`` (``controller.grasp_space``)
   and ``actions`` (``controller.record(...)``), looked up by name, so the controller
   never names a stage.
@@ -29,6 +31,7 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING, Any, ClassVar
 
+from ._checks import check_int, check_real, short_repr
 from .errors import InputError, StageError
 from .inputs import InputSpec
 
@@ -70,14 +73,18 @@ class Stage:
             raise InputError(f"stage {self.name!r} has no option {key!r}; "
                              f"options are {sorted(self.options)}", f"{self.name}.{key}", value)
         default = self.options[key]
+        where = f"{self.name}.{key}"
         if isinstance(default, bool):
             if not isinstance(value, bool):
-                raise InputError(f"option {self.name}.{key} must be True or False, got "
-                                 f"{value!r}", f"{self.name}.{key}", value)
-        elif isinstance(default, int | float) and (
-                isinstance(value, bool) or not isinstance(value, int | float)):
-            raise InputError(f"option {self.name}.{key} must be a number, got {value!r}",
-                             f"{self.name}.{key}", value)
+                raise InputError(f"option {where} must be True or False, got "
+                                 f"{short_repr(value)}", where, value)
+        elif isinstance(default, int):
+            return check_int(f"option {where}", value)  # an integer, not a bool or 2.5
+        elif isinstance(default, float):
+            return check_real(f"option {where}", value)  # finite, not a bool or string
+        elif isinstance(default, str) and not isinstance(value, str):
+            raise InputError(f"option {where} must be a string, got {short_repr(value)}",
+                             where, value)
         return value
 
     def check_input(self, controller: Controller, name: str, value: Any) -> Any:
@@ -117,6 +124,14 @@ class Stage:
         coordinates. The returned values are applied as if set too.
         """
         return {}
+
+    def inputs_set(self, controller: Controller, values: Mapping[str, Any]) -> None:
+        """Note inputs the user just set (``values``: validated, changed or not).
+
+        Called after every successful :meth:`~graspviz.controller.Controller.set`, for
+        every stage, with or without a current result (default: nothing). E.g. the grasp
+        space remembers a synergy set before it has run, to apply it when it runs.
+        """
 
     def attribute(self, controller: Controller, name: str) -> Any:
         """The value of one of this stage's published ``attributes``."""

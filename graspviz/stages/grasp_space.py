@@ -7,6 +7,13 @@ student recorded (the ``record`` action). The stage owns the inputs ``grasp_type
 ``synergy``; once it has run, a new ``synergy`` moves the hand and a moved hand gets
 new synergy coordinates. It publishes ``controller.grasp_space`` (the fitted space or
 ``None``) and ``controller.grasp_library``.
+
+A ``synergy`` set while no grasp space is current (before the stage has run, or after a
+change dropped its result) is a request, kept: when the stage runs, the hand takes that
+posture, ``q = m + K g`` clipped into the joint limits, and ``synergy`` keeps the values
+set. Posing the hand afterwards (``q``, ``set_joint``, ``record``) cancels the request;
+without one, the fitted space starts at the hand's posture (``synergy`` becomes its
+latent coordinates).
 """
 
 from __future__ import annotations
@@ -17,6 +24,7 @@ from typing import Any
 
 import numpy as np
 
+from .._checks import check_array, short_repr
 from ..errors import InputError
 from ..inputs import InputSpec
 from ..pipeline import Stage
@@ -67,7 +75,7 @@ class GraspSpaceStage(Stage):
         return controller.hand.name in mapped_hands()
 
     def check_option(self, key: str, value: Any) -> Any:
-        if key == "fitted_on" and value not in FITTED_ON:
+        if key == "fitted_on" and (not isinstance(value, str) or value not in FITTED_ON):
             raise InputError(f"option grasp_space.fitted_on must be one of {list(FITTED_ON)}, "
                              f"got {value!r}", "grasp_space.fitted_on", value)
         return super().check_option(key, value)
@@ -76,17 +84,25 @@ class GraspSpaceStage(Stage):
         if name == "grasp_type":
             choices = (*GRASP_TYPES, *self.library(controller).custom_types())
             if not isinstance(value, str) or value not in choices:
-                raise InputError(f"grasp_type must be one of {list(choices)}, got {value!r}",
-                                 name, value)
+                raise InputError(f"grasp_type must be one of {list(choices)}, got "
+                                 f"{short_repr(value)}", name, value)
             return value
         try:
-            g = np.array(value, dtype=float)
-        except (TypeError, ValueError):
-            g = np.empty(0)
-        if g.shape != (N_SYNERGIES,) or not np.all(np.isfinite(g)):
-            raise InputError(f"synergy must be five finite numbers, got {value!r}", name, value)
+            g = check_array(name, value, (N_SYNERGIES,))
+        except InputError as exc:
+            raise InputError(f"synergy must be five finite numbers: {exc}", name,
+                             value) from None
         g.flags.writeable = False
         return g
+
+    def inputs_set(self, controller, values: Mapping[str, Any]) -> None:
+        if self.name in controller.results:
+            return  # with a current space, follow_inputs moves hand and synergy together
+        cache = controller.stage_cache(self.name)
+        if "synergy" in values:
+            cache["pending_synergy"] = True  # a request for the space to come
+        elif "q" in values:
+            cache["pending_synergy"] = False  # the hand was posed after it
 
     # ---------------------------------------------------------------- published state
     def library(self, controller) -> GraspLibrary:
@@ -111,7 +127,11 @@ class GraspSpaceStage(Stage):
         return GraspSpaceResult(space, grasp_type, controller.hand.name)
 
     def inputs_after_run(self, controller, result: GraspSpaceResult) -> dict[str, Any]:
-        # the sliders start where the hand is: its posture's latent coordinates
+        if controller.stage_cache(self.name).pop("pending_synergy", False):
+            # a synergy set before the space existed: the hand takes that posture
+            q, _clipped = controller.hand.clip(result.space.to_joints(controller.synergy))
+            return {"q": q}
+        # else the sliders start where the hand is: its posture's latent coordinates
         return {"synergy": _latent(result.space, controller.hand_q)}
 
     def follow_inputs(self, controller, result: GraspSpaceResult,
@@ -139,6 +159,7 @@ class GraspSpaceStage(Stage):
                              f"{grasp_type!r}", "grasp_type", grasp_type)
         name = grasp_type.strip()
         self.library(controller).record(name, controller.hand_q.copy())
+        controller.stage_cache(self.name).pop("pending_synergy", None)  # the posture stays
         invalidated = controller.invalidate("library")
         invalidated += controller.set(grasp_type=name)
         if self.applies(controller):

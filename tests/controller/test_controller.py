@@ -117,7 +117,7 @@ def test_progress_is_reported():
         ({"robot": "kuka"}, "robot must be one of"),
         ({"object": "torus"}, "object must be one of"),
         ({"object_size": {"radius": -1}}, "radius must be a positive"),
-        ({"object_size": {"side": 0.1}}, "does not take sizes"),
+        ({"object_size": {"side": 0.1}}, "object_size: object 'cylinder' has no size 'side'"),
         ({"q": np.zeros(3)}, r"shape \(20,\)"),
         ({"options": {"zz": {}}}, "unknown stage 'zz'"),
         ({"options": {"b": {"speed": 1}}}, "has no option 'speed'"),
