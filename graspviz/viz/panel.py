@@ -5,6 +5,12 @@ object type and sizes, object pose, grasp type, five synergy sliders, joint slid
 Step / Run / Reset, the stage list, a progress bar, a fingertip table, "save as HTML"
 and an error area. Every callback is one controller call followed by one redraw; any
 exception from the engine is shown in the error area (a callback never fails silently).
+
+"Save HTML" writes only inside the app's ``html_dir``: the name typed is a bare file name
+ending in ``.html`` (no path separator, no ``..``, no control character), and an existing
+file is replaced only when the "overwrite" box is ticked, by renaming a fresh file over it
+(a symbolic link there is replaced, never followed). Under Voila a viewer who cannot run
+code can therefore write nothing outside ``html_dir``.
 """
 
 from __future__ import annotations
@@ -12,6 +18,8 @@ from __future__ import annotations
 import functools
 import html
 import math
+import os
+import tempfile
 import traceback
 from collections.abc import Callable
 from pathlib import Path
@@ -21,6 +29,7 @@ import ipywidgets as W
 import numpy as np
 
 from graspviz.controller import INPUTS, Controller
+from graspviz.errors import InputError
 
 from .viewer import DEFAULT_CAMERA, Viewer
 
@@ -40,6 +49,9 @@ MODELS: dict[str, tuple[str, str | None]] = {
 SIZE_RANGES = {"radius": (0.005, 0.08), "height": (0.02, 0.3), "size_x": (0.01, 0.3),
                "size_y": (0.01, 0.3), "size_z": (0.01, 0.3), "handle_radius": (0.01, 0.045),
                "handle_thickness": (0.004, 0.015), "wall": (0.002, 0.01)}
+
+#: Longest file name (UTF-8 bytes) "Save HTML" accepts.
+MAX_NAME_BYTES = 200
 
 _SLIDER_LAYOUT = W.Layout(width="98%")
 _STYLE = {"description_width": "90px"}
@@ -64,7 +76,7 @@ class App:
     joints : bool
         Show one slider per hand joint (lesson 01).
     html_dir : str or Path
-        Where "save as HTML" writes its page.
+        The one directory "Save HTML" writes into (see the module docstring).
     """
 
     def __init__(self, controller: Controller | None = None, viewer: Viewer | None = None,
@@ -121,6 +133,8 @@ class App:
         self.save_button = W.Button(description="Save HTML", icon="download",
                                     tooltip="save the current scene as a standalone page")
         self.save_name = W.Text(value="graspviz_scene.html", layout=W.Layout(width="200px"))
+        self.save_overwrite = W.Checkbox(value=False, description="overwrite", indent=False,
+                                         layout=W.Layout(width="100px"))
         self.save_result = W.HTML()
         self.record_name = W.Text(value="my_grasp", description="new type", style=_STYLE,
                                   layout=W.Layout(width="250px"))
@@ -153,7 +167,8 @@ class App:
             self.stage_view, self.progress, self.progress_text,
             W.Accordion(children=[self.joint_box], titles=("joints",), selected_index=0)
             if joints else W.HTML(),
-            self.fingertip_view, W.HBox([self.save_button, self.save_name]), self.save_result,
+            self.fingertip_view, W.HBox([self.save_button, self.save_name, self.save_overwrite]),
+            self.save_result,
         ], layout=W.Layout(width="380px"))
         view = self.viewer.widget if self.viewer.widget is not None else W.HTML(
             self.viewer._iframe_html())
@@ -259,7 +274,9 @@ class App:
         self.redraw()
 
     def _on_save(self, _button: Any) -> None:
-        path = self.save_html(self.html_dir / self.save_name.value)
+        self.save_result.value = ""
+        path = self.save_named(self.save_name.value, overwrite=self.save_overwrite.value)
+        self.save_overwrite.value = False  # every overwrite is asked for again
         self.save_result.value = f"saved <code>{html.escape(str(path))}</code>"
 
     def _on_progress(self, stage: str, fraction: float, message: str) -> None:
@@ -349,10 +366,63 @@ class App:
             "<b>Fingertips</b> (world, mm)<table><tr><th></th><th>x</th><th>y</th><th>z</th>"
             f"</tr>{rows}</table>")
 
-    def save_html(self, path: str | Path) -> Path:
-        """Save the current scene (and animation) as a standalone HTML page."""
+    def save_named(self, name: str, overwrite: bool = False) -> Path:
+        """What "Save HTML" does: save the scene as the file ``name`` inside ``html_dir``.
+
+        ``name`` must be a bare file name ending in ``.html``, at most
+        :data:`MAX_NAME_BYTES` bytes, with no path separator, no ``..``, no control
+        character and no leading dot (:class:`~graspviz.errors.InputError` otherwise). An
+        existing file is replaced only with ``overwrite=True`` (``FileExistsError``
+        otherwise). Returns the path written.
+        """
+        if not isinstance(name, str) or not name.strip():
+            raise InputError("give a file name ending in .html", "file name", name)
+        seps = {"/", "\\", os.sep, os.altsep} - {None}
+        if any(sep in name for sep in seps):
+            raise InputError(f"the file name must be a bare name (it is saved in "
+                             f"{self.html_dir}), with no path separator, got {name!r}",
+                             "file name", name)
+        if ".." in name or name.startswith("."):
+            raise InputError(f"the file name must not contain '..' nor start with '.', got "
+                             f"{name!r}", "file name", name)
+        if any(ord(ch) < 32 or ord(ch) == 127 for ch in name):
+            raise InputError(f"the file name must not contain control characters, got "
+                             f"{name!r}", "file name", name)
+        if len(name.encode("utf-8", "surrogatepass")) > MAX_NAME_BYTES:
+            raise InputError(f"the file name must be at most {MAX_NAME_BYTES} bytes long",
+                             "file name", name)
+        return self.save_html(self.html_dir / name, overwrite=overwrite)
+
+    def save_html(self, path: str | Path, overwrite: bool = False) -> Path:
+        """Save the current scene (and animation) as a standalone HTML page at ``path``.
+
+        The Python API (any directory: code can write anywhere anyway); the button goes
+        through :meth:`save_named`. An existing file is replaced only with
+        ``overwrite=True``, by renaming a freshly written file over it (a symbolic link is
+        replaced, never followed); else ``FileExistsError``.
+        """
         path = Path(path)
         if path.suffix.lower() != ".html":
-            raise ValueError(f"the file name must end in .html, got {path.name!r}")
+            raise InputError(f"the file name must end in .html, got {path.name!r}",
+                             "file name", path.name)
         self.viewer.flush()
-        return self.viewer.save_html(path)
+        page = self.viewer.static_html()
+        if not overwrite:
+            try:
+                with open(path, "x", encoding="utf-8") as fh:  # O_EXCL: never follows a link
+                    fh.write(page)
+            except FileExistsError:
+                raise FileExistsError(f"{path.name} exists in {path.parent}; tick "
+                                      f"'overwrite' (overwrite=True) to replace it, or choose "
+                                      f"another name") from None
+            return path
+        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".graspviz-", suffix=".html.tmp")
+        try:
+            with os.fdopen(fd, "w", encoding="utf-8") as fh:
+                fh.write(page)
+            os.chmod(tmp, 0o644)
+            os.replace(tmp, path)
+        except BaseException:
+            Path(tmp).unlink(missing_ok=True)
+            raise
+        return path

@@ -63,9 +63,97 @@ def test_save_html_writes_standalone_page(app, tmp_path):
     app.save_button.click()
     page = (tmp_path / "graspviz_scene.html").read_text()
     assert "<html" in page.lower() and len(page) > 100_000  # carries the viewer JS
+    assert "saved" in app.save_result.value and app.error_area.value == ""
     app.save_name.value = "scene.txt"
     app.save_button.click()
     assert "must end in .html" in app.error_area.value
+
+
+# -- issue 11, item 7: "Save HTML" writes only inside html_dir, never overwrites silently --
+@pytest.fixture
+def boxed(tmp_path):
+    """An app whose html_dir is tmp_path/out, beside a directory it must never write to."""
+    out, outside = tmp_path / "out", tmp_path / "outside"
+    out.mkdir()
+    outside.mkdir()
+    return App(Controller(stages=[]), Viewer(), html_dir=out), out, outside
+
+
+def _files(root):
+    return sorted(str(p.relative_to(root)) for p in root.rglob("*"))
+
+
+@pytest.mark.parametrize("name, match", [
+    ("../outside/evil.html", "no path separator"),
+    ("..", "must not contain '..'"),
+    ("..html", "must not contain '..'"),
+    ("sub/page.html", "no path separator"),
+    ("sub\\page.html", "no path separator"),
+    ("/tmp/evil.html", "no path separator"),
+    ("{outside}/evil.html", "no path separator"),
+    (".hidden.html", "nor start with '.'"),
+    ("evil\x00.html", "control characters"),
+    ("line\nbreak.html", "control characters"),
+    ("", "give a file name"),
+    ("   ", "give a file name"),
+    ("x" * 250 + ".html", "at most 200 bytes"),
+    ("page.htm", "must end in .html"),
+])
+def test_save_button_refuses_names_that_leave_html_dir(boxed, tmp_path, name, match):
+    app, out, outside = boxed
+    before = _files(tmp_path)
+    app.save_name.value = name.format(outside=outside)
+    app.save_button.click()  # the widget's own button, as a Voila viewer presses it
+    assert app.errors[-1].startswith("InputError: ") and match in app.errors[-1]
+    assert app.error_area.value  # shown to the viewer
+    assert _files(tmp_path) == before  # nothing written anywhere
+    assert app.save_result.value == ""
+
+
+def test_save_button_never_overwrites_silently(boxed):
+    app, out, _ = boxed
+    target = out / "mine.html"
+    target.write_text("my notes")
+    app.save_name.value = "mine.html"
+    app.save_button.click()
+    assert target.read_text() == "my notes"
+    assert "mine.html exists" in app.errors[-1] and "tick 'overwrite'" in app.errors[-1]
+    assert "mine.html exists" in app.error_area.value
+    app.save_overwrite.value = True  # the viewer asks for it
+    app.save_button.click()
+    assert "<html" in target.read_text().lower() and app.error_area.value == ""
+    assert app.save_overwrite.value is False  # asked for again next time
+    app.save_button.click()
+    assert "mine.html exists" in app.error_area.value
+    assert _files(out) == ["mine.html"]  # no temporary file left behind
+
+
+def test_save_button_replaces_a_symlink_never_writes_through_it(boxed):
+    app, out, outside = boxed
+    victim = outside / "victim.html"
+    victim.write_text("keep me")
+    (out / "link.html").symlink_to(victim)
+    app.save_name.value = "link.html"
+    app.save_button.click()  # without overwrite: refused, even though the target exists
+    assert "link.html exists" in app.error_area.value
+    (out / "dangling.html").symlink_to(outside / "new.html")
+    app.save_name.value = "dangling.html"
+    app.save_button.click()  # a dangling link is not followed either
+    assert not (outside / "new.html").exists() and "exists" in app.error_area.value
+    app.save_name.value = "link.html"
+    app.save_overwrite.value = True
+    app.save_button.click()  # overwrite: the link itself is replaced by a file
+    assert victim.read_text() == "keep me"
+    assert not (out / "link.html").is_symlink() and "<html" in (out / "link.html").read_text()
+
+
+def test_save_html_python_api_refuses_to_overwrite_unless_asked(app, tmp_path):
+    path = app.save_html(tmp_path / "a.html")
+    first = path.read_text()
+    with pytest.raises(FileExistsError, match="overwrite=True"):
+        app.save_html(path)
+    path.write_text("changed")
+    assert app.save_html(path, overwrite=True) == path and path.read_text() == first
 
 
 def test_bad_object_size_error_names_value(app):
