@@ -5,12 +5,17 @@
   power-grasp preshape (the paper's planar model, or a Pinocchio hand in 3-D);
 * ``graspviz synergies [--grasp-type T] [--hand NAME] [--json]``: seed 001's grasp space
   (fitted on the synthetic demonstrations) and its explained variance.
+
+Bad input ends with a one-line message on stderr and exit status 2; output that cannot
+be written (a full disk, ``/dev/full``, a closed pipe) with a one-line message and exit
+status 1; neither prints a traceback.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from collections.abc import Sequence
 
@@ -37,8 +42,7 @@ def info() -> dict:
     }
 
 
-def _print_info(as_json: bool) -> None:
-    data = info()
+def _print_info(data: dict, as_json: bool) -> None:
     if as_json:
         print(json.dumps(data, indent=2))
         return
@@ -113,20 +117,48 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _drop_stdout() -> None:
+    """Point stdout at /dev/null, so that the interpreter's last flush cannot fail again."""
+    try:
+        sys.stdout.flush()
+    except (OSError, ValueError):
+        pass
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError, AttributeError):  # no real file behind stdout (tests)
+        pass
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``graspviz`` command; returns the exit status."""
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
         if args.command == "info":
-            _print_info(args.json)
+            data = info()
         elif args.command == "preshape":
-            _print(preshape(args.radius, args.inclination, args.hand, args.include_thumb),
-                   args.json)
-        elif args.command == "synergies":
-            _print(synergy_summary(args.grasp_type, args.hand), args.json)
+            data = preshape(args.radius, args.inclination, args.hand, args.include_thumb)
+        else:  # "synergies" (argparse allows nothing else)
+            data = synergy_summary(args.grasp_type, args.hand)
     except ValueError as exc:  # bad input: a clear message and exit status 2, no traceback
         parser.exit(2, f"graspviz {args.command}: error: {exc}\n")
+    try:
+        if args.command == "info":
+            _print_info(data, args.json)
+        else:
+            _print(data, args.json)
+        sys.stdout.flush()
+    except OSError as exc:  # a full disk (/dev/full), a closed pipe: say so, exit 1
+        _drop_stdout()
+        try:
+            sys.stderr.write(f"graspviz {args.command}: error: cannot write the output "
+                             f"({exc.strerror or exc})\n")
+            sys.stderr.flush()
+        except OSError:
+            pass
+        return 1
     return 0
 
 

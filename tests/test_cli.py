@@ -54,3 +54,40 @@ def test_bad_input_exits_2_with_a_message():
                           capture_output=True, text=True)
     assert proc.returncode == 2 and "radius must be" in proc.stderr
     assert "Traceback" not in proc.stderr
+
+
+# -- issue 11, item 12: output that cannot be written ends in a message, not a traceback ---
+def test_output_to_a_full_disk_exits_1_with_a_message():
+    for args in (["info"], ["info", "--json"], ["synergies", "--json"]):
+        with open("/dev/full", "w") as full:  # every write: ENOSPC
+            proc = subprocess.run([sys.executable, "-m", "graspviz.cli", *args], stdout=full,
+                                  stderr=subprocess.PIPE, text=True)
+        assert proc.returncode == 1, proc.stderr
+        assert proc.stderr == (f"graspviz {args[0]}: error: cannot write the output "
+                               "(No space left on device)\n")
+
+
+class _Full:
+    """A stdout whose writes fail like a full disk's."""
+
+    def write(self, text):
+        raise OSError(28, "No space left on device")
+
+    def flush(self):
+        pass
+
+
+def test_main_reports_an_unwritable_stdout(monkeypatch, capsys):
+    monkeypatch.setattr(sys, "stdout", _Full())
+    assert cli.main(["info"]) == 1
+    assert capsys.readouterr().err == ("graspviz info: error: cannot write the output "
+                                       "(No space left on device)\n")
+
+
+def test_a_closed_pipe_is_reported_too():
+    proc = subprocess.Popen([sys.executable, "-m", "graspviz.cli", "info", "--json"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    proc.stdout.close()  # the reader went away (as with `| head -0`)
+    err = proc.stderr.read().decode()
+    assert proc.wait() == 1 and "cannot write the output (Broken pipe)" in err
+    assert "Traceback" not in err and "Exception ignored" not in err
