@@ -46,9 +46,9 @@ from typing import Any
 import numpy as np
 
 from . import objects, robots
-from ._checks import check_array, check_real, short_repr
+from ._checks import check_real, short_repr
 from .errors import InputError, StageError
-from .inputs import InputSpec
+from .inputs import InputSpec, check_options, check_q, check_size_dict, check_sizes
 from .pipeline import Progress, Stage
 from .scene import Scene
 
@@ -211,47 +211,12 @@ class Controller:
         if owner is not None:
             return owner.check_input(self, name, value)
         if name == "object_size":
-            if not isinstance(value, dict) or not all(isinstance(k, str) for k in value):
-                raise InputError(f"object_size must be a dict {{size name: metres}}, got "
-                                 f"{short_repr(value)}", name, value)
-            return dict(value)  # the sizes are checked with the object type, in set()
+            return check_size_dict(value)  # the sizes are checked with the type, in set()
         if name == "options":
-            return self._check_options(value)
+            return check_options(value, self._all_stages)
         if name == "q":
-            return self._check_q(value)
+            return check_q(self.hand, value)
         return self.input_specs[name].check(value)
-
-    def _check_options(self, value: Any) -> dict[str, dict[str, Any]]:
-        name = "options"
-        if not isinstance(value, dict):
-            raise InputError(f"options must be a dict {{stage: {{option: value}}}}, "
-                             f"got {short_repr(value)}", name, value)
-        by_name = {s.name: s for s in self._all_stages}
-        checked = {}
-        for stage_name, opts in value.items():
-            if stage_name not in by_name:
-                raise InputError(f"options for unknown stage {stage_name!r}; stages are "
-                                 f"{list(by_name)}", name, value)
-            if not isinstance(opts, dict):
-                raise InputError(f"options[{stage_name!r}] must be a dict {{option: "
-                                 f"value}}, got {short_repr(opts)}", name, value)
-            stage = by_name[stage_name]
-            checked[stage_name] = {k: stage.check_option(k, v) for k, v in opts.items()}
-        return checked
-
-    def _check_q(self, value: Any) -> np.ndarray:
-        """``q`` for the current hand: ``(nq,)`` real numbers inside the joint limits."""
-        hand = self.hand
-        q = check_array("q", value, (hand.nq,), unit="rad")
-        lower, upper = np.asarray(hand.lower), np.asarray(hand.upper)
-        outside = np.flatnonzero((q < lower - 1e-9) | (q > upper + 1e-9))
-        if outside.size:
-            i = int(outside[0])
-            joint = hand.joint_names[i] if i < len(hand.joint_names) else f"index {i}"
-            raise InputError(f"q[{i}] ({joint}) must be in [{lower[i]:.4g}, {upper[i]:.4g}] "
-                             f"rad, got {q[i]:.6g} ({outside.size} joint(s) outside their "
-                             f"limits)", "q", value)
-        return q
 
     def set(self, **inputs: Any) -> list[str]:
         """Change inputs; return the names of the stages whose results were invalidated.
@@ -273,7 +238,7 @@ class Controller:
                 sizes = self._inputs["object_size"]
             else:  # another type starts from its own default sizes
                 sizes = {}
-            checked["object_size"] = self._check_sizes(kind, sizes)
+            checked["object_size"] = check_sizes(kind, sizes)
         changed = {n: v for n, v in checked.items()
                    if n != "q" and not _same(self._inputs.get(n), v)}
         if "options" in checked:
@@ -397,14 +362,6 @@ class Controller:
         if robot is None:
             raise StageError("no robot is selected (robot=None)")
         return robot.with_hand_q(robot.q_home, self.hand_q)
-
-    def _check_sizes(self, kind: str, sizes: dict[str, Any]) -> dict[str, float]:
-        """``sizes`` of an object type, checked (``InputError`` naming ``object_size``)."""
-        try:
-            shape = objects.make_object(kind, **sizes)
-        except (TypeError, ValueError) as exc:
-            raise InputError(f"object_size: {exc}", "object_size", sizes) from None
-        return {k: float(getattr(shape, k)) for k in sizes}
 
     def _make_object(self, kind: str, sizes: dict) -> objects.Shape:
         return objects.make_object(kind, **sizes)

@@ -4,17 +4,33 @@ The controller's own inputs (hand, robot, object, its pose, ``q``, ``options``) 
 listed in :data:`graspviz.controller.INPUTS`; a stage adds the inputs it owns through
 :attr:`graspviz.pipeline.Stage.input_specs` (the grasp-space stage adds ``grasp_type``
 and ``synergy``), so a new stage brings its inputs without editing the controller.
+
+The checks of the controller's structured inputs are here too: :func:`check_q` (a hand
+configuration inside the joint limits), :func:`check_size_dict` and :func:`check_sizes`
+(``object_size``), :func:`check_options` (``options``). Each raises
+:class:`~graspviz.errors.InputError` naming the input.
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
-from ._checks import check_real
+import numpy as np
+
+from . import objects
+from ._checks import check_array, check_real, short_repr
 from .errors import InputError
 
-__all__ = ["InputSpec"]
+if TYPE_CHECKING:  # pragma: no cover
+    from .pipeline import Stage
+    from .robots import Hand
+
+__all__ = ["InputSpec", "check_options", "check_q", "check_size_dict", "check_sizes"]
+
+#: How far (radians) ``q`` may pass a joint limit (rounding).
+LIMIT_TOLERANCE = 1e-9
 
 
 @dataclass(frozen=True)
@@ -48,3 +64,56 @@ class InputSpec:
                                  f"{self.unit}, got {value!r}", self.name, value)
             return check_real(self.name, value, self.low, self.high, self.unit)
         return value
+
+
+def check_q(hand: Hand, value: Any) -> np.ndarray:
+    """``value`` as a configuration ``(nq,)`` of ``hand``: real numbers (radians), each
+    joint inside its limits (``InputError`` naming ``q``, the joint and its range)."""
+    q = check_array("q", value, (hand.nq,), unit="rad")
+    lower, upper = np.asarray(hand.lower), np.asarray(hand.upper)
+    outside = np.flatnonzero((q < lower - LIMIT_TOLERANCE) | (q > upper + LIMIT_TOLERANCE))
+    if outside.size:
+        i = int(outside[0])
+        joint = hand.joint_names[i] if i < len(hand.joint_names) else f"index {i}"
+        raise InputError(f"q[{i}] ({joint}) must be in [{lower[i]:.4g}, {upper[i]:.4g}] rad, "
+                         f"got {q[i]:.6g} ({outside.size} joint(s) outside their limits)",
+                         "q", value)
+    return q
+
+
+def check_size_dict(value: Any) -> dict[str, Any]:
+    """``object_size`` as a dict ``{size name: metres}`` (its values: :func:`check_sizes`)."""
+    if not isinstance(value, dict) or not all(isinstance(k, str) for k in value):
+        raise InputError(f"object_size must be a dict {{size name: metres}}, got "
+                         f"{short_repr(value)}", "object_size", value)
+    return dict(value)
+
+
+def check_sizes(kind: str, sizes: dict[str, Any]) -> dict[str, float]:
+    """``sizes`` of an object type, as floats (``InputError`` naming ``object_size`` and the
+    size: an unknown name, a value out of :data:`graspviz.objects.SIZE_RANGE`, ...)."""
+    try:
+        shape = objects.make_object(kind, **sizes)
+    except (TypeError, ValueError) as exc:
+        raise InputError(f"object_size: {exc}", "object_size", sizes) from None
+    return {k: float(getattr(shape, k)) for k in sizes}
+
+
+def check_options(value: Any, stages: Iterable[Stage]) -> dict[str, dict[str, Any]]:
+    """``options`` as ``{stage name: {option: value}}``, each value checked by its stage."""
+    name = "options"
+    if not isinstance(value, dict):
+        raise InputError(f"options must be a dict {{stage: {{option: value}}}}, got "
+                         f"{short_repr(value)}", name, value)
+    by_name = {s.name: s for s in stages}
+    checked = {}
+    for stage_name, opts in value.items():
+        if stage_name not in by_name:
+            raise InputError(f"options for unknown stage {stage_name!r}; stages are "
+                             f"{list(by_name)}", name, value)
+        if not isinstance(opts, dict):
+            raise InputError(f"options[{stage_name!r}] must be a dict {{option: value}}, got "
+                             f"{short_repr(opts)}", name, value)
+        stage = by_name[stage_name]
+        checked[stage_name] = {k: stage.check_option(k, v) for k, v in opts.items()}
+    return checked
