@@ -65,6 +65,8 @@ MAX_ARRAY_BYTES = 256 * 2**20
 MAX_FIELD_CHARS = 131072
 #: Longest CSV line, characters (a row of 50 joints needs about 2 000).
 MAX_LINE_CHARS = 2**20
+#: Largest CSV file, bytes (read whole: the text takes about as much memory again).
+MAX_CSV_BYTES = 2**30
 
 #: The dataset a reader builds (the class given as ``build``).
 D = TypeVar("D")
@@ -118,9 +120,13 @@ def _check_path(path: Path) -> None:
         raise DemoFileError(path, "is a directory, not a file")
 
 
-def _read_bytes(path: Path) -> bytes:
+def _read_bytes(path: Path, limit: int) -> bytes:
     _check_path(path)
     try:
+        size = path.stat().st_size
+        if size > limit:
+            raise DemoFileError(path, f"file has {size} bytes, more than the limit of {limit} "
+                                "bytes (graspviz.demos.io.MAX_CSV_BYTES)")
         return path.read_bytes()
     except OSError as exc:
         raise DemoFileError(path, f"cannot be read ({exc.strerror or exc})") from None
@@ -141,6 +147,9 @@ def _npz_member(path: Path, zf: zipfile.ZipFile, key: str, limit: int) -> np.nda
             shape, _fortran, dtype = np.lib.format.read_array_header_2_0(fh)
         else:
             raise DemoFileError(path, f"unsupported .npy format version {version}", column=key)
+    if any(n < 0 for n in shape):
+        raise DemoFileError(path, f"array header declares a negative shape {shape}",
+                            column=key)
     if dtype.hasobject:
         raise DemoFileError(path, "array holds Python objects (a pickle); graspviz never "
                             "unpickles", column=key)
@@ -239,7 +248,7 @@ def read_npz(path: str | Path, build: Callable[..., D],
 
 def _csv_text(path: Path) -> str:
     """The file's text: UTF-8 (a byte-order mark is dropped), else a clear DemoFileError."""
-    data = _read_bytes(path)
+    data = _read_bytes(path, MAX_CSV_BYTES)
     if data.startswith((b"\xff\xfe", b"\xfe\xff")):
         raise DemoFileError(path, "is UTF-16 text; save it as UTF-8", line=1)
     if b"\x00" in data:
@@ -266,7 +275,8 @@ def read_csv(path: str | Path, build: Callable[..., D]) -> D:
     Raises
     ------
     DemoFileError
-        For a missing file or a directory, text that is not UTF-8, a bad header (missing,
+        For a missing file or a directory, a file over :data:`MAX_CSV_BYTES`, text that is
+        not UTF-8, a bad header (missing,
         repeated or unknown columns), a line over :data:`MAX_LINE_CHARS` or a field over
         :data:`MAX_FIELD_CHARS` characters, a
         row with the wrong number of fields, a value that is not a finite number

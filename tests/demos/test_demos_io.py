@@ -377,3 +377,25 @@ def test_npz_arrays_of_the_wrong_kind_are_refused(tmp_path, tripod, field, value
     np.savez(path, **full)
     with pytest.raises(DemoFileError, match=match):
         demos.load_npz(path)
+
+
+def test_csv_larger_than_the_limit_is_refused_before_it_is_read(tmp_path, tripod, monkeypatch):
+    path = tripod.save_csv(tmp_path / "big.csv")
+    assert demos.io.MAX_CSV_BYTES == 2**30
+    monkeypatch.setattr(demos.io, "MAX_CSV_BYTES", path.stat().st_size - 1)
+    with pytest.raises(DemoFileError, match=r"big.csv: file has \d+ bytes, more than the limit"):
+        demos.load_csv(path)
+
+
+def test_npz_with_a_negative_declared_shape_is_refused(tmp_path, tripod):
+    import zipfile
+
+    path = tripod.save_npz(tmp_path / "d.npz")
+    with np.load(path) as f:
+        full = dict(f)
+    del full["t"]
+    np.savez(path, **full)
+    with zipfile.ZipFile(path, "a") as zf:
+        zf.writestr("t.npy", _npy_bytes((-6, 20)) + bytes(64))
+    with pytest.raises(DemoFileError, match=r"column t: array header declares a negative shape"):
+        demos.load_npz(path)
