@@ -90,8 +90,9 @@ class GraspSpaceStage(Stage):
         try:
             g = check_array(name, value, (N_SYNERGIES,))
         except InputError as exc:
-            raise InputError(f"synergy must be five finite numbers: {exc}", name,
-                             value) from None
+            reason = str(exc).removeprefix(f"{name} ")
+            raise InputError(f"synergy must be five finite numbers, the grasp space's latent "
+                             f"coordinates ({reason})", name, value) from None
         g.flags.writeable = False
         return g
 
