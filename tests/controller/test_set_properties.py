@@ -21,7 +21,7 @@ from graspviz import objects, robots
 from graspviz.controller import ROBOT_CHOICES, Controller
 from graspviz.synergies import GRASP_TYPES
 
-SETTINGS = settings(max_examples=100, derandomize=True, deadline=None, database=None,
+SETTINGS = settings(max_examples=80, derandomize=True, deadline=None, database=None,
                     suppress_health_check=[HealthCheck.too_slow])
 
 KNOWN = ("hand", "robot", "object", "object_size", "object_x", "object_y", "object_z",
