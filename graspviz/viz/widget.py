@@ -304,6 +304,9 @@ class MeshcatWidget(anywidget.AnyWidget):
 
     def flush(self) -> int:
         """Send the pending commands now as one message; returns how many were sent."""
+        # The lock covers the send too: the trailing-batch timer thread and a synchronous
+        # flush must not interleave, or a flush could return before the other thread's
+        # message is out (and messages could leave out of order).
         with self._lock:
             if not self._pending:
                 return 0
@@ -315,9 +318,9 @@ class MeshcatWidget(anywidget.AnyWidget):
             self._last_flush = time.monotonic()
             self.messages_sent += 1
             self.commands_sent += len(buffers)
-        super().send(content, buffers)
-        for listener in self._listeners:
-            listener(content, buffers)
+            super().send(content, buffers)
+            for listener in self._listeners:
+                listener(content, buffers)
         return len(buffers)
 
     def on_batch(self, callback: Callable[[dict[str, Any], list[bytes]], None]) -> None:
