@@ -62,12 +62,20 @@ class CannotWrapError(InputError):
         self.radius = float(radius)
         self.largest_radius = float(largest_radius)
         super().__init__(
-            f"radius = {radius * 1e3:.2f} mm is too large for this hand to wrap: the largest "
-            f"radius it wraps (every link touching, fingertips past the cylinder's side) is "
-            f"{largest_radius * 1e3:.2f} mm; allowed range 0 < radius <= "
-            f"{largest_radius:.5f} m",
+            f"radius = {_mm(self.radius)} is too large for this hand to wrap: the largest "
+            f"radius it wraps (every finger's tip past the cylinder's side) is "
+            f"{_mm(self.largest_radius)}; allowed range 0 < radius <= "
+            f"{self.largest_radius:.5g} m",
             name="radius", value=self.radius,
         )
+
+
+def _mm(metres: float) -> str:
+    """A length for a message: millimetres with two decimals, or (huge or tiny, not finite)
+    metres in short scientific notation, never hundreds of digits."""
+    if 1e-3 <= abs(metres) < 1e3:
+        return f"{metres * 1e3:.2f} mm"
+    return f"{metres:.3g} m"
 
 
 class DemoFileError(InputError):

@@ -74,6 +74,7 @@ def nelder_mead(
     fatol: float = 1e-4,
     maxiter: int | None = None,
     maxfev: int | None = None,
+    initial_step: Sequence[float] | np.ndarray | None = None,
 ) -> NelderMeadResult:
     """Nelder-Mead set up as MATLAB's ``fminsearch``, recording every simplex.
 
@@ -97,6 +98,10 @@ def nelder_mead(
         Absolute tolerances on the vertices and on the values.
     maxiter, maxfev : int, optional
         Iteration and evaluation limits, default ``200 n`` each.
+    initial_step : array_like, shape (n,), optional
+        The initial simplex's vertex ``k`` is ``x0`` plus ``initial_step[k]`` along
+        coordinate ``k`` (non-zero values), instead of fminsearch's 5 % rule (scipy's
+        ``initial_simplex`` with those vertices).
 
     Returns
     -------
@@ -108,12 +113,22 @@ def nelder_mead(
     n = x0.size
     maxiter = 200 * n if maxiter is None else int(maxiter)
     maxfev = 200 * n if maxfev is None else int(maxfev)
+    if maxiter < 1 or maxfev < 1:
+        raise ValueError(f"maxiter and maxfev must be >= 1, got {maxiter} and {maxfev}")
+    if initial_step is not None:
+        step = np.asarray(initial_step, dtype=float).ravel()
+        if step.shape != (n,) or not np.all(np.isfinite(step)) or np.any(step == 0):
+            raise ValueError(f"initial_step must be {n} finite non-zero values, got "
+                             f"{initial_step}")
     rho, chi, psi, sigma = 1.0, 2.0, 0.5, 0.5
     sim = np.empty((n + 1, n))
     sim[0] = x0
     for k in range(n):
         y = x0.copy()
-        y[k] = 1.05 * y[k] if y[k] != 0 else 0.00025
+        if initial_step is not None:
+            y[k] = y[k] + step[k]
+        else:
+            y[k] = 1.05 * y[k] if y[k] != 0 else 0.00025
         sim[k + 1] = y
     fsim = np.full(n + 1, np.inf)
     nfev = 0

@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import weakref
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -64,6 +64,8 @@ class Chains:
     palm_offset: float  # n · p of the palm's centre plane
     lateral_offset: float  # l · p of the middle finger's line
     planar: list[PlanarFinger | None]  # (F,): the closed-form data, None if not planar
+    #: results computed once per hand state (e.g. the largest wrappable radius)
+    memo: dict = field(default_factory=dict, repr=False, compare=False)
 
 
 def _planar_finger(points: np.ndarray, axes: np.ndarray, thickness: np.ndarray,

@@ -40,9 +40,10 @@ from collections.abc import Sequence
 import numpy as np
 
 from .chains import Chains, PlanarFinger
-from .contact import wrap_chain
+from .contact import PENETRATING, wrap_chain
 
-__all__ = ["close_fingers", "close_sampling", "close_thetas", "closed_points", "objective_3d"]
+__all__ = ["chain_sweeps", "close_fingers", "close_sampling", "close_thetas", "closed_points",
+           "objective_3d", "penetrating_at_rest"]
 
 _N_SAMPLES = 16
 _N_ROUNDS = 4
@@ -201,10 +202,23 @@ def closed_points(chains: Chains, thetas: np.ndarray, rows: Sequence[int] | None
     return pts
 
 
+def penetrating_at_rest(chains: Chains, rows: Sequence[int], c0: np.ndarray, e: np.ndarray,
+                        radius: float) -> np.ndarray:
+    """Whether each finger of ``rows`` already cuts into the cylinder at ``q_open`` (a link's
+    centre segment more than 1e-9 m inside ``r + t/2``), shape (R,), bool: the placement puts
+    the object through the finger, and no closing can undo that."""
+    pts = chains.points[list(rows)]
+    gap = _segment_axis_gap(pts[:, :-1], pts[:, 1:], c0, e,
+                            radius + 0.5 * chains.thickness[list(rows)])
+    return np.any(gap < -1e-9, axis=1)
+
+
 def objective_3d(chains: Chains, rows: Sequence[int], c0: np.ndarray, e: np.ndarray,
                  radius: float, method: str = "auto") -> float:
     """Eq. 1: the sum of the distances of the closing joints of fingers ``rows`` to the axis,
-    m (closed form where it applies, no 3-D points built)."""
+    m (closed form where it applies, no 3-D points built); ``inf`` if the placement puts
+    the object through one of these fingers (:func:`penetrating_at_rest`), which no grasp
+    can do."""
     total = 0.0
     rest = []
     c0_t, e_t = c0.tolist(), e.tolist()
@@ -213,9 +227,13 @@ def objective_3d(chains: Chains, rows: Sequence[int], c0: np.ndarray, e: np.ndar
         out = None if pf is None else _close_planar(pf, c0_t, e_t, radius)
         if out is None:
             rest.append(f)
+        elif PENETRATING in out[1]:
+            return math.inf
         else:
             total += math.fsum(out[2][:-1])
     if rest:
+        if np.any(penetrating_at_rest(chains, rest, c0, e, radius)):
+            return math.inf
         thetas, _ = close_sampling(chains, rest, c0, e, radius)
         rel = closed_points(chains, thetas, rest)[:, :-1] - c0
         total += float(np.linalg.norm(rel - (rel @ e)[..., None] * e, axis=-1).sum())
@@ -229,3 +247,27 @@ def close_fingers(chains: Chains, c0: np.ndarray, e: np.ndarray, radius: float,
     thetas, contact = close_thetas(chains, range(len(chains.names)), c0, e, radius, method)
     return closed_points(chains, thetas), thetas, contact
 
+
+
+def chain_sweeps(points: np.ndarray, c0: np.ndarray, e: np.ndarray, normal: np.ndarray,
+                 distal: np.ndarray) -> np.ndarray:
+    """Angle swept around the axis by each finger, shape (F,), rad: from the palm's contact
+    line (the foot of the axis on the palm, ``-normal`` from it) to the first closing joint,
+    then link by link to the tip, seen along the axis ``(c0, e)`` (palm frame), positive
+    from the palm towards ``distal``. Above pi/2 the fingertip is past the cylinder's side,
+    as :attr:`graspviz.preshape.Wrap.sweep` for the planar model.
+
+    ``points`` (F, K + 1, 3): closing joint centres then the tip, palm frame, m.
+    """
+    n = np.asarray(normal, dtype=float)
+    n = n - (n @ e) * e
+    n /= np.linalg.norm(n)
+    b = np.asarray(distal, dtype=float)
+    b = b - (b @ e) * e - (b @ n) * n
+    b /= np.linalg.norm(b)
+    rel = points - c0
+    w, z = rel @ b, rel @ n  # (F, K + 1)
+    total = np.arctan2(w[:, 0], -z[:, 0])
+    cross = w[:, :-1] * z[:, 1:] - z[:, :-1] * w[:, 1:]
+    dot = w[:, :-1] * w[:, 1:] + z[:, :-1] * z[:, 1:]
+    return total + np.arctan2(cross, dot).sum(axis=1)

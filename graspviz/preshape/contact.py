@@ -49,6 +49,7 @@ __all__ = [
     "CONTACT",
     "LIMIT",
     "PENETRATING",
+    "chain_distance_sum",
     "project_link",
     "unproject_angle",
     "wrap_chain",
@@ -323,6 +324,34 @@ def wrap_chain(
         codes.append(code)
         dists.append(math.hypot(w, z))
     return xis, zetas, angles, codes, dists
+
+
+def chain_distance_sum(
+    w: float,
+    z: float,
+    c: float,
+    lengths: Sequence[float],
+    radii: Sequence[float],
+    upper: Sequence[float],
+) -> float:
+    """Sum of the axis distances of a straight chain's joints once wrapped, m: Eq. 1's terms
+    of one finger (MCP, PIP, DIP), the number :func:`wrap_chain` gives as
+    ``sum(dists[:-1])``, bit for bit, without flexing the last joint (it moves only the tip).
+
+    The chain starts at ``(w, z)`` along the palm (``phi = 0``); other arguments as in
+    :func:`wrap_chain`.
+    """
+    phi = 0.0
+    total = math.hypot(w, z)
+    for j in range(len(lengths) - 1):
+        theta, _, _ = _joint_flexion(w, z, phi, c, lengths[j:], radii[j:], upper[j])
+        phi += theta
+        a = lengths[j]
+        dxi = a * math.cos(phi)
+        w += c * dxi
+        z += a * math.sin(phi)
+        total += math.hypot(w, z)
+    return total
 
 
 def wrap_finger(

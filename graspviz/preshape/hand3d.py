@@ -20,14 +20,29 @@ Placement
     about the palm normal (``alpha``); ``x = PAPER_OBJECT_POSITION[0] - s`` so that, for the
     human-like hand, ``(x, alpha)`` mean what they mean in the planar model.
 
-Objective (Eq. 1)
+Objective (Eq. 1) and the search
     The sum over fingers (thumb optional) of the distances of their closing joints' centres
-    (MCP, PIP, DIP for the human-like hand) to the axis, metres; Nelder-Mead as fminsearch
-    (:func:`graspviz.optim.nelder_mead`), ``|alpha| <= alpha_max`` by the same penalty as
-    the planar model. The thumb is closed too (the paper's future work); ``include_thumb``
-    adds its joints to the objective. While optimising, only the fingers in the objective
-    are closed (the thumb only with ``include_thumb``); :func:`wrap_hand_3d` and the
-    returned ``wrap`` close them all.
+    (MCP, PIP, DIP for the human-like hand) to the axis, metres. It is minimised as the
+    planar model's: both basins of ``alpha`` searched (:mod:`graspviz.preshape.search`),
+    ``|alpha| <= 89.5`` degrees unless the caller sets ``alpha_max``, every minimum in
+    ``result.minima``, a bound or a kink reported (``on_bound``), or one ``fminsearch`` run
+    from a given ``x0``. The thumb's joints are closed by the same rule as the fingers';
+    ``include_thumb`` adds them to the objective. While optimising, only the fingers in the
+    objective are closed; :func:`wrap_hand_3d` and the returned ``wrap`` close them all.
+
+Which fingers wrap, and which cylinders the hand can wrap
+    A finger wraps when its fingertip is past the cylinder's side: its sweep around the axis
+    from the palm's contact line exceeds 90 degrees (:func:`graspviz.preshape.closing.
+    chain_sweeps`, as the planar model's). ``Hand3DWrap.finger_wrapped`` and
+    ``result.wrapped`` give it per finger (the thumb's sweep is measured the same way).
+    :func:`can_wrap_3d` judges a radius as the planar :func:`graspviz.preshape.can_wrap`
+    does (``alpha = 0``, best ``x``, every finger but the thumb wraps), and
+    :func:`largest_wrappable_radius_3d` finds the largest by bisection (once per hand
+    state); :func:`optimize_power_grasp_3d` refuses a larger cylinder with a
+    :class:`~graspviz.errors.CannotWrapError`.
+
+The pieces live beside it: :mod:`graspviz.preshape.placement3d` (the hand placed and closed
+at one ``(x, alpha)``, the search) and :mod:`graspviz.preshape.wrappable3d` (the wrap check).
 """
 
 from __future__ import annotations
@@ -35,18 +50,28 @@ from __future__ import annotations
 import math
 import warnings
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import KW_ONLY, dataclass, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
 
 from graspviz._checks import check_real
-from graspviz.optim import nelder_mead
+from graspviz.errors import CannotWrapError, InputError
 
-from .chains import Chains, hand_chains
-from .closing import close_fingers, objective_3d
-from .params import ALPHA_MAX, ALPHA_PENALTY, DEFAULT_ALPHA0, PAPER_OBJECT_POSITION
+from .chains import hand_chains
+from .optimize import check_alpha_max, check_bool, check_maxiter, check_start
+from .placement3d import (
+    Hand3DWrap,
+    axis_in_palm,
+    check_cylinder,
+    check_hand,
+    check_method,
+    close_hand,
+    search_3d,
+    wrap_hand_3d,
+)
 from .result import OptimumFields, PreshapeConvergenceWarning
+from .wrappable3d import can_wrap_3d, largest_wrappable_radius_3d
 
 if TYPE_CHECKING:
     from graspviz.objects import Cylinder
@@ -56,45 +81,11 @@ __all__ = [
     "Hand3DWrap",
     "PreshapeResult3D",
     "axis_in_palm",
+    "can_wrap_3d",
+    "largest_wrappable_radius_3d",
     "optimize_power_grasp_3d",
     "wrap_hand_3d",
 ]
-
-_METHODS = ("auto", "sampling")
-
-
-@dataclass
-class Hand3DWrap:
-    """A hand closed on the cylinder at one ``(x, alpha)``.
-
-    Attributes
-    ----------
-    q : ndarray, shape (nq,)
-        Hand configuration, rad.
-    T_hand_to_world : ndarray, shape (4, 4)
-        Palm frame pose.
-    finger_names : list of str
-        Fingers in the order of the arrays below (thumb first if closed).
-    joints : ndarray, shape (F, K + 1, 3)
-        Closing joint centres then the tip, world frame, m.
-    joint_angles : ndarray, shape (F, K)
-        Closing joint values, rad (as in ``q``).
-    contact : ndarray, shape (F, K), bool
-        Whether each joint stopped on contact (else at its upper limit).
-    distances : ndarray, shape (F, K + 1)
-        Distances of those points to the axis, m.
-    link_bounds : ndarray, shape (F, K)
-        ``r + t/2`` of each closing joint's link, m.
-    """
-
-    q: np.ndarray
-    T_hand_to_world: np.ndarray
-    finger_names: list[str]
-    joints: np.ndarray
-    joint_angles: np.ndarray
-    contact: np.ndarray
-    distances: np.ndarray
-    link_bounds: np.ndarray
 
 
 @dataclass
@@ -103,70 +94,17 @@ class PreshapeResult3D(OptimumFields):
 
     ``x`` (m) and ``alpha`` (rad) as in the planar model; ``objective`` (m); ``joints``
     ``(F, K + 1, 3)`` world frame, m; ``joint_angles`` ``(F, K)`` rad; ``history`` every
-    Nelder-Mead simplex over ``(x, alpha)``; ``n_evaluations``; ``converged``.
+    Nelder-Mead simplex over ``(x, alpha)``; ``n_evaluations``; ``converged``;
+    ``on_bound`` / ``bound_reason`` (a bound or a kink), ``wrapped`` ``(F,)`` per finger of
+    ``wrap.finger_names``, ``minima`` (every minimum found, lowest first) as
+    :class:`graspviz.preshape.PreshapeResult`; ``include_thumb`` and ``method`` as passed.
     """
 
     wrap: Hand3DWrap
     radius: float
-
-
-def axis_in_palm(hand: Hand, chains: Chains, radius: float, x: float, alpha: float
-                 ) -> tuple[np.ndarray, np.ndarray]:
-    """The cylinder's axis at ``(x [m], alpha [rad])`` for radius ``radius`` (m), palm
-    frame: a point ``c0`` (3,), m, and the unit direction ``e`` (3,) (see Placement)."""
-    n = np.asarray(hand.palm_normal, dtype=float)
-    d = np.asarray(hand.distal, dtype=float)
-    lat = np.cross(n, d)
-    h0 = radius + 0.5 * hand.palm_thickness
-    s = PAPER_OBJECT_POSITION[0] - x
-    c0 = s * d + chains.lateral_offset * lat + (chains.palm_offset + h0) * n  # palm frame
-    e = math.cos(alpha) * lat + math.sin(alpha) * d
-    return c0, e
-
-
-def _placement(hand: Hand, chains: Chains, obj: Cylinder, x: float, alpha: float
-               ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The axis ``c0`` (3,), m, ``e`` (3,) in the palm frame and ``T_hand_to_world`` (4, 4)."""
-    n = np.asarray(hand.palm_normal, dtype=float)
-    c0, e = axis_in_palm(hand, chains, obj.radius, x, alpha)
-    R = np.column_stack([-n, np.cross(e, -n), e])  # object axes in the palm frame
-    T_object_to_hand = np.eye(4)
-    T_object_to_hand[:3, :3] = R
-    T_object_to_hand[:3, 3] = c0
-    T_hand_to_world = np.asarray(obj.T_object_to_world, dtype=float) @ np.linalg.inv(
-        T_object_to_hand
-    )
-    return c0, e, T_hand_to_world
-
-
-def _check_method(method: str) -> str:
-    if method not in _METHODS:
-        raise ValueError(f"method must be one of {', '.join(_METHODS)}, got {method!r}")
-    return method
-
-
-def wrap_hand_3d(hand: Hand, obj: Cylinder, x: float, alpha: float, method: str = "auto"
-                 ) -> Hand3DWrap:
-    """Place ``hand`` with its palm on cylinder ``obj`` at ``(x, alpha)`` and close it.
-
-    ``x`` m, ``alpha`` rad as in :func:`optimize_power_grasp_3d`; ``method`` ``"auto"``
-    (closed form for planar fingers, sampling for the others) or ``"sampling"`` (every
-    finger sampled; the reference the closed form is tested against).
-    """
-    _check_method(method)
-    chains = hand_chains(hand)
-    c0, e, T = _placement(hand, chains, obj, x, alpha)
-    pts, thetas, contact = close_fingers(chains, c0, e, obj.radius, method)
-    q = np.array(hand.q_open, dtype=float)
-    q[chains.q_index.ravel()] = (chains.q_open + thetas).ravel()
-    world = pts @ T[:3, :3].T + T[:3, 3]
-    rel = pts - c0
-    dist = np.linalg.norm(rel - (rel @ e)[..., None] * e, axis=-1)
-    return Hand3DWrap(
-        q=q, T_hand_to_world=T, finger_names=chains.names, joints=world,
-        joint_angles=chains.q_open + thetas, contact=contact, distances=dist,
-        link_bounds=obj.radius + 0.5 * chains.thickness,
-    )
+    _: KW_ONLY
+    include_thumb: bool = False
+    method: str = "auto"
 
 
 def optimize_power_grasp_3d(
@@ -174,64 +112,88 @@ def optimize_power_grasp_3d(
     obj: Cylinder,
     x0: Sequence[float] | np.ndarray | None = None,
     include_thumb: bool = False,
-    alpha_max: float = ALPHA_MAX,
+    alpha_max: float | None = None,
     maxiter: int | None = None,
     method: str = "auto",
+    *,
+    fix_alpha: float | None = None,
+    check_wrap: bool = True,
 ) -> PreshapeResult3D:
     """Minimise Eq. 1 for a Pinocchio hand closed on a cylinder (seed 000 in 3-D).
+
+    Every argument is checked (an :class:`~graspviz.errors.InputError`, a ``ValueError``,
+    naming it) and used.
 
     Parameters
     ----------
     hand : graspviz.robots.Hand
         E.g. ``load_hand("humanlike")`` or ``load_hand("allegro")``.
     obj : graspviz.objects.Cylinder
-        The object (``radius`` m, ``T_object_to_world``; axis along its local z).
+        The object (``radius`` m, in ``(0, 1]``; ``T_object_to_world``; axis along its
+        local z).
     x0 : array_like, shape (2,), optional
-        Start ``(x [m], alpha [rad])``; default ``(0, -pi/8)`` as the planar model.
+        A start ``(x [m], alpha [rad])`` (``(x,)`` with ``fix_alpha``): one Nelder-Mead run
+        as fminsearch from there. Default: both basins searched from a grid of seeds.
     include_thumb : bool
         Add the thumb's closing joints to the objective (it is closed either way).
-    alpha_max : float
-        ``|alpha|`` bound, rad, by the planar model's penalty.
+    alpha_max : float, optional
+        A bound ``|alpha| <= alpha_max``, rad in ``(0, pi/2)``, by a linear penalty (default:
+        none but ``|alpha| <= 89.5°``); a result on it says so (``on_bound``).
     maxiter : int, optional
-        Nelder-Mead iteration limit (default 400).
+        Iteration limit of every Nelder-Mead run (default ``200 n``).
     method : str
         Contact search, see the module notes: ``"auto"`` (default; closed form for every
         planar finger, sampling for the others, e.g. the Allegro thumb) or ``"sampling"``
         (every finger sampled, about 15 times slower). Only the fingers in the objective
         are closed during the search (the thumb only with ``include_thumb``); the result's
         ``wrap`` closes them all.
+    fix_alpha : float, optional
+        Keep ``alpha`` at this value (rad, ``|alpha| < pi/2``) and optimise ``x`` only.
+    check_wrap : bool
+        Raise :class:`~graspviz.errors.CannotWrapError` if the cylinder is larger than
+        :func:`largest_wrappable_radius_3d` (computed once per hand).
 
     Returns
     -------
     PreshapeResult3D
     """
-    _check_method(method)
-    radius = check_real("obj.radius", getattr(obj, "radius", float("nan")), low=0.0, unit="m",
-                        low_open=True)
+    check_hand(hand)
+    method = check_method(method)
+    radius, T = check_cylinder(obj)
+    include_thumb = check_bool("include_thumb", include_thumb)
+    if fix_alpha is not None:
+        fix_alpha = check_real("fix_alpha", fix_alpha, low=-math.pi / 2, high=math.pi / 2,
+                               unit="rad")
+        if abs(fix_alpha) >= math.pi / 2:
+            raise InputError(f"fix_alpha must be in (-pi/2, pi/2) rad, got {fix_alpha!r}",
+                             "fix_alpha", fix_alpha)
+    start = check_start(x0, 2 if fix_alpha is None else 1)
+    alpha_max = check_alpha_max(alpha_max)
+    maxiter = check_maxiter(maxiter)
+    if check_bool("check_wrap", check_wrap):
+        largest = largest_wrappable_radius_3d(hand)
+        if radius > largest:
+            raise CannotWrapError(radius, largest)
     chains = hand_chains(hand)
     rows = [k for k, f in enumerate(chains.names) if include_thumb or f != "thumb"]
-    start = np.array([0.0, DEFAULT_ALPHA0]) if x0 is None else np.asarray(x0, dtype=float).ravel()
-    if start.shape != (2,) or not np.all(np.isfinite(start)):
-        raise ValueError(f"x0 must be 2 finite values (x [m], alpha [rad]), got {x0}")
-
-    def f(v: np.ndarray) -> float:
-        x, alpha = float(v[0]), float(v[1])
-        excess = abs(alpha) - alpha_max
-        if excess > 0:
-            alpha = math.copysign(alpha_max, alpha)
-        c0, e = axis_in_palm(hand, chains, radius, x, alpha)
-        value = objective_3d(chains, rows, c0, e, radius, method)
-        return value + (ALPHA_PENALTY * excess if excess > 0 else 0.0)
-
-    res = nelder_mead(f, start, maxiter=maxiter)
-    if not res.success:
-        warnings.warn(f"optimize_power_grasp_3d did not converge: {res.message}",
+    found, total = search_3d(hand, chains, rows, radius, method, start, alpha_max, fix_alpha,
+                           maxiter)
+    minima = []
+    for m in found:
+        wrap = close_hand(hand, chains, radius, T, m.x, m.alpha, method)
+        value = float(wrap.distances[rows, :-1].sum())
+        if not math.isfinite(value):  # never an infinite optimum reported as converged
+            raise InputError(f"the objective is not finite at radius {radius:.4g} m", "obj",
+                             obj)
+        minima.append(PreshapeResult3D(
+            x=m.x, alpha=m.alpha, objective=value, joints=wrap.joints,
+            joint_angles=wrap.joint_angles, history=m.history, n_evaluations=m.n_evaluations,
+            n_iterations=m.n_iterations, converged=m.converged, message=m.message, wrap=wrap,
+            radius=radius, on_bound=m.on_bound, bound_reason=m.bound_reason,
+            wrapped=wrap.finger_wrapped, include_thumb=include_thumb, method=method,
+        ))
+    if not all(m.converged for m in minima):
+        bad = next(m for m in minima if not m.converged)
+        warnings.warn(f"optimize_power_grasp_3d did not converge: {bad.message}",
                       PreshapeConvergenceWarning, stacklevel=2)
-    x, alpha = float(res.x[0]), float(np.clip(res.x[1], -alpha_max, alpha_max))
-    wrap = wrap_hand_3d(hand, obj, x, alpha, method)
-    return PreshapeResult3D(
-        x=x, alpha=alpha, objective=float(wrap.distances[rows, :-1].sum()), joints=wrap.joints,
-        joint_angles=wrap.joint_angles, history=res.history, n_evaluations=res.nfev,
-        n_iterations=res.nit, converged=res.success, message=res.message, wrap=wrap,
-        radius=radius,
-    )
+    return replace(minima[0], n_evaluations=total, minima=tuple(minima))

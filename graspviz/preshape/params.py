@@ -6,8 +6,8 @@ they are read from ``robots/humanlike_hand.json`` (:func:`graspviz.humanlike.loa
 the parameter file of the human-like hand graspviz builds from the same table, so the
 planar model and the 3-D hand cannot drift apart. Beside it: the paper's frame and object
 position (Section 2), the inclination of its Figure 4, the range the optimiser gives the
-axis inclination ``alpha``, and :func:`finger_inclinations` / :func:`check_radius`, the two
-input checks every part of the model shares.
+axis inclination ``alpha``, and :func:`finger_inclinations` / :func:`check_radius` /
+:func:`check_object_position`, the input checks every part of the model shares.
 
 Frames and the scene (seed 000, Section 2 and Figure 2)
     Everything is expressed in the *paper's CMC frame*: origin at the initial position of the
@@ -18,21 +18,38 @@ Frames and the scene (seed 000, Section 2 and Figure 2)
     ``object_position = (0.095, 0, 0.10)`` m (Section 2: 9.5 cm along ``x``, 10 cm along
     ``z``; its ``y`` is the object's centre-of-mass height, which the CMC ``y`` matches).
 
-Distal thickness
-    Table 1 prints ``t3 = 25 mm`` for the distal phalanx, the same as the palm and more than
-    three times the medial 7.5 mm: almost surely a typo. We default to 7 mm (as the project's
-    human-like hand, ``robots/humanlike_hand.json``); ``HandParams.table1(printed=True)``
-    selects the printed value.
+Distal thickness: an assumption
+    Table 1 prints ``t3 = 25 mm`` for the distal phalanx: as thick as the palm and more than
+    three times the medial 7.5 mm, which no finger is. We *assume* a typo and default to
+    7 mm (the project's human-like hand, ``robots/humanlike_hand.json``): a value that
+    continues the printed decrease 10 -> 7.5 mm. No source gives 7 mm; it is our choice, and
+    ``HandParams.table1(printed=True)`` selects the printed value, whose effect the lesson
+    shows (with it the index does not get round Table 1's cylinder).
+
+Figure 4's 20 degrees
+    The paper inclines the index finger by 20 degrees for its Figure 4, without a sign, and
+    its fingers wrap there. Read as the finger turned at its MCP (``inclination``, positive
+    towards the thumb), graspviz's exact reading at Table 1's cylinder gives, for +20
+    degrees, an optimum (x = 14.5 mm, alpha = -34.5 degrees) at which the index sweeps only
+    79 degrees round the cylinder and does not wrap; for -20 degrees the optimum (23.7 mm,
+    +31.9 degrees) wraps every finger. So :data:`FIGURE4_INCLINATION` is -20 degrees.
+    Read as the index's CMC-MCP link turned at the CMC (``mcp_inclination``, which carries
+    the MCP and the finger with it), +20 degrees wraps every finger and -20 does not:
+    :data:`FIGURE4_MCP_INCLINATION`. The paper reading (``model="paper"``) projects an
+    inclined finger by ``cos(inclination)`` alone, so there the sign makes no difference.
+    A test checks these figures.
 
 The range of ``alpha``
-    Eq. 1 alone is ill-posed in ``alpha``: it keeps decreasing as the fingers turn towards
-    the axis (at 90 degrees they lie along the cylinder, every joint near the surface, and
-    nothing wraps). The optimiser therefore keeps ``|alpha| <= 45`` degrees
-    (:data:`ALPHA_MAX`: a diagonal grasp, the axis running at most half-way from across the
-    fingers to along them) with a linear penalty outside (:data:`ALPHA_PENALTY`), so
-    Nelder-Mead stays unconstrained as ``fminsearch``. On the paper's case the minimum is
-    interior (about -33 degrees: the axis runs from the hypothenar towards the index base,
-    the human diagonal volar grasp). The 3-D hands use the same range and penalty.
+    ``alpha`` and ``alpha +- 180`` degrees give the same axis line, so the optimiser searches
+    ``|alpha| <= 89.5`` degrees (:data:`ALPHA_DOMAIN`), the whole range short of an axis
+    along the fingers (at 90 degrees, where the exact reading has no wrap). No other bound
+    is applied by default. graspviz used to keep ``|alpha| <= 45`` degrees
+    (:data:`ALPHA_MAX`) on the claim that Eq. 1 keeps falling as the fingers turn along the
+    axis; that is false (at 25.5 mm the best value over ``x`` rises from 0.4165 m at about
+    33 degrees to 0.453 m at 89.5 degrees), and for radii up to about 22.5 mm the bound cut
+    off the true minima near 55 degrees. ``alpha_max`` still sets a bound when a caller asks
+    for one, by a linear penalty of :data:`ALPHA_PENALTY` outside (Nelder-Mead stays
+    unconstrained as ``fminsearch``); a result on it says so (``on_bound``).
 """
 
 from __future__ import annotations
@@ -45,19 +62,25 @@ from typing import Any
 import numpy as np
 
 from graspviz._checks import check_real
+from graspviz.errors import InputError
 from graspviz.humanlike import FINGERS, PARAMS_FILE, load_params
 
 __all__ = [
+    "ALPHA_DOMAIN",
     "ALPHA_MAX",
     "ALPHA_PENALTY",
     "DEFAULT_ALPHA0",
     "DEFAULT_DISTAL_THICKNESS",
     "FIGURE4_INCLINATION",
+    "FIGURE4_MCP_INCLINATION",
     "FINGER_NAMES",
     "HandParams",
+    "INCLINATION_LIMIT",
     "PAPER_OBJECT_POSITION",
+    "RADIUS_MAX",
     "TABLE1_PRINTED_DISTAL_THICKNESS",
     "T_PAPER_TO_HAND",
+    "check_object_position",
     "check_radius",
     "finger_inclinations",
 ]
@@ -68,17 +91,38 @@ FINGER_NAMES: tuple[str, ...] = FINGERS
 #: Object centre of rotation in the paper's CMC frame, metres (seed 000, Section 2).
 PAPER_OBJECT_POSITION: tuple[float, float, float] = (0.095, 0.0, 0.10)
 
-#: The index finger's inclination of the paper's Figure 4, radians (20 degrees).
-FIGURE4_INCLINATION: float = math.radians(20.0)
+#: The index finger's inclination at its MCP in the paper's Figure 4, rad: -20 degrees
+#: (away from the thumb). The paper gives 20 degrees and no sign; Figure 4's fingers wrap,
+#: and in graspviz's exact reading only -20 degrees gives an optimum at which every finger
+#: wraps (+20: the index sweeps 79 degrees round the cylinder, short of its side); see the
+#: module notes.
+FIGURE4_INCLINATION: float = math.radians(-20.0)
+
+#: The same 20 degrees read as the index's CMC-MCP link inclined at the CMC (the paper's
+#: "MCP joints inclined with respect to the wrist CMC joint"), rad: +20 degrees, the sign at
+#: which every finger wraps at the optimum (-20: the index and little finger do not).
+FIGURE4_MCP_INCLINATION: float = math.radians(20.0)
+
+#: Largest ``|inclination|`` of a finger or a CMC-MCP link, rad (80 degrees, excluded).
+INCLINATION_LIMIT: float = math.radians(80.0)
+
+#: Largest cylinder radius the preshape accepts at all, m (a table-top object; the hand
+#: wraps far less, see :func:`graspviz.preshape.largest_wrappable_radius`).
+RADIUS_MAX: float = 1.0
 
 #: Homogeneous transform from the paper's CMC frame (x distal, y ulnar, z palmar) to the
 #: hand frame of :mod:`graspviz.robots` (x distal, y radial, z dorsal): a half turn about x.
 T_PAPER_TO_HAND: np.ndarray = np.diag([1.0, -1.0, -1.0, 1.0])
 
-#: Largest axis inclination the optimiser explores, rad (45 degrees), see the module notes.
+#: The ``|alpha|`` bound graspviz used to apply by default, rad (45 degrees). Not applied
+#: unless passed as ``alpha_max`` (see the module notes).
 ALPHA_MAX: float = math.radians(45.0)
 
-#: Default starting inclination of the optimiser, rad (-22.5 degrees).
+#: The whole range of ``alpha`` the optimiser searches by default, rad (89.5 degrees).
+ALPHA_DOMAIN: float = math.radians(89.5)
+
+#: Starting inclination of a single Nelder-Mead run in the alpha < 0 half, rad (-22.5
+#: degrees; the two-basin search starts from a grid instead).
 DEFAULT_ALPHA0: float = -ALPHA_MAX / 2
 
 #: Slope of the penalty outside ``|alpha| <= alpha_max``, m/rad.
@@ -135,7 +179,8 @@ class HandParams:
         plane, so the palmar surface is ``t0/2`` from them.
     link_thickness : ndarray, shape (3,)
         ``t1, t2, t3``: proximal, medial, distal link thickness (diameter of the link's
-        capsule), m. Table 1: 0.010, 0.0075 and 0.025 as printed (we default to 0.007).
+        capsule), m. Table 1: 0.010, 0.0075 and 0.025 as printed (we assume a typo and
+        default to 0.007, see the module notes).
     mcp_positions : ndarray, shape (4, 2)
         ``(x, y)`` of the index, middle, ring, little MCP joints in the paper's CMC frame
         (x distal, y ulnar), m. Table 1 gives no lateral spacing: we take the project's
@@ -195,7 +240,7 @@ class HandParams:
         Parameters
         ----------
         printed : bool
-            ``False`` (default): distal thickness ``t3 = 7 mm`` (our correction of the typo).
+            ``False`` (default): distal thickness ``t3 = 7 mm`` (our assumption of a typo).
             ``True``: ``t3 = 25 mm`` exactly as printed.
         """
         t = list(_TABLE1["link_thickness"])
@@ -209,30 +254,54 @@ class HandParams:
         return replace(self, link_thickness=t)
 
 
-def finger_inclinations(inclination: float | Sequence[float] | np.ndarray) -> np.ndarray:
+def finger_inclinations(inclination: float | Sequence[float] | np.ndarray,
+                        name: str = "inclination") -> np.ndarray:
     """Per-finger inclinations, shape (4,), rad.
 
     A scalar inclines the index finger only (the paper's Figure 4); a sequence of four gives
     index, middle, ring, little. Positive turns a finger in the palm plane towards the thumb.
+    Each must be finite with ``|value| < 80`` degrees; ``name`` goes into the message.
     """
-    value = np.asarray(inclination, dtype=float)
+    if isinstance(inclination, bool | np.bool_) or isinstance(inclination, str):
+        raise InputError(f"{name} must be a float or 4 floats, rad, got {inclination!r}",
+                         name, inclination)
+    try:
+        value = np.asarray(inclination, dtype=float)
+    except (TypeError, ValueError):
+        raise InputError(f"{name} must be a float or 4 floats, rad, got {inclination!r}",
+                         name, inclination) from None
     if value.ndim == 0:
         out = np.zeros(4)
         out[0] = value
     elif value.shape == (4,):
         out = value.copy()
     else:
-        raise ValueError(
-            f"inclination must be a float (index finger) or have shape (4,), got {value.shape}"
+        raise InputError(
+            f"{name} must be a float (index finger) or have shape (4,), got {value.shape}",
+            name, inclination,
         )
-    if not np.all(np.isfinite(out)) or np.any(np.abs(out) >= math.radians(80)):
-        raise ValueError(
-            f"inclination must be finite with |inclination| < 80 deg (1.396 rad), got {out} rad"
+    if not np.all(np.isfinite(out)) or np.any(np.abs(out) >= INCLINATION_LIMIT):
+        raise InputError(
+            f"{name} must be finite with |{name}| < 80 deg (1.396 rad) for every finger, "
+            f"got {np.round(np.degrees(out), 3).tolist()} deg",
+            name, inclination,
         )
     return out
 
 
-def check_radius(radius: float) -> float:
-    """The cylinder radius as a finite ``float`` > 0, m (else an ``InputError``, a
-    ``ValueError``, naming it)."""
-    return check_real("radius", radius, low=0.0, unit="m", low_open=True)
+def check_object_position(position: Sequence[float]) -> tuple[float, float, float]:
+    """The object's centre of rotation as 3 finite floats, m (else an ``InputError``)."""
+    try:
+        p = np.asarray(position, dtype=float)
+    except (TypeError, ValueError):
+        p = np.array([np.nan])
+    if p.shape != (3,) or not np.all(np.isfinite(p)) or np.any(np.abs(p) > 10.0):
+        raise InputError(f"object_position must be 3 finite numbers within 10 m, got "
+                         f"{position!r}", "object_position", position)
+    return float(p[0]), float(p[1]), float(p[2])
+
+
+def check_radius(radius: float, name: str = "radius") -> float:
+    """The cylinder radius as a finite ``float`` in ``(0, RADIUS_MAX]``, m (else an
+    ``InputError``, a ``ValueError``, naming it)."""
+    return check_real(name, radius, low=0.0, high=RADIUS_MAX, unit="m", low_open=True)

@@ -5,29 +5,24 @@ Seed 000, Section 2 and Eqs. 1-5: the palm of Table 1's hand rests on a cylinder
 in the palm; each finger wraps the cylinder joint by joint (:mod:`graspviz.preshape.contact`).
 :func:`objective` is Eq. 1 there (metres), :func:`objective_grid` the same on a grid, and
 :func:`wrap_hand` the whole hand (:class:`Wrap`). Everything is in the paper's CMC frame
-(:mod:`graspviz.preshape.params`); ``x`` in metres, angles in radians. The optimiser over
+(:mod:`graspviz.preshape.params`); ``x`` in metres, angles in radians. Every function takes
+``model="exact"`` (graspviz's geometry) or ``model="paper"`` (the paper's printed terms):
+the two readings of Eqs. 2-5 are :mod:`graspviz.preshape.models`. The optimiser over
 ``(x, alpha)`` is :func:`graspviz.preshape.optimize_power_grasp`.
 
-How ``x`` enters
+How ``x`` and ``alpha`` enter
     ``x`` is the CMC's x-coordinate after the reach, as in the paper. The palm rests on the
-    cylinder: the palm's centre plane is ``h0 = r + t0/2`` below the axis, so the CMC ends at
-    ``(x, 0, z_obj - h0)``. Only ``x - x_obj`` matters for the shape of the grasp.
-
-How ``alpha`` enters
-    The object's axis lies in a plane parallel to the palm and is inclined by ``alpha`` from
-    the hand's ``y`` axis, turning towards ``+x``: direction ``e = (sin a, cos a, 0)``. At the
-    lateral position ``y_i`` of finger ``i``'s MCP the axis crosses the finger's line at
-    ``x_obj + y_i tan(alpha)``, so the MCP overshoots the axis by
-    ``u_i = x + x_MCP,i - x_obj - y_i tan(alpha)`` (seed 000, Eq. 5: the per-finger offsets
-    differ by ``(x_MCP,i - x_MCP,4) + (y_MCP,4 - y_MCP,i) tan(alpha)``). With ``alpha != 0``
-    the finger planes also cross the cylinder obliquely, which the projection of Eqs. 6-7
-    handles exactly (:mod:`graspviz.preshape.contact`).
+    cylinder, its centre plane ``h0`` below the axis (:func:`~graspviz.preshape.models.
+    palm_height`), so the CMC ends at ``(x, y_obj, z_obj - h0)``. Only ``x - x_obj`` matters
+    for the shape of the grasp. The object's axis lies in a plane parallel to the palm,
+    inclined by ``alpha`` from the hand's ``y`` axis, turning towards ``+x``: direction
+    ``e = (sin a, cos a, 0)``. Where each finger meets it is Eq. 5
+    (:func:`~graspviz.preshape.models.placement`).
 
 The objective (seed 000, Eq. 1)
-    ``f(x, alpha) = sum_i sum_j dist_j^i``: the 3-D distances of the MCP, PIP and DIP joint
-    centres of the four fingers to the axis (metres). The optimiser keeps ``|alpha|`` within
-    ``ALPHA_MAX`` by a linear penalty (:func:`bounded_objective`; see the range of ``alpha``
-    in :mod:`graspviz.preshape.params`).
+    ``f(x, alpha) = sum_i sum_j dist_j^i``: the distances of the MCP, PIP and DIP joint
+    centres of the four fingers to the axis (metres; in the paper reading, its planar terms).
+    ``inf`` where a finger lies along the axis (``c_i <= 0``), so no wrap exists.
 """
 
 from __future__ import annotations
@@ -38,95 +33,239 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .contact import PENETRATING, project_link, wrap_finger
+from graspviz._checks import check_real
+
+from .contact import PENETRATING, chain_distance_sum, project_link, wrap_finger
+from .models import check_model, joint_bounds, mcp_layout, placement
 from .params import (
-    ALPHA_PENALTY,
     PAPER_OBJECT_POSITION,
     HandParams,
+    check_object_position,
     check_radius,
     finger_inclinations,
 )
 
 __all__ = [
+    "PlanarProblem",
     "Wrap",
-    "bounded_objective",
     "objective",
     "objective_grid",
-    "objective_unchecked",
     "wrap_hand",
 ]
 
+#: Smallest projection factor ``c_i`` at which a finger still wraps (below: along the axis).
+_C_MIN = 1e-9
 
-def _joint_bounds(radius: float, params: HandParams) -> np.ndarray:
-    """Smallest allowed axis distance of MCP, PIP, DIP, TIP centres, shape (4,), m.
 
-    The MCP sits in the palm: ``r + t0/2``. The others are the end of link ``j`` and the
-    start of link ``j + 1``: ``r + max(t_j, t_{j+1})/2`` (TIP: ``r + t3/2``).
+@dataclass
+class Wrap:
+    """Hand wrapped around the cylinder at one ``(x, alpha)``, in the paper's CMC frame.
+
+    Attributes
+    ----------
+    cmc : ndarray, shape (3,)
+        CMC joint position, m.
+    joints : ndarray, shape (4, 4, 3)
+        Finger (index, middle, ring, little) × [MCP, PIP, DIP, TIP] × xyz, m: the hand drawn
+        from its MCPs, finger directions and flexions. In the exact reading these are the
+        3-D joint centres; in the paper reading the paper's planar distances are not those
+        of these points (see :mod:`graspviz.preshape.models`).
+    joint_angles : ndarray, shape (4, 3)
+        MCP, PIP, DIP flexion in each finger's own plane (Eq. 7 "original plane"), rad.
+    projected_angles : ndarray, shape (4, 3)
+        Absolute link angles (proximal, medial, distal) in the plane perpendicular to the
+        axis, measured from the palm, rad (Eq. 7's ``phi``).
+    link_projections : ndarray, shape (4, 3)
+        Projected link lengths ``l`` in that plane, m (Eq. 6).
+    contact : ndarray, shape (4, 3), int
+        Per link: 1 touches the cylinder, 0 stopped at its joint limit, 2 penetrates
+        (never expected; a flag for bad geometry).
+    distances : ndarray, shape (4, 4)
+        Distances of MCP, PIP, DIP, TIP to the axis, m: Eq. 1's terms (and the TIP's).
+    bounds : ndarray, shape (4, 4)
+        Smallest allowed distance of each joint centre to the axis, m
+        (:func:`graspviz.preshape.models.joint_bounds`).
+    sweep : ndarray, shape (4,)
+        Angle around the axis from the palm's contact line to the fingertip, rad (> pi/2:
+        the fingertip is past the cylinder's side).
+    axis_point : ndarray, shape (3,)
+        The object's centre of rotation, m.
+    axis_direction : ndarray, shape (3,)
+        Unit direction of the axis.
+    section : ndarray, shape (4, 4, 2)
+        MCP, PIP, DIP, TIP of each finger in the plane perpendicular to the axis in which the
+        reading wraps it, m: the axis at the origin, first coordinate along the palm (the
+        perpendicular in the palm plane), second palmar; the palm at ``-h0``.
+    model : str
+        ``"exact"`` or ``"paper"``.
     """
-    t = params.link_thickness
-    return np.array([
-        radius + 0.5 * params.palm_thickness,
-        radius + 0.5 * max(t[0], t[1]),
-        radius + 0.5 * max(t[1], t[2]),
-        radius + 0.5 * t[2],
-    ])
+
+    cmc: np.ndarray
+    joints: np.ndarray
+    joint_angles: np.ndarray
+    projected_angles: np.ndarray
+    link_projections: np.ndarray
+    contact: np.ndarray
+    distances: np.ndarray
+    bounds: np.ndarray
+    sweep: np.ndarray
+    axis_point: np.ndarray
+    axis_direction: np.ndarray
+    section: np.ndarray | None = None
+    model: str = "exact"
+
+    @property
+    def finger_wrapped(self) -> np.ndarray:
+        """Per finger, shape (4,), bool: its fingertip is past the cylinder's side (sweep >
+        90 degrees) and none of its links penetrates."""
+        return (self.sweep > math.pi / 2) & ~np.any(self.contact == PENETRATING, axis=1)
+
+    @property
+    def wrapped(self) -> bool:
+        """Every finger wraps (:attr:`finger_wrapped`)."""
+        return bool(np.all(self.finger_wrapped))
 
 
-def _hand_setup(
-    x: float, alpha: float, radius: float, params: HandParams, gammas: np.ndarray,
-    object_position: Sequence[float],
-) -> tuple[float, list[float], list[float]]:
-    """Palm height h0, per-finger ``c_i`` and MCP offsets ``w_i`` along the perpendicular."""
-    h0 = radius + 0.5 * params.palm_thickness
-    ca, sa = math.cos(alpha), math.sin(alpha)
-    s = object_position[0] - x  # the axis crosses the middle line at CMC-relative x = s
-    cs: list[float] = []
-    ws: list[float] = []
-    for i in range(4):
-        mx, my = params.mcp_positions[i]
-        # Eq. 5: w_i = u_i cos(alpha), u_i = x_MCP,i - s - y_i tan(alpha)
-        ws.append((mx - s) * ca - (my - object_position[1]) * sa)
-        cs.append(math.cos(alpha - gammas[i]))
-    return h0, cs, ws
+@dataclass(frozen=True, eq=False)
+class PlanarProblem:
+    """The planar model with its inputs checked and fixed: Eq. 1 and the wrap at any
+    ``(x [m], alpha [rad])``, fast (the optimiser's inner loop).
 
-
-def objective_unchecked(
-    x: float, alpha: float, radius: float, params: HandParams, gammas: np.ndarray,
-    object_position: Sequence[float],
-) -> float:
-    """Eq. 1 as :func:`objective`, without its input checks: the optimiser's inner loop.
-
-    ``radius`` (m) must already be checked, ``gammas`` (shape (4,), rad) expanded by
-    :func:`graspviz.preshape.params.finger_inclinations`. Returns ``inf`` if a finger lies
-    along the axis.
+    Parameters
+    ----------
+    radius : float
+        Cylinder radius, m.
+    params : HandParams
+        Hand geometry.
+    gammas, betas : ndarray, shape (4,)
+        Finger inclinations at the MCP and CMC-MCP link inclinations at the CMC, rad.
+    object_position : tuple of 3 floats
+        Object centre of rotation, m.
+    model : str
+        ``"exact"`` or ``"paper"``.
     """
-    h0, cs, ws = _hand_setup(x, alpha, radius, params, gammas, object_position)
-    lengths = params.link_lengths.tolist()
-    radii = (radius + 0.5 * params.link_thickness).tolist()
-    upper = params.flexion_upper.tolist()
-    total = 0.0
-    for i in range(4):
-        if cs[i] <= 1e-9:
-            return math.inf  # the finger lies along the axis: no wrap
-        dists = wrap_finger(ws[i], h0, cs[i], lengths, radii, upper)[4]
-        total += dists[0] + dists[1] + dists[2]  # Eq. 1: MCP + PIP + DIP
-    return total
 
+    radius: float
+    params: HandParams
+    gammas: np.ndarray
+    betas: np.ndarray
+    object_position: tuple[float, float, float]
+    model: str
 
-def bounded_objective(
-    x: float, alpha: float, radius: float, params: HandParams, gammas: np.ndarray,
-    object_position: Sequence[float], alpha_max: float,
-) -> float:
-    """Eq. 1 with ``alpha`` clipped to ``[-alpha_max, alpha_max]`` plus a linear penalty of
-    :data:`~graspviz.preshape.params.ALPHA_PENALTY` m/rad outside (no input checks, as
-    :func:`objective_unchecked`), m."""
-    excess = abs(alpha) - alpha_max
-    if excess > 0.0:
-        alpha = math.copysign(alpha_max, alpha)
-        return objective_unchecked(x, alpha, radius, params, gammas, object_position) + (
-            ALPHA_PENALTY * excess
+    def __post_init__(self) -> None:
+        cache = {
+            "mcp": mcp_layout(self.params, self.model, self.betas),
+            "lengths": self.params.link_lengths.tolist(),
+            "upper": self.params.flexion_upper.tolist(),
+        }
+        object.__setattr__(self, "_cache", cache)
+
+    @classmethod
+    def checked(
+        cls, radius: float, params: HandParams | None = None,
+        inclination: float | Sequence[float] | np.ndarray = 0.0,
+        object_position: Sequence[float] = PAPER_OBJECT_POSITION,
+        mcp_inclination: float | Sequence[float] | np.ndarray = 0.0, model: str = "exact",
+    ) -> PlanarProblem:
+        """The problem from user inputs, each checked (a ``ValueError`` naming it)."""
+        params = HandParams.table1() if params is None else params
+        if not isinstance(params, HandParams):
+            raise TypeError(f"params must be a HandParams, got {type(params).__name__}")
+        gammas = finger_inclinations(inclination)
+        betas = finger_inclinations(mcp_inclination, "mcp_inclination")
+        finger_inclinations(gammas + betas, "mcp_inclination + inclination")
+        return cls(check_radius(radius), params, gammas, betas,
+                   check_object_position(object_position), check_model(model))
+
+    @property
+    def mcp(self) -> np.ndarray:
+        """MCP positions relative to the CMC, shape (4, 2), m (:func:`mcp_layout`)."""
+        return self._cache["mcp"]
+
+    def alpha_domain(self) -> tuple[float, float]:
+        """The open interval of ``alpha`` (rad) in which every finger can wrap: exact,
+        ``|alpha - phi_i| < 90°`` for every finger direction ``phi_i``; paper, ``|alpha| <
+        90°`` (``tan(alpha)`` finite)."""
+        if self.model == "exact":
+            phis = self.betas + self.gammas
+            return float(phis.max()) - math.pi / 2, float(phis.min()) + math.pi / 2
+        return -math.pi / 2, math.pi / 2
+
+    def objective(self, x: float, alpha: float) -> float:
+        """Eq. 1 at ``(x, alpha)``, m (``inf`` where a finger lies along the axis)."""
+        cache = self._cache
+        pl = placement(x, alpha, self.radius, self.params, self.gammas, self.betas,
+                       self.object_position, self.model, cache["mcp"])
+        if min(pl.c) <= _C_MIN:
+            return math.inf
+        total = 0.0
+        for i in range(4):
+            total += chain_distance_sum(pl.w[i], -pl.h0, pl.c[i], cache["lengths"], pl.radii,
+                                        cache["upper"])
+        return total
+
+    def wrap(self, x: float, alpha: float) -> Wrap:
+        """The hand wrapped at ``(x, alpha)`` (:class:`Wrap`)."""
+        x, alpha = float(x), float(alpha)
+        cache = self._cache
+        pl = placement(x, alpha, self.radius, self.params, self.gammas, self.betas,
+                       self.object_position, self.model, cache["mcp"])
+        if min(pl.c) <= _C_MIN:
+            raise ValueError(
+                f"every finger must cross the axis to wrap it: alpha = {alpha} rad puts a "
+                f"finger along the axis (finger directions {pl.directions.tolist()} rad); "
+                f"allowed alpha in {self.alpha_domain()} rad"
+            )
+        lengths = cache["lengths"]
+        ox, oy, oz = self.object_position
+        h0 = pl.h0
+        cmc = np.array([x, oy, oz - h0])
+        joints = np.empty((4, 4, 3))
+        angles = np.empty((4, 3))
+        proj_angles = np.empty((4, 3))
+        proj_lengths = np.empty((4, 3))
+        contact = np.empty((4, 3), dtype=int)
+        dists = np.empty((4, 4))
+        sweep = np.empty(4)
+        section = np.empty((4, 4, 2))
+        for i in range(4):
+            w, c = pl.w[i], pl.c[i]
+            xis, zetas, th, codes, d = wrap_finger(w, h0, c, lengths, pl.radii, cache["upper"])
+            g = float(pl.directions[i])
+            u = np.array([math.cos(g), -math.sin(g), 0.0])
+            mcp = cmc + np.array([pl.mcp[i, 0], pl.mcp[i, 1], 0.0])
+            joints[i, 0] = mcp
+            for k in range(3):
+                joints[i, k + 1] = mcp + xis[k] * u + np.array([0.0, 0.0, zetas[k]])
+            angles[i] = th
+            phi_abs = np.cumsum(th)
+            for k in range(3):
+                proj_lengths[i, k], proj_angles[i, k] = project_link(lengths[k], phi_abs[k], c)
+            contact[i] = codes
+            dists[i] = d
+            pw = [w] + [w + c * v for v in xis]
+            pz = [-h0] + [-h0 + v for v in zetas]
+            section[i] = np.column_stack([pw, pz])
+            # angle swept around the axis from the palm contact line, polar angle -pi/2,
+            # to the fingertip, accumulated link by link (each < pi)
+            total = math.atan2(pw[0], h0)  # from the foot (0, -h0) to the MCP
+            for k in range(3):
+                cross = pw[k] * pz[k + 1] - pz[k] * pw[k + 1]
+                dot = pw[k] * pw[k + 1] + pz[k] * pz[k + 1]
+                total += math.atan2(cross, dot)
+            sweep[i] = total
+        bounds = np.tile(joint_bounds(self.radius, self.params, self.model), (4, 1))
+        return Wrap(
+            cmc=cmc, joints=joints, joint_angles=angles, projected_angles=proj_angles,
+            link_projections=proj_lengths, contact=contact, distances=dists, bounds=bounds,
+            sweep=sweep, axis_point=np.array([ox, oy, oz]),
+            axis_direction=np.array([math.sin(alpha), math.cos(alpha), 0.0]),
+            section=section, model=self.model,
         )
-    return objective_unchecked(x, alpha, radius, params, gammas, object_position)
+
+
+def _check_xa(x: float, alpha: float) -> tuple[float, float]:
+    return check_real("x", x, unit="m"), check_real("alpha", alpha, unit="rad")
 
 
 def objective(
@@ -136,6 +275,9 @@ def objective(
     params: HandParams | None = None,
     inclination: float | Sequence[float] | np.ndarray = 0.0,
     object_position: Sequence[float] = PAPER_OBJECT_POSITION,
+    *,
+    mcp_inclination: float | Sequence[float] | np.ndarray = 0.0,
+    model: str = "exact",
 ) -> float:
     """Seed 000, Eq. 1: sum of the MCP, PIP, DIP distances to the axis of the four fingers.
 
@@ -150,23 +292,24 @@ def objective(
     params : HandParams, optional
         Hand geometry; default :meth:`HandParams.table1`.
     inclination : float or array_like, shape (4,)
-        Finger inclinations, rad (a float inclines the index only), see
+        Finger inclinations at the MCP, rad (a float inclines the index only), see
         :func:`finger_inclinations`.
     object_position : sequence of 3 floats
         Object centre of rotation in the paper's CMC frame, m.
+    mcp_inclination : float or array_like, shape (4,)
+        Inclinations of the CMC-MCP links at the CMC, rad (a float: the index only).
+    model : str
+        ``"exact"`` (default) or ``"paper"`` (:mod:`graspviz.preshape.models`).
 
     Returns
     -------
     float
-        ``f(x, alpha)``, m. ``inf`` if a finger lies along the axis (``|alpha - gamma| = 90°``).
+        ``f(x, alpha)``, m. ``inf`` if a finger lies along the axis.
     """
-    params = HandParams.table1() if params is None else params
-    radius = check_radius(radius)
-    x, alpha = float(x), float(alpha)
-    if not (math.isfinite(x) and math.isfinite(alpha)):
-        raise ValueError(f"x and alpha must be finite, got x={x} m, alpha={alpha} rad")
-    gammas = finger_inclinations(inclination)
-    return objective_unchecked(x, alpha, radius, params, gammas, object_position)
+    x, alpha = _check_xa(x, alpha)
+    problem = PlanarProblem.checked(radius, params, inclination, object_position,
+                                    mcp_inclination, model)
+    return problem.objective(x, alpha)
 
 
 def objective_grid(
@@ -176,6 +319,9 @@ def objective_grid(
     alphas: np.ndarray,
     inclination: float | Sequence[float] | np.ndarray = 0.0,
     object_position: Sequence[float] = PAPER_OBJECT_POSITION,
+    *,
+    mcp_inclination: float | Sequence[float] | np.ndarray = 0.0,
+    model: str = "exact",
 ) -> np.ndarray:
     """Eq. 1 on a grid, for contour plots and as the independent reference of the optimum.
 
@@ -189,7 +335,7 @@ def objective_grid(
         CMC x-coordinates, m.
     alphas : ndarray, shape (na,)
         Axis inclinations, rad.
-    inclination, object_position
+    inclination, object_position, mcp_inclination, model
         As in :func:`objective`.
 
     Returns
@@ -198,71 +344,17 @@ def objective_grid(
         ``F[k, j] = f(xs[j], alphas[k])``, m (rows: alpha, columns: x, as ``plt.contour``
         expects with ``X, A = np.meshgrid(xs, alphas)``).
     """
-    params = HandParams.table1() if params is None else params
-    radius = check_radius(radius)
+    problem = PlanarProblem.checked(radius, params, inclination, object_position,
+                                    mcp_inclination, model)
     xs = np.asarray(xs, dtype=float).ravel()
     alphas = np.asarray(alphas, dtype=float).ravel()
     if not (np.all(np.isfinite(xs)) and np.all(np.isfinite(alphas))):
         raise ValueError("xs and alphas must be finite")
-    gammas = finger_inclinations(inclination)
     out = np.empty((alphas.size, xs.size))
     for k, a in enumerate(alphas.tolist()):
         for j, xv in enumerate(xs.tolist()):
-            out[k, j] = objective_unchecked(xv, a, radius, params, gammas, object_position)
+            out[k, j] = problem.objective(xv, a)
     return out
-
-
-@dataclass
-class Wrap:
-    """Hand wrapped around the cylinder at one ``(x, alpha)``, in the paper's CMC frame.
-
-    Attributes
-    ----------
-    cmc : ndarray, shape (3,)
-        CMC joint position, m.
-    joints : ndarray, shape (4, 4, 3)
-        Finger (index, middle, ring, little) × [MCP, PIP, DIP, TIP] × xyz, m.
-    joint_angles : ndarray, shape (4, 3)
-        MCP, PIP, DIP flexion in each finger's own plane (Eq. 7 "original plane"), rad.
-    projected_angles : ndarray, shape (4, 3)
-        Absolute link angles (proximal, medial, distal) in the plane perpendicular to the
-        axis, measured from the palm, rad (Eq. 7's ``phi``).
-    link_projections : ndarray, shape (4, 3)
-        Projected link lengths ``l`` in that plane, m (Eq. 6).
-    contact : ndarray, shape (4, 3), int
-        Per link: 1 touches the cylinder, 0 stopped at its joint limit, 2 penetrates
-        (never expected; a flag for bad geometry).
-    distances : ndarray, shape (4, 4)
-        Distances of MCP, PIP, DIP, TIP to the axis, m.
-    bounds : ndarray, shape (4, 4)
-        Smallest allowed distance of each joint centre to the axis, m: ``r + t0/2`` for the
-        MCP (palm), ``r + max(t_j, t_{j+1})/2`` for PIP and DIP (they end one link and start
-        the next), ``r + t3/2`` for the TIP.
-    sweep : ndarray, shape (4,)
-        Angle around the axis from the palm's contact line to the fingertip, rad (> pi/2:
-        the fingertip is past the cylinder's side).
-    axis_point : ndarray, shape (3,)
-        The object's centre of rotation, m.
-    axis_direction : ndarray, shape (3,)
-        Unit direction of the axis.
-    """
-
-    cmc: np.ndarray
-    joints: np.ndarray
-    joint_angles: np.ndarray
-    projected_angles: np.ndarray
-    link_projections: np.ndarray
-    contact: np.ndarray
-    distances: np.ndarray
-    bounds: np.ndarray
-    sweep: np.ndarray
-    axis_point: np.ndarray
-    axis_direction: np.ndarray
-
-    @property
-    def wrapped(self) -> bool:
-        """Every fingertip is past the cylinder's side (sweep > 90 degrees), none penetrates."""
-        return bool(np.all(self.sweep > math.pi / 2) and not np.any(self.contact == PENETRATING))
 
 
 def wrap_hand(
@@ -272,70 +364,15 @@ def wrap_hand(
     params: HandParams | None = None,
     inclination: float | Sequence[float] | np.ndarray = 0.0,
     object_position: Sequence[float] = PAPER_OBJECT_POSITION,
+    *,
+    mcp_inclination: float | Sequence[float] | np.ndarray = 0.0,
+    model: str = "exact",
 ) -> Wrap:
     """Place the palm on the cylinder at ``(x, alpha)`` and wrap the fingers (Eqs. 2-7).
 
     Parameters are those of :func:`objective`. Returns a :class:`Wrap`.
     """
-    params = HandParams.table1() if params is None else params
-    radius = check_radius(radius)
-    gammas = finger_inclinations(inclination)
-    h0, cs, ws = _hand_setup(float(x), float(alpha), radius, params, gammas, object_position)
-    if min(cs) <= 1e-9:
-        raise ValueError(
-            f"alpha - inclination must be within (-90, 90) deg, got alpha={alpha} rad, "
-            f"inclination={gammas} rad"
-        )
-    lengths = params.link_lengths.tolist()
-    radii = (radius + 0.5 * params.link_thickness).tolist()
-    ox, oy, oz = (float(v) for v in object_position)
-    cmc = np.array([float(x), oy, oz - h0])
-    ca, sa = math.cos(alpha), math.sin(alpha)
-    joints = np.empty((4, 4, 3))
-    angles = np.empty((4, 3))
-    proj_angles = np.empty((4, 3))
-    proj_lengths = np.empty((4, 3))
-    contact = np.empty((4, 3), dtype=int)
-    dists = np.empty((4, 4))
-    sweep = np.empty(4)
-    for i in range(4):
-        xis, zetas, th, codes, d = wrap_finger(
-            ws[i], h0, cs[i], lengths, radii,
-            params.flexion_upper.tolist(),
-        )
-        g = gammas[i]
-        u = np.array([math.cos(g), -math.sin(g), 0.0])
-        mcp = cmc + np.array([params.mcp_positions[i, 0], params.mcp_positions[i, 1], 0.0])
-        joints[i, 0] = mcp
-        for k in range(3):
-            joints[i, k + 1] = mcp + xis[k] * u + np.array([0.0, 0.0, zetas[k]])
-        angles[i] = th
-        phi_abs = np.cumsum(th)
-        for k in range(3):
-            proj_lengths[i, k], proj_angles[i, k] = project_link(lengths[k], phi_abs[k], cs[i])
-        contact[i] = codes
-        dists[i] = d
-        # angle swept around the axis (perpendicular plane) from the palm contact line,
-        # polar angle -pi/2, to the fingertip, accumulated link by link (each < pi)
-        pw = [ws[i]] + [ws[i] + cs[i] * v for v in xis]
-        pz = [-h0] + [-h0 + v for v in zetas]
-        total = math.atan2(pw[0], h0)  # from the foot (0, -h0) to the MCP
-        for k in range(3):
-            cross = pw[k] * pz[k + 1] - pz[k] * pw[k + 1]
-            dot = pw[k] * pw[k + 1] + pz[k] * pz[k + 1]
-            total += math.atan2(cross, dot)
-        sweep[i] = total
-    bounds = np.tile(_joint_bounds(radius, params), (4, 1))
-    return Wrap(
-        cmc=cmc,
-        joints=joints,
-        joint_angles=angles,
-        projected_angles=proj_angles,
-        link_projections=proj_lengths,
-        contact=contact,
-        distances=dists,
-        bounds=bounds,
-        sweep=sweep,
-        axis_point=np.array([ox, oy, oz]),
-        axis_direction=np.array([sa, ca, 0.0]),
-    )
+    x, alpha = _check_xa(x, alpha)
+    problem = PlanarProblem.checked(radius, params, inclination, object_position,
+                                    mcp_inclination, model)
+    return problem.wrap(x, alpha)

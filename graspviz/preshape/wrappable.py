@@ -2,49 +2,58 @@
 
 The paper optimises one cylinder (Table 1: r = 25.5 mm); a student soon asks for a thicker
 one, which four fingers of 45 + 25 + 23 mm cannot get round. This module judges it for the
-paper's planar model (:func:`can_wrap`) and finds the largest radius that wraps
-(:func:`largest_wrappable_radius`, m), which :func:`graspviz.preshape.optimize_power_grasp`
-uses to refuse larger cylinders with a :class:`graspviz.errors.CannotWrapError`.
+paper's planar model (:func:`can_wrap`, either reading) and finds the largest radius that
+wraps (:func:`largest_wrappable_radius`, m), which
+:func:`graspviz.preshape.optimize_power_grasp` uses to refuse larger cylinders with a
+:class:`graspviz.errors.CannotWrapError`.
 
 "Can the hand wrap it?"
-    A cylinder counts as wrapped when every fingertip has passed the side of the cylinder,
-    i.e. it is beyond the plane through the axis parallel to the palm (its angular sweep
-    around the axis from the palm contact exceeds 90 degrees), so the fingers can press the
-    object back into the palm. :func:`can_wrap` judges it for fingers perpendicular to the
-    axis (they reach furthest round) at the best ``x``; :func:`largest_wrappable_radius`
-    finds the largest such radius by bisection; larger cylinders raise
-    :class:`~graspviz.errors.CannotWrapError`. Every result also carries ``wrap.wrapped`` at
-    its optimum.
+    A finger wraps when its fingertip has passed the side of the cylinder, i.e. it is
+    beyond the plane through the axis parallel to the palm (its angular sweep around the
+    axis from the palm contact exceeds 90 degrees), so the fingers can press the object back
+    into the palm. :func:`can_wrap` judges the grasp that reaches furthest round, fingers
+    perpendicular to the axis (``alpha = 0``, no inclination), at the ``x`` that minimises
+    Eq. 1: the hand wraps when every finger does. :func:`largest_wrappable_radius` finds the
+    largest such radius by bisection. A cylinder the hand can wrap may still be grasped with
+    a finger that does not wrap at the optimum (a diagonal grasp shortens the fingers'
+    reach): every result says so per finger (``result.wrapped``).
 """
 
 from __future__ import annotations
 
-import numpy as np
+import math
+
+from graspviz._checks import check_real
+from graspviz.errors import InputError
 
 from .minimize import minimize_planar
-from .params import ALPHA_MAX, PAPER_OBJECT_POSITION, HandParams, check_radius, finger_inclinations
+from .models import check_model
+from .params import RADIUS_MAX, HandParams
+from .planar import PlanarProblem
 
 __all__ = ["can_wrap", "largest_wrappable_radius"]
 
+#: Smallest bisection tolerance, m (a nanometre: far below any physical meaning).
+_TOL_MIN = 1e-9
 
-def can_wrap(radius: float, params: HandParams | None = None) -> bool:
-    """Whether the hand wraps a cylinder of this radius.
+
+def can_wrap(radius: float, params: HandParams | None = None, *, model: str = "exact") -> bool:
+    """Whether the hand wraps a cylinder of this radius (m), in reading ``model``.
 
     Judged for the grasp that reaches furthest round, fingers perpendicular to the axis
     (``alpha = 0``, no inclination; inclining a finger shortens its projection) at the ``x``
     that minimises Eq. 1: wrapped when every fingertip is past the cylinder's side (its
-    sweep from the palm contact exceeds 90 degrees), so the fingers can press the object
-    back into the palm, and no link penetrates.
+    sweep from the palm contact exceeds 90 degrees) and no link penetrates.
     """
-    params = HandParams.table1() if params is None else params
+    problem = PlanarProblem.checked(radius, params, model=model)
     # what optimize_power_grasp(radius, params, fix_alpha=0.0, check_wrap=False) runs
-    res = minimize_planar(check_radius(radius), params, finger_inclinations(0.0),
-                          np.array([0.0]), PAPER_OBJECT_POSITION, ALPHA_MAX, 0.0, None)
+    res = minimize_planar(problem, None, None, 0.0, None, caller="can_wrap")
     return res.wrap.wrapped
 
 
 def largest_wrappable_radius(
-    params: HandParams | None = None, lo: float = 0.01, hi: float = 0.2, tol: float = 1e-5
+    params: HandParams | None = None, lo: float = 0.01, hi: float = 0.2, tol: float = 1e-5,
+    *, model: str = "exact",
 ) -> float:
     """Largest cylinder radius the hand wraps (see :func:`can_wrap`), m, by bisection.
 
@@ -53,27 +62,38 @@ def largest_wrappable_radius(
     params : HandParams, optional
         Hand geometry; default Table 1.
     lo, hi : float
-        Bracket, m: the hand must wrap ``lo`` and not ``hi``.
+        Bracket, m, ``0 < lo < hi <= 1``: the hand must wrap ``lo``; if it wraps ``hi``,
+        ``hi`` is returned.
     tol : float
-        Bracket width at which to stop, m.
+        Bracket width at which to stop, m, in ``[1e-9, hi - lo]``.
+    model : str
+        ``"exact"`` or ``"paper"`` (:mod:`graspviz.preshape.models`).
 
-    The result is cached per process, keyed by every geometric parameter *and* the
-    bracket and tolerance (a result found with another bracket is another answer), so it
+    The result is cached per process, keyed by every geometric parameter, the reading *and*
+    the bracket and tolerance (a result found with another bracket is another answer), so it
     does not depend on which calls came first.
     """
     params = HandParams.table1() if params is None else params
-    lo, hi, tol = float(lo), float(hi), float(tol)
-    key = (*_params_key(params), lo, hi, tol)
+    model = check_model(model)
+    lo = check_real("lo", lo, low=0.0, high=RADIUS_MAX, unit="m", low_open=True)
+    hi = check_real("hi", hi, low=0.0, high=RADIUS_MAX, unit="m", low_open=True)
+    if not lo < hi:
+        raise InputError(f"the bracket must have lo < hi, got lo = {lo} m, hi = {hi} m",
+                         "hi", hi)
+    tol = check_real("tol", tol, low=_TOL_MIN, high=hi - lo, unit="m")
+    key = (*_params_key(params), model, lo, hi, tol)
     if key in _LARGEST_CACHE:
         return _LARGEST_CACHE[key]
-    if not can_wrap(lo, params):
-        raise ValueError(f"the hand does not wrap even radius lo = {lo} m")
-    if can_wrap(hi, params):
+    if not can_wrap(lo, params, model=model):
+        raise InputError(f"the hand does not wrap even radius lo = {lo} m", "lo", lo)
+    if can_wrap(hi, params, model=model):
         _LARGEST_CACHE[key] = hi
         return hi
-    while hi - lo > tol:
+    for _ in range(math.ceil(math.log2((hi - lo) / tol)) + 1):  # bounded: never hangs
+        if hi - lo <= tol:
+            break
         mid = 0.5 * (lo + hi)
-        if can_wrap(mid, params):
+        if can_wrap(mid, params, model=model):
             lo = mid
         else:
             hi = mid

@@ -40,3 +40,23 @@ def test_nelder_mead_matches_scipy_step_for_step(fun, x0):
     assert ours.fun == ref.fun
     assert (ours.nit, ours.nfev) == (ref.nit, ref.nfev)
     np.testing.assert_array_equal(ours.history.simplices[-1], ref.final_simplex[0])
+
+
+def test_initial_step_is_scipys_initial_simplex():
+    x0, step = np.array([0.01, -0.4]), np.array([0.005, 0.1])
+
+    def fun(v):
+        return objective(v[0], v[1], 0.0255)
+
+    ours = nelder_mead(fun, x0, initial_step=step)
+    simplex = np.array([x0, x0 + [step[0], 0.0], x0 + [0.0, step[1]]])
+    ref = minimize(fun, x0, method="Nelder-Mead",
+                   options={"xatol": 1e-4, "fatol": 1e-4, "initial_simplex": simplex})
+    np.testing.assert_array_equal(ours.x, ref.x)
+    assert (ours.nit, ours.nfev) == (ref.nit, ref.nfev)
+    np.testing.assert_array_equal(np.sort(ours.history.simplices[0], axis=0),
+                                  np.sort(simplex, axis=0))
+    with pytest.raises(ValueError, match="initial_step"):
+        nelder_mead(fun, x0, initial_step=[0.0, 0.1])
+    with pytest.raises(ValueError, match="maxiter"):
+        nelder_mead(fun, x0, maxiter=0)

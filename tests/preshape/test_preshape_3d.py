@@ -10,7 +10,13 @@ from graspviz import preshape as ps
 from graspviz.objects import Cylinder
 from graspviz.preshape import chains as chains_module
 from graspviz.preshape.chains import hand_chains
-from graspviz.preshape.closing import close_sampling, close_thetas, closed_points, objective_3d
+from graspviz.preshape.closing import (
+    close_sampling,
+    close_thetas,
+    closed_points,
+    objective_3d,
+    penetrating_at_rest,
+)
 from graspviz.preshape.hand3d import axis_in_palm
 from graspviz.robots import load_hand
 
@@ -56,12 +62,18 @@ def test_humanlike_hand_agrees_with_planar_model_within_2_mm(humanlike, radius):
 
 
 def test_humanlike_optimum_matches_planar_optimum(humanlike):
+    """Both minima: the human-like hand's four fingers are Table 1's (exact reading)."""
     res3 = ps.optimize_power_grasp_3d(humanlike, Cylinder(radius=0.0255))
     planar = ps.optimize_power_grasp(0.0255)
-    assert res3.converged
-    assert res3.objective == pytest.approx(planar.objective, rel=1e-3)
-    assert res3.x == pytest.approx(planar.x, abs=1e-3)
-    assert res3.alpha == pytest.approx(planar.alpha, abs=np.radians(1.0))
+    assert res3.converged and len(res3.minima) == len(planar.minima) == 2
+    for m3, mp in zip(res3.minima, planar.minima, strict=True):
+        assert m3.objective == pytest.approx(mp.objective, rel=1e-6)
+        assert m3.x == pytest.approx(mp.x, abs=2e-4)
+        assert m3.alpha == pytest.approx(mp.alpha, abs=np.radians(0.05))
+        assert m3.human_diagonal == mp.human_diagonal
+        fingers = [m3.wrap.finger_names.index(f) for f in FINGERS]
+        np.testing.assert_array_equal(m3.wrapped[fingers], mp.wrapped)
+        np.testing.assert_allclose(m3.wrap.sweep[fingers], mp.wrap.sweep, atol=2e-3)
 
 
 @pytest.mark.parametrize("name", ["humanlike", "allegro"])
@@ -124,11 +136,19 @@ def test_planar_fast_path_agrees_with_fine_sampling_on_random_placements(name):
         pts_fast = closed_points(chains, fast, planar)
         pts_ref = closed_points(chains, ref, planar)
         assert np.max(np.linalg.norm(pts_fast - pts_ref, axis=-1)) < 1e-6
-        # the objective without building points equals the distances of the 3-D points
+        # the objective without building points equals the distances of the 3-D points,
+        # unless the placement puts the object through a finger (then no grasp: inf)
         rel = pts_fast[:, :-1] - c0
         dist = np.linalg.norm(rel - (rel @ e)[..., None] * e, axis=-1)
-        assert objective_3d(chains, planar, c0, e, radius) == pytest.approx(
-            dist.sum(), abs=1e-12)
+        rest = chains.points[planar]
+        t = np.linspace(0, 1, 400)[:, None, None, None]
+        seg = rest[None, :, :-1] + t * (rest[None, :, 1:] - rest[None, :, :-1]) - c0
+        gaps = np.linalg.norm(seg - (seg @ e)[..., None] * e, axis=-1).min(axis=0)
+        cut = np.any(gaps < radius + 0.5 * chains.thickness[planar] - 1e-7)
+        np.testing.assert_array_equal(penetrating_at_rest(chains, planar, c0, e, radius).any(),
+                                      cut)
+        expected = np.inf if cut else pytest.approx(dist.sum(), abs=1e-12)
+        assert objective_3d(chains, planar, c0, e, radius) == expected
         # and the public wrap agrees with the all-sampling one at its default resolution
         # (3e-5 rad per joint; an early joint's error moves where the next one touches)
         w_auto = ps.wrap_hand_3d(hand, obj, x, alpha)
@@ -147,7 +167,8 @@ def test_allegro_thumb_falls_back_to_sampling_and_optimum_matches_sampling():
     slow = ps.optimize_power_grasp_3d(hand, obj, method="sampling")
     assert fast.objective == pytest.approx(slow.objective, abs=1e-5)
     assert fast.x == pytest.approx(slow.x, abs=2e-4)
-    assert fast.alpha == pytest.approx(slow.alpha, abs=np.radians(0.2))
+    # the Allegro's minimum lies at alpha near 0, where Eq. 1 is nearly flat in alpha
+    assert fast.alpha == pytest.approx(slow.alpha, abs=np.radians(0.5))
     with pytest.raises(ValueError, match="method"):
         ps.wrap_hand_3d(hand, obj, 0.0, 0.0, method="fast")
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -34,3 +35,40 @@ def test_largest_wrappable_radius_does_not_depend_on_earlier_calls():
     assert ps.can_wrap(largest - 1e-4, params) and not ps.can_wrap(largest + 1e-4, params)
     # the smallest radius of the bracket is wrapped, down to a few millimetres
     assert all(ps.can_wrap(r, params) for r in (0.003, 0.005, 0.01, 0.015, 0.02))
+
+
+@pytest.mark.parametrize("tol", [0.0, -1e-5, float("nan"), float("inf"), 1.0, True])
+def test_a_tolerance_that_could_not_end_the_bisection_is_a_clear_error(tol):
+    """tol = 0 or < 0 used to loop for ever, tol = nan to return the bracket's bottom."""
+    with pytest.raises(ValueError, match="tol must be"):
+        ps.largest_wrappable_radius(tol=tol)
+
+
+def test_bad_brackets_and_readings_are_clear_errors():
+    with pytest.raises(ValueError, match="lo < hi"):
+        ps.largest_wrappable_radius(lo=0.05, hi=0.02)
+    with pytest.raises(ValueError, match="hi must be"):
+        ps.largest_wrappable_radius(hi=2.0)
+    with pytest.raises(ValueError, match="does not wrap even"):
+        ps.largest_wrappable_radius(lo=0.09, hi=0.1)
+    with pytest.raises(ValueError, match="model"):
+        ps.largest_wrappable_radius(model="printed")
+
+
+def test_the_smallest_tolerance_ends_in_a_bounded_number_of_steps():
+    params = ps.HandParams.table1().with_distal_thickness(0.0072)  # a key no other test uses
+    fine = ps.largest_wrappable_radius(params, lo=0.05, hi=0.06, tol=1e-9)
+    coarse = ps.largest_wrappable_radius(params, lo=0.05, hi=0.06, tol=1e-4)
+    assert coarse <= fine < coarse + 1e-4
+    assert ps.can_wrap(fine, params) and not ps.can_wrap(fine + 2e-9, params)
+
+
+def test_cannot_wrap_message_has_no_runaway_digits():
+    message = str(ps.CannotWrapError(1e300, 0.0525))
+    assert "1e+300 m" in message and "52.50 mm" in message
+    assert max(len(run) for run in re.findall(r"\d+", message)) < 10
+    # a radius above the model's range is refused before any wrap is tried
+    with pytest.raises(ValueError, match=r"radius must be in \(0, 1\] m, got 1e\+300"):
+        ps.optimize_power_grasp(1e300)
+    with pytest.raises(ps.CannotWrapError, match="900.00 mm"):
+        ps.optimize_power_grasp(0.9)
