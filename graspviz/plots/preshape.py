@@ -2,48 +2,107 @@
 
 Matplotlib only, without pyplot's global state (works with the Agg back end, no display);
 each function returns its ``Figure`` so a notebook shows it and a test can inspect it.
+Every plot of a result says which reading it shows (``model``) and flags each finger that
+does not wrap the object (dashed, its tip crossed, "does not wrap" in the legend).
 """
 
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 
 import numpy as np
 from matplotlib.figure import Figure
 
-from graspviz.preshape import FINGER_NAMES, PreshapeResult, objective_grid
+from graspviz.preshape import (
+    ALPHA_DOMAIN,
+    FINGER_NAMES,
+    HandParams,
+    PreshapeResult,
+    objective_grid,
+)
 from graspviz.scene import FINGER_COLORS
 
 #: The paper's Figure 4 colours: CMC red; index green, middle blue, ring magenta, little black.
 FIGURE4_COLORS = FINGER_COLORS  # seed 000, Figure 4 (graspviz.scene holds the palette)
 
+#: Marker colour of a finger that does not wrap.
+NOT_WRAPPED = "red"
+
+
+def _finger_label(result: PreshapeResult, k: int) -> str:
+    finger = FINGER_NAMES[k]
+    if result.wrapped.size and not result.wrapped[k]:
+        return f"{finger} (does not wrap: {math.degrees(result.wrap.sweep[k]):.0f}° round)"
+    return finger
+
+
+def _is_wrapped(result: PreshapeResult, k: int) -> bool:
+    return bool(result.wrapped[k]) if result.wrapped.size else True
+
 
 def landscape(result: PreshapeResult, xs: np.ndarray | None = None,
               alphas: np.ndarray | None = None, ax=None) -> Figure:
-    """Contour of Eq. 1 over ``(x, alpha)`` with the Nelder-Mead path of ``result``.
+    """Contour of Eq. 1 over ``(x, alpha)`` with the Nelder-Mead path and every minimum.
 
-    ``xs`` (metres) and ``alphas`` (radians) default to a window around the path.
+    ``xs`` (metres) and ``alphas`` (radians) default to a window around the minima and the
+    whole range of ``alpha`` searched (+-89.5 degrees). The reported optimum is a star,
+    the other minima circles; a minimum on a bound or a kink is drawn hollow.
     """
+    minima = result.minima or (result,)
     best = result.history.best
     if xs is None:
-        lo, hi = best[:, 0].min(), best[:, 0].max()
+        pts = np.concatenate([best[:, 0], [m.x for m in minima]])
+        lo, hi = pts.min(), pts.max()
         pad = max(0.02, 0.3 * (hi - lo))
         xs = np.linspace(lo - pad, hi + pad, 61)
     if alphas is None:
-        alphas = np.radians(np.linspace(-45, 45, 61))
-    F = objective_grid(result.radius, result.params, xs, alphas, result.inclination)
+        alphas = np.linspace(-ALPHA_DOMAIN, ALPHA_DOMAIN, 73)
+    F = objective_grid(result.radius, result.params, xs, alphas, result.inclination,
+                       result.object_position, mcp_inclination=result.mcp_inclination,
+                       model=result.model)
     fig, ax = _figure(ax, (6.0, 4.5))
     X, A = np.meshgrid(1000 * np.asarray(xs), np.degrees(alphas))
-    cs = ax.contourf(X, A, 1000 * F, levels=30, cmap="viridis")
+    finite = np.isfinite(F)
+    levels = np.quantile(1000 * F[finite], np.linspace(0.0, 1.0, 31)) if finite.any() else 30
+    cs = ax.contourf(X, A, np.where(finite, 1000 * F, np.nan), levels=np.unique(levels),
+                     cmap="viridis")
     fig.colorbar(cs, ax=ax, label="objective Eq. 1 (mm)")
-    ax.plot(1000 * best[:, 0], np.degrees(best[:, 1]), "w.-", lw=1, ms=4,
+    ax.plot(1000 * best[:, 0], np.degrees(best[:, 1]), "w.-", lw=1, ms=3,
             label="Nelder-Mead best vertex")
-    ax.plot(1000 * result.x, math.degrees(result.alpha), "r*", ms=14, label="optimum")
+    for k, m in enumerate(minima):
+        face = "none" if m.on_bound else ("red" if k == 0 else "white")
+        ax.plot(1000 * m.x, math.degrees(m.alpha), "*" if k == 0 else "o", ms=14 if k == 0
+                else 9, mfc=face, mec="red" if k == 0 else "black",
+                label=(f"{'lowest' if k == 0 else 'other'} minimum, f = {1000 * m.objective:.2f}"
+                       f" mm{' (on a bound/kink)' if m.on_bound else ''}"))
     ax.set_xlabel("CMC position x (mm)")
     ax.set_ylabel("axis inclination α (deg)")
-    ax.set_title(f"Eq. 1 landscape, r = {1000 * result.radius:.1f} mm "
+    ax.set_title(f"Eq. 1, {result.model} reading, r = {1000 * result.radius:.1f} mm "
                  f"({result.n_evaluations} evaluations)")
-    ax.legend(loc="upper right", fontsize=8)
+    ax.legend(loc="upper right", fontsize=7)
+    return fig
+
+
+def alpha_profile(radius: float, models: Sequence[str] = ("exact", "paper"),
+                  params: HandParams | None = None, xs: np.ndarray | None = None,
+                  alphas: np.ndarray | None = None, ax=None) -> Figure:
+    """The best value of Eq. 1 over ``x`` at each ``alpha``, one curve per reading: where
+    each reading puts its optimum ``alpha`` (radius in metres; ``xs`` metres and ``alphas``
+    radians default to -60..80 mm and the whole range searched)."""
+    xs = np.linspace(-0.06, 0.08, 141) if xs is None else np.asarray(xs, dtype=float)
+    alphas = (np.linspace(-ALPHA_DOMAIN, ALPHA_DOMAIN, 121) if alphas is None
+              else np.asarray(alphas, dtype=float))
+    fig, ax = _figure(ax, (6.0, 4.0))
+    for model in models:
+        best = objective_grid(radius, params, xs, alphas, model=model).min(axis=1)
+        ax.plot(np.degrees(alphas), 1000 * best, lw=1.5, label=f"{model} reading")
+        k = int(np.argmin(best))
+        ax.plot(math.degrees(alphas[k]), 1000 * best[k], "k.", ms=8)
+    ax.set_xlabel("axis inclination α (deg)")
+    ax.set_ylabel("best Eq. 1 over x (mm)")
+    ax.set_title(f"where the optimum α comes from, r = {1000 * radius:.1f} mm")
+    ax.legend(fontsize=8)
     return fig
 
 
@@ -51,7 +110,8 @@ def joint_positions(result: PreshapeResult, title: str = "", ax=None) -> Figure:
     """The paper's Figure 3/4: joint centres and the object, 3-D, paper's CMC frame.
 
     Dots: CMC red; MCP, PIP, DIP (and tip) per finger in the Figure 4 colours; links as
-    lines; the cylinder as a translucent surface around its axis.
+    lines (dashed, tip crossed in red, for a finger that does not wrap); the cylinder as a
+    translucent surface around its axis.
     """
     fig = ax.figure if ax is not None else Figure(figsize=(6.5, 5.5), layout="constrained")
     if ax is None:
@@ -64,8 +124,11 @@ def joint_positions(result: PreshapeResult, title: str = "", ax=None) -> Figure:
         pts = wrap.joints[k] * mm
         chain = np.vstack([cmc, pts])
         color = FIGURE4_COLORS[finger]
-        ax.plot(*chain.T, color=color, lw=1.2)
-        ax.scatter(*pts[:3].T, color=color, s=25, label=finger)
+        ok = _is_wrapped(result, k)
+        ax.plot(*chain.T, color=color, lw=1.2, ls="-" if ok else "--")
+        ax.scatter(*pts[:3].T, color=color, s=25, label=_finger_label(result, k))
+        if not ok:
+            ax.scatter(*pts[3], color=NOT_WRAPPED, marker="x", s=60)
     # the cylinder around its axis
     e = wrap.axis_direction / np.linalg.norm(wrap.axis_direction)
     u = np.cross(e, [0.0, 0.0, 1.0])
@@ -83,39 +146,38 @@ def joint_positions(result: PreshapeResult, title: str = "", ax=None) -> Figure:
     ax.set_xlabel("x (mm)")
     ax.set_ylabel("y (mm)")
     ax.set_zlabel("z (mm)")
-    ax.set_title(title or f"optimum x = {mm * result.x:.1f} mm, α = "
+    ax.set_title(title or f"{result.model} reading: x = {mm * result.x:.1f} mm, α = "
                  f"{math.degrees(result.alpha):.1f}°")
     _equal_3d(ax, np.vstack([wrap.joints.reshape(-1, 3) * mm, cmc[None]]))
-    ax.legend(loc="upper left", fontsize=8)
+    ax.legend(loc="upper left", fontsize=7)
     return fig
 
 
 def side_view(result: PreshapeResult, ax=None) -> Figure:
-    """The wrap seen along the object's axis: projected joints and the circle of radius r."""
+    """The wrap seen along the object's axis, in the plane where the reading wraps each
+    finger (``wrap.section``): the palm, each finger's joints and the circle of radius r;
+    a finger that does not wrap is dashed and named so in the legend."""
     fig, ax = _figure(ax, (5.0, 5.0))
     wrap = result.wrap
-    e = wrap.axis_direction / np.linalg.norm(wrap.axis_direction)
-    # 2-D coordinates in the plane perpendicular to the axis: the palm's x-like and z
-    b1 = np.cross([0.0, 0.0, 1.0], e)
-    b1 /= np.linalg.norm(b1)
-    b2 = np.cross(e, b1)
     mm = 1000.0
-
-    def proj(p: np.ndarray) -> np.ndarray:
-        d = p - wrap.axis_point
-        return mm * np.column_stack([d @ b1, d @ b2])
-
     th = np.linspace(0, 2 * np.pi, 100)
     ax.fill(mm * result.radius * np.cos(th), mm * result.radius * np.sin(th), color="orange",
             alpha=0.3, label=f"object r = {mm * result.radius:.1f} mm")
+    h0 = -wrap.section[0, 0, 1]
+    ax.plot(mm * np.array([wrap.section[:, 0, 0].min() - 0.08, wrap.section[:, 0, 0].max()]),
+            [-mm * h0] * 2, color=FIGURE4_COLORS["cmc"], lw=2, label="palm (centre plane)")
     for k, finger in enumerate(FINGER_NAMES):
-        pts = proj(np.vstack([wrap.cmc, wrap.joints[k]]))
-        ax.plot(*pts.T, "o-", color=FIGURE4_COLORS[finger], ms=4, label=finger)
+        pts = mm * wrap.section[k]
+        ok = _is_wrapped(result, k)
+        ax.plot(*pts.T, "o-" if ok else "o--", color=FIGURE4_COLORS[finger], ms=4,
+                label=_finger_label(result, k))
+        if not ok:
+            ax.plot(*pts[-1], "x", color=NOT_WRAPPED, ms=10, mew=2)
     ax.set_aspect("equal")
     ax.set_xlabel("mm")
     ax.set_ylabel("mm")
-    ax.set_title("seen along the object's axis")
-    ax.legend(fontsize=8)
+    ax.set_title(f"seen along the object's axis ({result.model} reading)")
+    ax.legend(fontsize=7)
     return fig
 
 

@@ -1,8 +1,11 @@
 """Stage "preshape": seed 000's power-grasp preshape of the current hand on a cylinder.
 
 Runs :func:`graspviz.preshape.optimize_power_grasp_3d` on the controller's hand and
-cylinder; draws the hand at the optimum, its joint centres in the paper's Figure 4
-colours and, as an animation, the hand at the best vertex of every Nelder-Mead iteration.
+cylinder (both basins of Eq. 1; the lower minimum); draws the hand at the optimum, its joint
+centres in the paper's Figure 4 colours, each finger that does not wrap the object marked
+at its tip and labelled so, and, as an animation, the hand at the best vertex of every
+Nelder-Mead iteration of the optimum's runs. A cylinder the hand cannot wrap is refused
+with a :class:`graspviz.errors.CannotWrapError`.
 """
 
 from __future__ import annotations
@@ -14,7 +17,7 @@ import numpy as np
 
 from ..errors import StageError
 from ..pipeline import Stage
-from ..preshape import PreshapeResult3D, optimize_power_grasp_3d, wrap_hand_3d
+from ..preshape import ALPHA_DOMAIN, PreshapeResult3D, optimize_power_grasp_3d, wrap_hand_3d
 from ..scene import COLORS, FINGER_COLORS, Animation, AnimationFrame
 
 #: Seconds per Nelder-Mead iteration in the animation.
@@ -29,8 +32,9 @@ def _of_optimum(name: str, doc: str) -> property:
 class PreshapeStageResult:
     """The 3-D optimum and, when the ``animate`` option is on, its Nelder-Mead animation.
 
-    ``wrap``, ``history``, ``x`` (m), ``alpha`` (rad), ``objective`` (m) and
-    ``n_evaluations`` read through to :attr:`optimum`.
+    ``wrap``, ``history``, ``x`` (m), ``alpha`` (rad), ``objective`` (m),
+    ``n_evaluations``, ``wrapped`` (per finger of ``wrap.finger_names``), ``minima``,
+    ``on_bound`` and ``bound_reason`` read through to :attr:`optimum`.
     """
 
     optimum: PreshapeResult3D
@@ -42,6 +46,10 @@ class PreshapeStageResult:
     alpha = _of_optimum("alpha", "Optimal axis inclination, rad.")
     objective = _of_optimum("objective", "Eq. 1 at the optimum, m.")
     n_evaluations = _of_optimum("n_evaluations", "Objective evaluations Nelder-Mead used.")
+    wrapped = _of_optimum("wrapped", "Per finger (wrap.finger_names order): does it wrap?")
+    minima = _of_optimum("minima", "Every minimum the search found, lowest first.")
+    on_bound = _of_optimum("on_bound", "Whether the optimum lies on a bound or a kink.")
+    bound_reason = _of_optimum("bound_reason", "Why it is on a bound, in words.")
 
 
 class PreshapeStage(Stage):
@@ -69,7 +77,8 @@ class PreshapeStage(Stage):
             best = optimum.history.best
             frames = []
             for k, (x, alpha) in enumerate(best):
-                wrap = wrap_hand_3d(controller.hand, obj, float(x), float(alpha))
+                alpha = float(np.clip(alpha, -ALPHA_DOMAIN, ALPHA_DOMAIN))  # penalty region
+                wrap = wrap_hand_3d(controller.hand, obj, float(x), alpha)
                 frames.append(AnimationFrame(time=k * FRAME_TIME, robots={"hand": wrap.q},
                                              transforms={"hand": wrap.T_hand_to_world}))
                 if k % 10 == 0:
@@ -97,8 +106,25 @@ class PreshapeStage(Stage):
                 points.append(p)
                 colors.append(FINGER_COLORS.get(finger, COLORS["grey"]))
         scene.add_points("preshape/joints", np.array(points), np.array(colors), size=0.004)
-        scene.add_label("preshape/label", f"objective {1000 * result.objective:.0f} mm, "
-                        f"{result.n_evaluations} evaluations",
-                        cmc + np.array([0.0, 0.0, 0.08]))
+        # a finger that does not reach round the object: its tip marked and labelled
+        loose = [k for k, ok in enumerate(wrap.finger_wrapped) if not ok]
+        if loose:
+            tips = np.array([wrap.joints[k, -1] for k in loose])
+            scene.add_points("preshape/not_wrapped", tips,
+                             np.tile(COLORS["red"], (len(loose), 1)), size=0.008)
+            for k in loose:
+                name = wrap.finger_names[k]
+                if wrap.penetrating is not None and wrap.penetrating[k]:
+                    text = f"{name} does not wrap: the object cuts through it"
+                else:
+                    text = (f"{name} does not wrap (reaches {np.degrees(wrap.sweep[k]):.0f}° "
+                            f"round, needs > 90°)")
+                scene.add_label(f"preshape/not_wrapped/{name}", text,
+                                wrap.joints[k, -1] + np.array([0.0, 0.0, 0.02]))
+        text = (f"objective {1000 * result.objective:.0f} mm, α = "
+                f"{np.degrees(result.alpha):.1f}°, {result.n_evaluations} evaluations")
+        if result.on_bound:
+            text += " — on a bound or kink (see bound_reason)"
+        scene.add_label("preshape/label", text, cmc + np.array([0.0, 0.0, 0.08]))
         if result.animation is not None and controller.robot is None:
             scene.animation = result.animation

@@ -2,8 +2,10 @@
 
 Sliders for the cylinder radius, the index finger's inclination and the palm thickness
 rerun :func:`graspviz.preshape.optimize_power_grasp` on every change and redraw the
-paper's Figure 3/4 and the wrap seen along the axis; the optimum's numbers are printed
-below. A radius the hand cannot wrap, or any other engine error, is shown in the panel.
+paper's Figure 3/4 and the wrap seen along the axis; both minima of Eq. 1 are printed
+below (the lower one drawn), with any finger that does not wrap and any minimum that lies
+on a kink or a bound flagged. A radius the hand cannot wrap, or any other engine error, is
+shown in the panel.
 """
 
 from __future__ import annotations
@@ -74,12 +76,7 @@ class PreshapeExplorer:
             return None
         self.error_area.value = ""
         self.result = result
-        flag = "" if result.converged else " <b style='color:#a00'>(did not converge)</b>"
-        self.summary.value = (
-            f"optimum <b>x = {1000 * result.x:.1f} mm</b>, <b>α = "
-            f"{math.degrees(result.alpha):.1f}°</b>, objective "
-            f"<b>{1000 * result.objective:.1f} mm</b>, {result.n_evaluations} evaluations"
-            f"{flag}")
+        self.summary.value = summary_html(result)
         fig = Figure(figsize=(11, 4.5))
         plots.joint_positions(result, ax=fig.add_subplot(1, 2, 1, projection="3d"))
         plots.side_view(result, ax=fig.add_subplot(1, 2, 2))
@@ -87,3 +84,25 @@ class PreshapeExplorer:
         fig.savefig(buffer, format="png", dpi=80)
         self.figure.value = buffer.getvalue()
         return result
+
+
+def summary_html(result: preshape.PreshapeResult) -> str:
+    """Both minima of ``result`` as HTML lines: ``x`` (mm), ``alpha`` (deg), Eq. 1 (mm), which
+    grasp, and the flags (did not converge, on a bound or kink, fingers that do not wrap)."""
+    lines = []
+    for k, m in enumerate(result.minima or (result,)):
+        flags = []
+        if not m.converged:
+            flags.append("did not converge")
+        if m.on_bound:
+            flags.append(f"on a bound or kink: {html.escape(m.bound_reason)}")
+        loose = [f for f, ok in zip(preshape.FINGER_NAMES, m.wrapped, strict=True) if not ok]
+        if loose:
+            flags.append(f"does not wrap: {', '.join(loose)}")
+        flag = "".join(f" <b style='color:#a00'>({f})</b>" for f in flags)
+        head = "optimum (the lower minimum, drawn)" if k == 0 else "other minimum"
+        lines.append(
+            f"{head}: <b>x = {1000 * m.x:.1f} mm</b>, <b>α = {math.degrees(m.alpha):.1f}°</b>, "
+            f"objective <b>{1000 * m.objective:.2f} mm</b>, {html.escape(m.grasp)}{flag}")
+    lines.append(f"{result.n_evaluations} evaluations, {result.model} reading")
+    return "<br>".join(lines)
