@@ -11,12 +11,13 @@ PRESHAPE_TREND_RADII = (0.025, 0.035, 0.045)
 
 
 def preshape_trend(radii: tuple[float, ...] = PRESHAPE_TREND_RADII) -> tuple[str, list[float]]:
-    """How the optimal tilt ``|alpha|`` (rad) of seed 000's model changes as the radius grows.
+    """How the optimal tilt ``|alpha|`` (rad) of seed 000's exact model changes as the radius
+    grows.
 
     Returns ``("grows" | "shrinks" | "stays", [|alpha| for each radius])``; "stays" means
-    it changes by less than 1 degree over the whole range. ``|alpha|`` rather than ``x``:
-    Eq. 1 has two nearly mirror-image minima (alpha < 0, the human diagonal, and alpha > 0)
-    whose ``x`` trends differ, while both tilts shrink alike.
+    it changes by less than 1 degree over the whole range. ``|alpha|`` of the lower minimum
+    rather than ``x``: Eq. 1 has two nearly mirror-image minima (alpha < 0, the human
+    diagonal, and alpha > 0) whose ``x`` trends differ, while both tilts shrink alike.
     """
     from ..preshape import optimize_power_grasp
 
@@ -48,5 +49,8 @@ def check_preshape_trend(answer: str | None) -> ExerciseResult:
         return ExerciseResult(True, f"Correct: the optimal tilt {truth} ({shown} degrees for "
                                     f"radii {radii} mm).", value=tilts)
     return ExerciseResult(False, "Not yet: run the explorer at 25, 35 and 45 mm and read "
-                                 "alpha. Hint: the tilt lets short fingers reach further "
-                                 "round a thin cylinder.", value=tilts)
+                                 "alpha. Hint: tilting the axis shortens how far the fingers "
+                                 "reach round it (with its MCP over the axis, the middle "
+                                 "finger's sweep drops from 155° to 150° at 25.5 mm and from "
+                                 "103° to 95° at 45 mm as α goes from 0 to 34°), and a thick "
+                                 "cylinder needs all the reach the fingers have.", value=tilts)

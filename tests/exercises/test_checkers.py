@@ -34,9 +34,10 @@ def test_meet_the_hands_accepts_planar_chain_and_names_each_mistake():
 
 
 def _grid_tilts(radius):
-    """|alpha| at the grid minimum of each half (alpha < 0 and alpha > 0) of the landscape."""
-    xs = np.linspace(-0.02, 0.04, 61)
-    alphas = np.radians(np.linspace(1, 45, 45))
+    """|alpha| at the grid minimum of each half (alpha < 0 and alpha > 0) of the landscape,
+    over the whole range of alpha (1 mm x 1 degree)."""
+    xs = np.linspace(-0.02, 0.05, 71)
+    alphas = np.radians(np.linspace(1, 89, 89))
     out = []
     for sign in (-1, 1):
         F = preshape.objective_grid(radius, None, xs, sign * alphas)
@@ -45,14 +46,29 @@ def _grid_tilts(radius):
 
 
 def test_preshape_trend_checker_agrees_with_grid_search_on_both_minima():
-    t25, t45 = _grid_tilts(0.025), _grid_tilts(0.045)
-    assert np.all(t45 < t25 - np.radians(1.0))  # both mirror minima tilt less
-    assert check_preshape_trend("shrinks").passed
+    t25, t35, t45 = (_grid_tilts(r) for r in (0.025, 0.035, 0.045))
+    assert np.all(t35 < t25 - np.radians(1.0)) and np.all(t45 < t35 - np.radians(1.0))
+    right = check_preshape_trend("shrinks")
+    assert right.passed
+    for tilt, grid in zip(right.value, (t25, t35, t45), strict=True):
+        assert np.min(np.abs(grid - tilt)) <= np.radians(1.0)  # one of the two minima
     wrong = check_preshape_trend("grows")
     assert not wrong and wrong.summary.startswith("Not yet")
     odd = check_preshape_trend("sideways")
     assert not odd and "answer one of" in odd.summary
     assert not check_preshape_trend(None).answered
+
+
+def test_preshape_hint_is_what_the_model_gives():
+    """The hint: tilting shortens the fingers' reach round the axis. With the middle finger's
+    MCP over the axis (x = 95 - 75 mm), its sweep at alpha = 0 and at 34 degrees."""
+    hint = check_preshape_trend("grows").summary
+    assert "155° to 150° at 25.5 mm" in hint and "103° to 95° at 45 mm" in hint
+    for radius, flat, tilted in ((0.0255, 155, 150), (0.045, 103, 95)):
+        sweeps = [math.degrees(preshape.wrap_hand(0.02, a, radius).sweep[1])
+                  for a in (0.0, math.radians(34), -math.radians(34))]
+        assert round(sweeps[0]) == flat
+        assert round(sweeps[1]) == round(sweeps[2]) == tilted
 
 
 def test_record_exercise_checker_passes_a_good_type_and_explains_a_bad_one():
