@@ -1,8 +1,9 @@
 """The ``graspviz`` command line: headless runs that print text or JSON.
 
 * ``graspviz info [--json]``: the hands, robots, objects and grasp types graspviz knows;
-* ``graspviz preshape [--radius R] [--inclination DEG] [--hand NAME] [--json]``: seed 000's
-  power-grasp preshape (the paper's planar model, or a Pinocchio hand in 3-D);
+* ``graspviz preshape [--radius R] [--inclination DEG] [--model exact|paper] [--hand NAME]
+  [--include-thumb] [--json]``: seed 000's power-grasp preshape (the paper's planar model,
+  or a Pinocchio hand in 3-D), both minima of Eq. 1;
 * ``graspviz synergies [--grasp-type T] [--hand NAME] [--json]``: seed 001's grasp space
   (fitted on the synthetic demonstrations) and its explained variance.
 """
@@ -49,22 +50,61 @@ def _print_info(as_json: bool) -> None:
 
 
 def preshape(radius: float, inclination_deg: float = 0.0, hand: str | None = None,
-             include_thumb: bool = False) -> dict:
-    """Seed 000's optimum as plain data (metres, degrees)."""
+             include_thumb: bool = False, model: str = "exact") -> dict:
+    """Seed 000's optimum as plain data (metres, degrees): the lower minimum (``x``,
+    ``alpha_deg``, ...) and, when the search found two, the other (``other_x``, ...), each
+    with which grasp it is, whether it lies on a bound or a kink and which fingers do not
+    wrap (``not_wrapped``, comma-separated names).
+
+    ``inclination_deg`` (the index finger's inclination, degrees) and ``model`` apply to the
+    paper's planar model only, ``include_thumb`` to a 3-D ``hand`` only: a combination that
+    would ignore one of them is refused (``ValueError``), as is any result that is not a
+    finite number.
+    """
     import math
 
     from .preshape import optimize_power_grasp, optimize_power_grasp_3d
 
     if hand is None:
-        res = optimize_power_grasp(radius, inclination=math.radians(inclination_deg))
-        extra = {"model": "planar (seed 000, Table 1)", "wrapped": res.wrap.wrapped}
+        if include_thumb:
+            raise ValueError("--include-thumb needs --hand: the paper's planar model has no "
+                             "thumb")
+        res = optimize_power_grasp(radius, inclination=math.radians(inclination_deg),
+                                   model=model)
+        extra = {"model": f"planar (seed 000, Table 1), {model} reading"}
+        fingers = ["index", "middle", "ring", "little"]
     else:
+        if inclination_deg != 0.0:
+            raise ValueError("--inclination applies to the paper's planar model only; with "
+                             "--hand the 3-D hand's fingers keep their own abduction (drop "
+                             "--inclination, or drop --hand)")
+        if model != "exact":
+            raise ValueError("--model applies to the paper's planar model only (drop --model "
+                             "or --hand)")
         res = optimize_power_grasp_3d(robots.load_hand(hand), objects.Cylinder(radius=radius),
                                       include_thumb=include_thumb)
         extra = {"model": f"3-D {hand} hand"}
-    return {"radius": radius, "x": res.x, "alpha_deg": math.degrees(res.alpha),
-            "objective": res.objective, "n_evaluations": res.n_evaluations,
-            "converged": bool(res.converged), **extra}
+        fingers = list(res.wrap.finger_names)
+
+    def minimum(m, prefix: str) -> dict:
+        loose = [f for f, w in zip(fingers, m.wrapped, strict=True) if not w]
+        return {f"{prefix}x": m.x, f"{prefix}alpha_deg": math.degrees(m.alpha),
+                f"{prefix}objective": m.objective, f"{prefix}grasp": m.grasp,
+                f"{prefix}human_diagonal": m.human_diagonal,
+                f"{prefix}on_bound": bool(m.on_bound), f"{prefix}bound_reason": m.bound_reason,
+                f"{prefix}not_wrapped": ", ".join(loose)}
+
+    data = {"radius": radius, **minimum(res, ""), "n_evaluations": res.n_evaluations,
+            "converged": bool(res.converged),
+            "wrapped": all(bool(w) for f, w in zip(fingers, res.wrapped, strict=True)
+                           if f != "thumb"),
+            **extra, "n_minima": len(res.minima)}
+    for m in res.minima[1:2]:
+        data.update(minimum(m, "other_"))
+    numbers = [v for v in data.values() if isinstance(v, float)]
+    if not all(math.isfinite(v) for v in numbers):  # never Infinity or NaN in the output
+        raise ValueError(f"the preshape of radius {radius:.4g} m has no finite optimum")
+    return data
 
 
 def synergy_summary(grasp_type: str, hand: str) -> dict:
@@ -100,7 +140,9 @@ def build_parser() -> argparse.ArgumentParser:
     p_pre = sub.add_parser("preshape", help="seed 000: optimise a power-grasp preshape")
     p_pre.add_argument("--radius", type=float, default=0.0255, help="cylinder radius, m")
     p_pre.add_argument("--inclination", type=float, default=0.0,
-                       help="index finger inclination, degrees (planar model)")
+                       help="index finger inclination, degrees, |.| < 80 (planar model only)")
+    p_pre.add_argument("--model", choices=("exact", "paper"), default="exact",
+                       help="reading of the paper's Eqs. 2-5 (planar model only)")
     p_pre.add_argument("--hand", choices=robots.HAND_NAMES, default=None,
                        help="a Pinocchio hand in 3-D (default: the paper's planar model)")
     p_pre.add_argument("--include-thumb", action="store_true",
@@ -121,8 +163,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.command == "info":
             _print_info(args.json)
         elif args.command == "preshape":
-            _print(preshape(args.radius, args.inclination, args.hand, args.include_thumb),
-                   args.json)
+            _print(preshape(args.radius, args.inclination, args.hand, args.include_thumb,
+                            args.model), args.json)
         elif args.command == "synergies":
             _print(synergy_summary(args.grasp_type, args.hand), args.json)
     except ValueError as exc:  # bad input: a clear message and exit status 2, no traceback

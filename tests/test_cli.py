@@ -1,8 +1,12 @@
 """The command line."""
 
 import json
+import math
+import re
 import subprocess
 import sys
+
+import pytest
 
 from graspviz import cli
 
@@ -28,7 +32,7 @@ def test_preshape_json_matches_engine(capsys):
     data = json.loads(capsys.readouterr().out)
     res = optimize_power_grasp(0.03)
     assert data["x"] == res.x and data["objective"] == res.objective
-    assert data["converged"] is True
+    assert data["converged"] is True and data["n_minima"] == len(res.minima)
 
 
 def test_preshape_with_a_hand_json_matches_the_3d_engine(capsys):
@@ -54,3 +58,62 @@ def test_bad_input_exits_2_with_a_message():
                           capture_output=True, text=True)
     assert proc.returncode == 2 and "radius must be" in proc.stderr
     assert "Traceback" not in proc.stderr
+
+
+def _strict_json(text):
+    """json.loads that refuses Infinity and NaN, as strict parsers do."""
+    def refuse(constant):
+        raise ValueError(f"not strict JSON: {constant}")
+
+    return json.loads(text, parse_constant=refuse)
+
+
+def test_preshape_json_reports_both_minima_and_the_flags(capsys):
+    from graspviz.preshape import optimize_power_grasp
+
+    assert cli.main(["preshape", "--radius", "0.02", "--json"]) == 0
+    data = _strict_json(capsys.readouterr().out)
+    res = optimize_power_grasp(0.02)
+    other = res.minima[1]
+    assert data["n_minima"] == 2 and data["other_x"] == other.x
+    assert data["other_objective"] == other.objective > data["objective"]
+    assert data["on_bound"] is True and "kink" in data["bound_reason"]
+    assert data["not_wrapped"] == "little" and data["other_not_wrapped"] == "index"
+    assert data["wrapped"] is False
+    assert data["other_human_diagonal"] is True and data["human_diagonal"] is False
+
+
+def test_preshape_paper_reading(capsys):
+    from graspviz.preshape import optimize_power_grasp
+
+    assert cli.main(["preshape", "--model", "paper", "--json"]) == 0
+    data = _strict_json(capsys.readouterr().out)
+    assert data["objective"] == optimize_power_grasp(0.0255, model="paper").objective
+    assert "paper reading" in data["model"]
+
+
+@pytest.mark.parametrize("degrees", ["70", "75", "79.9"])
+def test_preshape_every_documented_inclination_works(capsys, degrees):
+    assert cli.main(["preshape", "--inclination", degrees, "--json"]) == 0
+    data = _strict_json(capsys.readouterr().out)
+    assert math.isfinite(data["objective"])
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--inclination", "20", "--hand", "humanlike"], "--inclination applies to the paper's "
+                                                     "planar model only"),
+    (["--model", "paper", "--hand", "humanlike"], "--model applies"),
+    (["--include-thumb"], "--include-thumb needs --hand"),
+    (["--inclination", "80"], "inclination must be finite with |inclination| < 80 deg"),
+    (["--radius", "1e300"], "radius must be in (0, 1] m, got 1e+300"),
+    (["--radius", "1e300", "--hand", "humanlike"], "obj.radius must be in (0, 1] m"),
+    (["--radius", "0.5", "--hand", "humanlike"], "too large for this hand to wrap"),
+    (["--radius", "nan"], "radius must be"),
+])
+def test_preshape_refuses_what_it_would_ignore_or_cannot_do(args, words):
+    proc = subprocess.run([sys.executable, "-m", "graspviz.cli", "preshape", *args, "--json"],
+                          capture_output=True, text=True)
+    assert proc.returncode == 2, proc.stdout
+    assert words in proc.stderr and "Traceback" not in proc.stderr
+    assert proc.stdout == "" and "Infinity" not in proc.stderr and "NaN" not in proc.stderr
+    assert all(len(run) < 10 for run in re.findall(r"\d+", proc.stderr))
