@@ -1,9 +1,11 @@
 """Benchmark of graspviz.preshape: median time of optimize_power_grasp for the paper's case
-(planar model) and of optimize_power_grasp_3d (3-D hands).
+(planar model, both basins of Eq. 1 searched) and of optimize_power_grasp_3d (3-D hands).
 
 Targets: under 20 ms (planar model) and under 200 ms (3-D human-like hand). Also prints the
-number of objective evaluations against fminsearch's budget (200 n = 400) and the
-Rosenbrock reference (scipy / MATLAB fminsearch: 159 evaluations).
+number of objective evaluations of the whole search (seeds, one Nelder-Mead run per basin
+and its restarts; fminsearch's budget is 200 n = 400 per run), the single fminsearch run of
+the paper's procedure for comparison, and the Rosenbrock reference (scipy / MATLAB
+fminsearch: 159 evaluations).
 
 The 3-D cases run with and without the thumb in the objective, with the default contact
 search (``method="auto"``: closed form for planar fingers, sampling for the others, i.e.
@@ -39,10 +41,13 @@ def main() -> None:
     ps.largest_wrappable_radius()  # cached once, not part of the timed call
     ps.largest_wrappable_radius(ps.HandParams.table1(printed=True))
     rows = []
+    ps.largest_wrappable_radius(model="paper")
     for label, kwargs in [
         ("planar, Table 1 (t3 = 7 mm)", {}),
+        ("planar, one fminsearch (paper's way)", {"x0": [0.0, ps.DEFAULT_ALPHA0]}),
+        ("planar, paper reading", {"model": "paper"}),
         ("planar, t3 = 25 mm as printed", {"params": ps.HandParams.table1(printed=True)}),
-        ("planar, index inclined 20 deg", {"inclination": ps.FIGURE4_INCLINATION}),
+        ("planar, index inclined -20 deg", {"inclination": ps.FIGURE4_INCLINATION}),
     ]:
         res = ps.optimize_power_grasp(0.0255, **kwargs)
         med, best = times_ms(lambda kw=kwargs: ps.optimize_power_grasp(0.0255, **kw), 30)
@@ -54,6 +59,7 @@ def main() -> None:
         for name in ("humanlike", "allegro"):
             hand = load_hand(name)
             obj = Cylinder(radius=0.0255)
+            ps.largest_wrappable_radius_3d(hand)  # once per hand, not part of the timed call
             for thumb in (False, True):
                 for method, repeat in (("auto", 15), ("sampling", 3)):
                     kw = {"include_thumb": thumb, "method": method}
@@ -64,13 +70,13 @@ def main() -> None:
                     rows.append((label, med, best, 200.0, res))
     except ImportError as exc:  # pragma: no cover
         print(f"3-D benchmark skipped: {exc}")
-    print(f"{'case':36s} {'median ms':>9s} {'min ms':>7s} {'target':>6s} {'ratio':>5s} "
-          f"{'evals':>5s} {'iters':>5s} {'us/eval':>7s}  x [mm]  alpha [deg]  f [m]")
+    print(f"{'case':38s} {'median ms':>9s} {'min ms':>7s} {'target':>6s} {'ratio':>5s} "
+          f"{'evals':>5s} {'us/eval':>7s}  minima: x [mm] alpha [deg] f [m] (* on a bound/kink)")
     for label, med, best, target, res in rows:
-        print(f"{label:36s} {med:9.2f} {best:7.2f} {target:6.0f} {med / target:5.2f} "
-              f"{res.n_evaluations:5d} {res.n_iterations:5d} "
-              f"{1e3 * med / res.n_evaluations:7.0f}  {res.x * 1e3:6.2f}  "
-              f"{np.degrees(res.alpha):8.2f}  {res.objective:.5f}")
+        minima = "; ".join(f"{m.x * 1e3:6.2f} {np.degrees(m.alpha):7.2f} {m.objective:.6f}"
+                           f"{'*' if m.on_bound else ''}" for m in res.minima)
+        print(f"{label:38s} {med:9.2f} {best:7.2f} {target:6.0f} {med / target:5.2f} "
+              f"{res.n_evaluations:5d} {1e3 * med / res.n_evaluations:7.0f}  {minima}")
     ours = nelder_mead(rosen, [-1.2, 1.0])
     ref = minimize(rosen, [-1.2, 1.0], method="Nelder-Mead",
                    options={"xatol": 1e-4, "fatol": 1e-4})

@@ -2,10 +2,11 @@
 
 The four fingers follow seed 000's Table 1: palm (CMC-MCP) length ``a0 = 75 mm``,
 proximal/medial/distal phalanges ``45 / 25 / 23 mm``, thicknesses ``10 / 7.5 / 7 mm``
-and a 25 mm thick palm. Table 1 prints the distal thickness as 25 mm, which cannot be
-right (thicker than the palm, three times the medial link); we read it as a typo for
-about 7 mm (a human distal phalanx is 6-8 mm thick) and use 7 mm. The printed value
-stays available as ``graspviz.preshape.HandParams.table1(printed=True)``.
+and a 25 mm thick palm. Table 1 prints the distal thickness as 25 mm, as thick as the
+palm and three times the medial link; we *assume* a typo and use 7 mm, a value that
+continues the printed decrease 10 -> 7.5 mm. No source gives 7 mm: it is our choice
+(:mod:`graspviz.preshape.params` and lesson 02 show what the printed value gives). The
+printed value stays available as ``graspviz.preshape.HandParams.table1(printed=True)``.
 
 Kinematics (all revolute):
 

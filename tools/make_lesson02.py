@@ -12,10 +12,11 @@ studies of human grasping, and turns it into an optimisation a robot hand can ru
     md("""## The human-study idea
 
 Studies of people grasping cylinders with a *diagonal volar power grasp* (palm against the
-object, thumb across it) found that the posture people choose is the one that brings the
-hand's joints closest to the object: the sum of the distances from the finger joints to the
-object's centre of rotation, its axis, is minimal. Contact points also follow the object's
-centre of mass, so the hand slides until its middle finger sits at the object's mid-height.
+object, the object running diagonally across it) found that the posture people choose is
+the one that brings the hand's joints closest to the object: the sum of the distances from
+the finger joints to the object's centre of rotation, its axis, is minimal. Contact points
+also follow the object's centre of mass, so the hand slides until its middle finger sits at
+the object's mid-height.
 
 The paper keeps the palm on the cylinder, puts the CMC (the root of the palm) at the height
 of the object's centre of mass and lets only two numbers vary: `x`, how far the hand slides
@@ -28,16 +29,29 @@ $$ f(x, \\alpha) = \\sum_{i=1}^{4} \\sum_{j=1}^{3} \\operatorname{dist}^i_j(x, \
 
 where $\\operatorname{dist}^i_j$ is the distance from joint $j$ (MCP, PIP, DIP) of finger $i$
 (index to little) to the cylinder's axis."""),
-    md("""**Our reading.** The paper's Eqs. 2-7 came out of the PDF garbled, so graspviz builds a
-clean geometric model with the same ingredients (`graspviz.preshape`'s docstring maps them;
-each choice is written beside its code in `graspviz/preshape/`). Two choices you should know
-about:
+    md("""## Two readings of garbled equations
+
+The paper's Eqs. 2-7 came out of the PDF garbled, so graspviz offers two readings of them,
+as a `model=` argument of the same functions (`graspviz.preshape.models` reads them
+equation by equation):
+
+| | `model="exact"` (graspviz's geometry) | `model="paper"` (the printed terms) |
+|---|---|---|
+| MCPs (Eq. 5) | where the hand file puts them: all at `x = a0` | each CMC-MCP link `a0` long (a fan) |
+| palm, links (Eqs. 2-4) | joint centres `r + t/2` from the axis (capsules of diameter `t`) | `r_ogg + t_j`, as printed: `r + t` |
+| per-finger shift (Eq. 5) | from the geometry | `(x_MCP,4 − x_MCP,i) + (y_MCP,4 − y_MCP,i) tan α`, as printed |
+| tilted axis (Eqs. 6-7) | every finger plane crosses the axis obliquely: links foreshortened by `cos(α − inclination)` | fingers wrap in the plane perpendicular to the axis: only an inclined finger is projected |
+
+Two choices graspviz makes of its own, whichever reading:
 
 * Table 1 prints the distal phalanx as **25 mm** thick, as thick as the palm and three times
-  the medial phalanx: almost surely a typo. We use **7 mm** (a human distal phalanx is
-  6-8 mm); tick the box below to see the printed value's effect.
-* Eq. 1 alone keeps decreasing as the fingers turn along the axis (at 90° they lie on the
-  cylinder and nothing wraps), so `|α|` is kept within 45°: a diagonal grasp."""),
+  the medial phalanx. We **assume** a typo and use **7 mm**, a value that continues the
+  printed decrease 10 → 7.5 mm; no source gives it. Tick the box in the explorer below to
+  see what the printed value gives.
+* Nelder-Mead finds one minimum from one start, and Eq. 1 has two (below). graspviz starts
+  it in each half of `α` from a coarse grid of seeds and returns the lower minimum, with
+  every minimum in `result.minima`; `optimize_power_grasp(x0=...)` runs one `fminsearch`
+  from `x0`, as the paper did."""),
     code("""%matplotlib inline
 import math
 import numpy as np
@@ -45,42 +59,155 @@ from graspviz import preshape
 from graspviz.plots import preshape as plots
 from graspviz.viz.lessons import PreshapeExplorer
 
-result = preshape.optimize_power_grasp(radius=0.0255)   # Table 1's cylinder
-print(f"optimum x = {1000 * result.x:.2f} mm, alpha = {math.degrees(result.alpha):.2f} deg, "
-      f"objective = {1000 * result.objective:.1f} mm, {result.n_evaluations} evaluations, "
-      f"converged: {result.converged}")"""),
-    md("""## Play with it
+def show(result):
+    for k, m in enumerate(result.minima):
+        loose = [f for f, ok in zip(preshape.FINGER_NAMES, m.wrapped) if not ok]
+        print(f"{'lower' if k == 0 else 'other'} minimum: x = {1000 * m.x:6.2f} mm, "
+              f"alpha = {math.degrees(m.alpha):6.2f} deg, f = {m.objective:.6f} m"
+              f"{'  ON A BOUND/KINK' if m.on_bound else ''}"
+              f"{'  not wrapped: ' + ', '.join(loose) if loose else ''}\\n    {m.grasp}")
 
-Each slider reruns the optimisation (about 10 ms). The radius is limited to 10-60 mm; a
-cylinder the hand cannot wrap is reported as such, with the largest radius that wraps."""),
-    code("""PreshapeExplorer()"""),
-    md("""## The landscape and the optimiser's path
+result = preshape.optimize_power_grasp(radius=0.0255)   # Table 1's cylinder, exact reading
+show(result)
+print(f"{result.n_evaluations} evaluations")"""),
+    md("""## Both minima, and which one is human
 
-The objective over a grid of `(x, α)` with every Nelder-Mead iteration's best vertex on it.
-The grid is also graspviz's independent test of the optimiser: its minimum and the
-Nelder-Mead optimum agree within 0.5 %."""),
-    code("""plots.landscape(result)"""),
-    md("""## The paper's Figures 3 and 4
+Eq. 1 has two basins, nearly mirror images: `α < 0` and `α > 0`. Look at the two lines
+above: at Table 1's radius the **lower** minimum is the one with `α > 0`, about 0.05 %
+below the other. An optimiser started once, as `fminsearch` was in the paper, finds
+whichever basin its start lies in; graspviz used to start at `α = −22.5°` and return the
+higher one.
 
-Figure 3: fingers perpendicular to the palm's edge; Figure 4: the index finger inclined by
-20°, its links projected into the plane perpendicular to the axis (Eqs. 6-7). Colours as in
-the paper: CMC red, index green, middle blue, ring magenta, little black."""),
+Which one is the human grasp? In the diagonal volar grasp of a right hand the object runs
+from the hypothenar (the heel of the palm on the little finger's side) to the base of the
+index finger. In the paper's frame (`x` along the fingers, `y` towards the little finger)
+the axis points along `(sin α, cos α)`: with `α < 0` its little-finger end lies towards the
+heel. So **the human grasp is the `α < 0` minimum, the higher one**: Eq. 1 alone prefers its
+mirror image by a hair (it has no thumb in it: the paper does not optimise the thumb).
+`result.human_diagonal_minimum` picks the human one out."""),
+    code("""human = result.human_diagonal_minimum
+print(f"human diagonal: x = {1000 * human.x:.2f} mm, alpha = {math.degrees(human.alpha):.2f} deg, "
+      f"{100 * (human.objective / result.objective - 1):.3f} % above the lower minimum")"""),
+    md("""## No bound on `α`
+
+graspviz used to keep `|α| ≤ 45°`, on the claim that Eq. 1 keeps falling as the fingers
+turn along the axis. That claim is false: below, the best value over `x` at each `α`, in
+both readings. In the exact reading it rises again towards ±90°, and at small radii the
+minima lie beyond 45°, near ±55°, where the bound used to cut them off. So graspviz now
+searches the whole range short of an axis along the fingers (`|α| ≤ 89.5°`). A bound can
+still be asked for (`alpha_max=`); a minimum that lies on it, or on a *kink* (a corner of
+the landscape, where a joint switches between touching the object and its flexion limit),
+says so in `on_bound` and `bound_reason`, and is never a plain optimum."""),
     code("""from matplotlib.figure import Figure
 
+fig = Figure(figsize=(12, 4), layout="constrained")
+plots.alpha_profile(0.0255, ax=fig.add_subplot(1, 2, 1))
+plots.alpha_profile(0.020, ax=fig.add_subplot(1, 2, 2))
+fig"""),
+    code("""bounded = preshape.optimize_power_grasp(0.020, alpha_max=preshape.ALPHA_MAX)
+print("20 mm, bounded to 45 deg:")
+show(bounded)
+print("    reason:", bounded.bound_reason[:95], "...")
+print("20 mm, no bound:")
+show(preshape.optimize_power_grasp(0.020))"""),
+    md("""## The two readings side by side
+
+Both minima of each reading over a range of radii (the same numbers as the landscape below;
+graspviz's tests check every minimum against a fine grid of its half of `α`, from 10 to
+60 mm in both readings, within 0.01 %):"""),
+    code("""for model in preshape.MODELS:
+    print(f"--- {model} reading")
+    for radius in (0.015, 0.020, 0.0255, 0.035, 0.045):
+        print(f"r = {1000 * radius:.1f} mm")
+        try:
+            show(preshape.optimize_power_grasp(radius, model=model))
+        except preshape.CannotWrapError as exc:  # the paper reading's fingers reach less far
+            print("    CannotWrapError:", exc)"""),
+    code("""paper = preshape.optimize_power_grasp(0.0255, model="paper")
+fig = Figure(figsize=(13, 4.5), layout="constrained")
+plots.landscape(result, ax=fig.add_subplot(1, 2, 1))
+plots.landscape(paper, ax=fig.add_subplot(1, 2, 2))
+fig"""),
+    md("""### Where the diagonal `α` comes from in each reading
+
+**Exact reading.** Tilting the axis does two things. Seen along the axis, every finger is
+foreshortened (Eq. 6: its links project with `cos α`), so a finger whose MCP stays over the
+axis curls closer round it and its joints come nearer. And the MCPs, side by side across the
+palm, are staggered along the axis (Eq. 5), so the outer fingers meet it further from their
+MCPs. The table below holds the hand at `x = 20 mm`, the middle finger's MCP over the axis:
+the middle finger's share of Eq. 1 falls as `α` grows, the little finger's rises. The
+optimum `α` is where the two balance."""),
+    code("""for model in preshape.MODELS:
+    print(f"--- {model} reading, x = 20 mm: each finger's MCP+PIP+DIP distances (mm)")
+    for deg in (0, 15, 33.6, 55):
+        w = preshape.wrap_hand(0.020, math.radians(deg), 0.0255, model=model)
+        share = 1000 * w.distances[:, :3].sum(axis=1)
+        print(f"alpha = {deg:5.1f} deg: index {share[0]:.1f}, middle {share[1]:.1f}, "
+              f"ring {share[2]:.1f}, little {share[3]:.1f}; f = {share.sum():.1f}")"""),
+    md("""**Paper reading.** There `α` only shifts the fingers along the axis (Eq. 5's `tan α`);
+the fingers are not foreshortened, so the middle finger's share above does not change with
+`α`. The best tilt is the one that makes the four fingers' offsets most nearly equal, which
+for the fan of MCPs is **`α = +5.1°`, at every radius we tried**: the paper reading gives no
+diagonal grasp, only a nearly transverse one, fingers across the axis, and no mirror basin.
+It is Eq. 5's `x` term that moves it off `α = 0`: with every MCP at the same `x`, equal
+offsets would need `(y_MCP,4 − y_MCP,i) tan α` equal for all fingers, i.e. `α = 0`. The
+paper's Figure 3 (not preserved in our copy) cannot tell us which reading it drew."""),
+    md("""## Play with it
+
+Each slider reruns the search over both basins (a few hundred evaluations of Eq. 1;
+`benchmarks/bench_preshape.py` times it). The radius is limited to 10-60 mm; a cylinder
+the hand cannot wrap is reported as such, with the largest radius that wraps. The summary
+lists both minima and flags any that lies on a kink and any finger that does not wrap."""),
+    code("""PreshapeExplorer()"""),
+    md("""## Fingers that do not wrap
+
+A finger *wraps* when its fingertip gets past the side of the cylinder: its sweep around the
+axis from the palm's contact line exceeds 90°. Every result says it per finger
+(`result.wrapped`), and the plots draw a finger that does not wrap dashed, its tip crossed.
+With the printed `t3 = 25 mm`, or on a thin cylinder, some optima leave a finger short:"""),
+    code("""printed = preshape.optimize_power_grasp(0.0255, preshape.HandParams.table1(printed=True))
+print("printed t3 = 25 mm, r = 25.5 mm:")
+show(printed)
+thin = preshape.optimize_power_grasp(0.020)
 fig = Figure(figsize=(12, 5), layout="constrained")
-plots.joint_positions(result, "Figure 3: no inclination",
-                      ax=fig.add_subplot(1, 2, 1, projection="3d"))
-inclined = preshape.optimize_power_grasp(radius=0.0255, inclination=preshape.FIGURE4_INCLINATION)
-plots.joint_positions(inclined, "Figure 4: index inclined 20°",
-                      ax=fig.add_subplot(1, 2, 2, projection="3d"))
+plots.side_view(printed, ax=fig.add_subplot(1, 2, 1))
+plots.side_view(thin, ax=fig.add_subplot(1, 2, 2))
+fig"""),
+    md("""## The paper's Figures 3 and 4
+
+Figure 3: fingers parallel; Figure 4: the index finger inclined by 20°, its links projected
+into the plane perpendicular to the axis (Eqs. 6-7). Colours as in the paper: CMC red,
+index green, middle blue, ring magenta, little black.
+
+The paper gives the 20° no sign, and its Figure 4 shows the fingers wrapped. The paper also
+inclines "the MCP joints ... with respect to the wrist CMC joint" as well as the fingers at
+their MCPs, so graspviz has both: `inclination` turns a finger at its MCP, `mcp_inclination`
+turns its CMC-MCP link at the CMC (the MCP and the finger with it); positive is towards the
+thumb. In the exact reading, turning the index at its MCP by **+20°** gives an optimum whose
+index reaches only about 79° round the cylinder and does not wrap; **−20°** wraps every
+finger, so `FIGURE4_INCLINATION` is −20°. At the CMC the signs swap: **+20°**
+(`FIGURE4_MCP_INCLINATION`) wraps every finger, −20° does not. In the paper reading the sign
+makes no difference (an inclined finger is only projected by `cos 20°`)."""),
+    code("""cases = [("Figure 3: fingers parallel", {}),
+         ("index at its MCP, +20°", {"inclination": -preshape.FIGURE4_INCLINATION}),
+         ("Figure 4: index at its MCP, −20°", {"inclination": preshape.FIGURE4_INCLINATION}),
+         ("Figure 4: index's CMC-MCP link, +20°",
+          {"mcp_inclination": preshape.FIGURE4_MCP_INCLINATION})]
+fig = Figure(figsize=(13, 10), layout="constrained")
+for k, (title, kwargs) in enumerate(cases):
+    res = preshape.optimize_power_grasp(radius=0.0255, **kwargs)
+    print(title); show(res)
+    plots.joint_positions(res, title, ax=fig.add_subplot(2, 2, k + 1, projection="3d"))
 fig"""),
     md("""## The same objective on a 3-D hand
 
 Beyond the paper, graspviz evaluates Eq. 1 with Pinocchio's forward kinematics of a real
-hand model placed with its palm on the cylinder; the thumb closes too (the paper's future
-work). Press **Step** to run the *preshape* stage: the hand jumps to the optimum, its joint
-centres show in the Figure 4 colours, and the meshcat *Animations* panel (top right, *Open
-Controls*) replays the hand at every Nelder-Mead iteration. Try the Allegro hand too."""),
+hand model placed with its palm on the cylinder; the thumb's joints are closed by the same
+rule as the fingers' (the thumb counts in Eq. 1 only with the stage's `include_thumb`
+option). Press **Step** to run the *preshape* stage: the hand jumps to the optimum, its joint
+centres show in the Figure 4 colours, a finger that does not wrap is marked at its tip and
+labelled, and the meshcat *Animations* panel (top right, *Open Controls*) replays the hand at
+every Nelder-Mead iteration. Try the Allegro hand too."""),
     code("""from graspviz.controller import Controller
 from graspviz.viz import App
 
@@ -90,9 +217,17 @@ app"""),
     code("""# the same, headless: this is what the Step button calls
 ctrl = app.controller
 res3d = ctrl.run_stage("preshape")
-print(f"3-D human-like hand: x = {1000 * res3d.x:.2f} mm, alpha = {math.degrees(res3d.alpha):.2f} deg,"
-      f" objective = {1000 * res3d.objective:.1f} mm ({res3d.n_evaluations} evaluations)")
+for k, m in enumerate(res3d.minima):
+    loose = [f for f, ok in zip(m.wrap.finger_names, m.wrapped) if not ok]
+    print(f"3-D human-like hand, {'lower' if k == 0 else 'other'} minimum: x = {1000 * m.x:.2f} mm, "
+          f"alpha = {math.degrees(m.alpha):.2f} deg, objective = {1000 * m.objective:.1f} mm"
+          f"{'; not wrapped: ' + ', '.join(loose) if loose else ''}")
+print(f"{res3d.n_evaluations} evaluations")
 app.redraw()"""),
+    md("""The human-like hand's four fingers are Table 1's and lie in planes, so its minima
+are those of the exact reading (a test checks that they agree). Its thumb sticks out of the
+palm at its base: at the lower minimum, with the thumb left out of Eq. 1, the cylinder
+passes through it, and the result flags it (`wrap.penetrating`; the stage labels it)."""),
     md("""## Exercise
 
 Predict: as the cylinder gets thicker (25 → 35 → 45 mm), does the optimal tilt `|α|`
@@ -104,14 +239,15 @@ my_prediction = None   # "grows", "shrinks" or "stays"
 print(check_preshape_trend(my_prediction))"""),
     md("""## What to notice
 
-* The optimum is a **diagonal** grasp (α about -33° for Table 1): the axis runs from the heel
-  of the palm towards the index base, as in the human diagonal volar grasp.
-* The landscape has **two** nearly mirror-image minima, `α < 0` (the human diagonal) and
-  `α > 0`, within 0.1 % of each other: Eq. 1 alone does not choose the human one; the start
-  of the search (and, in a real hand, the thumb) does. Their `x` trends differ, which is why
-  the exercise asks about `|α|`.
-* With `α` fixed at 0 (`fix_alpha=0.0`) the best `x` puts the MCP joints right over the axis.
-* The printed 25 mm distal thickness keeps the index fingertip from getting round the side of
-  the cylinder: another sign it is a typo."""),
+* Eq. 1 has **two** minima in the exact reading, `α < 0` (the human diagonal volar grasp)
+  and `α > 0` (its mirror image); at Table 1's radius the mirror image is lower by about
+  0.05 %. Eq. 1 alone does not choose the human grasp.
+* The old `|α| ≤ 45°` bound had no basis: at small radii the minima lie near ±55°.
+* At small radii the minima are **kinks**, where a joint meets its flexion limit: a corner of
+  the landscape, reported as `on_bound`.
+* The paper reading, which does not foreshorten the fingers along a tilted axis, gives a
+  nearly transverse grasp (`α = +5.1°`) at every radius we tried, and no mirror basin.
+* The printed 25 mm distal thickness leaves a finger short of the cylinder's side: another
+  sign that it is a typo, though the 7 mm we use instead is an assumption."""),
 ]
 write(cells, "notebooks/02_preshaping.ipynb")

@@ -64,9 +64,11 @@ def landscape(result: PreshapeResult, xs: np.ndarray | None = None,
     fig, ax = _figure(ax, (6.0, 4.5))
     X, A = np.meshgrid(1000 * np.asarray(xs), np.degrees(alphas))
     finite = np.isfinite(F)
-    levels = np.quantile(1000 * F[finite], np.linspace(0.0, 1.0, 31)) if finite.any() else 30
+    # colour levels over the lower 90 % of the values: the steep rim (a finger nearly along
+    # the axis) would otherwise take the whole colour scale
+    levels = np.quantile(1000 * F[finite], np.linspace(0.0, 0.9, 31)) if finite.any() else 30
     cs = ax.contourf(X, A, np.where(finite, 1000 * F, np.nan), levels=np.unique(levels),
-                     cmap="viridis")
+                     cmap="viridis", extend="max")
     fig.colorbar(cs, ax=ax, label="objective Eq. 1 (mm)")
     ax.plot(1000 * best[:, 0], np.degrees(best[:, 1]), "w.-", lw=1, ms=3,
             label="Nelder-Mead best vertex")

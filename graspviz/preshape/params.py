@@ -46,7 +46,7 @@ The range of ``alpha``
     is applied by default. graspviz used to keep ``|alpha| <= 45`` degrees
     (:data:`ALPHA_MAX`) on the claim that Eq. 1 keeps falling as the fingers turn along the
     axis; that is false (at 25.5 mm the best value over ``x`` rises from 0.4165 m at about
-    33 degrees to 0.453 m at 89.5 degrees), and for radii up to about 22.5 mm the bound cut
+    33 degrees to 0.457 m at 89.5 degrees), and for radii up to about 22.5 mm the bound cut
     off the true minima near 55 degrees. ``alpha_max`` still sets a bound when a caller asks
     for one, by a linear penalty of :data:`ALPHA_PENALTY` outside (Nelder-Mead stays
     unconstrained as ``fminsearch``); a result on it says so (``on_bound``).

@@ -18,12 +18,13 @@ Which minimum is the human diagonal volar grasp
     ``(sin alpha, cos alpha, 0)``: with ``alpha < 0`` its ulnar end (``y > 0``) lies towards
     the heel (smaller ``x``) and its radial end (``y < 0``) towards the MCPs, so ``alpha < 0``
     is the human grasp and ``alpha > 0`` its mirror image (from the thenar to the little
-    finger's base), which Eq. 1 alone does not rule out: the thumb, which the paper does not
-    optimise, would lie across the object there instead of along it.
+    finger's base), which Eq. 1 alone does not rule out (it has no thumb in it; the paper
+    does not optimise the thumb).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import KW_ONLY, dataclass, field
 
 import numpy as np
@@ -33,7 +34,11 @@ from graspviz.optim import NelderMeadHistory
 from .params import PAPER_OBJECT_POSITION, HandParams
 from .planar import PlanarProblem, Wrap
 
-__all__ = ["OptimumFields", "PreshapeConvergenceWarning", "PreshapeResult"]
+__all__ = ["OptimumFields", "PreshapeConvergenceWarning", "PreshapeResult", "TRANSVERSE"]
+
+#: Below this ``|alpha|`` (rad, 10 degrees) :attr:`OptimumFields.grasp` calls a grasp nearly
+#: transverse rather than diagonal (a label only; nothing is computed with it).
+TRANSVERSE = math.radians(10.0)
 
 
 class PreshapeConvergenceWarning(RuntimeWarning):
@@ -71,12 +76,15 @@ class OptimumFields:
 
     @property
     def grasp(self) -> str:
-        """Which diagonal grasp this is, in words."""
+        """Which grasp this is, in words: nearly transverse when ``|alpha| < 10`` degrees
+        (the axis almost across the fingers), else the human or the mirror diagonal."""
+        if abs(self.alpha) < TRANSVERSE:
+            side = "human" if self.alpha < 0 else "mirror"
+            return (f"nearly transverse (|alpha| < 10 deg: the axis almost across the "
+                    f"fingers), tilted to the {side} diagonal's side")
         if self.alpha < 0.0:
             return "human diagonal volar grasp (axis from the hypothenar to the index base)"
-        if self.alpha > 0.0:
-            return "mirror diagonal (axis from the thenar to the little finger's base)"
-        return "transverse (axis across the fingers, alpha = 0)"
+        return "mirror diagonal (axis from the thenar to the little finger's base)"
 
     @property
     def human_diagonal_minimum(self) -> OptimumFields | None:

@@ -87,7 +87,7 @@ def test_the_paper_reading_optimum_is_where_eq5_lines_the_fingers_up():
                                                         abs=0.1)
         assert math.degrees(res.alpha) == pytest.approx(5.1, abs=0.1)
         assert all(m.alpha > -math.radians(0.5) for m in res.minima)  # nothing diagonal
-        assert res.wrapped.all()
+        assert res.wrapped.all() and res.grasp.startswith("nearly transverse")
 
 
 def test_the_two_readings_differ_as_the_lesson_says():
@@ -125,7 +125,39 @@ def test_figure4_sign_is_the_one_at_which_every_finger_wraps():
 
 
 def test_in_the_paper_reading_the_sign_of_a_finger_inclination_does_not_matter():
-    plus = ps.optimize_power_grasp(0.0255, inclination=0.35, model="paper")
-    minus = ps.optimize_power_grasp(0.0255, inclination=-0.35, model="paper")
+    plus = ps.optimize_power_grasp(0.0255, inclination=-ps.FIGURE4_INCLINATION, model="paper")
+    minus = ps.optimize_power_grasp(0.0255, inclination=ps.FIGURE4_INCLINATION, model="paper")
     assert plus.objective == minus.objective and plus.alpha == minus.alpha
     np.testing.assert_array_equal(plus.wrap.section, minus.wrap.section)
+
+
+def test_where_the_diagonal_comes_from_as_the_lesson_shows_it():
+    """Lesson 02 holds the hand at x = 20 mm (the middle finger's MCP over the axis): in the
+    exact reading the middle finger's share of Eq. 1 falls as alpha grows (foreshortening)
+    and the little finger's rises (stagger); in the paper reading the middle's stays."""
+    alphas = [math.radians(d) for d in (0, 15, 33.6, 55)]
+    exact = np.array([ps.wrap_hand(0.02, a, 0.0255).distances[:, :3].sum(axis=1)
+                      for a in alphas])
+    assert np.all(np.diff(exact[:, 1]) < 0) and np.all(np.diff(exact[1:, 3]) > 0)
+    paper = np.array([ps.wrap_hand(0.02, a, 0.0255, model="paper").distances[:, :3].sum(axis=1)
+                      for a in alphas])
+    np.testing.assert_allclose(paper[:, 1], paper[0, 1], rtol=1e-12)
+
+
+def test_the_paper_readings_tilt_is_the_same_at_every_radius_it_wraps():
+    largest = ps.largest_wrappable_radius(model="paper")
+    for radius in np.arange(0.010, largest, 0.005):
+        res = ps.optimize_power_grasp(radius, model="paper")
+        assert math.degrees(res.alpha) == pytest.approx(5.13, abs=0.05)
+        assert len(res.minima) == 1 or all(m.alpha > -math.radians(0.5) for m in res.minima)
+
+
+def test_eq1_rises_again_towards_an_axis_along_the_fingers():
+    """The old bound's claim, that Eq. 1 keeps falling as the fingers turn along the axis,
+    is false: at 25.5 mm the best value over x at +-89.5 degrees is 0.457 m, against
+    0.4165 m at the minima."""
+    xs = np.linspace(-0.06, 0.08, 281)
+    for sign in (-1, 1):
+        edge = ps.objective_grid(0.0255, None, xs, [sign * ps.ALPHA_DOMAIN]).min()
+        assert edge == pytest.approx(0.457, abs=1e-3)
+    assert ps.optimize_power_grasp(0.0255).objective == pytest.approx(0.4165, abs=1e-4)

@@ -91,5 +91,7 @@ def test_stage_marks_and_labels_each_finger_that_does_not_wrap():
     result = ok.step()
     thumb = result.wrap.finger_names.index("thumb")
     assert result.wrapped.sum() == 4 and result.wrap.penetrating[thumb]
+    other = result.minima[1]  # the human diagonal: the thumb is not cut there
+    assert other.human_diagonal and not other.wrap.penetrating[thumb]
     assert len(ok.scene().get("preshape/not_wrapped").positions) == 1
     assert ok.scene().get("preshape/not_wrapped/thumb").text.endswith("cuts through it")
