@@ -31,6 +31,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "METHODS",
+    "SAMPLING_NOISE",
     "Hand3DWrap",
     "axis_in_palm",
     "check_cylinder",
@@ -46,6 +47,11 @@ __all__ = [
 
 #: Contact searches: closed form where a finger is planar, or sampling everywhere.
 METHODS = ("auto", "sampling")
+
+#: How much Eq. 1 scatters from point to point when a finger's contact is sampled, m (the
+#: sampled angle is within about 3e-5 rad of the contact: about 1e-6 m, measured on the
+#: human-like hand against the closed form; with a margin).
+SAMPLING_NOISE = 5e-6
 
 
 @dataclass
@@ -194,6 +200,9 @@ def wrap_hand_3d(hand: Hand, obj: Cylinder, x: float, alpha: float, method: str 
 
 
 def objective_function(hand: Hand, chains: Chains, rows: list[int], radius: float, method: str):
+    """Eq. 1 over the fingers ``rows`` as a function ``f(x [m], alpha [rad]) -> m`` (``inf``
+    where the object cuts through one of them), with contact search ``method``."""
+
     def f(x: float, alpha: float) -> float:
         c0, e = axis_in_palm(hand, chains, radius, x, alpha)
         return objective_3d(chains, rows, c0, e, radius, method)
@@ -217,10 +226,15 @@ def reference_point(hand: Hand, chains: Chains) -> tuple[float, float]:
 def search_3d(hand: Hand, chains: Chains, rows: list[int], radius: float, method: str,
             start: np.ndarray | None, alpha_max: float | None, fix_alpha: float | None,
             maxiter: int | None) -> tuple[list[FoundMinimum], int]:
+    """The minima of Eq. 1 over the fingers ``rows`` (:mod:`graspviz.preshape.search`), or
+    one fminsearch run from ``start``; with the sampling contact's scatter
+    (:data:`SAMPLING_NOISE`) for the kink test when a finger in ``rows`` is sampled."""
     f = objective_function(hand, chains, rows, radius, method)
+    sampled = method == "sampling" or any(chains.planar[k] is None for k in rows)
+    noise = SAMPLING_NOISE if sampled else 0.0
     rng = alpha_range((-math.pi / 2, math.pi / 2), alpha_max)
     if start is not None:
-        found = single_run(f, rng, start, fix_alpha, maxiter)
+        found = single_run(f, rng, start, fix_alpha, maxiter, noise)
         return [found], found.n_evaluations
     x_ref, y_mean = reference_point(hand, chains)
-    return search_minima(f, rng, x_ref, y_mean, fix_alpha, maxiter)
+    return search_minima(f, rng, x_ref, y_mean, fix_alpha, maxiter, noise)

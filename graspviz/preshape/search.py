@@ -38,7 +38,9 @@ What a minimum says about itself (``on_bound``, ``bound_reason``)
       ``alpha`` and the two diagonals, steps ``h = 2 mm`` and ``2e-3 rad``) the second
       difference ``D(h) = f(p + h v) + f(p - h v) - 2 f(p)`` of a smooth function shrinks as
       ``h²``; across a kink it shrinks as ``h``. A kink is reported when
-      ``D(h/4) > D(h)/8`` (halfway, on a log scale, between the two) with ``D(h) > 1e-10`` m.
+      ``D(h/4) > D(h)/8`` (halfway, on a log scale, between the two) with ``D(h) > 1e-10`` m
+      (for an objective with a sampled contact, which scatters by about 1e-6 m, with a
+      margin for that scatter).
       Nelder-Mead may stop short on a kink, and a student should know the optimum is a
       corner of the landscape (a joint switching between touching and its limit).
 """
@@ -129,8 +131,13 @@ def _join(runs: list[NelderMeadResult]) -> NelderMeadHistory:
 
 
 def kink_reason(fun: Callable[[float, float], float], x: float, alpha: float,
-                fixed_alpha: bool = False) -> str:
-    """Why ``(x [m], alpha [rad])`` is a kink of ``fun`` (see the module notes), or ``""``."""
+                fixed_alpha: bool = False, noise: float = 0.0) -> str:
+    """Why ``(x [m], alpha [rad])`` is a kink of ``fun`` (see the module notes), or ``""``.
+
+    ``noise`` (m): how much ``fun`` scatters from point to point (a sampled contact makes it
+    a staircase); a kink then also needs ``D(h) > 50 noise`` and ``D(h/4) - 4 noise >
+    D(h)/8``.
+    """
     hx, ha = _KINK_STEP
     dirs = [(1.0, 0.0)] if fixed_alpha else [(1.0, 0.0), (0.0, 1.0), (0.7071, 0.7071),
                                              (0.7071, -0.7071)]
@@ -143,7 +150,8 @@ def kink_reason(fun: Callable[[float, float], float], x: float, alpha: float,
             fp = fun(x + s * hx * dx, alpha + s * ha * da)
             fm = fun(x - s * hx * dx, alpha - s * ha * da)
             d.append(fp + fm - 2.0 * f0)
-        if math.isfinite(d[0]) and d[0] > _KINK_MIN and d[1] > d[0] / 8.0:
+        if (math.isfinite(d[0]) and d[0] > max(_KINK_MIN, 50.0 * noise)
+                and d[1] - 4.0 * noise > d[0] / 8.0):
             what = "x" if da == 0.0 else ("alpha" if dx == 0.0 else "x and alpha together")
             return (f"at a kink of the objective: its slope along {what} jumps within "
                     f"{1e3 * hx:.0f} mm / {math.degrees(ha):.2f} deg of this point (second "
@@ -180,8 +188,8 @@ def _polish(g: Callable[[np.ndarray], float], first: NelderMeadResult, maxiter: 
 
 
 def _finish(fun: Callable[[float, float], float], runs: list[NelderMeadResult],
-            rng: AlphaRange, fixed_alpha: float | None, extra_evaluations: int = 0
-            ) -> FoundMinimum:
+            rng: AlphaRange, fixed_alpha: float | None, extra_evaluations: int = 0,
+            noise: float = 0.0) -> FoundMinimum:
     best = min(runs, key=lambda r: r.fun)
     last = runs[-1]
     x = float(best.x[0])
@@ -191,7 +199,7 @@ def _finish(fun: Callable[[float, float], float], runs: list[NelderMeadResult],
     if reason:
         alpha = rng.lo if alpha <= rng.lo + _ON_BOUND else rng.hi
     else:
-        reason = kink_reason(fun, x, alpha, fixed_alpha is not None)
+        reason = kink_reason(fun, x, alpha, fixed_alpha is not None, noise)
     return FoundMinimum(
         x=x, alpha=alpha, value=fun(x, alpha), history=_join(runs),
         n_evaluations=sum(r.nfev for r in runs) + extra_evaluations,
@@ -201,16 +209,18 @@ def _finish(fun: Callable[[float, float], float], runs: list[NelderMeadResult],
 
 
 def single_run(fun: Callable[[float, float], float], rng: AlphaRange, start: np.ndarray,
-               fixed_alpha: float | None = None, maxiter: int | None = None) -> FoundMinimum:
+               fixed_alpha: float | None = None, maxiter: int | None = None,
+               noise: float = 0.0) -> FoundMinimum:
     """One Nelder-Mead run as ``fminsearch`` from ``start`` (``(x, alpha)``, or ``(x,)``
-    with ``fixed_alpha``), no restart: the paper's procedure."""
+    with ``fixed_alpha``), no restart: the paper's procedure (``noise`` as in
+    :func:`kink_reason`)."""
     if fixed_alpha is not None:
         a = fixed_alpha
         res = _with_alpha(nelder_mead(lambda v: fun(float(v[0]), a), start[:1],
                                       maxiter=maxiter), a)
     else:
         res = nelder_mead(_penalised(fun, rng), start, maxiter=maxiter)
-    return _finish(fun, [res], rng, fixed_alpha)
+    return _finish(fun, [res], rng, fixed_alpha, noise=noise)
 
 
 def _with_alpha(res: NelderMeadResult, alpha: float) -> NelderMeadResult:
@@ -224,7 +234,8 @@ def _with_alpha(res: NelderMeadResult, alpha: float) -> NelderMeadResult:
 
 def search_minima(fun: Callable[[float, float], float], rng: AlphaRange, x_ref: float,
                   y_mean: float, fixed_alpha: float | None = None,
-                  maxiter: int | None = None) -> tuple[list[FoundMinimum], int]:
+                  maxiter: int | None = None, noise: float = 0.0
+                  ) -> tuple[list[FoundMinimum], int]:
     """The lowest point of each half of ``alpha`` (see the module notes), lowest first.
 
     Parameters
@@ -242,6 +253,8 @@ def search_minima(fun: Callable[[float, float], float], rng: AlphaRange, x_ref: 
         Search ``x`` alone at this ``alpha`` (one minimum).
     maxiter : int, optional
         Iteration limit of every Nelder-Mead run (default fminsearch's ``200 n``).
+    noise : float
+        Scatter of ``fun`` from point to point, m, for the kink test (:func:`kink_reason`).
 
     Returns
     -------
@@ -260,7 +273,7 @@ def search_minima(fun: Callable[[float, float], float], rng: AlphaRange, x_ref: 
 
         first = nelder_mead(g1, [seeds[0][1]], maxiter=maxiter, initial_step=[_X_STEP])
         runs = _polish(g1, first, maxiter, lambda r: _with_alpha(r, a))
-        found = _finish(fun, runs, rng, a, len(seeds))
+        found = _finish(fun, runs, rng, a, len(seeds), noise)
         return [found], found.n_evaluations
     halves = [(lo, hi) for lo, hi in ((rng.lo, 0.0), (0.0, rng.hi)) if hi - lo > 1e-9]
     found: list[FoundMinimum] = []
@@ -288,7 +301,7 @@ def search_minima(fun: Callable[[float, float], float], rng: AlphaRange, x_ref: 
             first = nelder_mead(g, [x, a], maxiter=maxiter, initial_step=[_X_STEP, inward])
             runs = _polish(g, first, maxiter)
             total += sum(r.nfev for r in runs)
-            candidate = _finish(fun, runs, half, None)
+            candidate = _finish(fun, runs, half, None, noise=noise)
             if m is None or candidate.value < m.value:
                 m = candidate
             if not m.on_bound:  # a smooth minimum: one start is enough

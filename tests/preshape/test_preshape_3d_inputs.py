@@ -127,3 +127,19 @@ def test_a_bad_hand_or_object_is_a_clear_error(hand):
         ps.wrap_hand_3d(None, CYL, 0.0, 0.0)
     with pytest.raises(ValueError, match="alpha"):
         ps.wrap_hand_3d(hand, CYL, 0.0, float("nan"))
+
+
+def test_a_sampled_contact_is_not_mistaken_for_a_kink(hand, default):
+    """Sampling makes Eq. 1 a staircase of about 1e-6 m; the kink test allows for it."""
+    from graspviz.preshape.chains import hand_chains
+    from graspviz.preshape.placement3d import SAMPLING_NOISE, objective_function
+    from graspviz.preshape.search import kink_reason
+
+    chains = hand_chains(hand)
+    rows = [k for k, f in enumerate(chains.names) if f != "thumb"]
+    sampled = objective_function(hand, chains, rows, 0.0255, "sampling")
+    exact = objective_function(hand, chains, rows, 0.0255, "auto")
+    for m in default.minima:
+        assert abs(sampled(m.x, m.alpha) - exact(m.x, m.alpha)) < SAMPLING_NOISE
+        assert kink_reason(exact, m.x, m.alpha) == ""
+        assert kink_reason(sampled, m.x, m.alpha, noise=SAMPLING_NOISE) == ""
