@@ -19,10 +19,13 @@ package / module           holds                                             pap
                            sphere, box), parametric ``mug``, ``geometry``
 ``optim``                  ``nelder_mead`` (MATLAB's ``fminsearch``)         000
 ``preshape``               ``params`` (Table 1), ``contact`` (planar         000 Sec. 2-3
-                           contact, Eqs. 2-4, 6-7), ``planar`` (Eq. 1),
+                           contact, Eqs. 2-4, 6-7), ``models`` (the exact
+                           and paper readings of Eqs. 2-5), ``planar``
+                           (Eq. 1), ``search`` (both basins),
                            ``minimize``/``optimize``, ``wrappable``,
                            ``result``; 3-D hands in ``chains``,
-                           ``closing``, ``hand3d``
+                           ``closing``, ``placement3d``, ``wrappable3d``,
+                           ``hand3d``
 ``demos``                  ``dataset``, ``io`` (.npz/CSV), the labelled      001 Sec. II-A
                            **synthetic** generator (``synthetic``,
                            ``postures``), ``recording``

@@ -57,3 +57,10 @@ def test_table1_numbers_are_those_of_the_humanlike_parameter_file():
     np.testing.assert_array_equal(
         p.mcp_positions, [[0.075, -0.025], [0.075, 0.0], [0.075, 0.020], [0.075, 0.038]])
     np.testing.assert_array_equal(p.flexion_upper, np.full(3, math.pi / 2))
+
+
+def test_the_humanlike_docstring_names_a_call_that_works():
+    """It used to name table1(distal_thickness="printed"), which raises TypeError."""
+    assert "HandParams.table1(printed=True)" in humanlike.__doc__
+    assert ps.HandParams.table1(printed=True).link_thickness[2] == 0.025
+    assert "assume" in humanlike.__doc__  # the 7 mm reading is called an assumption
