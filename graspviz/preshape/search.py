@@ -20,22 +20,22 @@ How each half is searched
        penalty (slope :data:`~graspviz.preshape.params.ALPHA_PENALTY`), so Nelder-Mead stays
        unconstrained. A run that ends at ``alpha = 0`` found no minimum inside its half and
        is dropped, unless both halves end there (then ``alpha = 0`` is the minimum).
-    3. Restarts from the point it stopped at, with fminsearch's own initial simplex, until a
-       restart improves the value by less than 1e-9 m (at most 2): Nelder-Mead can stall in
-       a narrow valley, and a fresh simplex moves on.
-    4. If the point lies on a bound or a kink (below), one more start from the next best
-       seed, keeping the lower: Nelder-Mead stalls on kinks, and the valleys of Eq. 1 at
-       small radii are kinked.
-    A test checks every minimum against a fine grid of its half, for radii of 10-60 mm in
-    both readings (within 0.01 %).
+    3. If the point lies on a bound or a kink (below), where Nelder-Mead stalls and the
+       valleys of Eq. 1 at small radii are kinked: restarts from the point it stopped at,
+       with fminsearch's own initial simplex, until a restart improves the value by less
+       than 1e-9 m (at most 2), and one more start from the next best seed, keeping the
+       lower. A smooth minimum needs neither.
+    With ``alpha`` fixed, the four seeds in ``x`` at that ``alpha``, then Nelder-Mead over
+    ``x`` with its restarts. A test checks every minimum against a fine grid of its half,
+    for radii of 10-60 mm in both readings (within 0.01 %).
 
 What a minimum says about itself (``on_bound``, ``bound_reason``)
     * On a bound: its ``alpha`` is within 2e-4 rad (Nelder-Mead's tolerance is 1e-4) of a
       bound of the search, one the caller set with ``alpha_max`` or the edge of the range
       where every finger can wrap; it is then moved onto the bound. The objective still
       falls beyond the bound: this is no minimum of Eq. 1.
-    * At a kink: the objective is not smooth there. Along four directions ``v`` (``x``,
-      ``alpha`` and the two diagonals, steps ``h = 2 mm`` and ``2e-3 rad``) the second
+    * At a kink: the objective is not smooth there. Along ``x`` and along ``alpha`` (a kink
+      line crosses one of them; steps ``h = 2 mm`` and ``2e-3 rad``) the second
       difference ``D(h) = f(p + h v) + f(p - h v) - 2 f(p)`` of a smooth function shrinks as
       ``h²``; across a kink it shrinks as ``h``. A kink is reported when
       ``D(h/4) > D(h)/8`` (halfway, on a log scale, between the two) with ``D(h) > 1e-10`` m
@@ -139,8 +139,8 @@ def kink_reason(fun: Callable[[float, float], float], x: float, alpha: float,
     D(h)/8``.
     """
     hx, ha = _KINK_STEP
-    dirs = [(1.0, 0.0)] if fixed_alpha else [(1.0, 0.0), (0.0, 1.0), (0.7071, 0.7071),
-                                             (0.7071, -0.7071)]
+    # a kink line crosses the x or the alpha direction (it cannot be parallel to both)
+    dirs = [(1.0, 0.0)] if fixed_alpha else [(1.0, 0.0), (0.0, 1.0)]
     f0 = fun(x, alpha)
     if not math.isfinite(f0):
         return ""
@@ -152,7 +152,7 @@ def kink_reason(fun: Callable[[float, float], float], x: float, alpha: float,
             d.append(fp + fm - 2.0 * f0)
         if (math.isfinite(d[0]) and d[0] > max(_KINK_MIN, 50.0 * noise)
                 and d[1] - 4.0 * noise > d[0] / 8.0):
-            what = "x" if da == 0.0 else ("alpha" if dx == 0.0 else "x and alpha together")
+            what = "x" if da == 0.0 else "alpha"
             return (f"at a kink of the objective: its slope along {what} jumps within "
                     f"{1e3 * hx:.0f} mm / {math.degrees(ha):.2f} deg of this point (second "
                     f"differences shrink as h, not h²), where a joint switches between "
@@ -190,6 +190,15 @@ def _polish(g: Callable[[np.ndarray], float], first: NelderMeadResult, maxiter: 
 def _finish(fun: Callable[[float, float], float], runs: list[NelderMeadResult],
             rng: AlphaRange, fixed_alpha: float | None, extra_evaluations: int = 0,
             noise: float = 0.0) -> FoundMinimum:
+    """The best point of ``runs`` as a :class:`FoundMinimum`: moved onto a bound it lies on,
+    tested for a kink; ``n_evaluations`` counts the runs, ``extra_evaluations`` and the
+    evaluations of these tests."""
+    count = [0]
+
+    def counted(x: float, alpha: float) -> float:
+        count[0] += 1
+        return fun(x, alpha)
+
     best = min(runs, key=lambda r: r.fun)
     last = runs[-1]
     x = float(best.x[0])
@@ -199,10 +208,11 @@ def _finish(fun: Callable[[float, float], float], runs: list[NelderMeadResult],
     if reason:
         alpha = rng.lo if alpha <= rng.lo + _ON_BOUND else rng.hi
     else:
-        reason = kink_reason(fun, x, alpha, fixed_alpha is not None, noise)
+        reason = kink_reason(counted, x, alpha, fixed_alpha is not None, noise)
+    value = counted(x, alpha)
     return FoundMinimum(
-        x=x, alpha=alpha, value=fun(x, alpha), history=_join(runs),
-        n_evaluations=sum(r.nfev for r in runs) + extra_evaluations,
+        x=x, alpha=alpha, value=value, history=_join(runs),
+        n_evaluations=sum(r.nfev for r in runs) + extra_evaluations + count[0],
         n_iterations=sum(r.nit for r in runs), converged=all(r.success for r in runs),
         message=last.message, on_bound=bool(reason), bound_reason=reason,
     )
@@ -261,7 +271,7 @@ def search_minima(fun: Callable[[float, float], float], rng: AlphaRange, x_ref: 
     minima : list of FoundMinimum
         One per half (two halves that end at the same point count once), lowest first.
     n_evaluations : int
-        Every objective evaluation of the search (seeds, runs, restarts; not the kink test).
+        Every objective evaluation of the search (seeds, runs, restarts, the kink tests).
     """
     if fixed_alpha is not None:
         a = fixed_alpha
@@ -299,9 +309,12 @@ def search_minima(fun: Callable[[float, float], float], rng: AlphaRange, x_ref: 
         for _, x, a in seeds[:1 + _KINK_STARTS]:
             inward = step_a if a < 0.5 * (lo + hi) else -step_a
             first = nelder_mead(g, [x, a], maxiter=maxiter, initial_step=[_X_STEP, inward])
-            runs = _polish(g, first, maxiter)
-            total += sum(r.nfev for r in runs)
-            candidate = _finish(fun, runs, half, None, noise=noise)
+            candidate = _finish(fun, [first], half, None, noise=noise)
+            total += candidate.n_evaluations
+            if candidate.on_bound:  # stalled on a kink or a bound? restart
+                runs = _polish(g, first, maxiter)
+                candidate = _finish(fun, runs, half, None, noise=noise)
+                total += candidate.n_evaluations - first.nfev
             if m is None or candidate.value < m.value:
                 m = candidate
             if not m.on_bound:  # a smooth minimum: one start is enough
