@@ -1,9 +1,9 @@
 """The ``graspviz`` command line: headless runs that print text or JSON.
 
 * ``graspviz info [--json]``: the hands, robots, objects and grasp types graspviz knows;
-* ``graspviz preshape [--radius R] [--inclination DEG] [--model exact|paper] [--hand NAME]
-  [--include-thumb] [--json]``: seed 000's power-grasp preshape (the paper's planar model,
-  or a Pinocchio hand in 3-D), both minima of Eq. 1;
+* ``graspviz preshape [--radius R] [--inclination DEG] [--hand NAME] [--include-thumb]
+  [--json]``: seed 000's power-grasp preshape (the paper's planar model, or a Pinocchio hand
+  in 3-D), both minima of Eq. 1;
 * ``graspviz synergies [--grasp-type T] [--hand NAME] [--json]``: seed 001's grasp space
   (fitted on the synthetic demonstrations) and its explained variance.
 """
@@ -79,8 +79,8 @@ def preshape(radius: float, inclination_deg: float = 0.0, hand: str | None = Non
                              "--hand the 3-D hand's fingers keep their own abduction (drop "
                              "--inclination, or drop --hand)")
         if model != "exact":
-            raise ValueError("--model applies to the paper's planar model only (drop --model "
-                             "or --hand)")
+            raise ValueError("model applies to the paper's planar model only (not with a "
+                             "hand)")
         res = optimize_power_grasp_3d(robots.load_hand(hand), objects.Cylinder(radius=radius),
                                       include_thumb=include_thumb)
         extra = {"model": f"3-D {hand} hand"}
@@ -141,8 +141,6 @@ def build_parser() -> argparse.ArgumentParser:
     p_pre.add_argument("--radius", type=float, default=0.0255, help="cylinder radius, m")
     p_pre.add_argument("--inclination", type=float, default=0.0,
                        help="index finger inclination, degrees, |.| < 80 (planar model only)")
-    p_pre.add_argument("--model", choices=("exact", "paper"), default="exact",
-                       help="reading of the paper's Eqs. 2-5 (planar model only)")
     p_pre.add_argument("--hand", choices=robots.HAND_NAMES, default=None,
                        help="a Pinocchio hand in 3-D (default: the paper's planar model)")
     p_pre.add_argument("--include-thumb", action="store_true",
@@ -163,8 +161,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.command == "info":
             _print_info(args.json)
         elif args.command == "preshape":
-            _print(preshape(args.radius, args.inclination, args.hand, args.include_thumb,
-                            args.model), args.json)
+            _print(preshape(args.radius, args.inclination, args.hand, args.include_thumb),
+                   args.json)
         elif args.command == "synergies":
             _print(synergy_summary(args.grasp_type, args.hand), args.json)
     except ValueError as exc:  # bad input: a clear message and exit status 2, no traceback

@@ -83,13 +83,14 @@ def test_preshape_json_reports_both_minima_and_the_flags(capsys):
     assert data["other_human_diagonal"] is True and data["human_diagonal"] is False
 
 
-def test_preshape_paper_reading(capsys):
+def test_preshape_paper_reading():
     from graspviz.preshape import optimize_power_grasp
 
-    assert cli.main(["preshape", "--model", "paper", "--json"]) == 0
-    data = _strict_json(capsys.readouterr().out)
+    data = cli.preshape(0.0255, model="paper")
     assert data["objective"] == optimize_power_grasp(0.0255, model="paper").objective
     assert "paper reading" in data["model"]
+    with pytest.raises(ValueError, match="model applies to the paper's planar model only"):
+        cli.preshape(0.0255, hand="humanlike", model="paper")
 
 
 @pytest.mark.parametrize("degrees", ["70", "75", "79.9"])
@@ -102,7 +103,6 @@ def test_preshape_every_documented_inclination_works(capsys, degrees):
 @pytest.mark.parametrize("args, words", [
     (["--inclination", "20", "--hand", "humanlike"], "--inclination applies to the paper's "
                                                      "planar model only"),
-    (["--model", "paper", "--hand", "humanlike"], "--model applies"),
     (["--include-thumb"], "--include-thumb needs --hand"),
     (["--inclination", "80"], "inclination must be finite with |inclination| < 80 deg"),
     (["--radius", "1e300"], "radius must be in (0, 1] m, got 1e+300"),
