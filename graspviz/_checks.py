@@ -94,19 +94,21 @@ def _real_array(name: str, value: Any, what: str) -> np.ndarray:
     """
     if value is None or isinstance(value, str | bytes | dict | set):
         raise InputError(f"{name} must be {what}, got {short_repr(value)}", name, value)
-    refused = (f"{name} must be {what} (real numbers, not booleans, strings or complex "
-               f"numbers), got {short_repr(value)}")
+
+    def refused() -> InputError:  # built only on failure: repr of a big array is slow
+        return InputError(f"{name} must be {what} (real numbers, not booleans, strings or "
+                          f"complex numbers), got {short_repr(value)}", name, value)
+
     try:
         if isinstance(value, np.ndarray):
-            if value.dtype.kind == "O":
-                if not all(_is_real(v) for v in value.ravel()):
-                    raise InputError(refused, name, value)
-            elif value.dtype.kind not in "iuf":
-                raise InputError(refused, name, value)
-            return value.astype(float)
+            if value.dtype.kind in "iuf":
+                return value.astype(float)
+            if value.dtype.kind == "O" and all(_is_real(v) for v in value.ravel()):
+                return value.astype(float)
+            raise refused()
         items = np.asarray(value, dtype=object)  # keeps Python objects: a bool stays a bool
         if not all(_is_real(v) for v in items.ravel()):
-            raise InputError(refused, name, value)
+            raise refused()
         return items.astype(float)
     except (TypeError, ValueError, OverflowError) as exc:
         if isinstance(exc, InputError):

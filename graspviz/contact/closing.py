@@ -124,12 +124,38 @@ def _fingers(hand, q: np.ndarray, T_hand_to_world: np.ndarray,
 
 
 def _clearance(obj, starts: np.ndarray, ends: np.ndarray, half_t: np.ndarray,
-               n_link_samples: int) -> np.ndarray:
-    """``min(signed_distance - t/2)`` over samples of segments ``(..., L, 3)``: ``(...)``."""
-    u = np.linspace(0.0, 1.0, n_link_samples)[:, None]
-    samples = starts[..., None, :] + (ends - starts)[..., None, :] * u  # (..., L, n, 3)
-    d = obj.signed_distance(samples.reshape(-1, 3)).reshape(samples.shape[:-1])
-    return np.min(d - half_t[:, None], axis=(-2, -1))
+               n_link_samples: int, refine: int = 6) -> np.ndarray:
+    """``min(signed_distance - t/2)`` along segments ``(..., L, 3)``: ``(...)``.
+
+    The distance is sampled at ``n_link_samples`` points per segment. A signed distance is
+    1-Lipschitz, so between samples ``h`` apart it cannot drop more than ``h / 2`` below
+    them: only segments whose sampled clearance is under ``h / 2`` can touch between
+    samples, and for those the smallest sample's neighbourhood is narrowed by ``refine``
+    ternary-search steps (the distance along a segment near a smooth convex surface is
+    unimodal), which finds the closest point to a small fraction of the spacing.
+    """
+    u = np.linspace(0.0, 1.0, n_link_samples)
+    shape = starts.shape[:-1]  # (..., L)
+    a, delta = starts.reshape(-1, 3), (ends - starts).reshape(-1, 3)
+    ht = np.broadcast_to(half_t, shape).reshape(-1)
+    points = a[:, None, :] + delta[:, None, :] * u[:, None]
+    d = obj.signed_distance(points.reshape(-1, 3)).reshape(len(a), n_link_samples)
+    best = d.min(axis=1)
+    spacing = np.linalg.norm(delta, axis=1) / (n_link_samples - 1)
+    near = np.flatnonzero(best - ht <= spacing / 2.0)
+    if near.size:
+        k = np.argmin(d[near], axis=1)
+        step = 1.0 / (n_link_samples - 1)
+        lo, hi = np.clip(u[k] - step, 0.0, 1.0), np.clip(u[k] + step, 0.0, 1.0)
+        a_n, delta_n = a[near, None, :], delta[near, None, :]
+        for _ in range(refine):  # both probes in one distance call
+            m = np.stack([lo + (hi - lo) / 3.0, hi - (hi - lo) / 3.0], axis=1)  # (M, 2)
+            d12 = obj.signed_distance((a_n + delta_n * m[..., None]).reshape(-1, 3))
+            left = d12[0::2] < d12[1::2]
+            hi, lo = np.where(left, m[:, 1], hi), np.where(left, lo, m[:, 0])
+        mid = obj.signed_distance(a[near] + delta[near] * ((lo + hi) / 2.0)[:, None])
+        best[near] = np.minimum(best[near], mid)
+    return np.min((best - ht).reshape(shape), axis=-1)
 
 
 def _close_finger(obj, f: _Finger, n_samples: int, n_rounds: int, n_link_samples: int
@@ -183,7 +209,9 @@ def close_hand(hand, obj, T_hand_to_world: np.ndarray, q_start: np.ndarray | Non
     n_samples, n_rounds : int
         Sampling of each joint's range (see the module docstring).
     n_link_samples : int
-        Points per link segment at which the distance is tested.
+        Points per link segment at which the distance is sampled before the closest point
+        is refined (see ``_clearance``); on seed 000's cylinder the closed joints then
+        agree with the closed-form contacts to a few hundredths of a degree.
     """
     T = check_transform("T_hand_to_world", T_hand_to_world)
     q = hand.check_q(hand.q_open if q_start is None else q_start).copy()

@@ -27,16 +27,20 @@ def test_rodrigues_matches_a_rotation_matrix():
 def test_closing_on_a_cylinder_agrees_with_the_closed_form_wrap(hand):
     cyl = objects.Cylinder(radius=0.0255, height=0.12)
     wrap = optimize_power_grasp_3d(hand, cyl).wrap  # seed 000's closed-form contacts
-    closed = close_hand(hand, cyl, wrap.T_hand_to_world)
-    assert np.degrees(np.max(np.abs(closed.q - wrap.q))) < 1.0
+    # seed 000's model is an infinite cylinder: close on a long one, so no cap is in reach
+    long = objects.Cylinder(radius=0.0255, height=0.6)
+    fingers = ["index", "middle", "ring", "little"]
+    closed = close_hand(hand, long, wrap.T_hand_to_world, fingers=fingers)
+    idx = [hand.q_index(j) for f in fingers for j in hand.finger_joints[f]]
+    assert np.degrees(np.max(np.abs(closed.q[idx] - wrap.q[idx]))) < 0.1
     assert np.all(closed.touching)
     assert np.all(closed.clearance >= 0.0) and np.all(closed.clearance < 1e-3)
     # independent check: no joint centre of any closed finger is inside its link's capsule
     centres = hand.joint_centres(closed.q, wrap.T_hand_to_world)
-    for finger in ("index", "middle", "ring", "little"):
+    for finger in fingers:
         t = np.array(hand.link_thickness[finger][1:])
-        radial = np.linalg.norm(centres[finger][1:, :2] - cyl.centre_of_mass[:2], axis=1)
-        assert np.all(radial >= cyl.radius + t / 2 - 0.5e-3), finger
+        radial = np.linalg.norm(centres[finger][1:, :2] - long.centre_of_mass[:2], axis=1)
+        assert np.all(radial >= long.radius + t / 2 - 0.5e-3), finger
 
 
 def test_fingers_with_nothing_to_touch_close_to_their_limits(hand):
