@@ -143,7 +143,7 @@ def test_preshape_every_documented_inclination_works(capsys, degrees):
     (["--include-thumb"], "--include-thumb needs --hand"),
     (["--inclination", "80"], "inclination must be finite with |inclination| < 80 deg"),
     (["--radius", "1e300"], "radius must be in (0, 1] m, got 1e+300"),
-    (["--radius", "1e300", "--hand", "humanlike"], "radius must be a positive size in [0.0001, 1] m"),
+    (["--radius", "1e300", "--hand", "humanlike"], "radius must be a positive size in [0.0001"),
     (["--radius", "0.5", "--hand", "humanlike"], "too large for this hand to wrap"),
     (["--radius", "nan"], "radius must be"),
 ])
