@@ -1,0 +1,16 @@
+"""Grasp quality: force closure and the Ferrari-Canny epsilon (seed 002, Sec. III-A).
+
+* :mod:`.wrenches`: friction-cone edges and contact wrenches (the conventions: outward
+  normals, edges with normal component 1, ``n_edges = 8``, torque scale ``rho``).
+* :mod:`.positive_span`: whether the origin is strictly inside a point set's hull, exact
+  and batched (rank by SVD, phase-1 simplex in lock step).
+* :mod:`.closure`: :func:`force_closure` (vectorised) and :func:`epsilon` (Qhull facets).
+"""
+
+from .closure import epsilon, force_closure, hull_epsilon
+from .positive_span import origin_inside_hull, rank_full
+from .wrenches import DEFAULT_EDGES, contact_wrenches, friction_cone_edges, tangent_basis
+
+__all__ = ["DEFAULT_EDGES", "contact_wrenches", "epsilon", "force_closure",
+           "friction_cone_edges", "hull_epsilon", "origin_inside_hull", "rank_full",
+           "tangent_basis"]

@@ -1,0 +1,114 @@
+"""Force closure and the Ferrari-Canny epsilon of point-contact grasps (seed 002, Sec. III-A).
+
+A grasp is in **force closure** when its contact forces, each inside its friction cone, can
+balance any external wrench: the origin of wrench space lies strictly inside the convex hull
+of the contacts' edge wrenches. Its **epsilon** (Ferrari and Canny 1992, the L1 variant
+GraspIt! and Dex-Net report) is the radius of the largest ball about the origin inside that
+hull: the smallest wrench, over all directions, that the grasp can resist when the contact
+normal forces sum to 1.
+
+Conventions (see :mod:`graspviz.quality.wrenches`): outward ``normals``, fingers pushing
+along ``-normals``; friction-cone edges with normal component 1, ``n_edges = 8`` by default;
+wrench ``[f, (p - c) x f / rho]`` with torque reference ``c`` (default: contact centroid)
+and torque scale ``rho`` (default: the largest ``|p - c|``). Published epsilon values depend
+on the edge count, the torque scale and the cone's orientation: quote all three.
+
+Both functions take one grasp (``points (K, D)``) or many (``(G, K, D)``), ``D = 3``, or
+``D = 2`` for planar grasps (wrench ``[fx, fy, tau / rho]``). :func:`force_closure` is
+exact and vectorised over grasps (:mod:`graspviz.quality.positive_span`: a rank test by
+batched SVD and a batched phase-1 simplex, no Python loop per grasp). :func:`epsilon` is
+exact too: the facets of each closing grasp's hull from ``scipy.spatial.ConvexHull``
+(Qhull), one call per grasp in force closure (others are 0 without a hull). Computing the
+largest ball about a point inside a polytope given by its vertices needs its facets; a
+vectorised stand-in that samples directions over-estimates it (measured: even 200,000
+random directions miss the 6-D minimum by about 17 %), so graspviz does not offer one.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.spatial import ConvexHull, QhullError
+
+from .positive_span import origin_inside_hull, rank_full
+from .wrenches import DEFAULT_EDGES, contact_wrenches
+
+__all__ = ["epsilon", "force_closure", "hull_epsilon"]
+
+
+def _wrenches(points, normals, mu, n_edges, centre, torque_scale, torsion, valid):
+    W = contact_wrenches(points, normals, mu, n_edges=n_edges, centre=centre,
+                         torque_scale=torque_scale, torsion=torsion, valid=valid)
+    single = W.ndim == 2
+    return (W[None] if single else W), single
+
+
+def force_closure(points: np.ndarray, normals: np.ndarray, mu: float,
+                  n_edges: int = DEFAULT_EDGES, centre: np.ndarray | None = None,
+                  torque_scale: float | np.ndarray | None = None, torsion: float = 0.0,
+                  valid: np.ndarray | None = None) -> bool | np.ndarray:
+    """Whether each grasp is in force closure (exact, vectorised; see the module docstring).
+
+    Parameters
+    ----------
+    points, normals : ndarray, shape (K, D) or (G, K, D), D = 3 or 2
+        Contact points (m) and the object's **outward** unit surface normals there.
+    mu : float
+        Coulomb friction coefficient (>= 0).
+    n_edges : int
+        Friction-cone edges (3-D).
+    centre, torque_scale
+        Torque reference point (m) and scale (m); they do not change the answer.
+    torsion : float
+        Soft-finger torsional friction, m (0: hard fingers).
+    valid : ndarray of bool, shape (K,) or (G, K), optional
+        Contacts that touch (others are ignored).
+
+    Returns
+    -------
+    bool, or ndarray of bool with shape (G,)
+    """
+    W, single = _wrenches(points, normals, mu, n_edges, centre, torque_scale, torsion, valid)
+    out = origin_inside_hull(W)
+    return bool(out[0]) if single else out
+
+
+def hull_epsilon(W: np.ndarray) -> float:
+    """Radius of the largest ball about the origin inside ``conv(W)``, ``W (N, d)``.
+
+    0 when the origin is not strictly inside (or the set spans less than ``R^d``); Qhull's
+    errors on degenerate sets are caught and mean 0. Facet offsets come from
+    ``ConvexHull(...).equations`` (``normal . x + offset <= 0`` inside).
+    """
+    W = np.asarray(W, dtype=float)
+    W = W[np.any(W != 0.0, axis=1)]
+    d = W.shape[1]
+    if len(W) <= d or not rank_full(W[None])[0]:
+        return 0.0
+    try:
+        hull = ConvexHull(W)
+    except QhullError:
+        return 0.0
+    radius = float(np.min(-hull.equations[:, -1]))
+    # an origin on a facet comes out as a round-off residue (~1e-17): that is 0
+    return radius if radius > 1e-12 * float(np.max(np.abs(W))) else 0.0
+
+
+def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = DEFAULT_EDGES,
+            centre: np.ndarray | None = None, torque_scale: float | np.ndarray | None = None,
+            torsion: float = 0.0, valid: np.ndarray | None = None) -> float | np.ndarray:
+    """Ferrari-Canny epsilon (L1) of each grasp: 0 exactly when not in force closure.
+
+    Same parameters and conventions as :func:`force_closure`. The value is dimensionless
+    (a wrench ``[f, tau / rho]`` per unit of summed normal force). It is 0, not an error,
+    for a degenerate (rank-deficient) wrench set.
+
+    Returns
+    -------
+    float, or ndarray with shape (G,)
+    """
+    W, single = _wrenches(points, normals, mu, n_edges, centre, torque_scale, torsion, valid)
+    closed = origin_inside_hull(W)
+    out = np.zeros(len(W))
+    for g in np.flatnonzero(closed):
+        out[g] = hull_epsilon(W[g])
+    return float(out[0]) if single else out

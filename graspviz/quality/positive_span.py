@@ -1,0 +1,118 @@
+"""Is the origin strictly inside the convex hull of a point set? Exact, for many sets at once.
+
+For points ``w_1 .. w_N`` in ``R^d`` (the wrenches of one grasp), the origin lies in the
+*interior* of their convex hull exactly when
+
+1. the points span ``R^d`` (rank ``d``), and
+2. some strictly positive weights balance them: ``sum_j lambda_j w_j = 0`` with every
+   ``lambda_j >= 1`` (scaling makes ``> 0`` and ``>= 1`` the same).
+
+(If the origin is on the boundary or outside, a direction ``u`` has ``w_j . u <= 0`` for
+every point and ``< 0`` for one at least, by rank ``d``; then ``sum_j lambda_j w_j . u < 0``
+for every positive ``lambda``.) Condition 2 is a linear feasibility problem,
+``A mu = b, mu >= 0`` with ``A = W^T``, ``b = -W^T 1``, ``lambda = 1 + mu``; it is solved by
+the phase-1 simplex method on a dense tableau, all problems in lock step (numpy arrays of
+shape ``(G, d + 1, N + d + 1)``, no Python loop per problem). Pivoting follows Dantzig's
+rule (most negative reduced cost), switching to Bland's rule, which cannot cycle, after
+``3 (N + d)`` pivots. The answer is exact up to the tolerance ``tol`` on the phase-1
+optimum, relative to the largest point norm.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["origin_inside_hull", "rank_full"]
+
+#: Pivot, reduced-cost and optimum tolerance, relative to each set's largest point norm.
+TOL = 1e-9
+
+
+def rank_full(points: np.ndarray, tol: float = TOL) -> np.ndarray:
+    """Whether each set of ``points (G, N, d)`` spans ``R^d``: ``(G,)`` bool (batched SVD)."""
+    W = np.asarray(points, dtype=float)
+    s = np.linalg.svd(W, compute_uv=False)               # (G, min(N, d)), descending
+    if s.shape[-1] < W.shape[-1]:
+        return np.zeros(W.shape[0], dtype=bool)
+    return s[:, -1] > tol * np.maximum(s[:, 0], 1e-300)
+
+
+def _phase_one(A: np.ndarray, b: np.ndarray, tol: float) -> np.ndarray:
+    """Optimal phase-1 objective of ``A mu = b, mu >= 0`` per problem: ``(G,)``, 0 if feasible.
+
+    ``A (G, d, N)``, ``b (G, d)``; minimises the sum of artificial variables.
+    """
+    G, d, N = A.shape
+    sign = np.where(b < 0.0, -1.0, 1.0)
+    A = A * sign[..., None]
+    b = b * sign
+    n_cols = N + d
+    T = np.zeros((G, d + 1, n_cols + 1))
+    T[:, :d, :N] = A
+    T[:, :d, N:n_cols] = np.eye(d)
+    T[:, :d, -1] = b
+    T[:, d, :N] = -A.sum(axis=1)          # reduced costs of the structural columns
+    T[:, d, -1] = -b.sum(axis=1)          # minus the objective value
+    basis = np.broadcast_to(N + np.arange(d), (G, d)).copy()
+    objective = np.full(G, np.inf)
+    ids = np.arange(G)   # the problems still pivoting; T and basis hold only those
+    bland_after = 3 * n_cols
+    for it in range(50 * n_cols):
+        reduced = T[:, d, :n_cols]
+        negative = reduced < -tol
+        has = negative.any(axis=1)
+        if not has.all():  # optimal: record and drop
+            objective[ids[~has]] = -T[~has, d, -1]
+            ids, T, basis, reduced, negative = (ids[has], T[has], basis[has], reduced[has],
+                                                negative[has])
+        if ids.size == 0:
+            break
+        g = np.arange(ids.size)
+        enter = negative.argmax(axis=1) if it >= bland_after else reduced.argmin(axis=1)
+        col = T[g, :d, enter]                                  # (g, d)
+        ok = col > tol
+        stuck = ~ok.any(axis=1)  # no pivot row (round-off only: phase 1 is bounded)
+        if stuck.any():
+            objective[ids[stuck]] = -T[stuck, d, -1]
+            keep = ~stuck
+            ids, T, basis, enter, col, ok = (ids[keep], T[keep], basis[keep], enter[keep],
+                                             col[keep], ok[keep])
+            if ids.size == 0:
+                break
+            g = np.arange(ids.size)
+        rhs = T[:, :d, -1]
+        ratio = np.where(ok, rhs / np.where(ok, col, 1.0), np.inf)
+        best = ratio.min(axis=1, keepdims=True)
+        ties = ok & (ratio <= best + tol * (1.0 + np.abs(best)))
+        # Bland: among tied rows, the smallest basic variable leaves
+        leave = np.where(ties, basis, np.iinfo(np.int64).max).argmin(axis=1)
+        piv_row = T[g, leave] / col[g, leave][:, None]
+        T -= T[g, :, enter][:, :, None] * piv_row[:, None, :]
+        T[g, leave] = piv_row
+        basis[g, leave] = enter
+    # problems still pivoting after the limit keep their current (upper-bound) objective
+    objective[ids] = -T[:, d, -1]
+    return np.maximum(objective, 0.0)
+
+
+def origin_inside_hull(points: np.ndarray, tol: float = TOL) -> np.ndarray:
+    """Whether the origin is strictly inside the convex hull of each set ``points (G, N, d)``.
+
+    Returns ``(G,)`` bool; see the module docstring for the method. Zero rows are allowed
+    (they change nothing).
+    """
+    W = np.asarray(points, dtype=float)
+    if W.ndim != 3:
+        raise ValueError(f"points must have shape (G, N, d), got {W.shape}")
+    scale = np.max(np.linalg.norm(W, axis=-1), axis=1)
+    scale = np.where(scale > 0.0, scale, 1.0)
+    W = W / scale[:, None, None]
+    full = rank_full(W, tol)
+    out = np.zeros(W.shape[0], dtype=bool)
+    if not full.any():
+        return out
+    A = np.swapaxes(W[full], 1, 2)           # (g, d, N)
+    b = -A.sum(axis=2)
+    objective = _phase_one(A, b, tol)
+    out[full] = objective <= tol * (1.0 + np.abs(b).sum(axis=1))
+    return out
