@@ -12,6 +12,8 @@ class                      raised when
 :class:`CannotWrapError`   a cylinder is too large for the hand to wrap (seed 000)
 :class:`DemoFileError`     a demonstrations file is malformed (file, line, column)
 :class:`StageError`        a pipeline stage cannot run now (``RuntimeError``)
+``RecordingFileError``     a human recording file is malformed (seed 002)
+``SegmentationError``      a recording's movement cannot be segmented (seed 002)
 =========================  ===============================================================
 
 Later capabilities (contact warping, goal estimation, grasp quality) add their classes
@@ -23,6 +25,7 @@ from __future__ import annotations
 from pathlib import Path
 
 __all__ = ["CannotWrapError", "DemoFileError", "GraspvizError", "InputError", "StageError"]
+__all__ += ["RecordingFileError", "SegmentationError"]
 
 
 class GraspvizError(Exception):
@@ -106,3 +109,25 @@ class StageError(GraspvizError, RuntimeError):
     def __init__(self, message: str, stage: str | None = None) -> None:
         self.stage = stage
         super().__init__(message)
+
+
+class RecordingFileError(DemoFileError):
+    """A malformed human reach-to-grasp recording file (seed 002); the message names the
+    file, line and column (as :class:`DemoFileError`, whose attributes it has)."""
+
+
+class SegmentationError(InputError):
+    """A recording whose movement cannot be segmented (seed 002, Sec. III-B).
+
+    Attributes
+    ----------
+    threshold : float
+        The wrist speed threshold, m/s.
+    peak_speed : float
+        The recording's largest filtered wrist speed, m/s.
+    """
+
+    def __init__(self, message: str, threshold: float, peak_speed: float) -> None:
+        self.threshold = float(threshold)
+        self.peak_speed = float(peak_speed)
+        super().__init__(message, name="threshold", value=self.threshold)
