@@ -104,6 +104,8 @@ def origin_inside_hull(points: np.ndarray, tol: float = TOL) -> np.ndarray:
     W = np.asarray(points, dtype=float)
     if W.ndim != 3:
         raise ValueError(f"points must have shape (G, N, d), got {W.shape}")
+    if W.shape[1] == 0:
+        return np.zeros(W.shape[0], dtype=bool)
     scale = np.max(np.linalg.norm(W, axis=-1), axis=1)
     scale = np.where(scale > 0.0, scale, 1.0)
     W = W / scale[:, None, None]

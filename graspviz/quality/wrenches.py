@@ -70,14 +70,16 @@ def _check_grasps(points, normals) -> tuple[np.ndarray, np.ndarray, bool]:
     single = p.ndim == 2
     if single:
         p, n = p[None], n[None]
-    if p.ndim != 3 or p.shape[-1] not in (2, 3) or p.shape[1] < 1:
-        raise InputError(f"points must have shape (K, 3), (K, 2), (G, K, 3) or (G, K, 2) "
-                         f"with K >= 1, got {np.shape(points)}", "points", points)
+    if p.ndim != 3 or p.shape[-1] not in (2, 3):
+        raise InputError(f"points must have shape (K, 3), (K, 2), (G, K, 3) or (G, K, 2), "
+                         f"got {np.shape(points)}", "points", points)
     if n.shape != p.shape:
         raise InputError(f"normals must have the shape of points {np.shape(points)}, got "
                          f"{np.shape(normals)}", "normals", normals)
     if not (np.all(np.isfinite(p)) and np.all(np.isfinite(n))):
         raise InputError("points and normals must be finite (no NaN or inf)", "points")
+    if p.shape[1] == 0:  # no contact at all: an empty wrench set (never in closure)
+        return p, n, single
     norm = np.linalg.norm(n, axis=-1)
     if np.any(norm < 1e-9):
         raise InputError("normals must be non-zero vectors (outward surface normals)",
@@ -148,7 +150,7 @@ def contact_wrenches(points: np.ndarray, normals: np.ndarray, mu: float,
             raise InputError("centre must be finite", "centre", centre)
     r = p - c[:, None, :]
     if torque_scale is None:
-        rho = np.max(np.linalg.norm(r, axis=-1) * mask, axis=1)
+        rho = np.max(np.linalg.norm(r, axis=-1) * mask, axis=1, initial=0.0)
         rho = np.where(rho > 1e-12, rho, 1.0)
     else:
         rho = np.broadcast_to(np.asarray(torque_scale, dtype=float), (G,))
