@@ -7,10 +7,12 @@
 * :mod:`.reach`: :func:`solve_ik`, the robot's inverse kinematics (arm and torso joints).
 * :mod:`.selection`: :func:`select`, the first reachable hypothesis of a ranking.
 * :mod:`.execution`: :func:`plan_execution` (pre-pose, grasp, close, lift).
+* :mod:`.figure3`: the paper's Figure 3 as arrays (rays, orientations, wrists, colours).
 """
 
 from .approach import Approach, approaches, thin
 from .execution import PHASES, ExecutionPlan, plan_execution
+from .figure3 import FIGURE3_COLORS, Figure3, figure3, surface_entry
 from .generate import (
     BACKOFFS,
     DEFAULT_MU,
@@ -31,7 +33,8 @@ from .hand_geometry import (
 from .reach import IKResult, solve_ik
 from .selection import Selection, select
 
-__all__ = ["BACKOFFS", "DEFAULT_MU", "PALM_LENGTH", "PHASES", "PRESHAPES", "SHIFTS",
+__all__ = ["FIGURE3_COLORS", "Figure3", "figure3", "surface_entry"]
+__all__ += ["BACKOFFS", "DEFAULT_MU", "PALM_LENGTH", "PHASES", "PRESHAPES", "SHIFTS",
            "THUMB_OPENINGS", "Approach", "ExecutionPlan", "GraspHypothesis", "HandGeometry",
            "Hypotheses", "IKResult", "Selection", "approaches", "generate", "hand_geometry",
            "place_hand", "plan_execution", "select", "solve_ik", "thin", "thumb_clearance"]

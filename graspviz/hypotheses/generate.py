@@ -174,20 +174,22 @@ def place_hand(geom: HandGeometry, obj, approach: Approach, shift: float = 0.0,
     return T, float(t[k])
 
 
-def _placements(geom: HandGeometry, obj, app: Approach, shifts, backoffs, margin=0.001):
-    """Candidate ``(T_hand_to_object, backoff, q_start)`` along one approach, in order."""
-    for shift in shifts:
-        placed = place_hand(geom, obj, app, shift=shift, margin=margin)
+def _placements(geom: HandGeometry, obj, app: Approach, order, margin=0.001):
+    """Candidate ``(T_hand_to_object, backoff, q_start, (shift, extra))`` along one approach,
+    for the ``(shift, extra)`` pairs of ``order`` in turn."""
+    placed_at: dict[float, tuple | None] = {}
+    for shift, extra in order:
+        if shift not in placed_at:
+            placed_at[shift] = place_hand(geom, obj, app, shift=shift, margin=margin)
+        placed = placed_at[shift]
         if placed is None:
             continue
-        T0, backoff = placed
-        for extra in backoffs:
-            T = T0.copy()
-            T[:3, 3] -= extra * app.direction
-            for q in geom.thumb_options:
-                if thumb_clearance(geom, obj, q, T) >= margin:
-                    yield T, backoff + extra, q
-                    break
+        T = placed[0].copy()
+        T[:3, 3] -= extra * app.direction
+        for q in geom.thumb_options:
+            if thumb_clearance(geom, obj, q, T) >= margin:
+                yield T, placed[1] + extra, q, (shift, extra)
+                break
 
 
 def generate(obj, hand, resolution: float = 0.004, min_radius: float | None = None,
@@ -220,7 +222,8 @@ def generate(obj, hand, resolution: float = 0.004, min_radius: float | None = No
     shifts, backoffs : tuple of float
         Placements tried per approach (m): the object shifted along the fingers, then the
         hand moved back further; for each, the most opposed thumb that clears the object.
-        The first placement that closes in force closure is kept.
+        The first placement that closes in force closure is kept; placements are tried in
+        the order of how many earlier approaches they closed (ties in the given order).
     progress : callable, optional
         ``progress(fraction, message)``.
 
@@ -246,11 +249,15 @@ def generate(obj, hand, resolution: float = 0.004, min_radius: float | None = No
     rho = 0.5 * float(np.linalg.norm(high - low))
     out: list[GraspHypothesis] = []
     rejected = {"no_free_pose": 0, "no_contact": 0, "no_force_closure": 0}
+    pairs = [(s, b) for s in shifts for b in backoffs]
+    wins = dict.fromkeys(pairs, 0)
     for k, app in enumerate(todo):
         if progress is not None and k % 20 == 0:
             progress(k / max(len(todo), 1), f"hypothesis {k}/{len(todo)}")
         found, why = None, "no_free_pose"
-        for T, backoff, q_start in _placements(geom, local, app, shifts, backoffs):
+        # placements that worked for earlier approaches of this object go first
+        order = sorted(pairs, key=lambda pair: -wins[pair])
+        for T, backoff, q_start, pair in _placements(geom, local, app, order):
             closed = close_hand(geom.closing, local, T, q_start=q_start)
             touching = np.asarray(closed.touching, dtype=bool)
             if touching.sum() < min_contacts:
@@ -271,6 +278,7 @@ def generate(obj, hand, resolution: float = 0.004, min_radius: float | None = No
                 orientation=app.orientation, centre=app.centre, fingertips=closed.fingertips,
                 finger_names=tuple(closed.finger_names), touching=touching, contacts=pts,
                 normals=nrm, force_closure=fc, epsilon=eps, kind=app.kind, backoff=backoff)
+            wins[pair] += 1
             break
         if found is None:
             rejected[why] += 1

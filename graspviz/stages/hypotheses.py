@@ -1,0 +1,98 @@
+"""Stage "hypotheses": seed 002's grasp hypotheses from the grid of medial spheres.
+
+Runs :func:`graspviz.hypotheses.generate` on the controller's object (in its own frame: the
+hypotheses do not depend on where the object stands, so moving it reruns nothing here) for
+the controller's hand (a robot's hand when a robot is selected). It applies when the input
+``plan_grasps`` is ``True`` (it owns that input; off by default, so the earlier lessons'
+pipelines stay as they are) and the object is a cylinder, box or sphere. Results are cached
+per hand, object and options in the stage's cache.
+
+It draws the paper's Figure 3 rays (green: index finger above the little finger, orange:
+the other way round), the magenta hand orientations and, until the ``rate`` stage has run,
+the wrist positions as small purple spheres (:mod:`graspviz.hypotheses.figure3`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ..hypotheses import FIGURE3_COLORS, Hypotheses, figure3, generate
+from ..inputs import InputSpec
+from ..pipeline import Stage
+
+__all__ = ["PLANNED_OBJECTS", "HypothesesStage", "HypothesesStageResult"]
+
+#: Object types the planner runs on.
+PLANNED_OBJECTS = ("cylinder", "box", "sphere")
+
+
+@dataclass
+class HypothesesStageResult:
+    """The hypotheses (object frame) and what they were made for."""
+
+    hypotheses: Hypotheses
+    hand: str
+    object_kind: str
+
+    def __len__(self) -> int:
+        return len(self.hypotheses)
+
+
+class HypothesesStage(Stage):
+    """Grasp hypotheses from medial spheres, in force closure (seed 002 Sec. III-A)."""
+
+    name = "hypotheses"
+    title = "Grasp hypotheses (seed 002)"
+    inputs = ("hand", "robot", "object", "object_size", "plan_grasps")
+    options = {"resolution": 0.004, "spacing": 0.02, "n_directions": 8, "mu": 0.5,
+               "min_angle_deg": 120.0}
+    input_specs = (
+        InputSpec("plan_grasps", False, choices=(False, True),
+                  doc="run seed 002's grasp planning stages (hypotheses, rate, select, "
+                      "execute)"),
+    )
+
+    def applies(self, controller) -> bool:
+        return bool(controller.plan_grasps) and controller.inputs["object"] in PLANNED_OBJECTS
+
+    def run(self, controller, options: dict[str, Any], progress) -> HypothesesStageResult:
+        obj = controller.object
+        hand = controller.hand
+        key = (hand.name, controller.inputs["object"],
+               tuple(sorted(controller.inputs["object_size"].items())),
+               tuple(sorted(options.items())))
+        cache = controller.stage_cache(self.name)
+        if key not in cache:
+            cache[key] = generate(obj, hand, resolution=float(options["resolution"]),
+                                  spacing=float(options["spacing"]),
+                                  n_directions=int(options["n_directions"]),
+                                  mu=float(options["mu"]),
+                                  min_angle=np.radians(float(options["min_angle_deg"])),
+                                  progress=lambda f, m: progress(0.05 + 0.9 * f, m))
+        return HypothesesStageResult(cache[key], hand.name, obj.kind)
+
+    def draw(self, controller, result: HypothesesStageResult, scene) -> None:
+        hyps = result.hypotheses.hypotheses
+        obj = controller.object
+        T = obj.T_object_to_world
+        if not hyps:
+            scene.add_label("hypotheses/label", "no grasp hypothesis in force closure",
+                            T[:3, 3] + np.array([0.0, 0.0, 0.15]))
+            return
+        fig = figure3(hyps, obj, T)
+        for up, tag in ((True, "index_up"), (False, "index_down")):
+            sel = fig.index_up == up
+            if sel.any():
+                scene.add_lines(f"hypotheses/rays_{tag}", fig.ray_starts[sel], fig.ray_ends[sel],
+                                FIGURE3_COLORS[tag])
+        scene.add_lines("hypotheses/orientations", fig.segment_starts, fig.segment_ends,
+                        FIGURE3_COLORS["orientation"])
+        if "rate" not in controller.results:
+            scene.add_points("hypotheses/wrists", fig.wrists, FIGURE3_COLORS["wrist"],
+                             size=0.005)
+        scene.add_label("hypotheses/label", f"{len(hyps)} hypotheses in force closure "
+                        f"({result.hypotheses.tried} approaches)",
+                        T[:3, 3] + np.array([0.0, 0.0, 0.15]))

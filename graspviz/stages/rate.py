@@ -1,0 +1,134 @@
+"""Stage "rate": seed 002's human-likeness rating (Eq. 3) of the hypotheses.
+
+The human data are the labelled **synthetic** recordings of
+:func:`graspviz.human.synthetic_recordings` (seed from the ``seed`` option, 0 by default)
+for the object's kind, processed as the paper describes; the chosen ``participant``'s mean
+grasp is scaled about the centre of mass to the controller's object and every hypothesis is
+rated by ``criterion`` (``"d_z"``, the paper's; ``"euclidean"``; ``"nearest"``) and ranked.
+It owns those two inputs and applies with ``plan_grasps`` on a cylinder or a box (the
+paper's two objects, the only ones with human data).
+
+It draws the human fingertips as black spheres and the wrists as purple spheres whose size
+grows as the rating falls (the paper's Figure 3), labels the most human-like grasp, and,
+with no robot, puts the hand there.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ..human import (
+    CRITERIA,
+    HumanReference,
+    Ranking,
+    human_reference,
+    paper_object,
+    process,
+    rank,
+    synthetic_recordings,
+)
+from ..hypotheses import FIGURE3_COLORS, figure3
+from ..inputs import InputSpec
+from ..pipeline import Stage
+
+__all__ = ["RATED_OBJECTS", "RateStage", "RateStageResult", "WRIST_SIZE_CLASSES"]
+
+#: The objects there are (synthetic) human grasps of.
+RATED_OBJECTS = ("cylinder", "box")
+#: Purple sphere sizes are drawn in this many classes (the scene has one size per item).
+WRIST_SIZE_CLASSES = 6
+
+
+@dataclass
+class RateStageResult:
+    """The ranking, the human reference it was rated against and the processed grasps."""
+
+    ranking: Ranking
+    human: HumanReference
+    grasps: list
+    criterion: str
+    participant: int
+
+    @property
+    def best(self):
+        """The most human-like hypothesis (or ``None``)."""
+        return self.ranking.hypotheses[0] if len(self.ranking) else None
+
+
+class RateStage(Stage):
+    """Rate and rank the hypotheses by their likeness to one participant's grasps."""
+
+    name = "rate"
+    title = "Human-likeness rating (seed 002, Eq. 3)"
+    inputs = ("object", "object_size", "plan_grasps", "criterion", "participant")
+    after = ("hypotheses",)
+    options = {"seed": 0, "uniform_scaling": False}
+    input_specs = (
+        InputSpec("criterion", "d_z", choices=CRITERIA,
+                  doc="rating: 'd_z' (the paper's Eq. 3), 'euclidean', 'nearest'"),
+        InputSpec("participant", 0, choices=(0, 1, 2, 3, 4),
+                  doc="whose (synthetic) grasps to rate against"),
+    )
+    attributes = ("ranking",)
+
+    def applies(self, controller) -> bool:
+        return bool(controller.plan_grasps) and controller.inputs["object"] in RATED_OBJECTS
+
+    def attribute(self, controller, name: str) -> Any:
+        result = controller.results.get(self.name)
+        return None if result is None else result.ranking
+
+    def grasps(self, controller, kind: str, seed: int) -> list:
+        """The processed synthetic grasps of the paper's ``kind`` (cached)."""
+        cache = controller.stage_cache(self.name)
+        key = ("grasps", kind, seed)
+        if key not in cache:
+            cache[key] = [process(r) for r in synthetic_recordings(kind, seed=seed)]
+        return cache[key]
+
+    def run(self, controller, options: dict[str, Any], progress) -> RateStageResult:
+        kind = controller.inputs["object"]
+        progress(0.1, "processing the synthetic human recordings")
+        grasps = self.grasps(controller, kind, int(options["seed"]))
+        participant = int(controller.participant)
+        human = human_reference(grasps, paper_object(kind), participant=participant)
+        human = human.scaled_to(controller.object, uniform=bool(options["uniform_scaling"]))
+        hyps = controller.results["hypotheses"].hypotheses.hypotheses
+        progress(0.8, f"rating {len(hyps)} hypotheses by {controller.criterion}")
+        ranking = rank(hyps, human, controller.criterion)
+        mine = [g for g in grasps if g.participant == participant]
+        return RateStageResult(ranking, human, mine, controller.criterion, participant)
+
+    def hand_state(self, controller, result: RateStageResult):
+        best = result.best
+        if controller.robot is not None or best is None:
+            return None
+        return best.q, best.T_hand_to_world(controller.object.T_object_to_world)
+
+    def draw(self, controller, result: RateStageResult, scene) -> None:
+        obj = controller.object
+        T = obj.T_object_to_world
+        ranking = result.ranking
+        fig = figure3(ranking.hypotheses, obj, T, ratings=ranking.ratings,
+                      human=result.human.mean)
+        if len(fig.human):
+            scene.add_points("rate/human", fig.human, FIGURE3_COLORS["human"], size=0.008)
+        if not len(ranking):
+            return
+        edges = np.linspace(fig.wrist_sizes.min(), fig.wrist_sizes.max() + 1e-12,
+                            WRIST_SIZE_CLASSES + 1)
+        cls = np.clip(np.searchsorted(edges, fig.wrist_sizes, side="right") - 1, 0,
+                      WRIST_SIZE_CLASSES - 1)
+        for c in range(WRIST_SIZE_CLASSES):
+            sel = cls == c
+            if sel.any():
+                scene.add_points(f"rate/wrists/{c}", fig.wrists[sel], FIGURE3_COLORS["wrist"],
+                                 size=float(fig.wrist_sizes[sel].mean()))
+        unit = "mm"
+        scene.add_label("rate/label", f"most human-like: {result.criterion} = "
+                        f"{1000 * ranking.ratings[0]:.1f} {unit} (synthetic human data, "
+                        f"participant {result.participant})", fig.wrists[0] +
+                        np.array([0.0, 0.0, 0.05]))
