@@ -10,11 +10,15 @@ module                    lesson
 :mod:`.meet_the_hands`    01: forward kinematics of the index finger
 :mod:`.preshaping`        02: seed 000, the optimal tilt against the radius
 :mod:`.synergies`         03: seed 001 A, record your own grasp type
+:mod:`.medial_spheres`    07: seed 002 A, the medial spheres' filter
+:mod:`.human_like_selection` 08: seed 002 C, Eq. 3 (d_z) yourself
 ========================  =================================================
 
 The engine never imports this package.
 """
 
+from .human_like_selection import D_Z_CASES, check_d_z
+from .medial_spheres import check_medial_filter
 from .meet_the_hands import MEET_THE_HANDS_ANGLES, check_meet_the_hands
 from .preshaping import PRESHAPE_TREND_RADII, check_preshape_trend, preshape_trend
 from .result import ExerciseResult
@@ -23,3 +27,4 @@ from .synergies import check_record_exercise
 __all__ = ["MEET_THE_HANDS_ANGLES", "PRESHAPE_TREND_RADII", "ExerciseResult",
            "check_meet_the_hands", "check_preshape_trend", "check_record_exercise",
            "preshape_trend"]
+__all__ += ["D_Z_CASES", "check_d_z", "check_medial_filter"]

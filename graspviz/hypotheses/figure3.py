@@ -10,11 +10,13 @@ grasps to the data from the human grasping experiments."
 
 The paper does not say what separates green from orange rays; graspviz colours a ray green
 when the grasp has the index finger above the little finger (as the humans held the
-objects) and orange when the hand is turned the other way round. A ray runs from
-``ray_length`` outside the wrist to where the approach line through the medial centre enters
-the object; the magenta segment, ``segment_length`` long, is centred at that end. Purple
-sphere diameters fall linearly with the rating from ``sizes[1]`` (the smallest rating) to
-``sizes[0]`` (the largest).
+objects) and orange when the hand is turned the other way round. The purple spheres sit at
+each hypothesis' ``tcp``, the hand's point on its approach line (its grasp centre, where the
+paper's planner puts its "wrist"; the palm frame's origin, ``GraspHypothesis.wrist``, is
+off that line on the Psyonic hand). A ray runs along the approach line from ``ray_length``
+outside the ``tcp`` to where the line enters the object; the magenta segment,
+``segment_length`` long, is centred at that end. Purple sphere diameters fall linearly with
+the rating from ``sizes[1]`` (the smallest rating) to ``sizes[0]`` (the largest).
 """
 
 from __future__ import annotations
@@ -48,6 +50,7 @@ class Figure3:
     index_up : ndarray of bool, shape (N,)
     segment_starts, segment_ends : ndarray, shape (N, 3)
     wrists : ndarray, shape (N, 3)
+        The hypotheses' ``tcp`` (the purple spheres).
     wrist_sizes : ndarray, shape (N,)
         Sphere diameters, m (all ``sizes[0]`` without ratings).
     human : ndarray, shape (F, 3)
@@ -102,7 +105,7 @@ def figure3(hypotheses: Sequence, obj, T_object_to_world: np.ndarray,
     n = len(hypotheses)
     ends = np.array([surface_entry(local, h.centre, h.approach) for h in hypotheses]) \
         if n else np.zeros((0, 3))
-    wrists = np.array([h.wrist for h in hypotheses]) if n else np.zeros((0, 3))
+    wrists = np.array([h.tcp for h in hypotheses]) if n else np.zeros((0, 3))
     approach = np.array([h.approach for h in hypotheses]) if n else np.zeros((0, 3))
     orient = np.array([h.orientation for h in hypotheses]) if n else np.zeros((0, 3))
     up = np.array([_index_up(h) for h in hypotheses], dtype=bool)

@@ -86,6 +86,11 @@ class GraspHypothesis:
         ``"axis"``, ``"plane"`` or ``"point"``: the local symmetry it comes from.
     backoff : float
         How far the hand was moved back from the medial centre, m.
+    tcp : ndarray, shape (3,)
+        The hand's point on the approach line, ``centre - backoff * approach`` (its grasp
+        centre, shifted along the fingers by the placement), m: the purple spheres of the
+        paper's Figure 3 ("the final wrist positions ... located at the approach
+        directions").
     """
 
     T_hand_to_object: np.ndarray
@@ -103,6 +108,7 @@ class GraspHypothesis:
     epsilon: float
     kind: str
     backoff: float
+    tcp: np.ndarray
 
     @property
     def wrist(self) -> np.ndarray:
@@ -277,7 +283,8 @@ def generate(obj, hand, resolution: float = 0.004, min_radius: float | None = No
                 T_hand_to_object=T, q=closed.q, q_preshape=q_start, approach=app.direction,
                 orientation=app.orientation, centre=app.centre, fingertips=closed.fingertips,
                 finger_names=tuple(closed.finger_names), touching=touching, contacts=pts,
-                normals=nrm, force_closure=fc, epsilon=eps, kind=app.kind, backoff=backoff)
+                normals=nrm, force_closure=fc, epsilon=eps, kind=app.kind, backoff=backoff,
+                tcp=app.centre - backoff * app.direction)
             wins[pair] += 1
             break
         if found is None:

@@ -69,8 +69,8 @@ def test_the_scene_draws_figure_3(planned):
     assert sum(len(w.positions) for w in wrists) == n_rays
     # the most human-like grasp's wrist is in the biggest class, the least's in the smallest
     T = c.object.T_object_to_world
-    best = (T @ np.append(c.ranking.hypotheses[0].wrist, 1.0))[:3]
-    worst = (T @ np.append(c.ranking.hypotheses[-1].wrist, 1.0))[:3]
+    best = (T @ np.append(c.ranking.hypotheses[0].tcp, 1.0))[:3]
+    worst = (T @ np.append(c.ranking.hypotheses[-1].tcp, 1.0))[:3]
     size_of = {tuple(np.round(p, 9)): w.size for w in wrists for p in w.positions}
     assert size_of[tuple(np.round(best, 9))] == max(w.size for w in wrists)
     assert size_of[tuple(np.round(worst, 9))] == min(w.size for w in wrists)

@@ -4,9 +4,16 @@
   inclination explorer of the planar model.
 * :mod:`.synergies` (lesson 03, seed 001 A): :class:`SynergyComparison`, five synergy
   sliders on the human-like and the Allegro hand side by side.
+* :mod:`.medial` (lesson 07, seed 002 A): :class:`MedialExplorer`, the grid of medial
+  spheres with resolution and filter sliders.
+* :mod:`.selection` (lesson 08, seed 002 D): :class:`SelectionExplorer`, move the object
+  until the selected grasp changes.
 """
 
+from .medial import MedialExplorer
 from .preshaping import PreshapeExplorer
+from .selection import SelectionExplorer
 from .synergies import SynergyComparison
 
 __all__ = ["PreshapeExplorer", "SynergyComparison"]
+__all__ += ["MedialExplorer", "SelectionExplorer"]

@@ -1,0 +1,116 @@
+"""Lesson 08's selection explorer (seed 002, Sec. III-D and IV-C): move the object, watch the
+choice change.
+
+A :class:`graspviz.controller.Controller` with the Alex humanoid, the object and
+``plan_grasps=True`` runs the hypotheses and their rating once; then sliders for the
+object's ``x``, ``y`` and yaw and a criterion dropdown (``d_z``, ``euclidean``, ``nearest``)
+rerun only the selection (``controller.run_stage("select")``) and redraw the scene (the
+paper's Figure 3, the robot at the selected grasp). The **Execute** button runs the
+``execute`` stage and plays the animation. The summary says which hypothesis was selected,
+its rank and rating, and how many more human-like ones were skipped and why. Every call is
+a plain controller call, so a test drives the same sliders headless.
+"""
+
+from __future__ import annotations
+
+import html
+
+import ipywidgets as W
+
+from graspviz.controller import Controller
+from graspviz.human import CRITERIA
+
+from ..viewer import Viewer
+
+#: Where the view looks from (world, m).
+CAMERA = (0.7, -0.8, 0.75)
+
+
+class SelectionExplorer:
+    """Object-pose sliders and a criterion dropdown bound to the selection stage."""
+
+    def __init__(self, obj: str = "box", controller: Controller | None = None,
+                 viewer: Viewer | None = None, object_z: float = 0.2) -> None:
+        self.controller = controller or Controller(robot="alex_psyonic", object=obj,
+                                                   object_z=object_z, plan_grasps=True)
+        c = self.controller
+        self.viewer = viewer or Viewer(camera_position=CAMERA)
+        style = {"description_width": "110px"}
+        layout = W.Layout(width="420px")
+
+        def slider(name, label, lo, hi, step):
+            return W.FloatSlider(value=float(c.inputs[name]), min=lo, max=hi, step=step,
+                                 description=label, style=style, layout=layout,
+                                 continuous_update=False)
+
+        self.x = slider("object_x", "object x (m)", -0.3, 0.6, 0.01)
+        self.y = slider("object_y", "object y (m)", -0.5, 0.5, 0.01)
+        self.yaw = slider("object_yaw", "object yaw (rad)", -3.14, 3.14, 0.05)
+        self.criterion = W.Dropdown(options=list(CRITERIA), value=c.inputs["criterion"],
+                                    description="criterion", style=style)
+        self.execute_button = W.Button(description="Execute", tooltip="pre-pose, grasp, "
+                                       "close, lift")
+        self.summary = W.HTML()
+        self.error_area = W.HTML()
+        self.history: list[tuple[float, float, float, int]] = []  # (x, y, yaw, rank)
+        for w in (self.x, self.y, self.yaw):
+            w.observe(lambda _change: self.update(), names="value")
+        self.criterion.observe(lambda _change: self.update(), names="value")
+        self.execute_button.on_click(lambda _b: self.execute())
+        controls = W.VBox([self.x, self.y, self.yaw, self.criterion, self.execute_button,
+                           self.summary, self.error_area])
+        self.viewer.widget.layout = W.Layout(flex="1 1 auto", min_width="300px")
+        self.widget = W.HBox([self.viewer.widget, controls])
+        self.update()
+
+    def _repr_mimebundle_(self, **kwargs):
+        return self.widget._repr_mimebundle_(**kwargs)
+
+    def _guard(self, fn) -> None:
+        try:
+            fn()
+        except Exception as exc:  # noqa: BLE001 - every engine error reaches the panel
+            self.error_area.value = (f'<div style="color:#a00"><b>{type(exc).__name__}:</b> '
+                                     f"{html.escape(str(exc))}</div>")
+        else:
+            self.error_area.value = ""
+
+    @property
+    def selection(self):
+        """The current :class:`graspviz.hypotheses.Selection` (or ``None``)."""
+        return self.controller.selection
+
+    def update(self) -> None:
+        """Apply the controls, rerun the selection and redraw."""
+        self._guard(self._update)
+
+    def execute(self) -> None:
+        """Run the execution stage and draw its animation."""
+        self._guard(self._execute)
+
+    def _update(self) -> None:
+        c = self.controller
+        c.set(object_x=self.x.value, object_y=self.y.value, object_yaw=self.yaw.value,
+              criterion=self.criterion.value)
+        c.run_stage("select")
+        s = c.selection
+        self.history.append((self.x.value, self.y.value, self.yaw.value, s.rank))
+        self.viewer.draw(c.scene())
+        ranking = c.ranking
+        if s.found:
+            why = {}
+            for _, reason in s.skipped:
+                why[reason] = why.get(reason, 0) + 1
+            skipped = ", ".join(f"{n} {r}" for r, n in why.items()) or "none"
+            self.summary.value = (
+                f"selected: the hypothesis ranked <b>{s.rank + 1}</b> of {len(ranking)} "
+                f"({ranking.criterion} = {1000 * ranking.ratings[s.rank]:.1f} mm); skipped "
+                f"before it: {skipped}; {1000 * s.seconds_per_try:.1f} ms per hypothesis "
+                f"tried<br><i>rated against synthetic human data</i>")
+        else:
+            self.summary.value = f"<b>{html.escape(s.summary)}</b>"
+
+    def _execute(self) -> None:
+        c = self.controller
+        c.run_stage("execute")
+        self.viewer.draw(c.scene())
