@@ -81,8 +81,13 @@ def nearest_distance(grasp_fingertips: np.ndarray, human_grasps: np.ndarray
     if h.ndim != 3 or h.shape[1:] != g.shape[1:]:
         raise InputError(f"human_grasps must have shape (M, {g.shape[1]}, 3), got {h.shape}",
                          "human_grasps", human_grasps)
-    sq = np.nansum(np.sum((g[:, None] - h[None]) ** 2, axis=-1), axis=-1)   # (N, M)
-    out = np.sqrt(sq.min(axis=1))
+    valid = np.all(np.isfinite(h), axis=-1)                              # (M, F)
+    hz = np.where(valid[..., None], h, 0.0)
+    # |g - h|^2 summed over the fingers each human grasp has: g.g - 2 g.h + h.h
+    gg = np.einsum("nfd,nfd,mf->nm", g, g, valid.astype(float))
+    gh = np.einsum("nfd,mfd->nm", g, hz)
+    hh = np.einsum("mfd,mfd->m", hz, hz)
+    out = np.sqrt(np.maximum(gg - 2.0 * gh + hh[None], 0.0).min(axis=1))
     return float(out[0]) if single else out
 
 
@@ -90,7 +95,7 @@ def _matched(hypotheses, human: HumanReference) -> tuple[np.ndarray, np.ndarray,
     """Hypothesis fingertips ``(N, F', 3)``, human mean ``(F', 3)`` and grasps
     ``(M, F', 3)`` over the fingers both have (and the human touched with)."""
     names = tuple(hypotheses[0].finger_names)
-    if any(tuple(h.finger_names) != names for h in hypotheses):
+    if len({tuple(h.finger_names) for h in hypotheses}) > 1:
         raise InputError("all hypotheses must come from the same hand (same fingers)",
                          "hypotheses")
     idx = [(i, human.finger_names.index(n)) for i, n in enumerate(names)
@@ -100,7 +105,7 @@ def _matched(hypotheses, human: HumanReference) -> tuple[np.ndarray, np.ndarray,
         raise InputError(f"the hand's fingers {names} share none with the human data's "
                          f"{human.finger_names}", "hypotheses", names)
     gi, hi = (list(v) for v in zip(*idx, strict=True))
-    tips = np.array([h.fingertips[gi] for h in hypotheses])
+    tips = np.stack([h.fingertips for h in hypotheses])[:, gi]
     return tips, human.mean[hi], human.grasps[:, hi]
 
 

@@ -72,12 +72,15 @@ def force_closure(points: np.ndarray, normals: np.ndarray, mu: float,
     return bool(out[0]) if single else out
 
 
-def hull_epsilon(W: np.ndarray) -> float:
+def hull_epsilon(W: np.ndarray, joggle: bool = False) -> float:
     """Radius of the largest ball about the origin inside ``conv(W)``, ``W (N, d)``.
 
     0 when the origin is not strictly inside (or the set spans less than ``R^d``); Qhull's
     errors on degenerate sets are caught and mean 0. Facet offsets come from
-    ``ConvexHull(...).equations`` (``normal . x + offset <= 0`` inside).
+    ``ConvexHull(...).equations`` (``normal . x + offset <= 0`` inside). ``joggle`` passes
+    Qhull's ``QJ`` (it perturbs the input by about 1e-11 instead of merging nearly
+    coplanar facets): about three times faster on grasp wrenches, and within 1e-10 of the
+    exact value there.
     """
     W = np.asarray(W, dtype=float)
     W = W[np.any(W != 0.0, axis=1)]
@@ -85,7 +88,7 @@ def hull_epsilon(W: np.ndarray) -> float:
     if len(W) <= d or not rank_full(W[None])[0]:
         return 0.0
     try:
-        hull = ConvexHull(W)
+        hull = ConvexHull(W, qhull_options="QJ" if joggle else None)
     except QhullError:
         return 0.0
     radius = float(np.min(-hull.equations[:, -1]))
@@ -95,12 +98,13 @@ def hull_epsilon(W: np.ndarray) -> float:
 
 def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = DEFAULT_EDGES,
             centre: np.ndarray | None = None, torque_scale: float | np.ndarray | None = None,
-            torsion: float = 0.0, valid: np.ndarray | None = None) -> float | np.ndarray:
+            torsion: float = 0.0, valid: np.ndarray | None = None, joggle: bool = False
+            ) -> float | np.ndarray:
     """Ferrari-Canny epsilon (L1) of each grasp: 0 exactly when not in force closure.
 
     Same parameters and conventions as :func:`force_closure`. The value is dimensionless
     (a wrench ``[f, tau / rho]`` per unit of summed normal force). It is 0, not an error,
-    for a degenerate (rank-deficient) wrench set.
+    for a degenerate (rank-deficient) wrench set. ``joggle``: see :func:`hull_epsilon`.
 
     Returns
     -------
@@ -110,5 +114,5 @@ def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = D
     closed = origin_inside_hull(W)
     out = np.zeros(len(W))
     for g in np.flatnonzero(closed):
-        out[g] = hull_epsilon(W[g])
+        out[g] = hull_epsilon(W[g], joggle)
     return float(out[0]) if single else out

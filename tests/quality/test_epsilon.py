@@ -84,3 +84,14 @@ def test_wrench_torques_use_the_centre_and_scale():
                          torque_scale=0.1)
     # r x f = (0.1, 0.05, 0) x (-1, 0, 0) = (0, 0, 0.05); / rho
     assert np.allclose(W[0, 3:], [0.0, 0.0, 0.5])
+
+
+def test_joggled_hulls_agree_with_exact_ones():
+    rng = np.random.default_rng(7)
+    p = rng.normal(size=(60, 5, 3))
+    p /= np.linalg.norm(p, axis=-1, keepdims=True)
+    n = p + 0.3 * rng.normal(size=p.shape)
+    n /= np.linalg.norm(n, axis=-1, keepdims=True)
+    exact = epsilon(p, n, 0.5)
+    joggled = epsilon(p, n, 0.5, joggle=True)
+    assert exact.max() > 0 and np.allclose(joggled, exact, atol=1e-9)

@@ -1,0 +1,103 @@
+"""Seed 002's figures: medial spheres, hypotheses, force closure and epsilon, rating and
+ranking, selection by inverse kinematics. Printed as figures and ratios to the targets.
+
+Run ``python benchmarks/bench_hypotheses.py``. Targets (issue 14): force closure and epsilon
+for 10,000 grasps under 0.5 s together (vectorised), rating and ranking of 10,000 hypotheses
+under 50 ms. The 10,000 grasps are the contacts of the generated hypotheses (Alex's Psyonic
+hand on the paper's cylinder and box), each repeated with its points moved by up to 2 mm
+and its normals turned by up to 0.1 rad (numpy seed 0). The human data are the labelled
+synthetic recordings (graspviz.human.synthetic_recordings, seed 0).
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+
+def _timed(fn, *args, **kwargs):
+    t = time.perf_counter()
+    out = fn(*args, **kwargs)
+    return out, time.perf_counter() - t
+
+
+def main() -> None:
+    t0 = time.perf_counter()
+    from graspviz import robots
+    from graspviz.human import human_reference, paper_object, process, rank, synthetic_recordings
+    from graspviz.hypotheses import generate, select
+    from graspviz.medial import medial_spheres
+    from graspviz.objects import pose_xyz_yaw
+    from graspviz.quality import epsilon, force_closure
+
+    alex = robots.load_robot("alex_psyonic")
+    print(f"imports and the Alex model: {time.perf_counter() - t0:.2f} s (not counted below)")
+
+    print("\n-- medial spheres (4 mm grid) and hypotheses (Alex's Psyonic hand) --")
+    made = {}
+    for kind in ("cylinder", "box"):
+        obj = paper_object(kind)
+        spheres, dt = _timed(medial_spheres, obj, 0.004)
+        kept = spheres.filter(0.4 * spheres.radii.max(), np.radians(120))
+        H, dh = _timed(generate, obj, alex.hand)
+        made[kind] = (obj, H)
+        print(f"{kind:8s} medial spheres {dt * 1e3:7.1f} ms: {len(spheres):5d} spheres, "
+              f"{len(kept):4d} kept | hypotheses {dh:6.2f} s: {H.tried:4d} approaches, "
+              f"{len(H):4d} in force closure ({1e3 * dh / max(H.tried, 1):.1f} ms per approach)")
+
+    print("\n-- force closure + epsilon, 10,000 grasps (target < 0.5 s together) --")
+    rng = np.random.default_rng(0)
+    contacts = [(h.contacts, h.normals) for kind in made for h in made[kind][1]
+                if len(h.contacts) == 5]
+    G = 10_000
+    pick = rng.integers(0, len(contacts), G)
+    P = np.array([contacts[i][0] for i in pick]) + rng.uniform(-0.002, 0.002, (G, 5, 3))
+    N = np.array([contacts[i][1] for i in pick]) + rng.uniform(-0.1, 0.1, (G, 5, 3))
+    N /= np.linalg.norm(N, axis=-1, keepdims=True)
+    rho = 0.5 * paper_object("box").size
+    kw = dict(centre=np.zeros(3), torque_scale=rho)
+    fc, t_fc = _timed(force_closure, P, N, 0.5, **kw)
+    print(f"force closure (exact, vectorised: SVD + lock-step simplex): {t_fc:.3f} s, "
+          f"{fc.mean() * 100:.0f} % in closure ({t_fc / 0.5:.2f} x the 0.5 s target alone)")
+    n_exact = 1000
+    eps1, t_exact = _timed(epsilon, P[:n_exact], N[:n_exact], 0.5, **kw)
+    per = t_exact / max(int(fc[:n_exact].sum()), 1)
+    print(f"epsilon, exact Qhull facets, first {n_exact} grasps: {t_exact:.2f} s "
+          f"({1e3 * per:.2f} ms per closing grasp; 10,000 would take about "
+          f"{per * fc.sum():.0f} s)")
+    eps, t_jog = _timed(epsilon, P, N, 0.5, joggle=True, **kw)
+    assert np.array_equal(eps > 0, fc) and np.allclose(eps[:n_exact], eps1, atol=1e-9)
+    total = t_fc + t_jog
+    print(f"epsilon, joggled Qhull (QJ, within 1e-9 of exact here), all 10,000: {t_jog:.2f} s")
+    print(f"force closure + epsilon (joggled) together {total:.2f} s: {total / 0.5:.0f} x "
+          f"the 0.5 s target ({'met' if total < 0.5 else 'missed'}: epsilon needs each "
+          f"grasp's hull facets, one Qhull call per grasp)")
+
+    print("\n-- rating and ranking 10,000 hypotheses (target < 50 ms) --")
+    obj, H = made["box"]
+    grasps = [process(r) for r in synthetic_recordings("box", seed=0)]
+    human = human_reference(grasps, obj, participant=0)
+    many = [H.hypotheses[i % len(H)] for i in range(G)]
+    for criterion in ("d_z", "euclidean", "nearest"):
+        ranking, t_rank = _timed(rank, many, human, criterion)
+        print(f"{criterion:9s}: {1e3 * t_rank:6.1f} ms ({t_rank / 0.05:.2f} x the target)")
+
+    print("\n-- selection with inverse kinematics (arm + spine joints, 3 restarts) --")
+    base = np.eye(4)
+    base[:3, 3] = (-0.3, 0.29, 0.4)
+    for kind in ("cylinder", "box"):
+        obj, H = made[kind]
+        ranking = rank(H.hypotheses, human_reference(
+            [process(r) for r in synthetic_recordings(kind, seed=0)], obj, participant=0))
+        for x, y in ((0.0, 0.0), (0.3, 0.0), (0.6, -0.5)):
+            s = select(ranking, alex, pose_xyz_yaw(x, y, 0.2, 0.0), base, obj=obj,
+                       plan=False)
+            ik_tries = sum(1 for _, why in s.skipped if why == "unreachable") + s.found
+            print(f"{kind:8s} object at ({x:4.1f}, {y:4.1f}, 0.2) m: {s.summary}; "
+                  f"{1e3 * s.seconds_per_try:.1f} ms per tried hypothesis "
+                  f"({1e3 * s.seconds / max(ik_tries, 1):.1f} ms per inverse kinematics)")
+
+
+if __name__ == "__main__":
+    main()
