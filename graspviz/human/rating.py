@@ -84,9 +84,9 @@ def nearest_distance(grasp_fingertips: np.ndarray, human_grasps: np.ndarray
     valid = np.all(np.isfinite(h), axis=-1)                              # (M, F)
     hz = np.where(valid[..., None], h, 0.0)
     # |g - h|^2 summed over the fingers each human grasp has: g.g - 2 g.h + h.h
-    gg = np.einsum("nfd,nfd,mf->nm", g, g, valid.astype(float))
-    gh = np.einsum("nfd,mfd->nm", g, hz)
-    hh = np.einsum("mfd,mfd->m", hz, hz)
+    gg = np.sum(g * g, axis=-1) @ valid.T.astype(float)                 # (N, M)
+    gh = g.reshape(len(g), -1) @ hz.reshape(len(hz), -1).T              # (N, M)
+    hh = np.sum(hz * hz, axis=(1, 2))
     out = np.sqrt(np.maximum(gg - 2.0 * gh + hh[None], 0.0).min(axis=1))
     return float(out[0]) if single else out
 
