@@ -13,9 +13,10 @@ contacts, the human reference and the ``d_z`` rating.
   :func:`rate`, :func:`rank`.
 
 Selecting the first reachable grasp is :func:`graspviz.hypotheses.select` (it needs the
-robot's inverse kinematics).
+robot's inverse kinematics), also importable from here as ``graspviz.human.select``.
 """
 
+from ..hypotheses.selection import Selection, select
 from .filtering import CUTOFF, butterworth, lowpass, speeds, winter_cutoff
 from .io import load_recording, save_recording
 from .processing import CONTACT_DISTANCE, SPEED_THRESHOLD, WINDOW, HumanGrasp, process
@@ -39,3 +40,4 @@ __all__ = ["CONTACT_DISTANCE", "CRITERIA", "CUTOFF", "FINGERS", "PAPER_OBJECTS",
            "euclidean_distance", "human_reference", "load_recording", "lowpass",
            "nearest_distance", "paper_object", "process", "rank", "rank_order", "rate",
            "save_recording", "speeds", "synthetic_recordings", "winter_cutoff"]
+__all__ += ["Selection", "select"]

@@ -127,8 +127,8 @@ class RateStage(Stage):
             if sel.any():
                 scene.add_points(f"rate/wrists/{c}", fig.wrists[sel], FIGURE3_COLORS["wrist"],
                                  size=float(fig.wrist_sizes[sel].mean()))
-        unit = "mm"
+        seed = controller.options_for(self.name)["seed"]
         scene.add_label("rate/label", f"most human-like: {result.criterion} = "
-                        f"{1000 * ranking.ratings[0]:.1f} {unit} (synthetic human data, "
-                        f"participant {result.participant})", fig.wrists[0] +
-                        np.array([0.0, 0.0, 0.05]))
+                        f"{1000 * ranking.ratings[0]:.1f} mm (synthetic human data: "
+                        f"synthetic_recordings seed {seed}, participant {result.participant})",
+                        fig.wrists[0] + np.array([0.0, 0.0, 0.05]))
