@@ -1,8 +1,8 @@
 """The stages of the default pipeline, one module each (see :mod:`graspviz.pipeline`).
 
 Order follows the lessons: preshaping a power grasp (seed 000), fitting a grasp space
-(seed 001 A), then the stages later lessons add; seed 002's four stages (hypotheses, rate,
-select, execute) apply only with the input ``plan_grasps=True``.
+(seed 001 A), then the stages later lessons add.
+Seed 002's four stages (hypotheses, rate, select, execute) apply only with ``plan_grasps=True``.
 """
 
 from __future__ import annotations
