@@ -20,9 +20,19 @@ from ..errors import DemoFileError
 from ..humanlike import FINGERS
 from .dataset import HUMAN_HAND, Demonstrations, concatenate, human_joints, load, load_csv, load_npz
 from .io import CSV_COLUMNS, CSV_MAGIC, NPZ_KEYS
-from .postures import OBJECTS, SYNTHETIC_TYPES, TAXONOMY, THUMB
+from .postures import (
+    CONTACT_FINGERS,
+    GRASP_CLASS,
+    OBJECTS,
+    OPPOSING,
+    SYNTHETIC_TYPES,
+    TAXONOMY,
+    THUMB,
+)
+from .props import PROPS, demo_object
 from .recording import record_posture, structured_jitter
 from .synthetic import (
+    MARKER_NOISE_DEG,
     PRESHAPE_FRACTION,
     REST_DEG,
     minimum_jerk,
@@ -32,9 +42,10 @@ from .synthetic import (
 )
 
 __all__ = [
-    "CSV_COLUMNS", "CSV_MAGIC", "FINGERS", "HUMAN_HAND", "NPZ_KEYS", "OBJECTS",
-    "PRESHAPE_FRACTION", "REST_DEG", "SYNTHETIC_TYPES", "TAXONOMY", "THUMB", "DemoFileError",
-    "Demonstrations", "concatenate", "human_joints", "load", "load_csv", "load_npz",
+    "CONTACT_FINGERS", "CSV_COLUMNS", "CSV_MAGIC", "FINGERS", "GRASP_CLASS", "HUMAN_HAND",
+    "MARKER_NOISE_DEG", "NPZ_KEYS", "OBJECTS", "OPPOSING", "PRESHAPE_FRACTION", "PROPS",
+    "REST_DEG", "SYNTHETIC_TYPES", "TAXONOMY", "THUMB", "DemoFileError", "Demonstrations",
+    "concatenate", "demo_object", "human_joints", "load", "load_csv", "load_npz",
     "minimum_jerk", "preshape_of", "record_posture", "rest_posture", "structured_jitter",
     "synthetic_demonstrations",
 ]

@@ -168,6 +168,22 @@ class Demonstrations:
             return self.final_postures()
         raise ValueError(f"on must be 'trajectory' or 'final', got {on!r}")
 
+    def object(self, i: int):
+        """Demonstration ``i``'s object, a :mod:`graspviz.objects` shape, in the frame its
+        wrist poses are given in (the object's own frame: it sits at the identity).
+
+        Built from ``object_name[i]`` and ``object_size[i]`` by
+        :func:`graspviz.demos.props.demo_object`, so ``signed_distance`` of the fingertips
+        ``hand.fingertips(q[i, -1], T_wrist)`` (``T_wrist`` from ``wrist[i, -1]``) checks
+        the grasp. Raises :class:`~graspviz.errors.InputError` for an index out of range or
+        an object graspviz has no shape for (e.g. a recorded posture's).
+        """
+        from .._checks import check_int
+        from .props import demo_object
+
+        i = check_int("i", i, -self.n_demos, self.n_demos - 1) % self.n_demos
+        return demo_object(self.object_name[i], float(self.object_size[i]))
+
     def select(self, grasp_type: str | None = None, subject: int | None = None
                ) -> Demonstrations:
         """The demonstrations of one grasp type and/or subject (``ValueError`` if none)."""

@@ -17,12 +17,9 @@ import numpy as np
 from .._checks import check_int, check_real
 from ..humanlike import FINGERS
 from .dataset import Demonstrations, human_joints
-from .postures import THUMB
 from .synthetic import (
     PRESHAPE_FRACTION,
-    Subject,
     draw_subject,
-    final_posture_deg,
     joint_vector,
     preshape_of,
     reach_trajectory,
@@ -30,32 +27,42 @@ from .synthetic import (
     wrist_transport,
 )
 
+_NEIGHBOUR_L = np.linalg.cholesky(0.7 ** np.abs(np.subtract.outer(np.arange(4), np.arange(4))))
+
 
 def structured_jitter(q_final: np.ndarray, n: int, seed: int = 0) -> np.ndarray:
-    """``n`` variants of a posture with the generator's trial noise, shape ``(n, n_joints)``.
+    """``n`` variants of a posture with structured trial noise, shape ``(n, n_joints)``.
 
-    The noise is the model's, not white: a closure shared by all flexion joints,
-    neighbour-correlated finger noise on MCP and PIP, DIP following PIP with the coupling
-    ratio of a random subject, and per-joint noise of 1 degree (:mod:`graspviz.demos.synthetic`,
-    items 2-4). Used to pad a grasp type that has too few recorded postures to fit.
+    The noise is not white: a closure ``N(0, 3)`` degrees shared by all flexion joints
+    (half of it on the thumb's), finger noise ``N(0, 2.5)`` on MCP and PIP correlated
+    between neighbouring fingers (covariance ``0.7^|i - j|``), each DIP moving with its
+    PIP by the coupling ratio of a random synthetic subject
+    (:func:`graspviz.demos.synthetic.draw_subject`), ``N(0, 1.5)`` on the abductions and
+    the thumb's CMC, and ``N(0, 1)`` on every joint. Used to pad a grasp type that has
+    too few recorded postures to fit. Clipped into the joint limits.
     """
     names, lower, upper = human_joints()
     q_final = _check_human_q(q_final)
     n = check_int("n", n, low=1)
-    deg = dict(zip(names, np.degrees(q_final), strict=True))
+    base = dict(zip(names, np.degrees(q_final), strict=True))
     out = []
     for k in range(n):
         rng = np.random.default_rng([seed, 99, k])
-        subj = draw_subject(seed + 1000, k)
-        subj = Subject(1.0, 1.0, subj.dip_ratio, subj.thumb_abd / 2, subj.thumb_flex / 2,
-                       0.0, 1.0, PRESHAPE_FRACTION)
-        fingers = {f: (deg[f"{f}_mcp"], deg[f"{f}_pip"], deg[f"{f}_mcp_abd"]) for f in FINGERS}
-        thumb = tuple(deg[n_] for n_ in THUMB)
-        v = final_posture_deg(fingers, thumb, subj, rng)
-        # keep the recorded DIP/PIP relation: jitter the DIP around its own value
-        for f in FINGERS:
-            v[f"{f}_dip"] = deg[f"{f}_dip"] + (v[f"{f}_pip"] - deg[f"{f}_pip"]) * subj.dip_ratio
-            v[f"{f}_mcp_abd"] = deg[f"{f}_mcp_abd"] + rng.normal(0.0, 1.5)
+        ratio = draw_subject(seed + 1000, k).dip_ratio
+        delta = rng.normal(0.0, 3.0)
+        e_mcp = _NEIGHBOUR_L @ rng.normal(0.0, 2.5, 4)
+        e_pip = _NEIGHBOUR_L @ rng.normal(0.0, 2.5, 4)
+        v = dict(base)
+        for i, f in enumerate(FINGERS):
+            v[f"{f}_mcp"] += delta + e_mcp[i]
+            v[f"{f}_pip"] += delta + e_pip[i]
+            v[f"{f}_dip"] += ratio * (delta + e_pip[i])
+            v[f"{f}_mcp_abd"] += rng.normal(0.0, 1.5)
+        v["thumb_cmc_abd"] += rng.normal(0.0, 1.5)
+        for j in ("thumb_cmc_flex", "thumb_mcp", "thumb_ip"):
+            v[j] += 0.5 * delta
+        for j in v:
+            v[j] += rng.normal(0.0, 1.0)
         out.append(joint_vector(v))
     return np.array(out)
 
@@ -81,7 +88,9 @@ def record_posture(q_final: np.ndarray, grasp_type: str, subject: int = 0,
     A student poses the hand and presses "record": the posture becomes the end of a
     reach-and-grasp trajectory built with the synthetic model's time course (relaxed rest
     posture, :func:`preshape_of` reached at 75 % of ``duration``, minimum-jerk closing) and
-    a straight side reach of the wrist. The ``source`` says it was recorded.
+    a straight reach of the wrist onto a side grasp (its object is unknown, so
+    :meth:`Demonstrations.object` raises for it unless ``object_name`` is a known prop).
+    The ``source`` says it was recorded.
 
     Parameters
     ----------
@@ -117,7 +126,10 @@ def record_posture(q_final: np.ndarray, grasp_type: str, subject: int = 0,
     q_rest = rest_posture()
     t, q, t_pre = reach_trajectory(q_rest, preshape_of(q_final, size), q_final, duration,
                                    PRESHAPE_FRACTION, n_steps)
-    wrist = wrist_transport(t, size, "side", np.random.default_rng([0, 7]))
+    T_end = np.eye(4)   # a side grasp: fingers along x, the palm (-z) facing the object
+    T_end[:3, :3] = [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, -1.0, 0.0]]
+    T_end[:3, 3] = T_end[:3, 2] * (size + 0.02) - T_end[:3, 0] * 0.06
+    wrist = wrist_transport(t, T_end, np.random.default_rng([0, 7]))
     return Demonstrations(q=q[None], t=t[None], wrist=wrist[None], subject=[subject],
                           grasp_type=[grasp_type], object_name=[object_name],
                           object_size=[object_size], t_preshape=[t_pre], source=[source],

@@ -1,62 +1,59 @@
 """The labelled synthetic demonstrations generator (seed 001, Sec. II-A data).
 
 Seed 001 recorded nine subjects; no public recordings can be fetched at run time here, so
-:func:`synthetic_demonstrations` generates **synthetic** ones from a documented model of
-human grasping (below): subjects, their trials, the time course of each reach
-(:func:`minimum_jerk`, :func:`reach_trajectory`) and the wrist's transport
-(:func:`wrist_transport`); the per-type final postures are in
-:mod:`graspviz.demos.postures`. Every demonstration's ``source`` says
-``"synthetic (graspviz.demos.synthetic_demonstrations, model 1, seed <seed>; not human
-recordings)"``.
+:func:`synthetic_demonstrations` generates **synthetic** ones: subjects, their trials, the
+grasp each trial ends in (made with graspviz's own kinematics on a real object, see
+:mod:`graspviz.demos.postures`), the time course of the reach (:func:`minimum_jerk`,
+:func:`reach_trajectory`) and the wrist's transport onto the grasp
+(:func:`wrist_transport`). Every demonstration's ``source`` says ``"synthetic
+(graspviz.demos.synthetic_demonstrations, model 2, seed <seed>; not human recordings)"``,
+and :meth:`graspviz.demos.Demonstrations.object` gives the object it grasps.
 
-The synthetic model (:func:`synthetic_demonstrations`)
-------------------------------------------------------
+The synthetic model (:func:`synthetic_demonstrations`, model 2)
+--------------------------------------------------------------
 Grasp types follow the GRASP taxonomy of Feix et al. (2016, IEEE Trans. Human-Machine
-Systems), with seed 001's names where it has them
-(:data:`~graspviz.demos.postures.TAXONOMY`). Angles in degrees below; every value ends up
-in radians in the data.
+Systems), with seed 001's names where it has them (:data:`~graspviz.demos.TAXONOMY`;
+power, intermediate and precision types in :data:`~graspviz.demos.GRASP_CLASS`). Angles
+in degrees below; every value ends up in radians in the data.
 
-1. **Final posture per type and object size.** ``r`` is the object's radius (power grasps)
-   or half-width (precision, lateral, hook). Power grasps (``surrounding``, ``sphere``) wrap
-   each finger around a circle of radius ``rho = r + t/2`` (``t`` the link thickness): a
-   link of length ``a`` subtends ``theta = 2 asin(a / (2 rho))`` and a joint turns by the
-   mean of its two links' angles (the MCP by half the proximal link's angle plus
-   ``atan(d / rho)``, ``d = 20 mm`` from the palm contact to the MCP), so aperture and wrap
-   follow the radius. Ulnar fingers flex more (diagonal power grasp: index -4, ring +4,
-   little +8). Precision types (``tripod``, ``pinch``) flex the opposing fingers more for
-   smaller objects (linear in ``r``), ``lateral`` curls all fingers and adducts the thumb
-   more for thinner objects, ``hook`` flexes PIP/DIP around a handle with the thumb
-   relaxed. The per-type formulas are in :data:`~graspviz.demos.postures.TYPE_MODELS`'s
-   functions.
-2. **Couplings** (Santello et al. 1998; Lang and Schieber 2004): DIP = ``c_s`` PIP with a
-   per-subject ratio ``c_s ~ U(0.55, 0.80)`` (the tendon coupling of the distal joints); a
-   trial-wide closure ``delta ~ N(0, 3)`` added to every flexion joint (weight 0.5 on the
-   thumb); finger-level noise on MCP and PIP (``sigma = 2.5``) correlated between
-   neighbouring fingers (covariance ``0.7^|i - j|`` over index, middle, ring, little);
-   abduction spread shrinks as the fingers flex (``spread * (1 - flexion / 180)``).
-3. **Subjects** (9 by default): flexion gain ``N(1, 0.06)``, spread gain ``N(1, 0.2)``,
-   thumb offsets ``N(0, 4)`` on CMC abduction and flexion, ulnar bias ``N(0, 3)``,
-   movement time ``U(0.9, 1.3)`` s, preshape fraction ``N(0.75, 0.03)``. Subject ``s`` has
-   the same parameters in every grasp type (same ``seed``).
-4. **Trials**: an object drawn from the type's list
-   (:data:`~graspviz.demos.postures.OBJECTS`) with its size scaled by ``1 + N(0, 0.05)``,
-   movement time scaled by ``1 + N(0, 0.05)``, preshape fraction ``+ N(0, 0.02)``,
-   independent joint noise ``N(0, 1)``.
+1. **Objects.** Each type has four to six objects (:data:`~graspviz.demos.OBJECTS`,
+   shapes in :mod:`graspviz.demos.props`). Subject ``s``'s trial ``k`` grasps object
+   ``(k + s) mod n_objects``, so every subject grasps every object when
+   ``n_per_subject`` is at least the number of objects (as in Santello et al. 1998,
+   where each subject grasped every object).
+2. **Subjects** (9 by default; the same in every grasp type for one ``seed``): curl gain of
+   the fingers that do not touch the object ``N(1, 0.06)``, abduction spread ``N(1, 0.2)``,
+   DIP/PIP coupling ``U(0.55, 0.80)`` (Lang and Schieber 2004), PIP closing rate relative
+   to the MCP ``U(1.0, 1.5)``, thumb CMC abduction and flexion offsets ``N(0, 4)``, ulnar
+   bias ``N(0, 3)``, where the object sits in the palm (``N(0, 3) mm`` along the fingers,
+   a tilt ``N(0, 4)`` of a power grasp's axis), the grip point of precision grasps
+   (``N(0, 2) mm`` per axis), the gap between the index and middle pads of a tripod
+   ``U(14, 17) mm``, movement time ``U(0.9, 1.3)`` s, preshape fraction ``N(0.75, 0.03)``.
+3. **Trials**: placement ``N(0, 2) mm`` and ``N(0, 3)`` degrees, abductions ``N(0, 1)``,
+   curls ``N(0, 2)``, closing rates ``x exp(N(0, 0.05))``, the precision grip point
+   ``N(0, 1.5) mm`` and grip axis ``N(0, 3)`` degrees, movement time ``x (1 + N(0,
+   0.05))``, preshape fraction ``+ N(0, 0.02)``.
+4. **Final posture** from the object (:mod:`graspviz.demos.postures`): power types close
+   the hand on it until contact (:func:`graspviz.demos.power.close_power`), precision and
+   lateral types place the pads on it by inverse kinematics
+   (:func:`graspviz.demos.precision.place_pads`); then **marker noise** ``N(0, 0.3)`` on
+   every joint (:data:`MARKER_NOISE_DEG`), clipped into the joint limits.
 5. **Time course** (minimum jerk, Flash and Hogan 1985, ``s(u) = 10u^3 - 15u^4 + 6u^5``):
    from a relaxed rest posture to the preshape, reached at ``t_preshape`` (about 75 % of
    the movement, seed 001 Sec. III-A; maximum aperture comes at 60-80 %, Jeannerod), then
-   closing onto the final posture at ``T``. The preshape opens the flexion joints to
-   ``max(0, 0.35 flexion - 200 r)`` (wider for larger objects) and abducts the thumb 10
-   more than its final posture. Per trial, each finger's closing is shifted by
-   ``N(0, 0.04)`` and stretched by ``N(1, 0.08)`` of the closing time and the closing
-   profile is time-warped (``u^p``, ``p = exp(N(0, 0.15))``), so the normalised latent
-   trajectories differ in shape, as in seed 001's Fig. 5.
-6. **Wrist**: minimum-jerk transport from about 30 cm in front of the object to an
-   approach pose next to it (side or top approach per type), so the wrist speed is
-   bell-shaped with its peak ``1.875 D / T`` at ``T/2``; the orientation is slerped with
-   the same profile.
+   closing onto the final posture at ``T``. The preshape (:func:`preshape_of`) opens the
+   flexion joints to ``max(2, 0.35 flexion - 200 r)`` (wider for larger objects) and
+   abducts the thumb 10 more than its final posture. Per trial, each finger's closing is
+   shifted by ``N(0, 0.04)`` and stretched by ``N(1, 0.08)`` of the closing time and the
+   closing profile is time-warped (``u^p``, ``p = exp(N(0, 0.15))``), so the normalised
+   latent trajectories differ in shape, as in seed 001's Fig. 5.
+6. **Wrist**: minimum-jerk transport from about 25 cm behind and above the grasp (in the
+   hand's own frame) to the grasp's wrist pose, so the wrist speed is bell-shaped with its
+   peak ``1.875 D / T`` at ``T/2``; the orientation is slerped with the same profile. The
+   wrist poses are in the object's frame: at the last sample, ``hand.fingertips(q[-1],
+   T_wrist)`` meets ``Demonstrations.object(i)``.
 
-All values are clipped into the human-like hand's joint limits. Same arguments, same data.
+Same arguments, same data.
 """
 
 from __future__ import annotations
@@ -68,11 +65,20 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from .._checks import check_int
+from ..errors import GraspvizError
 from ..humanlike import FINGERS
 from .dataset import Demonstrations, concatenate, human_joints
-from .postures import OBJECTS, SYNTHETIC_TYPES, TYPE_MODELS
+from .feasible import grasp_faults
+from .postures import OBJECTS, SETUPS, SYNTHETIC_TYPES
+from .power import PowerSetup, close_power
+from .precision import place_pads
+from .props import demo_object
 
 PRESHAPE_FRACTION = 0.75                # seed 001, Sec. III-A
+#: Standard deviation of the marker noise added to every final joint angle, degrees.
+MARKER_NOISE_DEG = 0.3
+#: The model's number in every synthetic ``source`` string.
+MODEL_VERSION = 2
 REST_DEG: dict[str, float] = {          # relaxed hand at the start of a reach
     **{f"{f}_mcp": 20.0 for f in FINGERS}, **{f"{f}_pip": 25.0 for f in FINGERS},
     **{f"{f}_dip": 15.0 for f in FINGERS}, **{f"{f}_mcp_abd": 0.0 for f in FINGERS},
@@ -85,30 +91,29 @@ def minimum_jerk(u: np.ndarray) -> np.ndarray:
     return u**3 * (10.0 - 15.0 * u + 6.0 * u**2)
 
 
-_R_APPROACH = {  # hand frame (+x distal, palm -z) in the object frame at the end of a reach
-    "side": np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]]).T,
-    "top": np.array([[0.0, 1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]).T,
-}
-_NEIGHBOUR_COV = 0.7 ** np.abs(np.subtract.outer(np.arange(4), np.arange(4)))
-_NEIGHBOUR_L = np.linalg.cholesky(_NEIGHBOUR_COV)
-
-
 @dataclass(frozen=True)
 class Subject:
-    """One synthetic subject's parameters (item 3 of the model above).
+    """One synthetic subject's parameters (item 2 of the model above).
 
-    ``gain`` and ``spread`` scale flexion and abduction, ``dip_ratio`` is the DIP/PIP
-    coupling ``c_s``, ``thumb_abd``, ``thumb_flex`` and ``ulnar`` are offsets in degrees,
-    ``duration`` the movement time in seconds and ``preshape_fraction`` the share of it
-    spent reaching the preshape.
+    ``gain`` scales the curl of fingers off the object, ``spread`` the abductions,
+    ``dip_ratio`` is the DIP/PIP coupling, ``pip_rate`` the PIP's closing rate relative to
+    the MCP; ``thumb_abd``, ``thumb_flex``, ``ulnar`` and ``tilt`` are degrees, ``reach``
+    (where the object sits along the hand) and ``pad_gap`` metres, ``grip`` the offset
+    ``(3,)`` of the precision grip point in metres, ``duration`` the movement time in
+    seconds and ``preshape_fraction`` the share of it spent reaching the preshape.
     """
 
     gain: float
     spread: float
     dip_ratio: float
+    pip_rate: float
     thumb_abd: float
     thumb_flex: float
     ulnar: float
+    reach: float
+    tilt: float
+    grip: tuple[float, float, float]
+    pad_gap: float
     duration: float
     preshape_fraction: float
 
@@ -116,42 +121,14 @@ class Subject:
 def draw_subject(seed: int, s: int) -> Subject:
     """Subject ``s`` of a seeded population (the same in every grasp type)."""
     rng = np.random.default_rng([seed, 0, s])
-    return Subject(gain=rng.normal(1.0, 0.06), spread=rng.normal(1.0, 0.2),
-                   dip_ratio=rng.uniform(0.55, 0.80), thumb_abd=rng.normal(0.0, 4.0),
-                   thumb_flex=rng.normal(0.0, 4.0), ulnar=rng.normal(0.0, 3.0),
-                   duration=rng.uniform(0.9, 1.3),
+    return Subject(gain=float(np.clip(rng.normal(1.0, 0.04), 0.92, 1.08)),
+                   spread=rng.normal(1.0, 0.2), dip_ratio=rng.uniform(0.60, 0.78),
+                   pip_rate=rng.uniform(1.0, 1.5),
+                   thumb_abd=rng.normal(0.0, 4.0), thumb_flex=rng.normal(0.0, 4.0),
+                   ulnar=rng.normal(0.0, 1.5), reach=rng.normal(0.0, 0.003),
+                   tilt=rng.normal(0.0, 4.0), grip=tuple(rng.normal(0.0, 0.001, 3)),
+                   pad_gap=rng.uniform(0.014, 0.017), duration=rng.uniform(0.9, 1.3),
                    preshape_fraction=float(np.clip(rng.normal(0.75, 0.03), 0.65, 0.85)))
-
-
-def final_posture_deg(fingers: dict[str, tuple[float, float, float]],
-                      thumb: tuple[float, float, float, float], subj: Subject,
-                      rng: np.random.Generator, noise: float = 1.0) -> dict[str, float]:
-    """Final posture (degrees) from a type model's output, the subject and trial noise.
-
-    ``fingers`` and ``thumb`` as a :data:`~graspviz.demos.postures.Posture`; the couplings
-    and noise of item 2 above. Returns degrees per human joint name.
-    """
-    delta = rng.normal(0.0, 3.0) * noise
-    e_mcp = _NEIGHBOUR_L @ rng.normal(0.0, 2.5, 4) * noise
-    e_pip = _NEIGHBOUR_L @ rng.normal(0.0, 2.5, 4) * noise
-    out: dict[str, float] = {}
-    for i, f in enumerate(FINGERS):
-        mcp, pip, abd = fingers[f]
-        ul = subj.ulnar * (i / 3.0)
-        mcp = subj.gain * mcp + delta + e_mcp[i] + ul
-        pip = subj.gain * pip + delta + e_pip[i] + ul
-        out[f"{f}_mcp"] = mcp
-        out[f"{f}_pip"] = pip
-        out[f"{f}_dip"] = subj.dip_ratio * pip + rng.normal(0.0, 1.5) * noise
-        out[f"{f}_mcp_abd"] = subj.spread * abd * (1.0 - max(0.0, mcp) / 180.0)
-    c_abd, c_flex, t_mcp, t_ip = thumb
-    out["thumb_cmc_abd"] = c_abd + subj.thumb_abd * noise
-    out["thumb_cmc_flex"] = c_flex + subj.thumb_flex * noise + 0.5 * delta
-    out["thumb_mcp"] = subj.gain * t_mcp + 0.5 * delta
-    out["thumb_ip"] = subj.gain * t_ip + 0.5 * delta
-    for k in out:
-        out[k] += rng.normal(0.0, 1.0) * noise
-    return out
 
 
 def joint_vector(deg: dict[str, float]) -> np.ndarray:
@@ -169,17 +146,18 @@ def rest_posture() -> np.ndarray:
 def preshape_of(q_final: np.ndarray, size: float = 0.02) -> np.ndarray:
     """The preshape (radians, human joint order) the model opens to before ``q_final``.
 
-    Flexion joints open to ``max(0, 0.35 flexion - 200 size)`` degrees, the thumb's CMC
-    abduction goes 10 degrees beyond its final value; abduction keeps its final value.
+    Flexion joints open to ``max(2, 0.35 flexion - 200 size)`` degrees (never exactly at
+    their lower limit of 0), the thumb's CMC abduction goes 10 degrees beyond its final
+    value (at most 2 degrees below its upper limit); abduction keeps its final value.
     """
     names, lower, upper = human_joints()
     q = np.array(q_final, dtype=float)
     deg = np.degrees(q)
     for i, n in enumerate(names):
         if n == "thumb_cmc_abd":
-            deg[i] += 10.0
+            deg[i] = min(deg[i] + 10.0, np.degrees(upper[i]) - 2.0)
         elif not n.endswith("_abd"):
-            deg[i] = max(0.0, 0.35 * deg[i] - 200.0 * size) if deg[i] > 0 else deg[i]
+            deg[i] = max(2.0, 0.35 * deg[i] - 200.0 * size) if deg[i] > 2.0 else deg[i]
     return np.clip(np.radians(deg), lower, upper)
 
 
@@ -188,11 +166,6 @@ def _finger_groups() -> np.ndarray:
     """Per human joint, its finger: 0 thumb, 1 index, 2 middle, 3 ring, 4 little."""
     return np.array([next(k for k, f in enumerate(("thumb", *FINGERS)) if n.startswith(f))
                      for n in human_joints()[0]])
-
-
-@functools.cache
-def _approach_rotation(approach: str) -> Rotation:
-    return Rotation.from_matrix(_R_APPROACH[approach])
 
 
 def reach_trajectory(q_rest: np.ndarray, q_pre: np.ndarray, q_final: np.ndarray,
@@ -227,24 +200,78 @@ def reach_trajectory(q_rest: np.ndarray, q_pre: np.ndarray, q_final: np.ndarray,
     return t, q, t_pre
 
 
-def wrist_transport(t: np.ndarray, size: float, approach: str, rng: np.random.Generator
+def wrist_transport(t: np.ndarray, T_end: np.ndarray, rng: np.random.Generator
                     ) -> np.ndarray:
-    """Minimum-jerk wrist transport (bell-shaped speed) and slerped orientation, XYZQUAT.
+    """Minimum-jerk wrist transport (bell-shaped speed) onto ``T_end``, as XYZQUAT.
 
-    ``t`` ``(n_steps,)`` seconds, ``size`` metres, ``approach`` ``"side"`` or ``"top"``;
-    returns the wrist pose in the object frame, ``(n_steps, 7)``: metres, unit quaternion.
+    ``t`` ``(n_steps,)`` seconds; ``T_end`` ``(4, 4)`` the wrist (palm frame) pose at the
+    grasp, in the object frame. The reach starts about 25 cm behind (``-x``) and above
+    (``+z``, the back of the hand) the grasp, in the hand's own frame, turned by about
+    0.67 rad; returns the poses ``(n_steps, 7)``: metres, unit quaternion ``qx qy qz qw``.
     """
-    R_end = _R_APPROACH[approach]
-    palm_out = -R_end[:, 2]                      # palm normal (-z of the hand) in the world
-    p_end = -palm_out * (size + 0.02) - R_end[:, 0] * 0.06
-    p_start = np.array([0.0, -0.30, 0.05]) + rng.normal(0.0, 0.02, 3)
+    R_end, p_end = T_end[:3, :3], T_end[:3, 3]
+    p_start = p_end + R_end @ (np.array([-0.08, 0.0, 0.24]) + rng.normal(0.0, 0.02, 3))
     s = minimum_jerk(t / t[-1])[:, None]
     pos = p_start + (p_end - p_start) * s
-    r_end = _approach_rotation(approach)
-    r_start = Rotation.from_rotvec(np.array([0.6, 0.0, 0.3]) + rng.normal(0.0, 0.1, 3)) * r_end
+    r_end = Rotation.from_matrix(R_end)
+    r_start = r_end * Rotation.from_rotvec(np.array([0.6, 0.0, 0.3]) + rng.normal(0.0, 0.1, 3))
     rel = (r_start.inv() * r_end).as_rotvec()
     rots = r_start * Rotation.from_rotvec(s * rel)
     return np.hstack([pos, rots.as_quat()])     # scipy's quaternion order is x y z w
+
+
+def _trial_parameters(subjects: list[Subject], who: np.ndarray) -> dict[str, np.ndarray]:
+    """Per trial, the parameters of its subject: ``{field: (N,) or (N, 3)}``."""
+    fields = Subject.__dataclass_fields__
+    return {f: np.array([getattr(subjects[s], f) for s in who], dtype=float) for f in fields}
+
+
+#: A trial whose grasp has a fault (:func:`graspviz.demos.feasible.grasp_faults`) is drawn
+#: again, at most this many times.
+MAX_REDRAWS = 30
+
+
+def final_postures(grasp_type: str, names: list[str], sizes: np.ndarray,
+                   params: dict[str, np.ndarray], rng: np.random.Generator
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The grasps (item 4 of the model): final postures ``(N, 20)`` rad (before the
+    marker noise), the objects' poses in the palm frame ``(N, 4, 4)`` and how many times
+    each trial was drawn again ``(N,)``.
+
+    A trial whose grasp has a fault (:func:`graspviz.demos.feasible.grasp_faults`: a pad
+    off the object, a link inside it, two fingers overlapping, a joint at a limit) is
+    drawn again with new trial noise; :class:`~graspviz.errors.GraspvizError` if one still
+    fails after :data:`MAX_REDRAWS` draws.
+    """
+    from ..robots import load_hand  # imported when first needed: it imports Pinocchio
+
+    hand = load_hand("humanlike")
+    shapes: dict[tuple[str, float], object] = {}
+    objs = [shapes.setdefault((n, float(s)), demo_object(n, float(s)))
+            for n, s in zip(names, sizes, strict=True)]
+    sizes = np.asarray(sizes, dtype=float)
+    N = len(sizes)
+    q = np.empty((N, hand.nq))
+    T = np.empty((N, 4, 4))
+    redraws = np.zeros(N, dtype=int)
+    rows = np.arange(N)
+    for attempt in range(MAX_REDRAWS + 1):
+        sub = {k: v[rows] for k, v in params.items()}
+        sub_names = [names[i] for i in rows]
+        sub_objs = [objs[i] for i in rows]
+        setup = SETUPS[grasp_type](hand, sizes[rows], sub_names, sub_objs, sub, rng)
+        if isinstance(setup, PowerSetup):
+            q_r, T_r = close_power(hand, setup), setup.T_object_in_palm
+        else:
+            q_r, T_r, _ = place_pads(hand, setup)
+        q[rows], T[rows] = q_r, T_r
+        bad = grasp_faults(hand, grasp_type, q_r, T_r, sub_objs) > 0
+        if not bad.any():
+            return q, T, redraws
+        rows = rows[bad]
+        redraws[rows] += attempt < MAX_REDRAWS
+    raise GraspvizError(f"synthetic {grasp_type} grasps of {[names[i] for i in rows]} still "
+                        f"fail the feasibility checks after {MAX_REDRAWS} draws")
 
 
 def synthetic_demonstrations(grasp_type: str, n_subjects: int = 9, n_per_subject: int = 8,
@@ -252,19 +279,20 @@ def synthetic_demonstrations(grasp_type: str, n_subjects: int = 9, n_per_subject
     """**Synthetic** reach-and-grasp demonstrations of one grasp type (or ``"multi"``).
 
     These are not human recordings: they come from the model in this module's docstring
-    (type- and size-dependent final postures, PIP-DIP and neighbouring-finger couplings,
-    subject-to-subject variation, minimum-jerk closing with the preshape at about 75 % of
-    the movement, bell-shaped wrist speed). Every demonstration's ``source`` says so.
+    (grasps made on real objects with graspviz's kinematics, subject-to-subject and
+    trial-to-trial variation, marker noise, minimum-jerk closing with the preshape at
+    about 75 % of the movement, bell-shaped wrist speed). Every ``source`` says so, with
+    the generator, the model and the seed. ``Demonstrations.object(i)`` is the object
+    demonstration ``i`` grasps, in the frame of its wrist poses.
 
     Parameters
     ----------
     grasp_type : str
-        One of :data:`~graspviz.demos.SYNTHETIC_TYPES`, or ``"multi"`` for all of them
-        pooled (each type's demonstrations exactly as generated alone).
+        One of :data:`SYNTHETIC_TYPES` or ``"multi"`` (all of them pooled).
     n_subjects : int
-        Simulated subjects (seed 001 had nine), 1 to 100.
+        1 to 100 (seed 001 recorded nine).
     n_per_subject : int
-        Demonstrations per subject and grasp type, 1 to 1000.
+        Demonstrations per subject and type, 1 to 1000.
     seed : int
         Same arguments, identical data.
     n_steps : int
@@ -279,45 +307,45 @@ def synthetic_demonstrations(grasp_type: str, n_subjects: int = 9, n_per_subject
     if grasp_type == "multi":
         return concatenate([synthetic_demonstrations(g, n_subjects, n_per_subject, seed,
                                                      n_steps) for g in SYNTHETIC_TYPES])
-    if grasp_type not in TYPE_MODELS:
+    if grasp_type not in SETUPS:
         raise ValueError(f"unknown grasp type {grasp_type!r}; synthetic types are "
                          f"{('multi', *SYNTHETIC_TYPES)}")
     n_subjects = check_int("n_subjects", n_subjects, 1, 100)
     n_per_subject = check_int("n_per_subject", n_per_subject, 1, 1000)
     n_steps = check_int("n_steps", n_steps, 3, 10000)
-    model, approach = TYPE_MODELS[grasp_type]
     type_index = SYNTHETIC_TYPES.index(grasp_type)
     objects = OBJECTS[grasp_type]
-    source = (f"synthetic (graspviz.demos.synthetic_demonstrations, model 1, "
+    subjects = [draw_subject(seed, s) for s in range(n_subjects)]
+    who = np.repeat(np.arange(n_subjects), n_per_subject)
+    pick = (np.tile(np.arange(n_per_subject), n_subjects) + who) % len(objects)
+    names = [objects[k][0] for k in pick]
+    sizes = np.array([objects[k][1] for k in pick])
+    rng = np.random.default_rng([seed, 1 + type_index])
+    q_finals, T_objects, _ = final_postures(grasp_type, names, sizes,
+                                            _trial_parameters(subjects, who), rng)
+    _, lower, upper = human_joints()
+    q_finals = np.clip(q_finals + np.radians(rng.normal(0.0, MARKER_NOISE_DEG, q_finals.shape)),
+                       lower, upper)
+    source = (f"synthetic (graspviz.demos.synthetic_demonstrations, model {MODEL_VERSION}, "
               f"seed {seed}; not human recordings)")
-    q_all, t_all, w_all, subj, names, sizes, t_pres = [], [], [], [], [], [], []
-    for s in range(n_subjects):
-        subject = draw_subject(seed, s)
-        rng = np.random.default_rng([seed, 1 + type_index, s])
-        for _ in range(n_per_subject):
-            name, size = objects[int(rng.integers(len(objects)))]
-            size *= 1.0 + rng.normal(0.0, 0.05)
-            fingers, thumb = model(size)
-            q_final = joint_vector(final_posture_deg(fingers, thumb, subject, rng))
-            rest = dict(REST_DEG)
-            rest["thumb_cmc_abd"] += subject.thumb_abd
-            q_rest = joint_vector({k: v + rng.normal(0.0, 2.0) for k, v in rest.items()})
-            duration = subject.duration * (1.0 + rng.normal(0.0, 0.05))
-            fraction = float(np.clip(subject.preshape_fraction + rng.normal(0.0, 0.02),
-                                     0.6, 0.9))
-            t, q, t_pre = reach_trajectory(q_rest, preshape_of(q_final, size), q_final,
-                                           duration, fraction, n_steps, rng)
-            q_all.append(q)
-            t_all.append(t)
-            w_all.append(wrist_transport(t, size, approach, rng))
-            subj.append(s)
-            names.append(name)
-            sizes.append(size)
-            t_pres.append(t_pre)
+    q_all, t_all, w_all, t_pres = [], [], [], []
+    for i, s in enumerate(who):
+        subject = subjects[s]
+        trial = np.random.default_rng([seed, 1 + type_index, int(s), i])
+        rest = dict(REST_DEG)
+        rest["thumb_cmc_abd"] += subject.thumb_abd
+        q_rest = joint_vector({k: v + trial.normal(0.0, 2.0) for k, v in rest.items()})
+        duration = subject.duration * (1.0 + trial.normal(0.0, 0.05))
+        fraction = float(np.clip(subject.preshape_fraction + trial.normal(0.0, 0.02),
+                                 0.6, 0.9))
+        t, q, t_pre = reach_trajectory(q_rest, preshape_of(q_finals[i], sizes[i]),
+                                       q_finals[i], duration, fraction, n_steps, trial)
+        q_all.append(q)
+        t_all.append(t)
+        w_all.append(wrist_transport(t, np.linalg.inv(T_objects[i]), trial))
+        t_pres.append(t_pre)
     n = len(q_all)
     return Demonstrations(q=np.array(q_all), t=np.array(t_all), wrist=np.array(w_all),
-                          subject=subj, grasp_type=[grasp_type] * n, object_name=names,
+                          subject=who, grasp_type=[grasp_type] * n, object_name=names,
                           object_size=sizes, t_preshape=t_pres, source=[source] * n,
                           joint_names=human_joints()[0])
-
-

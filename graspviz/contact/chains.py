@@ -1,0 +1,296 @@
+"""Finger chains of a hand, for many configurations at once (product of exponentials).
+
+:func:`finger_chains` reads, once per hand, every finger's joint centres, unit joint axes
+and fingertip in the palm frame at ``q = 0`` (Pinocchio's forward kinematics and joint
+Jacobian). :func:`chain_state` then gives, for any batch of configurations, every joint
+centre, axis and the tip by the product of exponentials (each joint turns everything
+distal to it about its axis at ``q = 0``, Rodrigues' formula, composed from the proximal
+joint outwards): exact forward kinematics for a serial chain of revolute joints (a test
+checks it against Pinocchio). :func:`chain_points` keeps the closing joints' centres and
+the tip; :func:`link_clearance` and :func:`finger_overlap` measure the links (capsules of
+diameter ``link_thickness`` around the segments between those points, as
+:func:`graspviz.contact.close_hand` uses) against objects and against each other.
+Metres, radians, palm frame (or the world frame of ``T_hand_to_world``).
+"""
+
+from __future__ import annotations
+
+import functools
+import weakref
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from ..errors import InputError
+
+__all__ = ["FingerChains", "chain_points", "chain_state", "finger_chains", "finger_overlap",
+           "link_clearance", "rotate", "segment_clearance", "signed_distances"]
+
+
+@dataclass(frozen=True)
+class FingerChains:
+    """The fingers of a hand at ``q = 0``, palm frame (``F`` fingers of ``J`` joints).
+
+    Attributes
+    ----------
+    names : tuple of str
+        Finger names, ``hand.finger_names`` order (or the requested subset).
+    q_index : ndarray of int, shape (F, J)
+        Index in ``q`` of every joint of each finger, proximal to distal.
+    centres : ndarray, shape (F, J + 1, 3)
+        Joint centres then the fingertip at ``q = 0``, palm frame, m.
+    axes : ndarray, shape (F, J, 3)
+        Unit joint axes at ``q = 0`` (a positive rotation closes), palm frame.
+    thickness : ndarray, shape (F, J - 1)
+        Thickness of the link each closing joint (all but the first) moves, m.
+    upper : ndarray, shape (F, J)
+        Upper joint limits, rad.
+    """
+
+    names: tuple[str, ...]
+    q_index: np.ndarray
+    centres: np.ndarray
+    axes: np.ndarray
+    thickness: np.ndarray
+    upper: np.ndarray
+
+    @property
+    def skew(self) -> np.ndarray:
+        """Cross-product matrices of the axes, ``(F, J, 3, 3)``."""
+        return self._skews[0]
+
+    @property
+    def skew2(self) -> np.ndarray:
+        """Their squares, ``(F, J, 3, 3)``."""
+        return self._skews[1]
+
+    @functools.cached_property
+    def _skews(self) -> tuple[np.ndarray, np.ndarray]:
+        K = _skew(self.axes)
+        return K, K @ K
+
+    @property
+    def n_closing(self) -> int:
+        """Closing joints per finger (all but the first), ``J - 1``."""
+        return self.q_index.shape[1] - 1
+
+
+_CHAINS: dict[int, tuple[weakref.ref, int, dict]] = {}
+
+
+def finger_chains(hand, fingers: Sequence[str] | None = None) -> FingerChains:
+    """The :class:`FingerChains` of ``hand`` (``fingers`` default: all; equal joint counts).
+
+    Raises :class:`~graspviz.errors.InputError` for unknown fingers or fingers with
+    different numbers of joints (the batch arrays need one ``J``).
+    """
+    names = tuple(hand.finger_names if fingers is None else fingers)
+    unknown = [n for n in names if n not in hand.finger_names]
+    if unknown or not names:
+        raise InputError(f"unknown fingers {unknown or names}; the hand's fingers are "
+                         f"{hand.finger_names}", "fingers", unknown or names)
+    counts = {len(hand.finger_joints[n]) for n in names}
+    if len(counts) != 1:
+        raise InputError(f"fingers {names} have different numbers of joints "
+                         f"{[len(hand.finger_joints[n]) for n in names]}; close them in "
+                         "separate calls", "fingers", names)
+    entry = _CHAINS.get(id(hand))
+    if entry is None or entry[0]() is not hand or entry[1] != id(hand.model):
+        key = id(hand)
+
+        def forget(ref: weakref.ref, key: int = key) -> None:
+            if _CHAINS.get(key, (None,))[0] is ref:
+                del _CHAINS[key]
+
+        entry = _CHAINS[key] = (weakref.ref(hand, forget), id(hand.model), {})
+    per_hand = entry[2]
+    if names not in per_hand:
+        per_hand[names] = _read_chains(hand, names)
+    return per_hand[names]
+
+
+def _read_chains(hand, names: tuple[str, ...]) -> FingerChains:
+    model = hand.model
+    data = model.createData()
+    q0 = np.zeros(model.nq)
+    pin.computeJointJacobians(model, data, q0)  # also runs forward kinematics
+    pin.updateFramePlacements(model, data)
+    T_palm = data.oMf[model.getFrameId(hand.palm_frame)].homogeneous
+    R_inv, p = T_palm[:3, :3].T, T_palm[:3, 3]
+    q_index, centres, axes, thickness = [], [], [], []
+    for name in names:
+        ids = [model.getJointId(j) for j in hand.finger_joints[name]]
+        tip = data.oMf[model.getFrameId(hand.fingertip_frames[hand.finger_names.index(name)])]
+        pts = [data.oMi[j].translation for j in ids] + [tip.translation]
+        centres.append((np.array(pts) - p) @ R_inv.T)
+        ax = np.array([R_inv @ data.J[3:, model.idx_vs[j]] for j in ids])
+        axes.append(ax / np.linalg.norm(ax, axis=1, keepdims=True))
+        q_index.append([int(model.idx_qs[j]) for j in ids])
+        thickness.append(np.asarray(hand.link_thickness[name][1:], dtype=float))
+    q_index_a = np.array(q_index)
+    return FingerChains(names=names, q_index=q_index_a, centres=np.array(centres),
+                        axes=np.array(axes), thickness=np.array(thickness),
+                        upper=model.upperPositionLimit[q_index_a])
+
+
+def _cross(a: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """``a × v`` on the last axis, broadcast (cheaper than ``np.cross`` on small axes)."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    v0, v1, v2 = v[..., 0], v[..., 1], v[..., 2]
+    return np.stack([a1 * v2 - a2 * v1, a2 * v0 - a0 * v2, a0 * v1 - a1 * v0], axis=-1)
+
+
+def rotate(v: np.ndarray, axis: np.ndarray, c: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """Rodrigues' formula, batched: vectors ``v (..., P, 3)`` about unit ``axis (..., 3)``
+    by angles with cosines ``c (...)`` and sines ``s (...)``."""
+    a = axis[..., None, :]
+    c = c[..., None, None]
+    s = s[..., None, None]
+    return v * c + _cross(a, v) * s + a * np.sum(a * v, axis=-1, keepdims=True) * (1.0 - c)
+
+
+def _to_world(x: np.ndarray, T: np.ndarray | None, translate: bool) -> np.ndarray:
+    """Palm-frame vectors ``x (..., P, 3)`` in the world of ``T (..., 4, 4)`` (broadcast on
+    the leading axes, aligned to the right of ``x``'s)."""
+    if T is None:
+        return x
+    T = np.asarray(T, dtype=float)
+    lead = T.shape[:-2] + (1,) * (x.ndim - 2 - (T.ndim - 2))
+    R = T[..., :3, :3].reshape(lead + (3, 3))
+    out = np.matmul(x, np.swapaxes(R, -1, -2))
+    return out + T[..., :3, 3].reshape(lead + (1, 3)) if translate else out
+
+
+def _skew(a: np.ndarray) -> np.ndarray:
+    """Cross-product matrices ``(..., 3, 3)`` of vectors ``(..., 3)``."""
+    K = np.zeros(a.shape[:-1] + (3, 3))
+    K[..., 0, 1], K[..., 0, 2], K[..., 1, 2] = -a[..., 2], a[..., 1], -a[..., 0]
+    return K - np.swapaxes(K, -1, -2)
+
+
+def chain_state(chains: FingerChains, q: np.ndarray, T: np.ndarray | None = None
+                ) -> tuple[np.ndarray, np.ndarray]:
+    """Every joint centre then the tip ``(..., F, J + 1, 3)`` (m) and every unit joint axis
+    ``(..., F, J, 3)`` at ``q (..., F, J)`` (rad), by the product of exponentials; world
+    frame of ``T (..., 4, 4)`` (broadcast like :func:`chain_points`), else palm frame.
+
+    Joint ``j`` turns everything distal to it by ``R_j = I + sin(q_j) K_j + (1 -
+    cos(q_j)) K_j^2`` about its centre ``c_j`` (``K_j`` the cross-product matrix of its axis
+    at ``q = 0``); the rigid motions compose from the proximal joint outwards.
+    """
+    q = np.asarray(q, dtype=float)
+    J = chains.q_index.shape[1]
+    K, K2 = chains.skew, chains.skew2                        # (F, J, 3, 3)
+    s, c = np.sin(q)[..., None, None], np.cos(q)[..., None, None]
+    R = np.eye(3) + s * K + (1.0 - c) * K2                   # (..., F, J, 3, 3)
+    centres = chains.centres[..., None]                      # (F, J + 1, 3, 1)
+    t = centres[:, :J] - R @ centres[:, :J]                  # (..., F, J, 3, 1)
+    lead = q.shape[:-1]
+    pts = np.empty(lead + (J + 1, 3))
+    axes = np.empty(lead + (J, 3))
+    pts[..., 0, :] = chains.centres[:, 0]
+    axes[..., 0, :] = chains.axes[:, 0]
+    Rc = R[..., 0, :, :]
+    tc = t[..., 0, :, :]
+    for j in range(J):
+        if j:
+            tc = tc + Rc @ t[..., j, :, :]
+            Rc = Rc @ R[..., j, :, :]
+        pts[..., j + 1, :] = (Rc @ centres[:, j + 1] + tc)[..., 0]
+        if j + 1 < J:
+            axes[..., j + 1, :] = (Rc @ chains.axes[:, j + 1, :, None])[..., 0]
+    return _to_world(pts, T, True), _to_world(axes, T, False)
+
+
+def chain_points(chains: FingerChains, q_finger: np.ndarray,
+                 T_hand_to_world: np.ndarray | None = None) -> np.ndarray:
+    """Closing joints' centres and the fingertip for a batch of finger configurations.
+
+    Parameters
+    ----------
+    chains : FingerChains
+    q_finger : ndarray, shape (..., F, J)
+        Every joint of each finger, rad (e.g. ``q[..., chains.q_index]``).
+    T_hand_to_world : ndarray, shape (..., 4, 4), optional
+        Palm frame poses, broadcast against ``q_finger``'s leading axes (palm frame if
+        omitted).
+
+    Returns
+    -------
+    ndarray, shape (..., F, J, 3)
+        The centres of joints ``1 .. J-1`` (the closing joints) then the tip, m.
+    """
+    q = np.asarray(q_finger, dtype=float)
+    return chain_state(chains, q, T_hand_to_world)[0][..., 1:, :]
+
+
+def signed_distances(objects, points: np.ndarray) -> np.ndarray:
+    """``points (N, ..., 3)``, trial ``n``'s against ``objects[n]``: ``(N, ...)``. Trials
+    that share one object (the same instance) are evaluated in one call."""
+    flat = points.reshape(points.shape[0], -1, 3)
+    out = np.empty(flat.shape[:2])
+    groups: dict[int, list[int]] = {}
+    for n, obj in enumerate(objects):
+        groups.setdefault(id(obj), []).append(n)
+    for rows in groups.values():
+        d = objects[rows[0]].signed_distance(flat[rows].reshape(-1, 3))
+        out[rows] = d.reshape(len(rows), -1)
+    return out.reshape(points.shape[:-1])
+
+
+def segment_clearance(objects, pts: np.ndarray, half_t: np.ndarray, n_link: int) -> np.ndarray:
+    """Per link ``min(signed_distance - t/2)`` ``(N, ..., K)`` (m) of the segments between
+    points ``pts (N, ..., K + 1, 3)`` (trial ``n``'s against ``objects[n]``), sampled at
+    ``n_link`` points each; ``half_t`` the links' half thicknesses ``(..., K)``."""
+    u = np.linspace(0.0, 1.0, n_link)[:, None]
+    a, b = pts[..., :-1, :], pts[..., 1:, :]
+    samples = a[..., None, :] + (b - a)[..., None, :] * u  # (N, ..., K, n, 3)
+    d = signed_distances(objects, samples)
+    return d.min(axis=-1) - half_t
+
+
+def _link_samples(points: np.ndarray, n: int) -> np.ndarray:
+    """Points along each link of chains ``(..., K + 1, 3)``: ``(..., K, n, 3)``."""
+    u = np.linspace(0.0, 1.0, n)[:, None]
+    a, b = points[..., :-1, :], points[..., 1:, :]
+    return a[..., None, :] + (b - a)[..., None, :] * u
+
+
+def link_clearance(hand, objects, q: np.ndarray, T_hand_to_world: np.ndarray,
+                   fingers: Sequence[str] | None = None, n_link_samples: int = 6
+                   ) -> np.ndarray:
+    """Per link, ``min(signed_distance - t/2)`` (m) of ``N`` hands against their objects.
+
+    ``objects`` one shape or ``N`` (world frame), ``q (N, nq)``, ``T_hand_to_world
+    (N, 4, 4)``; the links are :func:`close_coupled`'s capsules. Returns ``(N, F, K)``
+    (negative: the link is inside the object).
+    """
+    chains = finger_chains(hand, fingers)
+    q = np.atleast_2d(np.asarray(q, dtype=float))
+    T = np.broadcast_to(np.asarray(T_hand_to_world, dtype=float), (len(q), 4, 4))
+    objs = [objects] * len(q) if hasattr(objects, "signed_distance") else list(objects)
+    pts = chain_points(chains, q[:, chains.q_index], T[:, None])
+    return segment_clearance(objs, pts, 0.5 * chains.thickness, n_link_samples)
+
+
+def finger_overlap(hand, q: np.ndarray, T_hand_to_world: np.ndarray, finger: str,
+                   others: Sequence[str], n_link_samples: int = 6) -> np.ndarray:
+    """Smallest clearance (m) between ``finger``'s links and those of ``others``, ``(N,)``.
+
+    Links are :func:`close_coupled`'s capsules, sampled at ``n_link_samples`` points each;
+    negative values mean two fingers' capsules overlap.
+    """
+    a = finger_chains(hand, [finger])
+    b = finger_chains(hand, list(others))
+    q = np.atleast_2d(np.asarray(q, dtype=float))
+    T = np.broadcast_to(np.asarray(T_hand_to_world, dtype=float), (len(q), 4, 4))
+    n = n_link_samples
+    pa = _link_samples(chain_points(a, q[:, a.q_index], T[:, None]), n)[:, 0]
+    pb = _link_samples(chain_points(b, q[:, b.q_index], T[:, None]), n)
+    N, F = len(q), len(b.names)
+    ra = np.repeat(0.5 * a.thickness[0], n)                        # (Ka * n,)
+    rb = np.repeat(0.5 * b.thickness, n, axis=1)                   # (F, Kb * n)
+    d = np.linalg.norm(pa.reshape(N, 1, -1, 1, 3) - pb.reshape(N, F, 1, -1, 3), axis=-1)
+    return (d - ra[None, None, :, None] - rb[None, :, None, :]).min(axis=(1, 2, 3))
