@@ -104,6 +104,8 @@ def close_coupled(hand, objects, T_hand_to_world: np.ndarray, q_start: np.ndarra
     T_hand_to_world : ndarray, shape (N, 4, 4) or (4, 4)
         Palm frame poses.
     q_start : ndarray, shape (N, nq) or (nq,)
+        (``N`` is the largest of the trial counts of ``objects``, ``T_hand_to_world`` and
+        ``q_start``; a single one is used for every trial.)
         Preshapes to close from (inside the joint limits); joints not closed keep them.
     rates : ndarray, shape (N, F, K) or (F, K), optional
         Non-negative closing rates of each finger's ``K = J - 1`` closing joints (default
@@ -123,14 +125,20 @@ def close_coupled(hand, objects, T_hand_to_world: np.ndarray, q_start: np.ndarra
     if q0.ndim != 2 or q0.shape[1] != hand.nq or not np.all(np.isfinite(q0)):
         raise InputError(f"q_start must be finite with shape (N, {hand.nq}), got "
                          f"{np.shape(q_start)}", "q_start", np.shape(q_start))
-    N = q0.shape[0]
     T = np.asarray(T_hand_to_world, dtype=float)
+    single = hasattr(objects, "signed_distance")
+    N = max(len(q0), len(T) if T.ndim == 3 else 1, 1 if single else len(objects))
+    if len(q0) == 1:
+        q0 = np.repeat(q0, N, axis=0)
     T = np.broadcast_to(T, (N, 4, 4)) if T.shape == (4, 4) else T
     if T.shape != (N, 4, 4) or not np.all(np.isfinite(T)):
         raise InputError(f"T_hand_to_world must have shape ({N}, 4, 4) or (4, 4), got "
                          f"{np.shape(T_hand_to_world)}", "T_hand_to_world",
                          np.shape(T_hand_to_world))
-    objs = [objects] * N if hasattr(objects, "signed_distance") else list(objects)
+    if len(q0) != N:
+        raise InputError(f"q_start must have 1 or {N} rows, got {len(q0)}", "q_start",
+                         np.shape(q_start))
+    objs = [objects] * N if single else list(objects)
     if len(objs) != N:
         raise InputError(f"objects must be one shape or {N} shapes (one per trial), got "
                          f"{len(objs)}", "objects", len(objs))

@@ -197,7 +197,7 @@ def _thumb_candidates(P: dict[str, np.ndarray], base_deg: float
     pref = base_deg + P["thumb_abd"]
     N = len(pref)
     ways = [((-5.0, -5.0, 0.0), (1.0, 1.0, 1.2)), ((-5.0, -5.0, 0.0), (0.3, 1.0, 1.2)),
-            ((-5.0, -5.0, 0.0), (0.3, 1.0, 2.0)), ((-12.0, -8.0, -10.0), (0.3, 1.0, 1.2))]
+            ((-5.0, -5.0, 0.0), (0.3, 1.0, 2.0)), ((-4.0, -8.0, -10.0), (0.3, 1.0, 1.2))]
     abd, rates, start = [], [], []
     for off in (0.0, -12.0, 12.0, -24.0, 24.0):
         for st, rt in ways:
@@ -252,7 +252,8 @@ def _hook(hand, sizes, names, objs, P, rng) -> PowerSetup:
     # the thumb stays out of the grasp, lying along the side of the palm
     q[:, ix("thumb_cmc_abd")] = np.radians(np.clip(3.0 + 0.3 * P["thumb_abd"]
                                                    + rng.normal(0, 1.0, N), 1.5, 10.0))
-    q[:, ix("thumb_cmc_flex")] = np.radians(-6.0 + 0.3 * P["thumb_flex"] + rng.normal(0, 1.0, N))
+    q[:, ix("thumb_cmc_flex")] = np.radians(np.clip(-2.0 + 0.3 * P["thumb_flex"]
+                                                    + rng.normal(0, 1.0, N), -4.0, 4.0))
     q[:, ix("thumb_mcp")] = np.radians(5.0 + rng.normal(0.0, 1.5, N))
     q[:, ix("thumb_ip")] = np.radians(8.0 + rng.normal(0.0, 1.5, N))
     return PowerSetup(objs, T, q, _finger_rates(P, rng, mcp=0.35))

@@ -5,6 +5,12 @@
   0 and end at 1, with their mean (seed 001, Fig. 5).
 * :func:`synergy_grid`: hands at ``m + K g`` on a grid along two components, drawn as 2-D
   stick figures of the joint centres (seed 001, Fig. 3).
+* :func:`subject_variance`: Santello's analysis, one PCA per subject on final postures,
+  beside his Table 2.
+* :func:`reconstruction_error`: RMS error of final postures rebuilt from ``k`` components.
+* :func:`size_variance`: the share of final-posture variance object size explains, per
+  grasp type.
+* :func:`grasp_on_object`: one demonstration's final grasp on its object, in 3-D.
 
 Matplotlib only, built on :class:`matplotlib.figure.Figure` without pyplot (works with any
 back end, Agg included); each function returns its ``Figure``.
@@ -20,10 +26,23 @@ from matplotlib.figure import Figure
 from graspviz._checks import check_int
 from graspviz.demos import Demonstrations
 from graspviz.scene import COLORS, FINGER_COLORS
-from graspviz.synergies import GRASP_TYPES, GraspSpace, grasp_space, map_to_robot
+from graspviz.synergies import (
+    GRASP_TYPES,
+    GraspSpace,
+    SubjectVariance,
+    grasp_space,
+    map_to_robot,
+    per_subject_variance,
+    size_variance_shares,
+)
+from graspviz.synergies import reconstruction_error as _reconstruction_error
 
 #: Santello et al. 1998, Table 2: mean variance explained by PC1+2 of 15 joint angles.
 SANTELLO_PC12 = 0.844
+#: Santello et al. 1998, Table 2: mean cumulative variance explained by PC1 .. PC1-4.
+SANTELLO_CUMULATIVE = (0.639, 0.844, 0.908, 0.949)
+#: Santello et al. 1998, Table 2: PC1+2 per subject, lowest and highest.
+SANTELLO_PC12_RANGE = (0.776, 0.893)
 
 
 
@@ -231,4 +250,140 @@ def synergy_grid(space: GraspSpace, hand, n: int = 5, components: tuple[int, int
         ax.set_ylim(y0, y1)
     fig.suptitle(f"{space.grasp_type} grasp space on {space.hand}: PC{a + 1} (columns) x "
                  f"PC{b + 1} (rows)", fontsize=10)
+    return fig
+
+
+def subject_variance(result: SubjectVariance | None = None, demos: Demonstrations | None = None,
+                     hand: str = "humanlike", n_show: int = 8, ax=None) -> Figure:
+    """Santello's analysis: each subject's cumulative explained variance (one PCA per
+    subject on the final postures, :func:`graspviz.synergies.per_subject_variance`), their
+    mean, and Santello et al.'s Table 2 (mean PC1 .. PC1-4, the PC1+2 range over subjects).
+
+    ``result`` default: the per-subject analysis of ``demos`` (default: the synthetic
+    ``"multi"`` demonstrations).
+    """
+    if result is None:
+        if demos is None:
+            from graspviz.synergies import default_demonstrations
+
+            demos = default_demonstrations("multi")
+        result = per_subject_variance(demos, hand)
+    fig, ax = _figure(ax, (6.0, 4.0))
+    cum = 100 * result.cumulative[:, :n_show]
+    k = np.arange(1, cum.shape[1] + 1)
+    for row in cum:
+        ax.plot(k, row, color="tab:blue", lw=0.8, alpha=0.5)
+    ax.plot(k, cum.mean(axis=0), "b-o", ms=3, lw=2, label="mean of the subjects")
+    ks = np.arange(1, len(SANTELLO_CUMULATIVE) + 1)
+    ax.plot(ks, 100 * np.array(SANTELLO_CUMULATIVE), "r*--", ms=9, lw=1,
+            label="Santello 1998, Table 2 (mean)")
+    lo, hi = SANTELLO_PC12_RANGE
+    ax.vlines(2, 100 * lo, 100 * hi, color="red", lw=3, alpha=0.5,
+              label="Santello: PC1+2 per subject")
+    ax.set_xlabel("number of principal components")
+    ax.set_ylabel("cumulative explained variance (%)")
+    ax.set_title(f"One PCA per subject on final postures ({len(result.subjects)} subjects)",
+                 fontsize=10)
+    ax.set_ylim(top=101)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, loc="lower right")
+    return fig
+
+
+def reconstruction_error(demos: Demonstrations, hand: str = "humanlike",
+                         max_components: int = 12, mark: int = 5, ax=None) -> Figure:
+    """RMS error (degrees) of the final postures rebuilt from ``k`` components, each
+    subject's from the other subjects' space (:func:`graspviz.synergies.reconstruction_error`),
+    and fitted on all of them; a dotted line marks ``mark`` components (seed 001's five)."""
+    fig, ax = _figure(ax, (6.0, 4.0))
+    k, cv = _reconstruction_error(demos, hand, max_components)
+    _, fit = _reconstruction_error(demos, hand, max_components, cross_validate=False)
+    ax.plot(k, cv, "o-", color="tab:blue", ms=3, label="other subjects' space (left out)")
+    ax.plot(k, fit, "s--", color="tab:gray", ms=3, label="space fitted on everyone")
+    ax.axvline(mark, color="grey", ls=":", lw=1)
+    ax.set_xlabel("number of principal components")
+    ax.set_ylabel("RMS joint-angle error (deg)")
+    ax.set_title(f"Reconstruction of final postures ({hand}, {demos.n_demos} postures)",
+                 fontsize=10)
+    ax.set_ylim(bottom=0)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    return fig
+
+
+def size_variance(shares: Mapping[str, float] | None = None, demos: Demonstrations | None = None,
+                  degree: int = 1, hand: str = "humanlike", ax=None) -> Figure:
+    """Bars: the share (%) of each grasp type's final-posture variance that object size
+    explains (:func:`graspviz.synergies.size_variance_shares`; default: the synthetic
+    ``"multi"`` demonstrations)."""
+    if shares is None:
+        if demos is None:
+            from graspviz.synergies import default_demonstrations
+
+            demos = default_demonstrations("multi")
+        shares = size_variance_shares(demos, degree, hand)
+    if not shares:
+        raise ValueError("shares is empty: give at least one grasp type")
+    fig, ax = _figure(ax, (6.0, 3.5))
+    names = list(shares)
+    values = [100 * shares[n] for n in names]
+    bars = ax.bar(names, values, color="tab:blue")
+    for b, v in zip(bars, values, strict=True):
+        ax.text(b.get_x() + b.get_width() / 2, v + 1, f"{v:.0f}", ha="center", fontsize=8)
+    ax.set_ylabel("variance explained by size (%)")
+    ax.set_ylim(0, 100)
+    ax.set_title(f"Final postures: share of variance explained by object size "
+                 f"(polynomial of degree {degree})", fontsize=10)
+    ax.grid(alpha=0.3, axis="y")
+    return fig
+
+
+def wrist_pose(demos: Demonstrations, i: int, step: int = -1) -> np.ndarray:
+    """``T_hand_to_object (4, 4)``: demonstration ``i``'s wrist pose (XYZQUAT) at ``step``."""
+    import pinocchio as pin
+
+    return pin.XYZQUATToSE3(np.asarray(demos.wrist[i, step], dtype=float)).homogeneous
+
+
+def grasp_on_object(demos: Demonstrations, i: int, hand=None, n_points: int = 4000,
+                    ax=None) -> Figure:
+    """Demonstration ``i``'s final grasp: its object (``demos.object(i)``, surface points)
+    and the hand's joint centres per finger at ``q[i, -1]`` and ``wrist[i, -1]``, in the
+    object's frame (millimetres); each finger's pad distance from the surface is in the
+    legend."""
+    if hand is None:
+        from graspviz.robots import load_hand
+
+        hand = load_hand(demos.hand)
+    obj = demos.object(i)
+    T = wrist_pose(demos, i)
+    q = demos.q[i, -1]
+    if ax is None:
+        fig = Figure(figsize=(5.0, 5.0), layout="constrained")
+        ax = fig.add_subplot(projection="3d")
+    fig = ax.figure
+    centres = hand.joint_centres(q, T)
+    allc = np.vstack(list(centres.values()))
+    lo, hi = allc.min(axis=0) - 0.015, allc.max(axis=0) + 0.015
+    pts, _ = obj.sample_surface(n_points, seed=0)
+    pts = pts[np.all((pts >= lo) & (pts <= hi), axis=1)]   # the part of the object in reach
+    ax.scatter(*(1e3 * pts.T), s=2, color="0.45", alpha=0.5)
+    tips = hand.fingertips(q, T)
+    gaps = obj.signed_distance(tips) - 0.5 * np.array(
+        [hand.link_thickness[f][-1] for f in hand.finger_names])
+    for k, (finger, P) in enumerate(centres.items()):
+        ax.plot(*(1e3 * P.T), "-o", ms=2, lw=2, color=FINGER_COLORS.get(finger, COLORS["grey"]),
+                label=f"{finger}: pad {1e3 * gaps[k]:+.1f} mm")
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("y (mm)")
+    ax.set_zlabel("z (mm)")
+    ax.set_xlim(1e3 * lo[0], 1e3 * hi[0])
+    ax.set_ylim(1e3 * lo[1], 1e3 * hi[1])
+    ax.set_zlim(1e3 * lo[2], 1e3 * hi[2])
+    ax.set_aspect("equal")
+    ax.legend(fontsize=7, loc="upper left")
+    size = 1e3 * demos.object_size[i]
+    ax.set_title(f"{demos.grasp_type[i]}: {demos.object_name[i]} ({size:.1f} mm)"
+                 + (" - synthetic" if demos.source[i].startswith("synthetic") else ""),
+                 fontsize=9)
     return fig

@@ -1,7 +1,16 @@
-"""Posture models of the synthetic generator (graspviz.demos.postures): one source for Table 1."""
+"""Grasp types of the synthetic generator (graspviz.demos.postures): taxonomy, objects."""
+
+import numpy as np
 
 from graspviz import demos, humanlike
-from graspviz.demos.postures import OBJECTS, SYNTHETIC_TYPES, TAXONOMY, TYPE_MODELS, finger_links
+from graspviz.demos.postures import (
+    OBJECTS,
+    SETUPS,
+    SYNTHETIC_TYPES,
+    TAXONOMY,
+    finger_links,
+    object_pose,
+)
 
 
 def test_finger_links_are_table_1_read_from_the_hand_parameter_file():
@@ -15,9 +24,28 @@ def test_finger_links_are_table_1_read_from_the_hand_parameter_file():
     assert demos.FINGERS is humanlike.FINGERS
 
 
-def test_every_synthetic_type_has_a_model_objects_and_a_taxonomy_name():
-    assert tuple(TYPE_MODELS) == tuple(OBJECTS) == tuple(TAXONOMY) == SYNTHETIC_TYPES
-    for grasp_type, (model, approach) in TYPE_MODELS.items():
-        fingers, thumb = model(OBJECTS[grasp_type][0][1])
-        assert tuple(fingers) == humanlike.FINGERS and len(thumb) == 4
-        assert approach in ("side", "top")
+def test_every_synthetic_type_has_a_setup_objects_a_class_and_a_taxonomy_name():
+    assert tuple(SETUPS) == tuple(OBJECTS) == tuple(TAXONOMY) == SYNTHETIC_TYPES
+    assert tuple(demos.GRASP_CLASS) == tuple(demos.CONTACT_FINGERS) == SYNTHETIC_TYPES
+    for grasp_type, objects in OBJECTS.items():
+        assert demos.GRASP_CLASS[grasp_type] in TAXONOMY[grasp_type]
+        sizes = [s for _, s in objects]
+        assert sizes == sorted(sizes) and len(set(sizes)) == len(sizes)  # distinct sizes
+        for name, _ in objects:
+            assert name in demos.PROPS
+
+
+def test_object_pose_puts_the_grip_axis_along_n_and_is_a_rigid_transform():
+    rng = np.random.default_rng(0)
+    n = rng.normal(size=(1, 3))
+    v = rng.normal(size=(1, 3))
+    centre = rng.normal(size=(1, 3))
+    for name, axis in (("key", 0), ("coin", 2), ("pencil", 0), ("apple", 0)):
+        T = object_pose(name, centre, n, v)[0]
+        R = T[:3, :3]
+        assert np.allclose(R.T @ R, np.eye(3)) and np.isclose(np.linalg.det(R), 1.0)
+        assert np.allclose(R[:, axis], n[0] / np.linalg.norm(n[0]))
+        assert np.allclose(T[:3, 3], centre[0])
+    # a cylinder gripped across its axis: the axis (local z) is v made orthogonal to n
+    T = object_pose("pencil", centre, n, v)[0]
+    assert abs(T[:3, 2] @ n[0]) < 1e-12 and T[:3, 2] @ v[0] > 0

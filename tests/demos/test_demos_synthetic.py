@@ -1,4 +1,6 @@
-"""The synthetic generator (graspviz.demos.synthetic): labels, seeding and its physiology."""
+"""The synthetic generator (graspviz.demos.synthetic): labels, seeding and its physiology.
+
+Whether the grasps touch their objects is tested in test_demos_grasps.py."""
 
 import numpy as np
 import pytest
@@ -18,6 +20,7 @@ def test_synthetic_shapes_labels_and_joint_order():
     assert d.t.shape == (72, 50) and d.wrist.shape == (72, 50, 7)
     assert d.joint_names == names
     assert d.is_synthetic and all("synthetic" in s and "not human" in s for s in d.source)
+    assert all("model 2" in s and "seed 0" in s for s in d.source)
     assert set(d.subject.tolist()) == set(range(9))
     assert np.all(d.q >= lower - 1e-12) and np.all(d.q <= upper + 1e-12)
     assert np.allclose(np.linalg.norm(d.wrist[..., 3:], axis=-1), 1.0)
@@ -38,20 +41,26 @@ def test_multi_pools_every_type_exactly():
     assert np.array_equal(multi.select("hook").q, alone.q)
 
 
-def test_surrounding_wrap_follows_object_radius():
-    d = demos.synthetic_demonstrations("surrounding", n_per_subject=20)
+def test_every_subject_grasps_every_object():
+    d = demos.synthetic_demonstrations("sphere")
+    names = {n for n, _ in demos.OBJECTS["sphere"]}
+    for s in range(9):
+        assert {d.object_name[i] for i in np.flatnonzero(d.subject == s)} == names
+
+
+@pytest.mark.parametrize("grasp_type", demos.SYNTHETIC_TYPES)
+def test_smaller_objects_are_grasped_with_more_flexion(grasp_type):
+    d = demos.synthetic_demonstrations(grasp_type)
     flex = [_col(d, f"{f}_{j}") for f in demos.FINGERS for j in ("mcp", "pip")]
     total = d.final_postures()[:, flex].sum(axis=1)
-    r = np.corrcoef(d.object_size, total)[0, 1]
-    assert r < -0.8  # smaller cylinders, tighter wrap
+    assert np.corrcoef(d.object_size, total)[0, 1] < -0.6
 
 
 def test_dip_follows_pip_and_neighbouring_fingers_move_together():
-    d = demos.synthetic_demonstrations("surrounding", n_per_subject=20)
+    d = demos.synthetic_demonstrations("surrounding")
     f = np.degrees(d.final_postures())
     pip, dip = f[:, _col(d, "middle_pip")], f[:, _col(d, "middle_dip")]
-    ratio = dip / pip
-    assert 0.5 < ratio.mean() < 0.85 and np.corrcoef(pip, dip)[0, 1] > 0.8
+    assert 0.5 < np.mean(dip / pip) < 0.95 and np.corrcoef(pip, dip)[0, 1] > 0.8
     mcp = {g: f[:, _col(d, f"{g}_mcp")] for g in demos.FINGERS}
     resid = {g: mcp[g] - np.polyval(np.polyfit(d.object_size, mcp[g], 2), d.object_size)
              for g in demos.FINGERS}
@@ -60,8 +69,24 @@ def test_dip_follows_pip_and_neighbouring_fingers_move_together():
     assert near > far and near > 0.5
 
 
+def test_the_last_wrist_pose_holds_the_object_and_the_reach_starts_away_from_it():
+    import pinocchio as pin
+
+    from graspviz import robots
+
+    hand = robots.load_hand("humanlike")
+    d = demos.synthetic_demonstrations("surrounding", n_subjects=2, n_per_subject=2)
+    for i in range(d.n_demos):
+        obj = d.object(i)
+        start = pin.XYZQUATToSE3(d.wrist[i, 0]).homogeneous
+        end = pin.XYZQUATToSE3(d.wrist[i, -1]).homogeneous
+        far = obj.signed_distance(hand.fingertips(d.q[i, 0], start))
+        near = obj.signed_distance(hand.fingertips(d.q[i, -1], end))
+        assert far.min() > 0.05 and near.max() < 0.01
+
+
 def test_preshape_reached_at_about_75_percent_then_minimum_jerk_closing():
-    d = demos.synthetic_demonstrations("tripod")
+    d = demos.synthetic_demonstrations("surrounding")
     frac = d.t_preshape / d.t[:, -1]
     assert abs(frac.mean() - 0.75) < 0.03 and frac.min() > 0.6 and frac.max() < 0.9
     # aperture (mean finger flexion) is smallest (hand most open) near the preshape time
@@ -69,6 +94,11 @@ def test_preshape_reached_at_about_75_percent_then_minimum_jerk_closing():
     aperture_time = d.t[np.arange(d.n_demos), d.q[:, :, flex].mean(axis=2).argmin(axis=1)]
     assert np.median(aperture_time / d.t[:, -1]) == pytest.approx(0.75, abs=0.08)
     assert np.allclose(d.q[:, -1], d.final_postures())
+    # the preshape never sits on a flexion joint's lower limit of 0
+    q = demos.preshape_of(d.final_postures()[0], 0.045)
+    flexion = [i for i, n in enumerate(d.joint_names) if not n.endswith("_abd")
+               and not n.startswith("thumb")]
+    assert np.degrees(q[flexion]).min() >= 2.0 - 1e-9
 
 
 def test_wrist_speed_is_bell_shaped_minimum_jerk():

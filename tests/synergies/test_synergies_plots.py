@@ -31,3 +31,24 @@ def test_plots_return_figures_headless():
     fig.canvas.draw()
     with pytest.raises(ValueError, match="does not match the space's joints"):
         plots.synergy_grid(space, robots.load_hand("humanlike"))
+
+
+def test_lesson_03_analysis_figures_are_drawn_headless():
+    from matplotlib.figure import Figure
+
+    from graspviz.plots import synergies as plots
+
+    multi = synergies.default_demonstrations("multi")
+    fig = plots.subject_variance(demos=multi)
+    assert isinstance(fig, Figure) and len(fig.axes[0].lines) >= 9 + 2  # subjects, mean, Table 2
+    fig = plots.reconstruction_error(multi, max_components=8)
+    assert len(fig.axes[0].lines[0].get_xdata()) == 8
+    shares = synergies.size_variance_shares(multi)
+    fig = plots.size_variance(shares)
+    assert [t.get_text() for t in fig.axes[0].get_xticklabels()] == list(shares)
+    fig = plots.grasp_on_object(multi, 0)
+    assert len(fig.axes[0].lines) == 5   # one chain per finger
+    for f in (fig,):
+        f.canvas.draw()
+    with pytest.raises(ValueError, match="shares is empty"):
+        plots.size_variance({})
