@@ -5,8 +5,13 @@ import pinocchio as pin
 import pytest
 
 from graspviz import objects, robots
-from graspviz.contact import chain_points, chain_state, finger_chains, finger_overlap
-from graspviz.contact import link_clearance
+from graspviz.contact import (
+    chain_points,
+    chain_state,
+    finger_chains,
+    finger_overlap,
+    link_clearance,
+)
 from graspviz.contact.chains import rotate
 
 

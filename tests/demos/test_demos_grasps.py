@@ -93,7 +93,7 @@ def test_every_fingertip_of_a_power_grasp_rests_on_the_object(hand, multi, grasp
 def test_fewer_than_two_percent_of_joint_values_sit_at_a_limit(hand, multi, grasp_type):
     q = multi.select(grasp_type=grasp_type).final_postures()
     at_limit = (q - hand.lower < LIMIT) | (hand.upper - q < LIMIT)
-    assert at_limit.mean() < 0.02, dict(zip(multi.joint_names, at_limit.sum(axis=0)))
+    assert at_limit.mean() < 0.02, dict(zip(multi.joint_names, at_limit.sum(0), strict=True))
 
 
 @pytest.mark.parametrize("grasp_type", ["tripod", "pinch"])
