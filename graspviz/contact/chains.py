@@ -25,8 +25,8 @@ import pinocchio as pin
 
 from ..errors import InputError
 
-__all__ = ["FingerChains", "chain_points", "chain_state", "finger_chains", "finger_overlap",
-           "link_clearance", "rotate", "segment_clearance", "signed_distances"]
+__all__ = ["FingerChains", "chain_points", "chain_state", "cross", "finger_chains",
+           "finger_overlap", "link_clearance", "rotate", "segment_clearance", "signed_distances"]
 
 
 @dataclass(frozen=True)
@@ -135,7 +135,7 @@ def _read_chains(hand, names: tuple[str, ...]) -> FingerChains:
                         upper=model.upperPositionLimit[q_index_a])
 
 
-def _cross(a: np.ndarray, v: np.ndarray) -> np.ndarray:
+def cross(a: np.ndarray, v: np.ndarray) -> np.ndarray:
     """``a × v`` on the last axis, broadcast (cheaper than ``np.cross`` on small axes)."""
     a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
     v0, v1, v2 = v[..., 0], v[..., 1], v[..., 2]
@@ -148,7 +148,7 @@ def rotate(v: np.ndarray, axis: np.ndarray, c: np.ndarray, s: np.ndarray) -> np.
     a = axis[..., None, :]
     c = c[..., None, None]
     s = s[..., None, None]
-    return v * c + _cross(a, v) * s + a * np.sum(a * v, axis=-1, keepdims=True) * (1.0 - c)
+    return v * c + cross(a, v) * s + a * np.sum(a * v, axis=-1, keepdims=True) * (1.0 - c)
 
 
 def _to_world(x: np.ndarray, T: np.ndarray | None, translate: bool) -> np.ndarray:

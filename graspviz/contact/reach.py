@@ -26,7 +26,7 @@ import numpy as np
 
 from .._checks import check_int
 from ..errors import InputError
-from .chains import chain_state, finger_chains
+from .chains import chain_state, cross, finger_chains
 
 __all__ = ["Reached", "reach"]
 
@@ -131,12 +131,12 @@ def reach(hand, finger: str, targets: np.ndarray, q_start: np.ndarray,
     fixed = q0[:, fi] * ~moved
 
     def tip_and_jac(x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        qf = fixed + np.einsum("njk,nk->nj", B, x)
+        qf = fixed + (B @ x[..., None])[..., 0]
         centres, axes = chain_state(chains, qf[:, None, :], None if T is None else T[:, None])
         c, a = centres[:, 0], axes[:, 0]                 # (N, J + 1, 3), (N, J, 3)
         tip = c[:, -1]
-        Jq = np.cross(a, tip[:, None, :] - c[:, :-1])    # (N, J, 3): dtip / dq_j
-        return qf, tip, np.einsum("njd,njk->ndk", Jq, B)  # (N, 3, u)
+        Jq = cross(a, tip[:, None, :] - c[:, :-1])       # (N, J, 3): dtip / dq_j
+        return qf, tip, np.swapaxes(Jq, 1, 2) @ B          # (N, 3, u)
 
     eye3 = np.eye(3)
     null_phase = (2 * iterations) // 3 if u > 3 else 0
@@ -144,11 +144,11 @@ def reach(hand, finger: str, targets: np.ndarray, q_start: np.ndarray,
         _, tip, Jx = tip_and_jac(x)
         e = P - tip
         JJt = Jx @ np.swapaxes(Jx, 1, 2) + damping**2 * eye3
-        step = np.einsum("ndk,nd->nk", Jx, np.linalg.solve(JJt, e[..., None])[..., 0])
+        step = (np.swapaxes(Jx, 1, 2) @ np.linalg.solve(JJt, e[..., None]))[..., 0]
         if it < null_phase:  # then the last third: the task alone
             pinv = np.swapaxes(Jx, 1, 2) @ np.linalg.inv(JJt)       # (N, u, 3)
             null = np.eye(u) - pinv @ Jx
-            step += gain * np.einsum("nkl,nl->nk", null, x_rest - x)
+            step += gain * (null @ (x_rest - x)[..., None])[..., 0]
             if it >= 5 and np.max(np.abs(step)) < 1e-7:   # settled
                 null_phase = it
         elif np.max(np.linalg.norm(e, axis=1)) < 0.01 * tol:

@@ -220,15 +220,16 @@ def wrist_transport(t: np.ndarray, T_end: np.ndarray, rng: np.random.Generator
     return np.hstack([pos, rots.as_quat()])     # scipy's quaternion order is x y z w
 
 
-def _trial_parameters(subjects: list[Subject], who: np.ndarray) -> dict[str, np.ndarray]:
+def trial_parameters(subjects: list[Subject], who: np.ndarray) -> dict[str, np.ndarray]:
     """Per trial, the parameters of its subject: ``{field: (N,) or (N, 3)}``."""
     fields = Subject.__dataclass_fields__
     return {f: np.array([getattr(subjects[s], f) for s in who], dtype=float) for f in fields}
 
 
 #: A trial whose grasp has a fault (:func:`graspviz.demos.feasible.grasp_faults`) is drawn
-#: again, at most this many times.
-MAX_REDRAWS = 30
+#: again, in at most this many rounds of :data:`REDRAW_BATCH` fresh draws each.
+MAX_REDRAWS = 8
+REDRAW_BATCH = 4
 
 
 def final_postures(grasp_type: str, names: list[str], sizes: np.ndarray,
@@ -240,8 +241,9 @@ def final_postures(grasp_type: str, names: list[str], sizes: np.ndarray,
 
     A trial whose grasp has a fault (:func:`graspviz.demos.feasible.grasp_faults`: a pad
     off the object, a link inside it, two fingers overlapping, a joint at a limit) is
-    drawn again with new trial noise; :class:`~graspviz.errors.GraspvizError` if one still
-    fails after :data:`MAX_REDRAWS` draws.
+    drawn again with new trial noise (:data:`REDRAW_BATCH` draws at a time, the first
+    without a fault kept); :class:`~graspviz.errors.GraspvizError` if one still fails after
+    :data:`MAX_REDRAWS` rounds. The third value counts the draws after the first.
     """
     from ..robots import load_hand  # imported when first needed: it imports Pinocchio
 
@@ -255,23 +257,31 @@ def final_postures(grasp_type: str, names: list[str], sizes: np.ndarray,
     T = np.empty((N, 4, 4))
     redraws = np.zeros(N, dtype=int)
     rows = np.arange(N)
+    copies = 1
     for attempt in range(MAX_REDRAWS + 1):
-        sub = {k: v[rows] for k, v in params.items()}
-        sub_names = [names[i] for i in rows]
-        sub_objs = [objs[i] for i in rows]
-        setup = SETUPS[grasp_type](hand, sizes[rows], sub_names, sub_objs, sub, rng)
+        # trials drawn again come in REDRAW_BATCH fresh copies at once; the first copy
+        # without a fault is kept (one batched solve instead of several small ones)
+        take = np.repeat(rows, copies)
+        sub = {k: v[take] for k, v in params.items()}
+        sub_names = [names[i] for i in take]
+        sub_objs = [objs[i] for i in take]
+        setup = SETUPS[grasp_type](hand, sizes[take], sub_names, sub_objs, sub, rng)
         if isinstance(setup, PowerSetup):
             q_r, T_r = close_power(hand, setup), setup.T_object_in_palm
         else:
             q_r, T_r, _ = place_pads(hand, setup)
-        q[rows], T[rows] = q_r, T_r
-        bad = grasp_faults(hand, grasp_type, q_r, T_r, sub_objs) > 0
-        if not bad.any():
+        bad = (grasp_faults(hand, grasp_type, q_r, T_r, sub_objs) > 0).reshape(-1, copies)
+        first = np.where(bad.all(axis=1), copies - 1, bad.argmin(axis=1))
+        pick = np.arange(len(rows)) * copies + first
+        q[rows], T[rows] = q_r[pick], T_r[pick]
+        redraws[rows] += np.where(bad.all(axis=1), copies, first) if attempt else 0
+        failed = bad.all(axis=1)
+        if not failed.any():
             return q, T, redraws
-        rows = rows[bad]
-        redraws[rows] += attempt < MAX_REDRAWS
+        rows, copies = rows[failed], REDRAW_BATCH
     raise GraspvizError(f"synthetic {grasp_type} grasps of {[names[i] for i in rows]} still "
-                        f"fail the feasibility checks after {MAX_REDRAWS} draws")
+                        f"fail the feasibility checks after {MAX_REDRAWS} rounds of "
+                        f"{REDRAW_BATCH} draws")
 
 
 def synthetic_demonstrations(grasp_type: str, n_subjects: int = 9, n_per_subject: int = 8,
@@ -322,7 +332,7 @@ def synthetic_demonstrations(grasp_type: str, n_subjects: int = 9, n_per_subject
     sizes = np.array([objects[k][1] for k in pick])
     rng = np.random.default_rng([seed, 1 + type_index])
     q_finals, T_objects, _ = final_postures(grasp_type, names, sizes,
-                                            _trial_parameters(subjects, who), rng)
+                                            trial_parameters(subjects, who), rng)
     _, lower, upper = human_joints()
     q_finals = np.clip(q_finals + np.radians(rng.normal(0.0, MARKER_NOISE_DEG, q_finals.shape)),
                        lower, upper)
