@@ -3,13 +3,20 @@
 Seed 001 fits its grasp spaces to recorded human grasps. This package holds those
 demonstrations: :mod:`~graspviz.demos.dataset` the :class:`Demonstrations` dataset
 (trajectories of the human-like hand's joint angles, radians, with time stamps, wrist pose,
-subject, object and grasp type; :func:`concatenate`, :func:`human_joints`);
-:mod:`~graspviz.demos.io` the ``.npz`` and CSV file formats behind :func:`load_npz`,
-:func:`load_csv`, :func:`load`, :meth:`Demonstrations.load` and the ``save_*`` methods;
-:mod:`~graspviz.demos.synthetic` the labelled generator of **synthetic** demonstrations
-(:func:`synthetic_demonstrations`: subjects, trials, minimum-jerk time course, wrist
-transport), whose per-grasp-type posture models are in :mod:`~graspviz.demos.postures`
-(:data:`SYNTHETIC_TYPES`, :data:`TAXONOMY`, :data:`OBJECTS`); and
+subject, object and grasp type; :meth:`Demonstrations.object` the grasped object;
+:func:`concatenate`, :func:`human_joints`); :mod:`~graspviz.demos.io` the ``.npz`` and CSV
+file formats behind :func:`load_npz`, :func:`load_csv`, :func:`load`,
+:meth:`Demonstrations.load` and the ``save_*`` methods; :mod:`~graspviz.demos.synthetic`
+the labelled generator of **synthetic** demonstrations (:func:`synthetic_demonstrations`:
+subjects, trials, minimum-jerk time course, wrist transport), whose grasps are made on real
+objects with graspviz's kinematics: :mod:`~graspviz.demos.postures` the grasp types
+(:data:`SYNTHETIC_TYPES`, Feix's :data:`TAXONOMY` and :data:`GRASP_CLASS`,
+:data:`CONTACT_FINGERS`, :data:`OBJECTS`) and where each puts its object,
+:mod:`~graspviz.demos.props` the objects' shapes (:data:`PROPS`, :func:`demo_object`),
+:mod:`~graspviz.demos.power` the hand closed on the object until contact,
+:mod:`~graspviz.demos.precision` pads placed on it by inverse kinematics,
+:mod:`~graspviz.demos.candidates` the ordered search both use and
+:mod:`~graspviz.demos.feasible` the checks every synthetic grasp passes; and
 :mod:`~graspviz.demos.recording` the postures a student records (:func:`record_posture`,
 :func:`structured_jitter`). Seed 001 recorded nine subjects; no public recordings can be
 fetched at run time here, so the default data are synthetic, generated with a seed, and

@@ -22,22 +22,27 @@ in degrees below; every value ends up in radians in the data.
    ``n_per_subject`` is at least the number of objects (as in Santello et al. 1998,
    where each subject grasped every object).
 2. **Subjects** (9 by default; the same in every grasp type for one ``seed``): curl gain of
-   the fingers that do not touch the object ``N(1, 0.06)``, abduction spread ``N(1, 0.2)``,
-   DIP/PIP coupling ``U(0.55, 0.80)`` (Lang and Schieber 2004), PIP closing rate relative
-   to the MCP ``U(1.0, 1.5)``, thumb CMC abduction and flexion offsets ``N(0, 4)``, ulnar
-   bias ``N(0, 3)``, where the object sits in the palm (``N(0, 3) mm`` along the fingers,
-   a tilt ``N(0, 4)`` of a power grasp's axis), the grip point of precision grasps
-   (``N(0, 2) mm`` per axis), the gap between the index and middle pads of a tripod
-   ``U(14, 17) mm``, movement time ``U(0.9, 1.3)`` s, preshape fraction ``N(0.75, 0.03)``.
+   the fingers that do not touch the object ``N(1, 0.04)`` (within 0.92-1.08), abduction
+   spread ``N(1, 0.2)``, DIP/PIP coupling ``U(0.60, 0.78)`` (Lang and Schieber 2004), PIP
+   closing rate relative to the MCP ``U(1.0, 1.5)``, thumb CMC abduction and flexion
+   offsets ``N(0, 4)``, ulnar bias ``N(0, 1.5)``, where the object sits in the palm
+   (``N(0, 3) mm`` along the fingers, a tilt ``N(0, 4)`` of a power grasp's axis), the
+   grip point of precision grasps (``N(0, 1) mm`` per axis), the gap between the index and
+   middle pads of a tripod ``U(14, 17) mm``, movement time ``U(0.9, 1.3)`` s, preshape
+   fraction ``N(0.75, 0.03)``.
 3. **Trials**: placement ``N(0, 2) mm`` and ``N(0, 3)`` degrees, abductions ``N(0, 1)``,
-   curls ``N(0, 2)``, closing rates ``x exp(N(0, 0.05))``, the precision grip point
-   ``N(0, 1.5) mm`` and grip axis ``N(0, 3)`` degrees, movement time ``x (1 + N(0,
-   0.05))``, preshape fraction ``+ N(0, 0.02)``.
+   curls ``N(0, 1)``, closing rates ``x exp(N(0, 0.05))``, the precision grip point
+   ``N(0, 0.8) mm`` per axis and grip axis ``N(0, 2)`` degrees, movement time ``x (1 +
+   N(0, 0.05))``, preshape fraction ``+ N(0, 0.02)``.
 4. **Final posture** from the object (:mod:`graspviz.demos.postures`): power types close
    the hand on it until contact (:func:`graspviz.demos.power.close_power`), precision and
    lateral types place the pads on it by inverse kinematics
-   (:func:`graspviz.demos.precision.place_pads`); then **marker noise** ``N(0, 0.3)`` on
-   every joint (:data:`MARKER_NOISE_DEG`), clipped into the joint limits.
+   (:func:`graspviz.demos.precision.place_pads`); the fingers off the object of precision
+   and lateral grasps open with the grip (:data:`graspviz.demos.postures.OPENING_DEG_PER_MM`,
+   a choice of this model). A trial whose grasp fails the feasibility checks
+   (:func:`graspviz.demos.feasible.grasp_faults`) is drawn again (:func:`final_postures`).
+   Then **marker noise** ``N(0, 0.3)`` on every joint (:data:`MARKER_NOISE_DEG`),
+   clipped into the joint limits.
 5. **Time course** (minimum jerk, Flash and Hogan 1985, ``s(u) = 10u^3 - 15u^4 + 6u^5``):
    from a relaxed rest posture to the preshape, reached at ``t_preshape`` (about 75 % of
    the movement, seed 001 Sec. III-A; maximum aperture comes at 60-80 %, Jeannerod), then
