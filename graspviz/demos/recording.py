@@ -3,7 +3,7 @@
 A student poses the human-like hand and presses "record": :func:`record_posture` turns the
 final posture into a reach-and-grasp trajectory with the synthetic model's time course
 (:mod:`graspviz.demos.synthetic`) and labels it ``"recorded ..."``.
-:func:`structured_jitter` makes variants of a posture with the generator's trial noise, to
+:func:`structured_jitter` makes variants of a posture with structured (coupled) noise, to
 pad a recorded grasp type that has too few postures to fit a grasp space. Angles in
 radians, in the human-like hand's joint order (:func:`graspviz.demos.human_joints`).
 """

@@ -102,7 +102,7 @@ class GraspLibrary:
     demonstrations and no synthetic ones is completed according to ``few``:
 
     * ``"jitter"`` (default): padded with copies of the recorded postures perturbed by the
-      synthetic model's structured noise (:func:`graspviz.demos.structured_jitter`), so the
+      structured noise (:func:`graspviz.demos.structured_jitter`), so the
       space always has ``n_components`` components; its ``notes`` say how many were padded;
     * ``"reduce"``: fitted on the recorded data alone with as many components as they
       support (``notes`` say so).
@@ -237,5 +237,5 @@ class GraspLibrary:
                     source="recorded + structured jitter padding (graspviz.demos)"))
         data = concatenate([recorded, *pads])
         note = (f"padded {n} recorded demonstration(s) with {n_pad} jittered cop(ies) of "
-                f"them (structured noise of the synthetic model) to reach {n_min}")
+                f"them (structured noise, graspviz.demos.structured_jitter) to reach {n_min}")
         return fit_space(data, hand, k, on, grasp_type, allow_fewer=True, notes=(note,))
