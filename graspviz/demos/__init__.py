@@ -11,8 +11,9 @@ the labelled generator of **synthetic** demonstrations (:func:`synthetic_demonst
 subjects, trials, minimum-jerk time course, wrist transport), whose grasps are made on real
 objects with graspviz's kinematics: :mod:`~graspviz.demos.postures` the grasp types
 (:data:`SYNTHETIC_TYPES`, Feix's :data:`TAXONOMY` and :data:`GRASP_CLASS`,
-:data:`CONTACT_FINGERS`, :data:`OBJECTS`) and where each puts its object,
-:mod:`~graspviz.demos.props` the objects' shapes (:data:`PROPS`, :func:`demo_object`),
+:data:`CONTACT_FINGERS`, :data:`OBJECTS`), :mod:`~graspviz.demos.placements` where each
+puts its object, :mod:`~graspviz.demos.props` the objects' shapes (:data:`PROPS`,
+:func:`demo_object`),
 :mod:`~graspviz.demos.power` the hand closed on the object until contact,
 :mod:`~graspviz.demos.precision` pads placed on it by inverse kinematics,
 :mod:`~graspviz.demos.candidates` the ordered search both use and

@@ -1,4 +1,4 @@
-"""Grasp types of the synthetic demonstrations: taxonomy, objects and how each is grasped.
+"""Grasp types of the synthetic demonstrations: the taxonomy, their objects, object poses.
 
 Each synthetic grasp type (:data:`SYNTHETIC_TYPES`) follows the GRASP taxonomy of Feix et
 al. (2016, IEEE Trans. Human-Machine Systems; names in :data:`TAXONOMY`), which sorts
@@ -17,20 +17,12 @@ lateral        intermediate  side: thumb vs the index's side     thumb (index: i
 =============  ============  ==================================  ===========================
 
 Every type grasps real objects (:data:`OBJECTS`: names and sizes, metres: the radius, or
-half the gripped width; shapes in :mod:`graspviz.demos.props`), placed in the palm frame
-of graspviz's human-like hand (+x distal, +y radial, the palm facing -z) by the type's
-setup (:data:`SETUPS`), from the subject's and the trial's parameters:
-
-* power types: the object against the palm (surrounding, sphere) or under the fingers'
-  middle phalanges (hook); the hand then closes on it until contact
-  (:func:`graspviz.demos.power.close_power`);
-* precision types: the object between the thumb and the opposing fingers, its centre at
-  the subject's grip point, the grip axis ``n`` (from the thumb to the opposing pads) the
-  subject's; the opposing pads are placed ``size`` on either side of the centre along
-  ``n`` (tripod: the index and middle pads side by side, ``gap`` apart), the thumb's pad
-  opposite (:func:`graspviz.demos.precision.place_pads`);
-* lateral: the object against the radial side of the index finger's middle phalanx, the
-  thumb's pad on its other face.
+half the gripped width; shapes in :mod:`graspviz.demos.props`). Where each type puts its
+object and how the hand gets onto it is in :mod:`graspviz.demos.placements`: power types
+close the hand on it until contact (:func:`graspviz.demos.power.close_power`), precision
+and lateral types place the pads on it by inverse kinematics
+(:func:`graspviz.demos.precision.place_pads`). :func:`object_pose` turns an object so that
+its gripped axis lies along a given direction.
 
 The data these grasps lead to are **synthetic** (generator
 :func:`graspviz.demos.synthetic_demonstrations`), not human recordings.
@@ -39,18 +31,14 @@ The data these grasps lead to are **synthetic** (generator
 from __future__ import annotations
 
 import functools
-from collections.abc import Callable
 
 import numpy as np
 
-from ..contact.chains import chain_state, finger_chains
 from ..humanlike import FINGERS, load_params
-from .power import PowerSetup
-from .precision import PrecisionSetup
 from .props import PROPS
 
-__all__ = ["CONTACT_FINGERS", "GRASP_CLASS", "OBJECTS", "OPPOSING", "SETUPS",
-           "SYNTHETIC_TYPES", "TAXONOMY", "THUMB", "finger_links", "object_pose"]
+__all__ = ["CONTACT_FINGERS", "GRASP_CLASS", "OBJECTS", "OPPOSING", "SYNTHETIC_TYPES",
+           "TAXONOMY", "THUMB", "finger_links", "object_pose", "rotation", "unit"]
 
 #: Grasp types the synthetic generator models (``"multi"`` pools them).
 SYNTHETIC_TYPES: tuple[str, ...] = ("tripod", "surrounding", "lateral", "pinch", "sphere",
@@ -118,13 +106,14 @@ def finger_links() -> tuple[tuple[float, ...], tuple[float, ...]]:
             tuple(float(t) for t in finger["thickness"]))
 
 
-def _unit(v: np.ndarray) -> np.ndarray:
+def unit(v: np.ndarray) -> np.ndarray:
+    """``v`` scaled to unit length along its last axis."""
     return v / np.linalg.norm(v, axis=-1, keepdims=True)
 
 
-def _rotation(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
+def rotation(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
     """Rotation matrices ``(N, 3, 3)`` about unit ``axis (N, 3)`` by ``angle (N,)`` rad."""
-    k = _unit(axis)
+    k = unit(axis)
     K = np.zeros(k.shape[:-1] + (3, 3))
     K[..., 0, 1], K[..., 0, 2], K[..., 1, 2] = -k[..., 2], k[..., 1], -k[..., 0]
     K = K - np.swapaxes(K, -1, -2)
@@ -139,8 +128,8 @@ def object_pose(name: str, centre: np.ndarray, n: np.ndarray, v: np.ndarray) -> 
     direction across a cylinder's axis); ``v (N, 3)``: a second direction, made orthogonal
     to ``n``: a cylinder's axis, a box's local ``y``.
     """
-    n = _unit(np.asarray(n, dtype=float))
-    v = _unit(v - np.sum(v * n, axis=-1, keepdims=True) * n)
+    n = unit(np.asarray(n, dtype=float))
+    v = unit(v - np.sum(v * n, axis=-1, keepdims=True) * n)
     w = np.cross(n, v)
     grip = PROPS[name].grip
     if grip == "z":                                  # the grip axis is the local z
@@ -154,308 +143,3 @@ def object_pose(name: str, centre: np.ndarray, n: np.ndarray, v: np.ndarray) -> 
     T[..., :3, 3] = centre
     T[..., 3, 3] = 1.0
     return T
-
-
-def _deg(values) -> np.ndarray:
-    return np.radians(np.asarray(values, dtype=float))
-
-
-def _base_q(hand, N: int) -> tuple[np.ndarray, Callable[[str], int]]:
-    return np.zeros((N, hand.nq)), hand.q_index
-
-
-# -- power types ---------------------------------------------------------------------------
-def _power_preshape(hand, N: int, abd_deg: np.ndarray) -> np.ndarray:
-    """Abductions ``abd_deg (N, 4)`` degrees; straight, slightly flexed fingers; thumb out."""
-    q, ix = _base_q(hand, N)
-    for k, f in enumerate(FINGERS):
-        q[:, ix(f"{f}_mcp_abd")] = np.radians(abd_deg[:, k])
-        q[:, ix(f"{f}_mcp")] = np.radians(5.0)
-        q[:, ix(f"{f}_pip")] = np.radians(5.0)
-        q[:, ix(f"{f}_dip")] = np.radians(3.0)
-    q[:, ix("thumb_cmc_flex")] = np.radians(-5.0)
-    q[:, ix("thumb_mcp")] = np.radians(-5.0)
-    return q
-
-
-def _finger_rates(P: dict[str, np.ndarray], rng: np.random.Generator, mcp: float = 1.0
-                  ) -> np.ndarray:
-    """Closing rates ``(N, 4, 3)``: MCP ``mcp``, PIP the subject's, DIP ``dip_ratio`` of it."""
-    N = len(P["pip_rate"])
-    pip = P["pip_rate"][:, None] * np.exp(rng.normal(0.0, 0.05, (N, 4)))
-    dip = pip * P["dip_ratio"][:, None]
-    return np.stack([np.full((N, 4), mcp), pip, dip], axis=-1)
-
-
-def _thumb_candidates(P: dict[str, np.ndarray], base_deg: float
-                      ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The thumb's candidates of a power grasp, in the order tried: CMC abductions
-    ``(N, C)`` rad (the subject's preference first, then 12 and 24 degrees either side,
-    within 12-67 degrees), closing rates of CMC flexion, MCP and IP ``(N, C, 3)`` (a
-    sweep, a curl, a curl led by the IP) and start postures ``(N, C, 3)`` rad (slightly
-    or fully extended)."""
-    pref = base_deg + P["thumb_abd"]
-    N = len(pref)
-    ways = [((-5.0, -5.0, 0.0), (1.0, 1.0, 1.2)), ((-5.0, -5.0, 0.0), (0.3, 1.0, 1.2)),
-            ((-5.0, -5.0, 0.0), (0.3, 1.0, 2.0)), ((-4.0, -8.0, -10.0), (0.3, 1.0, 1.2))]
-    abd, rates, start = [], [], []
-    for off in (0.0, -12.0, 12.0, -24.0, 24.0):
-        for st, rt in ways:
-            abd.append(np.clip(pref + off, 12.0, 67.0))
-            rates.append(np.tile(rt, (N, 1)))
-            start.append(np.tile(st, (N, 1)))
-    return (np.radians(np.stack(abd, 1)), np.stack(rates, 1), np.radians(np.stack(start, 1)))
-
-
-def _surrounding(hand, sizes, names, objs, P, rng) -> PowerSetup:
-    N = len(sizes)
-    s = 0.080 + P["reach"] + rng.normal(0.0, 0.002, N)
-    tilt = np.radians(15.0 + P["tilt"] + rng.normal(0.0, 3.0, N))
-    centre = np.column_stack([s, np.zeros(N), -(sizes + 0.5 * hand.palm_thickness)])
-    axis = np.column_stack([np.sin(tilt), np.cos(tilt), np.zeros(N)])
-    T = np.concatenate([object_pose(nm, centre[i:i + 1], [[0.0, 0.0, -1.0]], axis[i:i + 1])
-                        for i, nm in enumerate(names)])
-    abd = np.array([2.0, 0.0, -2.0, -4.0]) * P["spread"][:, None] + rng.normal(0, 1.0, (N, 4))
-    return PowerSetup(objs, T, _power_preshape(hand, N, abd), _finger_rates(P, rng),
-                      *_thumb_candidates(P, 45.0))
-
-
-def _sphere(hand, sizes, names, objs, P, rng) -> PowerSetup:
-    N = len(sizes)
-    s = 0.072 + P["reach"] + rng.normal(0.0, 0.002, N)
-    y = -0.0065 + rng.normal(0.0, 0.0015, N)  # between the index (25 mm) and little (-38 mm)
-    centre = np.column_stack([s, y, -(sizes + 0.5 * hand.palm_thickness)])
-    T = np.concatenate([object_pose(nm, centre[i:i + 1], [[0.0, 0.0, -1.0]], [[0.0, 1.0, 0.0]])
-                        for i, nm in enumerate(names)])
-    lateral = np.array([load_params()["fingers"][f]["mcp"][1] for f in FINGERS])[None] - y[:, None]
-    converge = -0.2 * np.degrees(np.arctan(lateral / 0.07))   # the fingers lean onto the ball
-    abd = converge * P["spread"][:, None] + rng.normal(0.0, 1.0, (N, 4))
-    return PowerSetup(objs, T, _power_preshape(hand, N, abd), _finger_rates(P, rng),
-                      *_thumb_candidates(P, 50.0))
-
-
-def _hook(hand, sizes, names, objs, P, rng) -> PowerSetup:
-    N = len(sizes)
-    s = 0.092 + P["reach"] + rng.normal(0.0, 0.002, N)
-    tilt = np.radians(0.5 * P["tilt"] + rng.normal(0.0, 2.0, N))
-    below = 0.018 + rng.normal(0.0, 0.002, N)     # the handle's top below the finger line
-    centre = np.column_stack([s, np.zeros(N), -(sizes + below)])
-    axis = np.column_stack([np.sin(tilt), np.cos(tilt), np.zeros(N)])
-    T = np.concatenate([object_pose(nm, centre[i:i + 1], [[0.0, 0.0, -1.0]], axis[i:i + 1])
-                        for i, nm in enumerate(names)])
-    abd = np.array([1.0, 0.0, -1.0, -2.0]) * P["spread"][:, None] + rng.normal(0, 1.0, (N, 4))
-    q = _power_preshape(hand, N, abd)
-    ix = hand.q_index
-    for f in FINGERS:                             # a hook preshape: the fingers half curled
-        q[:, ix(f"{f}_pip")] = np.radians(30.0)
-        q[:, ix(f"{f}_dip")] = np.radians(18.0)
-    # the thumb stays out of the grasp, lying along the side of the palm
-    q[:, ix("thumb_cmc_abd")] = np.radians(np.clip(3.0 + 0.3 * P["thumb_abd"]
-                                                   + rng.normal(0, 1.0, N), 1.5, 10.0))
-    q[:, ix("thumb_cmc_flex")] = np.radians(np.clip(-2.0 + 0.3 * P["thumb_flex"]
-                                                    + rng.normal(0, 1.0, N), -4.0, 4.0))
-    q[:, ix("thumb_mcp")] = np.radians(5.0 + rng.normal(0.0, 1.5, N))
-    q[:, ix("thumb_ip")] = np.radians(8.0 + rng.normal(0.0, 1.5, N))
-    return PowerSetup(objs, T, q, _finger_rates(P, rng, mcp=0.35))
-
-
-# -- precision and lateral types -------------------------------------------------------------
-#: Fingers off the object open with the grip (finger enslaving: Zatsiorsky et al. 2000,
-#: Lang and Schieber 2004): their MCP and PIP extend this much per millimetre of the
-#: grip's width, degrees (a choice of this synthetic model).
-OPENING_DEG_PER_MM = 0.6
-
-
-def _curl(hand, q: np.ndarray, P: dict[str, np.ndarray], rng: np.random.Generator,
-          fingers: dict[str, tuple[float, float, float]], fixed: tuple[str, ...] = (),
-          width: np.ndarray | None = None) -> None:
-    """Set ``fingers`` ``{name: (abduction, MCP, PIP)}`` degrees. The ``fixed`` ones (the
-    fingers that hold the object) keep them up to trial noise; the others curl by the
-    subject's gain with the ulnar bias and open by :data:`OPENING_DEG_PER_MM` per mm of
-    the grip's ``width (N,)`` (m). DIP by the subject's ratio. In place."""
-    N = len(q)
-    opening = 0.0 if width is None else OPENING_DEG_PER_MM * 1e3 * np.asarray(width)
-    for f, (abd, mcp, pip) in fingers.items():
-        free = f not in fixed
-        gain = P["gain"] if free else 1.0
-        ul = P["ulnar"] * FINGERS.index(f) / 3.0 if free else 0.0
-        m = gain * mcp + ul - free * opening + rng.normal(0.0, 1.0, N)
-        p = gain * pip + ul - free * opening + rng.normal(0.0, 1.0, N)
-        q[:, hand.q_index(f"{f}_mcp_abd")] = np.radians(abd * P["spread"]
-                                                        + rng.normal(0.0, 1.0, N))
-        q[:, hand.q_index(f"{f}_mcp")] = np.radians(np.clip(m, 2.0, 85.0))
-        q[:, hand.q_index(f"{f}_pip")] = np.radians(np.clip(p, 2.0, 85.0))
-        q[:, hand.q_index(f"{f}_dip")] = np.radians(np.clip(P["dip_ratio"] * p, 2.0, 85.0))
-
-
-def _thumb_rest(hand, q: np.ndarray, P: dict[str, np.ndarray], deg: tuple[float, ...]) -> None:
-    ix = hand.q_index
-    q[:, ix("thumb_cmc_abd")] = np.radians(deg[0] + P["thumb_abd"])
-    q[:, ix("thumb_cmc_flex")] = np.radians(deg[1] + P["thumb_flex"])
-    q[:, ix("thumb_mcp")] = np.radians(deg[2])
-    q[:, ix("thumb_ip")] = np.radians(deg[3])
-
-
-def _distal_pad(hand, q: np.ndarray, finger: str
-                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Tips ``(N, 3)``, pad normals ``(N, 3)`` (the distal link's closing direction) and
-    distal link directions ``(N, 3)`` (towards the tip)."""
-    ch = finger_chains(hand, [finger])
-    c, a = chain_state(ch, q[:, ch.q_index])
-    c, a = c[:, 0], a[:, 0]
-    d = _unit(c[:, -1] - c[:, -2])
-    return c[:, -1], _unit(np.cross(a[:, -1], d)), d
-
-
-def _jitter_direction(n: np.ndarray, sigma_deg: float, rng: np.random.Generator
-                      ) -> np.ndarray:
-    axis = _unit(rng.normal(size=n.shape))
-    return _unit(np.einsum("nij,nj->ni", _rotation(axis, np.radians(rng.normal(
-        0.0, sigma_deg, len(n)))), n))
-
-
-#: How much of the thumb's sideways (radial-ulnar) approach the grip axis keeps, drawn
-#: per trial from this range: the opposing fingers open in their flexion planes (their
-#: abductions are small), the thumb comes from the radial side.
-LATERAL_GRIP = (1.0, 1.0)
-
-
-def _precision_frame(hand, q_ref: np.ndarray, opposing: tuple[str, ...], P, rng
-                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Grip centre at zero size ``(N, 3)``, grip axis ``n`` (from the thumb to the opposing
-    pads) and the direction ``v`` from the ulnar to the radial opposing pad, from the
-    reference posture ``q_ref`` (the subject's preferred one, its thumb tip meeting the
-    opposing tips). ``n`` bisects the thumb's and the opposing fingers' distal links
-    (tip to tip: both links meet the object equally steeply, so that their pads, not the
-    links behind them, rest on it); the centre is the opposing pads' contact point (where
-    an object of zero size would sit). Both are jittered by the subject and the trial."""
-    pads = [_distal_pad(hand, q_ref, f) for f in opposing]
-    tip = np.mean([p[0] for p in pads], axis=0)
-    link = _unit(np.mean([p[2] for p in pads], axis=0))
-    _, _, thumb_link = _distal_pad(hand, q_ref, "thumb")
-    n = thumb_link - link
-    n[:, 1] *= rng.uniform(*LATERAL_GRIP, len(n))   # the fingers open in their own planes
-    n = _unit(n)
-    t_f = finger_links()[1][2]
-    centre = tip - 0.5 * t_f * n + P["grip"] + rng.normal(0.0, 0.0008, tip.shape)
-    n = _jitter_direction(n, 2.0, rng)
-    v = (pads[0][0] - pads[-1][0]) if len(pads) > 1 else np.tile([0.0, 1.0, 0.0], (len(n), 1))
-    return centre, n, _unit(v - np.sum(v * n, -1, keepdims=True) * n)
-
-
-#: Precision types: how far the grip centre moves towards the thumb as the object grows,
-#: as a share of its size (0: the opposing pads open by the whole size, the thumb by
-#: none of it; 1: the other way round).
-SHARE: dict[str, float] = {"pinch": 0.5, "tripod": 0.2}
-
-
-def _thumb_half_thickness(hand) -> float:
-    return 0.5 * float(hand.link_thickness["thumb"][-1])
-
-
-#: The subjects' preferred postures of the precision and lateral types, degrees: per
-#: finger (abduction, MCP, PIP) (DIP by the subject's coupling; the fingers that do not
-#: hold the object curl by the subject's gain), and the thumb's (CMC abduction, CMC
-#: flexion, MCP, IP) (plus the subject's offsets). The opposing fingers' tips meet the
-#: thumb's; the object sits between them and they open around it.
-REFERENCE: dict[str, dict[str, tuple[float, float, float]]] = {
-    "pinch": {"index": (0.0, 45.0, 45.0), "middle": (-2.0, 55.0, 65.0),
-              "ring": (-4.0, 62.0, 70.0), "little": (-6.0, 65.0, 72.0)},
-    "tripod": {"index": (-5.0, 45.0, 30.0), "middle": (4.0, 48.0, 32.0),
-               "ring": (-2.0, 55.0, 65.0), "little": (-4.0, 60.0, 70.0)},
-    "lateral": {"index": (0.0, 50.0, 62.0), "middle": (-2.0, 58.0, 68.0),
-                "ring": (-4.0, 62.0, 70.0), "little": (-6.0, 64.0, 72.0)},
-}
-THUMB_REFERENCE: dict[str, tuple[float, float, float, float]] = {
-    "pinch": (52.0, 12.0, 28.0, 28.0), "tripod": (55.0, 28.0, 12.0, 12.0),
-    "lateral": (20.0, 15.0, 15.0, 10.0),
-}
-#: Roughly the middle of the palm, palm frame (m): objects stick out away from it.
-PALM_CENTRE = np.array([0.040, 0.0, 0.0])
-#: How far (m) inside its end an object that sticks out of the hand is held.
-HOLD_MARGIN = 0.010
-
-
-def _sticking_out(names: list[str], objs: list, contact: np.ndarray, n: np.ndarray
-                  ) -> np.ndarray:
-    """Poses ``(N, 4, 4)`` of objects gripped across ``n`` at ``contact`` (the point on the
-    grip axis between the pads), each turned so that its long axis (a box's or cylinder's
-    local z) points away from the palm and shifted along it so that the pads hold it
-    :data:`HOLD_MARGIN` inside its near end."""
-    away = contact - PALM_CENTRE
-    away = _unit(away - np.sum(away * n, -1, keepdims=True) * n)
-    out = []
-    for i, (name, obj) in enumerate(zip(names, objs, strict=True)):
-        grip = PROPS[name].grip
-        half = float(obj.bounds()[1][2]) if grip in ("x", "radial") else 0.0
-        v = away[i] if grip == "radial" else np.cross(away[i], n[i])
-        centre = contact[i] + max(0.0, half - HOLD_MARGIN) * away[i]
-        out.append(object_pose(name, centre[None], n[i:i + 1], v[None]))
-    return np.concatenate(out)
-
-
-def _pinch(hand, sizes, names, objs, P, rng) -> PrecisionSetup:
-    N = len(sizes)
-    q = np.zeros((N, hand.nq))
-    _curl(hand, q, P, rng, REFERENCE["pinch"], fixed=OPPOSING["pinch"], width=2 * sizes)
-    _thumb_rest(hand, q, P, THUMB_REFERENCE["pinch"])
-    centre, n, _ = _precision_frame(hand, q, ("index",), P, rng)
-    centre = centre - (SHARE["pinch"] * sizes)[:, None] * n
-    t_f, t_t = 0.5 * finger_links()[1][2], _thumb_half_thickness(hand)
-    targets = {"index": centre + (sizes + t_f)[:, None] * n,
-               "thumb": centre - (sizes + t_t)[:, None] * n}
-    return PrecisionSetup(objs, _sticking_out(names, objs, centre, n), q, targets,
-                          P["dip_ratio"])
-
-
-def _tripod(hand, sizes, names, objs, P, rng) -> PrecisionSetup:
-    N = len(sizes)
-    q = np.zeros((N, hand.nq))
-    _curl(hand, q, P, rng, REFERENCE["tripod"], fixed=OPPOSING["tripod"], width=2 * sizes)
-    _thumb_rest(hand, q, P, THUMB_REFERENCE["tripod"])
-    centre, n, v = _precision_frame(hand, q, ("index", "middle"), P, rng)
-    centre = centre - (SHARE["tripod"] * sizes)[:, None] * n
-    t_f, t_t = 0.5 * finger_links()[1][2], _thumb_half_thickness(hand)
-    sphere = np.array([PROPS[nm].kind == "sphere" for nm in names])[:, None]
-    rho = (sizes + t_f)[:, None]
-    # alternatives: the subject's pad gap, then 4 mm wider (the index and middle finger's
-    # MCPs are 25 mm apart and their abductions are limited)
-    half_gap = 0.5 * (P["pad_gap"][:, None] + np.array([0.0, 0.004]))          # (N, A)
-    beta = np.arcsin(np.clip(half_gap / rho, 0.0, 0.9))
-    # spheres: both pads on the sphere, either side of the grip axis; cylinders (their axis
-    # along v): both pads on one line of the side, half_gap either side of the middle
-    along = np.where(sphere, rho * np.cos(beta), rho)[..., None]
-    side = np.where(sphere, rho * np.sin(beta), half_gap)[..., None]
-    base = centre[:, None] + along * n[:, None]
-    targets = {"index": base + side * v[:, None], "middle": base - side * v[:, None],
-               "thumb": centre - (sizes + t_t)[:, None] * n}
-    T = np.concatenate([object_pose(nm, centre[i:i + 1], n[i:i + 1], v[i:i + 1])
-                        for i, nm in enumerate(names)])
-    return PrecisionSetup(objs, T, q, targets, P["dip_ratio"])
-
-
-def _lateral(hand, sizes, names, objs, P, rng) -> PrecisionSetup:
-    N = len(sizes)
-    q = np.zeros((N, hand.nq))
-    _curl(hand, q, P, rng, REFERENCE["lateral"], fixed=("index",), width=2 * sizes)
-    _thumb_rest(hand, q, P, THUMB_REFERENCE["lateral"])
-    ch = finger_chains(hand, ["index"])
-    c, a = chain_state(ch, q[:, ch.q_index])
-    c, a = c[:, 0], a[:, 0]                       # joint centres (abd, MCP, PIP, DIP, tip)
-    side = _unit(a[:, 1])                         # the flexion axis points radially
-    frac = np.clip(0.55 + rng.normal(0.0, 0.08, N), 0.3, 0.8)[:, None]
-    # the object's face rests on the side of the index (its thickest link, the proximal
-    # phalanx, touches; the middle phalanx, 1.25 mm thinner, lies along it)
-    surface = c[:, 2] + frac * (c[:, 3] - c[:, 2]) + 0.5 * max(finger_links()[1]) * side
-    t_t = _thumb_half_thickness(hand)
-    T = _sticking_out(names, objs, surface + sizes[:, None] * side, side)
-    targets = {"thumb": surface + (2.0 * sizes + t_t)[:, None] * side}
-    return PrecisionSetup(objs, T, q, targets, P["dip_ratio"], holding=("index",))
-
-
-#: Per synthetic type, its setup: ``(hand, sizes (N,), names, objects, subject and trial
-#: parameters, rng) -> PowerSetup | PrecisionSetup``.
-SETUPS: dict[str, Callable] = {
-    "tripod": _tripod, "surrounding": _surrounding, "lateral": _lateral, "pinch": _pinch,
-    "sphere": _sphere, "hook": _hook,
-}

@@ -34,11 +34,11 @@ in degrees below; every value ends up in radians in the data.
    curls ``N(0, 1)``, closing rates ``x exp(N(0, 0.05))``, the precision grip point
    ``N(0, 0.8) mm`` per axis and grip axis ``N(0, 2)`` degrees, movement time ``x (1 +
    N(0, 0.05))``, preshape fraction ``+ N(0, 0.02)``.
-4. **Final posture** from the object (:mod:`graspviz.demos.postures`): power types close
+4. **Final posture** from the object (:mod:`graspviz.demos.placements`): power types close
    the hand on it until contact (:func:`graspviz.demos.power.close_power`), precision and
    lateral types place the pads on it by inverse kinematics
    (:func:`graspviz.demos.precision.place_pads`); the fingers off the object of precision
-   and lateral grasps open with the grip (:data:`graspviz.demos.postures.OPENING_DEG_PER_MM`,
+   and lateral grasps open with the grip (:data:`graspviz.demos.placements.OPENING_DEG_PER_MM`,
    a choice of this model). A trial whose grasp fails the feasibility checks
    (:func:`graspviz.demos.feasible.grasp_faults`) is drawn again (:func:`final_postures`).
    Then **marker noise** ``N(0, 0.3)`` on every joint (:data:`MARKER_NOISE_DEG`),
@@ -74,7 +74,8 @@ from ..errors import GraspvizError
 from ..humanlike import FINGERS
 from .dataset import Demonstrations, concatenate, human_joints
 from .feasible import grasp_faults
-from .postures import OBJECTS, SETUPS, SYNTHETIC_TYPES
+from .placements import SETUPS
+from .postures import OBJECTS, SYNTHETIC_TYPES
 from .power import PowerSetup, close_power
 from .precision import place_pads
 from .props import demo_object

@@ -3,9 +3,9 @@
 import numpy as np
 
 from graspviz import demos, humanlike
+from graspviz.demos.placements import SETUPS
 from graspviz.demos.postures import (
     OBJECTS,
-    SETUPS,
     SYNTHETIC_TYPES,
     TAXONOMY,
     finger_links,

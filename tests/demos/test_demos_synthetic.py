@@ -130,12 +130,12 @@ def test_synthetic_rejects_bad_arguments(kwargs, match):
 def test_lesson_03_describes_the_model_with_its_own_constants():
     from pathlib import Path
 
-    from graspviz.demos import postures, synthetic
+    from graspviz.demos import placements, synthetic
 
     text = (Path(__file__).resolve().parents[2] / "tools" / "make_lesson03.py").read_text()
     text = " ".join(text.split())
     assert f"marker noise of {synthetic.MARKER_NOISE_DEG:g} degree" in text
-    assert f"({postures.OPENING_DEG_PER_MM:g} degree per mm of its width)" in text
+    assert f"({placements.OPENING_DEG_PER_MM:g} degree per mm of its width)" in text
     assert f"(model {synthetic.MODEL_VERSION}; every demonstration's `source` says so)" in text
     d = demos.synthetic_demonstrations("hook", n_subjects=1, n_per_subject=1)
     assert f"model {synthetic.MODEL_VERSION}, seed 0" in d.source[0]
