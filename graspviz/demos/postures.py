@@ -1,24 +1,44 @@
-"""Per-grasp-type posture models of the synthetic demonstrations (seed 001, Sec. II-A data).
+"""Grasp types of the synthetic demonstrations: the taxonomy, their objects, object poses.
 
-Each synthetic grasp type (:data:`SYNTHETIC_TYPES`, GRASP taxonomy names in
-:data:`TAXONOMY`) has objects to grasp (:data:`OBJECTS`, sizes in metres), an approach of
-the wrist (``"side"`` or ``"top"``) and a model that maps the object's size ``r`` (metres:
-radius for power grasps, half-width for the others) to a final posture in degrees: per
-finger ``(MCP, PIP, abduction)`` and the thumb's ``(cmc_abd, cmc_flex, mcp, ip)``
-(:data:`TYPE_MODELS`; DIP follows from PIP in the generator). Power grasps wrap each
-finger around the object with the finger links of seed 000's Table 1
-(:func:`finger_links`, read from ``robots/humanlike_hand.json``). These models are item 1
-of the synthetic model described in :mod:`graspviz.demos.synthetic`; the data they lead to
-are **synthetic**, not human recordings.
+Each synthetic grasp type (:data:`SYNTHETIC_TYPES`) follows the GRASP taxonomy of Feix et
+al. (2016, IEEE Trans. Human-Machine Systems; names in :data:`TAXONOMY`), which sorts
+grasps into **power**, **intermediate** and **precision** ones by the opposition that holds
+the object (:data:`GRASP_CLASS`):
+
+=============  ============  ==================================  ===========================
+type           Feix class    opposition                          fingertips on the object
+=============  ============  ==================================  ===========================
+surrounding    power         palm (medium wrap / large diameter)  thumb, index .. little
+sphere         power         palm (power sphere)                 thumb, index .. little
+hook           power         palm, no thumb (hook)               index .. little
+tripod         precision     pad: thumb vs index + middle        thumb, index, middle
+pinch          precision     pad: thumb vs index (palmar pinch)  thumb, index
+lateral        intermediate  side: thumb vs the index's side     thumb (index: its side)
+=============  ============  ==================================  ===========================
+
+Every type grasps real objects (:data:`OBJECTS`: names and sizes, metres: the radius, or
+half the gripped width; shapes in :mod:`graspviz.demos.props`). Where each type puts its
+object and how the hand gets onto it is in :mod:`graspviz.demos.placements`: power types
+close the hand on it until contact (:func:`graspviz.demos.power.close_power`), precision
+and lateral types place the pads on it by inverse kinematics
+(:func:`graspviz.demos.precision.place_pads`). :func:`object_pose` turns an object so that
+its gripped axis lies along a given direction.
+
+The data these grasps lead to are **synthetic** (generator
+:func:`graspviz.demos.synthetic_demonstrations`), not human recordings.
 """
 
 from __future__ import annotations
 
 import functools
-import math
-from collections.abc import Callable
+
+import numpy as np
 
 from ..humanlike import FINGERS, load_params
+from .props import PROPS
+
+__all__ = ["CONTACT_FINGERS", "GRASP_CLASS", "OBJECTS", "OPPOSING", "SYNTHETIC_TYPES",
+           "TAXONOMY", "THUMB", "finger_links", "object_pose", "rotation", "unit"]
 
 #: Grasp types the synthetic generator models (``"multi"`` pools them).
 SYNTHETIC_TYPES: tuple[str, ...] = ("tripod", "surrounding", "lateral", "pinch", "sphere",
@@ -33,31 +53,44 @@ TAXONOMY: dict[str, str] = {
     "pinch": "Feix 'prismatic 2 finger' / 'palmar pinch' (precision, pad opposition); "
              "Cutkosky 'thumb-index finger'",
     "sphere": "Feix 'power sphere' (power, palm opposition); Cutkosky 'power sphere'",
-    "hook": "Feix 'hook' (power, no thumb); Cutkosky 'hook, platform, push'",
+    "hook": "Feix 'hook' (power, palm opposition, no thumb); Cutkosky 'hook, platform, push'",
 }
 
-#: Objects per synthetic type: (name, size in metres: radius or half-width gripped).
+#: Feix et al.'s class of each type: ``"power"``, ``"intermediate"`` or ``"precision"``.
+GRASP_CLASS: dict[str, str] = {
+    "tripod": "precision", "surrounding": "power", "lateral": "intermediate",
+    "pinch": "precision", "sphere": "power", "hook": "power",
+}
+
+#: The fingers whose tips rest on the object, per type (lateral: the thumb; the index
+#: holds the object with the side of its middle phalanx).
+CONTACT_FINGERS: dict[str, tuple[str, ...]] = {
+    "tripod": ("thumb", "index", "middle"), "surrounding": ("thumb", *FINGERS),
+    "lateral": ("thumb",), "pinch": ("thumb", "index"), "sphere": ("thumb", *FINGERS),
+    "hook": FINGERS,
+}
+
+#: Precision types: the fingers opposing the thumb (Feix's second virtual finger).
+OPPOSING: dict[str, tuple[str, ...]] = {"tripod": ("index", "middle"), "pinch": ("index",)}
+
+#: Objects per synthetic type: (name, size in metres: radius or half the gripped width).
 OBJECTS: dict[str, tuple[tuple[str, float], ...]] = {
-    "tripod": (("marble", 0.008), ("chess piece", 0.012), ("bottle cap", 0.015),
-               ("walnut", 0.016), ("golf ball", 0.021), ("egg", 0.022)),
+    "tripod": (("AAA battery", 0.0053), ("marker pen", 0.008),
+               ("lipstick", 0.010), ("chess piece", 0.012), ("glue stick", 0.014)),
     "surrounding": (("broom handle", 0.014), ("torch", 0.019), ("glass", 0.030),
-                    ("bottle", 0.033), ("mug", 0.040), ("jar", 0.045)),
-    "lateral": (("card", 0.0005), ("key", 0.0015), ("book cover", 0.004),
-                ("plate rim", 0.008)),
+                    ("bottle", 0.033), ("thermos", 0.040), ("jar", 0.045)),
+    "lateral": (("card", 0.0005), ("key", 0.0015), ("cracker", 0.003), ("matchbox", 0.008),
+                ("paperback", 0.012)),
     "pinch": (("coin", 0.001), ("key", 0.0015), ("pencil", 0.004), ("sugar cube", 0.008),
               ("eraser", 0.011)),
-    "sphere": (("tennis ball", 0.033), ("orange", 0.037), ("apple", 0.040),
-               ("softball", 0.048)),
-    "hook": (("bag handle", 0.006), ("bucket handle", 0.008), ("drawer handle", 0.010),
-             ("suitcase handle", 0.013)),
+    "sphere": (("orange", 0.036), ("apple", 0.040), ("grapefruit", 0.044),
+               ("softball", 0.048), ("pomelo", 0.052)),
+    "hook": (("bag handle", 0.009), ("drawer handle", 0.012), ("suitcase handle", 0.015),
+             ("kettlebell handle", 0.0175)),
 }
 
-#: Thumb joints, in the order of a posture model's thumb tuple.
+#: Thumb joints, proximal to distal.
 THUMB: tuple[str, ...] = ("thumb_cmc_abd", "thumb_cmc_flex", "thumb_mcp", "thumb_ip")
-
-#: A model's output: per finger ``(MCP, PIP, abduction)`` and the thumb's
-#: ``(cmc_abd, cmc_flex, mcp, ip)``, degrees.
-Posture = tuple[dict[str, tuple[float, float, float]], tuple[float, float, float, float]]
 
 
 @functools.cache
@@ -73,69 +106,40 @@ def finger_links() -> tuple[tuple[float, ...], tuple[float, ...]]:
             tuple(float(t) for t in finger["thickness"]))
 
 
-def _wrap(r: float) -> tuple[float, float]:
-    """MCP and PIP flexion (degrees) of a finger wrapped on a circle of radius ``r``."""
-    links, thick = finger_links()
-    theta = [2.0 * math.asin(min(1.0, a / (2.0 * (r + t / 2.0))))
-             for a, t in zip(links, thick, strict=True)]
-    mcp = theta[0] / 2.0 + math.atan(0.020 / (r + thick[0] / 2.0))
-    pip = (theta[0] + theta[1]) / 2.0
-    return math.degrees(mcp), math.degrees(pip)
+def unit(v: np.ndarray) -> np.ndarray:
+    """``v`` scaled to unit length along its last axis."""
+    return v / np.linalg.norm(v, axis=-1, keepdims=True)
 
 
-# Each model maps the object size r (metres) to, per finger, (MCP, PIP, abduction) in
-# degrees, and the thumb's (cmc_abd, cmc_flex, mcp, ip) in degrees. DIP follows from PIP.
-def _surrounding(r: float) -> Posture:
-    mcp, pip = _wrap(r)
-    ulnar = {"index": -4.0, "middle": 0.0, "ring": 4.0, "little": 8.0}
-    abd = {"index": 2.0, "middle": 0.0, "ring": -2.0, "little": -4.0}
-    fingers = {f: (mcp + ulnar[f], pip + ulnar[f] / 2, abd[f]) for f in FINGERS}
-    return fingers, (35.0 + 250.0 * r, 20.0 + 330.0 * (0.045 - r), 35.0 - 500.0 * r,
-                     40.0 - 600.0 * r)
+def rotation(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
+    """Rotation matrices ``(N, 3, 3)`` about unit ``axis (N, 3)`` by ``angle (N,)`` rad."""
+    k = unit(axis)
+    K = np.zeros(k.shape[:-1] + (3, 3))
+    K[..., 0, 1], K[..., 0, 2], K[..., 1, 2] = -k[..., 2], k[..., 1], -k[..., 0]
+    K = K - np.swapaxes(K, -1, -2)
+    a = np.asarray(angle)[..., None, None]
+    return np.eye(3) + np.sin(a) * K + (1.0 - np.cos(a)) * K @ K
 
 
-def _sphere(r: float) -> Posture:
-    mcp, pip = _wrap(r)
-    spread = r / 0.04
-    abd = {"index": 10.0, "middle": 0.0, "ring": -8.0, "little": -15.0}
-    ulnar = {"index": -2.0, "middle": 0.0, "ring": 2.0, "little": 5.0}
-    fingers = {f: (0.85 * mcp + ulnar[f], 0.85 * pip, abd[f] * spread) for f in FINGERS}
-    return fingers, (55.0 + 200.0 * (r - 0.04), 25.0, 15.0 + 100.0 * (0.05 - r),
-                     15.0 + 150.0 * (0.05 - r))
+def object_pose(name: str, centre: np.ndarray, n: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """``T_object_in_palm (N, 4, 4)`` of ``name`` centred at ``centre (N, 3)``.
 
-
-def _tripod(r: float) -> Posture:
-    m, p = 45.0 + 600.0 * (0.025 - r), 40.0 + 800.0 * (0.025 - r)
-    fingers = {"index": (m, p, 0.0), "middle": (m + 3.0, p + 3.0, -3.0),
-               "ring": (m + 15.0, p + 18.0, -5.0), "little": (m + 20.0, p + 25.0, -8.0)}
-    return fingers, (50.0 + 200.0 * r, 35.0, 25.0 + 400.0 * (0.025 - r),
-                     20.0 + 500.0 * (0.025 - r))
-
-
-def _pinch(r: float) -> Posture:
-    m, p = 40.0 + 1000.0 * (0.012 - r), 45.0 + 1200.0 * (0.012 - r)
-    fingers = {"index": (m, p, 2.0), "middle": (0.7 * m + 10.0, 0.7 * p + 10.0, -2.0),
-               "ring": (0.6 * m + 18.0, 0.6 * p + 18.0, -4.0),
-               "little": (0.55 * m + 22.0, 0.55 * p + 22.0, -6.0)}
-    return fingers, (45.0 + 300.0 * r, 30.0, 25.0 + 300.0 * (0.012 - r), 20.0 - 500.0 * r)
-
-
-def _lateral(r: float) -> Posture:
-    fingers = {"index": (55.0, 70.0, 0.0), "middle": (65.0, 80.0, -2.0),
-               "ring": (70.0, 85.0, -4.0), "little": (72.0, 85.0, -6.0)}
-    return fingers, (10.0 + 800.0 * r, 15.0, 20.0 - 600.0 * r, 15.0 - 500.0 * r)
-
-
-def _hook(r: float) -> Posture:
-    pip = 85.0 - 1500.0 * (r - 0.006)
-    fingers = {f: (20.0 + 2.0 * i, pip, 0.0) for i, f in enumerate(FINGERS)}
-    return fingers, (10.0, 8.0, 5.0, 5.0)
-
-
-#: Per synthetic type: its posture model (object size in metres -> :data:`Posture`) and
-#: the wrist's approach (``"side"`` or ``"top"``).
-TYPE_MODELS: dict[str, tuple[Callable[[float], Posture], str]] = {
-    "tripod": (_tripod, "top"), "surrounding": (_surrounding, "side"),
-    "lateral": (_lateral, "side"), "pinch": (_pinch, "top"), "sphere": (_sphere, "top"),
-    "hook": (_hook, "side"),
-}
+    ``n (N, 3)``: the direction the fingers grip across (the prop's ``grip`` axis, or a
+    direction across a cylinder's axis); ``v (N, 3)``: a second direction, made orthogonal
+    to ``n``: a cylinder's axis, a box's local ``y``.
+    """
+    n = unit(np.asarray(n, dtype=float))
+    v = unit(v - np.sum(v * n, axis=-1, keepdims=True) * n)
+    w = np.cross(n, v)
+    grip = PROPS[name].grip
+    if grip == "z":                                  # the grip axis is the local z
+        cols = (v, np.cross(n, v), n)
+    elif grip == "radial":                           # local x across, the axis (z) along v
+        cols = (n, np.cross(v, n), v)
+    else:                                            # "x" (boxes) and "any" (spheres)
+        cols = (n, v, w)
+    T = np.zeros(n.shape[:-1] + (4, 4))
+    T[..., :3, :3] = np.stack(cols, axis=-1)
+    T[..., :3, 3] = centre
+    T[..., 3, 3] = 1.0
+    return T
