@@ -12,6 +12,9 @@ class                      raised when
 :class:`CannotWrapError`   a cylinder is too large for the hand to wrap (seed 000)
 :class:`DemoFileError`     a demonstrations file is malformed (file, line, column)
 :class:`StageError`        a pipeline stage cannot run now (``RuntimeError``)
+:class:`WarpError`         surflet sets that cannot be warped (seed 001 B): empty or tiny,
+                           non-finite, normals not unit length, mismatched shapes
+                           (``ValueError``)
 =========================  ===============================================================
 
 Later capabilities (contact warping, goal estimation, grasp quality) add their classes
@@ -22,7 +25,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-__all__ = ["CannotWrapError", "DemoFileError", "GraspvizError", "InputError", "StageError"]
+__all__ = ["CannotWrapError", "DemoFileError", "GraspvizError", "InputError", "StageError",
+           "WarpError"]
 
 
 class GraspvizError(Exception):
@@ -106,3 +110,24 @@ class StageError(GraspvizError, RuntimeError):
     def __init__(self, message: str, stage: str | None = None) -> None:
         self.stage = stage
         super().__init__(message)
+
+
+class WarpError(InputError):
+    """Surflet sets that contact warping cannot use (seed 001 B); the message names the value.
+
+    Raised for an empty or too small point set, NaN or infinite coordinates, normals that
+    are not unit length, points and normals of different shapes, and bad warp settings.
+
+    Attributes
+    ----------
+    name : str
+        What is wrong, e.g. ``"source normals"`` or ``"n_points"``.
+    value : object
+        The offending value (an array, a number, a shape).
+    allowed : str
+        The allowed range or form, e.g. ``"(N, 3) with N >= 10"``.
+    """
+
+    def __init__(self, message: str, name: str, value: object = None, allowed: str = "") -> None:
+        self.allowed = allowed
+        super().__init__(message + (f"; allowed: {allowed}" if allowed else ""), name, value)
