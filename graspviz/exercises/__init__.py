@@ -10,6 +10,7 @@ module                    lesson
 :mod:`.meet_the_hands`    01: forward kinematics of the index finger
 :mod:`.preshaping`        02: seed 000, the optimal tilt against the radius
 :mod:`.synergies`         03: seed 001 A, record your own grasp type
+:mod:`.warping`           04: seed 001 B, what the normal constraint does
 ========================  =================================================
 
 The engine never imports this package.
@@ -19,7 +20,8 @@ from .meet_the_hands import MEET_THE_HANDS_ANGLES, check_meet_the_hands
 from .preshaping import PRESHAPE_TREND_RADII, check_preshape_trend, preshape_trend
 from .result import ExerciseResult
 from .synergies import check_record_exercise
+from .warping import check_normal_constraint_exercise
 
 __all__ = ["MEET_THE_HANDS_ANGLES", "PRESHAPE_TREND_RADII", "ExerciseResult",
-           "check_meet_the_hands", "check_preshape_trend", "check_record_exercise",
-           "preshape_trend"]
+           "check_meet_the_hands", "check_normal_constraint_exercise", "check_preshape_trend",
+           "check_record_exercise", "preshape_trend"]

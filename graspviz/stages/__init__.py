@@ -9,10 +9,11 @@ from __future__ import annotations
 from ..pipeline import Stage
 from .grasp_space import GraspSpaceResult, GraspSpaceStage
 from .preshape import PreshapeStage
+from .warp import WarpStage
 
 __all__ = ["GraspSpaceResult", "GraspSpaceStage", "PreshapeStage", "default_stages"]
 
 
 def default_stages() -> list[Stage]:
     """Fresh instances of the default pipeline's stages, in order."""
-    return [PreshapeStage(), GraspSpaceStage()]
+    return [PreshapeStage(), GraspSpaceStage(), WarpStage()]

@@ -29,19 +29,21 @@ numbers; graspviz's choices are these.
    within unit distance; from each of the ``N_HYPOTHESES`` best separated peaks a few
    mean-shift steps move to the mean of its neighbourhood (rotations averaged by
    projecting the mean matrix onto SO(3)).
-5. **Choosing a cluster.** The paper takes the densest. On a mug the body, symmetric about
-   its axis, casts votes at every rotation about the axis, and the handle's votes do not
-   make the right peak the densest: on two independent samplings of one mug, under random
-   rotations, the densest cluster was 45 to 180 degrees off in 9 of 10 trials, and
-   between mugs of different proportions the right rotation was often not among the
-   peaks at all. So graspviz (its choice) checks hypotheses: the ``N_HYPOTHESES`` peaks
-   and then, in a second round, the best of them turned in ``SYMMETRY_STEPS`` steps about
-   the axis of a near symmetry: the target's most distinct principal axis, and the axis
-   the peaks' rotations relative to the best share, if they share one. Each is refined
-   by ``CHECK_STEPS`` ICP steps on ``CHECK_POINTS`` surflets, and the one with the
-   smallest two-sided truncated chamfer distance wins (mean distance of each shape's
-   points to the other shape, each capped at ``CHAMFER_CAP`` of the size, so a misplaced
-   handle counts fully while a wider body costs every pose alike).
+5. **Choosing a cluster.** The paper takes the densest. On a mug the body, symmetric
+   about its axis, casts votes at every rotation about the axis, and the handle's votes
+   do not always make the right peak the densest: on two independent samplings of one
+   mug (1000 points each) under random rotations, the densest cluster refined by ICP
+   (``densest_only=True``) ended 88 to 180 degrees off in 5 of 10 trials, and between
+   mugs of different proportions the right rotation was often not among the peaks at all
+   (``benchmarks/bench_warping.py`` measures both recipes). So graspviz (its choice)
+   checks hypotheses: the ``N_HYPOTHESES`` peaks and then, in a second round, the best
+   of them turned in ``SYMMETRY_STEPS`` steps about the axis of a near symmetry: the
+   target's most distinct principal axis, and the axis the peaks' rotations relative to
+   the best share, if they share one. Each is refined by ``CHECK_STEPS`` ICP steps on
+   ``CHECK_POINTS`` surflets, and the one with the smallest two-sided truncated chamfer
+   distance wins (mean distance of each shape's points to the other shape, each capped
+   at ``CHAMFER_CAP`` of the size, so a misplaced handle counts fully while a wider body
+   costs every pose alike).
 6. **Refinement.** Symmetric point-to-plane ICP from the chosen pose: at most
    ``ICP_POINTS`` surflets of each shape (a seeded subset) pair with the nearest point of
    the other shape; pairs whose normals differ by more than 60 degrees, or more than
@@ -394,7 +396,8 @@ def _symmetry_turns(T: np.ndarray, axis: np.ndarray, target_points: np.ndarray
 
 
 def align(source: tuple[np.ndarray, np.ndarray], target: tuple[np.ndarray, np.ndarray],
-          seed: int = 0, n_pairs: int = 2000, icp_iterations: int = 30) -> Alignment:
+          seed: int = 0, n_pairs: int = 2000, icp_iterations: int = 30,
+          densest_only: bool = False) -> Alignment:
     """Rigid transform taking the ``source`` surflets onto the ``target`` surflets.
 
     Parameters
@@ -407,6 +410,9 @@ def align(source: tuple[np.ndarray, np.ndarray], target: tuple[np.ndarray, np.nd
         Surflet pairs sampled per shape (the votes grow with it; 2000 suffices for mugs).
     icp_iterations : int
         Most ICP steps of the final refinement (0: the chosen hypothesis as it is).
+    densest_only : bool
+        The paper's recipe: refine the densest cluster, check no other hypothesis (to
+        show what graspviz's check changes).
     """
     n_pairs = check_int("n_pairs", n_pairs, 50, 1_000_000)
     icp_iterations = check_int("icp_iterations", icp_iterations, 0, 1000)
@@ -436,8 +442,19 @@ def align(source: tuple[np.ndarray, np.ndarray], target: tuple[np.ndarray, np.nd
         return refined, [_chamfer(src_sub, tgt_sub, src_tree, tgt_tree, T, cap)
                          for T in refined]
 
+    if densest_only:
+        T0 = T0[:1]
     T1, scores = check(T0)
     best = int(np.argmin(scores))
+    if densest_only:
+        T, it, rms = _icp(source, target, src_sub, tgt_sub, src_tree, tgt_tree, T1[:1],
+                          icp_iterations, gate=GATE_SPACINGS * spacing)
+        T = T[0]
+        T[:3, :3] = _project_rotation(T[:3, :3])
+        return Alignment(T, T0[0], len(R), hypotheses[0][2], 0, tuple(scores),
+                         _chamfer(src_sub, tgt_sub, src_tree, tgt_tree, T, cap),
+                         it if icp_iterations else 0,
+                         float(rms[0]) if icp_iterations else float("nan"))
     # second round: the best turned about the axis of the near symmetry
     axes = _symmetry_axes([T1[best, :3, :3]] + [T[:3, :3] for T in T1], target[0])
     turns = np.array([T for axis in axes for T in _symmetry_turns(T1[best], axis, target[0])])
