@@ -74,8 +74,10 @@ class ShepardMap:
     displacements : ndarray, shape (M, 3)
         Their target partners minus themselves, metres.
     k : int
-        Correspondences per evaluation (at most ``M - 1``; with fewer than two
-        correspondences the map is the translation by the single displacement).
+        Correspondences per evaluation, at least 2 (with ``k = 1`` the weights would be
+        0 / 0 where the nearest changes: the map would be nearest-neighbour and jump);
+        at most ``M - 1``. With a single correspondence the map is the translation by
+        its displacement.
     smoothing : float
         Width ``sigma`` (metres) of the Gaussian smoothing of the displacements; 0: none.
 
@@ -98,7 +100,7 @@ class ShepardMap:
         try:
             self.points = check_points("points", self.points)
             self.displacements = check_points("displacements", self.displacements)
-            self.k = check_int("k", self.k, 1, 1000)
+            self.k = check_int("k", self.k, 2, 1000)
             self.smoothing = check_real("smoothing", self.smoothing, 0.0, 1.0, unit="m")
         except InputError as exc:
             raise WarpError(str(exc), exc.name or "", exc.value) from None
@@ -112,9 +114,10 @@ class ShepardMap:
         if self.smoothing > 0 and len(self.points) > 1:
             near = self._tree.sparse_distance_matrix(
                 self._tree, SMOOTHING_CUTOFF * self.smoothing, output_type="coo_matrix")
-            g = near.copy()
-            g.data = np.exp(-0.5 * (g.data / self.smoothing) ** 2)
-            g = g.tocsr() + sp.identity(len(self.points), format="csr")  # self, distance 0
+            off = near.row != near.col  # the self pairs are added once, below
+            g = sp.coo_matrix((np.exp(-0.5 * (near.data[off] / self.smoothing) ** 2),
+                               (near.row[off], near.col[off])), shape=near.shape)
+            g = g.tocsr() + sp.identity(len(self.points), format="csr")
             self.displacements = (g @ self.raw_displacements) / np.asarray(
                 g.sum(axis=1)).reshape(-1, 1)
 

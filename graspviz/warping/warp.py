@@ -341,7 +341,7 @@ def warp(source: Any, target: Any, n_points: int = 1000, seed: int = 0,
                         ", ".join(ASSIGNMENT_METHODS))
     try:
         seed = check_int("seed", seed, 0, 2**32 - 1)
-        neighbours = check_int("neighbours", neighbours, 1, 1000)
+        neighbours = check_int("neighbours", neighbours, 2, 1000)
         if smoothing is not None:
             smoothing = check_real("smoothing", smoothing, 0.0, 1.0, unit="m")
     except InputError as exc:
