@@ -91,6 +91,8 @@ def test_the_explorer_sliders_redraw_the_warp():
     panel.handle.value = 36.0
     mug = panel.controller.object
     assert (mug.height, mug.handle_radius) == pytest.approx((0.11, 0.036))
+    panel.handle_shape.value = "square"
+    assert panel.controller.object.handle_shape == "square"
     panel.n_points.value = 300
     assert len(panel.result.warp.source_points) == 300
     panel.normal_constraint.value = False

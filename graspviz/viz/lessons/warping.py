@@ -1,7 +1,8 @@
 """Lesson 04's warp explorer: reshape the target mug and watch the contacts follow.
 
 Sliders for the target mug's radius, height and handle size (``handle_radius``) and for
-the number of points per shape, a grasp-type menu and a normal-constraint switch. Each
+the number of points per shape, the handle's shape (round or square), a grasp-type menu
+and a normal-constraint switch. Each
 change is one call on the controller (``set(object_size=...)`` or its stage options),
 then the ``warp`` stage runs again and the view redraws: both mugs' points in the
 paper's Figure 4 colours (unassigned ones grey), a subset of the correspondences as
@@ -17,6 +18,7 @@ import html
 import ipywidgets as W
 
 from graspviz.controller import Controller
+from graspviz.objects.mug import HANDLE_SHAPES
 from graspviz.synergies import GRASP_TYPES
 
 from ..viewer import Viewer
@@ -65,6 +67,9 @@ class WarpExplorer:
         self.n_points = W.IntSlider(value=n_points, min=POINTS_RANGE[0], max=POINTS_RANGE[1],
                                     step=100, description="points per shape", style=style,
                                     layout=layout, continuous_update=False)
+        self.handle_shape = W.ToggleButtons(options=list(HANDLE_SHAPES),
+                                            value=mug.handle_shape, description="handle",
+                                            style=style)
         self.grasp_type = W.Dropdown(options=list(GRASP_TYPES), value=grasp_type,
                                      description="grasp type", style=style)
         self.normal_constraint = W.Checkbox(value=True, description="normal constraint "
@@ -72,11 +77,11 @@ class WarpExplorer:
         self.summary = W.HTML()
         self.error_area = W.HTML()
         self.result = None
-        for w in (self.radius, self.height, self.handle, self.n_points, self.grasp_type,
-                  self.normal_constraint):
+        for w in (self.radius, self.height, self.handle, self.handle_shape, self.n_points,
+                  self.grasp_type, self.normal_constraint):
             w.observe(lambda _change: self.update(), names="value")
-        controls = W.VBox([self.radius, self.height, self.handle, self.n_points,
-                           self.grasp_type, self.normal_constraint, self.summary,
+        controls = W.VBox([self.radius, self.height, self.handle, self.handle_shape,
+                           self.n_points, self.grasp_type, self.normal_constraint, self.summary,
                            self.error_area])
         self.viewer.widget.layout = W.Layout(flex="1 1 auto", min_width="300px")
         self.widget = W.HBox([self.viewer.widget, controls])
@@ -93,7 +98,8 @@ class WarpExplorer:
         try:
             sizes = dict(c.inputs["object_size"])
             sizes.update(radius=self.radius.value / 1000, height=self.height.value / 1000,
-                         handle_radius=self.handle.value / 1000)
+                         handle_radius=self.handle.value / 1000,
+                         handle_shape=self.handle_shape.value)
             options = dict(c.inputs["options"])
             options["warp"] = {**options.get("warp", {}), "n_points": int(self.n_points.value),
                                "normal_constraint": bool(self.normal_constraint.value)}
