@@ -39,19 +39,19 @@ numbers; graspviz's choices are these.
    checks hypotheses: the ``N_HYPOTHESES`` peaks and then, in a second round, the best
    of them turned in ``SYMMETRY_STEPS`` steps about the axis of a near symmetry: the
    target's most distinct principal axis, and the axis the peaks' rotations relative to
-   the best share, if they share one. Each is refined by ``CHECK_STEPS`` ICP steps on
-   ``CHECK_POINTS`` surflets, and the one with the smallest two-sided truncated chamfer
-   distance wins (mean distance of each shape's points to the other shape, each capped
-   at ``CHAMFER_CAP`` of the size, so a misplaced handle counts fully while a wider body
-   costs every pose alike).
+   the best share, if they share one. Each is refined by a few ICP steps on
+   ``CHECK_POINTS`` surflets, the ``CHECK_KEEP`` best by more (``CHECK_STEPS``), and the
+   one with the smallest two-sided truncated chamfer distance wins (mean distance of
+   each shape's points to the other shape, each capped at ``CHAMFER_CAP`` of the size,
+   so a misplaced handle counts fully while a wider body costs every pose alike).
 6. **Refinement.** Symmetric point-to-plane ICP from the chosen pose: at most
-   ``ICP_POINTS`` surflets of each shape (a seeded subset) pair with the nearest point of
-   the other shape; pairs whose normals differ by more than 60 degrees, or more than
+   ``ICP_POINTS`` surflets of each shape (a seeded subset) pair with the nearest point
+   of the other shape; pairs whose normals differ by more than 60 degrees, or more than
    ``GATE_SPACINGS`` sample spacings apart, are ignored; the linearised least-squares
    step over both directions (Rodrigues' formula for its rotation) is applied until it
-   is below 1e-8 (radians and metres), at most ``icp_iterations`` times. Symmetric, so
-   that a part only the target has (a bigger handle) pulls too. The hypotheses of a
-   round are refined at once, as one batch.
+   is below ``ICP_TOLERANCE`` (radians and metres), at most ``icp_iterations`` times.
+   Symmetric, so that a part only the target has (a bigger handle) pulls too. The
+   hypotheses of a round are refined at once, as one batch.
 
 A shape with an exact symmetry (a cylinder about its axis, an ellipsoid's half turns)
 fits equally well at each symmetric pose, and any of them may win. The mug's handle
@@ -90,10 +90,15 @@ N_HYPOTHESES = 10
 SYMMETRY_STEPS = 6
 #: The chamfer score caps each distance at this fraction of the size.
 CHAMFER_CAP = 0.2
-#: Source surflets and ICP steps with which each hypothesis is refined before scoring.
-CHECK_POINTS, CHECK_STEPS = 200, 15
-#: Surflets (a seeded subset when there are more) used by the final ICP and the scores.
-ICP_POINTS = 500
+#: Surflets per shape and ICP steps with which each hypothesis is refined before scoring:
+#: ``CHECK_STEPS[0]`` steps for all, then ``CHECK_STEPS[1]`` more for the ``CHECK_KEEP``
+#: best.
+CHECK_POINTS, CHECK_STEPS, CHECK_KEEP = 150, (4, 11), 3
+#: Surflets per shape (a seeded subset when there are more) of the final ICP, and of the
+#: hypotheses' scores.
+ICP_POINTS, SCORE_POINTS = 500, 300
+#: ICP stops when its step is below this (radians and metres).
+ICP_TOLERANCE = 1e-7
 #: The final ICP ignores pairs farther apart than this many sample spacings.
 GATE_SPACINGS = 3.0
 
@@ -314,7 +319,7 @@ def _icp(source, target, src_sub, tgt_sub, src_tree, tgt_tree, Ts, steps, gate=n
         step[:, :3, :3] = _rotations(sol[:, :3])
         step[:, :3, 3] = sol[:, 3:]
         Ts = step @ Ts
-        if np.max(np.linalg.norm(sol, axis=1)) < 1e-8:
+        if np.max(np.linalg.norm(sol, axis=1)) < ICP_TOLERANCE:
             break
     return Ts, it, rms
 
@@ -396,7 +401,7 @@ def _symmetry_turns(T: np.ndarray, axis: np.ndarray, target_points: np.ndarray
 
 
 def align(source: tuple[np.ndarray, np.ndarray], target: tuple[np.ndarray, np.ndarray],
-          seed: int = 0, n_pairs: int = 2000, icp_iterations: int = 30,
+          seed: int = 0, n_pairs: int = 2000, icp_iterations: int = 20,
           densest_only: bool = False) -> Alignment:
     """Rigid transform taking the ``source`` surflets onto the ``target`` surflets.
 
@@ -434,13 +439,21 @@ def align(source: tuple[np.ndarray, np.ndarray], target: tuple[np.ndarray, np.nd
     src_sub = _subset(source, ICP_POINTS, rng)
     tgt_sub = _subset(target, ICP_POINTS, rng)
     check_s, check_t = _subset(src_sub, CHECK_POINTS, rng), _subset(tgt_sub, CHECK_POINTS, rng)
+    score_s, score_t = _subset(src_sub, SCORE_POINTS, rng), _subset(tgt_sub, SCORE_POINTS, rng)
     cap = CHAMFER_CAP * size
 
     def check(Ts: np.ndarray) -> tuple[np.ndarray, list[float]]:
+        # a few ICP steps for all, then the rest for the ``CHECK_KEEP`` best so far
         refined, _it, _rms = _icp(source, target, check_s, check_t, src_tree, tgt_tree, Ts,
-                                  CHECK_STEPS)
-        return refined, [_chamfer(src_sub, tgt_sub, src_tree, tgt_tree, T, cap)
-                         for T in refined]
+                                  CHECK_STEPS[0])
+        scores = [_chamfer(score_s, score_t, src_tree, tgt_tree, T, cap) for T in refined]
+        keep = np.argsort(scores, kind="stable")[:CHECK_KEEP]
+        more, _it, _rms = _icp(source, target, check_s, check_t, src_tree, tgt_tree,
+                               refined[keep], CHECK_STEPS[1])
+        for k, T in zip(keep, more, strict=True):
+            refined[k] = T
+            scores[k] = _chamfer(score_s, score_t, src_tree, tgt_tree, T, cap)
+        return refined, scores
 
     if densest_only:
         T0 = T0[:1]

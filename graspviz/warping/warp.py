@@ -298,7 +298,7 @@ class Warp:
 def warp(source: Any, target: Any, n_points: int = 1000, seed: int = 0,
          normal_constraint: bool = True, assignment: str = "auto",
          dummy_cost: float | None = None, neighbours: int = DEFAULT_NEIGHBOURS,
-         smoothing: float | None = None, n_pairs: int = 2000, icp_iterations: int = 30
+         smoothing: float | None = None, n_pairs: int = 2000, icp_iterations: int = 20
          ) -> Warp:
     """Warp ``source`` onto ``target`` (seed 001 B): align, assign, interpolate.
 
