@@ -4,10 +4,10 @@ Run ``python benchmarks/bench_warping.py`` (``--quick`` for fewer repeats and tr
 Needs ``pycpd`` for the last table (``pip install -e ".[bench]"``).
 
 1. **Warp time** of the source mug onto the ``"wide"`` mug for N = 250, 500, 1000, 2000
-   points per shape (default settings), split into its steps, with the growth exponent
-   ``log(t2 / t1) / log(N2 / N1)`` between sizes and the ratio to the target, 0.3 s at
-   N = 1000. Times are the minimum over repeats (the machine is shared: the median moves
-   with the load, the minimum much less; both are printed).
+   points per shape (default settings), split into its steps (of the fastest run), with
+   the growth exponent ``log(t2 / t1) / log(N2 / N1)`` between sizes and the ratio to
+   the target, 0.3 s at N = 1000. Times are the minimum over repeats (the machine is
+   shared: the median moves with the load, the minimum much less; both are printed).
 2. **The assignment alone**, on the same aligned point sets: the dense solver
    (``linear_sum_assignment`` on the ``N x N`` matrix of the equivalent gain form), the
    paper's literal ``2N x 2N`` matrix with dummy rows and columns (``linear_sum_assignment``
@@ -46,12 +46,15 @@ TARGET = (1000, 0.3)
 
 
 def timed(fn, repeat):
-    out, times = None, []
+    """``(output of the fastest call, its seconds, the median seconds)`` of ``fn()``."""
+    best, times = None, []
     for _ in range(repeat):
         t0 = time.perf_counter()
         out = fn()
         times.append(time.perf_counter() - t0)
-    return out, min(times), statistics.median(times)
+        if times[-1] == min(times):
+            best = out
+    return best, min(times), statistics.median(times)
 
 
 def growth(ns, ts):

@@ -32,9 +32,10 @@ numbers; graspviz's choices are these.
 5. **Choosing a cluster.** The paper takes the densest. On a mug the body, symmetric
    about its axis, casts votes at every rotation about the axis, and the handle's votes
    do not always make the right peak the densest: on two independent samplings of one
-   mug (1000 points each) under random rotations, the densest cluster refined by ICP
-   (``densest_only=True``) ended 88 to 180 degrees off in 5 of 10 trials, and between
-   mugs of different proportions the right rotation was often not among the peaks at all
+   mug (1000 points each) under 20 random rotations, the densest cluster refined by ICP
+   (``densest_only=True``) was within 2 degrees and 2 mm of the truth in 4 trials
+   (median error 117 degrees), graspviz's check in all 20, and between mugs of different
+   proportions the right rotation was often not among the peaks at all
    (``benchmarks/bench_warping.py`` measures both recipes). So graspviz (its choice)
    checks hypotheses: the ``N_HYPOTHESES`` peaks and then, in a second round, the best
    of them turned in ``SYMMETRY_STEPS`` steps about the axis of a near symmetry: the

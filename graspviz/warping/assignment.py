@@ -28,7 +28,7 @@ paper solves it with an interior-point method; graspviz solves it exactly, two w
   ``N_t + N_s`` columns: column ``N_t + i`` is source ``i``'s dummy, cost ``2 L`` (its own
   ``L`` plus the ``L`` of the target point it leaves over, which gives the same optimum),
   so a full matching always exists. Then a certificate: dual potentials of that optimum
-  are computed (shortest paths in its residual graph, by vectorised Bellman-Ford), and
+  are computed (longest paths in its residual graph, by vectorised Bellman-Ford), and
   every compatible pair *not* among the candidates is checked for a negative reduced
   cost. Pairs that fail are added to the candidates and the problem is solved again,
   until none fails: the answer is then provably the optimum of the dense problem. A
@@ -39,9 +39,16 @@ Why the certificate: the one-to-one constraint makes the assignment a transport 
 Between two different mugs the optimum moves points far along the surface: we measured
 optimal partners ranked up to 200th nearest (1000 + 1000 points, a mug and a reshaped
 mug), so nearest-neighbour candidates alone (k = 16 or 32) gave a different, costlier
-answer. ``dummy_cost`` defaults to ``DUMMY_MARGIN`` times the diagonal of both point
-sets' bounding box, an upper bound of every real distance: the paper's rule. Smaller
-values make the dummy reject far pairs (a graspviz alternative the lesson shows).
+answer. Measured on the same point sets (``benchmarks/bench_warping.py``, table 2), both
+methods and the paper's literal ``2N x 2N`` matrix gave identical assignments at N = 250
+to 2000, and the sparse method was the slower one throughout (at N = 2000 one sparse
+solve on the candidates alone took longer than the whole dense solve), so
+:func:`graspviz.warping.warp` solves densely up to 2000 x 2000 points; the sparse
+method's memory grows with the candidates only.
+
+``dummy_cost`` defaults to ``DUMMY_MARGIN`` times the diagonal of both point sets'
+bounding box, an upper bound of every real distance: the paper's rule. Smaller values
+make the dummy reject far pairs (a graspviz alternative the lesson shows).
 """
 
 from __future__ import annotations
@@ -67,7 +74,7 @@ DUMMY_MARGIN = 1.05
 #: Assignment methods (see the module docstring).
 METHODS = ("sparse", "dense")
 #: Candidate neighbours per point, each way, of the sparse method's first round.
-DEFAULT_NEIGHBOURS = 16
+DEFAULT_NEIGHBOURS = 32
 #: Failing pairs added per source point and certificate round (the worst first).
 ADD_PER_ROW = 8
 #: Rounds of the certificate before the sparse method gives up and solves densely.

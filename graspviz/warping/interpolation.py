@@ -7,14 +7,16 @@ saying how. graspviz's choice has two stages.
 1. **Smoothing** (optional, ``smoothing = sigma`` metres): each correspondence's
    displacement ``delta_i`` is replaced by the Gaussian-weighted mean of the
    displacements of the correspondences around it (weights ``exp(-r^2 / 2 sigma^2)``
-   over those within ``SMOOTHING_CUTOFF * sigma``). Why: the paper's assignment minimises the
-   sum of *distances*, a transport cost under which a long jump costs as much as many
-   short shifts, so between two samplings the optimal partners scatter: measured between
-   the source mug and the same mug scaled by 0.9, 1.1 and 1.2 (1000 points each), the
-   raw displacements differed from their 10 mm average by 8 mm RMS, and contacts mapped
-   with raw displacements were 5.7 mm from where the scaling puts them on average
-   (max 27 mm; 90 % of handle contacts stayed on the handle); smoothed with
-   sigma = 10 mm, 4.0 mm (max 14 mm; all stayed). ``smoothing = 0`` keeps the raw
+   over those within ``SMOOTHING_CUTOFF * sigma``). Why: the paper's assignment
+   minimises the sum of *distances*, a transport cost under which a long jump costs as
+   much as many short shifts, so between two samplings the optimal partners scatter.
+   Measured between the source mug and the same mug scaled by 0.9, 1.1 and 1.2 about its
+   centre of mass (1000 points each, three seeds, the 31 reference contacts): the raw
+   displacements differed from their smoothed values by 8.5 mm RMS; contacts mapped with
+   the raw displacements were 5.6 mm from where the scaling puts them on average (max 22
+   mm; 59 of 63 handle contacts stayed on the handle), smoothed with
+   :func:`graspviz.warping.warp`'s default (sigma = 6.5 % of the target's size, 10 to 13
+   mm here) 3.7 mm (max 15 mm; 63 of 63). ``smoothing = 0`` keeps the raw
    correspondences.
 2. **Interpolation**: modified Shepard interpolation (Franke and Nielson 1980) of the
    (smoothed) displacements over the ``k`` nearest correspondences:
