@@ -148,7 +148,8 @@ non-smooth) mapping" and says no more. **graspviz's choice**: a *modified Shepar
 interpolation of the displacements over the 8 nearest correspondences (weights
 $((R - d)/(R\\,d))^2$, $R$ the distance to the 9th): it passes through every
 correspondence and does not jump where the nearest ones change. Before it, the displacements
-are **smoothed** with a Gaussian of about 11 mm, because the assignment's partners scatter:
+are **smoothed** with a Gaussian 6.5 % of the target's size wide (11 mm for the source mug),
+because the assignment's partners scatter:
 with a cost that is the sum of *distances*, one long jump costs as much as many short shifts,
 so the optimum is full of them. The test: a mug scaled by 1.1 about its centre of mass,
 where the right answer for each contact is known (the scaled contact)."""),
