@@ -45,15 +45,22 @@ SIZES = (250, 500, 1000, 2000)
 TARGET = (1000, 0.3)
 
 
+CPU = {}  # the fastest call's CPU seconds, by the function timed last
+
+
 def timed(fn, repeat):
-    """``(output of the fastest call, its seconds, the median seconds)`` of ``fn()``."""
-    best, times = None, []
+    """``(output of the fastest call, its wall seconds, the median wall seconds)`` of
+    ``fn()``; the fastest call's CPU seconds go to ``CPU["last"]`` (on a loaded machine the
+    CPU time of a single-threaded call is close to its wall time on an idle one)."""
+    best, times, cpus = None, [], []
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         out = fn()
         times.append(time.perf_counter() - t0)
+        cpus.append(time.process_time() - c0)
         if times[-1] == min(times):
             best = out
+    CPU["last"] = min(cpus)
     return best, min(times), statistics.median(times)
 
 
@@ -82,30 +89,35 @@ def literal_paper_matrix(x, n, y, m, L):
 def table_warp(repeat):
     fam = W.mug_family()
     print(f"\n1. warp time, source mug -> 'wide' mug (min of {repeat}; median in brackets)")
-    print(f"{'N':>5s} {'total (s)':>16s} {'alignment':>10s} {'assignment':>11s} "
-          f"{'interp.':>8s} {'method':>7s}")
-    mins, warps = [], {}
+    print(f"{'N':>5s} {'total (s)':>16s} {'CPU (s)':>8s} {'alignment':>10s} "
+          f"{'assignment':>11s} {'interp.':>8s} {'method':>7s}")
+    mins, cpus, warps = [], [], {}
     for N in SIZES:
         w, best, median = timed(lambda N=N: W.warp(fam["source"], fam["wide"], n_points=N),
                                 repeat)
         warps[N] = w
         mins.append(best)
+        cpus.append(CPU["last"])
         t = w.timings
-        print(f"{N:5d} {best:8.3f} [{median:6.3f}] {t['alignment']:10.3f} "
+        print(f"{N:5d} {best:8.3f} [{median:6.3f}] {cpus[-1]:8.3f} {t['alignment']:10.3f} "
               f"{t['assignment']:11.3f} {t.get('interpolation', 0.0):8.3f} "
               f"{w.assignment.method:>7s}")
-    g = growth(SIZES, mins)
-    print("growth exponents: " + ", ".join(f"{a}->{b}: {e:.2f}" for a, b, e in
-                                          zip(SIZES, SIZES[1:], g, strict=False)))
-    t1000 = mins[SIZES.index(TARGET[0])]
-    print(f"N = {TARGET[0]}: {t1000:.3f} s, {t1000 / TARGET[1]:.2f} x the {TARGET[1]} s target")
+    for label, ts in (("wall", mins), ("CPU", cpus)):
+        g = growth(SIZES, ts)
+        print(f"growth exponents ({label}): " + ", ".join(
+            f"{a}->{b}: {e:.2f}" for a, b, e in zip(SIZES, SIZES[1:], g, strict=False)))
+    k = SIZES.index(TARGET[0])
+    print(f"N = {TARGET[0]}: {mins[k]:.3f} s wall, {cpus[k]:.3f} s CPU; "
+          f"{mins[k] / TARGET[1]:.2f} x (wall), {cpus[k] / TARGET[1]:.2f} x (CPU) the "
+          f"{TARGET[1]} s target")
     return warps
 
 
 def table_assignment(warps, repeat):
     print("\n2. the assignment alone, on the aligned point sets of table 1 "
           f"(min of {repeat} runs; s)")
-    print(f"{'N':>5s} {'dense NxN':>10s} {'paper 2Nx2N':>12s} {'sparse':>8s} {'rounds':>7s} "
+    print("(dense and sparse: wall/CPU)")
+    print(f"{'N':>5s} {'dense NxN':>11s} {'paper 2Nx2N':>12s} {'sparse':>13s} {'rounds':>7s} "
           f"{'same pairs':>10s} {'cost diff (m)':>14s} {'1st round only: extra cost':>27s}")
     dense_times = []
     for N, w in warps.items():
@@ -113,7 +125,9 @@ def table_assignment(warps, repeat):
         src = (w.aligned(w.source_points), w.source_normals @ T[:3, :3].T)
         tgt = (w.target_points, w.target_normals)
         dense, t_dense, _ = timed(lambda s=src, t=tgt: W.assign(s, t, method="dense"), repeat)
+        c_dense = CPU["last"]
         sparse, t_sparse, _ = timed(lambda s=src, t=tgt: W.assign(s, t, method="sparse"), repeat)
+        c_sparse = CPU["last"]
         first = W.assign(src, tgt, method="sparse", certify=False)
         L = dense.dummy_cost
         C = literal_paper_matrix(*src, *tgt, L)
@@ -123,12 +137,13 @@ def table_assignment(warps, repeat):
         paper_pairs = paper_pairs[np.argsort(paper_pairs[:, 0])]
         same = np.array_equal(dense.pairs, sparse.pairs) and np.array_equal(dense.pairs,
                                                                            paper_pairs)
-        dense_times.append(t_dense)
-        print(f"{N:5d} {t_dense:10.3f} {t_paper:12.3f} {t_sparse:8.3f} {sparse.rounds:7d} "
+        dense_times.append(c_dense)
+        print(f"{N:5d} {t_dense:5.3f}/{c_dense:5.3f} {t_paper:12.3f} "
+              f"{t_sparse:6.3f}/{c_sparse:6.3f} {sparse.rounds:7d} "
               f"{str(same):>10s} {abs(sparse.cost - dense.cost):14.2e} "
               f"{first.cost - dense.cost:20.3f} m ({len(first.unassigned_source)} unassigned)")
     g = growth(list(warps), dense_times)
-    print("dense growth exponents: " + ", ".join(f"{e:.2f}" for e in g))
+    print("dense growth exponents (CPU): " + ", ".join(f"{e:.2f}" for e in g))
 
 
 def table_alignment(trials):
