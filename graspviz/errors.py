@@ -15,6 +15,9 @@ class                      raised when
 :class:`StageError`        a pipeline stage cannot run now (``RuntimeError``)
 ``RecordingFileError``     a human recording file is malformed (seed 002)
 ``SegmentationError``      a recording's movement cannot be segmented (seed 002)
+:class:`WarpError`         surflet sets that cannot be warped (seed 001 B): empty or tiny,
+                           non-finite, normals not unit length, mismatched shapes
+                           (``ValueError``)
 =========================  ===============================================================
 
 Later capabilities (contact warping, goal estimation, grasp quality) add their classes
@@ -26,7 +29,7 @@ from __future__ import annotations
 from pathlib import Path
 
 __all__ = ["CannotWrapError", "DemoDataError", "DemoFileError", "GraspvizError", "InputError",
-           "RecordingFileError", "SegmentationError", "StageError"]
+           "RecordingFileError", "SegmentationError", "StageError", "WarpError"]
 
 
 class GraspvizError(Exception):
@@ -163,3 +166,24 @@ class SegmentationError(InputError):
         self.threshold = float(threshold)
         self.peak_speed = float(peak_speed)
         super().__init__(message, name="threshold", value=self.threshold)
+
+
+class WarpError(InputError):
+    """Surflet sets that contact warping cannot use (seed 001 B); the message names the value.
+
+    Raised for an empty or too small point set, NaN or infinite coordinates, normals that
+    are not unit length, points and normals of different shapes, and bad warp settings.
+
+    Attributes
+    ----------
+    name : str
+        What is wrong, e.g. ``"source normals"`` or ``"n_points"``.
+    value : object
+        The offending value (an array, a number, a shape).
+    allowed : str
+        The allowed range or form, e.g. ``"(N, 3) with N >= 10"``.
+    """
+
+    def __init__(self, message: str, name: str, value: object = None, allowed: str = "") -> None:
+        self.allowed = allowed
+        super().__init__(message + (f"; allowed: {allowed}" if allowed else ""), name, value)

@@ -89,14 +89,16 @@ def check_size_dict(value: Any) -> dict[str, Any]:
     return dict(value)
 
 
-def check_sizes(kind: str, sizes: dict[str, Any]) -> dict[str, float]:
-    """``sizes`` of an object type, as floats (``InputError`` naming ``object_size`` and the
-    size: an unknown name, a value out of :data:`graspviz.objects.SIZE_RANGE`, ...)."""
+def check_sizes(kind: str, sizes: dict[str, Any]) -> dict[str, Any]:
+    """``sizes`` of an object type, as floats, and its shape choices as given (``InputError``
+    naming ``object_size`` and the size: an unknown name, a value out of
+    :data:`graspviz.objects.SIZE_RANGE`, an unknown choice, ...)."""
     try:
         shape = objects.make_object(kind, **sizes)
     except (TypeError, ValueError) as exc:
         raise InputError(f"object_size: {exc}", "object_size", sizes) from None
-    return {k: float(getattr(shape, k)) for k in sizes}
+    options = objects.shape_options(kind)
+    return {k: getattr(shape, k) if k in options else float(getattr(shape, k)) for k in sizes}
 
 
 def check_options(value: Any, stages: Iterable[Stage]) -> dict[str, dict[str, Any]]:

@@ -37,7 +37,7 @@ from .primitives import Box, Cylinder, Sphere
 from .shape import MAX_SAMPLES, SIZE_RANGE, Shape
 
 __all__ = ["MAX_SAMPLES", "OBJECT_TYPES", "SIZE_RANGE", "Box", "Cylinder", "Mug", "Shape",
-           "Sphere", "make_object", "pose_xyz_yaw", "size_names"]
+           "Sphere", "make_object", "pose_xyz_yaw", "shape_options", "size_names"]
 
 OBJECT_TYPES: tuple[str, ...] = ("cylinder", "box", "sphere", "mug")
 
@@ -54,17 +54,25 @@ def _check_kind(kind: str) -> type[Shape]:
 def size_names(kind: str) -> tuple[str, ...]:
     """The sizes (metres) an object type takes, e.g. ``("radius", "height")``."""
     cls = _check_kind(kind)
-    return tuple(f.name for f in dataclasses.fields(cls) if f.name != "T_object_to_world")
+    return tuple(f.name for f in dataclasses.fields(cls)
+                 if f.name != "T_object_to_world" and isinstance(f.default, float))
+
+
+def shape_options(kind: str) -> tuple[str, ...]:
+    """The object type's named shape choices that are not sizes (a mug's ``handle_shape``)."""
+    cls = _check_kind(kind)
+    return tuple(f.name for f in dataclasses.fields(cls) if isinstance(f.default, str))
 
 
 def make_object(kind: str, **sizes: float) -> Shape:
     """An object by type name (:data:`OBJECT_TYPES`) with its sizes as keywords.
 
-    Only sizes (:func:`size_names`) are keywords here; the pose is set with
-    :meth:`Shape.with_pose`. Raises :class:`InputError` naming an unknown size.
+    Only sizes (:func:`size_names`) and shape choices (:func:`shape_options`) are keywords
+    here; the pose is set with :meth:`Shape.with_pose`. Raises :class:`InputError` naming
+    an unknown size.
     """
     cls = _check_kind(kind)
-    names = size_names(kind)
+    names = size_names(kind) + shape_options(kind)
     unknown = [k for k in sizes if k not in names]
     if unknown:
         raise InputError(f"object {kind!r} has no size {unknown[0]!r}; its sizes are "

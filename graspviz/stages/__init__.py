@@ -14,10 +14,11 @@ from .hypotheses import HypothesesStage, HypothesesStageResult
 from .preshape import PreshapeStage
 from .rate import RateStage, RateStageResult
 from .select import SelectStage, SelectStageResult
+from .warp import WarpStage
 
 __all__ = ["GraspSpaceResult", "GraspSpaceStage", "PreshapeStage", "default_stages"]
 __all__ += ["ExecuteStage", "ExecuteStageResult", "HypothesesStage", "HypothesesStageResult",
-            "RateStage", "RateStageResult", "SelectStage", "SelectStageResult"]
+            "RateStage", "RateStageResult", "SelectStage", "SelectStageResult", "WarpStage"]
 
 
 def default_stages() -> list[Stage]:
@@ -25,6 +26,7 @@ def default_stages() -> list[Stage]:
     return [
         PreshapeStage(),
         GraspSpaceStage(),
+        WarpStage(),         # seed 001 B: contact warping (a mug)
         HypothesesStage(),   # seed 002 A: grasp hypotheses (input plan_grasps=True)
         RateStage(),         # seed 002 C: human-likeness, d_z
         SelectStage(),       # seed 002 D: the first reachable grasp (with a robot)

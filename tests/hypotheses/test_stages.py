@@ -23,7 +23,7 @@ def test_plan_grasps_adds_the_stages_where_they_make_sense():
     c.set(object="sphere")
     assert c.stages == ["hypotheses"]                                 # no human data
     c.set(object="mug")
-    assert c.stages == []
+    assert c.stages == ["warp"]  # seed 002 plans nothing on a mug; seed 001 B warps it
     with pytest.raises(ValueError, match="criterion must be one of"):
         c.set(criterion="manhattan")
     with pytest.raises(ValueError, match="plan_grasps must be one of"):
