@@ -9,7 +9,15 @@ from __future__ import annotations
 import os
 
 import pytest
-from harness import CHROMIUM, DEMO_NOTEBOOK, LESSON01, LESSON03, VoilaServer, launch_chromium
+from harness import (
+    CHROMIUM,
+    DEMO_NOTEBOOK,
+    LESSON01,
+    LESSON03,
+    LESSON04,
+    VoilaServer,
+    launch_chromium,
+)
 
 NO_CHROMIUM = not os.path.exists(CHROMIUM)
 
@@ -52,6 +60,12 @@ def lesson01_server():
 def lesson03_server():
     """Lesson 03, ``notebooks/03_synergies.ipynb``."""
     yield from _serve(LESSON03)
+
+
+@pytest.fixture(scope="module")
+def lesson04_server():
+    """Lesson 04, ``notebooks/04_contact_warping.ipynb``."""
+    yield from _serve(LESSON04)
 
 
 @pytest.fixture(scope="module")

@@ -25,6 +25,7 @@ HERE = Path(__file__).parent
 DEMO_NOTEBOOK = HERE / "viewer_demo.ipynb"
 LESSON01 = HERE.parent.parent / "notebooks" / "01_meet_the_hands.ipynb"
 LESSON03 = HERE.parent.parent / "notebooks" / "03_synergies.ipynb"
+LESSON04 = HERE.parent.parent / "notebooks" / "04_contact_warping.ipynb"
 CHROMIUM = "/usr/bin/chromium"
 CHROMIUM_ARGS = [
     "--no-sandbox",
