@@ -17,7 +17,8 @@ package / module           holds                                             pap
                            ``humanlike`` writes the human-like hand's URDF
 ``objects``                ``shape`` base class, ``primitives`` (cylinder,
                            sphere, box), parametric ``mug``, ``geometry``
-``optim``                  ``nelder_mead`` (MATLAB's ``fminsearch``)         000
+``optim``                  ``nelder_mead`` (MATLAB's ``fminsearch``),        000, 002
+                           ``damped_least_squares``
 ``preshape``               ``params`` (Table 1), ``contact`` (planar         000 Sec. 2-3
                            contact, Eqs. 2-4, 6-7), ``models`` (the exact
                            and paper readings of Eqs. 2-5), ``planar``
@@ -32,6 +33,14 @@ package / module           holds                                             pap
 ``synergies``              ``space`` (PCA, q = m + K g), ``mapping``         001 Sec. II-A
                            (human to robot), ``library`` (per grasp type,
                            record your own)
+``contact``                closing a hand on any object by its signed
+                           distance (``close_hand``), surface projection
+``warping``                surflet alignment, constrained assignment,        001 Sec. II-B
+                           interpolation, ``warp``, the mug family
+``medial``                 medial spheres, object angle, local symmetry      002 Sec. III-A
+``quality``                force closure and epsilon                         002
+``human``                  recordings, filtering, segmentation, ``d_z``      002 Sec. III-B/C
+``hypotheses``             hypotheses, reachability, pre-pose, execution     002 Sec. III-D
 ``pipeline``, ``stages``   the ``Stage`` base class; one file per stage
 ``controller``             inputs, ``step()``/``run()``, ``scene()``; names
                            no stage
