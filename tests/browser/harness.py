@@ -190,6 +190,12 @@ def changed_pixels(a: Any, b: Any, threshold: int = 30) -> int:
     ``threshold`` (ignores antialiasing noise)."""
     import numpy as np
 
+    # The viewer's box can be one pixel wider or narrower after its labels change (sub-pixel
+    # layout rounding): compare the common top-left region rather than fail on the shape.
+    h, w = min(a.shape[0], b.shape[0]), min(a.shape[1], b.shape[1])
+    if h < 0.95 * max(a.shape[0], b.shape[0]) or w < 0.95 * max(a.shape[1], b.shape[1]):
+        raise AssertionError(f"the viewer changed size between screenshots: {a.shape} vs {b.shape}")
+    a, b = a[:h, :w], b[:h, :w]
     return int((np.abs(a.astype(int) - b.astype(int)).sum(axis=2) > threshold).sum())
 
 
