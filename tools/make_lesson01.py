@@ -34,14 +34,25 @@ this is the familiar sum $x = a_0 + \\sum_i a_i \\cos(\\theta_1 + \\dots + \\the
 root of the palm), `+x` towards the fingertips, `+y` towards the thumb and `+z` out of the
 back of the hand, so the palm faces `-z` and flexing a finger curls it towards `-z`.
 Positions are always in metres."""),
-    md("## Play with the hands\n\nPick a model, move each joint (the *joints* panel), "
-       "move the object, and read the fingertip positions under the controls."),
+    md("""## Play with the hands
+
+This lesson's panel holds what its idea needs: the **model** (a hand, or an arm carrying
+one), the **object** and its pose, the **joints** and where the **fingertips** are. The
+toolbar above the view is the same in every lesson: *Reset view* frames the hand, robot
+and object again (drag to orbit, scroll to zoom, right-drag to pan), *Save HTML* writes
+the scene as a page that opens without Python.
+
+The joint sliders are listed thumb first, then index to little finger, each from the
+base of the finger to its tip, and named by finger and role (*index · MCP flexion*);
+hover a slider to see the model's own joint name, the one `controller.set_joint` takes.
+Angles are in radians, with degrees beside them. Pick *Panda + Allegro* and move an arm
+joint: the palm and every finger move with it."""),
     code("""import numpy as np
 import graspviz as gv
 from graspviz.controller import Controller
-from graspviz.viz import App
+from graspviz.viz import LESSON_01, App
 
-app = App(Controller())
+app = App(Controller(), sections=LESSON_01)
 app"""),
     md("""The same engine runs without any widget. Every slider above is one call like
 `controller.set_joint("index_mcp", 0.5)`; here is the human-like hand straight from Python:"""),
@@ -65,24 +76,28 @@ print(robot, "arm joints:", robot.arm_joint_names)"""),
 Flex the human-like hand's **index** finger: MCP 30°, PIP 45°, DIP 20° (every other joint
 at zero). Without calling `fingertips`, compute the index fingertip's position in the palm
 frame, in metres, from Table 1 (the index MCP sits at $(0.075, 0.025, 0)$; phalanges
-45, 25 and 23 mm). Replace `None` by your `(x, y, z)` and run the check."""),
+45, 25 and 23 mm).
+
+Type your answer in the boxes and press **Check**, or, in JupyterLab, replace `None` in
+the cell below by your `(x, y, z)` and run it. Either way the checker names the mistake
+it sees. The solution stays hidden until you press **Show solution**."""),
     code("""from graspviz.exercises import check_meet_the_hands
+from graspviz.exercises.meet_the_hands import MEET_THE_HANDS_SOLUTION
+from graspviz.viz.lessons import AnswerBox
 
-my_answer = None  # e.g. np.array([x, y, z])
-print(check_meet_the_hands(my_answer))"""),
-    md("""<details><summary>Solution (open after trying)</summary>
-
-The angles add up along the chain; the palm faces `-z`, so `z` is negative.
-</details>"""),
-    code("""angles = np.cumsum(np.radians([30, 45, 20]))
-a = np.array([0.045, 0.025, 0.023])
-solution = np.array([0.075 + a @ np.cos(angles), 0.025, -(a @ np.sin(angles))])
-print(check_meet_the_hands(solution))"""),
+AnswerBox(check_meet_the_hands, ["x (m)", "y (m)", "z (m)"], solution=MEET_THE_HANDS_SOLUTION,
+          explanation="The angles add up along the chain; the palm faces <code>-z</code>, "
+                      "so <code>z</code> is negative.")"""),
+    code("""my_answer = None  # e.g. np.array([x, y, z]) in metres
+check_meet_the_hands(my_answer)"""),
     md("""## What to notice
 
 * The model is shared, the data is per computation: `hand.fingertips(q)` fills `hand.data`.
 * Moving a finger never moves the palm; moving an arm joint moves the palm and every finger
   (try *Panda + Allegro* above).
-* Joint limits matter: the sliders stop at each joint's limits from its URDF."""),
+* Joint limits matter: the sliders stop at each joint's limits from its URDF.
+
+**Next:** [Lesson 02 · Preshaping a power grasp](02_preshaping.ipynb) (seed 000) ·
+back to the [tour](00_tour.ipynb)."""),
 ]
 write(cells, "notebooks/01_meet_the_hands.ipynb")

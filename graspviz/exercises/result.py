@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 from typing import Any
 
@@ -52,6 +53,20 @@ class ExerciseResult:
                 f"{'<ul>' + lines + '</ul>' if lines else ''}</div>")
 
 
+def in_voila() -> bool:
+    """True in a kernel that Voila started (a page where students cannot type code)."""
+    return os.environ.get("SERVER_SOFTWARE", "").startswith("voila") or any(
+        k in os.environ for k in ("VOILA_KERNEL_ID", "VOILA_REQUEST_URL", "VOILA_BASE_URL"))
+
+
 def not_answered(what: str) -> ExerciseResult:
-    """The result for an answer still left as ``None``."""
+    """The result for an answer still left as ``None``.
+
+    In Voila, where no code can be typed, it says so (and where to answer instead).
+    """
+    if in_voila():
+        return ExerciseResult(False, "This page runs in Voila, where code cannot be typed: "
+                                     "use the answer boxes of the exercise, or open the "
+                                     "notebook in JupyterLab to answer in code.",
+                              answered=False)
     return ExerciseResult(False, f"Not answered yet: {what}", answered=False)

@@ -11,8 +11,13 @@ from .result import ExerciseResult
 
 def check_record_exercise(library: GraspLibrary, grasp_type: str, hand="allegro",
                           min_recorded: int = 3, min_spread_deg: float = 5.0,
-                          max_error_deg: float = 5.0) -> ExerciseResult:
+                          max_error_deg: float = 5.0, errors=None) -> ExerciseResult:
     """Grade the record-your-own exercise: does ``grasp_type`` make a valid grasp space?
+
+    ``library`` is the :class:`GraspLibrary`, or the controller or app holding it (an app
+    also brings the errors its Record button raised). ``errors``: messages of failed
+    recordings (default: the app's ``record_errors``); any of them fails the exercise,
+    since a posture the app failed to record is not in the library.
 
     Checks, each with a line in ``details``: the type is a custom one (not a built-in
     name); at least ``min_recorded`` postures were recorded; they differ from one another
@@ -32,6 +37,15 @@ def check_record_exercise(library: GraspLibrary, grasp_type: str, hand="allegro"
 
     def result(space=None) -> ExerciseResult:
         return ExerciseResult(ok, "PASSED" if ok else "NOT YET", tuple(msgs), value=space)
+
+    if errors is None and hasattr(library, "record_errors"):
+        errors = list(library.record_errors)
+    library = getattr(library, "controller", library)
+    library = getattr(library, "grasp_library", library)
+    if errors is not None:
+        check(not errors, "the app recorded every posture without an error",
+              f"the app failed to record {len(errors)} time(s), last: "
+              f"{errors[-1] if errors else ''}")
 
     if not check(grasp_type in library.custom_types(),
                  f"{grasp_type!r} is a new grasp type",

@@ -1,12 +1,15 @@
 """The view layer: the only part of graspviz that imports meshcat / ipywidgets / anywidget.
 
-* :class:`Viewer` draws a :class:`graspviz.scene.Scene` incrementally.
-* :class:`App` is the widget panel bound to a controller.
+* :class:`Viewer` draws a :class:`graspviz.scene.Scene` incrementally and frames it.
+* :class:`App` is the widget panel bound to a controller, built from sections
+  (:mod:`.sections`, :mod:`.joints`); ``App(controller, sections=LESSON_01)`` is lesson
+  01's panel, the full App is for free play.
 * :class:`MeshcatWidget` is meshcat's viewer as a notebook widget (used by ``Viewer``).
+* :mod:`.lessons` holds the panels of one lesson each.
 """
 
-from .panel import App
+from .panel import LESSON_01, SECTIONS, App
 from .viewer import Viewer
 from .widget import MeshcatWidget
 
-__all__ = ["App", "MeshcatWidget", "Viewer"]
+__all__ = ["LESSON_01", "SECTIONS", "App", "MeshcatWidget", "Viewer"]

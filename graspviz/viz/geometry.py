@@ -151,7 +151,12 @@ def spheres_mesh(
 
 
 class TextSprite(mg.SceneElement):
-    """A camera-facing text label (three.js Sprite with meshcat's ``_text`` texture)."""
+    """A camera-facing text label (three.js Sprite with meshcat's ``_text`` texture).
+
+    The object carries ``userData.graspviz_label`` (its text): graspviz's viewer front end
+    redraws such sprites on a canvas sized to the text and keeps them at a fixed height on
+    screen (``viewer_extras.js``); a plain meshcat viewer shows meshcat's own texture.
+    """
 
     def __init__(self, text: str, height: float = 0.05, font_size: int = 48) -> None:
         super().__init__()
@@ -170,5 +175,6 @@ class TextSprite(mg.SceneElement):
             "materials": [{"uuid": mat.uuid, "type": "SpriteMaterial", "map": tex.uuid,
                            "transparent": True, "depthTest": False}],
             "object": {"uuid": self.uuid, "type": "Sprite", "material": mat.uuid,
-                       "matrix": lower_matrix(np.diag([s, s, s, 1.0]))},
+                       "matrix": lower_matrix(np.diag([s, s, s, 1.0])),
+                       "userData": {"graspviz_label": self.text}},
         }

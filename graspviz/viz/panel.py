@@ -1,59 +1,96 @@
-"""The widget panel: ipywidgets bound to a :class:`graspviz.controller.Controller`.
+"""The widget panel: a 3-D view, a view toolbar and sections bound to a controller.
 
-``App(controller)`` shows the 3-D view and, beside it, the controls: model (hand or robot),
-object type and sizes, object pose, grasp type, five synergy sliders, joint sliders,
-Step / Run / Reset, the stage list, a progress bar, a fingertip table, "save as HTML"
-and an error area. Every callback is one controller call followed by one redraw; any
-exception from the engine is shown in the error area (a callback never fails silently).
+``App(controller)`` shows the 3-D view with the shared view toolbar above it (reset view,
+save as HTML) and, beside it, a column of sections (:mod:`graspviz.viz.sections`): the
+model (hand or robot), the object's type, sizes and pose, the grasp type and five
+synergy sliders, Record, Step / Run / Reset with the stage list and progress, the joint
+sliders and the fingertip table. ``App(controller, sections=LESSON_01)`` keeps only the
+sections a lesson needs; the full App (the default) is for free play.
+
+Every callback is one controller call followed by one redraw; an exception is shown next
+to the control that raised it (a callback never fails silently) and kept in
+:attr:`App.errors`. The panel always shows the controller's state as it is: after its
+own callbacks, and after every notebook cell (IPython's ``post_run_cell``), so headless
+calls such as ``app.controller.run()`` show too. The view frames the hand, robot and
+object whenever the model or the object changes, or something leaves the view.
 """
 
 from __future__ import annotations
 
 import functools
 import html
-import math
 import traceback
-from collections.abc import Callable
+import weakref
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
 import ipywidgets as W
 import numpy as np
 
-from graspviz.controller import INPUTS, Controller
+from graspviz.controller import Controller
+from graspviz.scene import Scene
 
+from .joints import JointsSection
+from .pipeline_sections import GraspSection, RecordSection, StagesSection
+from .sections import (
+    MODELS,
+    SIZE_RANGES,
+    FingertipsSection,
+    ModelSection,
+    ObjectSection,
+    PoseSection,
+    Section,
+    error_box,
+)
 from .viewer import DEFAULT_CAMERA, Viewer
 
-#: Camera position (world, m) that frames an arm standing behind the object.
+#: Camera position (world, m) that frames an arm standing behind the object (kept for
+#: compatibility; the App frames what it shows, :meth:`Viewer.frame`).
 ROBOT_CAMERA = (0.65, -0.95, 0.65)
 
-#: The model dropdown: label -> (hand, robot) controller inputs.
-MODELS: dict[str, tuple[str, str | None]] = {
-    "human-like hand": ("humanlike", None),
-    "Allegro hand": ("allegro", None),
-    "Panda + Allegro": ("allegro", "panda+allegro"),
-    "UR5 + Allegro": ("allegro", "ur5+allegro"),
-    "Alex (Psyonic hands)": ("humanlike", "alex_psyonic"),
+#: Every section, in the order the panel shows them.
+SECTIONS: dict[str, type[Section]] = {
+    "model": ModelSection, "object": ObjectSection, "pose": PoseSection,
+    "grasp": GraspSection, "record": RecordSection, "stages": StagesSection,
+    "joints": JointsSection, "fingertips": FingertipsSection,
 }
+#: Lesson 01 (meet the hands): models, the object, the joints and where the fingertips are.
+LESSON_01 = ("model", "object", "pose", "joints", "fingertips")
 
-#: Slider ranges of object sizes (metres).
-SIZE_RANGES = {"radius": (0.005, 0.08), "height": (0.02, 0.3), "size_x": (0.01, 0.3),
-               "size_y": (0.01, 0.3), "size_z": (0.01, 0.3), "handle_radius": (0.01, 0.045),
-               "handle_thickness": (0.004, 0.015), "wall": (0.002, 0.01)}
+#: Seconds between two syncs of the widgets a continuous slider moves indirectly (the
+#: other joints, the synergy sliders): Jupyter drops messages above ~1000/s.
+SYNC_INTERVAL = 0.12
 
-_SLIDER_LAYOUT = W.Layout(width="98%")
-_STYLE = {"description_width": "90px"}
+__all__ = ["App", "LESSON_01", "MODELS", "SECTIONS", "SIZE_RANGES"]
+
+_LIVE: weakref.WeakSet = weakref.WeakSet()
+_HOOKED = False
 
 
-def _slider(description: str, value: float, low: float, high: float, step: float,
-            fmt: str = ".3f", disabled: bool = False) -> W.FloatSlider:
-    return W.FloatSlider(value=value, min=low, max=high, step=step, description=description,
-                         readout_format=fmt, continuous_update=True, layout=_SLIDER_LAYOUT,
-                         style=_STYLE, disabled=disabled)
+def _refresh_live_apps(*_args: Any) -> None:
+    """After every notebook cell: each App shows its controller's state."""
+    for app in list(_LIVE):
+        app.guard(app.refresh)()
+
+
+def _hook_cells() -> None:
+    global _HOOKED
+    if _HOOKED:
+        return
+    try:
+        from IPython import get_ipython
+    except ImportError:  # pragma: no cover - IPython comes with ipywidgets
+        return
+    ip = get_ipython()
+    if ip is not None:
+        ip.events.register("post_run_cell", _refresh_live_apps)
+        _HOOKED = True
 
 
 class App:
-    """The notebook app: a 3-D view plus widgets, all bound to one controller.
+    """The notebook app: a 3-D view plus sections of widgets, bound to one controller.
 
     Parameters
     ----------
@@ -62,292 +99,283 @@ class App:
     viewer : Viewer, optional
         The 3-D view; a new in-notebook :class:`Viewer` if omitted.
     joints : bool
-        Show one slider per hand joint (lesson 01).
+        Show the joint sliders (``False`` drops the ``"joints"`` section).
     html_dir : str or Path
         Where "save as HTML" writes its page.
+    sections : sequence of str, optional
+        The sections to show (names of :data:`SECTIONS`, shown in that order); all of
+        them by default. :data:`LESSON_01` is lesson 01's panel.
     """
 
     def __init__(self, controller: Controller | None = None, viewer: Viewer | None = None,
-                 joints: bool = True, html_dir: str | Path = ".") -> None:
+                 joints: bool = True, html_dir: str | Path = ".",
+                 sections: Any = None) -> None:
         self.controller = controller or Controller()
-        self.viewer = viewer or Viewer(
-            camera_position=ROBOT_CAMERA if self.controller.robot is not None else DEFAULT_CAMERA)
+        self.viewer = viewer or Viewer(camera_position=DEFAULT_CAMERA)
+        self.viewer.scene_source = self.current_scene
         self.html_dir = Path(html_dir)
         self.errors: list[str] = []  # every message shown, for tests and the curious
+        self.record_errors: list[str] = []  # what the Record button raised
+        self.arm_q: dict[str, float] = {}  # arm joints the student moved (radians)
         self.controller.progress = self._on_progress
-        self._updating = False  # set while the app itself moves widgets
+        self._quiet = 0  # > 0 while the app itself moves widgets
+        self._later_handle: Any = None
+        self._later_sections: set[str] = set()
+        names = list(SECTIONS) if sections is None else list(sections)
+        unknown = [n for n in names if n not in SECTIONS]
+        if unknown:
+            raise ValueError(f"unknown sections {unknown}; sections are {list(SECTIONS)}")
+        if not joints and "joints" in names:
+            names.remove("joints")
+        self.show_joints = "joints" in names
+        self.error_area = W.HTML(layout=W.Layout(min_height="0px", width="100%"))
 
-        c = self.controller
-        self.error_area = W.HTML(layout=W.Layout(min_height="0px"))
-        self.stage_view = W.HTML()
-        self.progress = W.FloatProgress(value=0.0, min=0.0, max=1.0, description="progress",
-                                        style=_STYLE, layout=_SLIDER_LAYOUT)
-        self.progress_text = W.Label()
-        self.fingertip_view = W.HTML()
-
-        model_label = next((k for k, (hand, robot) in MODELS.items()
-                            if robot == c.robot and (robot is not None or hand == c.hand.name)),
-                           "human-like hand")
-        self.model = W.Dropdown(options=list(MODELS), value=model_label, description="model",
-                                style=_STYLE)
-        self.object_kind = W.Dropdown(options=list(INPUTS["object"].choices),
-                                      value=c.inputs["object"], description="object",
-                                      style=_STYLE)
-        self.size_box = W.VBox()
-        # ranges rounded inwards to the step, so that 0 is a slider value
-        self.pose = {
-            name: _slider(name.replace("object_", "object "), c.inputs[name],
-                          math.ceil(INPUTS[name].low / step) * step,
-                          math.floor(INPUTS[name].high / step) * step, step)
-            for name, step in (("object_x", 0.005), ("object_y", 0.005), ("object_z", 0.005),
-                               ("object_yaw", 0.01))
-        }
-        spec = c.input_specs.get("grasp_type")
-        types = list(spec.choices) if spec is not None else ["(no grasp space stage)"]
-        self.grasp_type = W.Dropdown(options=types, value=c.inputs.get("grasp_type", types[0])
-                                     if c.inputs.get("grasp_type") in types else types[0],
-                                     description="grasp type", style=_STYLE)
-        self.synergy = [_slider(f"synergy {k + 1}", 0.0, -1.0, 1.0, 0.01, disabled=True)
-                        for k in range(5)]
-        self.synergy_note = W.HTML()
-        self.joint_box = W.VBox()
-        self.show_joints = joints
-
-        self.step_button = W.Button(description="Step", icon="step-forward",
-                                    tooltip="run the next stage")
-        self.run_button = W.Button(description="Run", icon="play", tooltip="run all stages")
-        self.reset_button = W.Button(description="Reset", icon="undo",
-                                     tooltip="forget stage results")
+        # the shared view toolbar
+        self.reset_view_button = W.Button(description="Reset view", icon="crosshairs",
+                                          tooltip="frame the hand, robot and object again",
+                                          layout=W.Layout(width="110px"))
         self.save_button = W.Button(description="Save HTML", icon="download",
-                                    tooltip="save the current scene as a standalone page")
+                                    tooltip="save the current scene as a standalone page",
+                                    layout=W.Layout(width="110px"))
         self.save_name = W.Text(value="graspviz_scene.html", layout=W.Layout(width="200px"))
         self.save_result = W.HTML()
-        self.record_name = W.Text(value="my_grasp", description="new type", style=_STYLE,
-                                  layout=W.Layout(width="250px"))
-        self.record_button = W.Button(description="Record", icon="circle",
-                                      tooltip="record the hand's posture as a demonstration")
-        self.record_result = W.HTML()
+        self.reset_view_button.on_click(self.guard(lambda _: self.frame()))
+        self.save_button.on_click(self.guard(self._on_save))
+        self.toolbar = W.HBox([self.reset_view_button, self.save_button, self.save_name,
+                               self.save_result], layout=W.Layout(align_items="center"))
 
-        # -- bindings: each is one controller call, then a redraw --------------------------
-        self.model.observe(self._guard(self._on_model), names="value")
-        self.object_kind.observe(self._guard(self._on_object_kind), names="value")
-        for name, slider in self.pose.items():
-            slider.observe(self._guard(functools.partial(self._on_input, name)), names="value")
-        self.grasp_type.observe(self._guard(self._on_grasp_type), names="value")
-        for slider in self.synergy:
-            slider.observe(self._guard(self._on_synergy), names="value")
-        self.step_button.on_click(self._guard(lambda _: self._do(c.step)))
-        self.run_button.on_click(self._guard(lambda _: self._do(c.run)))
-        self.reset_button.on_click(self._guard(lambda _: self._do(c.reset)))
-        self.save_button.on_click(self._guard(self._on_save))
-        self.record_button.on_click(self._guard(self._on_record))
-
-        self._build_size_sliders()
-        self._build_joint_sliders()
-        self._sync_synergy()
-        controls = W.VBox([
-            self.model, self.object_kind, self.size_box, *self.pose.values(),
-            W.HTML("<b>Grasp</b>"), self.grasp_type, self.synergy_note, *self.synergy,
-            W.HBox([self.record_name, self.record_button]), self.record_result,
-            W.HBox([self.step_button, self.run_button, self.reset_button]),
-            self.stage_view, self.progress, self.progress_text,
-            W.Accordion(children=[self.joint_box], titles=("joints",), selected_index=0)
-            if joints else W.HTML(),
-            self.fingertip_view, W.HBox([self.save_button, self.save_name]), self.save_result,
-        ], layout=W.Layout(width="380px"))
+        self.sections: dict[str, Section] = {}
+        for name in SECTIONS:
+            if name in names:
+                self.sections[name] = SECTIONS[name](self)
+        self._alias_widgets()
+        controls = W.VBox([s.widget for s in self.sections.values()],
+                          layout=W.Layout(width="440px", min_width="440px"))
         view = self.viewer.widget if self.viewer.widget is not None else W.HTML(
             self.viewer._iframe_html())
-        view.layout = W.Layout(flex="1 1 auto", min_width="300px")
-        self.widget = W.VBox([W.HBox([view, controls]), self.error_area])
-        self._guard(lambda: self.redraw())()
+        view.layout = W.Layout(flex="1 1 auto", min_width="320px")
+        self.widget = W.VBox([self.toolbar, self.error_area,
+                              W.HBox([view, controls], layout=W.Layout(width="100%"))])
+        self.guard(self.refresh)()
+        self.guard(self.frame)()
+        _LIVE.add(self)
+        _hook_cells()
+
+    def _alias_widgets(self) -> None:
+        """The widgets under their historic names (``app.model``, ``app.step_button``...)."""
+        s = self.sections
+        if "model" in s:
+            self.model = s["model"].dropdown
+        if "object" in s:
+            self.object_kind, self.size_box = s["object"].kind, s["object"].size_box
+        if "pose" in s:
+            self.pose = s["pose"].sliders
+        if "grasp" in s:
+            g = s["grasp"]
+            self.grasp_type, self.synergy, self.synergy_note = g.grasp_type, g.synergy, g.note
+        if "record" in s:
+            r = s["record"]
+            self.record_name, self.record_button, self.record_result = (r.name_box, r.button,
+                                                                        r.result)
+        if "stages" in s:
+            st = s["stages"]
+            self.step_button, self.run_button, self.reset_button = st.buttons
+            self.stage_view, self.progress = st.stage_view, st.progress
+            self.progress_text, self.stage_status = st.progress_text, st.status
+        if "joints" in s:
+            self.joint_box = s["joints"].box_widget
+        if "fingertips" in s:
+            self.fingertip_view = s["fingertips"].view
+
+    @property
+    def joint_sliders(self) -> dict[str, W.FloatSlider]:
+        """The hand's joint sliders by joint name (empty without the joints section)."""
+        joints = self.sections.get("joints")
+        return joints.sliders if joints is not None else {}
+
+    @property
+    def arm_sliders(self) -> dict[str, W.FloatSlider]:
+        """The arm's joint sliders by joint name (empty for a hand alone)."""
+        joints = self.sections.get("joints")
+        return {n: r.slider for n, r in joints.arm_rows.items()} if joints is not None else {}
 
     # -- display --------------------------------------------------------------------------
     def _repr_mimebundle_(self, **kwargs: Any) -> Any:
         return self.widget._repr_mimebundle_(**kwargs)
 
     # -- error handling -------------------------------------------------------------------
-    def _guard(self, fn: Callable) -> Callable:
-        """Wrap a callback so that any exception is shown in the error area."""
+    @contextmanager
+    def quiet(self) -> Iterator[None]:
+        """While inside, widget changes the app itself makes call no callback."""
+        self._quiet += 1
+        try:
+            yield
+        finally:
+            self._quiet -= 1
+
+    def guard(self, fn: Callable, section: Section | None = None) -> Callable:
+        """Wrap a callback so that any exception is shown next to its control.
+
+        The message goes to ``section.message`` (or the panel's error area) and to
+        :attr:`errors`; a successful call clears that area.
+        """
+        area = section.message if section is not None else self.error_area
 
         @functools.wraps(fn)
         def wrapped(*args: Any, **kwargs: Any) -> Any:
-            if self._updating:
+            if self._quiet:
                 return None
             try:
                 result = fn(*args, **kwargs)
             except Exception as exc:  # noqa: BLE001 - every error must reach the panel
-                self.show_error(exc)
+                self.show_error(exc, area)
+                if fn is not self.refresh:
+                    try:  # the widgets show what the controller kept
+                        self.refresh()
+                    except Exception as again:  # noqa: BLE001
+                        self.show_error(again, self.error_area)
                 return None
-            self.error_area.value = ""
+            if area.value:
+                area.value = ""
             return result
 
         return wrapped
 
-    def show_error(self, exc: BaseException) -> None:
-        """Show ``exc`` as a readable message (details folded) in the error area."""
-        message = f"{type(exc).__name__}: {exc}"
-        self.errors.append(message)
-        details = html.escape("".join(traceback.format_exception(exc))[-3000:])
-        self.error_area.value = (
-            '<div style="color:#a00;background:#fee;border:1px solid #d99;padding:6px;'
-            f'border-radius:4px"><b>{html.escape(message)}</b>'
-            f"<details><summary>details</summary><pre>{details}</pre></details></div>")
+    #: Old name of :meth:`guard`.
+    _guard = guard
 
-    # -- callbacks --------------------------------------------------------------------------
-    def _do(self, action: Callable[[], Any]) -> None:
-        action()
-        self._sync_synergy()
-        self._sync_joints()  # a stage may have moved the hand (the preshape optimum)
-        self.redraw()
+    def show_error(self, exc: BaseException, area: W.HTML | None = None) -> None:
+        """Show ``exc`` as a readable message (details folded) in ``area``."""
+        self.errors.append(f"{type(exc).__name__}: {exc}")
+        details = "".join(traceback.format_exception(exc))[-3000:]
+        (area or self.error_area).value = error_box(exc, details)
 
-    def _on_input(self, name: str, change: dict) -> None:
-        self.controller.set(**{name: change["new"]})
-        self.redraw()
+    # -- state ----------------------------------------------------------------------------
+    def robot_q(self) -> np.ndarray:
+        """The robot's configuration as shown: the controller's, with the arm joints the
+        student moved (the controller keeps the arm at its home pose)."""
+        c = self.controller
+        q = c.robot_q.copy()
+        robot = c.robot_model
+        for name, i in zip(robot.arm_joint_names, robot.arm_q_indices, strict=True):
+            if name in self.arm_q:
+                q[i] = self.arm_q[name]
+        return q
 
-    def _on_model(self, change: dict) -> None:
-        hand, robot = MODELS[change["new"]]
+    def moved_away(self) -> list[str]:
+        """Stages whose result put the hand in a posture it has left since."""
+        c = self.controller
+        out = []
+        for name in c.done:
+            state = c.stage(name).hand_state(c, c.results[name])
+            if state is not None and not np.allclose(np.asarray(state[0], dtype=float),
+                                                     c.hand_q, atol=1e-9):
+                out.append(name)
+        return out
+
+    def current_scene(self) -> Scene:
+        """What the view shows: the controller's scene, with the arm where the student
+        put it, and without the markers of a result the hand has moved away from."""
+        c = self.controller
+        scene = c.scene()
+        if c.robot_model is not None and self.arm_q:
+            for item in scene.robots:
+                if item.name == "robot":
+                    item.q = self.robot_q()
+        for name in self.moved_away():
+            scene.meshes, scene.points, scene.lines, scene.trajectories, scene.labels = (
+                [i for i in group if not i.name.startswith(name + "/")]
+                for group in (scene.meshes, scene.points, scene.lines, scene.trajectories,
+                              scene.labels))
+            scene.robots = [r for r in scene.robots if not r.name.startswith(name + "/")]
+            probe = Scene()
+            c.stage(name).draw(c, c.results[name], probe)
+            if probe.animation is not None:
+                scene.animation = None
+        return scene
+
+    def fingertips(self) -> np.ndarray:
+        """Fingertip positions ``(F, 3)`` metres in the world, as shown."""
+        c = self.controller
+        robot = c.robot_model
+        if robot is None or not self.arm_q:
+            return c.fingertips()
+        T = c.T_robot_base_to_world
+        return robot.fingertips(self.robot_q()) @ T[:3, :3].T + T[:3, 3]
+
+    # -- callbacks shared by the sections ---------------------------------------------------
+    def set_model(self, hand: str, robot: str | None) -> None:
+        """Switch to another hand or robot (its arm at home), rebuild, redraw and frame."""
         self.controller.set(hand=hand, robot=robot)
-        self.viewer.set_camera(ROBOT_CAMERA if robot is not None else DEFAULT_CAMERA)
-        self._build_joint_sliders()
-        self._sync_synergy()
+        self.arm_q = {}
+        self.refresh()
+        self.frame()
+
+    def _on_progress(self, stage: str, fraction: float, message: str) -> None:
+        stages = self.sections.get("stages")
+        if stages is not None:
+            stages.on_progress(stage, fraction, message)
+
+    # -- drawing ---------------------------------------------------------------------------
+    def redraw(self) -> None:
+        """Draw the current scene and refresh the stage list and fingertip table."""
+        self.viewer.draw(self.current_scene())
+        for name in ("stages", "fingertips"):
+            if name in self.sections:
+                self.sections[name].sync()
+
+    def refresh(self) -> None:
+        """Show the controller's state everywhere (every section), then redraw."""
+        self._cancel_later()
+        with self.quiet():
+            for section in self.sections.values():
+                section.sync()
         self.redraw()
 
-    def _on_object_kind(self, change: dict) -> None:
-        self.controller.set(object=change["new"])
-        self._build_size_sliders()
-        self.redraw()
+    def refresh_later(self, *sections: str) -> None:
+        """Sync ``sections`` (names; the view is drawn already) soon: at most every
+        :data:`SYNC_INTERVAL` s in a kernel, now without an event loop. For the widgets a
+        continuous slider moves indirectly (the other joints, the synergy sliders)."""
+        import asyncio
 
-    def _on_size(self, name: str, change: dict) -> None:
-        sizes = dict(self.controller.inputs["object_size"])
-        sizes[name] = change["new"]
-        self.controller.set(object_size=sizes)
-        self.redraw()
-
-    def _on_grasp_type(self, change: dict) -> None:
-        c = self.controller
-        had_space = getattr(c, "grasp_space", None) is not None
-        c.set(grasp_type=change["new"])
-        if had_space and "grasp_space" in c.stages:
-            c.run_stage("grasp_space")  # cheap (a cached PCA): keep the sliders alive
-        self._sync_synergy()
-        self._sync_joints()
-        self.redraw()
-
-    def _on_record(self, _button: Any) -> None:
-        c = self.controller
-        c.record(self.record_name.value)
-        n = c.grasp_library.n_recorded(c.grasp_type)
-        self._updating = True
+        self._later_sections.update(n for n in sections if n in self.sections)
         try:
-            self.grasp_type.options = list(c.grasp_library.grasp_types)
-            self.grasp_type.value = c.grasp_type
-        finally:
-            self._updating = False
-        self.record_result.value = (f"recorded posture {n} of <b>{html.escape(c.grasp_type)}"
-                                    "</b>; grasp space refitted")
-        self._sync_synergy()
-        self.redraw()
+            loop = asyncio.get_running_loop()
+        except RuntimeError:
+            self._run_later()
+            return
+        if self._later_handle is None:
+            self._later_handle = loop.call_later(SYNC_INTERVAL, self._run_later)
 
-    def _on_synergy(self, _change: dict) -> None:
-        self.controller.set(synergy=[s.value for s in self.synergy])
-        self._sync_joints()
-        self.redraw()
+    def _run_later(self) -> None:
+        self._later_handle = None
+        names, self._later_sections = self._later_sections, set()
 
-    def _on_joint(self, joint: str, change: dict) -> None:
-        self.controller.set_joint(joint, change["new"])
-        self._sync_synergy(values_only=True)
-        self.redraw()
+        def sync() -> None:
+            with self.quiet():
+                for name in names:
+                    self.sections[name].sync()
+
+        self.guard(sync)()
+
+    def _cancel_later(self) -> None:
+        if self._later_handle is not None:
+            self._later_handle.cancel()
+            self._later_handle = None
+        self._later_sections = set()
+
+    def frame(self) -> None:
+        """Aim the view at the hand, robot and object (the reset-view button)."""
+        self.viewer.frame(self.viewer.last_scene)
+
+    def frame_if_needed(self) -> None:
+        """Frame again only if something left the framed sphere."""
+        if not self.viewer.frames():
+            self.frame()
 
     def _on_save(self, _button: Any) -> None:
         path = self.save_html(self.html_dir / self.save_name.value)
         self.save_result.value = f"saved <code>{html.escape(str(path))}</code>"
-
-    def _on_progress(self, stage: str, fraction: float, message: str) -> None:
-        self.progress.value = fraction
-        self.progress_text.value = message
-
-    # -- widgets that depend on the state --------------------------------------------------
-    def _build_size_sliders(self) -> None:
-        obj = self.controller.object
-        sliders = []
-        for name, (low, high) in SIZE_RANGES.items():
-            if hasattr(obj, name):
-                slider = _slider(name, float(getattr(obj, name)), low, high, 0.001)
-                slider.observe(self._guard(functools.partial(self._on_size, name)),
-                               names="value")
-                sliders.append(slider)
-        self.size_box.children = sliders
-
-    def _build_joint_sliders(self) -> None:
-        if not self.show_joints:
-            return
-        hand, q = self.controller.hand, self.controller.hand_q
-        sliders = []
-        for i, name in enumerate(hand.joint_names):
-            lo, hi = float(hand.lower[i]), float(hand.upper[i])
-            slider = _slider(name, float(np.clip(q[i], lo, hi)), lo, hi, 0.01, fmt=".2f")
-            slider.style = {"description_width": "120px"}
-            slider.observe(self._guard(functools.partial(self._on_joint, name)), names="value")
-            sliders.append(slider)
-        self.joint_sliders = dict(zip(hand.joint_names, sliders, strict=True))
-        self.joint_box.children = sliders
-
-    def _sync_joints(self) -> None:
-        if not self.show_joints:
-            return
-        self._updating = True
-        try:
-            for name, value in zip(self.controller.hand.joint_names, self.controller.hand_q,
-                                   strict=True):
-                self.joint_sliders[name].value = float(value)
-        finally:
-            self._updating = False
-
-    def _sync_synergy(self, values_only: bool = False) -> None:
-        space = getattr(self.controller, "grasp_space", None)
-        self._updating = True
-        try:
-            if space is None:
-                for s in self.synergy:
-                    s.disabled = True
-                self.synergy_note.value = (
-                    "<i>Synergy sliders unlock once a grasp space exists: press "
-                    "<b>Step</b> until the <code>grasp_space</code> stage has run.</i>")
-                return
-            g = self.controller.synergy
-            low, high = space.latent_lower, space.latent_upper
-            for k, s in enumerate(self.synergy):
-                if not values_only:
-                    lo, hi = float(low[k]), float(high[k])
-                    span = hi - lo if hi > lo else 1.0
-                    s.min, s.max = -1e9, 1e9  # avoid min > max while moving both
-                    s.min, s.max, s.step = lo, hi, span / 200
-                s.value = float(np.clip(g[k], s.min, s.max))
-                s.disabled = False
-            kind = html.escape(str(self.controller.grasp_type))
-            self.synergy_note.value = f"<i>grasp space: {kind}</i>"
-        finally:
-            self._updating = False
-
-    # -- drawing ---------------------------------------------------------------------------
-    def redraw(self) -> None:
-        """Draw the controller's scene and refresh the stage list and fingertip table."""
-        c = self.controller
-        self.viewer.draw(c.scene())
-        marks = []
-        for name in c.stages:
-            done = name in c.results
-            marks.append(f"{'&#10003;' if done else '&#9675;'} {html.escape(name)}"
-                         + (" &larr; next" if name == c.next_stage else ""))
-        self.stage_view.value = ("<b>Stages</b><br>" + "<br>".join(marks)) if marks else (
-            "<b>Stages</b><br><i>no stage applies to these inputs</i>")
-        tips = c.fingertips()
-        rows = "".join(f"<tr><td>{html.escape(f)}</td>" + "".join(
-            f"<td>{1000 * v:.1f}</td>" for v in p) + "</tr>"
-            for f, p in zip(c.hand.finger_names, tips, strict=True))
-        self.fingertip_view.value = (
-            "<b>Fingertips</b> (world, mm)<table><tr><th></th><th>x</th><th>y</th><th>z</th>"
-            f"</tr>{rows}</table>")
 
     def save_html(self, path: str | Path) -> Path:
         """Save the current scene (and animation) as a standalone HTML page."""

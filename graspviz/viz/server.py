@@ -10,7 +10,7 @@ from typing import Any
 
 import umsgpack
 
-from .widget import CommandCache, command_key, static_html_from_commands
+from .commands import CommandCache, command_key, static_html_from_commands
 
 
 class ServerWindow:

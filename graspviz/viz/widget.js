@@ -1,4 +1,4 @@
-// graspviz MeshcatWidget front end (anywidget ESM).
+// graspviz MeshcatWidget front end (anywidget ESM; viewer_extras.js is prepended to it).
 //
 // Hosts meshcat's own MeshCat.Viewer and feeds it the msgpack commands meshcat-python
 // produces, received as binary buffers of custom widget messages.
@@ -10,6 +10,12 @@
 //   Voila runs the notebook before the page connects.
 // * After the first frame rendered with batch N applied, the view sets
 //   data-graspviz-update="N" on its .graspviz-viewer element (latency measurements).
+// * The `camera` trait frames a bounding sphere (graspvizExtras.frame); a new `seq`
+//   reframes even when the sphere did not change (the reset-view button).
+// * With the `report_scene` trait on, or "graspviz-test" in the page's query string, the
+//   view sends the paths of its scene tree under /meshcat to Python after every batch it
+//   rendered; Python answers with a "scene_report" message (its comparison with the
+//   current Scene), which the view writes into data-graspviz-scene (JSON) for tests.
 
 const G = globalThis;
 const LIB_KEY = "__graspvizMeshCat";
@@ -47,6 +53,14 @@ function newId() {
   return Math.random().toString(36).slice(2) + Date.now().toString(36);
 }
 
+function testMode() {
+  try {
+    return new URLSearchParams(G.location ? G.location.search : "").has("graspviz-test");
+  } catch (err) {
+    return false;
+  }
+}
+
 function render({ model, el }) {
   const viewId = newId();
   const state = libraryState();
@@ -54,8 +68,14 @@ function render({ model, el }) {
   let disposed = false;
   let raf = 0;
   let pendingUpdate = null;
+  let appliedUpdate = -1;
   let requestedLibrary = false;
+  let reportPending = false;
+  let lastReport = "";
+  let recheck = 0;
+  let cameraSeq = null;
   const queue = [];
+  const reporting = () => model.get("report_scene") || testMode();
 
   const wrapper = document.createElement("div");
   wrapper.className = "graspviz-viewer";
@@ -77,6 +97,28 @@ function render({ model, el }) {
   };
   model.on("change:height", onHeight);
 
+
+  function applyCamera(force) {
+    const cam = model.get("camera") || {};
+    if (!viewer || !cam.center) return;
+    if (!force && cam.seq === cameraSeq) return;
+    cameraSeq = cam.seq;
+    graspvizExtras.frame(viewer, cam);
+  }
+  const onCamera = () => applyCamera(false);
+  model.on("change:camera", onCamera);
+
+  function sendReport(force) {
+    if (!viewer || disposed) return;
+    const paths = graspvizExtras.scenePaths(viewer);
+    const key = JSON.stringify(paths) + "@" + appliedUpdate;
+    if (!force && key === lastReport) return;
+    lastReport = key;
+    model.send({ type: "scene_paths", view_id: viewId, update_id: appliedUpdate,
+                 objects: paths.objects, nodes: paths.nodes,
+                 sent_ms: performance.timeOrigin + performance.now() });
+  }
+
   function applyBatch(msg, buffers) {
     for (const b of buffers) {
       try {
@@ -85,8 +127,26 @@ function render({ model, el }) {
         console.error("graspviz: meshcat command failed", err);
       }
     }
+    graspvizExtras.styleLabels(viewer);
+    if (msg.replay) applyCamera(true); // a replayed camera property must not win
     pendingUpdate = msg.update_id;
+    appliedUpdate = msg.update_id;
+    reportPending = reporting();
     viewer.set_dirty();
+  }
+
+  // test mode: wrapper.graspvizCapture() renders now and keeps a copy of the frame's pixels
+  // in wrapper.graspvizThumb (reading pixels back is slow: only on request)
+  const thumb = testMode() ? document.createElement("canvas") : null;
+  function keepThumbnail() {
+    const src = viewer.renderer.domElement;
+    if (!src.width || !src.height) return;
+    thumb.width = src.width;
+    thumb.height = src.height;
+    const ctx = thumb.getContext("2d", { willReadFrequently: true });
+    ctx.drawImage(src, 0, 0, thumb.width, thumb.height);
+    wrapper.graspvizThumb = ctx.getImageData(0, 0, thumb.width, thumb.height).data;
+    wrapper.graspvizFrames = (wrapper.graspvizFrames || 0) + 1;
   }
 
   function frame() {
@@ -94,6 +154,7 @@ function render({ model, el }) {
     raf = requestAnimationFrame(frame);
     viewer.animator.update();
     if (viewer.needs_render) {
+      graspvizExtras.scaleLabels(viewer);
       viewer.render();
       if (pendingUpdate !== null) {
         const id = pendingUpdate;
@@ -108,12 +169,20 @@ function render({ model, el }) {
         }
       }
     }
+    if (reportPending) {
+      reportPending = false;
+      sendReport(false);
+      // meshcat may finish loading an object later (textures): look again shortly
+      clearTimeout(recheck);
+      recheck = setTimeout(() => sendReport(false), 400);
+    }
   }
 
   function start(MeshCat) {
     if (disposed || viewer) return;
     // animate=false: we run (and can stop) the render loop ourselves.
     viewer = new MeshCat.Viewer(pane, false);
+    graspvizExtras.safeDisposal(viewer);
     // The stock viewer sizes itself from window.innerHeight: use the element instead.
     const setSize = viewer.set_3d_pane_size.bind(viewer);
     viewer.set_3d_pane_size = (w, h) => {
@@ -123,20 +192,42 @@ function render({ model, el }) {
       setSize(width, height);
     };
     viewer.set_3d_pane_size();
+    viewer.gui.close(); // meshcat's control panel starts collapsed
+    if (testMode()) {
+      // for browser tests only
+      wrapper.graspvizViewer = viewer;
+      wrapper.graspvizModel = model;
+      wrapper.graspvizCapture = () => {
+        graspvizExtras.scaleLabels(viewer);
+        viewer.render();
+        keepThumbnail();
+        return wrapper.graspvizFrames;
+      };
+    }
     resizeObserver.observe(pane);
     while (queue.length) {
       const [msg, buffers] = queue.shift();
       applyBatch(msg, buffers);
     }
+    applyCamera(true);
     raf = requestAnimationFrame(frame);
   }
 
   const resizeObserver = new ResizeObserver(() => {
-    if (viewer && !disposed) viewer.set_3d_pane_size();
+    if (viewer && !disposed) {
+      const had = pane.dataset.graspvizSized;
+      viewer.set_3d_pane_size();
+      // a view first drawn while hidden (size 0) frames again once it has a size
+      if (!had && pane.clientWidth > 0) {
+        pane.dataset.graspvizSized = "1";
+        applyCamera(true);
+      }
+    }
   });
 
   function onMessage(msg, buffers) {
     if (disposed) return;
+    if (wrapper.graspvizTrace) wrapper.graspvizTrace.push([msg.type, performance.timeOrigin + performance.now()]);
     if (msg.target && msg.target !== viewId) return;
     if (msg.type === "viewer_js") {
       try {
@@ -151,6 +242,10 @@ function render({ model, el }) {
     } else if (msg.type === "batch") {
       if (viewer) applyBatch(msg, buffers);
       else queue.push([msg, buffers]);
+    } else if (msg.type === "report_scene") {
+      sendReport(true);
+    } else if (msg.type === "scene_report") {
+      wrapper.dataset.graspvizScene = JSON.stringify(msg.report || {});
     }
   }
   model.on("msg:custom", onMessage);
@@ -167,9 +262,11 @@ function render({ model, el }) {
   return () => {
     disposed = true;
     cancelAnimationFrame(raf);
+    clearTimeout(recheck);
     resizeObserver.disconnect();
     model.off("msg:custom", onMessage);
     model.off("change:height", onHeight);
+    model.off("change:camera", onCamera);
     if (requestedLibrary && !state.loaded) {
       // We asked for the bundle but are gone before it came: let the next view ask.
       G[LIB_KEY] = undefined;

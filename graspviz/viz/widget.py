@@ -23,13 +23,19 @@ Why the extra machinery
 * **The 850 KB viewer bundle is not widget state.** It is sent once per page, on request
   of the first view, as a binary message buffer and evaluated in a private scope; it is
   never a synced trait, so it is not saved into the notebook.
+* **Camera framing** is a synced trait (:attr:`MeshcatWidget.camera`), so a view that
+  connects late frames the scene too; the front end moves the orbit controls' target.
+* **The front end reports its scene tree** (paths under ``/meshcat``) after each batch
+  when :attr:`MeshcatWidget.report_scene` is on, or the page's query string contains
+  ``graspviz-test``; :meth:`MeshcatWidget.on_scene_report` hands it to the
+  :class:`graspviz.viz.Viewer`, which compares it with the current Scene and publishes
+  the comparison with :meth:`MeshcatWidget.publish_scene_report` (the view writes it into
+  its ``data-graspviz-scene`` attribute, for browser tests).
 """
 
 from __future__ import annotations
 
 import asyncio
-import base64
-import html
 import threading
 import time
 import uuid
@@ -39,115 +45,23 @@ from pathlib import Path
 from typing import Any
 
 import anywidget
-import meshcat
 import traitlets
 import umsgpack
 
+from .commands import (
+    MESHCAT_JS_PATH,
+    CommandCache,
+    command_key,
+    extras_js,
+    meshcat_js,
+    path_under,
+    static_html_from_commands,
+)
+
 _HERE = Path(__file__).parent
-#: meshcat's browser viewer: a UMD bundle exposing ``MeshCat.Viewer``.
-MESHCAT_JS_PATH = Path(meshcat.__file__).parent / "viewer" / "dist" / "main.min.js"
 
-_JS_CACHE: bytes | None = None
-
-
-def meshcat_js() -> bytes:
-    """The bytes of meshcat's viewer bundle (read once per process)."""
-    global _JS_CACHE
-    if _JS_CACHE is None:
-        _JS_CACHE = MESHCAT_JS_PATH.read_bytes()
-    return _JS_CACHE
-
-
-def command_key(cmd: dict[str, Any]) -> tuple[str, str, str]:
-    """Cache key of a lowered command: only the latest command per key matters."""
-    kind = cmd["type"]
-    path = cmd.get("path", "")
-    prop = cmd.get("property", "") if kind == "set_property" else ""
-    return kind, path, prop
-
-
-def _under(path: str, root: str) -> bool:
-    """True if scene path ``path`` is ``root`` or lies below it."""
-    if root in ("", "/"):
-        return True
-    return path == root or path.startswith(root.rstrip("/") + "/")
-
-
-class CommandCache:
-    """Latest meshcat command per (kind, path[, property]), in first-needed order.
-
-    ``record`` keeps the packed bytes of every command; a ``delete`` drops everything
-    cached under its path and is itself kept (it may delete a default element such as
-    ``/Grid``, which a fresh view has). ``commands()`` replays the current state.
-    """
-
-    def __init__(self) -> None:
-        self._entries: dict[tuple[str, str, str], bytes] = {}
-
-    def record(self, key: tuple[str, str, str], data: bytes) -> None:
-        """Store ``data`` as the latest command for ``key``."""
-        kind, path, _ = key
-        if kind == "delete":
-            for k in [k for k in self._entries if _under(k[1], path)]:
-                del self._entries[k]
-        # Move to the end: a re-created object must come after a delete of its path.
-        self._entries.pop(key, None)
-        self._entries[key] = data
-
-    def commands(self) -> list[bytes]:
-        """The packed commands that rebuild the cached state, in order."""
-        return list(self._entries.values())
-
-    def keys(self) -> list[tuple[str, str, str]]:
-        """The cached keys ``(kind, path, property)``, in replay order."""
-        return list(self._entries)
-
-    def get(self, key: tuple[str, str, str]) -> bytes | None:
-        """The packed command stored for ``key`` (``None`` if absent)."""
-        return self._entries.get(key)
-
-    def clear(self) -> None:
-        """Forget everything."""
-        self._entries.clear()
-
-    def __len__(self) -> int:
-        return len(self._entries)
-
-
-def static_html_from_commands(commands: list[bytes], title: str = "graspviz") -> str:
-    """A self-contained HTML page that shows the scene ``commands`` with no kernel.
-
-    Same approach as meshcat's ``static_html``: the viewer bundle inline, then the
-    msgpack commands as base64, decoded and applied *in order* (meshcat's own page uses
-    one ``fetch`` per command, whose completion order is not guaranteed).
-    """
-    js = meshcat_js().decode("utf-8")
-    b64 = ",\n".join(f'"{base64.b64encode(c).decode("ascii")}"' for c in commands)
-    return f"""<!DOCTYPE html>
-<html>
-<head><meta charset="utf-8"><title>{html.escape(title)}</title>
-<style>body {{ margin: 0; }} #meshcat-pane {{ width: 100vw; height: 100vh; overflow: hidden; }}
-</style></head>
-<body>
-<div id="meshcat-pane"></div>
-<script>
-{js}
-</script>
-<script>
-var viewer = new MeshCat.Viewer(document.getElementById("meshcat-pane"));
-var graspvizCommands = [
-{b64}
-];
-for (var i = 0; i < graspvizCommands.length; i++) {{
-  var s = atob(graspvizCommands[i]);
-  var u8 = new Uint8Array(s.length);
-  for (var j = 0; j < s.length; j++) u8[j] = s.charCodeAt(j);
-  try {{ viewer.handle_command_bytearray(u8); }} catch (e) {{ console.error(e); }}
-}}
-</script>
-</body>
-</html>
-"""
+__all__ = ["MESHCAT_JS_PATH", "CommandCache", "MeshcatWidget", "command_key", "meshcat_js",
+           "static_html_from_commands"]
 
 
 class MeshcatWidget(anywidget.AnyWidget):
@@ -175,12 +89,19 @@ class MeshcatWidget(anywidget.AnyWidget):
     ``report_renders=True`` it also tells Python (:attr:`last_rendered_update`).
     """
 
-    _esm = _HERE / "widget.js"
+    # viewer_extras.js (shared with the standalone page) goes first, in the same module
+    _esm = extras_js() + "\n" + (_HERE / "widget.js").read_text(encoding="utf-8")
 
     height = traitlets.Unicode("480px").tag(sync=True)
     report_renders = traitlets.Bool(False).tag(sync=True)
     #: Epoch ms when this widget was created in the kernel (cold-start measurements).
     created_ms = traitlets.Float(0.0).tag(sync=True)
+    #: Camera framing, world coordinates (m): ``{"center": [x, y, z], "radius": r,
+    #: "direction": [dx, dy, dz], "seq": n}``; the view aims its orbit target at
+    #: ``center`` and backs off along ``direction`` until the sphere fits.
+    camera = traitlets.Dict().tag(sync=True)
+    #: Views report their scene tree to Python after every batch (tests, debugging).
+    report_scene = traitlets.Bool(False).tag(sync=True)
 
     def __init__(self, height: str = "480px", max_rate: float = 60.0, **kwargs: Any) -> None:
         super().__init__(height=height, created_ms=time.time() * 1000.0, **kwargs)
@@ -204,6 +125,12 @@ class MeshcatWidget(anywidget.AnyWidget):
         self._lock = threading.RLock()
         self._listeners: list[Callable[[dict[str, Any], list[bytes]], None]] = []
         self._render_listeners: list[Callable[[int], None]] = []
+        self._scene_listeners: list[Callable[[dict[str, Any]], None]] = []
+        #: The latest scene-tree report of each view, by view id: ``{"update_id": N,
+        #: "objects": [paths with an object], "nodes": [every path under /meshcat]}``.
+        self.front_end_scenes: dict[str, dict[str, Any]] = {}
+        #: What Python concluded from the latest report (:meth:`publish_scene_report`).
+        self.scene_report: dict[str, Any] = {}
         self.on_msg(self._on_front_end_msg)
 
     # -- meshcat window interface --------------------------------------------------------
@@ -226,7 +153,7 @@ class MeshcatWidget(anywidget.AnyWidget):
         with self._lock:
             self.cache.record(key, data)
             if key[0] == "delete":
-                for k in [k for k in self._pending if _under(k[1], key[1])]:
+                for k in [k for k in self._pending if path_under(k[1], key[1])]:
                     del self._pending[k]
             self._pending.pop(key, None)
             self._pending[key] = data
@@ -296,6 +223,8 @@ class MeshcatWidget(anywidget.AnyWidget):
 
     def _timer_flush(self) -> None:
         self._timer = None
+        if self._hold:  # a draw is under way (main thread): its end schedules the flush
+            return
         wait = self._last_flush + self.min_interval - time.monotonic()
         if wait > 1e-4 and self._pending:
             self._schedule()  # a synchronous flush happened meanwhile: keep the spacing
@@ -340,6 +269,42 @@ class MeshcatWidget(anywidget.AnyWidget):
             self.last_rendered_update = int(content.get("update_id", -1))
             for listener in self._render_listeners:
                 listener(self.last_rendered_update)
+        elif kind == "scene_paths":
+            report = {"view_id": str(content.get("view_id", "")),
+                      "sent_ms": float(content.get("sent_ms", 0.0)),
+                      "received_ms": time.time() * 1000.0,
+                      "update_id": int(content.get("update_id", -1)),
+                      "objects": sorted(str(p) for p in content.get("objects", [])),
+                      "nodes": sorted(str(p) for p in content.get("nodes", []))}
+            self.front_end_scenes[report["view_id"]] = report
+            for callback in self._scene_listeners:
+                callback(report)
+
+    def on_scene_report(self, callback: Callable[[dict[str, Any]], None]) -> None:
+        """Call ``callback(report)`` for every scene-tree report a view sends.
+
+        ``report``: ``{"view_id", "update_id", "objects", "nodes"}`` where ``objects`` are
+        the paths under ``/meshcat`` that hold an object and ``nodes`` every path there.
+        """
+        self._scene_listeners.append(callback)
+
+    def publish_scene_report(self, report: dict[str, Any]) -> None:
+        """Keep ``report`` (Python's comparison of a view's tree with the Scene) as
+        :attr:`scene_report` and send it to the views, which write it into their
+        ``data-graspviz-scene`` attribute (a custom message: trait updates were seen to
+        arrive ~150 ms later than custom messages)."""
+        self.scene_report = dict(report)
+        super().send({"type": "scene_report", "report": self.scene_report})
+
+    def request_scene_report(self) -> None:
+        """Ask every view for a scene-tree report now (answers arrive asynchronously)."""
+        self.flush()
+        super().send({"type": "report_scene"})
+
+    @property
+    def settled(self) -> bool:
+        """No command waits to be sent."""
+        return not self._pending
 
     def replay(self, view_id: str = "", need_js: bool = False) -> None:
         """Send the viewer JS (if asked) and the whole cached scene to one view."""
@@ -349,7 +314,8 @@ class MeshcatWidget(anywidget.AnyWidget):
             self.js_requests += 1
             super().send({"type": "viewer_js", "target": view_id}, [meshcat_js()])
         with self._lock:
-            buffers = self.cache.commands()
+            # animations are live only: a late view replays the state, not a past motion
+            buffers = self.cache.commands(skip_kinds=("set_animation",))
             content = {
                 "type": "batch",
                 "replay": True,
@@ -364,7 +330,7 @@ class MeshcatWidget(anywidget.AnyWidget):
     # -- export --------------------------------------------------------------------------
     def static_html(self, title: str = "graspviz") -> str:
         """A standalone HTML page of the current scene (opens with no kernel)."""
-        return static_html_from_commands(self.cache.commands(), title)
+        return static_html_from_commands(self.cache.commands(), title, camera=self.camera)
 
     def new_view_id(self) -> str:
         """A fresh id, as the front end makes (used by tests to fake a view)."""

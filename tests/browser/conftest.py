@@ -9,7 +9,7 @@ from __future__ import annotations
 import os
 
 import pytest
-from harness import CHROMIUM, DEMO_NOTEBOOK, LESSON01, LESSON03, VoilaServer, launch_chromium
+from harness import CHROMIUM, DEMO_NOTEBOOK, LESSON01, LESSON03, TOUR, VoilaServer, launch_chromium
 
 NO_CHROMIUM = not os.path.exists(CHROMIUM)
 
@@ -40,6 +40,12 @@ def _serve(notebook):
 def voila_server():
     """``viewer_demo.ipynb`` (the viewer alone, one slider)."""
     yield from _serve(DEMO_NOTEBOOK)
+
+
+@pytest.fixture(scope="module")
+def tour_server():
+    """The course overview, ``notebooks/00_tour.ipynb`` (the full App)."""
+    yield from _serve(TOUR)
 
 
 @pytest.fixture(scope="module")

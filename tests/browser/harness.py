@@ -23,6 +23,8 @@ from typing import Any
 
 HERE = Path(__file__).parent
 DEMO_NOTEBOOK = HERE / "viewer_demo.ipynb"
+REPO = HERE.parent.parent
+TOUR = REPO / "notebooks" / "00_tour.ipynb"
 LESSON01 = HERE.parent.parent / "notebooks" / "01_meet_the_hands.ipynb"
 LESSON03 = HERE.parent.parent / "notebooks" / "03_synergies.ipynb"
 CHROMIUM = "/usr/bin/chromium"
@@ -97,7 +99,9 @@ class VoilaServer:
             "--show_tracebacks=True",
             # each page load keeps a kernel; tests stop the server, so no culling needed
         ]
-        env = dict(os.environ, PYTHONUNBUFFERED="1")
+        # the kernels import graspviz from this checkout (not an installed copy elsewhere)
+        path = os.pathsep.join(p for p in (str(REPO), os.environ.get("PYTHONPATH", "")) if p)
+        env = dict(os.environ, PYTHONUNBUFFERED="1", PYTHONPATH=path)
         with open(self.log, "wb") as log:
             self.proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env,
                                          cwd=self.notebook.parent)

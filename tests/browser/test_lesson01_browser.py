@@ -1,69 +1,208 @@
-"""Lesson 01 in a real page: Voila + headless Chromium, the app's joint slider moves a hand."""
+"""Lesson 01 in a real page (Voila + headless Chromium), driven the way a student does.
+
+Every control of the lesson's panel is used: every choice of every menu, every button, each
+slider to both ends and back. After each action the student checks the page (no error, no
+traceback), the canvas (it changed if the scene did) and the viewer's scene tree as the
+widget reports it back to Python (exactly the current Scene's paths); see ``student.py``.
+"""
 
 from __future__ import annotations
 
+import os
+import re
 import statistics
 import time
+from pathlib import Path
 
 import pytest
-from harness import (
-    VIEWER,
-    changed_pixels,
-    measure_slider_latency,
-    non_background_pixels,
-    summary,
-    viewer_pixels,
-)
+from harness import REPO, measure_slider_latency, summary
+from student import Student
 
 pytestmark = pytest.mark.browser
 
-
-def _open_lesson(browser, url):
-    page = browser.new_page(viewport={"width": 1300, "height": 1000})
-    page.on("console", lambda m: m.type == "error" and print("[browser]", m.text))
-    t0 = time.monotonic()
-    page.goto(url, timeout=120_000)
-    page.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=120_000)
-    goto_to_render = time.monotonic() - t0
-    viewer = page.locator(VIEWER).first
-    created = float(viewer.get_attribute("data-graspviz-created"))
-    first = float(viewer.get_attribute("data-graspviz-first-render"))
-    page.wait_for_selector(".widget-slider .noUi-handle", timeout=60_000)
-    page.wait_for_timeout(500)
-    return page, goto_to_render, (first - created) / 1000.0
+MODELS = ["human-like hand", "Allegro hand", "Panda + Allegro", "UR5 + Allegro",
+          "Alex (Psyonic hands)"]
 
 
-def _joint_handle(page, joint):
-    return page.locator(".widget-slider", has_text=joint).locator(".noUi-handle").first
+def shots_dir(tmp_path: Path) -> Path:
+    """Where screenshots of the view go (``GRASPVIZ_SHOTS`` to keep them)."""
+    out = Path(os.environ.get("GRASPVIZ_SHOTS", tmp_path))
+    out.mkdir(parents=True, exist_ok=True)
+    return out
 
 
-def test_lesson01_shows_hand_and_joint_slider_redraws_allegro(lesson01_server, browser):
-    page, cold, from_widget = _open_lesson(browser, lesson01_server.url)
-    print(f"\nlesson 01: page.goto -> first drawn hand {cold:.2f} s (kernel start included); "
-          f"viewer created in the kernel -> first drawn hand {from_widget:.2f} s")
-    assert 0 < from_widget < cold
-    human = viewer_pixels(page)
-    h, w, _ = human.shape
-    assert non_background_pixels(human) > 0.01 * h * w, "the canvas does not show the hand"
-
-    # pick the Allegro hand in the model dropdown: the scene changes
-    page.locator(".widget-dropdown select").first.select_option("Allegro hand")
-    page.wait_for_selector(".widget-slider:has-text('joint_1.0')", timeout=30_000)
-    page.wait_for_timeout(800)
-    allegro = viewer_pixels(page)
-    changed = changed_pixels(allegro, human)
-    assert changed > 0.005 * h * w, "switching to the Allegro hand did not change the view"
-
-    # move the index finger's proximal flexion joint with the keyboard, 20 steps
-    handle = _joint_handle(page, "joint_1.0")
+def latency(st: Student, label: str, moves: int = 15) -> list[float]:
+    """Key press on slider ``label`` -> frame rendered with the resulting batch (ms)."""
+    handle = st.slider(label).locator(".noUi-handle")
     handle.scroll_into_view_if_needed()
-    latencies = measure_slider_latency(page, moves=20, handle=handle)
-    print(f"lesson 01, Allegro joint slider -> redraw: {summary(latencies)}")
-    page.wait_for_timeout(400)
-    moved = viewer_pixels(page)
-    changed = changed_pixels(moved, allegro)
-    assert changed > 0.001 * h * w, f"the finger did not move on screen ({changed} px)"
-    assert statistics.median(latencies) < 500
-    # no engine error reached the panel
-    assert page.locator("text=Traceback").count() == 0
+    handle.focus()
+    st.page.keyboard.press("Home")
+    st.settle()
+    out = measure_slider_latency(st.page, moves=moves, handle=handle, settle_s=0.12)
+    st.settle()
+    st.changed_pixels()
+    st.update = st.update_id()
+    return out
+
+
+def test_lesson01_panel_every_control(lesson01_server, browser, tmp_path):
+    t0 = time.monotonic()
+    st = Student.open(browser, lesson01_server.url)
+    report = st.report()
+    # the served notebook runs this checkout's graspviz
+    assert report["source"] == str(REPO / "graspviz"), report["source"]
+    assert report["matches"] and report["items"] == ["hand", "object"]
+    page = st.page
+    # one lesson, one panel: no synergy, Record or Stages controls; the shared toolbar
+    body = page.locator("body").inner_text()
+    for absent in ("synergy 1", "grasp type", "Record", "Stages"):
+        assert absent not in body, f"lesson 01's panel shows {absent!r}"
+    for button in ("Reset view", "Save HTML", "Check", "Show solution"):
+        assert st.button(button).count() == 1, button
+    # in Voila the code cell says that no code can be typed, and nothing says "Correct"
+    assert "where code cannot be typed" in body
+    assert "Correct" not in body
+    st.screenshot(str(shots_dir(tmp_path) / "lesson01_start.png"))
+
+    # every object, each of its sizes to both ends and back
+    assert st.options("object") == ["cylinder", "box", "sphere", "mug"]
+    for kind in ["box", "sphere", "mug", "cylinder"]:
+        st.select("object", kind)
+        st.check(f"object {kind}", scene_changes=True)
+        sizes = [s for s in st.slider_labels() if s.endswith("(m)") and not
+                 s.startswith("object")]
+        assert sizes, kind
+        for label in sizes:
+            st.drive_slider(label)
+        if kind == "mug":  # the size labels are readable, not cut to "handle_radi..."
+            labels = page.locator(".widget-slider .widget-label").all_inner_texts()
+            assert "handle radius (m)" in labels and "handle thickness (m)" in labels
+            widths = page.evaluate("""() => Array.from(document.querySelectorAll(
+                '.widget-slider .widget-label')).filter(l => l.textContent.startsWith('handle'))
+                .map(l => l.scrollWidth - l.clientWidth)""")
+            assert max(widths) <= 0, f"a mug size label is cut off ({widths})"
+    for label in ("object x (m)", "object y (m)", "object z (m)", "object yaw (rad)"):
+        st.drive_slider(label, min_changed=0 if label.endswith("yaw (rad)") else 1)
+
+    # toolbar: Reset view frames the scene; orbit with the mouse; Reset view frames it again
+    st.button("Reset view").click()
+    st.check("Reset view")
+    page.wait_for_timeout(300)
+    framed = st.changed_pixels(reset=False)
+    box = st.view.bounding_box()
+    cx, cy = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.evaluate("() => { const el = document.querySelector('.graspviz-viewer');"
+                  " el.graspvizCapture(); window.__gvFramed = el.graspvizThumb; }")
+    page.mouse.move(cx, cy)
+    page.mouse.down()
+    page.mouse.move(cx + 180, cy + 40, steps=6)
+    page.mouse.up()
+    page.wait_for_timeout(300)
+    orbited = st.changed_pixels(reset=False)
+    assert orbited > framed + 2000, f"orbiting did not move the view ({orbited} px)"
+    st.button("Reset view").click()
+    st.check("Reset view")
+    back = page.evaluate("""() => { const el = document.querySelector('.graspviz-viewer');
+        el.graspvizCapture(); const now = el.graspvizThumb, was = window.__gvFramed; let n = 0;
+        for (let i = 0; i < now.length; i += 4) if (Math.abs(now[i] - was[i])
+          + Math.abs(now[i + 1] - was[i + 1]) + Math.abs(now[i + 2] - was[i + 2]) > 30) n++;
+        return n; }""")
+    assert back < 0.002 * len_px(page), f"Reset view did not frame the scene again ({back} px)"
+    st.button("Save HTML").click()
+    page.wait_for_selector("text=saved", timeout=10_000)
+    st.check("Save HTML")
+
+    # the exercise, answered in the boxes (z with the wrong sign), then right
+    tip = (0.11843704, 0.025, -0.06956062)
+    for label, value in zip(("x (m)", "y (m)", "z (m)"), (tip[0], tip[1], -tip[2]),
+                            strict=True):
+        text_box(page, label).fill(f"{value}")
+        text_box(page, label).press("Enter")
+    st.button("Check").click()
+    message = page.wait_for_selector("text=Not yet", timeout=10_000).inner_text()
+    assert "sign of z" in message, message
+    text_box(page, "z (m)").fill(f"{tip[2]}")
+    text_box(page, "z (m)").press("Enter")
+    st.button("Check").click()
+    page.wait_for_selector("text=Correct", timeout=10_000)
+    assert "np.cumsum" not in page.locator("body").inner_text()  # hidden until asked
+    st.button("Show solution").click()
+    page.wait_for_selector("text=np.cumsum", timeout=10_000)
+    st.button("Hide solution").click()
+    st.check("the exercise")
+    print(f"\nlesson 01 panel: {st.actions} actions checked in {time.monotonic() - t0:.1f} s "
+          f"(page ready {st.timings['page ready (s)']:.1f} s)")
     page.close()
+
+
+def len_px(page) -> int:
+    """Pixels in the view's half-resolution copy."""
+    return int(page.evaluate("() => document.querySelector('.graspviz-viewer')"
+                             ".graspvizThumb.length / 4"))
+
+
+def text_box(page, label: str):
+    exact = re.compile(rf"^\s*{re.escape(label)}\s*$")
+    return page.locator(".widget-text, .widget-hbox .widget-inline-hbox").filter(
+        has=page.locator(".widget-label", has_text=exact)).locator("input").first
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_lesson01_joints_of_each_model(lesson01_server, browser, tmp_path, model):
+    """One model of the menu: every joint slider (arm and hand) to both ends and back; the
+    joints in anatomical order, named by finger and role, degrees beside radians; slider ->
+    redraw latency of a hand joint, an arm joint and the object pose."""
+    t0 = time.monotonic()
+    st = Student.open(browser, lesson01_server.url)
+    assert st.options("model") == MODELS
+    if model != MODELS[0]:
+        st.select("model", model)
+        st.check(f"model {model}", scene_changes=True)
+    st.screenshot(str(shots_dir(tmp_path) / f"lesson01_{model.split()[0]}.png"))
+    joints = [s for s in st.slider_labels() if " · " in s]
+    arm = [j for j in joints if j.startswith("arm ")]
+    hand = [j for j in joints if not j.startswith("arm ")]
+    assert hand and hand[0].startswith("thumb"), f"{model}: joints start with {hand[:1]}"
+    fingers = [j.split(" · ")[0] for j in hand]
+    order = [f for f in ("thumb", "index", "middle", "ring", "little") if f in fingers]
+    assert sorted(set(fingers), key=fingers.index) == order, f"{model}: {fingers}"
+    assert not any(re.search(r"joint_\d", j) for j in joints), "raw Allegro names shown"
+    assert bool(arm) == ("+" in model or "Alex" in model), (model, arm)
+    for label in arm + hand:
+        st.drive_slider(label)
+    row = st.slider(hand[1]).locator("xpath=..").inner_text()
+    assert "°" in row, f"no degrees beside {hand[1]}: {row!r}"
+    latencies: dict[str, list[float]] = {}
+    latencies[f"hand joint ({model}, {hand[1]})"] = latency(st, hand[1])
+    if arm:
+        latencies[f"arm joint ({model}, {arm[1]})"] = latency(st, arm[1])
+    if model == MODELS[0]:
+        latencies["object pose (object x)"] = latency(st, "object x (m)")
+    for kind, values in latencies.items():
+        print(f"\nlesson 01, {kind} slider -> redraw: {summary(values)}")
+    print(f"lesson 01 joints of {model}: {st.actions} actions checked in "
+          f"{time.monotonic() - t0:.1f} s")
+    for kind, values in latencies.items():
+        assert statistics.median(values) < 50, f"{kind}: {summary(values)}"
+    st.page.close()
+
+
+def test_model_switching_leaves_no_stale_geometry(lesson01_server, browser):
+    """Issue 10's sequence, at a student's pace and then as fast as the menu goes: the
+    viewer's tree holds exactly the current Scene's paths after every switch."""
+    st = Student.open(browser, lesson01_server.url)
+    sequence = ["Allegro hand", "UR5 + Allegro", "Alex (Psyonic hands)", "human-like hand",
+                "Panda + Allegro", "Alex (Psyonic hands)", "Allegro hand"]
+    for model in sequence:
+        st.select("model", model)
+        report = st.check(f"model {model}", scene_changes=True)
+        robot = "robot" if ("+" in model or "Alex" in model) else "hand"
+        assert report["items"] == sorted(["object", robot]), report["items"]
+    for model in sequence[::-1] + sequence[1:] + ["human-like hand"]:  # no waiting
+        st.select("model", model)
+    report = st.check("fast switching", scene_changes=True)
+    assert report["items"] == ["hand", "object"]
+    assert st.dropdown("model").evaluate("s => s.selectedOptions[0].textContent") \
+        .replace("\xa0", " ") == "human-like hand"
+    print(f"\nmodel switching: {st.actions} checks, {report['n_objects']} objects at the end")
+    st.page.close()

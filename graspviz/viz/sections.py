@@ -1,0 +1,305 @@
+"""The sections a panel is built from, one idea each, all bound to the App's controller.
+
+A panel (:class:`graspviz.viz.App`) is a 3-D view, the shared view toolbar and a column
+of sections chosen by name: ``"model"`` (hand or robot), ``"object"`` (type and sizes),
+``"pose"`` (the object's pose), ``"grasp"`` (grasp type and the five synergy sliders),
+``"record"`` (record your own grasp type), ``"stages"`` (Step / Run / Reset, the stage
+list and progress; those three in :mod:`graspviz.viz.pipeline_sections`), ``"joints"``
+(:mod:`graspviz.viz.joints`) and ``"fingertips"`` (their positions). Each section builds
+its widgets, binds each of them to one controller call, shows its own errors in its
+``message`` area (right under its controls) and, in ``sync()``, shows the controller's
+state as it is, whoever changed it.
+"""
+
+from __future__ import annotations
+
+import functools
+import html
+import math
+from typing import TYPE_CHECKING, Any
+
+import ipywidgets as W
+import numpy as np
+
+from graspviz import objects
+from graspviz.controller import INPUTS
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .panel import App
+
+#: The model menu: label -> (hand, robot) controller inputs.
+MODELS: dict[str, tuple[str, str | None]] = {
+    "human-like hand": ("humanlike", None),
+    "Allegro hand": ("allegro", None),
+    "Panda + Allegro": ("allegro", "panda+allegro"),
+    "UR5 + Allegro": ("allegro", "ur5+allegro"),
+    "Alex (Psyonic hands)": ("humanlike", "alex_psyonic"),
+}
+#: Models the controller knows but the menu leaves out; shown when a cell picks them.
+MORE_MODELS: dict[str, tuple[str, str | None]] = {
+    "Panda + human-like hand": ("humanlike", "panda+humanlike"),
+    "UR5 + human-like hand": ("humanlike", "ur5+humanlike"),
+}
+
+#: Slider ranges of object sizes (metres) and their labels.
+SIZE_RANGES = {"radius": (0.005, 0.08), "height": (0.02, 0.3), "size_x": (0.01, 0.3),
+               "size_y": (0.01, 0.3), "size_z": (0.01, 0.3), "handle_radius": (0.01, 0.045),
+               "handle_thickness": (0.004, 0.015), "wall": (0.002, 0.01)}
+SIZE_LABELS = {"radius": "radius (m)", "height": "height (m)", "size_x": "size x (m)",
+               "size_y": "size y (m)", "size_z": "size z (m)",
+               "handle_radius": "handle radius (m)", "handle_thickness": "handle thickness (m)",
+               "wall": "wall (m)"}
+SIZE_STEP = 0.001
+
+STYLE = {"description_width": "150px"}
+WIDE = W.Layout(width="100%")
+
+
+def slider(description: str, value: float, low: float, high: float, step: float,
+           fmt: str = ".3f", disabled: bool = False) -> W.FloatSlider:
+    """A float slider of the panel's style (``value`` clipped into ``[low, high]``)."""
+    return W.FloatSlider(value=float(np.clip(value, low, high)), min=low, max=high, step=step,
+                         description=description, readout_format=fmt, continuous_update=True,
+                         layout=W.Layout(width="100%"), style=STYLE, disabled=disabled)
+
+
+def is_echo(widget: W.FloatSlider, new: float, current: float) -> bool:
+    """True if a slider's new value is the front end snapping ``current`` to its step.
+
+    ipywidgets' slider view sends its value back whenever it (re)draws with a value that
+    is not on its step grid, or after a change of range: that is no student's move, and
+    must not move the controller (it made the synergy sliders snap back).
+    """
+    return abs(float(new) - float(current)) <= widget.step / 2 + 1e-12
+
+
+def show_value(widget: W.FloatSlider, value: float) -> None:
+    """Show ``value`` on a slider (clipped to its range), unless it shows it already to
+    within half a step (the front end keeps a value on its step grid)."""
+    v = float(np.clip(value, widget.min, widget.max))
+    if abs(v - widget.value) > widget.step / 2 + 1e-12:
+        widget.value = v
+
+
+def error_box(exc: BaseException, details: str = "") -> str:
+    """HTML of a readable error message (the traceback folded, if given)."""
+    message = html.escape(f"{type(exc).__name__}: {exc}")
+    folded = (f"<details><summary>details</summary><pre>{html.escape(details)}</pre>"
+              "</details>") if details else ""
+    return ('<div class="graspviz-error" style="color:#a00;background:#fee;border:1px solid '
+            f'#d99;padding:4px 6px;border-radius:4px;margin:2px 0"><b>{message}</b>{folded}'
+            "</div>")
+
+
+def model_label(controller: Any) -> str:
+    """The menu label of the controller's hand or robot."""
+    hand, robot = controller.inputs["hand"], controller.inputs["robot"]
+    for label, (h, r) in {**MODELS, **MORE_MODELS}.items():
+        if r == robot and (robot is not None or h == hand):
+            return label
+    return f"{robot or hand}"
+
+
+class Section:
+    """Base class: ``widget`` (what the panel shows), ``message`` (its errors), ``sync``."""
+
+    name = "section"
+    title = ""
+
+    def __init__(self, app: App) -> None:
+        self.app = app
+        self.message = W.HTML(layout=W.Layout(min_height="0px", width="100%"))
+        self.widget: W.Widget = W.VBox()
+
+    @property
+    def c(self) -> Any:
+        return self.app.controller
+
+    def box(self, *children: W.Widget) -> W.VBox:
+        head = [W.HTML(f"<b>{html.escape(self.title)}</b>")] if self.title else []
+        return W.VBox([*head, *children, self.message],
+                      layout=W.Layout(width="100%", margin="0 0 6px 0"))
+
+    def bind(self, widget: W.Widget, callback: Any, names: str = "value") -> None:
+        widget.observe(self.app.guard(callback, self), names=names)
+
+    def sync(self) -> None:
+        """Show the controller's state."""
+
+
+class ModelSection(Section):
+    """The hand or robot menu."""
+
+    name = "model"
+
+    def __init__(self, app: App) -> None:
+        super().__init__(app)
+        label = model_label(self.c)
+        options = list(MODELS) + ([label] if label not in MODELS else [])
+        self.dropdown = W.Dropdown(options=options, value=label, description="model",
+                                   style=STYLE)
+        self.bind(self.dropdown, self._on_change)
+        self.widget = self.box(self.dropdown)
+
+    def _on_change(self, change: dict) -> None:
+        hand, robot = {**MODELS, **MORE_MODELS}[change["new"]]
+        self.app.set_model(hand, robot)
+
+    def sync(self) -> None:
+        label = model_label(self.c)
+        with self.app.quiet():
+            if label not in self.dropdown.options:
+                self.dropdown.options = [*MODELS, label]
+            if self.dropdown.value != label:
+                self.dropdown.value = label
+
+
+class ObjectSection(Section):
+    """The object type and its sizes."""
+
+    name = "object"
+
+    def __init__(self, app: App) -> None:
+        super().__init__(app)
+        self.kind = W.Dropdown(options=list(INPUTS["object"].choices),
+                               value=self.c.inputs["object"], description="object", style=STYLE)
+        self.size_box = W.VBox(layout=WIDE)
+        self.sizes: dict[str, W.FloatSlider] = {}
+        self.bind(self.kind, self._on_kind)
+        self._build()
+        self.widget = self.box(self.kind, self.size_box)
+
+    def _build(self) -> None:
+        obj = self.c.object
+        self.sizes = {}
+        for name, (low, high) in self.ranges().items():
+            value = float(getattr(obj, name))
+            s = slider(SIZE_LABELS[name], value, low, high, SIZE_STEP)
+            self.bind(s, functools.partial(self._on_size, name))
+            self.sizes[name] = s
+        self.size_box.children = list(self.sizes.values())
+
+    def ranges(self) -> dict[str, tuple[float, float]]:
+        """Per size of the current object, the slider range (m) in which the object stays
+        valid with its other sizes as they are (a mug's wall must stay thinner than its
+        radius...): :data:`SIZE_RANGES` narrowed by bisection on the object's own checks."""
+        kind, obj = self.c.inputs["object"], self.c.object
+        names = [n for n in SIZE_RANGES if hasattr(obj, n)]
+        sizes = {n: float(getattr(obj, n)) for n in names}
+
+        def valid(name: str, value: float) -> bool:
+            try:
+                objects.make_object(kind, **{**sizes, name: value})
+            except (ValueError, TypeError):
+                return False
+            return True
+
+        def edge(name: str, good: float, bad: float) -> float:
+            if valid(name, bad):
+                return bad
+            for _ in range(40):
+                if abs(good - bad) <= SIZE_STEP / 4:
+                    break
+                mid = (good + bad) / 2
+                good, bad = (mid, bad) if valid(name, mid) else (good, mid)
+            return good
+
+        out = {}
+        for name in names:
+            low, high = SIZE_RANGES[name]
+            value = sizes[name]
+            low, high = min(low, value), max(high, value)
+            lo = edge(name, value, low)
+            hi = edge(name, value, high)
+            # on the slider's grid, inside the valid interval
+            lo = min(value, math.ceil(lo / SIZE_STEP - 1e-9) * SIZE_STEP)
+            hi = max(value, math.floor(hi / SIZE_STEP + 1e-9) * SIZE_STEP)
+            out[name] = (lo, hi)
+        return out
+
+    def _on_kind(self, change: dict) -> None:
+        self.c.set(object=change["new"])
+        self._build()
+        self.app.redraw()
+        self.app.frame()
+
+    def _on_size(self, name: str, change: dict) -> None:
+        if is_echo(self.sizes[name], change["new"], getattr(self.c.object, name)):
+            return
+        sizes = dict(self.c.inputs["object_size"])
+        sizes[name] = change["new"]
+        self.c.set(object_size=sizes)
+        self.app.redraw()
+        self.app.frame_if_needed()
+        self.app.refresh_later("object")  # the other sizes' valid ranges follow
+
+    def sync(self) -> None:
+        with self.app.quiet():
+            if self.kind.value != self.c.inputs["object"]:
+                self.kind.value = self.c.inputs["object"]
+            obj = self.c.object
+            if set(self.sizes) != {n for n in SIZE_RANGES if hasattr(obj, n)}:
+                self._build()
+            for name, (low, high) in self.ranges().items():
+                s, value = self.sizes[name], float(getattr(obj, name))
+                with s.hold_sync():
+                    if (s.min, s.max) != (low, high):
+                        s.min, s.max = -1e9, 1e9
+                        s.min, s.max = low, high
+                        s.value = value
+                    show_value(s, value)
+
+
+class PoseSection(Section):
+    """The object's position and yaw."""
+
+    name = "pose"
+
+    def __init__(self, app: App) -> None:
+        super().__init__(app)
+        self.sliders: dict[str, W.FloatSlider] = {}
+        for name, step, label in (("object_x", 0.005, "object x (m)"),
+                                  ("object_y", 0.005, "object y (m)"),
+                                  ("object_z", 0.005, "object z (m)"),
+                                  ("object_yaw", 0.01, "object yaw (rad)")):
+            spec = INPUTS[name]
+            # ranges rounded inwards to the step, so that 0 is a slider value
+            low = math.ceil(spec.low / step) * step
+            high = math.floor(spec.high / step) * step
+            s = slider(label, self.c.inputs[name], low, high, step)
+            self.bind(s, functools.partial(self._on_change, name))
+            self.sliders[name] = s
+        self.widget = self.box(*self.sliders.values())
+
+    def _on_change(self, name: str, change: dict) -> None:
+        if is_echo(self.sliders[name], change["new"], self.c.inputs[name]):
+            return
+        self.c.set(**{name: change["new"]})
+        self.app.redraw()
+        self.app.frame_if_needed()
+
+    def sync(self) -> None:
+        with self.app.quiet():
+            for name, s in self.sliders.items():
+                show_value(s, self.c.inputs[name])
+
+
+class FingertipsSection(Section):
+    """The fingertip positions in the world (mm)."""
+
+    name = "fingertips"
+
+    def __init__(self, app: App) -> None:
+        super().__init__(app)
+        self.view = W.HTML()
+        self.widget = self.box(self.view)
+
+    def sync(self) -> None:
+        tips = self.app.fingertips()
+        rows = "".join(f"<tr><td>{html.escape(f)}</td>" + "".join(
+            f"<td style='text-align:right;padding:0 6px'>{1000 * v:.1f}</td>" for v in p)
+            + "</tr>" for f, p in zip(self.c.hand.finger_names, tips, strict=True))
+        value = ("<b>Fingertips</b> (world, mm)<table><tr><th></th><th>x</th><th>y</th>"
+                 f"<th>z</th></tr>{rows}</table>")
+        if self.view.value != value:
+            self.view.value = value

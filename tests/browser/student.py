@@ -1,0 +1,212 @@
+"""Drive a graspviz panel in a real page the way a student does, checking after each action.
+
+:class:`Student` opens a Voila page with ``?graspviz-test=1`` (the viewer then reports its
+scene tree to Python after every batch, and Python writes its comparison with the
+current ``Scene`` into the viewer's ``data-graspviz-scene``). After every action it
+checks three things (:meth:`Student.check`):
+
+* no error box (``.graspviz-error``) and no traceback on the page;
+* the 3-D canvas changed if the kernel sent the view a new batch (the scene changed);
+* the viewer's scene tree, as the widget reported it back to Python, holds exactly the
+  paths of the current ``Scene`` (no stale geometry, nothing missing).
+"""
+
+from __future__ import annotations
+
+import json
+import re
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+from harness import VIEWER
+
+SLIDER = ".widget-slider"
+
+# the time of the view's latest batch, in the page's clock
+_PROBES = """([sel]) => {
+  if (window.__gvProbe) return;
+  window.__gvProbe = true;
+  window.__gvChanged = performance.now();
+  const el = document.querySelector(sel);
+  new MutationObserver(() => { window.__gvChanged = performance.now(); })
+    .observe(el, {attributes: true, attributeFilter: ['data-graspviz-update']});
+}"""
+
+# changed pixels between the view's frame now and the one kept at the last call
+_DIFF = """([sel, reset]) => {
+  const el = document.querySelector(sel);
+  el.graspvizCapture();
+  const now = el.graspvizThumb;
+  const before = window.__gvThumb;
+  let n = 0;
+  if (now && before && now.length === before.length) {
+    for (let i = 0; i < now.length; i += 4) {
+      const d = Math.abs(now[i] - before[i]) + Math.abs(now[i + 1] - before[i + 1])
+        + Math.abs(now[i + 2] - before[i + 2]);
+      if (d > 12) n++;
+    }
+  } else if (now && before) {
+    n = now.length / 4;  // the view changed size
+  }
+  if (reset) window.__gvThumb = now;
+  return n;
+}"""
+
+
+@dataclass
+class Student:
+    page: Any
+    log: list[str] = field(default_factory=list)
+    actions: int = 0
+    update: int = -1
+    timings: dict[str, float] = field(default_factory=dict)
+
+    # -- opening and waiting -----------------------------------------------------------
+    @classmethod
+    def open(cls, browser: Any, url: str, width: int = 1150, height: int = 900) -> Student:
+        page = browser.new_page(viewport={"width": width, "height": height})
+        errors: list[str] = []
+        page.on("pageerror", lambda e: errors.append(str(e)))
+        page.on("console", lambda m: m.type == "error" and "ERR_NAME_NOT_RESOLVED" not in m.text
+                and print("[browser]", m.text[:300]))
+        t0 = time.monotonic()
+        page.goto(url + "?graspviz-test=1", timeout=180_000)
+        page.wait_for_selector(f"{VIEWER}[data-graspviz-scene]", timeout=180_000)
+        me = cls(page)
+        me.page_errors = errors
+        me.timings["page ready (s)"] = time.monotonic() - t0
+        me.settle()
+        me.changed_pixels()
+        me.update = me.update_id()
+        return me
+
+    @property
+    def view(self) -> Any:
+        return self.page.locator(VIEWER).first
+
+    def update_id(self) -> int:
+        return int(self.view.get_attribute("data-graspviz-update") or -1)
+
+    def report(self) -> dict:
+        return json.loads(self.view.get_attribute("data-graspviz-scene") or "{}")
+
+    def settle(self, after: int = -1, timeout_s: float = 30.0, quiet_ms: float = 80.0) -> dict:
+        """Wait until the view rendered a batch newer than ``after`` and the kernel's
+        latest, Python compared the view's tree with the current Scene, no action is busy,
+        and no batch came for ``quiet_ms``. Returns Python's comparison."""
+        self.page.evaluate(_PROBES, [VIEWER])
+        self.page.wait_for_function(
+            """([sel, quiet, after]) => {
+              const el = document.querySelector(sel);
+              if (!el || !el.dataset.graspvizScene) return false;
+              const r = JSON.parse(el.dataset.graspvizScene);
+              const shown = Number(el.dataset.graspvizUpdate);
+              return shown > after && r.settled && r.update_id === r.latest_update_id
+                && r.update_id === shown && !document.querySelector('.graspviz-busy')
+                && performance.now() - window.__gvChanged > quiet;
+            }""", arg=[VIEWER, quiet_ms, after], timeout=timeout_s * 1000)
+        return self.report()
+
+    def changed_pixels(self, reset: bool = True) -> int:
+        """Pixels of the view that changed (summed RGB difference above 12) since the last
+        call."""
+        return int(self.page.evaluate(_DIFF, [VIEWER, reset]))
+
+    # -- the three checks -----------------------------------------------------------------
+    def check(self, what: str, scene_changes: bool = False, min_changed: int = 1) -> dict:
+        """Settle, then check errors, the scene tree and the canvas after action ``what``.
+
+        ``scene_changes``: the action changes the scene, so a new batch must come (and is
+        waited for). Whenever a new batch came, the canvas must have changed by at least
+        ``min_changed`` pixels.
+        """
+        self.actions += 1
+        report = self.settle(after=self.update if scene_changes else -1)
+        problems = self.page.evaluate("""() => {
+          const box = document.querySelector('.graspviz-error');
+          const text = document.body.innerText;
+          return [box ? box.innerText.slice(0, 500) : '', text.includes('Traceback')]; }""")
+        assert not problems[0], f"after {what}: error box: {problems[0]}"
+        assert not problems[1], f"after {what}: a traceback on the page"
+        assert not self.page_errors, f"after {what}: page errors {self.page_errors}"
+        assert report.get("matches"), (
+            f"after {what}: the viewer's tree differs from the Scene: stale "
+            f"{report.get('stale')[:8]}, missing {report.get('missing')[:8]}, "
+            f"error {report.get('error')!r}")
+        update = self.update_id()
+        changed = self.changed_pixels()
+        if update != self.update:
+            assert changed >= min_changed, (
+                f"after {what}: the scene changed (batch {self.update} -> {update}) but the "
+                f"canvas did not ({changed} pixels)")
+        self.log.append(f"{what}: batch {self.update}->{update}, {changed} px, "
+                        f"{report.get('n_objects')} objects")
+        self.update = update
+        return report
+
+    def screenshot(self, path: str) -> None:
+        """The view as a PNG (to look at)."""
+        self.view.screenshot(path=path)
+
+    # -- controls -------------------------------------------------------------------------
+    def slider(self, label: str) -> Any:
+        """The ``.widget-slider`` whose description is exactly ``label``."""
+        exact = re.compile(rf"^\s*{re.escape(label)}\s*$")
+        return self.page.locator(SLIDER).filter(
+            has=self.page.locator(".widget-label", has_text=exact)).first
+
+    def slider_labels(self, within: str = "") -> list[str]:
+        """Descriptions of every enabled slider on the page (optionally under a selector)."""
+        return self.page.evaluate("""([within]) => {
+          const root = within ? document.querySelector(within) : document;
+          return Array.from(root.querySelectorAll('.widget-slider'))
+            .filter(s => !s.classList.contains('mod-disabled')
+                         && !s.querySelector('.noUi-target[disabled]'))
+            .map(s => s.querySelector('.widget-label').textContent.trim()); }""", [within])
+
+    def readout(self, label: str) -> str:
+        return self.slider(label).locator(".widget-readout").inner_text().strip()
+
+    def type_value(self, label: str, value: str) -> None:
+        """Type ``value`` into a slider's readout, as a student does, and press Enter."""
+        box = self.slider(label).locator(".widget-readout")
+        box.click()
+        self.page.keyboard.press("Control+A")
+        self.page.keyboard.type(value)
+        self.page.keyboard.press("Enter")
+
+    def drive_slider(self, label: str, min_changed: int = 1) -> None:
+        """Move slider ``label`` to its right end, its left end, then back (typed): each
+        move that changes the readout must change the scene."""
+        start = self.readout(label)
+        handle = self.slider(label).locator(".noUi-handle")
+        for key in ("End", "Home"):
+            before = self.readout(label)
+            handle.focus()
+            self.page.keyboard.press(key)
+            self.page.wait_for_timeout(30)
+            moved = self.readout(label) != before
+            self.check(f"{label} -> {'right' if key == 'End' else 'left'} end", moved,
+                       min_changed)
+        before = self.readout(label)
+        self.type_value(label, start)
+        self.page.wait_for_timeout(30)
+        self.check(f"{label} -> back to {start}", self.readout(label) != before, min_changed)
+
+    def select(self, description: str, option: str) -> None:
+        """Choose ``option`` in the dropdown described ``description``."""
+        self.dropdown(description).select_option(option)
+
+    def dropdown(self, description: str) -> Any:
+        exact = re.compile(rf"^\s*{re.escape(description)}\s*$")
+        return self.page.locator(".widget-dropdown").filter(
+            has=self.page.locator(".widget-label", has_text=exact)).locator("select").first
+
+    def options(self, description: str) -> list[str]:
+        return self.dropdown(description).evaluate(
+            "s => Array.from(s.options).map(o => o.textContent.replace(/\\u00a0/g, ' '))")
+
+    def button(self, text: str) -> Any:
+        return self.page.locator("button.jupyter-button", has_text=re.compile(
+            rf"^\s*{re.escape(text)}\s*$")).first

@@ -1,0 +1,210 @@
+"""The course overview (lesson 00) in a real page: the full App, driven like a student.
+
+Every control of the full App is used (every choice of every menu, every button, each slider
+to both ends and back; the joints of the human-like hand, whose sliders lesson 01's tests
+drive for every model), with the three checks of ``student.py`` after each action; the
+Record sequence of issue 10 as a test of its own; Step times; and a page where a headless
+cell runs the pipeline after the panel is shown (the panel must show it).
+"""
+
+from __future__ import annotations
+
+import re
+import statistics
+import time
+
+import pytest
+from harness import HERE, REPO, VoilaServer, summary
+from student import Student
+from test_lesson01_browser import latency, shots_dir
+
+pytestmark = pytest.mark.browser
+
+GRASP_TYPES = ["multi", "tripod", "surrounding", "lateral", "pinch", "sphere"]
+
+
+@pytest.fixture(scope="module")
+def headless_server():
+    """``headless_demo.ipynb``: an App, then a cell that runs the pipeline headless."""
+    server = VoilaServer(HERE / "headless_demo.ipynb").start()
+    try:
+        yield server
+    finally:
+        server.stop()
+
+
+def stage_text(st: Student) -> str:
+    return st.page.locator(".widget-html", has_text="Stages").last.inner_text()
+
+
+def step(st: Student, name: str) -> float:
+    """Press Step; return the time the App reports (s), checking it is the real one."""
+    t0 = time.monotonic()
+    st.button("Step").click()
+    status = st.page.wait_for_selector(f"text=/step: {name}: done in/", timeout=30_000)
+    wall = time.monotonic() - t0
+    st.check(f"Step ({name})", scene_changes=True)
+    reported = float(re.search(r"done in ([0-9.]+) s", status.inner_text()).group(1))
+    assert reported <= wall + 0.05, (reported, wall)
+    return reported
+
+
+def test_tour_links_every_lesson_and_shows_the_whole_pipeline(tour_server, browser, tmp_path):
+    st = Student.open(browser, tour_server.url)
+    report = st.report()
+    assert report["source"] == str(REPO / "graspviz"), report["source"]
+    assert {"preshape/joints", "preshape/label", "grasp_space/label"} <= set(report["items"])
+    page = st.page
+    for lesson in ("01_meet_the_hands.ipynb", "02_preshaping.ipynb", "03_synergies.ipynb"):
+        assert page.locator(f"a[href$='{lesson}']").count() >= 1, lesson
+    stages = stage_text(st)
+    assert "✓ preshape" in stages and "✓ grasp_space" in stages and "next" not in stages
+    st.screenshot(str(shots_dir(tmp_path) / "tour_start.png"))
+    # the labels are readable: at least 12 px of text, drawn as sprites of their own
+    heights = page.evaluate("""() => {
+      const v = document.querySelector('.graspviz-viewer').graspvizViewer;
+      const out = [];
+      v.scene.traverse(o => { if (o.isSprite && o.userData.graspvizStyled)
+        out.push(o.userData.graspvizHeightPx); });
+      return out; }""")
+    assert len(heights) == 2 and min(heights) >= 20, heights
+    st.page.close()
+
+
+def test_tour_full_app_every_control(tour_server, browser, tmp_path):
+    t0 = time.monotonic()
+    st = Student.open(browser, tour_server.url)
+    steps: dict[str, float] = {}
+    # Stages: Reset, then Step by Step (each well under a second), Run, Reset
+    st.button("Reset").click()
+    st.check("Reset", scene_changes=True)
+    text = stage_text(st)
+    assert "○ preshape" in text and "✓" not in text, text
+    assert st.page.locator(".widget-slider", has_text="synergy 1").locator(
+        ".noUi-target[disabled]").count() == 1, "synergy sliders stay enabled after Reset"
+    progress = st.page.locator(".widget-hprogress .progress-bar").first
+    assert float(progress.evaluate("b => parseFloat(b.style.width) || 0")) == 0.0
+    steps["preshape"] = step(st, "preshape")
+    assert float(progress.evaluate("b => parseFloat(b.style.width) || 0")) == 100.0
+    steps["grasp_space"] = step(st, "grasp_space")
+    assert st.button("Step").is_disabled() and st.button("Run").is_disabled()
+    st.button("Reset").click()
+    st.check("Reset", scene_changes=True)
+    t_run = time.monotonic()
+    st.button("Run").click()
+    st.page.wait_for_selector("text=/run: done in/", timeout=30_000)
+    steps["run (both)"] = time.monotonic() - t_run
+    st.check("Run", scene_changes=True)
+    print("\ntour, Step/Run times (s): " + ", ".join(f"{k} {v:.2f}" for k, v in steps.items()))
+    assert max(steps.values()) < 1.0, steps
+
+    # grasp types and the five synergy sliders, each to both ends and back
+    assert st.options("grasp type") == GRASP_TYPES
+    for kind in GRASP_TYPES[1:] + GRASP_TYPES[:1]:
+        st.select("grasp type", kind)
+        st.check(f"grasp type {kind}", scene_changes=True)
+    st.select("grasp type", "surrounding")
+    st.check("grasp type surrounding", scene_changes=True)
+    for k in range(1, 6):
+        st.drive_slider(f"synergy {k}")
+    synergy = latency(st, "synergy 1")
+
+    # every model (the joints are lesson 01's), every object with its sizes, the pose
+    for model in ["Allegro hand", "Panda + Allegro", "UR5 + Allegro", "Alex (Psyonic hands)",
+                  "human-like hand"]:
+        st.select("model", model)
+        st.check(f"model {model}", scene_changes=True)
+    for kind in ["box", "sphere", "mug", "cylinder"]:
+        st.select("object", kind)
+        st.check(f"object {kind}", scene_changes=True)
+        for label in [s for s in st.slider_labels() if s.endswith("(m)")
+                      and not s.startswith("object")]:
+            st.drive_slider(label)
+    for label in ("object x (m)", "object y (m)", "object z (m)", "object yaw (rad)"):
+        st.drive_slider(label, min_changed=0 if "yaw" in label else 1)
+    for label in [s for s in st.slider_labels() if " · " in s]:
+        st.drive_slider(label)
+    st.button("Reset view").click()
+    st.check("Reset view")
+    st.button("Save HTML").click()
+    st.page.wait_for_selector("text=saved", timeout=10_000)
+    st.check("Save HTML")
+    print(f"tour, App synergy slider -> redraw: {summary(synergy)}")
+    print(f"tour, full App: {st.actions} actions checked in {time.monotonic() - t0:.1f} s")
+    assert statistics.median(synergy) < 50, summary(synergy)
+    st.page.close()
+
+
+def test_record_sequence_in_the_full_app(tour_server, browser):
+    """Issue 10, item 1: pose a hook with the joint sliders, name it, Record, change the
+    pose, four times; then the synergy sliders of the new space (item 2)."""
+    st = Student.open(browser, tour_server.url)
+    page = st.page
+    st.select("object", "box")  # as in lesson 03: no preshape, the hand above a box
+    st.check("object box", scene_changes=True)
+    hook = {"MCP flexion": 0.30, "PIP flexion": 1.30, "DIP flexion": 0.90}
+    # a finger may hide behind another or the box: the canvas need not change (min 0)
+    for finger in ("index", "middle", "ring", "little"):
+        for role, value in hook.items():
+            st.type_value(f"{finger} · {role}", f"{value:.3f}")
+            st.check(f"{finger} {role}", scene_changes=True, min_changed=0)
+    name = page.locator(".widget-text", has_text="new type").locator("input")
+    name.fill("hook")
+    name.press("Enter")
+    for n in range(1, 5):
+        st.button("Record").click()
+        message = page.wait_for_selector(f"text=/{n} (of 3 )?recorded for hook/",
+                                         timeout=20_000)
+        st.check(f"Record {n}")
+        button, note = st.button("Record").bounding_box(), message.bounding_box()
+        assert abs(note["y"] - (button["y"] + button["height"])) < 60, (button, note)
+        assert "hook" in st.options("grasp type")
+        selected = st.dropdown("grasp type").evaluate("s => s.selectedOptions[0].textContent")
+        assert selected == "hook", selected
+        for finger, role in (("index", "MCP flexion"), ("middle", "PIP flexion"),
+                             ("ring", "DIP flexion")):  # a slightly different hook next
+            value = hook[role] + 0.04 * n * (1 if finger != "middle" else -1)
+            st.type_value(f"{finger} · {role}", f"{value:.3f}")
+            st.check(f"{finger} {role} for posture {n + 1}", scene_changes=True,
+                     min_changed=0)
+    assert "enough for the exercise" in message.inner_text()
+
+    # the synergy sliders of the recorded space: ends stay ends, typed values clamp
+    for kind in ("hook", "tripod"):
+        st.select("grasp type", kind)
+        st.check(f"grasp type {kind}", scene_changes=True)
+        handle = st.slider("synergy 1").locator(".noUi-handle")
+        low = float(handle.get_attribute("aria-valuemin"))
+        high = float(handle.get_attribute("aria-valuemax"))
+        assert high > low
+        for key, end in (("Home", low), ("End", high)):
+            handle.focus()
+            page.keyboard.press(key)
+            st.check(f"{kind}: synergy 1 -> {key}", scene_changes=True)
+            page.wait_for_timeout(500)  # it must not snap back
+            assert float(st.readout("synergy 1")) == pytest.approx(end, abs=2e-3), key
+        for typed, end in (("-1", low), ("1", high)):
+            st.type_value("synergy 1", typed)
+            page.wait_for_timeout(200)
+            st.check(f"{kind}: synergy 1 typed {typed}")
+            page.wait_for_timeout(500)
+            assert float(st.readout("synergy 1")) == pytest.approx(
+                min(max(float(typed), low), high), abs=2e-3), (kind, typed, low, high, end)
+    print(f"\nrecord sequence: {st.actions} actions checked")
+    page.close()
+
+
+def test_headless_cell_shows_in_the_panel(headless_server, browser):
+    """Issue 10, item 4: a cell runs the pipeline after the panel is shown, touching no
+    widget; the panel shows the controller's state (stages done, the hand at the optimum,
+    its markers), not the state from before that cell."""
+    st = Student.open(browser, headless_server.url)
+    report = st.report()
+    assert report["matches"]
+    assert {"preshape/joints", "grasp_space/label"} <= set(report["items"]), report["items"]
+    text = stage_text(st)
+    assert "✓ preshape" in text and "✓ grasp_space" in text and "next" not in text, text
+    assert st.button("Step").is_disabled(), "Step enabled with every stage run"
+    assert st.page.locator(".widget-slider", has_text="synergy 1").locator(
+        ".noUi-target[disabled]").count() == 0, "synergy sliders still locked"
+    st.page.close()
