@@ -82,12 +82,12 @@ class GraspSection(Section):
             self.grasp_type.disabled = not applies
             space = getattr(c, "grasp_space", None) if applies else None
             if space is None:
-                if self._space_key != "none":  # back to the disabled sliders, at 0
+                if self._space_key != "none":  # locked, at the space's mean (g = 0)
                     for s in self.synergy:
-                        with s.hold_sync():
-                            s.min, s.max = -1e9, 1e9  # never min > max while both move
-                            s.min, s.max, s.step, s.value = -1.0, 1.0, 0.01, 0.0
-                            s.disabled = True
+                        s.value = float(np.clip(0.0, s.min, s.max))
+                        # `disabled` in a message of its own, after the value: ipywidgets'
+                        # slider view skips it when its value snaps in the same message
+                        s.disabled = True
                     self._space_key = "none"
                 self.note.value = (
                     "<i>Synergy sliders unlock once a grasp space exists: press <b>Step</b> "
@@ -108,6 +108,7 @@ class GraspSection(Section):
                         s.min, s.max, s.step = lo, lo + span, span / 200
                         s.value = float(np.clip(g[k], s.min, s.max))
                     show_value(s, g[k])
+                if s.disabled:  # a message of its own (see above)
                     s.disabled = False
             self._space_key = key
             outside = [k + 1 for k in range(5) if not low[k] - 1e-9 <= g[k] <= high[k] + 1e-9]

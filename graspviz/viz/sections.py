@@ -16,6 +16,7 @@ from __future__ import annotations
 import functools
 import html
 import math
+import time
 from typing import TYPE_CHECKING, Any
 
 import ipywidgets as W
@@ -63,14 +64,36 @@ def slider(description: str, value: float, low: float, high: float, step: float,
                          layout=W.Layout(width="100%"), style=STYLE, disabled=disabled)
 
 
+#: Seconds after the app itself set a slider during which a value from the front end is
+#: taken for a stale one (see :func:`is_echo`).
+STALE_WINDOW = 0.3
+
+
 def is_echo(widget: W.FloatSlider, new: float, current: float) -> bool:
-    """True if a slider's new value is the front end snapping ``current`` to its step.
+    """True if a slider's new value is no student's move, but the front end echoing.
 
     ipywidgets' slider view sends its value back whenever it (re)draws with a value that
-    is not on its step grid, or after a change of range: that is no student's move, and
-    must not move the controller (it made the synergy sliders snap back).
+    is not on its step grid, or after a change of range (the value ``current`` snapped to
+    the step); and a state update it had queued before the app set the slider arrives
+    after, with the old value. Neither must move the controller: they made the synergy
+    sliders snap back. A stale value is answered by showing ``current`` again.
     """
-    return abs(float(new) - float(current)) <= widget.step / 2 + 1e-12
+    if abs(float(new) - float(current)) <= widget.step / 2 + 1e-12:
+        return True
+    # ipywidgets holds _property_lock while it applies a state update from the front end
+    from_front_end = "value" in getattr(widget, "_property_lock", {})
+    recent = time.monotonic() - getattr(widget, "_graspviz_set_at", -1e9) < STALE_WINDOW
+    if from_front_end and recent:
+        v = float(np.clip(current, widget.min, widget.max))
+        widget._graspviz_set_at = time.monotonic()
+        widget.value = v  # observers run, see the echo and return
+        return True
+    return False
+
+
+def mark_set(widget: W.Widget) -> None:
+    """Remember that the app (not the student) just set ``widget``."""
+    widget._graspviz_set_at = time.monotonic()
 
 
 def show_value(widget: W.FloatSlider, value: float) -> None:
@@ -122,6 +145,9 @@ class Section:
 
     def bind(self, widget: W.Widget, callback: Any, names: str = "value") -> None:
         widget.observe(self.app.guard(callback, self), names=names)
+        if isinstance(widget, W.FloatSlider):  # what the app sets, it marks (is_echo)
+            widget.observe(lambda _change: self.app._quiet and mark_set(widget),
+                           names=["value", "min", "max", "step"])
 
     def sync(self) -> None:
         """Show the controller's state."""

@@ -149,26 +149,33 @@ function render({ model, el }) {
     wrapper.graspvizFrames = (wrapper.graspvizFrames || 0) + 1;
   }
 
+  function renderNow() {
+    graspvizExtras.scaleLabels(viewer);
+    viewer.render();
+    if (pendingUpdate !== null) {
+      const id = pendingUpdate;
+      pendingUpdate = null;
+      if (wrapper.dataset.graspvizFirstRender === undefined) {
+        // Epoch ms of the first frame with content (cold-start measurements).
+        wrapper.dataset.graspvizFirstRender = String(performance.timeOrigin + performance.now());
+      }
+      wrapper.dataset.graspvizUpdate = String(id);
+      if (model.get("report_renders")) {
+        model.send({ type: "rendered", update_id: id });
+      }
+    }
+  }
+
   function frame() {
     if (disposed) return;
     raf = requestAnimationFrame(frame);
-    viewer.animator.update();
-    if (viewer.needs_render) {
-      graspvizExtras.scaleLabels(viewer);
-      viewer.render();
-      if (pendingUpdate !== null) {
-        const id = pendingUpdate;
-        pendingUpdate = null;
-        if (wrapper.dataset.graspvizFirstRender === undefined) {
-          // Epoch ms of the first frame with content (cold-start measurements).
-          wrapper.dataset.graspvizFirstRender = String(performance.timeOrigin + performance.now());
-        }
-        wrapper.dataset.graspvizUpdate = String(id);
-        if (model.get("report_renders")) {
-          model.send({ type: "rendered", update_id: id });
-        }
-      }
+    if (thumb) {
+      wrapper.graspvizTicks = (wrapper.graspvizTicks || 0) + 1;
+      wrapper.graspvizState = [viewer.needs_render, pendingUpdate, appliedUpdate,
+                               viewer.renderer.getContext().isContextLost()];
     }
+    viewer.animator.update();
+    if (viewer.needs_render) renderNow();
     if (reportPending) {
       reportPending = false;
       sendReport(false);
@@ -195,11 +202,17 @@ function render({ model, el }) {
     viewer.gui.close(); // meshcat's control panel starts collapsed
     if (testMode()) {
       // for browser tests only
+      const handle = viewer.handle_command.bind(viewer);
+      viewer.handle_command = (cmd) => {
+        (wrapper.graspvizBatchLog = wrapper.graspvizBatchLog || []).push(
+          [appliedUpdate, cmd.type, cmd.path || ""]);
+        if (wrapper.graspvizBatchLog.length > 400) wrapper.graspvizBatchLog.shift();
+        return handle(cmd);
+      };
       wrapper.graspvizViewer = viewer;
       wrapper.graspvizModel = model;
       wrapper.graspvizCapture = () => {
-        graspvizExtras.scaleLabels(viewer);
-        viewer.render();
+        renderNow();
         keepThumbnail();
         return wrapper.graspvizFrames;
       };

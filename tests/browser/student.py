@@ -96,6 +96,20 @@ class Student:
         latest, Python compared the view's tree with the current Scene, no action is busy,
         and no batch came for ``quiet_ms``. Returns Python's comparison."""
         self.page.evaluate(_PROBES, [VIEWER])
+        try:
+            self._wait_settled(after, timeout_s, quiet_ms)
+        except Exception as exc:
+            state = self.view.evaluate("e => [e.graspvizTicks, e.graspvizState]")
+            self.page.wait_for_timeout(500)
+            state2 = self.view.evaluate("e => [e.graspvizTicks, e.graspvizState]")
+            raise TimeoutError(f"the page did not settle (after batch {after}): view shows "
+                               f"batch {self.update_id()}, report {self.report()}, busy "
+                               f"{self.page.locator('.graspviz-busy').count()}, frames "
+                               f"(ticks, [needs_render, pending, applied, lost]) {state} "
+                               f"then {state2}") from exc
+        return self.report()
+
+    def _wait_settled(self, after: int, timeout_s: float, quiet_ms: float) -> None:
         self.page.wait_for_function(
             """([sel, quiet, after]) => {
               const el = document.querySelector(sel);
@@ -106,7 +120,6 @@ class Student:
                 && r.update_id === shown && !document.querySelector('.graspviz-busy')
                 && performance.now() - window.__gvChanged > quiet;
             }""", arg=[VIEWER, quiet_ms, after], timeout=timeout_s * 1000)
-        return self.report()
 
     def changed_pixels(self, reset: bool = True) -> int:
         """Pixels of the view that changed (summed RGB difference above 12) since the last
@@ -139,7 +152,8 @@ class Student:
         if update != self.update:
             assert changed >= min_changed, (
                 f"after {what}: the scene changed (batch {self.update} -> {update}) but the "
-                f"canvas did not ({changed} pixels)")
+                f"canvas did not ({changed} pixels); commands "
+                f"{self.view.evaluate('e => (e.graspvizBatchLog || []).slice(-12)')}")
         self.log.append(f"{what}: batch {self.update}->{update}, {changed} px, "
                         f"{report.get('n_objects')} objects")
         self.update = update
@@ -166,7 +180,9 @@ class Student:
             .map(s => s.querySelector('.widget-label').textContent.trim()); }""", [within])
 
     def readout(self, label: str) -> str:
-        return self.slider(label).locator(".widget-readout").inner_text().strip()
+        """A slider's readout text (ipywidgets writes minus signs as U+2212)."""
+        text = self.slider(label).locator(".widget-readout").inner_text().strip()
+        return text.replace("\u2212", "-")
 
     def type_value(self, label: str, value: str) -> None:
         """Type ``value`` into a slider's readout, as a student does, and press Enter."""
