@@ -98,9 +98,10 @@ def check_meet_the_hands(answer, tolerance: float = 0.5e-3) -> ExerciseResult:
     """The human-like hand's index fingertip, in the palm frame (metres).
 
     The index finger's MCP, PIP and DIP are flexed by 30, 45 and 20 degrees (all other
-    joints at 0). ``answer`` is the fingertip position ``(3,)`` in metres; it must be
-    within ``tolerance`` (default 0.5 mm) of Pinocchio's forward kinematics. Never raises:
-    any answer gets a result with a hint.
+    joints at 0). ``answer`` is the fingertip position ``(3,)`` in metres; each coordinate
+    must be within ``tolerance`` (default 0.5 mm, so an answer rounded to the millimetre
+    passes) of Pinocchio's forward kinematics. Never raises: any answer gets a result
+    with a hint.
     """
     if answer is None:
         return not_answered("compute the fingertip position (x, y, z) in metres")
@@ -116,7 +117,7 @@ def check_meet_the_hands(answer, tolerance: float = 0.5e-3) -> ExerciseResult:
                                      f"got {shown}")
     truth = index_fingertip()
     error = float(np.linalg.norm(a - truth))
-    if error <= tolerance:
+    if float(np.max(np.abs(a - truth))) <= tolerance:
         return ExerciseResult(True, f"Correct: your fingertip is {1000 * error:.2f} mm from "
                                     f"Pinocchio's.", value=truth)
     found = _diagnose(a, max(tolerance, 1e-3))

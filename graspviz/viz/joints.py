@@ -195,8 +195,8 @@ class JointsSection(Section):
         if is_echo(row.slider, change["new"], self.c.hand_q[self.c.hand.q_index(name)]):
             return
         self.c.set_joint(name, change["new"])
-        row.update_degrees(change["new"])
         self.app.redraw()
+        row.update_degrees(change["new"])
         self.app.refresh_later("grasp")  # the synergy sliders follow the hand
 
     def _on_arm(self, name: str, change: dict) -> None:
@@ -205,8 +205,8 @@ class JointsSection(Section):
         if is_echo(row.slider, change["new"], self.app.robot_q()[i]):
             return
         self.app.arm_q[name] = float(change["new"])
-        row.update_degrees(change["new"])
         self.app.redraw()
+        row.update_degrees(change["new"])
         self.app.frame_if_needed()
 
     def sync(self) -> None:

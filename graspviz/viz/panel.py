@@ -119,6 +119,7 @@ class App:
         self.arm_q: dict[str, float] = {}  # arm joints the student moved (radians)
         self.controller.progress = self._on_progress
         self._quiet = 0  # > 0 while the app itself moves widgets
+        self._quiet_generation = 0  # numbers the outermost quiet() blocks
         self._later_handle: Any = None
         self._later_sections: set[str] = set()
         names = list(SECTIONS) if sections is None else list(sections)
@@ -208,6 +209,8 @@ class App:
     def quiet(self) -> Iterator[None]:
         """While inside, widget changes the app itself makes call no callback."""
         self._quiet += 1
+        if self._quiet == 1:
+            self._quiet_generation += 1
         try:
             yield
         finally:
@@ -320,6 +323,8 @@ class App:
     def redraw(self) -> None:
         """Draw the current scene and refresh the stage list and fingertip table."""
         self.viewer.draw(self.current_scene())
+        if self.viewer.widget is not None:  # the frame first, the tables after
+            self.viewer.widget.flush_soon()
         for name in ("stages", "fingertips"):
             if name in self.sections:
                 self.sections[name].sync()

@@ -175,6 +175,7 @@ class StagesSection(Section):
                                      tooltip="forget stage results", layout=W.Layout(width="90px"))
         self.status = W.HTML()
         self.stage_view = W.HTML()
+        self._had_results = bool(self.c.results)
         self.progress = W.FloatProgress(value=0.0, min=0.0, max=1.0, description="progress",
                                         style=STYLE, layout=WIDE)
         self.progress_text = W.Label()
@@ -235,8 +236,9 @@ class StagesSection(Section):
             "<b>Stages</b><br><i>no stage applies to these inputs</i>")
         if self.stage_view.value != value:
             self.stage_view.value = value
-        if not c.results and self.progress.value != 0.0:
+        if self._had_results and not c.results:  # results forgotten (Reset, a cell)
             self.progress.value, self.progress_text.value = 0.0, ""
+        self._had_results = bool(c.results)
         # nothing to step or run (or reset): the button says so instead of failing
         left = c.next_stage is not None
         self.step_button.disabled = self.run_button.disabled = not left

@@ -64,9 +64,9 @@ def slider(description: str, value: float, low: float, high: float, step: float,
                          layout=W.Layout(width="100%"), style=STYLE, disabled=disabled)
 
 
-#: Seconds after the app itself set a slider during which a value from the front end is
-#: taken for a stale one (see :func:`is_echo`).
-STALE_WINDOW = 0.3
+#: Seconds after the app itself set a slider during which the front end may still send
+#: the value it had before (see :func:`is_echo`).
+STALE_WINDOW = 1.0
 
 
 def is_echo(widget: W.FloatSlider, new: float, current: float) -> bool:
@@ -75,25 +75,34 @@ def is_echo(widget: W.FloatSlider, new: float, current: float) -> bool:
     ipywidgets' slider view sends its value back whenever it (re)draws with a value that
     is not on its step grid, or after a change of range (the value ``current`` snapped to
     the step); and a state update it had queued before the app set the slider arrives
-    after, with the old value. Neither must move the controller: they made the synergy
-    sliders snap back. A stale value is answered by showing ``current`` again.
+    after, with the value the slider had before. Neither must move the controller: they
+    made the synergy sliders snap back. A stale value is answered by showing ``current``
+    again.
     """
     if abs(float(new) - float(current)) <= widget.step / 2 + 1e-12:
         return True
     # ipywidgets holds _property_lock while it applies a state update from the front end
     from_front_end = "value" in getattr(widget, "_property_lock", {})
-    recent = time.monotonic() - getattr(widget, "_graspviz_set_at", -1e9) < STALE_WINDOW
-    if from_front_end and recent:
-        v = float(np.clip(current, widget.min, widget.max))
-        widget._graspviz_set_at = time.monotonic()
-        widget.value = v  # observers run, see the echo and return
-        return True
-    return False
+    at, before, step = getattr(widget, "_graspviz_before", (-1e9, 0.0, 0.0))
+    stale = (from_front_end and time.monotonic() - at < STALE_WINDOW
+             and abs(float(new) - before) <= max(step, widget.step) / 2 + 1e-12)
+    if stale:
+        widget._graspviz_before = (-1e9, 0.0, 0.0)
+        widget.value = float(np.clip(current, widget.min, widget.max))  # echo: no move
+    return stale
 
 
-def mark_set(widget: W.Widget) -> None:
-    """Remember that the app (not the student) just set ``widget``."""
-    widget._graspviz_set_at = time.monotonic()
+def mark_set(widget: W.Widget, change: dict, generation: int) -> None:
+    """Remember the value a slider had before the app (not the student) changed it.
+
+    ``generation`` numbers the app's ``quiet()`` blocks: within one (a range change
+    clamps the value, then sets it) the value from before the block is kept.
+    """
+    at, before, step = getattr(widget, "_graspviz_before", (-1e9, 0.0, 0.0))
+    if getattr(widget, "_graspviz_generation", None) != generation:
+        before, step = float(change["old"]), float(widget.step)
+    widget._graspviz_generation = generation
+    widget._graspviz_before = (time.monotonic(), before, step)
 
 
 def show_value(widget: W.FloatSlider, value: float) -> None:
@@ -146,8 +155,8 @@ class Section:
     def bind(self, widget: W.Widget, callback: Any, names: str = "value") -> None:
         widget.observe(self.app.guard(callback, self), names=names)
         if isinstance(widget, W.FloatSlider):  # what the app sets, it marks (is_echo)
-            widget.observe(lambda _change: self.app._quiet and mark_set(widget),
-                           names=["value", "min", "max", "step"])
+            widget.observe(lambda change: self.app._quiet and mark_set(
+                widget, change, self.app._quiet_generation), names="value")
 
     def sync(self) -> None:
         """Show the controller's state."""

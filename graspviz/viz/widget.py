@@ -231,6 +231,15 @@ class MeshcatWidget(anywidget.AnyWidget):
             return
         self.flush()
 
+    def flush_soon(self) -> int:
+        """Send the pending commands now unless that would exceed ``max_rate`` (then the
+        scheduled flush sends them); returns how many were sent. A callback calls it
+        right after drawing, so that the widget updates it makes next do not delay the
+        frame."""
+        if self._hold or time.monotonic() - self._last_flush < self.min_interval:
+            return 0
+        return self.flush()
+
     def flush(self) -> int:
         """Send the pending commands now as one message; returns how many were sent."""
         with self._lock:

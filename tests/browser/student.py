@@ -60,6 +60,7 @@ class Student:
     log: list[str] = field(default_factory=list)
     actions: int = 0
     update: int = -1
+    last_changed: int = 0
     timings: dict[str, float] = field(default_factory=dict)
 
     # -- opening and waiting -----------------------------------------------------------
@@ -149,6 +150,7 @@ class Student:
             f"error {report.get('error')!r}")
         update = self.update_id()
         changed = self.changed_pixels()
+        self.last_changed = changed if update != self.update else 0
         if update != self.update:
             assert changed >= min_changed, (
                 f"after {what}: the scene changed (batch {self.update} -> {update}) but the "
@@ -193,22 +195,30 @@ class Student:
         self.page.keyboard.press("Enter")
 
     def drive_slider(self, label: str, min_changed: int = 1) -> None:
-        """Move slider ``label`` to its right end, its left end, then back (typed): each
-        move that changes the readout must change the scene."""
+        """Move slider ``label`` to its right end, its left end, then back (typed).
+
+        Each move that changes the readout must bring a new batch (and pass the checks);
+        the canvas must change on at least one of the three moves (``min_changed`` pixels:
+        a single move may be hidden, e.g. a thumb tip behind the palm)."""
         start = self.readout(label)
         handle = self.slider(label).locator(".noUi-handle")
-        for key in ("End", "Home"):
+        moves = []
+        for key in ("End", "Home", None):
             before = self.readout(label)
-            handle.focus()
-            self.page.keyboard.press(key)
+            if key is None:
+                self.type_value(label, start)
+            else:
+                handle.focus()
+                self.page.keyboard.press(key)
             self.page.wait_for_timeout(30)
+            what = f"{label} -> {dict(End='right end', Home='left end').get(key, 'back')}"
             moved = self.readout(label) != before
-            self.check(f"{label} -> {'right' if key == 'End' else 'left'} end", moved,
-                       min_changed)
-        before = self.readout(label)
-        self.type_value(label, start)
-        self.page.wait_for_timeout(30)
-        self.check(f"{label} -> back to {start}", self.readout(label) != before, min_changed)
+            self.check(what, moved, min_changed=0)
+            if moved:
+                moves.append(self.last_changed)
+        if moves:
+            assert max(moves) >= min_changed, (
+                f"{label}: the scene changed but the canvas did not, on any move: {moves} px")
 
     def select(self, description: str, option: str) -> None:
         """Choose ``option`` in the dropdown described ``description``."""

@@ -41,7 +41,9 @@ def latency(st: Student, label: str, moves: int = 15) -> list[float]:
     st.type_value(label, f"{low + (high - low) / 3:.3f}")
     st.settle()
     handle.focus()
-    out = measure_slider_latency(st.page, moves=moves, handle=handle, settle_s=0.12)
+    # 0.35 s between moves: software rendering (SwiftShader) holds the page's main thread
+    # for 0.1-0.2 s after a frame of a whole hand; the next key must not wait for that
+    out = measure_slider_latency(st.page, moves=moves, handle=handle, settle_s=0.35)
     st.settle()
     st.changed_pixels()
     st.update = st.update_id()

@@ -15,10 +15,10 @@ import time
 
 import pytest
 from harness import HERE, REPO, VoilaServer, summary
-
-from graspviz import synergies
 from student import Student
 from test_lesson01_browser import latency, shots_dir
+
+from graspviz import synergies
 
 pytestmark = pytest.mark.browser
 

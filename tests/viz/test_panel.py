@@ -46,12 +46,16 @@ def test_model_dropdown_switches_hand_and_rebuilds_joint_sliders(app):
     assert app.controller.scene().robots[0].model == "panda+allegro"
 
 
-def test_engine_error_is_shown_in_panel_not_raised(tmp_path):
+def test_engine_error_is_shown_next_to_step_not_raised(tmp_path):
     app = App(Controller(stages=[Boom()]), Viewer(), html_dir=tmp_path)
     app.step_button.click()  # must not raise
-    assert "the engine failed on purpose" in app.error_area.value
+    stages = app.sections["stages"]
+    assert "the engine failed on purpose" in stages.message.value  # under the buttons
+    assert "graspviz-error" in stages.message.value and app.error_area.value == ""
     assert app.errors[-1] == "RuntimeError: the engine failed on purpose"
     assert app.progress.value == pytest.approx(0.5)
+    assert "failed after" in app.stage_status.value
+    assert not app.step_button.disabled  # the stage did not run: Step stays available
 
 
 def test_synergy_sliders_disabled_until_grasp_space(app):

@@ -1,0 +1,212 @@
+"""The App's sections, headless: each does what a student's action asks, shows the
+controller's state after any call (its own or a notebook cell's), and ignores what the
+browser's slider sends back on its own."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from graspviz import objects, robots
+from graspviz.controller import Controller
+from graspviz.exercises import check_record_exercise
+from graspviz.viz import LESSON_01, App, Viewer
+from graspviz.viz import panel as panel_module
+from graspviz.viz.joints import hand_joint_order, joint_label
+
+
+@pytest.fixture
+def full(tmp_path):
+    return App(Controller(), Viewer(), html_dir=tmp_path)
+
+
+def test_lesson01_panel_holds_only_what_it_needs(tmp_path):
+    app = App(Controller(), Viewer(), html_dir=tmp_path, sections=LESSON_01)
+    assert list(app.sections) == list(LESSON_01)
+    for absent in ("synergy", "record_button", "step_button", "grasp_type"):
+        assert not hasattr(app, absent), absent
+    assert app.reset_view_button.description == "Reset view"
+    assert app.save_button.description == "Save HTML"
+    with pytest.raises(ValueError, match="unknown sections"):
+        App(Controller(), Viewer(), sections=("model", "wings"))
+
+
+def test_joint_sliders_are_anatomical_and_readable():
+    hand = robots.load_hand("allegro")
+    order = hand_joint_order(hand)
+    assert order[:4] == hand.finger_joints["thumb"] and order[4:8] == hand.finger_joints["index"]
+    labels = [joint_label(j) for j in order]
+    assert labels[:4] == ["thumb · opposition", "thumb · abduction",
+                          "thumb · proximal flexion", "thumb · distal flexion"]
+    assert labels[5] == "index · MCP flexion" and not any("joint_" in x for x in labels)
+    human = robots.load_hand("humanlike")
+    assert [joint_label(j) for j in hand_joint_order(human)][:2] == [
+        "thumb · CMC abduction", "thumb · CMC flexion"]
+    assert joint_label("panda_joint4", arm_index=4) == "arm 4 · elbow"
+    assert joint_label("RightShoulderPitch", arm_index=4) == "arm 4 · right shoulder pitch"
+
+
+def test_arm_sliders_move_the_palm_and_every_finger(full):
+    full.model.value = "Panda + Allegro"
+    assert list(full.arm_sliders) == full.controller.robot_model.arm_joint_names
+    before = full.fingertips().copy()
+    row = full.sections["joints"].arm_rows["panda_joint1"]
+    row.slider.value = 0.4
+    after = full.fingertips()
+    assert np.all(np.linalg.norm(after - before, axis=1) > 1e-3)  # every fingertip moved
+    robot = full.controller.robot_model
+    q = full.current_scene().get("robot").q
+    assert q[robot.arm_q_indices[0]] == pytest.approx(0.4)
+    assert row.degrees.value == f"{math.degrees(0.4):.1f}°"
+    # the same tips as Pinocchio's forward kinematics of the shown configuration
+    T = full.controller.T_robot_base_to_world
+    np.testing.assert_allclose(after, robot.fingertips(q) @ T[:3, :3].T + T[:3, 3])
+    # a new model brings the arm home again
+    full.model.value = "UR5 + Allegro"
+    full.model.value = "Panda + Allegro"
+    assert full.arm_sliders["panda_joint1"].value == pytest.approx(0.0)
+
+
+def test_degrees_beside_radians(full):
+    row = full.sections["joints"].hand_rows["index_mcp"]
+    row.slider.value = math.radians(30)
+    assert row.degrees.value == "30.0°"
+    assert full.controller.hand_q[full.controller.hand.q_index("index_mcp")] == pytest.approx(
+        math.radians(30))
+
+
+def test_front_end_echo_and_stale_values_do_not_move_the_controller(full):
+    c = full.controller
+    k = c.hand.q_index("index_pip")
+    c.set_joint("index_pip", 0.3003)
+    full.refresh()
+    slider = full.joint_sliders["index_pip"]
+    # the browser snaps 0.3003 to its 0.5-degree grid and sends it back: no move
+    snapped = round(0.3003 / slider.step) * slider.step
+    slider.set_state({"value": snapped})
+    assert c.hand_q[k] == pytest.approx(0.3003)
+    # the app moves the slider; the browser's queued old value arrives after it: ignored
+    c.set_joint("index_pip", 0.9)
+    full.refresh()
+    slider.set_state({"value": snapped})
+    assert c.hand_q[k] == pytest.approx(0.9) and slider.value == pytest.approx(0.9)
+    # a student's move from Python (no browser involved) is never mistaken for one
+    slider.value = 0.2
+    assert c.hand_q[k] == pytest.approx(0.2)
+
+
+def test_synergy_sliders_span_the_space_move_the_hand_and_stay(full):
+    c = full.controller
+    full.step_button.click()
+    full.step_button.click()
+    space = c.grasp_space
+    assert space is not None and not any(s.disabled for s in full.synergy)
+    assert [s.min for s in full.synergy] == pytest.approx(list(space.latent_lower))
+    q0 = c.hand_q.copy()
+    s1 = full.synergy[0]
+    s1.value = s1.min  # the left end
+    assert c.synergy[0] == pytest.approx(space.latent_lower[0])
+    assert np.abs(c.hand_q - q0).max() > 0.05  # the hand moved
+    full.refresh()
+    assert s1.value == pytest.approx(space.latent_lower[0])  # no snap back
+    expected, _ = c.hand.clip(space.to_joints(np.asarray(c.synergy)))
+    np.testing.assert_allclose(c.hand_q, expected)
+    # Reset: no result, sliders locked at the space's mean, progress cleared
+    full.reset_button.click()
+    assert c.done == [] and all(s.disabled for s in full.synergy)
+    assert all(s.value == pytest.approx(np.clip(0.0, s.min, s.max)) for s in full.synergy)
+    assert full.progress.value == 0.0 and full.progress_text.value == ""
+    assert "&#10003;" not in full.stage_view.value
+
+
+def test_step_shows_busy_then_the_time_it_really_took(full):
+    seen = []
+    full.stage_status.observe(lambda ch: seen.append(ch["new"]), names="value")
+    full.step_button.click()
+    assert "graspviz-busy" in seen[0] and "preshape" in seen[0]
+    reported = float(seen[-1].split("done in ")[1].split(" s")[0])
+    assert reported >= full.controller.timings["preshape"] - 0.005
+    full.step_button.click()
+    assert full.step_button.disabled and full.run_button.disabled  # nothing left to run
+
+
+def test_record_feedback_at_the_button_new_type_in_menu_checker_sees_failures(tmp_path):
+    app = App(Controller(hand="humanlike", object="box"), Viewer(), html_dir=tmp_path)
+    hand = app.controller.hand
+    app.record_name.value = "my_hook"
+    for n in range(1, 5):
+        for finger in ("index", "middle", "ring", "little"):
+            app.joint_sliders[f"{finger}_pip"].value = 1.2 + 0.05 * n
+            app.joint_sliders[f"{finger}_dip"].value = 0.8 + 0.03 * n
+        app.record_button.click()
+        assert f"{n} of 3 recorded" in app.record_result.value or (
+            n >= 3 and f"{n} recorded" in app.record_result.value), app.record_result.value
+        assert "my_hook" in app.grasp_type.options and app.grasp_type.value == "my_hook"
+    assert app.errors == [] and app.record_errors == []
+    assert check_record_exercise(app, "my_hook").passed
+    # a failed recording is shown at the button and fails the exercise
+    app.record_name.value = "   "
+    app.record_button.click()
+    assert "graspviz-error" in app.sections["record"].message.value
+    assert app.record_errors and not check_record_exercise(app, "my_hook").passed
+    # the library alone (as before) still grades the postures
+    assert check_record_exercise(app.controller.grasp_library, "my_hook").passed
+    assert hand.name == "humanlike"
+
+
+def test_a_cell_that_runs_the_pipeline_shows_in_the_panel(full):
+    c = full.controller
+    c.run()  # headless: no widget touched
+    assert "&#9675; preshape" in full.stage_view.value  # not yet refreshed...
+    panel_module._refresh_live_apps()  # ...until the cell ends (IPython's post_run_cell)
+    assert "&#10003; preshape" in full.stage_view.value and "next" not in full.stage_view.value
+    k = c.hand.q_index("index_mcp")
+    assert full.joint_sliders["index_mcp"].value == pytest.approx(c.hand_q[k], abs=0.005)
+    assert not full.synergy[0].disabled
+    assert {"preshape/joints", "grasp_space/label"} <= set(full.viewer.last_scene.names())
+
+
+def test_markers_go_when_the_hand_leaves_the_result(full):
+    full.step_button.click()
+    assert "preshape/joints" in full.current_scene().names()
+    full.joint_sliders["index_mcp"].value = 0.1
+    scene = full.current_scene()
+    assert not [n for n in scene.names() if n.startswith("preshape/")]
+    assert scene.animation is None
+    assert "the hand has moved since" in full.stage_view.value
+
+
+@pytest.mark.parametrize("kind", objects.OBJECT_TYPES)
+def test_every_size_slider_end_is_a_valid_object(tmp_path, kind):
+    app = App(Controller(object=kind), Viewer(), html_dir=tmp_path)
+    section = app.sections["object"]
+    for name, slider in section.sizes.items():
+        for end in (slider.min, slider.max):
+            section.sizes[name].value = end
+            assert section.message.value == "", (kind, name, end, section.message.value)
+            assert getattr(app.controller.object, name) == pytest.approx(end)
+        section.sizes[name].value = (slider.min + slider.max) / 2
+    labels = [s.description for s in section.sizes.values()]
+    assert all(not lab.endswith("_") and "_" not in lab for lab in labels), labels
+
+
+def test_view_frames_what_is_drawn_on_model_and_object_changes(full):
+    seq = full.viewer.camera["seq"]
+    full.model.value = "Alex (Psyonic hands)"
+    cam = full.viewer.camera
+    assert cam["seq"] > seq and full.viewer.frames()
+    centre, r = np.asarray(cam["center"]), cam["radius"]
+    pts = full.viewer.scene_points()
+    assert np.all(np.linalg.norm(pts - centre, axis=1) <= r + 1e-9)
+    full.model.value = "human-like hand"
+    small = full.viewer.camera["radius"]
+    assert small < r  # a hand alone is framed closer than a humanoid
+    seq = full.viewer.camera["seq"]
+    full.pose["object_x"].value = 0.36
+    full.pose["object_z"].value = 0.475  # issue 10: this object left the view
+    assert full.viewer.frames() and full.viewer.camera["seq"] > seq
+    seq = full.viewer.camera["seq"]
+    full.reset_view_button.click()
+    assert full.viewer.camera["seq"] == seq + 1
