@@ -210,7 +210,6 @@ function render({ model, el }) {
         return handle(cmd);
       };
       wrapper.graspvizViewer = viewer;
-      wrapper.graspvizModel = model;
       wrapper.graspvizCapture = () => {
         renderNow();
         keepThumbnail();
@@ -240,7 +239,6 @@ function render({ model, el }) {
 
   function onMessage(msg, buffers) {
     if (disposed) return;
-    if (wrapper.graspvizTrace) wrapper.graspvizTrace.push([msg.type, performance.timeOrigin + performance.now()]);
     if (msg.target && msg.target !== viewId) return;
     if (msg.type === "viewer_js") {
       try {
