@@ -15,6 +15,7 @@ from harness import (
     LESSON01,
     LESSON03,
     LESSON04,
+    TOUR,
     VoilaServer,
     launch_chromium,
 )
@@ -48,6 +49,12 @@ def _serve(notebook):
 def voila_server():
     """``viewer_demo.ipynb`` (the viewer alone, one slider)."""
     yield from _serve(DEMO_NOTEBOOK)
+
+
+@pytest.fixture(scope="module")
+def tour_server():
+    """The course overview, ``notebooks/00_tour.ipynb`` (the full App)."""
+    yield from _serve(TOUR)
 
 
 @pytest.fixture(scope="module")

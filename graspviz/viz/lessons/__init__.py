@@ -1,5 +1,7 @@
 """Lesson panels: the widgets one lesson needs beyond the shared :class:`graspviz.viz.App`.
 
+* :mod:`.answers`: :class:`AnswerBox`, number boxes, Check and a solution on request, so
+  an exercise can be answered where no code can be typed (Voila).
 * :mod:`.preshaping` (lesson 02, seed 000): :class:`PreshapeExplorer`, the radius /
   inclination explorer of the planar model.
 * :mod:`.synergies` (lesson 03, seed 001 A): :class:`SynergyComparison`, five synergy
@@ -10,13 +12,17 @@
   spheres with resolution and filter sliders.
 * :mod:`.selection` (lesson 08, seed 002 D): :class:`SelectionExplorer`, move the object
   until the selected grasp changes.
+
+Lesson 01's panel is the App with the sections it needs:
+``App(Controller(), sections=graspviz.viz.LESSON_01)``.
 """
 
+from .answers import AnswerBox
 from .medial import MedialExplorer
 from .preshaping import PreshapeExplorer
 from .selection import SelectionExplorer
 from .synergies import SynergyComparison
 from .warping import WarpExplorer
 
-__all__ = ["PreshapeExplorer", "SynergyComparison", "WarpExplorer"]
-__all__ += ["MedialExplorer", "SelectionExplorer"]
+__all__ = ["AnswerBox", "MedialExplorer", "PreshapeExplorer", "SelectionExplorer",
+           "SynergyComparison", "WarpExplorer"]
