@@ -1,11 +1,12 @@
 """Fit time of the default grasp spaces (graspviz.synergies.grasp_space), printed, with the
 figures issue 9 asks for.
 
-Run ``python benchmarks/bench_synergies.py``. The first call of a type generates its
-synthetic demonstrations (model 2: grasps made on objects with the hand's kinematics,
-cached per type: ``multi`` reuses the per-type data), maps them to the hand and fits the
-PCA; the second call hits the cache. Printed: the first ``grasp_space("multi")`` time (in a
-fresh process that is the generation of all 432 demonstrations), the explained variance of
+Run ``python benchmarks/bench_synergies.py``. The first call of a type reads its synthetic
+demonstrations (the generator's seed-0 output, shipped in ``graspviz/data/demos``:
+:mod:`graspviz.demos.shipped`; cached per type: ``multi`` reuses the per-type data), maps
+them to the hand and fits the PCA; the second call hits the cache. Printed: the first
+``grasp_space("multi")`` time with the shipped data and with the generator (ratio), the
+1 s budget of a lesson's Step beside them, the explained variance of
 PC1, PC1+2 and PC1-5 per type and hand (trajectories, as seed 001; and final postures),
 the redraws the feasibility checks asked for, the share of final-posture variance object
 size explains per type, and Santello's per-subject analysis on final postures.
@@ -28,8 +29,16 @@ def main() -> None:
     t = time.perf_counter()
     c = time.process_time()
     synergies.grasp_space("multi", "allegro")
-    print(f"first grasp_space('multi'): {time.perf_counter() - t:.3f} s wall, "
-          f"{time.process_time() - c:.3f} s CPU (generates the 432 synthetic demonstrations)")
+    wall, cpu = time.perf_counter() - t, time.process_time() - c
+    print(f"first grasp_space('multi'), shipped data: {wall:.3f} s wall, {cpu:.3f} s CPU "
+          f"(budget of a lesson's Step: 1 s; {cpu / 1.0:.2f} of it)")
+    synergies.library._default_demos.cache_clear()
+    t, c = time.perf_counter(), time.process_time()
+    synergies.fit_space(demos.concatenate([demos.synthetic_demonstrations(g)
+                                           for g in demos.SYNTHETIC_TYPES]), "allegro")
+    gen_wall, gen_cpu = time.perf_counter() - t, time.process_time() - c
+    print(f"the same with the generator (432 demonstrations made): {gen_wall:.3f} s wall, "
+          f"{gen_cpu:.3f} s CPU ({gen_cpu / max(cpu, 1e-9):.1f}x the shipped path)")
     for on in ("trajectory", "final"):
         print(f"\nfitted on {on}")
         print(f"{'grasp type':12s} {'hand':10s} {'first (s)':>9s} {'cached (us)':>11s} "

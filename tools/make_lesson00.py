@@ -24,9 +24,12 @@ lesson."""),
 | [01 · Meet the hands](01_meet_the_hands.ipynb) | how a computer describes a hand: Pinocchio's model and data, frames, forward kinematics; the human-like hand of seed 000's Table 1, the Allegro hand, the Allegro hand on a Panda or UR5 arm, the Alex humanoid; the app's panel |
 | [02 · Preshaping a power grasp](02_preshaping.ipynb) | seed 000: the power-grasp objective (Eq. 1), its minimisation with Nelder-Mead, the landscape and the paper's Figures 3 and 4, the same objective on a 3-D hand |
 | [03 · Synergies](03_synergies.ipynb) | seed 001 A: a PCA grasp space per grasp type, five synergy sliders on two hands, the paper's Figures 3 and 5, record your own grasp type |
+| [04 · Contact warping](04_contact_warping.ipynb) | seed 001 B: a grasp carried from one mug to another: surflet-pair alignment, optimal assignment with the normal constraint and dummy points, interpolation to a continuous map |
+| [07 · Medial spheres](07_medial_spheres.ipynb) | seed 002 A: a grid of medial spheres inside a known object, the grasp candidates it proposes, force closure |
+| [08 · Human-like grasp selection](08_human_like_selection.ipynb) | seed 002 B-D: recorded human fingertips filtered and segmented, each hypothesis rated by its distance to them, the most human-like reachable grasp executed with a pre-pose |
 
-The later steps of seeds 001 (contact warping, latent-space movement primitives) and 002
-(grasp hypotheses) are not lessons yet."""),
+Lessons 05 and 06 (latent-space movement primitives and goal estimation, seed 001 C-D)
+are not written yet."""),
     md("""## The whole pipeline in one scene
 
 The cell below builds the app's controller, runs every stage that applies to its inputs

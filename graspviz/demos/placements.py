@@ -225,11 +225,15 @@ def _thumb_half_thickness(hand) -> float:
 #: finger (abduction, MCP, PIP) (DIP by the subject's coupling; the fingers that do not
 #: hold the object curl by the subject's gain), and the thumb's (CMC abduction, CMC
 #: flexion, MCP, IP) (plus the subject's offsets). The opposing fingers' tips meet the
-#: thumb's; the object sits between them and they open around it.
+#: thumb's; the object sits between them and they open around it. The tripod's index and
+#: middle flex 8 degrees more at the MCP than model 2 had them: their pads then meet the
+#: thumb inside its workspace rather than at its edge, where a millimetre of grip noise
+#: swung the thumb's MCP and IP by about 9 degrees (their variance was 77-83 deg^2, now
+#: 19-22) and object size explained only 16 % of the tripod's variance (now 32 %).
 REFERENCE: dict[str, dict[str, tuple[float, float, float]]] = {
     "pinch": {"index": (0.0, 45.0, 45.0), "middle": (-2.0, 55.0, 65.0),
               "ring": (-4.0, 62.0, 70.0), "little": (-6.0, 65.0, 72.0)},
-    "tripod": {"index": (-5.0, 45.0, 30.0), "middle": (4.0, 48.0, 32.0),
+    "tripod": {"index": (-5.0, 53.0, 30.0), "middle": (4.0, 56.0, 32.0),
                "ring": (-2.0, 55.0, 65.0), "little": (-4.0, 60.0, 70.0)},
     "lateral": {"index": (0.0, 50.0, 62.0), "middle": (-2.0, 58.0, 68.0),
                 "ring": (-4.0, 62.0, 70.0), "little": (-6.0, 64.0, 72.0)},

@@ -9,7 +9,7 @@ grasp each trial ends in (made with graspviz's own kinematics on a real object, 
 (graspviz.demos.synthetic_demonstrations, model 2, seed <seed>; not human recordings)"``,
 and :meth:`graspviz.demos.Demonstrations.object` gives the object it grasps.
 
-The synthetic model (:func:`synthetic_demonstrations`, model 2)
+The synthetic model (:func:`synthetic_demonstrations`, model 3)
 --------------------------------------------------------------
 Grasp types follow the GRASP taxonomy of Feix et al. (2016, IEEE Trans. Human-Machine
 Systems), with seed 001's names where it has them (:data:`~graspviz.demos.TAXONOMY`;
@@ -84,7 +84,7 @@ PRESHAPE_FRACTION = 0.75                # seed 001, Sec. III-A
 #: Standard deviation of the marker noise added to every final joint angle, degrees.
 MARKER_NOISE_DEG = 0.3
 #: The model's number in every synthetic ``source`` string.
-MODEL_VERSION = 2
+MODEL_VERSION = 3
 REST_DEG: dict[str, float] = {          # relaxed hand at the start of a reach
     **{f"{f}_mcp": 20.0 for f in FINGERS}, **{f"{f}_pip": 25.0 for f in FINGERS},
     **{f"{f}_dip": 15.0 for f in FINGERS}, **{f"{f}_mcp_abd": 0.0 for f in FINGERS},

@@ -25,6 +25,7 @@ from ..demos import (
     structured_jitter,
     synthetic_demonstrations,
 )
+from ..demos.shipped import shipped_demonstrations
 from .mapping import hand_name
 from .space import DEFAULT_COMPONENTS, FITTED_ON, GraspSpace, check_components, fit_space
 
@@ -53,11 +54,16 @@ def _default_space(grasp_type: str, hand: str, n_components: int, on: str,
 def _default_demos(grasp_type: str, seed: int) -> Demonstrations:
     if grasp_type == "multi":
         return concatenate([_default_demos(g, seed) for g in SYNTHETIC_TYPES])
-    return synthetic_demonstrations(grasp_type, seed=seed)
+    # the shipped copy of the generator's output (graspviz.demos.shipped: ~8 ms instead of
+    # ~0.25 s of CPU per type); the generator itself for any other seed or model
+    shipped = shipped_demonstrations(grasp_type, seed)
+    return shipped if shipped is not None else synthetic_demonstrations(grasp_type, seed=seed)
 
 
 def default_demonstrations(grasp_type: str, seed: int = 0) -> Demonstrations:
-    """The (synthetic, cached) demonstrations behind :func:`grasp_space`."""
+    """The (synthetic, cached) demonstrations behind :func:`grasp_space`: for seed 0 the
+    generator's output as shipped in ``graspviz/data/demos`` (:mod:`graspviz.demos.shipped`),
+    for any other seed the generator's output itself."""
     _check_type(grasp_type)
     return _default_demos(grasp_type, int(seed))
 

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from graspviz import demos
-from graspviz.demos import Demonstrations
+from graspviz.demos import Demonstrations, synthetic
 
 
 def _col(d: Demonstrations, name: str) -> int:
@@ -20,7 +20,7 @@ def test_synthetic_shapes_labels_and_joint_order():
     assert d.t.shape == (72, 50) and d.wrist.shape == (72, 50, 7)
     assert d.joint_names == names
     assert d.is_synthetic and all("synthetic" in s and "not human" in s for s in d.source)
-    assert all("model 2" in s and "seed 0" in s for s in d.source)
+    assert all(f"model {synthetic.MODEL_VERSION}" in s and "seed 0" in s for s in d.source)
     assert set(d.subject.tolist()) == set(range(9))
     assert np.all(d.q >= lower - 1e-12) and np.all(d.q <= upper + 1e-12)
     assert np.allclose(np.linalg.norm(d.wrist[..., 3:], axis=-1), 1.0)

@@ -1,0 +1,54 @@
+"""The shipped default demonstrations are exactly what the generator makes (seed 0)."""
+
+import numpy as np
+import pytest
+
+from graspviz import synergies
+from graspviz.demos import SYNTHETIC_TYPES, synthetic_demonstrations
+from graspviz.demos.shipped import SHIPPED_DIR, shipped_demonstrations, shipped_path
+from graspviz.demos.synthetic import MODEL_VERSION
+
+FIELDS = ("q", "t", "wrist", "subject", "object_size", "t_preshape")
+
+
+@pytest.mark.parametrize("grasp_type", SYNTHETIC_TYPES)
+def test_shipped_file_equals_the_generator_output(grasp_type):
+    path = shipped_path(grasp_type)
+    assert path.is_file(), (f"{path.name} is missing for model {MODEL_VERSION}: run "
+                            f"python tools/make_demo_data.py")
+    shipped = shipped_demonstrations(grasp_type)
+    made = synthetic_demonstrations(grasp_type, seed=0)
+    for field in FIELDS:
+        np.testing.assert_array_equal(getattr(shipped, field), getattr(made, field),
+                                      err_msg=field)
+    assert shipped.object_name == made.object_name
+    assert shipped.grasp_type == made.grasp_type
+    assert shipped.source == made.source
+    assert all(s.startswith("synthetic (") and "not human recordings" in s
+               for s in shipped.source)
+
+
+def test_only_current_model_files_are_shipped():
+    names = sorted(p.name for p in SHIPPED_DIR.glob("*.npz"))
+    assert names == sorted(shipped_path(g).name for g in SYNTHETIC_TYPES)
+
+
+def test_other_seeds_and_types_fall_back_to_the_generator():
+    assert shipped_demonstrations("tripod", seed=1) is None
+    assert shipped_demonstrations("multi") is None
+    with pytest.raises(ValueError, match="unknown grasp type 'multi'"):
+        shipped_path("multi")
+
+
+def test_default_demonstrations_are_the_shipped_ones(monkeypatch):
+    def no_generator(*args, **kwargs):
+        raise AssertionError("the generator ran although the shipped data exist")
+
+    monkeypatch.setattr(synergies.library, "synthetic_demonstrations", no_generator)
+    synergies.library._default_demos.cache_clear()
+    try:
+        multi = synergies.default_demonstrations("multi")
+    finally:
+        synergies.library._default_demos.cache_clear()
+    assert len(multi) == 6 * 72
+    assert list(dict.fromkeys(multi.grasp_type)) == list(SYNTHETIC_TYPES)
