@@ -28,8 +28,10 @@ if TYPE_CHECKING:  # for annotations only: graspviz.robots imports Pinocchio
 DATA_DIR = Path(__file__).resolve().parent.parent / "data"
 
 
+@functools.cache  # a directory listing per call cost 3-5 ms in every scene() of the App
 def mapped_hands() -> tuple[str, ...]:
-    """Hands with a human-to-robot mapping (``data/mapping_<hand>.json``) plus the source."""
+    """Hands with a human-to-robot mapping (``data/mapping_<hand>.json``) plus the source
+    (the package's data directory, listed once per process)."""
     names = sorted(p.stem.removeprefix("mapping_") for p in DATA_DIR.glob("mapping_*.json"))
     return (HUMAN_HAND, *names)
 
