@@ -154,6 +154,9 @@ class App:
         self.save_overwrite = W.Checkbox(value=False, description="overwrite", indent=False,
                                          layout=W.Layout(width="100px"))
         self.save_result = W.HTML()
+        # classes for scripts and browser tests (the text box has no label of its own)
+        self.save_name.add_class("graspviz-save-name")
+        self.save_overwrite.add_class("graspviz-save-overwrite")
         self.reset_view_button.on_click(self.guard(lambda _: self.frame()))
         self.save_button.on_click(self.guard(self._on_save))
         self.toolbar = W.HBox([self.reset_view_button, self.save_button, self.save_name,

@@ -220,6 +220,24 @@ class Student:
             assert max(moves) >= min_changed, (
                 f"{label}: the scene changed but the canvas did not, on any move: {moves} px")
 
+    def save_html(self, name: str) -> None:
+        """Type ``name`` into the toolbar's file box, tick "overwrite" (a rerun finds the
+        file of the last run), press Save HTML and wait for its "saved" message."""
+        self.page.fill(".graspviz-save-name input", name)
+        self.page.check(".graspviz-save-overwrite input")
+        self.button("Save HTML").click()
+        self.page.wait_for_selector("text=saved", timeout=20_000)
+
+    def wait_for_items(self, items: list[str], timeout_s: float = 60.0) -> dict:
+        """Poll the reported scene until its items are ``items`` (the kernel may still be
+        working through queued changes); the last report, whatever it holds."""
+        deadline = time.monotonic() + timeout_s
+        report = self.report()
+        while sorted(report.get("items", [])) != sorted(items) and time.monotonic() < deadline:
+            self.page.wait_for_timeout(200)
+            report = self.report()
+        return report
+
     def select(self, description: str, option: str) -> None:
         """Choose ``option`` in the dropdown described ``description``."""
         self.dropdown(description).select_option(option)

@@ -113,9 +113,11 @@ def test_lesson01_panel_every_control(lesson01_server, browser, tmp_path):
           + Math.abs(now[i + 1] - was[i + 1]) + Math.abs(now[i + 2] - was[i + 2]) > 30) n++;
         return n; }""")
     assert back < 0.002 * len_px(page), f"Reset view did not frame the scene again ({back} px)"
-    st.button("Save HTML").click()
-    page.wait_for_selector("text=saved", timeout=10_000)
+    saved = REPO / "notebooks" / "lesson01_browser_test.html"
+    st.save_html(saved.name)
     st.check("Save HTML")
+    assert saved.is_file() and "<html" in saved.read_text()[:2000].lower(), saved
+    saved.unlink()
 
     # the exercise, answered in the boxes (z with the wrong sign), then right
     tip = (0.11843704, 0.025, -0.06956062)
@@ -205,6 +207,9 @@ def test_model_switching_leaves_no_stale_geometry(lesson01_server, browser):
         assert report["items"] == sorted(["object", robot]), report["items"]
     for model in sequence[::-1] + sequence[1:] + ["human-like hand"]:  # no waiting
         st.select("model", model)
+    # the kernel works through the queued switches (slow on a loaded machine): wait for the
+    # last one to reach the view, then check that nothing stale is left
+    st.wait_for_items(["hand", "object"])
     report = st.check("fast switching", scene_changes=True)
     assert report["items"] == ["hand", "object"]
     assert st.dropdown("model").evaluate("s => s.selectedOptions[0].textContent") \

@@ -69,7 +69,8 @@ def test_tour_links_every_lesson_and_shows_the_whole_pipeline(tour_server, brows
       v.scene.traverse(o => { if (o.isSprite && o.userData.graspvizStyled)
         out.push(o.userData.graspvizHeightPx); });
       return out; }""")
-    assert len(heights) == 2 and min(heights) >= 20, heights
+    # the preshape's and the grasp space's labels, and one per finger that does not wrap
+    assert len(heights) >= 2 and min(heights) >= 20, heights
     st.page.close()
 
 
@@ -131,9 +132,11 @@ def test_tour_full_app_every_control(tour_server, browser, tmp_path):
         st.drive_slider(label)
     st.button("Reset view").click()
     st.check("Reset view")
-    st.button("Save HTML").click()
-    st.page.wait_for_selector("text=saved", timeout=10_000)
+    saved = REPO / "notebooks" / "tour_browser_test.html"
+    st.save_html(saved.name)
     st.check("Save HTML")
+    assert saved.is_file() and "<html" in saved.read_text()[:2000].lower(), saved
+    saved.unlink()
     print(f"tour, App synergy slider -> redraw: {summary(synergy)}")
     print(f"tour, full App: {st.actions} actions checked in {time.monotonic() - t0:.1f} s")
     assert statistics.median(synergy) < 50, summary(synergy)
