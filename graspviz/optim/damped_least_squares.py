@@ -12,6 +12,23 @@ steps finite near singular Jacobians (where plain Gauss-Newton steps blow up) at
 of slower convergence far from them; with full steps a well-posed problem converges in a
 handful of iterations. Stops when ``|r| <= tol`` (converged) or after ``max_iterations``.
 
+Weighted form (seed 001's Eq. 8): given ``precisions`` ``c (m,)`` and/or per-unknown
+``damping_weights`` ``w (n,)``, the step is
+
+    dx = -(J^T C J + W)^-1 J^T C r,    C = diag(c),  W = diag(w)
+
+(``c = 1`` and ``w = lambda^2`` give the step above). An over-constrained problem
+(``m > n``) has a residual that need not vanish: ``step_tol`` then also ends the
+iteration as converged when the step's largest component is at most ``step_tol``
+(a stationary point of the weighted squared residual). ``record=True`` keeps every
+iterate in ``path``. ``adaptive=True`` (weighted form) damps by ``mu W`` with a factor ``mu`` adapted as in
+Levenberg-Marquardt: a step that does not decrease ``r^T C r`` is retried with
+``mu * ADAPT_UP`` (up to ``MAX_HALVINGS`` times; if none decreases it, the iteration
+stops there, a local minimum, reported as converged), an accepted one divides ``mu`` by
+``ADAPT_DOWN`` (not below ``MU_MIN``); ``mu`` starts at 1. In the weighted form an
+unknown at a bound that the step would push further out is held at it (the step is
+solved for the others: a projected Gauss-Newton step).
+
 It knows nothing about robots: the robot-specific inverse kinematics of seed 002
 (:func:`graspviz.hypotheses.solve_ik`) builds ``r`` and ``J`` from Pinocchio, and seed 001's
 goal estimation can reuse it. Units are the caller's (for inverse kinematics: radians
@@ -28,7 +45,11 @@ import numpy as np
 from .._checks import check_int, check_real
 from ..errors import InputError
 
-__all__ = ["DampedLeastSquaresResult", "damped_least_squares"]
+__all__ = ["MAX_HALVINGS", "DampedLeastSquaresResult", "damped_least_squares"]
+
+#: Adaptive damping: most retries per step, factors up and down, smallest factor.
+MAX_HALVINGS = 12
+ADAPT_UP, ADAPT_DOWN, MU_MIN = 4.0, 3.0, 1e-6
 
 
 @dataclass(frozen=True)
@@ -47,6 +68,8 @@ class DampedLeastSquaresResult:
         Steps taken.
     norms : ndarray, shape (iterations + 1,)
         ``|r|`` at the start and after each step.
+    path : ndarray, shape (iterations + 1, n), or None
+        Every iterate, the start first (only with ``record=True``).
     """
 
     x: np.ndarray
@@ -54,6 +77,7 @@ class DampedLeastSquaresResult:
     converged: bool
     iterations: int
     norms: np.ndarray
+    path: np.ndarray | None = None
 
     @property
     def residual_norm(self) -> float:
@@ -70,6 +94,31 @@ def _bounds(value, n: int, name: str, fill: float) -> np.ndarray:
     return b
 
 
+def _weights(name: str, value, n: int) -> np.ndarray:
+    w = np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy() if np.ndim(value) == 0 \
+        else np.asarray(value, dtype=float)
+    if w.shape != (n,):
+        raise InputError(f"{name} must be a number or have shape ({n},), got shape {w.shape}",
+                         name, value)
+    if not np.all(np.isfinite(w)) or np.any(w < 0):
+        raise InputError(f"{name} must be finite and >= 0, got {w}", name, value)
+    return w
+
+
+def _weighted_step(A: np.ndarray, b: np.ndarray, w: np.ndarray, x: np.ndarray,
+                   lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """``-(A + diag(w))^-1 b``, with the unknowns at a bound that the step would push out
+    of it held there (their rows and columns dropped: a projected Gauss-Newton step)."""
+    H = A + np.diag(w)
+    dx = -np.linalg.lstsq(H, b, rcond=None)[0]
+    held = ((x <= lo) & (dx < 0)) | ((x >= hi) & (dx > 0))
+    if held.any():
+        free = ~held
+        dx = np.zeros_like(dx)
+        dx[free] = -np.linalg.lstsq(H[np.ix_(free, free)], b[free], rcond=None)[0]
+    return dx
+
+
 def damped_least_squares(
     residual: Callable[[np.ndarray], tuple[np.ndarray, np.ndarray]],
     x0: np.ndarray,
@@ -80,6 +129,11 @@ def damped_least_squares(
     tol: float = 1e-9,
     max_iterations: int = 100,
     integrate: Callable[[np.ndarray, np.ndarray], np.ndarray] | None = None,
+    precisions: np.ndarray | None = None,
+    damping_weights: np.ndarray | None = None,
+    step_tol: float | None = None,
+    record: bool = False,
+    adaptive: bool = False,
 ) -> DampedLeastSquaresResult:
     """Solve ``r(x) = 0`` by damped least squares within ``[lower, upper]``.
 
@@ -100,6 +154,16 @@ def damped_least_squares(
     max_iterations : int
     integrate : callable, optional
         ``integrate(x, dx) -> x'`` (default ``x + dx``).
+    precisions : ndarray, shape (m,), optional
+        ``c >= 0``: weights of the residual's components (``C`` of the weighted form).
+    damping_weights : ndarray, shape (n,), optional
+        ``w >= 0``: damping per unknown (``W``; replaces ``damping`` when given).
+    step_tol : float, optional
+        Also converged when ``max |dx| <= step_tol``.
+    record : bool
+        Keep every iterate in ``path``.
+    adaptive : bool
+        Scale ``W`` by a factor adapted per step (weighted form only; see above).
     """
     x = np.array(x0, dtype=float).reshape(-1)
     if not np.all(np.isfinite(x)):
@@ -113,19 +177,54 @@ def damped_least_squares(
     step = check_real("step", step, 0.0, 1.0, low_open=True)
     tol = check_real("tol", tol, 0.0, None)
     max_iterations = check_int("max_iterations", max_iterations, 0, 1_000_000)
+    if step_tol is not None:
+        step_tol = check_real("step_tol", step_tol, 0.0, None)
+    w = None if damping_weights is None else _weights("damping_weights", damping_weights, n)
     add = integrate or (lambda a, b: a + b)
     x = np.clip(x, lo, hi)
     r, J = residual(x)
     r = np.asarray(r, dtype=float).reshape(-1)
+    c = None if precisions is None else _weights("precisions", precisions, r.size)
+    weighted = c is not None or w is not None or adaptive
+    if weighted:
+        c = np.ones(r.size) if c is None else c
+        w = np.full(n, lam ** 2) if w is None else w
     norms = [float(np.linalg.norm(r))]
+    path = [x.copy()] if record else None
     k = 0
-    while norms[-1] > tol and k < max_iterations:
+    mu = 1.0
+    small_step = False
+    while norms[-1] > tol and not small_step and k < max_iterations:
         J = np.asarray(J, dtype=float).reshape(r.size, n)
-        A = J @ J.T + lam ** 2 * np.eye(r.size)
-        dx = -J.T @ np.linalg.lstsq(A, r, rcond=None)[0]
-        x = np.clip(add(x, step * dx), lo, hi)
-        r, J = residual(x)
-        r = np.asarray(r, dtype=float).reshape(-1)
+        if weighted:
+            JC = J.T * c
+            dx = _weighted_step(JC @ J, JC @ r, mu * w, x, lo, hi)
+        else:
+            A = J @ J.T + lam ** 2 * np.eye(r.size)
+            dx = -J.T @ np.linalg.lstsq(A, r, rcond=None)[0]
+        alpha = step
+        x_new = np.clip(add(x, alpha * dx), lo, hi)
+        r_new, J_new = residual(x_new)
+        r_new = np.asarray(r_new, dtype=float).reshape(-1)
+        if adaptive:
+            cost = float(r @ (c * r))
+            tries = 0
+            while float(r_new @ (c * r_new)) >= cost and tries < MAX_HALVINGS:
+                mu *= ADAPT_UP
+                tries += 1
+                dx = _weighted_step(JC @ J, JC @ r, mu * w, x, lo, hi)
+                x_new = np.clip(add(x, alpha * dx), lo, hi)
+                r_new, J_new = residual(x_new)
+                r_new = np.asarray(r_new, dtype=float).reshape(-1)
+            if float(r_new @ (c * r_new)) >= cost:  # no decrease: a local minimum
+                small_step = True
+                break
+            mu = max(mu / ADAPT_DOWN, MU_MIN)
+        x, r, J = x_new, r_new, J_new
         norms.append(float(np.linalg.norm(r)))
+        if path is not None:
+            path.append(x.copy())
+        small_step = step_tol is not None and float(np.max(np.abs(alpha * dx))) <= step_tol
         k += 1
-    return DampedLeastSquaresResult(x, r, norms[-1] <= tol, k, np.array(norms))
+    return DampedLeastSquaresResult(x, r, norms[-1] <= tol or small_step, k, np.array(norms),
+                                    None if path is None else np.array(path))

@@ -1,0 +1,310 @@
+"""Goal estimation by seed 001's Eq. 8: wrist pose and grasp-space posture from contacts.
+
+Seed 001 (Sec. II-D) estimates the goal of its latent-space DMPs, the wrist pose ``T(v)``
+(six virtual joints) and the latent coordinates ``g``, so that the fingertips
+``phi_W(y) = T(v) phi_H(m + K g)`` reach the warped contacts ``x_C``, one per finger:
+over-constrained inverse kinematics (4 fingers: 12 task variables, 6 + 5 = 11 unknowns),
+solved by repeating
+
+    dy = (J^T C J + W)^-1 J^T C (x_C - phi_W(y))                          (Eq. 8)
+
+from a hand pointing downwards (:mod:`graspviz.goal.start`) until convergence.
+:func:`estimate_goal` runs it with :func:`graspviz.optim.damped_least_squares` (its
+weighted form), the Jacobian of :mod:`graspviz.goal.kinematics` and the SE(3) step there.
+
+graspviz's readings and choices (each in the lesson, 06_goal_estimation):
+
+* ``C = diag(precisions)``: a precision per task variable, 1/m² (an inverse variance;
+  default ``DEFAULT_PRECISION`` = (1 cm)^-2). The paper calls ``C`` an *inverse*
+  precision in Eq. 7, where ``C^-1`` weights the squared error, but then weights with ``C``
+  in Eq. 8; for Eq. 8 to be the Gauss-Newton step of Eq. 7 the two must be inverses of each
+  other, so graspviz weights Eq. 8 by the precisions.
+* ``W = diag(weights)`` damps the *step* (Levenberg-Marquardt), as Eq. 8 does; the
+  ``+ y^T W y`` of Eq. 7 (a term that would pull ``y`` to zero, with the wrong sign for a
+  maximisation) is not used. Default ``DEFAULT_WEIGHTS``: translation, rotation, latent.
+* Latent coordinates are kept inside the grasp space's range (``latent_lower``,
+  ``latent_upper``: the fitted data's range widened by 10 %) by projecting each iterate
+  (the optimiser's bounds); joint limits by clipping ``q = m + K g`` (see
+  :mod:`graspviz.goal.kinematics`); the result reports the clipped joints.
+* The step: Eq. 8's ``W`` is scaled by a factor adapted per step as in
+  Levenberg-Marquardt (``adaptive=True``, default; see
+  :func:`graspviz.optim.damped_least_squares`): with the fixed ``W`` of the paper the
+  first steps from a start 10-20 cm away often overshoot and some runs diverge; the
+  lesson shows both.
+* Restarts: if the mean error stays above ``restart_error`` (default 1 mm), the
+  estimation is repeated from the downward hand turned about the vertical by pi, pi/2 and
+  -pi/2 (still pointing downwards), up to ``restarts`` more starts, and the best result is
+  kept (``GoalResult.starts`` says how many were tried).
+* Convergence: the step's largest component below ``tol`` (metres, radians, latent
+  units); over-constrained contacts need not be reached exactly, so convergence does not
+  mean a small error: read ``mean_error``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from .._checks import check_array, check_int, check_points, check_real
+from ..errors import InputError
+from ..optim import damped_least_squares
+from .fingers import match_fingers
+from .kinematics import LatentHand, vector_to_pose
+from .start import downward_start
+
+__all__ = ["DEFAULT_PRECISION", "DEFAULT_RESTART_ERROR", "DEFAULT_WEIGHTS", "RESTART_YAWS",
+           "GoalResult", "estimate_goal"]
+
+#: Precision of each task variable, 1/m²: a fingertip standard deviation of 1 cm.
+DEFAULT_PRECISION = 1e4
+#: Step damping ``W`` per unknown kind: translation (1/m² per m²), rotation, latent.
+DEFAULT_WEIGHTS = {"translation": 1.0, "rotation": 1.0, "latent": 1.0}
+#: Restarts: yaws of the further starts (rad), and the mean error (m) that triggers them.
+RESTART_YAWS = (np.pi, np.pi / 2, -np.pi / 2)
+DEFAULT_RESTART_ERROR = 1e-3
+#: Default iteration limit and step tolerance.
+DEFAULT_MAX_ITER = 100
+DEFAULT_TOL = 1e-7
+
+
+@dataclass(frozen=True)
+class GoalResult:
+    """The goal of a reach and grasp, estimated by :func:`estimate_goal`.
+
+    Attributes
+    ----------
+    T_hand_to_world : ndarray, shape (4, 4)
+        The palm pose (the wrist goal).
+    g : ndarray, shape (k,)
+        Latent coordinates (the latent DMPs' goal), within the space's range.
+    q : ndarray, shape (nq,)
+        ``clip(m + K g)``, radians.
+    fingertips : ndarray, shape (F, 3)
+        The task fingertips at the goal, metres, world frame, in the contacts' order.
+    contacts : ndarray, shape (F, 3)
+        The contacts, metres.
+    fingers : tuple of str
+        The finger of each contact row.
+    errors : ndarray, shape (F,)
+        Fingertip-to-contact distances, metres.
+    iterations : int
+    converged : bool
+        The step fell below ``tol`` within ``max_iter`` (not: the contacts were reached).
+    history : ndarray, shape (iterations + 1, 6 + k)
+        Every iterate ``y`` (palm origin, rotation vector, ``g``), the start first.
+    history_fingertips : ndarray, shape (iterations + 1, F, 3)
+        The fingertips at every iterate (for the animation).
+    history_errors : ndarray, shape (iterations + 1,)
+        Mean fingertip error at every iterate, metres.
+    clipped : tuple of str
+        Joints clipped into their limits at the goal.
+    at_latent_bound : tuple of int
+        Latent coordinates at the space's range bound at the goal.
+    grasp_type, hand : str
+    starts : int
+        Starts tried (1 plus the restarts used).
+    """
+
+    T_hand_to_world: np.ndarray
+    g: np.ndarray
+    q: np.ndarray
+    fingertips: np.ndarray
+    contacts: np.ndarray
+    fingers: tuple[str, ...]
+    errors: np.ndarray
+    iterations: int
+    converged: bool
+    history: np.ndarray = field(repr=False)
+    history_fingertips: np.ndarray = field(repr=False)
+    history_errors: np.ndarray = field(repr=False)
+    clipped: tuple[str, ...] = ()
+    at_latent_bound: tuple[int, ...] = ()
+    grasp_type: str = ""
+    hand: str = ""
+    starts: int = 1
+
+    @property
+    def mean_error(self) -> float:
+        """Mean fingertip-to-contact distance, metres."""
+        return float(np.mean(self.errors))
+
+    @property
+    def max_error(self) -> float:
+        """Largest fingertip-to-contact distance, metres."""
+        return float(np.max(self.errors))
+
+    def __repr__(self) -> str:
+        return (f"GoalResult({self.grasp_type!r}, hand={self.hand!r}, mean_error="
+                f"{1000 * self.mean_error:.3f} mm, max_error={1000 * self.max_error:.3f} mm, "
+                f"iterations={self.iterations}, converged={self.converged})")
+
+
+def _space(space: Any, hand: Any):
+    if isinstance(space, str):
+        from ..synergies import GRASP_TYPES, grasp_space
+        if space not in GRASP_TYPES:
+            raise InputError(f"unknown grasp type {space!r}; grasp types are "
+                             f"{list(GRASP_TYPES)}", "space", space)
+        return grasp_space(space, hand.name)
+    if not hasattr(space, "basis") or not hasattr(space, "mean"):
+        raise InputError(f"space must be a GraspSpace or a grasp type name, got "
+                         f"{type(space).__name__}", "space", space)
+    if tuple(space.joint_names) != tuple(hand.joint_names):
+        raise InputError(f"the grasp space is for joints {list(space.joint_names)[:3]}... "
+                         f"(hand {space.hand!r}), not the joints of hand {hand.name!r}",
+                         "space", space)
+    return space
+
+
+def _per_task(name: str, value: Any, F: int) -> np.ndarray:
+    """Precisions: a number, ``(F,)`` per contact or ``(3F,)`` per task variable; > 0."""
+    a = np.asarray(value, dtype=float) if not isinstance(value, str) else None
+    if a is None or a.shape not in ((), (F,), (3 * F,)):
+        raise InputError(f"{name} must be a number, shape ({F},) or ({3 * F},), got "
+                         f"{value!r}", name, value)
+    a = check_array(name, a)
+    if np.any(a <= 0):
+        raise InputError(f"{name} must be > 0 (1/m², inverse variances), got {a}", name, value)
+    if a.shape == ():
+        return np.full(3 * F, float(a))
+    return np.repeat(a, 3) if a.shape == (F,) else a
+
+
+def _weights(value: Any, k: int) -> np.ndarray:
+    """W: None, a number, a dict by kind, or ``(6 + k,)``; >= 0."""
+    n = 6 + k
+    if value is None:
+        value = DEFAULT_WEIGHTS
+    if isinstance(value, dict):
+        unknown = set(value) - set(DEFAULT_WEIGHTS)
+        if unknown:
+            raise InputError(f"weights has unknown keys {sorted(unknown)}; keys are "
+                             f"{list(DEFAULT_WEIGHTS)}", "weights", value)
+        kinds = {**DEFAULT_WEIGHTS, **value}
+        w = np.concatenate([np.full(3, check_real("weights['translation']",
+                                                  kinds["translation"], 0.0)),
+                            np.full(3, check_real("weights['rotation']", kinds["rotation"], 0.0)),
+                            np.full(k, check_real("weights['latent']", kinds["latent"], 0.0))])
+        return w
+    a = np.asarray(value, dtype=float) if not isinstance(value, str) else None
+    if a is None or a.shape not in ((), (n,)):
+        raise InputError(f"weights must be a number, a dict or shape ({n},) (3 translation, "
+                         f"3 rotation, {k} latent), got {value!r}", "weights", value)
+    a = check_array("weights", a)
+    if np.any(a < 0):
+        raise InputError(f"weights must be >= 0, got {a}", "weights", value)
+    return np.full(n, float(a)) if a.shape == () else a
+
+
+def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
+                  precisions: Any = DEFAULT_PRECISION, max_iter: int = DEFAULT_MAX_ITER,
+                  tol: float = DEFAULT_TOL, fingers: Sequence[str] | None = None,
+                  y0: np.ndarray | None = None, adaptive: bool = True, restarts: int = 3,
+                  restart_error: float = DEFAULT_RESTART_ERROR) -> GoalResult:
+    """Estimate the wrist pose and latent posture that put the fingertips on ``contacts``.
+
+    Parameters
+    ----------
+    hand : graspviz.robots.Hand
+    space : graspviz.synergies.GraspSpace or str
+        A grasp space fitted for ``hand``, or a grasp type (its default space).
+    contacts : ndarray, shape (F, 3)
+        Metres, world frame, one per finger.
+    weights : None, float, dict or ndarray (6 + k,)
+        The damping ``W`` (see the module docstring; default :data:`DEFAULT_WEIGHTS`;
+        a dict may give ``translation``, ``rotation``, ``latent``), ``>= 0``.
+    precisions : float or ndarray (F,) or (3F,)
+        ``C``, 1/m², ``> 0``.
+    max_iter : int
+        1 to 100000.
+    tol : float
+        Step tolerance, ``>= 0``.
+    fingers : sequence of str, optional
+        The finger of each contact row (default: the hand's ``finger_names``, then ``F``
+        must equal their number). See :mod:`graspviz.goal.fingers`.
+    y0 : ndarray (6 + k,), optional
+        Start instead of :func:`graspviz.goal.downward_start` (no restarts then).
+    adaptive : bool
+        Adapt the damping per step (default) or keep ``W`` fixed as printed in Eq. 8.
+    restarts : int
+        0 to 3 further downward starts when the error stays above ``restart_error`` (m).
+
+    Raises
+    ------
+    InputError
+        Wrong shapes, non-finite values, negative or zero precisions, negative weights,
+        unknown grasp type or fingers, a space of another hand.
+    """
+    space = _space(space, hand)
+    x_c = check_points("contacts", contacts)
+    F = len(x_c)
+    if fingers is None:
+        if F != len(hand.finger_names):
+            raise InputError(f"{F} contacts for a hand with {len(hand.finger_names)} fingers "
+                             f"{list(hand.finger_names)}: give one contact per finger, or "
+                             "name the finger of each contact (fingers=...)", "contacts",
+                             contacts)
+        fingers = tuple(hand.finger_names)
+    fingers = tuple(fingers)
+    if len(fingers) != F:
+        raise InputError(f"fingers names {len(fingers)} fingers for {F} contacts",
+                         "fingers", fingers)
+    unknown = [f for f in fingers if f not in hand.finger_names]
+    if unknown:
+        raise InputError(f"fingers {unknown} are not fingers of hand {hand.name!r} "
+                         f"({list(hand.finger_names)})", "fingers", fingers)
+    _, tips = match_fingers(hand.finger_names, fingers)
+    c = _per_task("precisions", precisions, F)
+    k = space.n_components
+    w = _weights(weights, k)
+    max_iter = check_int("max_iter", max_iter, 1, 100_000)
+    tol = check_real("tol", tol, 0.0)
+    lh = LatentHand(hand, space, tips)
+    lo = np.concatenate([np.full(6, -np.inf), space.latent_lower])
+    hi = np.concatenate([np.full(6, np.inf), space.latent_upper])
+    restarts = check_int("restarts", restarts, 0, len(RESTART_YAWS))
+    restart_error = check_real("restart_error", restart_error, 0.0, None, unit="m")
+    thumb = fingers.index("thumb") if "thumb" in fingers else None
+    if y0 is None:
+        starts = [downward_start(lh, x_c, thumb, yaw=a)
+                  for a in (0.0, *RESTART_YAWS[:restarts])]
+    else:
+        starts = [check_array("y0", y0, (6 + k,))]
+    target = x_c.reshape(-1)
+
+    def residual(y):
+        tips_w, J = lh.fingertips_and_jacobian(y)
+        return tips_w.reshape(-1) - target, J
+
+    res, tried = None, 0
+    for start in starts:
+        run = damped_least_squares(residual, start, lower=lo, upper=hi, tol=0.0,
+                                   max_iterations=max_iter, integrate=lh.integrate,
+                                   precisions=c, damping_weights=w, step_tol=tol,
+                                   record=True, adaptive=adaptive)
+        tried += 1
+        if res is None or run.residual_norm < res.residual_norm:
+            res = run
+        if np.mean(np.linalg.norm(res.residual.reshape(-1, 3), axis=1)) <= restart_error:
+            break
+    y = res.x
+    path = res.path
+    tips_hist = np.array([lh.fingertips(p) for p in path])
+    err_hist = np.linalg.norm(tips_hist - x_c, axis=2)
+    q, free = lh.posture(y[6:])
+    names = tuple(n for n, f in zip(hand.joint_names, free, strict=True) if not f)
+    bound = tuple(int(i) for i in np.flatnonzero(
+        np.isclose(y[6:], space.latent_lower) | np.isclose(y[6:], space.latent_upper)))
+    for a in (path, tips_hist):
+        a.setflags(write=False)
+    return GoalResult(T_hand_to_world=vector_to_pose(y), g=y[6:].copy(), q=q,
+                      fingertips=tips_hist[-1].copy(), contacts=x_c.copy(), fingers=fingers,
+                      errors=err_hist[-1].copy(), iterations=res.iterations,
+                      converged=bool(res.converged), history=path,
+                      history_fingertips=tips_hist, history_errors=err_hist.mean(axis=1),
+                      clipped=names, at_latent_bound=bound,
+                      grasp_type=getattr(space, "grasp_type", ""), hand=hand.name,
+                      starts=tried)
