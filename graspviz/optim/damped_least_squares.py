@@ -21,9 +21,9 @@ Weighted form (seed 001's Eq. 8): given ``precisions`` ``c (m,)`` and/or per-unk
 (``m > n``) has a residual that need not vanish: ``step_tol`` then also ends the
 iteration as converged when the step's largest component is at most ``step_tol``
 (a stationary point of the weighted squared residual). ``record=True`` keeps every
-iterate in ``path``. ``adaptive=True`` (weighted form) damps by ``mu W`` with a factor ``mu`` adapted as in
-Levenberg-Marquardt: a step that does not decrease ``r^T C r`` is retried with
-``mu * ADAPT_UP`` (up to ``MAX_HALVINGS`` times; if none decreases it, the iteration
+iterate in ``path``. ``adaptive=True`` (weighted form) damps by ``mu W`` with a factor
+``mu`` adapted as in Levenberg-Marquardt: a step that does not decrease ``r^T C r`` is retried with
+``mu * ADAPT_UP`` (up to ``MAX_RETRIES`` times; if none decreases it, the iteration
 stops there, a local minimum, reported as converged), an accepted one divides ``mu`` by
 ``ADAPT_DOWN`` (not below ``MU_MIN``); ``mu`` starts at 1. In the weighted form an
 unknown at a bound that the step would push further out is held at it (the step is
@@ -45,10 +45,10 @@ import numpy as np
 from .._checks import check_int, check_real
 from ..errors import InputError
 
-__all__ = ["MAX_HALVINGS", "DampedLeastSquaresResult", "damped_least_squares"]
+__all__ = ["MAX_RETRIES", "DampedLeastSquaresResult", "damped_least_squares"]
 
 #: Adaptive damping: most retries per step, factors up and down, smallest factor.
-MAX_HALVINGS = 12
+MAX_RETRIES = 12
 ADAPT_UP, ADAPT_DOWN, MU_MIN = 4.0, 3.0, 1e-6
 
 
@@ -209,7 +209,7 @@ def damped_least_squares(
         if adaptive:
             cost = float(r @ (c * r))
             tries = 0
-            while float(r_new @ (c * r_new)) >= cost and tries < MAX_HALVINGS:
+            while float(r_new @ (c * r_new)) >= cost and tries < MAX_RETRIES:
                 mu *= ADAPT_UP
                 tries += 1
                 dx = _weighted_step(JC @ J, JC @ r, mu * w, x, lo, hi)
