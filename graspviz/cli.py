@@ -5,7 +5,9 @@
   [--json]``: seed 000's power-grasp preshape (the paper's planar model, or a Pinocchio hand
   in 3-D), both minima of Eq. 1;
 * ``graspviz synergies [--grasp-type T] [--hand NAME] [--json]``: seed 001's grasp space
-  (fitted on the synthetic demonstrations) and its explained variance.
+  (fitted on the synthetic demonstrations) and its explained variance;
+* ``graspviz table1 [--n N] [--seed S] [--json]``: seed 001's Table I (fingertip-to-contact
+  distance after grasping per grasp space, on N random target mugs) beside the paper's.
 
 Bad input ends with a one-line message on stderr and exit status 2; output that cannot
 be written (a full disk, ``/dev/full``, a closed pipe) with a one-line message and exit
@@ -122,6 +124,15 @@ def synergy_summary(grasp_type: str, hand: str) -> dict:
                     "seed 0)"}
 
 
+def table1(n: int = 50, seed: int = 0) -> dict:
+    """Seed 001's Table I (:func:`graspviz.experiments.fingertip_error_table`) as plain data,
+    with its text form under ``"text"``."""
+    from .experiments import fingertip_error_table
+
+    table = fingertip_error_table(n=n, seed=seed)
+    return {**table.as_dict(), "text": table.format()}
+
+
 def _print(data: dict, as_json: bool) -> None:
     if as_json:
         print(json.dumps(data, indent=2))
@@ -154,6 +165,11 @@ def build_parser() -> argparse.ArgumentParser:
     p_syn.add_argument("--grasp-type", default="multi")
     p_syn.add_argument("--hand", choices=robots.HAND_NAMES, default="allegro")
     p_syn.add_argument("--json", action="store_true", help="print JSON for machines")
+    p_t1 = sub.add_parser("table1", help="seed 001: Table I, fingertip error after grasping")
+    p_t1.add_argument("--n", type=int, default=50, help="random target mugs (>= 50 for the "
+                      "paper's table)")
+    p_t1.add_argument("--seed", type=int, default=0, help="seed of the targets")
+    p_t1.add_argument("--json", action="store_true", help="print JSON for machines")
     return parser
 
 
@@ -180,6 +196,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             data = info()
         elif args.command == "preshape":
             data = preshape(args.radius, args.inclination, args.hand, args.include_thumb)
+        elif args.command == "table1":
+            data = table1(args.n, args.seed)
         else:  # "synergies" (argparse allows nothing else)
             data = synergy_summary(args.grasp_type, args.hand)
     except ValueError as exc:  # bad input: a clear message and exit status 2, no traceback
@@ -187,6 +205,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         if args.command == "info":
             _print_info(data, args.json)
+        elif args.command == "table1":
+            text = data.pop("text")
+            print(json.dumps(data, indent=2) if args.json else text)
         else:
             _print(data, args.json)
         sys.stdout.flush()

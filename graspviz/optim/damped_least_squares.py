@@ -109,14 +109,23 @@ def _weighted_step(A: np.ndarray, b: np.ndarray, w: np.ndarray, x: np.ndarray,
                    lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     """``-(A + diag(w))^-1 b``, with the unknowns at a bound that the step would push out
     of it held there (their rows and columns dropped: a projected Gauss-Newton step)."""
-    H = A + np.diag(w)
-    dx = -np.linalg.lstsq(H, b, rcond=None)[0]
+    H = A.copy()
+    H.flat[::len(w) + 1] += w
+    dx = -_solve(H, b)
     held = ((x <= lo) & (dx < 0)) | ((x >= hi) & (dx > 0))
     if held.any():
-        free = ~held
+        free = np.flatnonzero(~held)
         dx = np.zeros_like(dx)
-        dx[free] = -np.linalg.lstsq(H[np.ix_(free, free)], b[free], rcond=None)[0]
+        dx[free] = -_solve(H[np.ix_(free, free)], b[free])
     return dx
+
+
+def _solve(H: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``H^-1 b`` (a least-squares solution if ``H`` is singular)."""
+    try:
+        return np.linalg.solve(H, b)
+    except np.linalg.LinAlgError:
+        return np.linalg.lstsq(H, b, rcond=None)[0]
 
 
 def damped_least_squares(

@@ -1,0 +1,23 @@
+"""Reproductions of the seed papers' evaluations, one experiment per module.
+
+* :mod:`graspviz.experiments.table1`: seed 001's Table I, the fingertip-to-contact
+  distance after grasping per grasp space (:func:`fingertip_error_table`,
+  ``graspviz table1``);
+* :mod:`graspviz.experiments.targets`: the seeded random target mugs it uses.
+"""
+
+from .table1 import (
+    END_POSTURE,
+    PAPER_SECONDS,
+    PAPER_TABLE1,
+    TABLE1_TYPES,
+    Table1,
+    Table1Row,
+    after_grasp_fingertips,
+    fingertip_error_table,
+)
+from .targets import TARGET_RANGES, random_target_mug, random_target_mugs
+
+__all__ = ["END_POSTURE", "PAPER_SECONDS", "PAPER_TABLE1", "TABLE1_TYPES", "TARGET_RANGES",
+           "Table1", "Table1Row", "after_grasp_fingertips", "fingertip_error_table",
+           "random_target_mug", "random_target_mugs"]

@@ -1,0 +1,250 @@
+"""Seed 001's Table I on graspviz's robot: fingertip-to-contact distance after grasping.
+
+Seed 001 (Sec. III-A, Table I) "repeatedly changed the position and orientation of the
+target object and measured the distance between the warped contact points on the object
+and the fingertip positions" after the reach and grasp, per grasp space: Multi 0.007 m,
+Tripod 0.013, Surrounding 0.0157, Lateral 0.014 (:data:`PAPER_TABLE1`), with the
+estimation taking "about one to five seconds" (:data:`PAPER_SECONDS`).
+
+:func:`fingertip_error_table` repeats it: per trial a random target mug
+(:func:`graspviz.experiments.targets.random_target_mug`, seeded), one warp from the source
+mug of the reference grasps onto it (:func:`graspviz.warping.warp`, as the warp stage
+does), and per grasp type the reference grasp's contacts mapped onto the target
+(:meth:`Warp.map_contacts`), the Allegro hand's fingers matched to them by name (the
+little finger's contact dropped: :mod:`graspviz.goal.fingers`), the goal estimated in
+that type's grasp space (:func:`graspviz.goal.estimate_goal`) and the fingertips after
+the grasp compared with the contacts. The fingertips after the grasp come from
+:func:`after_grasp_fingertips`, the one place that will run the reach and grasp: until
+``graspviz.dmp.reach_and_grasp`` is on this branch it takes the goal posture, which is
+where the DMPs end (a DMP converges to its goal).
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from .._checks import check_int, check_seed
+from ..errors import InputError
+from .targets import TARGET_RANGES, random_target_mug
+
+__all__ = ["END_POSTURE", "PAPER_SECONDS", "PAPER_TABLE1", "TABLE1_TYPES", "Table1", "Table1Row",
+           "after_grasp_fingertips", "fingertip_error_table"]
+
+#: Seed 001's Table I: mean distance between warped contacts and fingertips, metres.
+PAPER_TABLE1 = {"multi": 0.007, "tripod": 0.013, "surrounding": 0.0157, "lateral": 0.014}
+#: Seed 001's time per estimation, seconds ("about one to five seconds").
+PAPER_SECONDS = (1.0, 5.0)
+#: The grasp spaces of Table I.
+TABLE1_TYPES = tuple(PAPER_TABLE1)
+#: Where the fingertips after grasping come from (see :func:`after_grasp_fingertips`).
+END_POSTURE = "goal posture (reach-and-grasp rollout not on this branch; DMPs end at the goal)"
+
+
+def after_grasp_fingertips(hand: Any, goal: Any) -> np.ndarray:
+    """The fingertips ``(F, 3)`` metres after the reach and grasp towards ``goal``.
+
+    ROLLOUT CALL SITE (issue 13): the single place to switch to
+    ``graspviz.dmp.reach_and_grasp(robot, latent_dmp, goal.T_hand_to_world, goal.g)`` and
+    take its trajectory's last ``fingertips``. Until then: the goal posture's fingertips
+    (the DMPs converge to their goal, so the end posture equals the goal).
+    """
+    tips = hand.fingertips(goal.q, goal.T_hand_to_world)
+    index = [list(hand.finger_names).index(f) for f in goal.fingers]
+    return tips[index]
+
+
+@dataclass(frozen=True)
+class Table1Row:
+    """One grasp space's line of Table I.
+
+    Attributes
+    ----------
+    grasp_type : str
+    paper : float or None
+        The paper's mean distance, metres (``None``: not in the paper's table).
+    errors : ndarray, shape (n,)
+        Per trial, the mean fingertip-to-contact distance after grasping, metres.
+    finger_errors : ndarray, shape (n, F)
+        Per trial and finger, metres.
+    seconds, cpu_seconds : ndarray, shape (n,)
+        Wall-clock and CPU time of each goal estimation.
+    iterations : ndarray of int, shape (n,)
+        Iterations of the start that was kept.
+    converged : ndarray of bool, shape (n,)
+    fingers : tuple of str
+    """
+
+    grasp_type: str
+    paper: float | None
+    errors: np.ndarray
+    finger_errors: np.ndarray
+    seconds: np.ndarray
+    cpu_seconds: np.ndarray
+    iterations: np.ndarray
+    converged: np.ndarray
+    fingers: tuple[str, ...]
+
+    @property
+    def mean(self) -> float:
+        """Mean over trials, metres."""
+        return float(np.mean(self.errors))
+
+    @property
+    def std(self) -> float:
+        """Standard deviation over trials, metres."""
+        return float(np.std(self.errors))
+
+    def as_dict(self) -> dict:
+        q = np.percentile(self.errors, [5, 50, 95])
+        return {"grasp_type": self.grasp_type, "paper_m": self.paper, "mean_m": self.mean,
+                "std_m": self.std, "p5_m": float(q[0]), "median_m": float(q[1]),
+                "p95_m": float(q[2]), "max_m": float(np.max(self.errors)),
+                "per_finger_mean_m": dict(zip(self.fingers,
+                                              map(float, self.finger_errors.mean(axis=0)),
+                                              strict=True)),
+                "at_or_below_paper": None if self.paper is None else self.mean <= self.paper,
+                "median_seconds": float(np.median(self.seconds)),
+                "median_cpu_seconds": float(np.median(self.cpu_seconds)),
+                "median_iterations": float(np.median(self.iterations)),
+                "converged_fraction": float(np.mean(self.converged))}
+
+
+@dataclass(frozen=True)
+class Table1:
+    """Table I as graspviz measures it (see :func:`fingertip_error_table`)."""
+
+    rows: dict[str, Table1Row]
+    n: int
+    seed: int
+    hand: str
+    n_points: int
+    seconds: float
+    cpu_seconds: float
+    warp_seconds: float
+    end_posture: str = END_POSTURE
+    notes: tuple[str, ...] = field(default=())
+
+    def as_dict(self) -> dict:
+        """Plain data (``graspviz table1 --json``)."""
+        return {"table": "seed 001 Table I: mean distance between warped contacts and "
+                         "fingertips after grasping", "n_trials": self.n, "seed": self.seed,
+                "hand": self.hand, "n_points": self.n_points,
+                "targets": "synthetic: graspviz.experiments.random_target_mugs(n, seed), "
+                           f"ranges {dict((k, list(v)) for k, v in TARGET_RANGES.items())}",
+                "end_posture": self.end_posture,
+                "paper_seconds_per_estimation": list(PAPER_SECONDS),
+                "total_seconds": self.seconds, "total_cpu_seconds": self.cpu_seconds,
+                "warp_seconds": self.warp_seconds, "notes": list(self.notes),
+                "rows": [r.as_dict() for r in self.rows.values()]}
+
+    def to_json(self) -> str:
+        return json.dumps(self.as_dict(), indent=2)
+
+    def format(self) -> str:
+        """The table as text, ours beside the paper's."""
+        lines = [f"Seed 001 Table I on the {self.hand} hand: {self.n} random target mugs "
+                 f"(seed {self.seed}), fingertips after grasping vs warped contacts",
+                 f"{'grasp type':12s} {'paper m':>8s} {'ours m':>8s} {'std':>7s} "
+                 f"{'p95':>7s} {'ours/paper':>10s} {'s/estim.':>9s} {'CPU s':>7s} "
+                 f"{'vs 1-5 s':>12s}"]
+        for r in self.rows.values():
+            d = r.as_dict()
+            ratio = "" if r.paper is None else f"{r.mean / r.paper:10.2f}"
+            paper = "-" if r.paper is None else f"{r.paper:.4f}"
+            t = d["median_seconds"]
+            speed = f"{PAPER_SECONDS[0] / t:.0f}-{PAPER_SECONDS[1] / t:.0f}x"
+            lines.append(f"{r.grasp_type:12s} {paper:>8s} {r.mean:8.4f} {r.std:7.4f} "
+                         f"{d['p95_m']:7.4f} {ratio:>10s} {t:9.4f} "
+                         f"{d['median_cpu_seconds']:7.4f} {speed:>12s}")
+        lines.append(f"end posture: {self.end_posture}")
+        lines.append(f"total {self.seconds:.1f} s ({self.cpu_seconds:.1f} CPU s), of which "
+                     f"warping {self.warp_seconds:.1f} s; the paper: "
+                     f"{PAPER_SECONDS[0]:g}-{PAPER_SECONDS[1]:g} s per estimation")
+        lines += [f"note: {n}" for n in self.notes]
+        return "\n".join(lines)
+
+
+def fingertip_error_table(n: int = 50, seed: int = 0,
+                          grasp_types: Sequence[str] = TABLE1_TYPES, hand: str = "allegro",
+                          n_points: int = 500,
+                          estimate: dict[str, Any] | None = None,
+                          progress: Callable[[float, str], None] | None = None) -> Table1:
+    """Seed 001's Table I for ``n`` random target mugs (see the module docstring).
+
+    Parameters
+    ----------
+    n : int
+        Trials (random target mugs), 1 to 10000; the paper's table needs many (>= 50).
+    seed : int
+        Seed of the targets (trial ``i`` warps with seed ``seed + i``).
+    grasp_types : sequence of str
+        Grasp spaces (default Table I's four; any of :data:`graspviz.synergies.GRASP_TYPES`).
+    hand : str
+        The robot hand (``"allegro"``).
+    n_points : int
+        Surflets per mug of each warp.
+    estimate : dict, optional
+        Keyword arguments of :func:`graspviz.goal.estimate_goal` (``weights``,
+        ``precisions``, ``max_iter``, ...).
+    progress : callable, optional
+        ``progress(fraction, message)``.
+    """
+    from ..goal import contacts_for_hand, estimate_goal
+    from ..robots import load_hand
+    from ..synergies import GRASP_TYPES, grasp_space
+    from ..warping import SOURCE_MUG, reference_grasps, warp
+
+    n = check_int("n", n, 1, 10_000)
+    seed = check_seed("seed", seed)
+    n_points = check_int("n_points", n_points, 50, 4000)
+    types = tuple(grasp_types)
+    notes = []
+    missing = [t for t in TABLE1_TYPES if t not in GRASP_TYPES]
+    if missing:
+        notes.append(f"grasp types of the paper's table without a grasp space here: {missing}")
+    bad = [t for t in types if t not in GRASP_TYPES]
+    if bad or not types:
+        raise InputError(f"grasp_types {bad or types} are not grasp types; grasp types are "
+                         f"{list(GRASP_TYPES)}", "grasp_types", grasp_types)
+    robot_hand = load_hand(hand)
+    spaces = {t: grasp_space(t, hand) for t in types}
+    refs = {t: reference_grasps(t) for t in types}
+    estimate = dict(estimate or {})
+    rng = np.random.default_rng(seed)
+    data = {t: {"err": [], "fing": [], "sec": [], "cpu": [], "it": [], "conv": []} for t in types}
+    fingers = {}
+    start, cpu_start = time.perf_counter(), time.process_time()
+    warp_seconds = 0.0
+    for i in range(n):
+        target = random_target_mug(rng)
+        t0 = time.perf_counter()
+        w = warp(SOURCE_MUG, target, n_points=n_points, seed=seed + i)
+        warp_seconds += time.perf_counter() - t0
+        for t in types:
+            contacts, names = contacts_for_hand(robot_hand, w.map_contacts(refs[t]))
+            t0, c0 = time.perf_counter(), time.process_time()
+            goal = estimate_goal(robot_hand, spaces[t], contacts, fingers=names, **estimate)
+            sec, cpu = time.perf_counter() - t0, time.process_time() - c0
+            tips = after_grasp_fingertips(robot_hand, goal)
+            d = np.linalg.norm(tips - contacts, axis=1)
+            rec = data[t]
+            rec["err"].append(float(d.mean()))
+            rec["fing"].append(d)
+            rec["sec"].append(sec)
+            rec["cpu"].append(cpu)
+            rec["it"].append(goal.iterations)
+            rec["conv"].append(goal.converged)
+            fingers[t] = names
+        if progress is not None:
+            progress((i + 1) / n, f"trial {i + 1}/{n}")
+    rows = {t: Table1Row(t, PAPER_TABLE1.get(t), np.array(d["err"]), np.array(d["fing"]),
+                         np.array(d["sec"]), np.array(d["cpu"]), np.array(d["it"]),
+                         np.array(d["conv"]), fingers[t]) for t, d in data.items()}
+    return Table1(rows, n, seed, hand, n_points, time.perf_counter() - start,
+                  time.process_time() - cpu_start, warp_seconds, notes=tuple(notes))
