@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from ..pipeline import Stage
 from .execute import ExecuteStage, ExecuteStageResult
+from .goal import GoalStage, GoalStageResult
 from .grasp_space import GraspSpaceResult, GraspSpaceStage
 from .hypotheses import HypothesesStage, HypothesesStageResult
 from .preshape import PreshapeStage
@@ -19,6 +20,7 @@ from .warp import WarpStage
 __all__ = ["GraspSpaceResult", "GraspSpaceStage", "PreshapeStage", "default_stages"]
 __all__ += ["ExecuteStage", "ExecuteStageResult", "HypothesesStage", "HypothesesStageResult",
             "RateStage", "RateStageResult", "SelectStage", "SelectStageResult", "WarpStage"]
+__all__ += ["GoalStage", "GoalStageResult"]
 
 
 def default_stages() -> list[Stage]:
@@ -27,6 +29,7 @@ def default_stages() -> list[Stage]:
         PreshapeStage(),
         GraspSpaceStage(),
         WarpStage(),         # seed 001 B: contact warping (a mug)
+        GoalStage(),         # seed 001 D: goal estimation (input estimate_goal=True)
         HypothesesStage(),   # seed 002 A: grasp hypotheses (input plan_grasps=True)
         RateStage(),         # seed 002 C: human-likeness, d_z
         SelectStage(),       # seed 002 D: the first reachable grasp (with a robot)

@@ -1,0 +1,157 @@
+"""Stage "goal": seed 001 D's goal estimation on the warped contacts (Eq. 8).
+
+It applies when the input ``estimate_goal`` is ``True`` (it owns that input; off by
+default, so lesson 04's warping pipeline stays as it is) and the object is a mug, after
+the ``warp`` stage, whose warped contacts it reaches: the controller's hand's fingers are
+matched to them by name (a contact of a finger the hand does not have is dropped:
+:mod:`graspviz.goal.fingers`) and :func:`graspviz.goal.estimate_goal` finds the wrist pose
+``T_hand_to_world`` and the latent coordinates ``g`` in the grasp space of the warped
+grasp's type (``warp_grasp``) for that hand. The rollout stage reads
+``T_hand_to_world`` and ``g`` from the result.
+
+The scene shows the contacts (large spheres in the fingers' colours), the hand at the
+goal (a hand of its own when a robot is selected; otherwise the hand itself moves there),
+its fingertips as small spheres and the distance of each to its contact as a line; the
+animation moves the hand and the fingertips through the iterations, from the downward
+start to the goal. Options: ``precision`` (1/m², all task variables), ``damping`` (W, all
+unknowns), ``max_iter``, ``adaptive``, ``restarts``, ``animate``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ..errors import InputError, StageError
+from ..goal import GoalResult, contacts_for_hand, estimate_goal, vector_to_pose
+from ..inputs import InputSpec
+from ..pipeline import Stage
+from ..scene import COLORS, FINGER_COLORS, Animation, AnimationFrame
+
+__all__ = ["FRAME_TIME", "GoalStage", "GoalStageResult"]
+
+#: Seconds per iteration in the animation.
+FRAME_TIME = 0.25
+#: Diameter of the contact and fingertip spheres, metres.
+CONTACT_SIZE, TIP_SIZE = 0.012, 0.007
+
+
+@dataclass
+class GoalStageResult:
+    """The estimated goal and its animation.
+
+    Attributes
+    ----------
+    goal : graspviz.goal.GoalResult
+    grasp_type : str
+        The grasp space's type (the warped grasp's).
+    animation : graspviz.scene.Animation or None
+    """
+
+    goal: GoalResult
+    grasp_type: str
+    animation: Animation | None = None
+
+    @property
+    def T_hand_to_world(self) -> np.ndarray:
+        """The wrist (palm) goal ``(4, 4)``."""
+        return self.goal.T_hand_to_world
+
+    @property
+    def g(self) -> np.ndarray:
+        """The latent goal ``(k,)``."""
+        return self.goal.g
+
+    @property
+    def q(self) -> np.ndarray:
+        """The hand's goal posture ``(nq,)`` rad."""
+        return self.goal.q
+
+
+class GoalStage(Stage):
+    """Wrist pose and grasp-space posture that put the fingertips on the warped contacts."""
+
+    name = "goal"
+    title = "Goal estimation (seed 001 D)"
+    inputs = ("hand", "robot", "estimate_goal")
+    after = ("warp",)
+    options = {"precision": 1e4, "damping": 1.0, "max_iter": 100, "adaptive": True,
+               "restarts": 3, "animate": True}
+    input_specs = (
+        InputSpec("estimate_goal", False, choices=(False, True),
+                  doc="run seed 001's goal estimation on the warped contacts (a mug)"),
+    )
+    attributes = ("goal",)
+
+    def applies(self, controller) -> bool:
+        return bool(controller.estimate_goal) and controller.inputs["object"] == "mug"
+
+    def check_option(self, key: str, value: Any) -> Any:
+        value = super().check_option(key, value)
+        limits = {"precision": (0.0, 1e12), "damping": (0.0, 1e12), "max_iter": (1, 10_000),
+                  "restarts": (0, 3)}
+        if key in limits:
+            lo, hi = limits[key]
+            if not (lo < value <= hi if key == "precision" else lo <= value <= hi):
+                raise InputError(f"option goal.{key} must be in "
+                                 f"{'(' if key == 'precision' else '['}{lo:g}, {hi:g}], got "
+                                 f"{value!r}", f"goal.{key}", value)
+        return value
+
+    def attribute(self, controller, name: str) -> Any:
+        result = controller.results.get(self.name)
+        return None if result is None else result.goal
+
+    def run(self, controller, options: dict[str, Any], progress) -> GoalStageResult:
+        warped = controller.results.get("warp")
+        if warped is None:
+            raise StageError("goal estimation needs the warped contacts: run the warp stage "
+                             "first", stage=self.name)
+        from ..synergies import grasp_space
+
+        hand = controller.hand
+        contacts, fingers = contacts_for_hand(hand, warped.contacts.points, warped.fingers)
+        space = grasp_space(warped.grasp_type, hand.name)
+        progress(0.1, f"Eq. 8 in the {warped.grasp_type} space of the {hand.name} hand")
+        goal = estimate_goal(hand, space, contacts, fingers=fingers,
+                             weights=float(options["damping"]),
+                             precisions=float(options["precision"]),
+                             max_iter=int(options["max_iter"]),
+                             adaptive=bool(options["adaptive"]),
+                             restarts=int(options["restarts"]))
+        animation = None
+        if options["animate"]:
+            robot = "hand" if controller.robot is None else "goal/hand"
+            frames = []
+            for k, y in enumerate(goal.history):
+                q, _ = space.to_joints_clipped(y[6:])
+                frames.append(AnimationFrame(
+                    time=k * FRAME_TIME, robots={robot: q},
+                    transforms={robot: vector_to_pose(y)},
+                    points={"goal/fingertips": goal.history_fingertips[k]}))
+            animation = Animation(frames, title=f"Eq. 8: {goal.iterations} iterations, "
+                                                f"mean error {1000 * goal.mean_error:.1f} mm")
+        return GoalStageResult(goal, warped.grasp_type, animation)
+
+    def hand_state(self, controller, result: GoalStageResult):
+        if controller.robot is not None:
+            return None
+        return result.goal.q, result.goal.T_hand_to_world
+
+    def draw(self, controller, result: GoalStageResult, scene) -> None:
+        goal = result.goal
+        if controller.robot is not None:
+            scene.add_robot("goal/hand", controller.hand.name, goal.q, goal.T_hand_to_world,
+                            opacity=0.8)
+        colors = np.array([FINGER_COLORS.get(f, COLORS["orange"]) for f in goal.fingers])
+        if "warp/contacts" not in scene.names():
+            scene.add_points("goal/contacts", goal.contacts, colors, size=CONTACT_SIZE)
+        scene.add_points("goal/fingertips", goal.fingertips, colors, size=TIP_SIZE)
+        scene.add_lines("goal/errors", goal.fingertips, goal.contacts, color="red")
+        text = (f"goal ({result.grasp_type} space): mean error {1000 * goal.mean_error:.1f} mm, "
+                f"{goal.iterations} iterations{'' if goal.converged else ' (not converged)'}")
+        scene.add_label("goal/label", text, goal.contacts.mean(axis=0) + [0.0, 0.0, 0.14])
+        if result.animation is not None:
+            scene.animation = result.animation
