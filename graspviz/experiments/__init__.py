@@ -3,7 +3,9 @@
 * :mod:`graspviz.experiments.table1`: seed 001's Table I, the fingertip-to-contact
   distance after grasping per grasp space (:func:`fingertip_error_table`,
   ``graspviz table1``);
-* :mod:`graspviz.experiments.targets`: the seeded random target mugs it uses.
+* :mod:`graspviz.experiments.targets`: the seeded random target mugs it uses;
+* :mod:`graspviz.experiments.variants`: less constrained variants of a grasp space that
+  explain where our Table I differs from the paper's.
 """
 
 from .table1 import (
@@ -17,7 +19,8 @@ from .table1 import (
     fingertip_error_table,
 )
 from .targets import TARGET_RANGES, random_target_mug, random_target_mugs
+from .variants import SPACE_VARIANTS, space_variant
 
 __all__ = ["END_POSTURE", "PAPER_SECONDS", "PAPER_TABLE1", "TABLE1_TYPES", "TARGET_RANGES",
            "Table1", "Table1Row", "after_grasp_fingertips", "fingertip_error_table",
-           "random_target_mug", "random_target_mugs"]
+           "random_target_mug", "random_target_mugs", "SPACE_VARIANTS", "space_variant"]

@@ -32,6 +32,7 @@ import numpy as np
 from .._checks import check_int, check_seed
 from ..errors import InputError
 from .targets import TARGET_RANGES, random_target_mug
+from .variants import space_variant
 
 __all__ = ["END_POSTURE", "PAPER_SECONDS", "PAPER_TABLE1", "TABLE1_TYPES", "Table1", "Table1Row",
            "after_grasp_fingertips", "fingertip_error_table"]
@@ -173,7 +174,7 @@ class Table1:
 def fingertip_error_table(n: int = 50, seed: int = 0,
                           grasp_types: Sequence[str] = TABLE1_TYPES, hand: str = "allegro",
                           n_points: int = 500,
-                          estimate: dict[str, Any] | None = None,
+                          estimate: dict[str, Any] | None = None, variant: str = "grasp",
                           progress: Callable[[float, str], None] | None = None) -> Table1:
     """Seed 001's Table I for ``n`` random target mugs (see the module docstring).
 
@@ -192,6 +193,9 @@ def fingertip_error_table(n: int = 50, seed: int = 0,
     estimate : dict, optional
         Keyword arguments of :func:`graspviz.goal.estimate_goal` (``weights``,
         ``precisions``, ``max_iter``, ...).
+    variant : str
+        ``"grasp"`` (Table I), ``"unbounded"`` or ``"joints"``: the space the goal is
+        estimated in (:func:`graspviz.experiments.variants.space_variant`).
     progress : callable, optional
         ``progress(fraction, message)``.
     """
@@ -213,7 +217,10 @@ def fingertip_error_table(n: int = 50, seed: int = 0,
         raise InputError(f"grasp_types {bad or types} are not grasp types; grasp types are "
                          f"{list(GRASP_TYPES)}", "grasp_types", grasp_types)
     robot_hand = load_hand(hand)
-    spaces = {t: grasp_space(t, hand) for t in types}
+    spaces = {t: space_variant(grasp_space(t, hand), variant) for t in types}
+    if variant != "grasp":
+        notes.append(f"space variant {variant!r} (not Table I's setting): "
+                     + spaces[types[0]].notes[-1])
     refs = {t: reference_grasps(t) for t in types}
     estimate = dict(estimate or {})
     rng = np.random.default_rng(seed)
