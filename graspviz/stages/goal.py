@@ -11,9 +11,11 @@ grasp's type (``warp_grasp``) for that hand. The rollout stage reads
 
 The scene shows the contacts (large spheres in the fingers' colours), the hand at the
 goal (a hand of its own when a robot is selected; otherwise the hand itself moves there),
-its fingertips as small spheres and the distance of each to its contact as a line; the
-animation moves the hand and the fingertips through the iterations, from the downward
-start to the goal. Options: ``precision`` (1/m², all task variables), ``damping`` (W, all
+its fingertips as small spheres, the path of each fingertip over the iterations as a line
+in its finger's colour and the distance of each to its contact as a red line; the
+animation moves the hand (and with it the fingertips) through the iterations, from the
+downward start to the goal. Options: ``precision`` (1/m², all task variables, or a dict
+``{finger: precision}``; fingers left out keep the default), ``damping`` (W, all
 unknowns), ``max_iter``, ``adaptive``, ``restarts``, ``animate``.
 """
 
@@ -89,6 +91,11 @@ class GoalStage(Stage):
         return bool(controller.estimate_goal) and controller.inputs["object"] == "mug"
 
     def check_option(self, key: str, value: Any) -> Any:
+        if key == "precision" and isinstance(value, dict):  # per finger: {finger: 1/m²}
+            out = {}
+            for finger, v in value.items():
+                out[str(finger)] = self.check_option("precision", v)
+            return out
         value = super().check_option(key, value)
         limits = {"precision": (0.0, 1e12), "damping": (0.0, 1e12), "max_iter": (1, 10_000),
                   "restarts": (0, 3)}
@@ -115,9 +122,16 @@ class GoalStage(Stage):
         contacts, fingers = contacts_for_hand(hand, warped.contacts.points, warped.fingers)
         space = grasp_space(warped.grasp_type, hand.name)
         progress(0.1, f"Eq. 8 in the {warped.grasp_type} space of the {hand.name} hand")
+        precision = options["precision"]
+        if isinstance(precision, dict):
+            unknown = sorted(set(precision) - set(hand.finger_names))
+            if unknown:
+                raise InputError(f"option goal.precision names fingers {unknown} the "
+                                 f"{hand.name} hand does not have ({list(hand.finger_names)})",
+                                 "goal.precision", precision)
+            precision = np.array([precision.get(f, self.options["precision"]) for f in fingers])
         goal = estimate_goal(hand, space, contacts, fingers=fingers,
-                             weights=float(options["damping"]),
-                             precisions=float(options["precision"]),
+                             weights=float(options["damping"]), precisions=precision,
                              max_iter=int(options["max_iter"]),
                              adaptive=bool(options["adaptive"]),
                              restarts=int(options["restarts"]))
@@ -149,6 +163,9 @@ class GoalStage(Stage):
         if "warp/contacts" not in scene.names():
             scene.add_points("goal/contacts", goal.contacts, colors, size=CONTACT_SIZE)
         scene.add_points("goal/fingertips", goal.fingertips, colors, size=TIP_SIZE)
+        for k, finger in enumerate(goal.fingers):  # each fingertip's path over the iterations
+            scene.add_trajectory(f"goal/paths/{finger}", goal.history_fingertips[:, k],
+                                 color=tuple(colors[k]))
         scene.add_lines("goal/errors", goal.fingertips, goal.contacts, color="red")
         text = (f"goal ({result.grasp_type} space): mean error {1000 * goal.mean_error:.1f} mm, "
                 f"{goal.iterations} iterations{'' if goal.converged else ' (not converged)'}")

@@ -8,6 +8,8 @@
   sliders on the human-like and the Allegro hand side by side.
 * :mod:`.warping` (lesson 04, seed 001 B): :class:`WarpExplorer`, target-mug sliders
   bound to the warp stage.
+* :mod:`.goal` (lesson 06, seed 001 D): :class:`GoalExplorer`, damping ``W`` and
+  precision ``C`` sliders of Eq. 8, the convergence plot redrawn.
 * :mod:`.medial` (lesson 07, seed 002 A): :class:`MedialExplorer`, the grid of medial
   spheres with resolution and filter sliders.
 * :mod:`.selection` (lesson 08, seed 002 D): :class:`SelectionExplorer`, move the object
@@ -18,11 +20,12 @@ Lesson 01's panel is the App with the sections it needs:
 """
 
 from .answers import AnswerBox
+from .goal import GoalExplorer
 from .medial import MedialExplorer
 from .preshaping import PreshapeExplorer
 from .selection import SelectionExplorer
 from .synergies import SynergyComparison
 from .warping import WarpExplorer
 
-__all__ = ["AnswerBox", "MedialExplorer", "PreshapeExplorer", "SelectionExplorer",
+__all__ = ["AnswerBox", "GoalExplorer", "MedialExplorer", "PreshapeExplorer", "SelectionExplorer",
            "SynergyComparison", "WarpExplorer"]

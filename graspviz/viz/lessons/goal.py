@@ -1,0 +1,136 @@
+"""Lesson 06's goal explorer: the damping W and the precisions C of Eq. 8, live.
+
+Sliders for the damping ``W`` (one value for every unknown, log scale), the precision of
+each finger's contact (``C``, 1/m², log scale), a switch between the paper's fixed ``W``
+and graspviz's adaptive damping, and a menu of the warped grasp type. Each change is one
+``controller.set(...)`` of the ``goal`` stage's options (the warp stays current), then
+the stage runs again, the 3-D view redraws (contacts, the hand at the goal, the
+fingertips' paths over the iterations, the animation from the downward start) and the
+convergence plot is redrawn with the last few runs beside each other, so a student sees
+what a larger ``W`` or a lower precision does. Engine errors are shown in the panel.
+"""
+
+from __future__ import annotations
+
+import html
+import io
+
+import ipywidgets as W
+import numpy as np
+from matplotlib.figure import Figure
+
+from graspviz.controller import Controller
+from graspviz.plots import goal as plots
+
+from ..viewer import Viewer
+
+#: Slider ranges: log10 of the damping W and of the precisions (1/m²).
+LOG_DAMPING, LOG_PRECISION = (-3.0, 3.0), (2.0, 6.0)
+#: Runs kept in the convergence plot.
+KEEP_RUNS = 4
+#: Grasp types offered (Table I's).
+TYPES = ("multi", "tripod", "surrounding", "lateral")
+CAMERA = (0.25, -0.45, 0.35)
+
+
+class GoalExplorer:
+    """Damping and precision sliders bound to the controller's ``goal`` stage.
+
+    Parameters
+    ----------
+    controller : Controller, optional
+        Default: the Allegro hand, a default mug, ``estimate_goal=True``.
+    viewer : Viewer, optional
+        Default: a new in-notebook viewer.
+    grasp_type : str
+        The warped reference grasp (one of :data:`TYPES`).
+    """
+
+    def __init__(self, controller: Controller | None = None, viewer: Viewer | None = None,
+                 grasp_type: str = "multi", n_points: int = 400) -> None:
+        self.controller = controller or Controller(
+            object="mug", hand="allegro", estimate_goal=True,
+            options={"warp": {"n_points": n_points}})
+        c = self.controller
+        if c.inputs["object"] != "mug" or not c.estimate_goal:
+            c.set(object="mug", estimate_goal=True)
+        self.viewer = viewer or Viewer(camera_position=CAMERA)
+        style = {"description_width": "150px"}
+        layout = W.Layout(width="440px")
+        self.damping = W.FloatLogSlider(value=1.0, base=10, min=LOG_DAMPING[0],
+                                        max=LOG_DAMPING[1], step=0.25,
+                                        description="damping W", style=style, layout=layout,
+                                        continuous_update=False)
+        self.precisions = [
+            W.FloatLogSlider(value=1e4, base=10, min=LOG_PRECISION[0], max=LOG_PRECISION[1],
+                             step=0.25, description=f"C {f} (1/m²)", style=style,
+                             layout=layout, continuous_update=False)
+            for f in c.hand.finger_names]
+        self.adaptive = W.Checkbox(value=True, description="adaptive damping (graspviz); off: "
+                                   "the paper's fixed W")
+        self.grasp_type = W.Dropdown(options=list(TYPES), value=grasp_type,
+                                     description="grasp type", style=style)
+        self.summary = W.HTML()
+        self.error_area = W.HTML()
+        self.figure = W.Image(format="png", layout=W.Layout(max_width="100%"))
+        self.runs: dict[str, object] = {}
+        self.result = None
+        for w in (self.damping, *self.precisions, self.adaptive, self.grasp_type):
+            w.observe(lambda _change: self.update(), names="value")
+        controls = W.VBox([self.damping, *self.precisions, self.adaptive, self.grasp_type,
+                           self.summary, self.error_area, self.figure])
+        self.viewer.widget.layout = W.Layout(flex="1 1 auto", min_width="300px")
+        self.widget = W.HBox([self.viewer.widget, controls])
+        self.update()
+
+    def _repr_mimebundle_(self, **kwargs):
+        return self.widget._repr_mimebundle_(**kwargs)
+
+    def precision_vector(self) -> np.ndarray:
+        """The precisions per contact ``(F,)`` of the sliders, 1/m², in the hand's finger
+        order."""
+        return np.array([s.value for s in self.precisions])
+
+    def update(self):
+        """Apply the widgets, rerun the ``goal`` stage, redraw the view and the plot.
+
+        Returns the stage's result (``None`` after an error, which the panel shows)."""
+        c = self.controller
+        try:
+            options = dict(c.inputs["options"])
+            options["goal"] = {**options.get("goal", {}), "damping": float(self.damping.value),
+                               "adaptive": bool(self.adaptive.value),
+                               "precision": dict(zip(c.hand.finger_names,
+                                                     map(float, self.precision_vector()),
+                                                     strict=True))}
+            c.set(options=options, warp_grasp=self.grasp_type.value)
+            result = c.run_stage("goal")
+        except Exception as exc:  # noqa: BLE001 - every engine error reaches the panel
+            self.error_area.value = (f'<div style="color:#a00"><b>{type(exc).__name__}:</b> '
+                                     f"{html.escape(str(exc))}</div>")
+            return None
+        self.error_area.value = ""
+        self.result = result
+        self.viewer.draw(c.scene())
+        goal = result.goal
+        c_text = "/".join(f"{p:.0e}" for p in self.precision_vector())
+        label = f"W={self.damping.value:.3g}, C={c_text}{'' if self.adaptive.value else ' fixed'}"
+        self.runs.pop(label, None)
+        self.runs[label] = goal
+        while len(self.runs) > KEEP_RUNS:
+            self.runs.pop(next(iter(self.runs)))
+        errors = ", ".join(f"{f} {1000 * e:.1f}" for f, e in zip(goal.fingers, goal.errors,
+                                                                   strict=True))
+        self.summary.value = (
+            f"<b>{result.grasp_type}</b> space: mean error <b>{1000 * goal.mean_error:.2f} mm"
+            f"</b> ({errors} mm) after <b>{goal.iterations}</b> iterations"
+            f"{'' if goal.converged else ' (not converged)'}, {goal.starts} start(s)"
+            + (f"; latent coordinates at the range bound: {list(goal.at_latent_bound)}"
+               if goal.at_latent_bound else ""))
+        fig = Figure(figsize=(6.0, 3.4))
+        plots.convergence(self.runs, ax=fig.add_subplot(1, 1, 1))
+        fig.tight_layout()
+        buffer = io.BytesIO()
+        fig.savefig(buffer, format="png", dpi=80)
+        self.figure.value = buffer.getvalue()
+        return result

@@ -1,0 +1,58 @@
+"""Lesson 06's goal explorer (headless: a recording viewer stands in for Meshcat)."""
+
+import numpy as np
+import pytest
+
+
+class RecordingViewer:
+    def __init__(self):
+        import ipywidgets as W
+
+        self.widget = W.HTML()
+        self.scenes = []
+
+    def draw(self, scene):
+        self.scenes.append(scene)
+
+
+@pytest.fixture(scope="module")
+def panel():
+    from graspviz.viz.lessons import GoalExplorer
+
+    return GoalExplorer(viewer=RecordingViewer(), n_points=200)
+
+
+def test_the_panel_runs_the_goal_stage_and_draws(panel):
+    assert panel.result is not None and "mean error" in panel.summary.value
+    scene = panel.viewer.scenes[-1]
+    assert "goal/fingertips" in scene.names() and scene.animation is not None
+    assert panel.figure.value[:4] == b"\x89PNG"
+
+
+def test_sliders_change_the_stage_options_and_the_plot_keeps_runs(panel):
+    first = panel.result
+    panel.damping.value = 100.0
+    assert panel.controller.options_for("goal")["damping"] == pytest.approx(100.0)
+    assert panel.result is not first and len(panel.runs) == 2
+    panel.precisions[0].value = 1e2  # the thumb's contact counts less
+    assert panel.controller.options_for("goal")["precision"]["thumb"] == pytest.approx(100.0)
+    goal = panel.result.goal
+    assert goal.fingers[0] == "thumb"
+    panel.adaptive.value = False
+    assert panel.controller.options_for("goal")["adaptive"] is False
+    panel.grasp_type.value = "tripod"
+    assert panel.result.grasp_type == "tripod"
+    assert len(panel.runs) <= 4 and np.isfinite(panel.result.goal.mean_error)
+
+
+def test_per_finger_precisions_weight_the_contacts(panel):
+    # a much lower precision on one contact lets its error grow relative to the others
+    c = panel.controller
+    c.set(options={**c.inputs["options"],
+                   "goal": {"precision": 1e4, "damping": 1.0, "adaptive": True}})
+    even = c.run_stage("goal").goal
+    c.set(options={**c.inputs["options"],
+                   "goal": {"precision": {"ring": 1.0}, "damping": 1.0, "adaptive": True}})
+    loose = c.run_stage("goal").goal
+    k = loose.fingers.index("ring")
+    assert loose.errors[k] > even.errors[k]
