@@ -269,18 +269,21 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
     restart_error = check_real("restart_error", restart_error, 0.0, None, unit="m")
     thumb = fingers.index("thumb") if "thumb" in fingers else None
     if y0 is None:
-        starts = [downward_start(lh, x_c, thumb, yaw=a)
-                  for a in (0.0, *RESTART_YAWS[:restarts])]
+        starts = [None, *RESTART_YAWS[:restarts]]  # made when needed
     else:
         starts = [check_array("y0", y0, (6 + k,))]
     target = x_c.reshape(-1)
+    seen: dict[bytes, np.ndarray] = {}  # fingertips per iterate, for the history
 
     def residual(y):
         tips_w, J = lh.fingertips_and_jacobian(y)
+        seen[y.tobytes()] = tips_w
         return tips_w.reshape(-1) - target, J
 
     res, tried = None, 0
     for start in starts:
+        if y0 is None:
+            start = downward_start(lh, x_c, thumb, yaw=0.0 if start is None else start)
         run = damped_least_squares(residual, start, lower=lo, upper=hi, tol=0.0,
                                    max_iterations=max_iter, integrate=lh.integrate,
                                    precisions=c, damping_weights=w, step_tol=tol,
@@ -292,7 +295,8 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
             break
     y = res.x
     path = res.path
-    tips_hist = np.array([lh.fingertips(p) for p in path])
+    tips_hist = np.array([seen[p.tobytes()] if p.tobytes() in seen else lh.fingertips(p)
+                          for p in path])
     err_hist = np.linalg.norm(tips_hist - x_c, axis=2)
     q, free = lh.posture(y[6:])
     names = tuple(n for n, f in zip(hand.joint_names, free, strict=True) if not f)

@@ -121,15 +121,14 @@ class LatentHand:
         q, free = self.posture(y[6:])
         p, Jq = self._kinematics(q, True)
         F = len(self.tips)
-        J = np.empty((3 * F, self.n_unknowns))
-        KD = self._K * free[:, None]
-        for i in range(F):
-            rows = slice(3 * i, 3 * i + 3)
-            px, py, pz = p[i]
-            skew = np.array([[0.0, -pz, py], [pz, 0.0, -px], [-py, px, 0.0]])
-            J[rows, :3] = R
-            J[rows, 3:6] = -R @ skew
-            J[rows, 6:] = R @ (Jq[i] @ KD)
+        J = np.empty((F, 3, self.n_unknowns))
+        J[:, :, :3] = R
+        skew = np.zeros((F, 3, 3))  # [p]x per fingertip
+        skew[:, 0, 1], skew[:, 0, 2], skew[:, 1, 2] = -p[:, 2], p[:, 1], -p[:, 0]
+        skew -= skew.transpose(0, 2, 1)
+        J[:, :, 3:6] = -R @ skew
+        J[:, :, 6:] = R @ (Jq @ (self._K * free[:, None]))
+        J = J.reshape(3 * F, self.n_unknowns)
         return p @ R.T + T[:3, 3], J
 
     @staticmethod
