@@ -37,6 +37,10 @@ package / module           holds                                             pap
                            distance (``close_hand``), surface projection
 ``warping``                surflet alignment, constrained assignment,        001 Sec. II-B
                            interpolation, ``warp``, the mug family
+``goal``                   the goal from contacts: ``kinematics``,          001 Sec. II-D
+                           ``fingers``, ``start``, ``estimate`` (Eq. 8)
+``experiments``            ``table1`` (seed 001's Table I), ``targets``,     001 Sec. III-A
+                           ``variants``
 ``medial``                 medial spheres, object angle, local symmetry      002 Sec. III-A
 ``quality``                force closure and epsilon                         002
 ``human``                  recordings, filtering, segmentation, ``d_z``      002 Sec. III-B/C
