@@ -64,3 +64,16 @@ def test_a_changed_warp_drops_the_goal_and_options_are_checked(goal_run):
         ctrl.set(options={"goal": {"precision": -1.0}})
     with pytest.raises(InputError, match=r"goal.restarts"):
         ctrl.set(options={"goal": {"restarts": 5}})
+
+
+def test_the_human_like_hand_reaches_its_own_warped_contacts_closer(goal_run):
+    # lesson 06: the contacts come from the human-like hand, which gets a few millimetres
+    # in the Surrounding space where the Allegro hand gets more than a centimetre
+    errors = {}
+    for hand in ("humanlike", "allegro"):
+        ctrl = Controller(object="mug", hand=hand, estimate_goal=True,
+                          options={"warp": {"n_points": 300}}, warp_grasp="surrounding")
+        ctrl.run()
+        errors[hand] = ctrl.goal.mean_error
+        assert len(ctrl.goal.fingers) == len(ctrl.hand.finger_names)
+    assert errors["humanlike"] < 0.005 < 0.01 < errors["allegro"]
