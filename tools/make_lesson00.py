@@ -25,11 +25,11 @@ lesson."""),
 | [02 · Preshaping a power grasp](02_preshaping.ipynb) | seed 000: the power-grasp objective (Eq. 1), its minimisation with Nelder-Mead, the landscape and the paper's Figures 3 and 4, the same objective on a 3-D hand |
 | [03 · Synergies](03_synergies.ipynb) | seed 001 A: a PCA grasp space per grasp type, five synergy sliders on two hands, the paper's Figures 3 and 5, record your own grasp type |
 | [04 · Contact warping](04_contact_warping.ipynb) | seed 001 B: a grasp carried from one mug to another: surflet-pair alignment, optimal assignment with the normal constraint and dummy points, interpolation to a continuous map |
+| [06 · Goal estimation](06_goal_estimation.ipynb) | seed 001 D: the hand's goal as over-constrained inverse kinematics in the grasp space (Eq. 8, damped least squares over six virtual wrist joints and the synergies), damping and precision sliders, the convergence plot, the paper's Table I beside ours |
 | [07 · Medial spheres](07_medial_spheres.ipynb) | seed 002 A: a grid of medial spheres inside a known object, the grasp candidates it proposes, force closure |
 | [08 · Human-like grasp selection](08_human_like_selection.ipynb) | seed 002 B-D: recorded human fingertips filtered and segmented, each hypothesis rated by its distance to them, the most human-like reachable grasp executed with a pre-pose |
 
-Lessons 05 and 06 (latent-space movement primitives and goal estimation, seed 001 C-D)
-are not written yet."""),
+Lesson 05 (latent-space movement primitives, seed 001 C) is not written yet."""),
     md("""## The whole pipeline in one scene
 
 The cell below builds the app's controller, runs every stage that applies to its inputs

@@ -132,5 +132,6 @@ print(check_medial_filter(0.012, np.radians(60)))"""),
   box's or a cylinder's right-angled edges), so one threshold removes them all.
 * What remains is symmetric in a way a hand can use: round an axis the fingers can wrap;
   across a plane a thumb can oppose the fingers. Lesson 08 builds grasps on exactly that."""),
+    md("""**Next:** [Lesson 08 · Human-like grasp selection](08_human_like_selection.ipynb) (seed 002) · back to the [tour](00_tour.ipynb)."""),
 ]
 write(cells, "notebooks/07_medial_spheres.ipynb")

@@ -197,5 +197,7 @@ check_d_z(my_d_z)"""),
   unreachable depends on where the object stands; the explorer shows it.
 * Everything human here is synthetic (`graspviz.human.synthetic_recordings`, seed 0); the
   processing and rating code runs unchanged on real recordings."""),
+    md("""This is the last lesson for now: back to the [tour](00_tour.ipynb), or try the full
+app there with another object."""),
 ]
 write(cells, "notebooks/08_human_like_selection.ipynb")
