@@ -13,6 +13,7 @@ from .grasp_space import GraspSpaceResult, GraspSpaceStage
 from .hypotheses import HypothesesStage, HypothesesStageResult
 from .preshape import PreshapeStage
 from .rate import RateStage, RateStageResult
+from .rollout import RolloutStage
 from .select import SelectStage, SelectStageResult
 from .warp import WarpStage
 
@@ -31,4 +32,5 @@ def default_stages() -> list[Stage]:
         RateStage(),         # seed 002 C: human-likeness, d_z
         SelectStage(),       # seed 002 D: the first reachable grasp (with a robot)
         ExecuteStage(),      # seed 002 D: pre-pose, grasp, close, lift
+        RolloutStage(),      # seed 001 C: latent-DMP reach and grasp (an arm with a hand)
     ]

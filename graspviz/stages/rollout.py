@@ -1,0 +1,162 @@
+"""Stage "rollout": seed 001's reach and grasp with latent-space DMPs, for an arm with a hand.
+
+Fits a :class:`graspviz.dmp.LatentDMP` in the current grasp space (the ``grasp_space``
+stage's) on the **synthetic** reach-and-grasp trajectories of that grasp type
+(:func:`graspviz.dmp.reach_demonstrations`, seed 0; cached per type, hand and options) and
+runs :func:`graspviz.dmp.reach_and_grasp` on the controller's robot: the arm follows the
+DMP's wrist by differential inverse kinematics while the hand closes, then lifts.
+
+The wrist goal: the result of a ``"goal"`` stage if one has run (seed 001 D's goal
+estimation; its ``T_hand_to_world`` (4x4) and latent ``g`` (k,)), otherwise a default
+grasp of the object chosen by graspviz (:func:`default_goal`): the palm facing down,
+``DEFAULT_CLEARANCE`` above the object's top, the fingers pointing along world ``+x`` and
+the palm ``DEFAULT_BACK`` behind the object's centre (as the hand alone is placed by
+default), with the latent goal at the grasp space's mean (``g = 0``).
+
+It applies when the controller's model is an arm with a hand the grasp spaces are mapped
+to (Panda or UR5 with the Allegro hand) and seed 002's planning (``plan_grasps``) is off,
+whose ``execute`` stage animates its own grasp. It draws the wrist path as a line coloured
+by phase (blue at ``x = 1``, the start, to red as ``x`` decays), the goal as a coordinate
+frame, a label with the wrist error at the grasp, and the reach-and-grasp as an
+animation of the robot (the viewer can save it as standalone HTML).
+"""
+
+from __future__ import annotations
+
+import importlib.util
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from ..dmp import LatentDMP, ReachAndGrasp, reach_and_grasp, reach_demonstrations
+from ..pipeline import Stage
+from ..scene import COLORS, Animation, AnimationFrame
+from ..synergies import GRASP_TYPES, mapped_hands
+
+__all__ = ["DEFAULT_BACK", "DEFAULT_CLEARANCE", "PHASE_BINS", "RolloutStage",
+           "RolloutStageResult", "default_goal", "phase_color"]
+
+#: The default wrist goal: palm this far above the object's top (m) ...
+DEFAULT_CLEARANCE = 0.05
+#: ... and this far behind its centre along world -x (m).
+DEFAULT_BACK = 0.10
+#: The wrist path is drawn in this many pieces, each coloured by its mean phase.
+PHASE_BINS = 8
+#: Whether a goal stage exists to wait for (seed 001 D adds ``graspviz/stages/goal.py``).
+_HAS_GOAL_STAGE = importlib.util.find_spec(f"{__package__}.goal") is not None
+
+
+def phase_color(x: float) -> tuple[float, float, float]:
+    """Colour of phase ``x`` in [0, 1]: blue at 1 (the start) to red at 0."""
+    b, r = np.array(COLORS["blue"]), np.array(COLORS["red"])
+    x = float(np.clip(x, 0.0, 1.0))
+    return tuple(float(c) for c in x * b + (1.0 - x) * r)
+
+
+def default_goal(controller, hand) -> np.ndarray:
+    """graspviz's default wrist goal ``(4, 4)`` for the controller's object (see the module
+    docstring): palm down, fingers along world ``+x``, above and behind the object."""
+    z_palm = -np.asarray(hand.palm_normal, dtype=float)
+    x_palm = np.asarray(hand.distal, dtype=float)
+    R_world_to_palm = np.column_stack([x_palm, np.cross(z_palm, x_palm), z_palm])
+    vertices, _ = controller.object_mesh()
+    world = controller.object.to_world(vertices)
+    centre = controller.object.centre_of_mass
+    T = np.eye(4)
+    T[:3, :3] = R_world_to_palm.T
+    T[:3, 3] = [centre[0] - DEFAULT_BACK, centre[1], world[:, 2].max() + DEFAULT_CLEARANCE]
+    return T
+
+
+@dataclass
+class RolloutStageResult:
+    """The reach and grasp, the latent DMP behind it, where its goal came from and the
+    animation."""
+
+    reach: ReachAndGrasp
+    latent_dmp: LatentDMP
+    goal_source: str
+    animation: Animation | None
+
+
+class RolloutStage(Stage):
+    """Reach and grasp with latent-space DMPs on an arm (seed 001 Sec. II-C)."""
+
+    name = "rollout"
+    title = "Reach and grasp with latent DMPs (seed 001)"
+    inputs = ("hand", "robot", "grasp_type", "object", "object_size", "object_x", "object_y",
+              "object_z", "object_yaw")
+    options = {"n_basis": 30, "n_steps": 60, "lift_height": 0.10, "animate": True}
+    attributes = ("latent_dmp",)
+
+    @property
+    def after(self) -> tuple[str, ...]:  # type: ignore[override]
+        return ("grasp_space", "goal") if _HAS_GOAL_STAGE else ("grasp_space",)
+
+    def applies(self, controller) -> bool:
+        if controller.inputs.get("robot") is None or controller.inputs.get("plan_grasps"):
+            return False
+        robot = controller.robot_model
+        return (robot is not None and len(robot.arm_joint_names) > 0
+                and robot.hand.name in mapped_hands() and robot.hand.name != "humanlike")
+
+    def attribute(self, controller, name: str) -> Any:
+        result = controller.results.get(self.name)
+        return None if result is None else result.latent_dmp
+
+    def fitted_latent_dmp(self, controller, space, n_basis: int) -> LatentDMP:
+        """The cached latent DMP of ``space`` (fitted on its type's synthetic trajectories)."""
+        key = (space.grasp_type, space.hand, n_basis, space.mean.tobytes(),
+               space.basis.tobytes())
+        cache = controller.stage_cache(self.name)
+        if key not in cache:
+            demos = reach_demonstrations(space.grasp_type if space.grasp_type in GRASP_TYPES
+                                         else "multi", space.hand)
+            cache[key] = LatentDMP(space, n_basis=n_basis).fit(demos)
+        return cache[key]
+
+    def run(self, controller, options: dict[str, Any], progress) -> RolloutStageResult:
+        robot = controller.robot_model
+        space = controller.grasp_space
+        progress(0.1, "fitting the latent DMPs")
+        ldmp = self.fitted_latent_dmp(controller, space, int(options["n_basis"]))
+        goal = controller.results.get("goal")
+        if goal is not None and getattr(goal, "T_hand_to_world", None) is not None:
+            T_goal, g_goal = np.asarray(goal.T_hand_to_world), np.asarray(goal.g)
+            source = "goal estimation (stage goal)"
+        else:
+            T_goal, g_goal = default_goal(controller, robot.hand), np.zeros(space.n_components)
+            source = "default: palm down above the object, latent goal at the space's mean"
+        progress(0.3, "rollout and differential inverse kinematics")
+        reach = reach_and_grasp(robot, ldmp, T_goal, g_goal, q_start=controller.robot_q,
+                                T_base_to_world=controller.T_robot_base_to_world,
+                                n_steps=int(options["n_steps"]),
+                                lift_height=float(options["lift_height"]))
+        animation = None
+        if options["animate"]:
+            frames = [AnimationFrame(time=float(t), robots={"robot": q})
+                      for t, q in zip(reach.t, reach.q, strict=True)]
+            animation = Animation(frames, title="latent-DMP reach, grasp and lift")
+        return RolloutStageResult(reach, ldmp, source, animation)
+
+    def draw(self, controller, result: RolloutStageResult, scene) -> None:
+        reach = result.reach
+        path = reach.wrist_path
+        edges = np.linspace(0, len(path) - 1, PHASE_BINS + 1).round().astype(int)
+        for b in range(PHASE_BINS):
+            lo, hi = edges[b], edges[b + 1]
+            if hi <= lo:
+                continue
+            scene.add_trajectory(f"rollout/wrist/{b}", path[lo:hi + 1],
+                                 phase_color(float(reach.phase[lo:hi + 1].mean())))
+        T = reach.T_wrist_target[reach.reach_end]
+        for axis, color in enumerate(("red", "green", "blue")):
+            scene.add_lines(f"rollout/goal_{'xyz'[axis]}", T[:3, 3][None],
+                            (T[:3, 3] + 0.05 * T[:3, axis])[None], color)
+        text = (f"reach and grasp ({result.goal_source}): wrist error at the grasp "
+                f"{1000 * reach.position_error:.2f} mm, {np.degrees(reach.rotation_error):.2f}°")
+        scene.add_label("rollout/label", text, T[:3, 3] + np.array([0.0, 0.0, 0.12]))
+        if result.animation is not None:
+            scene.animation = result.animation
+
