@@ -5,13 +5,17 @@ wrist position and orientation DMPs, the latent goal ``g_goal`` the goal of its 
 one rollout on the shared phase gives the wrist pose and the hand posture ``q = m + K g`` at
 every sample, so the fingers close while the arm still moves. The arm joints follow the
 wrist by **differential inverse kinematics**: at each sample, from the previous sample's
-joints, a few damped least-squares steps (:func:`graspviz.optim.damped_least_squares`,
-Pinocchio's frame Jacobian of the palm frame in its ``LOCAL`` frame times ``-Jlog6``, the
-rotation error weighted by ``ROTATION_WEIGHT`` metres per radian, the joint limits as
-bounds) on the pose error ``log6(T_palm^-1 T_target)``; at the last sample of the reach the
-steps continue until the pose is reached (``POSITION_TOL``, ``ROTATION_TOL``) or
-``FINAL_ITERATIONS`` are used. Then the hand keeps its grasp and the wrist lifts
-``lift_height`` straight up (world ``+z``) in a minimum-jerk movement of ``lift_duration``.
+joints, a few damped least-squares steps ``dq = -J^T (J J^T + lambda^2 I)^-1 e`` (the step
+of :func:`graspviz.optim.damped_least_squares`) on the pose error
+``e = log6(T_palm^-1 T_target)``, with ``J`` Pinocchio's frame Jacobian of the palm frame in
+its ``LOCAL`` frame times ``-Jlog6``, the rotation rows weighted by ``ROTATION_WEIGHT``
+metres per radian, and the joint limits as bounds, kept by an active set: a joint at its
+limit that a step would push out is dropped from ``J`` for that step, so the other joints
+make up for it (clipping the step instead leaves the wrist centimetres off its path). At
+the last sample of the reach the steps continue until the pose is reached
+(``POSITION_TOL``, ``ROTATION_TOL``) or ``FINAL_ITERATIONS`` are used. Then the hand keeps
+its grasp and the wrist lifts ``lift_height`` straight up (world ``+z``) in a minimum-jerk
+movement of ``lift_duration``.
 
 The result, :class:`ReachAndGrasp`, is one synchronised joint trajectory of arm and hand.
 """
@@ -25,7 +29,6 @@ import pinocchio as pin
 
 from .._checks import check_array, check_int, check_real, check_transform
 from ..errors import InputError
-from ..optim import damped_least_squares
 from .latent import LatentDMP
 
 __all__ = ["FINAL_ITERATIONS", "POSITION_TOL", "ROTATION_TOL", "ROTATION_WEIGHT",
@@ -148,10 +151,28 @@ class _ArmFollower:
             J = -pin.Jlog6(M.inverse()) @ J
             return w * pin.log6(M).vector, w[:, None] * J
 
-        res = damped_least_squares(residual, q[iq], lower=self.lower, upper=self.upper,
-                                   damping=self.damping, tol=tol, max_iterations=iterations)
+        x = q[iq].copy()
+        lam2 = self.damping ** 2
+        for _ in range(iterations):
+            r, J = residual(x)
+            if np.linalg.norm(r) <= tol:
+                break
+            # damped least squares on the joints that can move: a joint at a limit that the
+            # step would push further out is taken out of the Jacobian (an active set), so
+            # the others make up for it instead of the step being clipped away
+            free = np.ones(x.size, dtype=bool)
+            for _ in range(x.size):
+                Jf = J * free
+                dx = -Jf.T @ np.linalg.solve(Jf @ Jf.T + lam2 * np.eye(6), r)
+                out_lo = (x <= self.lower + 1e-12) & (dx < 0)
+                out_hi = (x >= self.upper - 1e-12) & (dx > 0)
+                blocked = (out_lo | out_hi) & free
+                if not blocked.any():
+                    break
+                free &= ~blocked
+            x = np.clip(x + dx, self.lower, self.upper)
         out = q.copy()
-        out[iq] = res.x
+        out[iq] = x
         return out
 
 
