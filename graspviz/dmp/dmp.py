@@ -24,10 +24,12 @@ not vanish as ``x -> 0`` but tends to the weight of the last basis function, so 
 system settles at ``g + a theta_N / (alpha_z beta_z)`` rather than at ``g``; fitted to a
 demonstration that ends at rest, ``theta_N`` is close to zero (the fit's forcing target is
 zero there), and the tests check that a changed goal is still reached within ``1e-3`` of
-the amplitude. graspviz keeps the printed form. It is *not* the variant of Pastor et al.
-(2009) / Hoffmann et al. (2009) (forcing scaled by ``x`` and a ``(g - y_0) x`` term, used
-by e.g. ``movement_primitives``' ``DMP`` class), which behaves differently when the goal
-is moved far or ``g = y_0``.
+the amplitude. graspviz keeps the printed form. Other libraries differ again: the
+``DMP`` class of ``movement_primitives`` (0.9) multiplies its forcing term by ``x`` but not
+by ``g - y_0`` (a changed goal does not rescale the learned shape), and Pastor et al.
+(2009) / Hoffmann et al. (2009) add a ``-beta_z (g - y_0) x`` term to the spring (the
+``smooth_scaling`` option there), which behaves differently when the goal moves far or
+``g = y_0``.
 
 Start equal to goal
 -------------------
@@ -284,23 +286,45 @@ class DMP:
         s_half = s[:-1] + 0.5 * h
         F = a * self.forcing(self.canonical.phase_of_progress(s))
         F_half = a * self.forcing(self.canonical.phase_of_progress(s_half))
+        # classical RK4 of z' = A z + B a f with z = (y - g, y'): the system is linear, so
+        # one step is z_{k+1} = M z_k + N_a F_k + N_m F_{k+1/2} + N_b F_{k+1}, with the
+        # step's matrices computed once per step length (the same numbers as stage by stage)
+        A = np.array([[0.0, 1.0], [-az * bz, -az]])
+        M, Na, Nm, Nb = _rk4_linear(A, h)
+        U = (Na[:, :, None] * F[:-1, None, :] + Nm[:, :, None] * F_half[:, None, :]
+             + Nb[:, :, None] * F[1:, None, :])
         n = t.size
-        Y = np.empty((n, self.n_dims))
-        V = np.empty((n, self.n_dims))
-        y, v = y0.astype(float).copy(), np.zeros(self.n_dims)
-        Y[0], V[0] = y, v
-        for k in range(n - 1):  # classical RK4 of y' = v, v' = az (bz (g - y) - v) + a f
-            hk, fa, fm, fb = h[k], F[k], F_half[k], F[k + 1]
-            k1y, k1v = v, az * (bz * (g - y) - v) + fa
-            y2, v2 = y + 0.5 * hk * k1y, v + 0.5 * hk * k1v
-            k2y, k2v = v2, az * (bz * (g - y2) - v2) + fm
-            y3, v3 = y + 0.5 * hk * k2y, v + 0.5 * hk * k2v
-            k3y, k3v = v3, az * (bz * (g - y3) - v3) + fm
-            y4, v4 = y + hk * k3y, v + hk * k3v
-            k4y, k4v = v4, az * (bz * (g - y4) - v4) + fb
-            y = y + hk / 6.0 * (k1y + 2.0 * k2y + 2.0 * k3y + k4y)
-            v = v + hk / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v)
-            Y[k + 1], V[k + 1] = y, v
+        Z = np.empty((n, 2, self.n_dims))
+        z = np.vstack([y0 - g, np.zeros(self.n_dims)])
+        Z[0] = z
+        for k in range(n - 1):
+            z = M[k] @ z + U[k]
+            Z[k + 1] = z
+        Y = Z[:, 0, :] + g
+        V = Z[:, 1, :]
         acc = az * (bz * (g - Y) - V) + F
         return Trajectory(t=t, y=Y, yd=V / tau, ydd=acc / tau ** 2,
                           x=self.canonical.phase_of_progress(s))
+
+
+def _rk4_linear(A: np.ndarray, h: np.ndarray
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """One classical Runge-Kutta step of ``z' = A z + B u`` (``B = (0, 1)``, ``u`` sampled at
+    the step's start, middle and end) as matrices: ``M (S, 2, 2)`` and ``N_a, N_m, N_b
+    (S, 2)`` for step lengths ``h (S,)``."""
+    eye = np.eye(2)
+    B = np.array([0.0, 1.0])
+    hA = h[:, None, None] * A  # (S, 2, 2)
+    hA2 = hA @ hA
+    hA3 = hA2 @ hA
+    M = eye + hA + hA2 / 2.0 + hA3 / 6.0 + hA3 @ hA / 24.0
+    # the forcing's weights, from the stages k1..k4 with z = 0 and one input at a time
+    hB = h[:, None] * B  # (S, 2)
+    Ah = np.einsum("sij,sj->si", hA, hB)       # h^2 A B
+    A2h = np.einsum("sij,sj->si", hA2, hB)     # h^3 A^2 B
+    A3h = np.einsum("sij,sj->si", hA3, hB)     # h^4 A^3 B
+    # z+ = z + h/6 (k1 + 2 k2 + 2 k3 + k4) with z = 0, collecting each input's terms
+    Na = (hB + Ah + A2h / 2.0 + A3h / 4.0) / 6.0
+    Nm = (4.0 * hB + 2.0 * Ah + A2h / 2.0) / 6.0
+    Nb = hB / 6.0
+    return M, Na, Nm, Nb
