@@ -11,6 +11,7 @@ module                    lesson
 :mod:`.preshaping`        02: seed 000, the optimal tilt against the radius
 :mod:`.synergies`         03: seed 001 A, record your own grasp type
 :mod:`.warping`           04: seed 001 B, what the normal constraint does
+:mod:`.dmp`               05: seed 001 C, a DMP's forcing target yourself
 :mod:`.medial_spheres`    07: seed 002 A, the medial spheres' filter
 :mod:`.human_like_selection` 08: seed 002 C, Eq. 3 (d_z) yourself
 ========================  =================================================
@@ -18,6 +19,7 @@ module                    lesson
 The engine never imports this package.
 """
 
+from .dmp import FORCING_EXERCISE, check_forcing_target, forcing_exercise_demo
 from .human_like_selection import D_Z_CASES, check_d_z
 from .medial_spheres import check_medial_filter
 from .meet_the_hands import MEET_THE_HANDS_ANGLES, check_meet_the_hands
@@ -30,3 +32,4 @@ __all__ = ["MEET_THE_HANDS_ANGLES", "PRESHAPE_TREND_RADII", "ExerciseResult",
            "check_meet_the_hands", "check_normal_constraint_exercise", "check_preshape_trend",
            "check_record_exercise", "preshape_trend"]
 __all__ += ["D_Z_CASES", "check_d_z", "check_medial_filter"]
+__all__ += ["FORCING_EXERCISE", "check_forcing_target", "forcing_exercise_demo"]

@@ -1,0 +1,96 @@
+"""Lesson 05 (*DMPs*, seed 001 Sec. II-C): the forcing target of a demonstration yourself.
+
+The student computes, from the lesson's demonstration (:func:`forcing_exercise_demo`: a
+minimum-jerk movement of amplitude 0.5 over ``tau = 2`` s, so that neither ``a`` nor
+``tau`` is 1), the forcing target of seed 001's printed DMP,
+
+    f_target(t) = (tau^2 ddy - alpha_z (beta_z (g - y) - tau dy)) / a,   a = g - y_0,
+
+and :func:`check_forcing_target` compares it with :meth:`graspviz.dmp.DMP.forcing_target`
+away from the ends (where finite differences differ), within 2 % of its largest value.
+The hints name the usual mistakes: no division by ``a``, ``tau`` left out, the velocity
+term's sign.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..dmp import DMP
+from .result import ExerciseResult, not_answered
+
+__all__ = ["FORCING_EXERCISE", "check_forcing_target", "forcing_exercise_demo"]
+
+#: The lesson's demonstration: duration (s), start, goal, samples; DMP gains.
+FORCING_EXERCISE = {"tau": 2.0, "y0": 0.2, "goal": 0.7, "n": 201, "alpha_z": 25.0,
+                    "beta_z": 6.25}
+#: Samples left out at each end.
+EDGE = 5
+
+
+def forcing_exercise_demo() -> tuple[np.ndarray, np.ndarray]:
+    """The demonstration: ``t (n,)`` seconds and ``y (n,)`` (minimum jerk)."""
+    e = FORCING_EXERCISE
+    t = np.linspace(0.0, e["tau"], e["n"])
+    s = t / e["tau"]
+    return t, e["y0"] + (e["goal"] - e["y0"]) * (10 * s**3 - 15 * s**4 + 6 * s**5)
+
+
+def _variants() -> dict[str, np.ndarray]:
+    e = FORCING_EXERCISE
+    t, y = forcing_exercise_demo()
+    yd = np.gradient(y, t, edge_order=2)
+    ydd = np.gradient(yd, t, edge_order=2)
+    tau, az, bz, g = e["tau"], e["alpha_z"], e["beta_z"], e["goal"]
+    a = g - e["y0"]
+    return {
+        "no_a": tau**2 * ydd - az * (bz * (g - y) - tau * yd),
+        "no_tau": (ydd - az * (bz * (g - y) - yd)) / a,
+        "sign": (tau**2 * ydd - az * (bz * (g - y) + tau * yd)) / a,
+    }
+
+
+def check_forcing_target(f) -> ExerciseResult:
+    """Grade the student's forcing target ``f (n,)`` of :func:`forcing_exercise_demo`.
+
+    ``value`` holds the reference array (from :meth:`graspviz.dmp.DMP.forcing_target`).
+    """
+    if f is None:
+        return not_answered("set my_forcing to the forcing target, one value per sample "
+                            "of the demonstration")
+    e = FORCING_EXERCISE
+    t, y = forcing_exercise_demo()
+    ref = DMP(1, alpha_z=e["alpha_z"], beta_z=e["beta_z"]).forcing_target(t, y)[1][:, 0]
+    try:
+        ans = np.asarray(f, dtype=float).reshape(-1)
+    except (TypeError, ValueError):
+        return ExerciseResult(False, f"Not yet: the answer must be an array of numbers, got "
+                                     f"{type(f).__name__}", value=ref)
+    if ans.shape != ref.shape:
+        return ExerciseResult(False, f"Not yet: the answer needs one value per sample "
+                                     f"({ref.size}), got shape {np.shape(f)}", value=ref)
+    if not np.all(np.isfinite(ans[EDGE:-EDGE])):
+        return ExerciseResult(False, "Not yet: the answer has NaN or infinite values",
+                              value=ref)
+    inner = slice(EDGE, -EDGE)
+    scale = float(np.abs(ref[inner]).max())
+
+    def close(a: np.ndarray, b: np.ndarray) -> bool:
+        return float(np.abs(a[inner] - b[inner]).max()) <= 0.02 * float(np.abs(b[inner]).max())
+
+    if close(ans, ref):
+        return ExerciseResult(True, "Correct: that is the forcing target the DMP regresses "
+                                    "its weights on.",
+                              (f"ok: within 2 % of the largest value ({scale:.3g}) away from "
+                               f"the ends",), value=ref)
+    hints = {"no_a": "divide by the amplitude a = g - y0 (the paper's a f(x))",
+             "no_tau": "the printed equation has tau^-2 and tau^-1: multiply ddy by tau^2 "
+                       "and dy by tau (tau = 2 s here)",
+             "sign": "the damping term is - tau dy: alpha_z (beta_z (g - y) - tau dy)"}
+    for name, variant in _variants().items():
+        if close(ans, variant):
+            return ExerciseResult(False, f"Not yet: {hints[name]}", value=ref)
+    worst = float(np.abs(ans[inner] - ref[inner]).max())
+    return ExerciseResult(False, f"Not yet: off by up to {worst:.3g} (allowed "
+                                 f"{0.02 * scale:.3g}); f = (tau^2 ddy - alpha_z (beta_z "
+                                 f"(g - y) - tau dy)) / a", value=ref)
