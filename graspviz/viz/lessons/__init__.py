@@ -8,6 +8,9 @@
   sliders on the human-like and the Allegro hand side by side.
 * :mod:`.warping` (lesson 04, seed 001 B): :class:`WarpExplorer`, target-mug sliders
   bound to the warp stage.
+* :mod:`.dmp` (lesson 05, seed 001 C): :class:`DMPExplorer` (goal, start, duration and
+  basis sliders on one DMP) and :class:`ReachExplorer` (the latent-DMP reach and grasp of
+  Panda + Allegro in the 3-D view, with a Run button).
 * :mod:`.medial` (lesson 07, seed 002 A): :class:`MedialExplorer`, the grid of medial
   spheres with resolution and filter sliders.
 * :mod:`.selection` (lesson 08, seed 002 D): :class:`SelectionExplorer`, move the object
@@ -18,11 +21,13 @@ Lesson 01's panel is the App with the sections it needs:
 """
 
 from .answers import AnswerBox
+from .dmp import DMPExplorer, ReachExplorer
 from .medial import MedialExplorer
 from .preshaping import PreshapeExplorer
 from .selection import SelectionExplorer
 from .synergies import SynergyComparison
 from .warping import WarpExplorer
 
-__all__ = ["AnswerBox", "MedialExplorer", "PreshapeExplorer", "SelectionExplorer",
+__all__ = ["AnswerBox", "DMPExplorer", "MedialExplorer", "PreshapeExplorer", "SelectionExplorer",
            "SynergyComparison", "WarpExplorer"]
+__all__ += ["ReachExplorer"]

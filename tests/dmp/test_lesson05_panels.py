@@ -1,0 +1,38 @@
+"""Lesson 05's panels, headless: the DMP sliders and the reach-and-grasp button."""
+
+import numpy as np
+import pytest
+
+
+def test_dmp_explorer_follows_its_sliders():
+    from graspviz.viz.lessons import DMPExplorer
+
+    ex = DMPExplorer(n_basis=20)
+    assert ex.error_area.value == "" and ex.forcing_image.value
+    first_png = ex.rollout_image.value
+    ex.goal.value = 1.5
+    assert ex.trajectory.y[-1, 0] == pytest.approx(1.5, abs=1.5e-3)
+    assert ex.rollout_image.value != first_png
+    ex.tau.value = 2.0
+    assert ex.trajectory.t[-1] == pytest.approx(2.0)
+    ex.start.value = 1.5  # goal == start: the DMP stays put
+    assert np.allclose(ex.trajectory.y, 1.5)
+    assert "a = 0" in ex.summary.value
+    ex.n_basis.value = 3
+    assert ex.dmp.n_basis == 3 and "N = 3" in ex.summary.value
+
+
+def test_reach_explorer_runs_the_rollout_stage_and_moves_the_arm():
+    from graspviz.viz.lessons import ReachExplorer
+
+    ex = ReachExplorer()
+    assert ex.result is None
+    ex.run()
+    assert ex.error_area.value == "", ex.error_area.value
+    r = ex.result.reach
+    assert r.reached and "mm" in ex.summary.value
+    assert np.abs(r.q[-1] - r.q[0]).max() > 0.1
+    ex.grasp_type.value = "lateral"
+    assert ex.result is None  # the grasp type drops the rollout
+    ex.run()
+    assert ex.result.latent_dmp.space.grasp_type == "lateral"
