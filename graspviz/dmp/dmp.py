@@ -20,13 +20,14 @@ write ``tau dz = alpha_z (beta_z (g - y) - z) + f``, ``tau dy = z`` with
 ``tau^2 ddy = alpha_z (beta_z (g - y) - tau dy) + f``: the same spring-damper and the same
 amplitude scaling ``a = g - y_0``. The one difference is the factor ``x`` in Ijspeert's
 forcing term, which seed 001 does not print. Without it the normalised forcing term does
-not vanish as ``x -> 0`` but tends to the weight of the last basis function, so the
-system settles at ``g + a theta_N / (alpha_z beta_z)`` rather than at ``g``; fitted to a
-demonstration that ends at rest, ``theta_N`` is close to zero (the fit's forcing target is
-zero there), and the tests check that a changed goal is still reached within ``1e-3`` of
-the amplitude. graspviz keeps the printed form. Other libraries differ again: the
-``DMP`` class of ``movement_primitives`` (0.9) multiplies its forcing term by ``x`` but not
-by ``g - y_0`` (a changed goal does not rescale the learned shape), and Pastor et al.
+not vanish as ``x -> 0`` but tends to ``f(0)``, a mix of the last few weights, so the
+system settles at ``g + a f(0) / (alpha_z beta_z)`` rather than at ``g``; fitted to a
+demonstration that ends at rest, ``f`` is close to zero at the end (the fit's forcing
+target is zero there), and the tests check that a changed goal is reached within ``1e-3``
+of the amplitude at ``t = tau``; lesson 05 measures the drift after it. graspviz keeps the
+printed form. Other libraries differ again: the ``DMP`` class of ``movement_primitives``
+(0.9) multiplies its forcing term by ``x`` but not by ``g - y_0`` (a changed goal does not
+rescale the learned shape), and Pastor et al.
 (2009) / Hoffmann et al. (2009) add a ``-beta_z (g - y_0) x`` term to the spring (the
 ``smooth_scaling`` option there), which behaves differently when the goal moves far or
 ``g = y_0``.
