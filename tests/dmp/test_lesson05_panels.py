@@ -36,3 +36,17 @@ def test_reach_explorer_runs_the_rollout_stage_and_moves_the_arm():
     assert ex.result is None  # the grasp type drops the rollout
     ex.run()
     assert ex.result.latent_dmp.space.grasp_type == "lateral"
+
+
+def test_the_reach_animation_is_kept_in_the_standalone_html(tmp_path):
+    from graspviz.viz.lessons import ReachExplorer
+
+    ex = ReachExplorer()
+    ex.run()
+    keys = ex.viewer.cache.keys()
+    assert any(k[0] == "set_animation" for k in keys)
+    paths = {k[1] for k in keys}
+    assert any(p.startswith("/meshcat/rollout/wrist/") for p in paths)
+    path = ex.viewer.save_html(tmp_path / "reach.html")
+    html = path.read_text()
+    assert html.count('"', html.index("graspvizCommands")) >= 2 * len(ex.viewer.cache)
