@@ -28,6 +28,6 @@ from .selection import SelectionExplorer
 from .synergies import SynergyComparison
 from .warping import WarpExplorer
 
-__all__ = ["AnswerBox", "DMPExplorer", "MedialExplorer", "PreshapeExplorer", "SelectionExplorer",
+__all__ = ["AnswerBox", "MedialExplorer", "PreshapeExplorer", "SelectionExplorer",
            "SynergyComparison", "WarpExplorer"]
-__all__ += ["ReachExplorer"]
+__all__ += ["DMPExplorer", "ReachExplorer"]
