@@ -24,6 +24,15 @@ def lesson05_server():
         server.stop()
 
 
+def arm_left_home(before: np.ndarray, after: np.ndarray) -> int:
+    """Pixels of the white robot in ``before`` that show the blue sky in ``after``: the arm
+    has left where it was (labels and lines drawn later never turn a pixel into sky)."""
+    b, a = before.astype(int), after.astype(int)
+    white = (b.min(axis=-1) > 190) & (np.ptp(b, axis=-1) < 25)
+    sky = a[..., 2] > a[..., 0] + 60
+    return int(np.sum(white & sky))
+
+
 def test_run_button_moves_the_arm_in_the_3d_view(lesson05_server, browser):
     from PIL import Image
 
@@ -44,23 +53,20 @@ def test_run_button_moves_the_arm_in_the_3d_view(lesson05_server, browser):
 
     before, n = pixels(), update_id()
     assert non_background_pixels(before) > 5000, "the view shows no robot"
+    assert arm_left_home(before, before) == 0
     button.click()
     page.wait_for_function(
         f"Number(document.querySelectorAll('{VIEWER}')[document.querySelectorAll("
         f"'{VIEWER}').length - 1].getAttribute('data-graspviz-update')) > {n}",
         timeout=120_000)
     page.wait_for_selector("text=wrist at the grasp", timeout=120_000)
-    # mid-animation and after it: the arm has moved and the phase-coloured path is drawn
-    page.wait_for_timeout(1000)
-    during = pixels()
-    page.wait_for_timeout(3500)
+    page.wait_for_timeout(4000)  # the reach (about 1.1 s) and the lift (1 s) have played
     after = pixels()
-    moved_during = changed_pixels(during, before)
-    moved_after = changed_pixels(after, before)
-    print(f"\nlesson 05 Run reach and grasp: {moved_during} px changed after 1 s, "
-          f"{moved_after} px after 4.5 s")
-    assert moved_after > 1000, f"the arm did not move ({moved_after} px changed)"
-    assert changed_pixels(after, during) > 100, "nothing moved between 1 s and 4.5 s"
+    changed, left = changed_pixels(after, before), arm_left_home(before, after)
+    print(f"\nlesson 05 Run reach and grasp: {changed} px changed; {left} px of the arm's "
+          f"home pose now show the sky")
+    assert changed > 1000, f"the view did not change ({changed} px)"
+    assert left > 500, f"the arm did not leave its home pose ({left} px)"
     assert page.locator("text=Traceback").count() == 0
     assert page.locator("div[style*='color:#a00']").count() == 0  # the panels' error box
     page.close()

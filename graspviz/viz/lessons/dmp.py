@@ -138,7 +138,9 @@ class ReachExplorer:
         self.error_area = W.HTML()
         self.run_button.on_click(lambda _b: self.run())
         self.grasp_type.observe(lambda _change: self.reset(), names="value")
-        controls = W.VBox([self.grasp_type, self.run_button, self.summary, self.error_area])
+        # a fixed width: the summary's text must not squeeze the view when it appears
+        controls = W.VBox([self.grasp_type, self.run_button, self.summary, self.error_area],
+                          layout=W.Layout(width="360px", flex="0 0 360px"))
         self.viewer.widget.layout = W.Layout(flex="1 1 auto", min_width="300px")
         self.widget = W.HBox([self.viewer.widget, controls])
         self.viewer.draw(c.scene())
