@@ -229,5 +229,6 @@ wplots.pair_angles({"with the constraint": kept, "without": free})"""),
 * Timings: `python benchmarks/bench_warping.py` measures the warp for 250 to 2000 points per
   shape, the dense and sparse assignments, and coherent point drift (`pycpd`) for
   comparison."""),
+    md("""**Next:** [Lesson 05 · Movement primitives](05_dmps.ipynb) (seed 001 C) · back to the [tour](00_tour.ipynb)."""),
 ]
 write(cells, "notebooks/04_contact_warping.ipynb")

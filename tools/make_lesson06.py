@@ -184,18 +184,22 @@ upright on the table at random positions and yaws): one warp per target from the
 grasps' mug, then per grasp type the contacts, the goal in that type's grasp space, and the
 fingertips after grasping.
 
-**A choice to know about.** The DMP rollout (lesson 05, `graspviz.dmp`) is not part of this
-branch yet; the fingertips after grasping are those of the *goal posture*
-(`graspviz.experiments.after_grasp_fingertips`, the one place the rollout will be called). A
-DMP converges to its goal, so its end posture is the goal.
+**Choices to know about.** The fingertips after grasping are measured after the whole reach
+and grasp of lesson 05 (`graspviz.dmp.reach_and_grasp`): a Panda arm with the Allegro hand,
+the wrist's DMPs ending at the estimated palm pose, the latent DMPs at the estimated
+$\\mathbf{g}$, the arm following by differential inverse kinematics, measured at the grasp
+before the lift. Where the arm stands is graspviz's choice: its base 0.5 m from the wrist
+goal, on the first of four sides from which it reaches it
+(`graspviz.experiments.after_grasp_fingertips`). `rollout=False` measures the goal posture
+instead; the two differ only by the arm's tracking error.
 
 Here 20 targets (about half a minute); `graspviz table1` runs 50:"""),
     code("""from graspviz.experiments import fingertip_error_table, PAPER_TABLE1
 
 table = fingertip_error_table(n=20, seed=0)
 print(table.format())"""),
-    md("""With 50 targets (`graspviz table1`, seed 0) we measured: Multi **9.0 mm** (std 1.4),
-Tripod **26.5** (2.2), Surrounding **13.3** (1.8), Lateral **25.2** (2.8), beside the paper's
+    md("""With 50 targets (`graspviz table1`, seed 0) we measured: Multi **8.5 mm** (std 1.4),
+Tripod **27.8** (2.1), Surrounding **13.3** (1.8), Lateral **25.2** (2.8), beside the paper's
 7, 13, 15.7 and 14. **Only Surrounding is at or below the paper's value.** Why the others are
 above it is measurable: estimate the same goals in less constrained spaces,
 `variant="unbounded"` (the same $\\mathbf{q} = \\mathbf{m} + \\mathbf{K}\\mathbf{g}$ without the
@@ -207,7 +211,7 @@ for t, row in table.rows.items():
     print(f"{t:12s} {1000 * row.paper:7.1f} {1000 * row.mean:7.1f} "
           f"{1000 * unbounded.rows[t].mean:9.1f} {1000 * joints.rows[t].mean:11.2f}")
 gplots.table1(table, {"no latent range (n=10)": unbounded})"""),
-    md("""What this shows (the tests in `tests/experiments/test_table1.py` check it on a smaller
+    md("""What this shows (the tests in `tests/experiments/test_experiments_table1.py` check it on a smaller
 sample):
 
 * **The Allegro hand can reach every warped contact**: with every joint free the error is
@@ -216,8 +220,12 @@ sample):
   demonstrations (`graspviz.demos`, lesson 03) mapped to the Allegro hand, and their range is
   what those demonstrations did, plus 10 %. The contacts come from the *human-like* hand's
   reference grasps, whose spacing the Allegro hand matches only with postures outside that
-  range. Without the range, Multi and Lateral drop below the paper's values and Tripod
-  gets close to it; Surrounding is below it either way.
+  range. Without the range (10 targets) Lateral drops below the paper's value (4.2 mm) and
+  Tripod comes close to it (14.0 mm); Surrounding is below it either way (1.0 mm).
+* **Multi is different**: 1.2 times the paper's value, and without the range it gains
+  little (7.4 mm against 8.5). The pooled space spans every type's postures already; what
+  limits it is that five synergies of all types together cannot match each type's contacts
+  exactly.
 * Keeping $\\mathbf{g}$ in the range is the point of a grasp space (a posture of that grasp
   type, not any posture): the paper says as much, "we constrained the space of possible
   solutions to a specific grasp type". With human demonstrations and a hand closer to the

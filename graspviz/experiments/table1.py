@@ -14,9 +14,13 @@ does), and per grasp type the reference grasp's contacts mapped onto the target
 little finger's contact dropped: :mod:`graspviz.goal.fingers`), the goal estimated in
 that type's grasp space (:func:`graspviz.goal.estimate_goal`) and the fingertips after
 the grasp compared with the contacts. The fingertips after the grasp come from
-:func:`after_grasp_fingertips`, the one place that will run the reach and grasp: until
-``graspviz.dmp.reach_and_grasp`` is on this branch it takes the goal posture, which is
-where the DMPs end (a DMP converges to its goal).
+:func:`after_grasp_fingertips`: the whole reach and grasp is run
+(:func:`graspviz.dmp.reach_and_grasp`: a Panda arm with the hand; the wrist's DMPs end at the goal's
+palm pose, the latent DMPs at its latent goal, the arm follows by differential inverse
+kinematics; the arm's base is placed beside each goal where it reaches it:
+:data:`BASE_YAWS`) and the fingertips are taken at the grasp, before the lift.
+``rollout=False`` takes the goal posture's fingertips instead (where the DMPs end if the
+arm tracks the wrist exactly); the two differ by the arm's tracking error.
 """
 
 from __future__ import annotations
@@ -34,8 +38,10 @@ from ..errors import InputError
 from .targets import TARGET_RANGES, random_target_mug
 from .variants import space_variant
 
-__all__ = ["END_POSTURE", "PAPER_SECONDS", "PAPER_TABLE1", "TABLE1_TYPES", "Table1", "Table1Row",
-           "after_grasp_fingertips", "fingertip_error_table"]
+__all__ = ["BASE_DISTANCE", "BASE_YAWS", "END_POSTURE", "GOAL_POSTURE", "PAPER_SECONDS",
+           "PAPER_TABLE1", "TABLE1_ARM",
+           "TABLE1_TYPES", "Table1", "Table1Row", "after_grasp_fingertips",
+           "fingertip_error_table"]
 
 #: Seed 001's Table I: mean distance between warped contacts and fingertips, metres.
 PAPER_TABLE1 = {"multi": 0.007, "tripod": 0.013, "surrounding": 0.0157, "lateral": 0.014}
@@ -44,20 +50,56 @@ PAPER_SECONDS = (1.0, 5.0)
 #: The grasp spaces of Table I.
 TABLE1_TYPES = tuple(PAPER_TABLE1)
 #: Where the fingertips after grasping come from (see :func:`after_grasp_fingertips`).
-END_POSTURE = "goal posture (reach-and-grasp rollout not on this branch; DMPs end at the goal)"
+END_POSTURE = ("the reach and grasp (graspviz.dmp.reach_and_grasp, Panda + hand), "
+               "fingertips at the grasp before the lift")
+#: The same with ``rollout=False``.
+GOAL_POSTURE = "the goal posture (no rollout: where the DMPs end if the arm tracks exactly)"
+#: The arm of the reach and grasp.
+TABLE1_ARM = "panda"
 
 
-def after_grasp_fingertips(hand: Any, goal: Any) -> np.ndarray:
-    """The fingertips ``(F, 3)`` metres after the reach and grasp towards ``goal``.
+#: Where the arm stands for the reach and grasp: its base this far (m) from the wrist goal,
+#: on the first of these sides (yaw of the base, radians) from which it reaches the goal.
+BASE_DISTANCE = 0.5
+BASE_YAWS = (0.0, np.pi / 2, np.pi, -np.pi / 2)
 
-    ROLLOUT CALL SITE (issue 13): the single place to switch to
-    ``graspviz.dmp.reach_and_grasp(robot, latent_dmp, goal.T_hand_to_world, goal.g)`` and
-    take its trajectory's last ``fingertips``. Until then: the goal posture's fingertips
-    (the DMPs converge to their goal, so the end posture equals the goal).
+
+def _base_pose(T_goal: np.ndarray, yaw: float) -> np.ndarray:
+    T = np.eye(4)
+    c, s_ = np.cos(yaw), np.sin(yaw)
+    T[:3, :3] = [[c, -s_, 0.0], [s_, c, 0.0], [0.0, 0.0, 1.0]]
+    T[:2, 3] = T_goal[:2, 3] - BASE_DISTANCE * np.array([c, s_])
+    return T
+
+
+def after_grasp_fingertips(hand: Any, goal: Any, robot: Any = None,
+                           latent_dmp: Any = None) -> tuple[np.ndarray, bool]:
+    """The fingertips ``(F, 3)`` metres (``goal.fingers``' order) after the grasp, and
+    whether the arm reached the wrist goal.
+
+    With ``robot`` (an arm with ``hand``) and a fitted ``latent_dmp`` of the goal's grasp
+    space: the reach and grasp towards ``goal`` (:func:`graspviz.dmp.reach_and_grasp`),
+    fingertips at the grasp, before the lift. The arm's base stands on the table
+    :data:`BASE_DISTANCE` from the wrist goal, on the first side of :data:`BASE_YAWS`
+    from which the arm reaches it (a robot is placed where it can reach, graspviz's
+    choice); if it reaches from none, the closest try is kept and ``False`` returned.
+    Without ``robot``: the goal posture's fingertips (and ``True``).
     """
-    tips = hand.fingertips(goal.q, goal.T_hand_to_world)
     index = [list(hand.finger_names).index(f) for f in goal.fingers]
-    return tips[index]
+    if robot is None or latent_dmp is None:
+        return hand.fingertips(goal.q, goal.T_hand_to_world)[index], True
+    from ..dmp import reach_and_grasp
+
+    T_goal = np.asarray(goal.T_hand_to_world)
+    best = None
+    for yaw in BASE_YAWS:
+        res = reach_and_grasp(robot, latent_dmp, T_goal, goal.g,
+                              T_base_to_world=_base_pose(T_goal, yaw))
+        if res.reached:
+            return res.fingertips[index], True
+        if best is None or res.position_error < best.position_error:
+            best = res
+    return best.fingertips[index], False
 
 
 @dataclass(frozen=True)
@@ -175,7 +217,8 @@ def fingertip_error_table(n: int = 50, seed: int = 0,
                           grasp_types: Sequence[str] = TABLE1_TYPES, hand: str = "allegro",
                           n_points: int = 500,
                           estimate: dict[str, Any] | None = None, variant: str = "grasp",
-                          progress: Callable[[float, str], None] | None = None) -> Table1:
+                          progress: Callable[[float, str], None] | None = None,
+                          rollout: bool = True) -> Table1:
     """Seed 001's Table I for ``n`` random target mugs (see the module docstring).
 
     Parameters
@@ -198,6 +241,11 @@ def fingertip_error_table(n: int = 50, seed: int = 0,
         estimated in (:func:`graspviz.experiments.variants.space_variant`).
     progress : callable, optional
         ``progress(fraction, message)``.
+    rollout : bool
+        Run the reach and grasp (Panda + hand) and measure at the grasp (Table I's
+        setting); ``False``: the goal posture's fingertips. Only with ``variant="grasp"``
+        (the other variants have no latent DMPs); ignored otherwise, and the table's notes
+        say which was measured.
     """
     from ..goal import contacts_for_hand, estimate_goal
     from ..robots import load_hand
@@ -222,6 +270,14 @@ def fingertip_error_table(n: int = 50, seed: int = 0,
         notes.append(f"space variant {variant!r} (not Table I's setting): "
                      + spaces[types[0]].notes[-1])
     refs = {t: reference_grasps(t) for t in types}
+    robot, dmps = None, {}
+    if rollout and variant == "grasp":
+        from ..dmp import LatentDMP, reach_demonstrations
+        from ..robots import load_robot
+
+        robot = load_robot(TABLE1_ARM, hand)
+        dmps = {t: LatentDMP(spaces[t]).fit(reach_demonstrations(t, hand)) for t in types}
+    missed = 0
     estimate = dict(estimate or {})
     rng = np.random.default_rng(seed)
     data = {t: {"err": [], "fing": [], "sec": [], "cpu": [], "it": [], "conv": []} for t in types}
@@ -238,7 +294,8 @@ def fingertip_error_table(n: int = 50, seed: int = 0,
             t0, c0 = time.perf_counter(), time.process_time()
             goal = estimate_goal(robot_hand, spaces[t], contacts, fingers=names, **estimate)
             sec, cpu = time.perf_counter() - t0, time.process_time() - c0
-            tips = after_grasp_fingertips(robot_hand, goal)
+            tips, arm_reached = after_grasp_fingertips(robot_hand, goal, robot, dmps.get(t))
+            missed += not arm_reached
             d = np.linalg.norm(tips - contacts, axis=1)
             rec = data[t]
             rec["err"].append(float(d.mean()))
@@ -250,8 +307,14 @@ def fingertip_error_table(n: int = 50, seed: int = 0,
             fingers[t] = names
         if progress is not None:
             progress((i + 1) / n, f"trial {i + 1}/{n}")
+    if robot is not None:
+        notes.append(f"the arm reached the wrist goal in {n * len(types) - missed} of "
+                     f"{n * len(types)} reaches (base {BASE_DISTANCE} m from the goal, "
+                     f"first side that reaches)")
     rows = {t: Table1Row(t, PAPER_TABLE1.get(t), np.array(d["err"]), np.array(d["fing"]),
                          np.array(d["sec"]), np.array(d["cpu"]), np.array(d["it"]),
                          np.array(d["conv"]), fingers[t]) for t, d in data.items()}
     return Table1(rows, n, seed, hand, n_points, time.perf_counter() - start,
-                  time.process_time() - cpu_start, warp_seconds, notes=tuple(notes))
+                  time.process_time() - cpu_start, warp_seconds,
+                  end_posture=END_POSTURE if robot is not None else GOAL_POSTURE,
+                  notes=tuple(notes))

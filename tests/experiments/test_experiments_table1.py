@@ -1,11 +1,13 @@
 """Seed 001's Table I on our robot: what is true of our figures beside the paper's.
 
-Measured with ``graspviz table1`` (n = 50, seed 0): Multi 9.0 mm, Tripod 26.5,
-Surrounding 13.3, Lateral 25.2 against the paper's 7, 13, 15.7 and 14. Only Surrounding
-is at or below the paper's value; the others are above it because the grasp spaces'
-latent range (the synthetic demonstrations' range + 10 %) keeps the Allegro hand from
-the human hand's contact spacing: the same contacts are reached far better without the
-range and exactly with every joint free (lesson 06 explains it). These tests check that
+Measured with ``graspviz table1`` (n = 50, seed 0, the reach and grasp run on a Panda):
+Multi 8.5 mm, Tripod 27.8, Surrounding 13.3, Lateral 25.2 against the paper's 7, 13, 15.7
+and 14. Only Surrounding is at or below the paper's value. Tripod and Lateral are about
+twice the paper's because the grasp spaces' latent range (the synthetic demonstrations'
+range + 10 %) keeps the Allegro hand from the human hand's contact spacing: the same
+contacts are reached far better without the range (n = 10: 14.0 and 4.2 mm) and exactly
+with every joint free. Multi is 1.2 times the paper's and gains little without the range
+(7.4 mm): its pooled space is wide already (lesson 06 explains it). These tests check that
 story on a smaller seeded sample (n = 5), not a hoped-for "all at or below".
 """
 
@@ -51,14 +53,15 @@ def test_surrounding_is_at_or_below_the_paper(table):
     assert table.rows["surrounding"].mean <= PAPER_TABLE1["surrounding"]
 
 
-def test_the_other_types_are_above_the_paper_because_of_the_latent_range(table, unbounded):
+def test_the_other_types_are_above_the_paper_and_why(table, unbounded):
     for t in ("multi", "tripod", "lateral"):
-        ours = table.rows[t].mean
-        assert ours > PAPER_TABLE1[t]  # honest: our figure is worse than the paper's
-        assert unbounded.rows[t].mean < 0.75 * ours  # the range is what holds the hand back
-    # without the range Multi and Lateral are at or below the paper too
-    assert unbounded.rows["multi"].mean <= PAPER_TABLE1["multi"]
+        assert table.rows[t].mean > PAPER_TABLE1[t]  # honest: worse than the paper's
+    for t in ("tripod", "lateral"):  # the range is what holds the hand back
+        assert unbounded.rows[t].mean < 0.75 * table.rows[t].mean
     assert unbounded.rows["lateral"].mean <= PAPER_TABLE1["lateral"]
+    # Multi: close to the paper's, and the pooled space's range is not what limits it
+    assert table.rows["multi"].mean < 1.5 * PAPER_TABLE1["multi"]
+    assert unbounded.rows["multi"].mean > 0.75 * table.rows["multi"].mean
 
 
 def test_with_every_joint_free_the_hand_reaches_every_contact():

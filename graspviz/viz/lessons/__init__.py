@@ -10,6 +10,9 @@
   bound to the warp stage.
 * :mod:`.goal` (lesson 06, seed 001 D): :class:`GoalExplorer`, damping ``W`` and
   precision ``C`` sliders of Eq. 8, the convergence plot redrawn.
+* :mod:`.dmp` (lesson 05, seed 001 C): :class:`DMPExplorer` (goal, start, duration and
+  basis sliders on one DMP) and :class:`ReachExplorer` (the latent-DMP reach and grasp of
+  Panda + Allegro in the 3-D view, with a Run button).
 * :mod:`.medial` (lesson 07, seed 002 A): :class:`MedialExplorer`, the grid of medial
   spheres with resolution and filter sliders.
 * :mod:`.selection` (lesson 08, seed 002 D): :class:`SelectionExplorer`, move the object
@@ -20,6 +23,7 @@ Lesson 01's panel is the App with the sections it needs:
 """
 
 from .answers import AnswerBox
+from .dmp import DMPExplorer, ReachExplorer
 from .goal import GoalExplorer
 from .medial import MedialExplorer
 from .preshaping import PreshapeExplorer
@@ -29,3 +33,4 @@ from .warping import WarpExplorer
 
 __all__ = ["AnswerBox", "GoalExplorer", "MedialExplorer", "PreshapeExplorer", "SelectionExplorer",
            "SynergyComparison", "WarpExplorer"]
+__all__ += ["DMPExplorer", "ReachExplorer"]

@@ -1,0 +1,72 @@
+"""Lesson 05 in a real page: the Run reach and grasp button moves the arm in the 3-D view,
+without an error box on the page."""
+
+from __future__ import annotations
+
+import io
+
+import numpy as np
+import pytest
+from harness import REPO, VIEWER, VoilaServer, changed_pixels, non_background_pixels
+
+pytestmark = pytest.mark.browser
+
+LESSON05 = REPO / "notebooks" / "05_dmps.ipynb"
+
+
+@pytest.fixture(scope="module")
+def lesson05_server():
+    """Lesson 05, ``notebooks/05_dmps.ipynb``, in Voila (stopped with its kernels)."""
+    server = VoilaServer(LESSON05).start()
+    try:
+        yield server
+    finally:
+        server.stop()
+
+
+def arm_left_home(before: np.ndarray, after: np.ndarray) -> int:
+    """Pixels of the white robot in ``before`` that show the blue sky in ``after``: the arm
+    has left where it was (labels and lines drawn later never turn a pixel into sky)."""
+    b, a = before.astype(int), after.astype(int)
+    white = (b.min(axis=-1) > 190) & (np.ptp(b, axis=-1) < 25)
+    sky = a[..., 2] > a[..., 0] + 60
+    return int(np.sum(white & sky))
+
+
+def test_run_button_moves_the_arm_in_the_3d_view(lesson05_server, browser):
+    from PIL import Image
+
+    page = browser.new_page(viewport={"width": 1300, "height": 1000})
+    page.goto(lesson05_server.url, timeout=300_000)
+    page.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=300_000)
+    button = page.locator("button", has_text="Run reach and grasp")
+    button.scroll_into_view_if_needed()
+    view = page.locator(VIEWER).last
+    view.scroll_into_view_if_needed()
+    page.wait_for_timeout(1500)
+
+    def pixels():
+        return np.asarray(Image.open(io.BytesIO(view.screenshot())).convert("RGB"))
+
+    def update_id() -> int:
+        return int(view.get_attribute("data-graspviz-update") or -1)
+
+    before, n = pixels(), update_id()
+    assert non_background_pixels(before) > 5000, "the view shows no robot"
+    assert arm_left_home(before, before) == 0
+    button.click()
+    page.wait_for_function(
+        f"Number(document.querySelectorAll('{VIEWER}')[document.querySelectorAll("
+        f"'{VIEWER}').length - 1].getAttribute('data-graspviz-update')) > {n}",
+        timeout=120_000)
+    page.wait_for_selector("text=wrist at the grasp", timeout=120_000)
+    page.wait_for_timeout(4000)  # the reach (about 1.1 s) and the lift (1 s) have played
+    after = pixels()
+    changed, left = changed_pixels(after, before), arm_left_home(before, after)
+    print(f"\nlesson 05 Run reach and grasp: {changed} px changed; {left} px of the arm's "
+          f"home pose now show the sky")
+    assert changed > 1000, f"the view did not change ({changed} px)"
+    assert left > 500, f"the arm did not leave its home pose ({left} px)"
+    assert page.locator("text=Traceback").count() == 0
+    assert page.locator("div[style*='color:#a00']").count() == 0  # the panels' error box
+    page.close()
