@@ -29,7 +29,8 @@ package / module           holds                                             pap
                            ``hand3d``
 ``demos``                  ``dataset``, ``io`` (.npz/CSV), the labelled      001 Sec. II-A
                            **synthetic** generator (``synthetic``,
-                           ``postures``), ``recording``
+                           ``postures``), ``shipped`` (its seed-0 output),
+                           ``recording``
 ``synergies``              ``space`` (PCA, q = m + K g), ``mapping``         001 Sec. II-A
                            (human to robot), ``library`` (per grasp type,
                            record your own)
@@ -37,6 +38,10 @@ package / module           holds                                             pap
                            distance (``close_hand``), surface projection
 ``warping``                surflet alignment, constrained assignment,        001 Sec. II-B
                            interpolation, ``warp``, the mug family
+``dmp``                    ``canonical`` phase, ``basis``, ``dmp`` (the      001 Sec. II-C
+                           printed form), ``orientation`` (log map),
+                           ``shapes`` (Fig. 5), ``latent`` (``LatentDMP``),
+                           ``demonstrations``, ``reach`` (arm + hand)
 ``goal``                   the goal from contacts: ``kinematics``,          001 Sec. II-D
                            ``fingers``, ``start``, ``estimate`` (Eq. 8)
 ``experiments``            ``table1`` (seed 001's Table I), ``targets``,     001 Sec. III-A
