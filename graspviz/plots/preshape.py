@@ -157,28 +157,52 @@ def joint_positions(result: PreshapeResult, title: str = "", ax=None) -> Figure:
 
 def side_view(result: PreshapeResult, ax=None) -> Figure:
     """The wrap seen along the object's axis, in the plane where the reading wraps each
-    finger (``wrap.section``): the palm, each finger's joints and the circle of radius r;
-    a finger that does not wrap is dashed and named so in the legend."""
+    finger (``wrap.section``): the palm, each finger's joints and the circle of radius r.
+
+    Each link is drawn as its capsule (shaded, its reading's thickness: the joint centres
+    lie ``r + t/2`` from the axis in the exact reading, ``r + t`` in the paper's), so a
+    link that touches the object touches the circle; a joint that stopped at its flexion
+    limit instead (its link short of the object) is a hollow square. A finger that does
+    not wrap is dashed and named so in the legend.
+    """
+    from matplotlib.patches import Circle, Polygon
+
     fig, ax = _figure(ax, (5.0, 5.0))
     wrap = result.wrap
     mm = 1000.0
+    r = result.radius
     th = np.linspace(0, 2 * np.pi, 100)
-    ax.fill(mm * result.radius * np.cos(th), mm * result.radius * np.sin(th), color="orange",
-            alpha=0.3, label=f"object r = {mm * result.radius:.1f} mm")
+    ax.fill(mm * r * np.cos(th), mm * r * np.sin(th), color="orange",
+            alpha=0.3, label=f"object r = {mm * r:.1f} mm")
     h0 = -wrap.section[0, 0, 1]
     ax.plot(mm * np.array([wrap.section[:, 0, 0].min() - 0.08, wrap.section[:, 0, 0].max()]),
             [-mm * h0] * 2, color=FIGURE4_COLORS["cmc"], lw=2, label="palm (centre plane)")
+    at_limit = False
     for k, finger in enumerate(FINGER_NAMES):
         pts = mm * wrap.section[k]
+        color = FIGURE4_COLORS[finger]
+        for j in range(3):  # link j from joint j to joint j + 1, half its thickness
+            a, b, h = pts[j], pts[j + 1], mm * max(wrap.bounds[k, j + 1] - r, 0.0)
+            d = b - a
+            n = np.array([-d[1], d[0]]) / max(float(np.linalg.norm(d)), 1e-12) * h
+            ax.add_patch(Polygon([a + n, b + n, b - n, a - n], closed=True, color=color,
+                                 alpha=0.18, lw=0))
+            ax.add_patch(Circle(tuple(b), h, color=color, alpha=0.18, lw=0))
+            if wrap.contact[k, j] == 0:
+                at_limit = True
+                ax.plot(*a, "s", ms=7, mfc="none", mec=color, mew=1.2)
         ok = _is_wrapped(result, k)
         ax.plot(*pts.T, "o-" if ok else "o--", color=FIGURE4_COLORS[finger], ms=4,
                 label=_finger_label(result, k))
         if not ok:
             ax.plot(*pts[-1], "x", color=NOT_WRAPPED, ms=10, mew=2)
+    if at_limit:
+        ax.plot([], [], "s", ms=7, mfc="none", mec="0.3", label="joint at its flexion limit")
     ax.set_aspect("equal")
+    ax.autoscale_view()
     ax.set_xlabel("mm")
     ax.set_ylabel("mm")
-    ax.set_title(f"seen along the object's axis ({result.model} reading)")
+    ax.set_title(f"seen along the axis, r = {mm * r:.1f} mm ({result.model} reading)")
     ax.legend(fontsize=7)
     return fig
 

@@ -64,26 +64,46 @@ class PreshapeExplorer:
         return self.widget._repr_mimebundle_(**kwargs)
 
     def update(self) -> preshape.PreshapeResult | None:
-        """Rerun the optimisation for the sliders' values and redraw (errors to the panel)."""
+        """Rerun the optimisation for the sliders' values and redraw (errors to the panel).
+
+        On an error the summary, the figure and :attr:`result` are cleared, so that
+        nothing of the previous radius stays on show beside the message.
+        """
         try:
             params = replace(preshape.HandParams.table1(printed=self.printed.value),
                              palm_thickness=self.palm.value / 1000)
             result = preshape.optimize_power_grasp(
                 self.radius.value / 1000, params, inclination=math.radians(self.inclination.value))
         except Exception as exc:  # noqa: BLE001 - every engine error reaches the panel
-            self.error_area.value = (f'<div style="color:#a00"><b>{type(exc).__name__}:</b> '
-                                     f"{html.escape(str(exc))}</div>")
+            self.result = None
+            self.summary.value = ""
+            self.figure.layout.display = "none"
+            self.figure.value = b""
+            self.error_area.value = (
+                '<div class="graspviz-explorer-error" style="color:#a00"><b>'
+                f"{type(exc).__name__}:</b> {html.escape(str(exc))}<br><i>nothing is drawn "
+                "for this radius; move the slider back into range</i></div>")
             return None
         self.error_area.value = ""
         self.result = result
         self.summary.value = summary_html(result)
-        fig = Figure(figsize=(11, 4.5))
-        plots.joint_positions(result, ax=fig.add_subplot(1, 2, 1, projection="3d"))
-        plots.side_view(result, ax=fig.add_subplot(1, 2, 2))
-        buffer = io.BytesIO()
-        fig.savefig(buffer, format="png", dpi=80)
-        self.figure.value = buffer.getvalue()
+        self.figure.value = figure_png(result)
+        self.figure.layout.display = None
         return result
+
+
+def figure_png(result: preshape.PreshapeResult) -> bytes:
+    """The explorer's figure of ``result`` as PNG bytes: the paper's Figure 3/4 (3-D) and
+    the wrap seen along the axis, each titled with the radius it shows."""
+    fig = Figure(figsize=(11, 4.5))
+    r = 1000 * result.radius
+    plots.joint_positions(result, f"r = {r:.1f} mm: x = {1000 * result.x:.1f} mm, "
+                          f"α = {math.degrees(result.alpha):.1f}°",
+                          ax=fig.add_subplot(1, 2, 1, projection="3d"))
+    plots.side_view(result, ax=fig.add_subplot(1, 2, 2))
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", dpi=80)
+    return buffer.getvalue()
 
 
 def summary_html(result: preshape.PreshapeResult) -> str:
