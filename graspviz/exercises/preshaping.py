@@ -32,25 +32,54 @@ def preshape_trend(radii: tuple[float, ...] = PRESHAPE_TREND_RADII) -> tuple[str
     return "changes direction", tilts
 
 
+#: The worked solution, shown only when the student asks (the lesson does not run it).
+PRESHAPE_TREND_SOLUTION = """\
+import math
+from graspviz import preshape
+for r in (0.025, 0.035, 0.045):
+    best = preshape.optimize_power_grasp(r)          # the lower of the two minima
+    print(f"r = {1000 * r:.0f} mm: |alpha| = {abs(math.degrees(best.alpha)):.1f} deg")
+# |alpha| falls as r grows: the answer is "shrinks"
+print(check_preshape_trend("shrinks"))"""
+
+#: The answers the checker accepts, and the spellings it reads as them.
+CHOICES = ("grows", "shrinks", "stays")
+_SPELLINGS = {"grow": "grows", "grows": "grows", "growing": "grows", "increases": "grows",
+              "shrink": "shrinks", "shrinks": "shrinks", "shrinking": "shrinks",
+              "decreases": "shrinks", "stay": "stays", "stays": "stays", "same": "stays",
+              "constant": "stays"}
+
+
 def check_preshape_trend(answer: str | None) -> ExerciseResult:
     """As the cylinder gets thicker, does the optimal tilt ``|alpha|`` grow, shrink or stay?
 
-    ``answer`` is ``"grows"``, ``"shrinks"`` or ``"stays"`` (radii 25, 35 and 45 mm).
+    ``answer`` is ``"grows"``, ``"shrinks"`` or ``"stays"`` (radii 25, 35 and 45 mm; case,
+    spaces and "grow"/"shrink"/"stay" are read too). A wrong answer gets the measured tilts
+    and a hint about the one it chose; never an exception.
     """
-    choices = ("grows", "shrinks", "stays")
     if answer is None:
-        return not_answered(f"answer one of {choices}")
-    if answer not in choices:
-        return ExerciseResult(False, f"Not yet: answer one of {choices}, got {answer!r}")
+        return not_answered(f"answer one of {CHOICES}")
+    word = _SPELLINGS.get(answer.strip().lower()) if isinstance(answer, str) else None
+    if word is None:
+        return ExerciseResult(False, f"Not yet: answer one of {CHOICES}, a word in quotes, "
+                                     f"got {answer!r}")
     truth, tilts = preshape_trend()
     shown = ", ".join(f"{np.degrees(t):.1f}" for t in tilts)
     radii = ", ".join(f"{1000 * r:.0f}" for r in PRESHAPE_TREND_RADII)
-    if answer == truth:
+    if word == truth:
         return ExerciseResult(True, f"Correct: the optimal tilt {truth} ({shown} degrees for "
                                     f"radii {radii} mm).", value=tilts)
-    return ExerciseResult(False, "Not yet: run the explorer at 25, 35 and 45 mm and read "
-                                 "alpha. Hint: tilting the axis shortens how far the fingers "
-                                 "reach round it (with its MCP over the axis, the middle "
-                                 "finger's sweep drops from 155° to 150° at 25.5 mm and from "
-                                 "103° to 95° at 45 mm as α goes from 0 to 34°), and a thick "
-                                 "cylinder needs all the reach the fingers have.", value=tilts)
+    change = np.degrees(tilts[-1] - tilts[0])
+    why = ("tilting the axis shortens how far the fingers reach round it (with its MCP over "
+           "the axis, the middle finger's sweep drops from 155° to 150° at 25.5 mm and from "
+           "103° to 95° at 45 mm as α goes from 0 to 34°), and a thick cylinder needs all "
+           "the reach the fingers have")
+    if word == "stays":
+        hint = (f"it changes by {abs(change):.1f} degrees from {radii.split(', ')[0]} to "
+                f"{radii.split(', ')[-1]} mm, more than the 1 degree that counts as staying")
+    elif word == "grows":
+        hint = (f"you read the trend backwards: |α| {truth} as the radius grows; {why}")
+    else:
+        hint = f"|α| {truth}, it does not shrink; {why}"
+    return ExerciseResult(False, f"Not yet: {hint}. Run the explorer at 25, 35 and 45 mm and "
+                                 "read α.", value=tilts)

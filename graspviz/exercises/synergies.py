@@ -8,6 +8,24 @@ from ..demos import rest_posture
 from ..synergies import DEFAULT_COMPONENTS, GRASP_TYPES, GraspLibrary, map_to_robot
 from .result import ExerciseResult
 
+#: The worked solution of the record-your-own exercise, headless (what the buttons call);
+#: shown only when the student asks (the lesson does not run it).
+RECORD_SOLUTION = """\
+import numpy as np
+from graspviz.controller import Controller
+ctrl = Controller(hand="humanlike", object="box")
+hand = ctrl.hand
+rng = np.random.default_rng(1)
+for k in range(4):                          # four hook-like postures, a little different
+    q = hand.q_open.copy()
+    for f in ("index", "middle", "ring", "little"):
+        q[hand.q_index(f + "_mcp")] = 0.3 + rng.normal(0, 0.05)
+        q[hand.q_index(f + "_pip")] = 1.3 + rng.normal(0, 0.05)
+        q[hand.q_index(f + "_dip")] = 0.9 + rng.normal(0, 0.05)
+    ctrl.set(q=hand.clip(q)[0])             # what the joint sliders do
+    ctrl.record("my_hook")                  # what the Record button does
+print(check_record_exercise(ctrl, "my_hook", hand="allegro"))"""
+
 
 def check_record_exercise(library: GraspLibrary, grasp_type: str, hand="allegro",
                           min_recorded: int = 3, min_spread_deg: float = 5.0,
@@ -15,9 +33,10 @@ def check_record_exercise(library: GraspLibrary, grasp_type: str, hand="allegro"
     """Grade the record-your-own exercise: does ``grasp_type`` make a valid grasp space?
 
     ``library`` is the :class:`GraspLibrary`, or the controller or app holding it (an app
-    also brings the errors its Record button raised). ``errors``: messages of failed
-    recordings (default: the app's ``record_errors``); any of them fails the exercise,
-    since a posture the app failed to record is not in the library.
+    also brings the errors its Record button raised: pass the app). Nothing recorded yet
+    (and no failed recording) gives a "not answered yet" result that says what to do.
+    ``errors``: messages of failed recordings (default: the app's ``record_errors``); any
+    of them fails the exercise, since a posture the app failed to record is not in the library.
 
     Checks, each with a line in ``details``: the type is a custom one (not a built-in
     name); at least ``min_recorded`` postures were recorded; they differ from one another
@@ -47,6 +66,11 @@ def check_record_exercise(library: GraspLibrary, grasp_type: str, hand="allegro"
               f"the app failed to record {len(errors)} time(s), last: "
               f"{errors[-1] if errors else ''}")
 
+    if not library.custom_types() and not errors:
+        return ExerciseResult(False, "Not answered yet: nothing is recorded. Pose the hand "
+                                     "with the joint sliders, type a name, press Record, and "
+                                     "repeat three times or more; then check again.",
+                              answered=False)
     if not check(grasp_type in library.custom_types(),
                  f"{grasp_type!r} is a new grasp type",
                  f"{grasp_type!r} is not a recorded custom type (custom types: "

@@ -8,8 +8,9 @@
 * :mod:`.lessons` holds the panels of one lesson each.
 """
 
-from .panel import LESSON_01, SECTIONS, App
+from .panel import LESSON_01, LESSON_02, LESSON_03, SECTIONS, App
 from .viewer import Viewer
 from .widget import MeshcatWidget
 
-__all__ = ["LESSON_01", "SECTIONS", "App", "MeshcatWidget", "Viewer"]
+__all__ = ["LESSON_01", "LESSON_02", "LESSON_03", "SECTIONS", "App", "MeshcatWidget",
+           "Viewer"]

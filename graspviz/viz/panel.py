@@ -67,6 +67,11 @@ SECTIONS: dict[str, type[Section]] = {
 }
 #: Lesson 01 (meet the hands): models, the object, the joints and where the fingertips are.
 LESSON_01 = ("model", "object", "pose", "joints", "fingertips")
+#: Lesson 02 (preshaping): the model, the cylinder, Step / Run / Reset and the fingertips.
+LESSON_02 = ("model", "object", "stages", "fingertips")
+#: Lesson 03 (synergies): the grasp type and synergy sliders, Record, the stages (the grasp
+#: space is a stage) and the joints to pose a grasp with.
+LESSON_03 = ("grasp", "record", "stages", "joints")
 
 #: Seconds between two syncs of the widgets a continuous slider moves indirectly (the
 #: other joints, the synergy sliders): Jupyter drops messages above ~1000/s.
@@ -75,7 +80,8 @@ SYNC_INTERVAL = 0.12
 #: Longest file name (UTF-8 bytes) "Save HTML" accepts.
 MAX_NAME_BYTES = 200
 
-__all__ = ["App", "LESSON_01", "MODELS", "SECTIONS", "SIZE_RANGES"]
+__all__ = ["App", "LESSON_01", "LESSON_02", "LESSON_03", "MODELS", "SECTIONS",
+           "SIZE_RANGES"]
 
 _LIVE: weakref.WeakSet = weakref.WeakSet()
 _HOOKED = False
@@ -116,7 +122,8 @@ class App:
         The one directory "Save HTML" writes into (see the module docstring).
     sections : sequence of str, optional
         The sections to show (names of :data:`SECTIONS`, shown in that order); all of
-        them by default. :data:`LESSON_01` is lesson 01's panel.
+        them by default. :data:`LESSON_01`, :data:`LESSON_02` and :data:`LESSON_03`
+        are the lessons' panels.
     """
 
     def __init__(self, controller: Controller | None = None, viewer: Viewer | None = None,

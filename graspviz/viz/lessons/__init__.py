@@ -1,7 +1,8 @@
 """Lesson panels: the widgets one lesson needs beyond the shared :class:`graspviz.viz.App`.
 
 * :mod:`.answers`: :class:`AnswerBox`, number boxes, Check and a solution on request, so
-  an exercise can be answered where no code can be typed (Voila).
+  an exercise can be answered where no code can be typed (Voila); :class:`ChoiceBox` (a
+  menu of answers) and :class:`CheckButton` (an exercise done in a panel) likewise.
 * :mod:`.preshaping` (lesson 02, seed 000): :class:`PreshapeExplorer`, the radius /
   inclination explorer of the planar model.
 * :mod:`.synergies` (lesson 03, seed 001 A): :class:`SynergyComparison`, five synergy
@@ -17,12 +18,12 @@ Lesson 01's panel is the App with the sections it needs:
 ``App(Controller(), sections=graspviz.viz.LESSON_01)``.
 """
 
-from .answers import AnswerBox
+from .answers import AnswerBox, CheckButton, ChoiceBox
 from .medial import MedialExplorer
 from .preshaping import PreshapeExplorer
 from .selection import SelectionExplorer
 from .synergies import SynergyComparison
 from .warping import WarpExplorer
 
-__all__ = ["AnswerBox", "MedialExplorer", "PreshapeExplorer", "SelectionExplorer",
-           "SynergyComparison", "WarpExplorer"]
+__all__ = ["AnswerBox", "CheckButton", "ChoiceBox", "MedialExplorer", "PreshapeExplorer",
+           "SelectionExplorer", "SynergyComparison", "WarpExplorer"]

@@ -77,3 +77,93 @@ class AnswerBox:
         shown = bool(change["new"])
         self.solution.layout.display = "block" if shown else "none"
         self.solution_button.description = "Hide solution" if shown else "Show solution"
+
+
+class _SolutionToggle:
+    """The shared part: a result area and a solution revealed only on request."""
+
+    def _build_solution(self, solution: str, explanation: str) -> None:
+        self.check_button = W.Button(description="Check", icon="check",
+                                     tooltip="run the checker")
+        self.solution_button = W.ToggleButton(value=False, description="Show solution",
+                                              icon="eye", tooltip="show the worked solution")
+        self.result = W.HTML()
+        self.solution = W.HTML(
+            f"{explanation}<pre style='background:#f6f6f6;padding:6px'>"
+            f"{html.escape(solution)}</pre>", layout=W.Layout(display="none"))
+        self.check_button.on_click(lambda _b: self.check())
+        self.solution_button.observe(self._toggle, names="value")
+
+    def _repr_mimebundle_(self, **kwargs: Any) -> Any:
+        return self.widget._repr_mimebundle_(**kwargs)
+
+    def _show(self, call: Callable[[], Any]) -> Any:
+        try:
+            result = call()
+        except Exception as exc:  # noqa: BLE001 - a checker must never show a traceback
+            self.result.value = ("<div style='color:#b35900'>The checker could not read this "
+                                 f"answer: {html.escape(str(exc))}</div>")
+            return None
+        self.result.value = result._repr_html_()
+        return result
+
+    def _toggle(self, change: dict) -> None:
+        shown = bool(change["new"])
+        self.solution.layout.display = "block" if shown else "none"
+        self.solution_button.description = "Hide solution" if shown else "Show solution"
+
+
+class ChoiceBox(_SolutionToggle):
+    """A menu of answers + Check + Show solution, for a checker taking one choice.
+
+    Parameters
+    ----------
+    checker : callable
+        ``checker(choice: str | None) -> ExerciseResult`` (``None`` while nothing is
+        chosen).
+    choices : sequence of str
+        The answers offered.
+    solution, explanation : str
+        As in :class:`AnswerBox`.
+    description : str
+        The menu's label.
+    """
+
+    def __init__(self, checker: Callable[[Any], Any], choices: Sequence[str],
+                 solution: str = "", explanation: str = "",
+                 description: str = "your answer") -> None:
+        self.checker = checker
+        self.menu = W.Dropdown(options=[("(choose)", None), *[(c, c) for c in choices]],
+                               value=None, description=description,
+                               style={"description_width": "90px"})
+        self._build_solution(solution, explanation)
+        self.widget = W.VBox([W.HBox([self.menu, self.check_button, self.solution_button]),
+                              self.result, self.solution])
+
+    @property
+    def answer(self) -> str | None:
+        """The choice in the menu (``None`` before one is made)."""
+        return self.menu.value
+
+    def check(self) -> Any:
+        """Run the checker on the menu's choice and show its message; returns its result."""
+        return self._show(lambda: self.checker(self.answer))
+
+
+class CheckButton(_SolutionToggle):
+    """Check + Show solution for an exercise done in a panel (no answer to type).
+
+    ``checker() -> ExerciseResult`` reads what the student did (e.g. the postures recorded
+    in an app); ``solution`` and ``explanation`` as in :class:`AnswerBox`.
+    """
+
+    def __init__(self, checker: Callable[[], Any], solution: str = "",
+                 explanation: str = "") -> None:
+        self.checker = checker
+        self._build_solution(solution, explanation)
+        self.widget = W.VBox([W.HBox([self.check_button, self.solution_button]), self.result,
+                              self.solution])
+
+    def check(self) -> Any:
+        """Run the checker and show its message; returns its result."""
+        return self._show(self.checker)
