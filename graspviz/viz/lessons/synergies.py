@@ -5,6 +5,11 @@ own grasp spaces (``q = m + K g``, seed 001 Sec. II-A). A slider's value ``s`` i
 ``[-1, 1]`` moves latent coordinate ``g_k`` across that hand's latent range (the range of
 the demonstrations' coordinates), so "+1" means "as far as the demonstrations went" for
 both hands. Joints that would leave their limits are clipped and listed.
+
+Each hand is labelled in the 3-D view ("human-like hand", "Allegro hand"). The view frames
+both hands as they are with synergy 1 at -1 and at +1 (the other sliders where they are)
+whenever the grasp type changes and on *Reset view*; the controls have a fixed width, so
+the notes below them (e.g. the clipped joints) never narrow the view.
 """
 
 from __future__ import annotations
@@ -23,13 +28,22 @@ from ..viewer import Viewer
 #: World x of each hand's palm origin in the shared view, metres (the camera looks along
 #: +y, so the human-like hand is on the left and the Allegro hand on the right).
 HAND_OFFSETS = {"humanlike": -0.21, "allegro": 0.03}
+#: Each hand's label in the 3-D view.
+HAND_LABELS = {"humanlike": "human-like hand", "allegro": "Allegro hand"}
+#: Height of a label above its hand's palm origin, metres.
+LABEL_HEIGHT = 0.09
+#: Viewing direction (world, target to camera): from the front (-y), a little above.
+VIEW_DIRECTION = (0.0, -1.0, 0.55)
+#: Width of the controls column; the view takes the rest (at least ``MIN_VIEW_WIDTH``).
+CONTROLS_WIDTH = "430px"
+MIN_VIEW_WIDTH = "560px"
 
 
 class SynergyComparison:
     """Both hands driven by the same five synergy sliders (see the module docstring)."""
 
     def __init__(self, grasp_type: str = "surrounding", viewer: Viewer | None = None) -> None:
-        self.viewer = viewer or Viewer(camera_position=(0.0, -0.34, 0.22))
+        self.viewer = viewer or Viewer(camera_position=(0.0, -0.34, 0.22), height="520px")
         self.hands = {name: robots.load_hand(name) for name in HAND_OFFSETS}
         self.poses = {}
         for name, hand in self.hands.items():
@@ -43,15 +57,22 @@ class SynergyComparison:
                                       description=f"synergy {k + 1}", style=style,
                                       continuous_update=True, layout=W.Layout(width="420px"))
                         for k in range(5)]
-        self.info = W.HTML()
-        self.error_area = W.HTML()
-        self.grasp_type.observe(lambda _c: self._safe(self.update), names="value")
+        self.info = W.HTML(layout=W.Layout(width="100%"))
+        self.error_area = W.HTML(layout=W.Layout(width="100%"))
+        self.reset_view_button = W.Button(description="Reset view", icon="crosshairs",
+                                          tooltip="frame both hands again",
+                                          layout=W.Layout(width="110px"))
+        self.reset_view_button.on_click(lambda _b: self._safe(self.frame))
+        self.grasp_type.observe(lambda _c: self._safe(self._new_type), names="value")
         for s in self.sliders:
             s.observe(lambda _c: self._safe(self.update), names="value")
-        controls = W.VBox([self.grasp_type, *self.sliders, self.info, self.error_area])
-        self.viewer.widget.layout = W.Layout(flex="1 1 auto", min_width="300px")
-        self.widget = W.HBox([self.viewer.widget, controls])
-        self._safe(self.update)
+        controls = W.VBox([self.grasp_type, *self.sliders, self.reset_view_button, self.info,
+                           self.error_area],
+                          layout=W.Layout(width=CONTROLS_WIDTH, min_width=CONTROLS_WIDTH,
+                                          flex="0 0 auto"))
+        self.viewer.widget.layout = W.Layout(flex="1 1 auto", min_width=MIN_VIEW_WIDTH)
+        self.widget = W.HBox([self.viewer.widget, controls], layout=W.Layout(width="100%"))
+        self._safe(self._new_type)
 
     def _repr_mimebundle_(self, **kwargs):
         return self.widget._repr_mimebundle_(**kwargs)
@@ -81,15 +102,53 @@ class SynergyComparison:
             out[name] = hand.clip(space.to_joints(self.latent(name)))
         return out
 
+    def _new_type(self) -> None:
+        self.update()
+        self.frame()
+
+    def scene(self, postures: dict | None = None) -> Scene:
+        """Both hands at ``postures`` (default: the sliders'), each with its label."""
+        scene = Scene()
+        for name, (q, _clipped) in (postures or self.postures()).items():
+            scene.add_robot(name, name, q, self.poses[name])
+            T = self.poses[name]
+            scene.add_label(f"label/{name}", HAND_LABELS[name],
+                            T[:3, 3] + np.array([0.0, 0.0, LABEL_HEIGHT]))
+        return scene
+
+    def frame(self) -> dict:
+        """Frame both hands as they are with synergy 1 at -1 and at +1 (the other
+        sliders where they are), labels included (:meth:`Viewer.frame`); returns the
+        framing."""
+        ends = Scene()
+        for end in (-1.0, 1.0):
+            for name, (q, _clipped) in self._postures_at(0, end).items():
+                ends.add_robot(f"{name}/at{end:+.0f}", name, q, self.poses[name])
+        for label in self.scene().labels:
+            ends.labels.append(label)
+        return self.viewer.frame(ends, direction=VIEW_DIRECTION)
+
+    def _postures_at(self, k: int, value: float) -> dict[str, tuple[np.ndarray, list[str]]]:
+        """Both postures with slider ``k`` at ``value`` (the sliders are not moved)."""
+        s = np.array([sl.value for sl in self.sliders])
+        s[k] = value
+        out = {}
+        for name, hand in self.hands.items():
+            space = synergies.grasp_space(self.grasp_type.value, name)
+            centre = (space.latent_upper + space.latent_lower) / 2
+            half = (space.latent_upper - space.latent_lower) / 2
+            out[name] = hand.clip(space.to_joints(centre + s * half))
+        return out
+
     def update(self) -> None:
         """Recompute both postures and redraw (one viewer message)."""
-        scene = Scene()
+        postures = self.postures()
+        scene = self.scene(postures)
         notes = []
-        for name, (q, clipped) in self.postures().items():
-            scene.add_robot(name, name, q, self.poses[name])
+        for name, (_q, clipped) in postures.items():
             space = synergies.grasp_space(self.grasp_type.value, name)
             ratio = space.explained_variance_ratio
-            note = (f"<b>{name}</b>: PC1 {100 * ratio[0]:.0f} %, PC1-5 "
+            note = (f"<b>{HAND_LABELS[name]}</b>: PC1 {100 * ratio[0]:.0f} %, PC1-5 "
                     f"{100 * ratio.sum():.0f} % of the variance")
             if clipped:
                 note += f"; clipped at limits: {html.escape(', '.join(clipped))}"

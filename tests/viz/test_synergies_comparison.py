@@ -1,0 +1,56 @@
+"""Lesson 03's two-hand view: labelled hands, framed at synergy 1 = -1 and +1, wide."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from graspviz.viz import framing
+
+
+@pytest.fixture(scope="module")
+def view():
+    from graspviz.viz.lessons import SynergyComparison
+
+    return SynergyComparison("surrounding")
+
+
+def _inside(points: np.ndarray, camera: dict) -> bool:
+    return framing.fits(points, camera)
+
+
+def test_both_hands_are_labelled_in_3d(view):
+    scene = view.viewer.last_scene
+    labels = {lab.text: lab.position for lab in scene.labels}
+    assert set(labels) == {"human-like hand", "Allegro hand"}
+    # each label above its own hand: the human-like one on the left (smaller x)
+    assert labels["human-like hand"][0] < labels["Allegro hand"][0]
+    for name, text in (("humanlike", "human-like hand"), ("allegro", "Allegro hand")):
+        assert np.allclose(labels[text][:2], view.poses[name][:2, 3])
+        assert labels[text][2] > view.poses[name][2, 3]
+
+
+@pytest.mark.parametrize("grasp_type", ["surrounding", "tripod"])
+def test_framed_with_synergy_1_at_both_ends(view, grasp_type):
+    view.grasp_type.value = grasp_type
+    camera = dict(view.viewer.camera)
+    for end in (-1.0, 1.0, 0.0):
+        view.sliders[0].value = end
+        assert view.error_area.value == ""
+        pts = view.viewer.scene_points(view.viewer.last_scene)
+        assert _inside(pts, camera), (grasp_type, end)
+        assert view.viewer.camera == camera  # the sliders do not move the camera
+    # the framing is tight: it is the sphere round the two ends, not a huge one
+    assert camera["radius"] < 0.4
+
+
+def test_reset_view_frames_again_and_notes_do_not_narrow_the_view(view):
+    view.viewer.camera = {}
+    view.reset_view_button.click()
+    assert view.viewer.camera["radius"] > 0
+    controls = view.widget.children[1]
+    assert controls.layout.width == controls.layout.min_width  # a fixed column
+    assert view.viewer.widget.layout.min_width == "560px"
+    view.sliders[0].value = 1.0
+    view.sliders[1].value = 1.0
+    assert "human-like hand" in view.info.value and "Allegro hand" in view.info.value
