@@ -156,8 +156,13 @@ paper's Figure 3 (not preserved in our copy) cannot tell us which reading it dre
 
 Each slider reruns the search over both basins (a few hundred evaluations of Eq. 1;
 `benchmarks/bench_preshape.py` times it). The radius is limited to 10-60 mm; a cylinder
-the hand cannot wrap is reported as such, with the largest radius that wraps. The summary
-lists both minima and flags any that lies on a kink and any finger that does not wrap."""),
+the hand cannot wrap is reported as such, with the largest radius that wraps, and nothing
+else is drawn then. The summary lists both minima and flags any that lies on a kink and
+any finger that does not wrap. The view along the axis draws each link with its thickness
+(shaded): a link that touches the cylinder touches the circle. At small radii joints
+reach their 90° limit before their link touches (a hollow square marks each such joint), so
+those links stay off the circle: try 10 mm, where the index finger's MCP and PIP both stop
+at their limit and only its distal link touches."""),
     code("""PreshapeExplorer()"""),
     md("""## Fingers that do not wrap
 
@@ -202,19 +207,21 @@ fig"""),
     md("""## The same objective on a 3-D hand
 
 Beyond the paper, graspviz evaluates Eq. 1 with Pinocchio's forward kinematics of a real
-hand model placed with its palm on the cylinder; the thumb's joints are closed by the same
-rule as the fingers' (the thumb counts in Eq. 1 only with the stage's `include_thumb`
-option). Press **Step** to run the *preshape* stage: the hand jumps to the optimum, its joint
-centres show in the Figure 4 colours, a finger that does not wrap is marked at its tip and
-labelled, and the meshcat *Animations* panel (top right, *Open Controls*) replays the hand at
-every Nelder-Mead iteration. Try the Allegro hand too."""),
+hand model placed with its palm on the cylinder. Press **Step** to run the *preshape*
+stage: the hand jumps to the optimum, its joint centres show in the Figure 4 colours, a
+finger that does not wrap is marked at its tip and labelled, and the meshcat *Animations*
+panel (top right, *Open Controls*) replays the hand at every Nelder-Mead iteration. Try
+the Allegro hand too, and other radii of the cylinder. This panel holds only what the
+lesson needs: the model, the cylinder, the stage's buttons and the fingertips."""),
     code("""from graspviz.controller import Controller
-from graspviz.viz import App
+from graspviz.stages.preshape import PreshapeStage
+from graspviz.viz import LESSON_02, App
 
-app = App(Controller(object="cylinder", object_size={"radius": 0.0255, "height": 0.12}),
-          joints=False)
+app = App(Controller(stages=[PreshapeStage()], object="cylinder",
+                     object_size={"radius": 0.0255, "height": 0.12}), sections=LESSON_02)
 app"""),
-    code("""# the same, headless: this is what the Step button calls
+    code("""# the same, headless: this is what the Step button calls (the panel above shows it
+# once the cell has run: the hand at the optimum, the stage done, the fingertips there)
 ctrl = app.controller
 res3d = ctrl.run_stage("preshape")
 for k, m in enumerate(res3d.minima):
@@ -222,20 +229,69 @@ for k, m in enumerate(res3d.minima):
     print(f"3-D human-like hand, {'lower' if k == 0 else 'other'} minimum: x = {1000 * m.x:.2f} mm, "
           f"alpha = {math.degrees(m.alpha):.2f} deg, objective = {1000 * m.objective:.1f} mm"
           f"{'; not wrapped: ' + ', '.join(loose) if loose else ''}")
-print(f"{res3d.n_evaluations} evaluations")
-app.redraw()"""),
-    md("""The human-like hand's four fingers are Table 1's and lie in planes, so its minima
-are those of the exact reading (a test checks that they agree). Its thumb sticks out of the
-palm at its base: at the lower minimum, with the thumb left out of Eq. 1, the cylinder
-passes through it, and the result flags it (`wrap.penetrating`; the stage labels it)."""),
+print(f"{res3d.n_evaluations} evaluations")"""),
+    md("""### Why the 3-D result is the flat model's, to the last digit
+
+Compare the two printouts: the 3-D hand's minima, objective values and number of
+evaluations are exactly those of the planar model in its exact reading. That is no
+coincidence, and no copy either: for the human-like hand the 3-D objective *is* the
+planar one, computed another way.
+
+* The hand file's four fingers are Table 1's: the same link lengths and thicknesses, MCPs
+  at `x = a0`, flexion limits of 90°, each finger a planar chain.
+* The placement makes `(x, α)` mean what they mean in the paper (the palm's centre plane
+  `r + t_palm/2` from the axis, the object's centre at the middle finger).
+* Eq. 1 leaves the thumb out (the stage's `include_thumb` option is off, as in the paper),
+  so the sum runs over the same twelve joints.
+* Each planar finger is closed with the same closed-form contact as the planar model
+  (`graspviz.preshape.contact.wrap_chain`, projected along the tilted axis).
+
+So every evaluation of Eq. 1 gives the same number, Nelder-Mead takes the same steps and
+stops after the same number of evaluations. The cell below measures it on a grid of
+placements. The Allegro hand, whose fingers are not Table 1's, gives other numbers."""),
+    code("""hand, cylinder = ctrl.hand, ctrl.object
+gaps = []
+for x in np.linspace(0.0, 0.04, 9):
+    for alpha in np.radians(np.linspace(-60, 60, 13)):
+        fingers = preshape.wrap_hand_3d(hand, cylinder, x, alpha).distances[1:, :3]  # no thumb
+        planar = preshape.wrap_hand(x, alpha, 0.0255).distances[:, :3]
+        gaps.append(abs(fingers.sum() - planar.sum()))
+print(f"{len(gaps)} placements: largest |Eq. 1 in 3-D - Eq. 1 planar| = {1e9 * max(gaps):.1f} nm")
+flat = preshape.optimize_power_grasp(0.0255)
+print(f"planar optimum x = {1000 * flat.x:.2f} mm, alpha = {math.degrees(flat.alpha):.2f} deg, "
+      f"{flat.n_evaluations} evaluations; 3-D: x = {1000 * res3d.x:.2f} mm, "
+      f"alpha = {math.degrees(res3d.alpha):.2f} deg, {res3d.n_evaluations} evaluations")"""),
+    md("""### What the thumb does
+
+The thumb is closed by the same rule as the fingers (each joint turns until a link
+touches the cylinder or the joint reaches its limit), but it is not in Eq. 1, and its
+base sticks out of the palm: at the optimum the cylinder passes through the thumb already,
+before any joint turns. A joint whose link starts inside the object has no
+contact to turn towards, so the thumb's CMC flexion and MCP stay at their open values and
+only its last joint (IP) curls; the thumb lies nearly straight, cut by the cylinder, and the
+result flags it (`wrap.penetrating`, and a label in the view). Seed 000 does not place the
+thumb either: giving it a place of its own (opposing the fingers) is beyond this lesson."""),
+    code("""wrap = res3d.wrap
+thumb = [n for n in hand.joint_names if n.startswith("thumb")]
+print("cylinder through the thumb at rest:", bool(wrap.penetrating[0]))
+for name in thumb:
+    print(f"{name:15s} {math.degrees(wrap.q[hand.q_index(name)] - hand.q_open[hand.q_index(name)]):6.1f} deg "
+          f"closed from its open value")"""),
     md("""## Exercise
 
 Predict: as the cylinder gets thicker (25 → 35 → 45 mm), does the optimal tilt `|α|`
-**grow**, **shrink** or **stay**? Write your prediction, then check it with the explorer
-above and with the checker."""),
+**grow**, **shrink** or **stay**? Check your prediction with the explorer above, then pick
+your answer in the menu and press **Check** (the checker names what is off). In
+JupyterLab you can also answer in code in the cell after it. The worked solution stays
+hidden until you press **Show solution**."""),
     code("""from graspviz.exercises import check_preshape_trend
+from graspviz.exercises.preshaping import CHOICES, PRESHAPE_TREND_SOLUTION
+from graspviz.viz.lessons import ChoiceBox
 
-my_prediction = None   # "grows", "shrinks" or "stays"
+ChoiceBox(check_preshape_trend, CHOICES, solution=PRESHAPE_TREND_SOLUTION,
+          explanation="Run the optimiser at each radius and compare the lower minimum's "
+                      "<code>|α|</code>.")"""),
+    code("""my_prediction = None   # "grows", "shrinks" or "stays"
 print(check_preshape_trend(my_prediction))"""),
     md("""## What to notice
 
@@ -248,6 +304,11 @@ print(check_preshape_trend(my_prediction))"""),
 * The paper reading, which does not foreshorten the fingers along a tilted axis, gives a
   nearly transverse grasp (`α = +5.1°`) at every radius we tried, and no mirror basin.
 * The printed 25 mm distal thickness leaves a finger short of the cylinder's side: another
-  sign that it is a typo, though the 7 mm we use instead is an assumption."""),
+  sign that it is a typo, though the 7 mm we use instead is an assumption.
+* On the human-like hand the 3-D objective is the planar one (same fingers, same
+  placement, same contacts, no thumb): same optimum, same evaluations.
+
+**Next:** [Lesson 03 · Synergies](03_synergies.ipynb) (seed 001) · back to the
+[tour](00_tour.ipynb)."""),
 ]
 write(cells, "notebooks/02_preshaping.ipynb")

@@ -195,7 +195,8 @@ there."""),
 
 Projected into the grasp space, every demonstration's closing movement is a smooth, sigmoid
 curve with a bell-shaped velocity. Shifted and scaled to run from 0 to 1, they look alike,
-which is why one dynamic movement primitive per latent dimension can learn them (lesson 05)."""),
+which is why one dynamic movement primitive per latent dimension can learn them (a later
+lesson)."""),
     code("""surrounding = synergies.default_demonstrations("surrounding")
 splots.latent_trajectories(surrounding, space, components=(0, 1, 2))"""),
     md("""## Exercise: record your own grasp type
@@ -203,33 +204,28 @@ splots.latent_trajectories(surrounding, space, components=(0, 1, 2))"""),
 Seed 001 claims that *new grasp types can be trained within minutes*. Try it: in the app
 below (the human-like hand), pose the hand with the joint sliders, for instance a **hook**
 grasp (fingers curled at PIP and DIP, thumb relaxed), type a new grasp-type name, press
-**Record**, change the pose a little and record again, three times or more. Each recording
-refits the grasp space on the spot, and the synergy sliders then move the hand inside *your*
-grasp space. Then run the checker."""),
+**Record**, change the pose a little and record again, three times or more. The count
+shows at the button; each recording refits the grasp space on the spot, your type joins the
+grasp-type menu, and the synergy sliders then move the hand inside *your* grasp space.
+Press **Step** first to fit a built-in grasp space and try its sliders. Then press
+**Check** below the app (or, in JupyterLab, run the cell after it). The worked solution,
+done in code, stays hidden until you press **Show solution**."""),
     code("""from graspviz.controller import Controller
-from graspviz.viz import App
+from graspviz.stages.grasp_space import GraspSpaceStage
+from graspviz.viz import LESSON_03, App
 
-app = App(Controller(hand="humanlike", object="box"))
+app = App(Controller(stages=[GraspSpaceStage()], hand="humanlike", object="box"),
+          sections=LESSON_03)
 app"""),
     code("""from graspviz.exercises import check_record_exercise
+from graspviz.exercises.synergies import RECORD_SOLUTION
+from graspviz.viz.lessons import CheckButton
 
-my_grasp_type = app.record_name.value   # the name you typed in the app
-result = check_record_exercise(app.controller.grasp_library, my_grasp_type, hand="allegro")
-print(result)"""),
-    md("""The same exercise, headless (what the buttons call): three hook-like postures recorded
-with small variations make a valid new grasp space."""),
-    code("""ctrl = Controller(hand="humanlike", object="box")
-hand = ctrl.hand
-rng = np.random.default_rng(1)
-for k in range(4):
-    q = hand.q_open.copy()
-    for f in ("index", "middle", "ring", "little"):
-        q[hand.q_index(f + "_mcp")] = 0.3 + rng.normal(0, 0.05)
-        q[hand.q_index(f + "_pip")] = 1.3 + rng.normal(0, 0.05)
-        q[hand.q_index(f + "_dip")] = 0.9 + rng.normal(0, 0.05)
-    ctrl.set(q=hand.clip(q)[0])
-    ctrl.record("my_hook")
-print(check_record_exercise(ctrl.grasp_library, "my_hook", hand="allegro"))"""),
+CheckButton(lambda: check_record_exercise(app, app.record_name.value, hand="allegro"),
+            solution=RECORD_SOLUTION,
+            explanation="What the joint sliders and the Record button call, from Python:")"""),
+    code("""# in JupyterLab: run this cell after recording (the app brings its Record errors)
+print(check_record_exercise(app, app.record_name.value, hand="allegro"))"""),
     md("""## What to notice
 
 * On whole trajectories (seed 001's fit, the default) the first synergy's loadings have one
@@ -241,6 +237,9 @@ print(check_record_exercise(ctrl.grasp_library, "my_hook", hand="allegro"))"""),
   subject, final postures across objects) answer different questions; compare their
   printouts above before comparing their percentages.
 * A robot hand inherits the human's synergies only through the joint mapping: look at the
-  Allegro thumb, whose mapping needed an offset (and here a gain) at its base."""),
+  Allegro thumb, whose mapping needed an offset (and here a gain) at its base.
+
+**Next:** [Lesson 04 · Contact warping](04_contact_warping.ipynb) (seed 001, Sec. II-B) ·
+back to the [tour](00_tour.ipynb)."""),
 ]
 write(cells, "notebooks/03_synergies.ipynb")
