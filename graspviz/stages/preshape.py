@@ -15,13 +15,34 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import StageError
+from ..errors import InputError, StageError
 from ..pipeline import Stage
-from ..preshape import ALPHA_DOMAIN, PreshapeResult3D, optimize_power_grasp_3d, wrap_hand_3d
+from ..preshape import (
+    ALPHA_DOMAIN,
+    PreshapeResult3D,
+    largest_wrappable_radius_3d,
+    optimize_power_grasp_3d,
+    wrap_hand_3d,
+)
 from ..scene import COLORS, FINGER_COLORS, Animation, AnimationFrame
 
 #: Seconds per Nelder-Mead iteration in the animation.
 FRAME_TIME = 0.08
+
+_WRAPS: dict[tuple[str, int], bool] = {}  # (name, id) of a hand -> wraps a cylinder?
+
+
+def wraps_a_cylinder(hand) -> bool:
+    """Whether ``hand`` wraps some cylinder at all (:func:`largest_wrappable_radius_3d`
+    finds one); the Psyonic hand's fingers, for one, wrap none of 10 mm or more."""
+    key = (hand.name, id(hand))
+    if key not in _WRAPS:
+        try:
+            largest_wrappable_radius_3d(hand)
+            _WRAPS[key] = True
+        except InputError:
+            _WRAPS[key] = False
+    return _WRAPS[key]
 
 
 def _of_optimum(name: str, doc: str) -> property:
@@ -62,7 +83,8 @@ class PreshapeStage(Stage):
     options = {"include_thumb": False, "animate": True}
 
     def applies(self, controller) -> bool:
-        return controller.inputs["object"] == "cylinder"
+        # a hand that wraps no cylinder (the Psyonic hand) has no power-grasp preshape
+        return controller.inputs["object"] == "cylinder" and wraps_a_cylinder(controller.hand)
 
     def run(self, controller, options: dict[str, Any], progress) -> PreshapeStageResult:
         obj = controller.object

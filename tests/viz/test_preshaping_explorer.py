@@ -20,9 +20,9 @@ def test_error_clears_the_previous_result():
     assert "CannotWrapError" in explorer.error_area.value
     assert explorer.result is None
     assert explorer.summary.value == ""  # no x, alpha of the 45 mm result left
-    assert explorer.figure.value == b"" and explorer.figure.layout.display == "none"
+    assert explorer.figure.value == b"" and explorer.figure_box.children == ()
     explorer.radius.value = 30.0
-    assert explorer.error_area.value == "" and explorer.figure.layout.display is None
+    assert explorer.error_area.value == "" and explorer.figure_box.children == (explorer.figure,)
     assert explorer.result.radius == pytest.approx(0.030) and "optimum" in explorer.summary.value
 
 

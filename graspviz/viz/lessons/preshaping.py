@@ -53,11 +53,12 @@ class PreshapeExplorer:
         # An Image widget, not an Output widget: capturing plt.show() in an Output widget
         # sometimes left the cell's kernel status pending (seen with nbclient and Voila).
         self.figure = W.Image(format="png", layout=W.Layout(max_width="100%"))
+        self.figure_box = W.Box([self.figure])  # empty while an error is shown
         self.result: preshape.PreshapeResult | None = None
         for w in (self.radius, self.inclination, self.palm, self.printed):
             w.observe(lambda _change: self.update(), names="value")
         self.widget = W.VBox([self.radius, self.inclination, self.palm, self.printed,
-                              self.summary, self.error_area, self.figure])
+                              self.summary, self.error_area, self.figure_box])
         self.update()
 
     def _repr_mimebundle_(self, **kwargs):
@@ -74,21 +75,23 @@ class PreshapeExplorer:
                              palm_thickness=self.palm.value / 1000)
             result = preshape.optimize_power_grasp(
                 self.radius.value / 1000, params, inclination=math.radians(self.inclination.value))
+            png = figure_png(result)  # before any widget changes: they change together
         except Exception as exc:  # noqa: BLE001 - every engine error reaches the panel
             self.result = None
             self.summary.value = ""
-            self.figure.layout.display = "none"
             self.figure.value = b""
+            self.figure_box.children = ()  # the old figure leaves the page
             self.error_area.value = (
                 '<div class="graspviz-explorer-error" style="color:#a00"><b>'
                 f"{type(exc).__name__}:</b> {html.escape(str(exc))}<br><i>nothing is drawn "
                 "for this radius; move the slider back into range</i></div>")
             return None
-        self.error_area.value = ""
         self.result = result
+        self.figure.value = png
+        if not self.figure_box.children:
+            self.figure_box.children = (self.figure,)
         self.summary.value = summary_html(result)
-        self.figure.value = figure_png(result)
-        self.figure.layout.display = None
+        self.error_area.value = ""
         return result
 
 

@@ -1,0 +1,227 @@
+"""Lesson 02 in a real page (Voila + headless Chromium), driven the way a student does.
+
+Every control of the lesson's two panels is used: the preshape explorer (each slider to
+both ends and back, the printed-t3 box; at 60 mm the error shows and nothing of the old
+result stays) and the lesson's App (every model, every object, each size slider to both
+ends and back, Step, Run, Reset, Reset view, Save HTML), then the exercise's menu. After
+each action the student checks the page (no error box, no traceback), the canvas (it
+changed if the scene did) and the viewer's scene tree as the widget reports it back to
+Python (exactly the current Scene's paths); see ``student.py``. Slider -> redrawn figure
+latency of the explorer is measured and printed.
+"""
+
+from __future__ import annotations
+
+import re
+import statistics
+import time
+
+import pytest
+from harness import REPO, VoilaServer, summary
+from student import Student
+
+pytestmark = pytest.mark.browser
+
+LESSON02 = REPO / "notebooks" / "02_preshaping.ipynb"
+MODELS = ["human-like hand", "Allegro hand", "Panda + Allegro", "UR5 + Allegro",
+          "Alex (Psyonic hands)"]
+EXPLORER_SLIDERS = ("radius (mm)", "index inclination (°)", "palm thickness (mm)")
+IMAGE = ".widget-image"
+
+
+@pytest.fixture(scope="module")
+def lesson02_server():
+    server = VoilaServer(LESSON02).start()
+    try:
+        yield server
+    finally:
+        server.stop()
+
+
+# -- the explorer (a figure, not the 3-D view) ----------------------------------------------
+_FIGURE_STATE = """([img]) => {
+  const el = document.querySelector(img);
+  const err = document.querySelector('.graspviz-explorer-error');
+  const body = document.body.innerText;
+  return {src: el ? el.getAttribute('src') : null,
+          shown: el ? getComputedStyle(el).display !== 'none' : false,
+          error: err ? err.innerText : '',
+          summary: (body.match(/optimum \\(the lower minimum, drawn\\)[^\\n]*/) || [''])[0]}; }"""
+
+
+def figure_state(st: Student) -> dict:
+    return st.page.evaluate(_FIGURE_STATE, [IMAGE])
+
+
+def wait_explorer(st: Student, before: dict, timeout_ms: float = 20_000) -> dict:
+    """Wait until the explorer redrew (its image or its error changed) after a move."""
+    st.page.wait_for_function(
+        """([img, src, error]) => {
+          const el = document.querySelector(img);
+          const err = document.querySelector('.graspviz-explorer-error');
+          // one consistent state: an error and no figure, or a new figure and no error
+          return (err && !el && err.innerText !== error) || (!err && el
+            && el.getAttribute('src') && el.getAttribute('src') !== src);
+        }""", arg=[IMAGE, before["src"], before["error"]], timeout=timeout_ms)
+    st.page.wait_for_timeout(100)
+    return figure_state(st)
+
+
+def drive_explorer_slider(st: Student, label: str) -> list[dict]:
+    """Right end, left end, back (typed); after each, the explorer's state and the checks."""
+    start = st.readout(label)
+    handle = st.slider(label).locator(".noUi-handle")
+    handle.scroll_into_view_if_needed()
+    states = []
+    for key in ("End", "Home", None):
+        before = figure_state(st)
+        if key is None:
+            st.type_value(label, start)
+        else:
+            handle.focus()
+            st.page.keyboard.press(key)
+        state = wait_explorer(st, before)
+        st.check(f"explorer {label} -> {key or 'back'}")
+        states.append(state)
+    return states
+
+
+def explorer_latency(st: Student, label: str, moves: int = 10) -> list[float]:
+    """Key press on an explorer slider -> the new figure in the page (ms)."""
+    handle = st.slider(label).locator(".noUi-handle")
+    handle.scroll_into_view_if_needed()
+    st.page.evaluate("""([img]) => {
+      const el = document.querySelector(img);
+      window.__gvFig = {keys: [], imgs: []};
+      document.addEventListener('keydown', () => window.__gvFig.keys.push(performance.now()),
+                                true);
+      new MutationObserver(() => window.__gvFig.imgs.push(performance.now()))
+        .observe(el, {attributes: true, attributeFilter: ['src']}); }""", [IMAGE])
+    handle.focus()
+    out = []
+    for k in range(moves):
+        n = st.page.evaluate("window.__gvFig.imgs.length")
+        st.page.keyboard.press("ArrowRight" if k % 2 == 0 else "ArrowLeft")
+        st.page.wait_for_function(f"window.__gvFig.imgs.length > {n}", timeout=20_000)
+        key = st.page.evaluate("window.__gvFig.keys[window.__gvFig.keys.length - 1]")
+        shown = st.page.evaluate(f"window.__gvFig.imgs[{n}]")
+        out.append(float(shown - key))
+        st.page.wait_for_timeout(150)
+    return out
+
+
+# -- the App -------------------------------------------------------------------------------
+def stage_text(st: Student) -> str:
+    return st.page.locator(".widget-html", has_text="Stages").last.inner_text()
+
+
+def press(st: Student, button: str, what: str | None = None) -> str:
+    """Press an App button, wait for its "done" status, check; returns the status text."""
+    st.button(button).scroll_into_view_if_needed()
+    before = st.update_id()
+    st.button(button).click()
+    st.page.wait_for_function(
+        "() => !document.querySelector('.graspviz-busy')", timeout=60_000)
+    st.page.wait_for_timeout(300)
+    st.check(what or button, scene_changes=st.update_id() != before)
+    done = st.page.locator(".graspviz-done")
+    return done.last.inner_text() if done.count() else ""
+
+
+def seconds(status: str) -> float:
+    m = re.search(r"done in ([0-9.]+) s", status)
+    assert m, status
+    return float(m.group(1))
+
+
+def test_lesson02_every_control(lesson02_server, browser):
+    t0 = time.monotonic()
+    st = Student.open(browser, lesson02_server.url)
+    page = st.page
+    report = st.report()
+    assert report["source"] == str(REPO / "graspviz"), report["source"]
+    body = page.locator("body").inner_text()
+    # one lesson, one panel: no synergy, Record or joint controls; the shared toolbar
+    for absent in ("synergy 1", "Record", "index · MCP"):
+        assert absent not in body, f"lesson 02's panel shows {absent!r}"
+    assert "where code cannot be typed" in body and "Correct" not in body
+    assert "lesson 05" not in body and "Lesson 03" in body  # the link to the next lesson
+    # the headless cell ran the stage: the panel says so and shows the hand at the optimum
+    stages = stage_text(st)
+    assert "✓ preshape" in stages and "next" not in stages, stages
+    assert any(i.startswith("preshape") for i in report["items"]), report["items"]
+
+    # the explorer: each slider to both ends and back
+    figures = {}
+    for label in EXPLORER_SLIDERS:
+        figures[label] = drive_explorer_slider(st, label)
+    at_60, at_10, back = figures["radius (mm)"]
+    assert "CannotWrapError" in at_60["error"] and "60.00 mm" in at_60["error"]
+    assert not at_60["shown"] and at_60["summary"] == ""  # nothing of 45 or 25.5 mm stays
+    assert at_10["shown"] and not at_10["error"] and at_10["summary"], at_10
+    assert back["shown"] and back["summary"] and back["src"] != at_10["src"]
+    for label in EXPLORER_SLIDERS[1:]:
+        assert all(s["shown"] and not s["error"] for s in figures[label]), label
+    box = page.locator(".widget-checkbox", has_text="printed t3").locator("input").first
+    for _ in range(2):
+        before = figure_state(st)
+        box.click()
+        wait_explorer(st, before)
+        st.check("explorer printed t3")
+    fig_latency = explorer_latency(st, "radius (mm)")
+
+    # the App: Reset, then every object and its sizes (no result to invalidate)
+    press(st, "Reset")
+    assert "○ preshape" in stage_text(st)
+    assert st.options("object") == ["cylinder", "box", "sphere", "mug"]
+    for kind in ["box", "sphere", "mug", "cylinder"]:
+        st.select("object", kind)
+        st.check(f"object {kind}", scene_changes=True)
+        if kind != "cylinder":
+            assert "no stage applies" in stage_text(st), kind
+        for label in [s for s in st.slider_labels() if s.endswith("(m)")]:
+            st.drive_slider(label)
+    # every model, each with Step (the hand jumps to the optimum) and Reset
+    step_times = {}
+    assert st.options("model") == MODELS
+    for model in MODELS[1:] + MODELS[:1]:
+        st.select("model", model)
+        st.check(f"model {model}", scene_changes=True)
+        if model.startswith("Alex"):  # the Psyonic hand wraps no cylinder: no Step
+            assert "no stage applies" in stage_text(st) and st.button("Step").is_disabled()
+            continue
+        status = press(st, "Step", f"Step ({model})")
+        step_times[model] = seconds(status)
+        assert "✓ preshape" in stage_text(st), model
+        press(st, "Reset", f"Reset ({model})")
+    press(st, "Run")
+    assert "✓ preshape" in stage_text(st)
+    press(st, "Reset view")
+    st.button("Save HTML").click()
+    page.wait_for_selector("text=saved", timeout=10_000)
+    st.check("Save HTML")
+
+    # the exercise: every choice, Check, the solution on request
+    menu = st.dropdown("your answer")
+    menu.scroll_into_view_if_needed()
+    for choice, expect in (("grows", "backwards"), ("stays", "changes by"),
+                           ("shrinks", "Correct")):
+        menu.select_option(choice)
+        st.button("Check").click()
+        page.wait_for_selector(f"text={expect}", timeout=30_000)
+        st.check(f"exercise: {choice}")
+    assert "optimize_power_grasp(r)" not in page.locator("body").inner_text()
+    st.button("Show solution").click()
+    page.wait_for_selector("text=optimize_power_grasp(r)", timeout=10_000)
+    st.button("Hide solution").click()
+    st.check("the exercise")
+
+    print(f"\nlesson 02, preshape explorer radius slider -> redrawn figure: "
+          f"{summary(fig_latency)}")
+    print("lesson 02, Step (preshape) as the panel reports it: "
+          + ", ".join(f"{m} {t:.2f} s" for m, t in step_times.items()))
+    print(f"lesson 02: {st.actions} actions checked in {time.monotonic() - t0:.1f} s "
+          f"(page ready {st.timings['page ready (s)']:.1f} s)")
+    assert max(step_times.values()) < 2.0, step_times  # target 1 s; the machine is shared
+    assert statistics.median(fig_latency) < 1500, summary(fig_latency)
+    page.close()
