@@ -202,6 +202,7 @@ class StagesSection(Section):
             if action == self.c.reset:
                 self.progress.value, self.progress_text.value = 0.0, ""
             self.app.refresh()
+            self.app.frame_if_needed()  # a stage's markers or labels may lie outside the view
         except Exception:
             self.status.value = (f"&#10007; {html.escape(label)} failed after "
                                  f"{time.perf_counter() - start:.2f} s")

@@ -1,52 +1,280 @@
-"""Lesson 03 in a real page: a synergy slider moves both hands; slider -> redraw latency."""
+"""Lesson 03 in a real page (Voila + headless Chromium), driven the way a student does.
+
+Two panels, each with its own 3-D view: the two-hand synergy view (every grasp type, each
+synergy slider to both ends and back, Reset view) and the lesson's App (Step, every grasp
+type, each synergy and joint slider to both ends and back, the Record exercise, Run,
+Reset, Reset view), then the exercise's Check. After each action the student checks the
+page (no error box, no traceback), the canvas of the view the action concerns (it changed
+if the scene did) and that view's scene tree as the widget reports it back to Python
+(exactly the current Scene's paths); see ``student.py``. Slider -> redrawn canvas latency
+of a synergy slider in each panel and of a joint slider is measured and printed.
+"""
 
 from __future__ import annotations
 
+import re
 import statistics
 import time
+from dataclasses import dataclass
 
-import numpy as np
 import pytest
-from harness import VIEWER, changed_pixels, measure_slider_latency, non_background_pixels, summary
+from harness import REPO, VIEWER, summary
+from student import SLIDER, Student
 
 pytestmark = pytest.mark.browser
 
+PAIR, APP = ".gv-pair-view", ".gv-app-view"
 
-def synergy_slider_latency(browser, url: str, moves: int = 20) -> tuple[list[float], int, int]:
-    """Open lesson 03, move *synergy 1* of the two-hand view ``moves`` times.
+_PROBES = """([sel, key]) => {
+  if (window[key]) return;
+  window[key] = {changed: performance.now()};
+  const el = document.querySelector(sel);
+  new MutationObserver(() => { window[key].changed = performance.now(); })
+    .observe(el, {attributes: true, attributeFilter: ['data-graspviz-update']});
+}"""
 
-    Returns the latencies (ms), and the changed / non-background pixel counts of the view.
-    """
-    import io
-
-    from PIL import Image
-
-    page = browser.new_page(viewport={"width": 1300, "height": 1000})
-    page.goto(url, timeout=180_000)
-    page.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=180_000)
-    view = page.locator(VIEWER).first
-    view.scroll_into_view_if_needed()
-    page.wait_for_timeout(1500)
-
-    def pixels():
-        return np.asarray(Image.open(io.BytesIO(view.screenshot())).convert("RGB"))
-
-    before = pixels()
-    handle = page.locator(".widget-slider", has_text="synergy 1").first.locator(".noUi-handle")
-    # measure_slider_latency watches the first viewer, which is this one
-    latencies = measure_slider_latency(page, moves=moves, handle=handle)
-    page.wait_for_timeout(400)
-    after = pixels()
-    changed = changed_pixels(after, before)
-    page.close()
-    return latencies, changed, non_background_pixels(before)
+_DIFF = """([sel, key, reset]) => {
+  const el = document.querySelector(sel);
+  el.graspvizCapture();
+  const now = el.graspvizThumb;
+  const before = window[key];
+  let n = 0;
+  if (now && before && now.length === before.length) {
+    for (let i = 0; i < now.length; i += 4) {
+      const d = Math.abs(now[i] - before[i]) + Math.abs(now[i + 1] - before[i + 1])
+        + Math.abs(now[i + 2] - before[i + 2]);
+      if (d > 12) n++;
+    }
+  } else if (now && before) {
+    n = now.length / 4;
+  }
+  if (reset) window[key] = now;
+  return n;
+}"""
 
 
-def test_synergy_slider_moves_both_hands(lesson03_server, browser):
+@dataclass
+class ViewStudent(Student):
+    """A :class:`Student` watching one of several views (``sel``); labels that several
+    panels share (``synergy 1``, ``grasp type``, ``Reset view``) mean the ``nth``."""
+
+    sel: str = VIEWER
+    nth: int = 0
+
+    @property
+    def view(self):
+        return self.page.locator(self.sel).first
+
+    def _key(self, what: str) -> str:
+        return f"__gv{what}{re.sub(r'[^a-z]', '', self.sel)}"
+
+    def settle(self, after: int = -1, timeout_s: float = 60.0, quiet_ms: float = 80.0) -> dict:
+        self.page.evaluate(_PROBES, [self.sel, self._key("probe")])
+        self.page.wait_for_function(
+            """([sel, quiet, after, key]) => {
+              const el = document.querySelector(sel);
+              if (!el || !el.dataset.graspvizScene) return false;
+              const r = JSON.parse(el.dataset.graspvizScene);
+              const shown = Number(el.dataset.graspvizUpdate);
+              return shown > after && r.settled && r.update_id === r.latest_update_id
+                && r.update_id === shown && !document.querySelector('.graspviz-busy')
+                && performance.now() - window[key].changed > quiet;
+            }""", arg=[self.sel, quiet_ms, after, self._key("probe")], timeout=timeout_s * 1000)
+        return self.report()
+
+    def changed_pixels(self, reset: bool = True) -> int:
+        return int(self.page.evaluate(_DIFF, [self.sel, self._key("thumb"), reset]))
+
+    def _nth(self, locator):
+        return locator.nth(self.nth) if locator.count() > 1 else locator.first
+
+    def slider(self, label: str):
+        exact = re.compile(rf"^\s*{re.escape(label)}\s*$")
+        return self._nth(self.page.locator(SLIDER).filter(
+            has=self.page.locator(".widget-label", has_text=exact)))
+
+    def dropdown(self, description: str):
+        exact = re.compile(rf"^\s*{re.escape(description)}\s*$")
+        return self._nth(self.page.locator(".widget-dropdown").filter(
+            has=self.page.locator(".widget-label", has_text=exact)).locator("select"))
+
+    def button(self, text: str):
+        return self._nth(self.page.locator("button.jupyter-button", has_text=re.compile(
+            rf"^\s*{re.escape(text)}\s*$")))
+
+
+def open_students(browser, url: str) -> tuple[ViewStudent, ViewStudent]:
+    """The page, and one student per view: the two-hand view, then the App's."""
+    st = Student.open(browser, url, width=1300, height=950)
+    page = st.page
+    page.wait_for_function(f"document.querySelectorAll('{VIEWER}').length === 2",
+                           timeout=120_000)
+    page.evaluate(f"""() => {{ const v = document.querySelectorAll('{VIEWER}');
+        v[0].classList.add('{PAIR[1:]}'); v[1].classList.add('{APP[1:]}'); }}""")
+    page.wait_for_selector(f"{APP}[data-graspviz-scene]", timeout=120_000)
+    students = []
+    for sel, nth in ((PAIR, 0), (APP, 1)):
+        s = ViewStudent(page, sel=sel, nth=nth)
+        s.page_errors = st.page_errors
+        s.timings = st.timings
+        s.settle()
+        s.changed_pixels()
+        s.update = s.update_id()
+        students.append(s)
+    return students[0], students[1]
+
+
+def latency(st: ViewStudent, label: str, moves: int = 12) -> list[float]:
+    """Key press on slider ``label`` -> the frame of ``st``'s view with the new batch (ms)."""
+    handle = st.slider(label).locator(".noUi-handle")
+    handle.scroll_into_view_if_needed()
+    low = float(handle.get_attribute("aria-valuemin"))
+    high = float(handle.get_attribute("aria-valuemax"))
+    st.type_value(label, f"{low + (high - low) / 3:.3f}")
+    st.settle()
+    key = st._key("lat")
+    st.page.evaluate("""([sel, key]) => {
+      const el = document.querySelector(sel);
+      window[key] = {keys: [], updates: []};
+      document.addEventListener('keydown', () => window[key].keys.push(performance.now()), true);
+      new MutationObserver(() => window[key].updates.push(performance.now()))
+        .observe(el, {attributes: true, attributeFilter: ['data-graspviz-update']}); }""",
+                     [st.sel, key])
+    handle.focus()
+    out = []
+    for k in range(moves):
+        n = st.page.evaluate(f"window['{key}'].updates.length")
+        st.page.keyboard.press("ArrowRight" if k % 2 == 0 else "ArrowLeft")
+        st.page.wait_for_function(f"window['{key}'].updates.length > {n}", timeout=10_000)
+        pressed = st.page.evaluate(f"window['{key}'].keys[window['{key}'].keys.length - 1]")
+        shown = st.page.evaluate(f"window['{key}'].updates[{n}]")
+        out.append(float(shown - pressed))
+        st.page.wait_for_timeout(350)  # SwiftShader holds the main thread after a frame
+    st.settle()
+    st.changed_pixels()
+    st.update = st.update_id()
+    return out
+
+
+def press(st: ViewStudent, button: str, what: str | None = None) -> str:
+    """Press an App button, wait until it is no longer busy, check; the status text."""
+    st.button(button).scroll_into_view_if_needed()
+    before = st.update_id()
+    st.button(button).click()
+    st.page.wait_for_function("() => !document.querySelector('.graspviz-busy')",
+                              timeout=60_000)
+    st.page.wait_for_timeout(300)
+    st.check(what or button, scene_changes=st.update_id() != before)
+    done = st.page.locator(".graspviz-done")
+    return done.last.inner_text() if done.count() else ""
+
+
+def seconds(status: str) -> float:
+    m = re.search(r"done in ([0-9.]+) s", status)
+    assert m, status
+    return float(m.group(1))
+
+
+HOOK = {"index · MCP flexion": 0.3, "index · PIP flexion": 1.3, "index · DIP flexion": 0.9,
+        "middle · MCP flexion": 0.3, "middle · PIP flexion": 1.3, "middle · DIP flexion": 0.9,
+        "ring · MCP flexion": 0.3, "ring · PIP flexion": 1.3, "ring · DIP flexion": 0.9,
+        "little · MCP flexion": 0.3, "little · PIP flexion": 1.3, "little · DIP flexion": 0.9}
+
+
+def test_lesson03_every_control(lesson03_server, browser):
     t0 = time.monotonic()
-    latencies, changed, drawn = synergy_slider_latency(browser, lesson03_server.url)
-    print(f"\nlesson 03 synergy slider -> redraw: {summary(latencies)} "
-          f"(page ready + 20 moves in {time.monotonic() - t0:.1f} s)")
-    assert drawn > 5000, "the view shows no hands"
-    assert changed > 500, f"moving synergy 1 did not change the view ({changed} px)"
-    assert statistics.median(latencies) < 500
+    pair, app = open_students(browser, lesson03_server.url)
+    page = pair.page
+    body = page.locator("body").inner_text()
+    assert "lesson 05" not in body and "Lesson 04" in body  # the link to the next lesson
+    assert "Stages" in body and "PASSED" not in body
+    assert app.report()["source"] == str(REPO / "graspviz")
+    # one lesson, one panel: no model or object menu in the App
+    for absent in ("model", "object"):
+        assert app.page.locator(".widget-dropdown .widget-label",
+                                has_text=re.compile(rf"^\s*{absent}\s*$")).count() == 0
+
+    # the two-hand view: wide, both hands labelled and framed
+    width = pair.view.bounding_box()["width"]
+    assert width >= 540, f"the two-hand view is {width:.0f} px wide"
+    assert set(pair.report()["items"]) == {"humanlike", "allegro", "label/humanlike",
+                                          "label/allegro"}, pair.report()["items"]
+    types = pair.options("grasp type")
+    assert len(types) == 7 and types[0] == "multi"
+    for grasp_type in types[1:] + types[:1]:
+        pair.select("grasp type", grasp_type)
+        pair.check(f"two-hand view: {grasp_type}", scene_changes=True)
+    for k in range(1, 6):
+        pair.drive_slider(f"synergy {k}")
+    pair.type_value("synergy 1", "1")
+    pair.check("synergy 1 = +1", scene_changes=True)
+    clipped = pair.view.bounding_box()["width"]
+    assert abs(clipped - width) < 2, f"the view narrowed from {width} to {clipped} px"
+    pair.button("Reset view").click()
+    pair.check("two-hand Reset view")
+    pair.type_value("synergy 1", "0")
+    pair.check("synergy 1 = 0", scene_changes=True)
+    lat = {"two-hand view, synergy 1": latency(pair, "synergy 1")}
+
+    # the App: Step fits the grasp space, the synergy sliders unlock
+    assert "○ grasp_space" in page.locator(".widget-html", has_text="Stages").last.inner_text()
+    steps = {"Step (grasp_space multi)": seconds(press(app, "Step"))}
+    for k in range(1, 6):
+        app.drive_slider(f"synergy {k}", min_changed=0 if k > 2 else 1)
+    lat["App, synergy 1"] = latency(app, "synergy 1")
+    app_types = app.options("grasp type")
+    assert app_types == types, app_types
+    for grasp_type in app_types[1:] + app_types[:1]:
+        before = app.update_id()
+        app.select("grasp type", grasp_type)
+        page.wait_for_timeout(300)
+        app.check(f"App: {grasp_type}", scene_changes=app.update_id() != before)
+    # every joint to both ends and back
+    joints = [s for s in app.slider_labels() if " · " in s]
+    assert len(joints) == 20 and joints[0].startswith("thumb"), joints
+    for label in joints:
+        app.drive_slider(label, min_changed=0)
+    lat["App, joint (index · PIP flexion)"] = latency(app, "index · PIP flexion")
+
+    # the Record exercise: a hook, four times a little different
+    name = page.locator(".widget-text", has_text="new type").locator("input").first
+    name.fill("my_hook")
+    name.press("Enter")
+    for n in range(1, 5):
+        for label, value in HOOK.items():
+            app.type_value(label, f"{value + 0.04 * (n - 2) * (1 if 'PIP' in label else -1):.2f}")
+        app.check(f"hook pose {n}", scene_changes=True)
+        press(app, "Record", f"Record {n}")
+        note = page.locator(".graspviz-recorded").first.inner_text()
+        expect = f"{n} of 3 recorded" if n < 3 else f"{n} recorded"
+        assert expect in note, note
+        # the count sits right at the button, not far below it
+        gap = (page.locator(".graspviz-recorded").first.bounding_box()["y"]
+               - app.button("Record").bounding_box()["y"])
+        assert 0 < gap < 120, f"the Record message is {gap:.0f} px below the button"
+        assert "my_hook" in app.options("grasp type")
+    assert app.dropdown("grasp type").evaluate("s => s.value") == "my_hook"
+    app.drive_slider("synergy 1")
+    press(app, "Reset")
+    steps["Run (grasp_space my_hook)"] = seconds(press(app, "Run"))
+    app.button("Reset view").click()
+    app.check("App Reset view")
+
+    # the exercise: Check reads the app, the solution only on request
+    page.locator("button.jupyter-button", has_text=re.compile(r"^\s*Check\s*$")).last.click()
+    page.wait_for_selector("text=PASSED", timeout=60_000)
+    assert "rng = np.random.default_rng(1)" not in page.locator("body").inner_text()
+    app.button("Show solution").click()
+    page.wait_for_selector("text=default_rng(1)", timeout=10_000)
+    app.button("Hide solution").click()
+    app.check("the exercise")
+
+    for kind, values in lat.items():
+        print(f"\nlesson 03, {kind} slider -> redraw: {summary(values)}")
+    print("lesson 03, as the panel reports it: "
+          + ", ".join(f"{k} {v:.2f} s" for k, v in steps.items()))
+    print(f"lesson 03: {pair.actions + app.actions} actions checked in "
+          f"{time.monotonic() - t0:.1f} s (page ready {pair.timings['page ready (s)']:.1f} s)")
+    for kind, values in lat.items():
+        assert statistics.median(values) < 50, f"{kind}: {summary(values)}"
+    page.close()
