@@ -265,18 +265,23 @@ print(f"planar optimum x = {1000 * flat.x:.2f} mm, alpha = {math.degrees(flat.al
 
 The thumb is closed by the same rule as the fingers (each joint turns until a link
 touches the cylinder or the joint reaches its limit), but it is not in Eq. 1, and its
-base sticks out of the palm: at the optimum the cylinder passes through the thumb already,
-before any joint turns. A joint whose link starts inside the object has no
-contact to turn towards, so the thumb's CMC flexion and MCP stay at their open values and
-only its last joint (IP) curls; the thumb lies nearly straight, cut by the cylinder, and the
-result flags it (`wrap.penetrating`, and a label in the view). Seed 000 does not place the
-thumb either: giving it a place of its own (opposing the fingers) is beyond this lesson."""),
-    code("""wrap = res3d.wrap
-thumb = [n for n in hand.joint_names if n.startswith("thumb")]
-print("cylinder through the thumb at rest:", bool(wrap.penetrating[0]))
-for name in thumb:
-    print(f"{name:15s} {math.degrees(wrap.q[hand.q_index(name)] - hand.q_open[hand.q_index(name)]):6.1f} deg "
-          f"closed from its open value")"""),
+base sticks out of the palm. At the lower minimum (the one drawn, `α > 0`) the cylinder
+passes through the thumb already, before any joint turns: a joint whose link starts inside
+the object has no contact to turn towards, so the thumb's CMC and MCP stay at their open
+values and only its last joint (IP) curls, to its limit. The thumb lies nearly straight,
+cut by the cylinder, and the result flags it (`wrap.penetrating`, and a label in the view).
+At the other minimum, the human diagonal grasp (`α < 0`), the thumb's base clears the
+cylinder: its CMC flexes until the thumb touches the cylinder, and it stops there. The
+cell below prints both. Seed 000 does not place the thumb: giving it a place of its own,
+opposing the fingers, is beyond this lesson."""),
+    code("""thumb = [n for n in hand.joint_names if n.startswith("thumb")]
+for k, m in enumerate(res3d.minima):
+    w = m.wrap
+    closed = ", ".join(f"{n} {math.degrees(w.q[hand.q_index(n)] - hand.q_open[hand.q_index(n)]):.1f}"
+                       for n in thumb)
+    print(f"{'lower' if k == 0 else 'other'} minimum (alpha = {math.degrees(m.alpha):.1f} deg): "
+          f"cylinder through the thumb at rest: {bool(w.penetrating[0])}; closed from open (deg): "
+          f"{closed}")"""),
     md("""## Exercise
 
 Predict: as the cylinder gets thicker (25 → 35 → 45 mm), does the optimal tilt `|α|`
