@@ -1,7 +1,8 @@
 """Lesson panels: the widgets one lesson needs beyond the shared :class:`graspviz.viz.App`.
 
 * :mod:`.answers`: :class:`AnswerBox`, number boxes, Check and a solution on request, so
-  an exercise can be answered where no code can be typed (Voila).
+  an exercise can be answered where no code can be typed (Voila); :class:`ChoiceBox` (a
+  menu of answers) and :class:`CheckButton` (an exercise done in a panel) likewise.
 * :mod:`.preshaping` (lesson 02, seed 000): :class:`PreshapeExplorer`, the radius /
   inclination explorer of the planar model.
 * :mod:`.synergies` (lesson 03, seed 001 A): :class:`SynergyComparison`, five synergy
@@ -22,7 +23,7 @@ Lesson 01's panel is the App with the sections it needs:
 ``App(Controller(), sections=graspviz.viz.LESSON_01)``.
 """
 
-from .answers import AnswerBox
+from .answers import AnswerBox, CheckButton, ChoiceBox
 from .dmp import DMPExplorer, ReachExplorer
 from .goal import GoalExplorer
 from .medial import MedialExplorer
@@ -31,6 +32,6 @@ from .selection import SelectionExplorer
 from .synergies import SynergyComparison
 from .warping import WarpExplorer
 
-__all__ = ["AnswerBox", "GoalExplorer", "MedialExplorer", "PreshapeExplorer", "SelectionExplorer",
+__all__ = ["AnswerBox", "CheckButton", "ChoiceBox", "DMPExplorer", "GoalExplorer",
+           "MedialExplorer", "PreshapeExplorer", "ReachExplorer", "SelectionExplorer",
            "SynergyComparison", "WarpExplorer"]
-__all__ += ["DMPExplorer", "ReachExplorer"]
