@@ -16,12 +16,14 @@ on the edge count, the torque scale and the cone's orientation: quote all three.
 Both functions take one grasp (``points (K, D)``) or many (``(G, K, D)``), ``D = 3``, or
 ``D = 2`` for planar grasps (wrench ``[fx, fy, tau / rho]``). :func:`force_closure` is
 exact and vectorised over grasps (:mod:`graspviz.quality.positive_span`: a rank test by
-batched SVD and a batched phase-1 simplex, no Python loop per grasp). :func:`epsilon` is
-exact too: the facets of each closing grasp's hull from ``scipy.spatial.ConvexHull``
-(Qhull), one call per grasp in force closure (others are 0 without a hull). Computing the
-largest ball about a point inside a polytope given by its vertices needs its facets; a
-vectorised stand-in that samples directions over-estimates it (measured: even 200,000
-random directions miss the 6-D minimum by about 17 %), so graspviz does not offer one.
+batched SVD and a batched phase-1 simplex, no Python loop per grasp). :func:`epsilon` has
+two methods. ``method="qhull"`` is exact: the facets of each closing grasp's hull from
+``scipy.spatial.ConvexHull`` (Qhull), one call per grasp in force closure (others are 0
+without a hull); it is the reference. ``method="polar"`` (the default) is vectorised
+(:mod:`graspviz.quality.polar`): walks on the vertices of the polar polytope, all grasps in
+lock step, whose answer is always an upper bound on epsilon and is exact when a walk ends
+on the nearest facet. Sampling directions alone is not enough: even 200,000 random
+directions miss the 6-D minimum by about 17 % (measured), so the walks refine them.
 """
 
 from __future__ import annotations
@@ -29,10 +31,17 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import ConvexHull, QhullError
 
+from .._checks import check_int
+from ..errors import InputError
+from .polar import DEFAULT_STARTS, polar_epsilon
 from .positive_span import origin_inside_hull, rank_full
 from .wrenches import DEFAULT_EDGES, contact_wrenches
 
-__all__ = ["epsilon", "force_closure", "hull_epsilon"]
+__all__ = ["METHODS", "epsilon", "force_closure", "hull_epsilon"]
+
+#: Ways :func:`epsilon` computes the value: ``"polar"`` (vectorised walks, the default) and
+#: ``"qhull"`` (one ``scipy.spatial.ConvexHull`` per closing grasp, the exact reference).
+METHODS = ("polar", "qhull")
 
 
 def _wrenches(points, normals, mu, n_edges, centre, torque_scale, torsion, valid):
@@ -98,21 +107,42 @@ def hull_epsilon(W: np.ndarray, joggle: bool = False) -> float:
 
 def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = DEFAULT_EDGES,
             centre: np.ndarray | None = None, torque_scale: float | np.ndarray | None = None,
-            torsion: float = 0.0, valid: np.ndarray | None = None, joggle: bool = False
-            ) -> float | np.ndarray:
+            torsion: float = 0.0, valid: np.ndarray | None = None, joggle: bool = False,
+            method: str = "polar", n_starts: int = DEFAULT_STARTS) -> float | np.ndarray:
     """Ferrari-Canny epsilon (L1) of each grasp: 0 exactly when not in force closure.
 
     Same parameters and conventions as :func:`force_closure`. The value is dimensionless
     (a wrench ``[f, tau / rho]`` per unit of summed normal force). It is 0, not an error,
-    for a degenerate (rank-deficient) wrench set. ``joggle``: see :func:`hull_epsilon`.
+    for a degenerate (rank-deficient) wrench set. Whether it is positive is decided by the
+    exact :func:`force_closure` test for both methods, so ``epsilon > 0`` and force closure
+    agree exactly.
+
+    ``method="qhull"``: exact (Qhull's facets); ``joggle`` passes Qhull's ``QJ`` (see
+    :func:`hull_epsilon`). ``method="polar"`` (default): vectorised walks on the polar
+    polytope, ``n_starts`` per grasp (:func:`graspviz.quality.polar.polar_epsilon`). It
+    never returns less than epsilon (up to round-off, 1e-12 relative) and equals it when a
+    walk reaches the nearest facet. **Measured agreement with Qhull** (relative error of
+    the polar value, ``tests/quality/test_polar.py`` and ``benchmarks/bench_hypotheses.py``):
+    with the default ``n_starts = 12``, at most 1e-7 on all 8,062 closing grasps of the
+    benchmark (the Alex hand's hypotheses, perturbed) and on the seeded random grasps of
+    the tests (the 1e-7 is the joggle of the walks); with ``n_starts = 8``, 4 of those
+    8,062 came out too large, by up to 45 %. The stated tolerance is therefore 1e-6
+    relative for ``n_starts >= 12``, measured, not proved: pass ``method="qhull"`` where
+    an exact value is needed.
 
     Returns
     -------
     float, or ndarray with shape (G,)
     """
+    if method not in METHODS:
+        raise InputError(f"method must be one of {METHODS}, got {method!r}", "method", method)
+    n_starts = check_int("n_starts", n_starts, 1, 1024)
     W, single = _wrenches(points, normals, mu, n_edges, centre, torque_scale, torsion, valid)
     closed = origin_inside_hull(W)
-    out = np.zeros(len(W))
-    for g in np.flatnonzero(closed):
-        out[g] = hull_epsilon(W[g], joggle)
+    if method == "polar":
+        out = polar_epsilon(W, closed, n_starts=n_starts)
+    else:
+        out = np.zeros(len(W))
+        for g in np.flatnonzero(closed):
+            out[g] = hull_epsilon(W[g], joggle)
     return float(out[0]) if single else out
