@@ -3,7 +3,8 @@ ranking, selection by inverse kinematics. Printed as figures and ratios to the t
 
 Run ``python benchmarks/bench_hypotheses.py``. Targets (issue 14): force closure and epsilon
 for 10,000 grasps under 0.5 s together (vectorised), rating and ranking of 10,000 hypotheses
-under 50 ms. The 10,000 grasps are the contacts of the generated hypotheses (Alex's Psyonic
+under 50 ms. Wall and CPU seconds are both printed (the machine may be shared).
+The 10,000 grasps are the contacts of the generated hypotheses (Alex's Psyonic
 hand on the paper's cylinder and box), each repeated with its points moved by up to 2 mm
 and its normals turned by up to 0.1 rad (numpy seed 0). The human data are the labelled
 synthetic recordings (graspviz.human.synthetic_recordings, seed 0).
@@ -14,6 +15,12 @@ from __future__ import annotations
 import time
 
 import numpy as np
+
+
+def _timed_cpu(fn, *args, **kwargs):
+    t, c = time.perf_counter(), time.process_time()
+    out = fn(*args, **kwargs)
+    return out, time.perf_counter() - t, time.process_time() - c
 
 
 def _timed(fn, *args, **kwargs):
@@ -57,22 +64,33 @@ def main() -> None:
     N /= np.linalg.norm(N, axis=-1, keepdims=True)
     rho = 0.5 * paper_object("box").size
     kw = dict(centre=np.zeros(3), torque_scale=rho)
-    fc, t_fc = _timed(force_closure, P, N, 0.5, **kw)
-    print(f"force closure (exact, vectorised: SVD + lock-step simplex): {t_fc:.3f} s, "
-          f"{fc.mean() * 100:.0f} % in closure ({t_fc / 0.5:.2f} x the 0.5 s target alone)")
-    n_exact = 1000
-    eps1, t_exact = _timed(epsilon, P[:n_exact], N[:n_exact], 0.5, **kw)
-    per = t_exact / max(int(fc[:n_exact].sum()), 1)
-    print(f"epsilon, exact Qhull facets, first {n_exact} grasps: {t_exact:.2f} s "
-          f"({1e3 * per:.2f} ms per closing grasp; 10,000 would take about "
-          f"{per * fc.sum():.0f} s)")
-    eps, t_jog = _timed(epsilon, P, N, 0.5, joggle=True, **kw)
-    assert np.array_equal(eps > 0, fc) and np.allclose(eps[:n_exact], eps1, atol=1e-9)
-    total = t_fc + t_jog
-    print(f"epsilon, joggled Qhull (QJ, within 1e-9 of exact here), all 10,000: {t_jog:.2f} s")
-    print(f"force closure + epsilon (joggled) together {total:.2f} s: {total / 0.5:.0f} x "
-          f"the 0.5 s target ({'met' if total < 0.5 else 'missed'}: epsilon needs each "
-          f"grasp's hull facets, one Qhull call per grasp)")
+    fc, t_fc, c_fc = _timed_cpu(force_closure, P, N, 0.5, **kw)
+    print(f"force closure alone (exact, vectorised: SVD + lock-step simplex): {t_fc:.2f} s wall,"
+          f" {c_fc:.2f} s CPU, {fc.mean() * 100:.0f} % in closure")
+    eps, t_eps, c_eps = _timed_cpu(epsilon, P, N, 0.5, **kw)
+    assert np.array_equal(eps > 0, fc)
+    print(f"epsilon (method='polar', the default; its closure test included, eps > 0 exactly "
+          f"when in closure): {t_eps:.2f} s wall, {c_eps:.2f} s CPU = force closure + "
+          f"epsilon together: {t_eps / 0.5:.1f} x the 0.5 s target (wall), "
+          f"{c_eps / 0.5:.1f} x (CPU): {'met' if t_eps < 0.5 else 'missed'}")
+    n_exact = 2000
+    exact, t_exact, c_exact = _timed_cpu(epsilon, P[:n_exact], N[:n_exact], 0.5,
+                                         method="qhull", **kw)
+    closing = int(fc[:n_exact].sum())
+    per = c_exact / max(closing, 1)
+    rel = np.abs(eps[:n_exact][exact > 0] / exact[exact > 0] - 1.0)
+    print(f"epsilon, exact Qhull facets (method='qhull', the reference), first {n_exact} grasps:"
+          f" {t_exact:.2f} s wall, {c_exact:.2f} s CPU ({1e3 * per:.2f} ms CPU per closing "
+          f"grasp; all 10,000 about {per * fc.sum():.0f} s CPU: polar is "
+          f"{per * fc.sum() / c_eps:.0f} x faster)")
+    print(f"polar vs Qhull on those {closing} closing grasps: largest relative difference "
+          f"{rel.max():.1e} (stated tolerance 1e-6), zero pattern identical: "
+          f"{np.array_equal(eps[:n_exact] > 0, exact > 0)}")
+    few, t_few, c_few = _timed_cpu(epsilon, P[:n_exact], N[:n_exact], 0.5, n_starts=4, **kw)
+    rel4 = few[exact > 0] / exact[exact > 0] - 1.0
+    print(f"with n_starts=4 instead of 12: {c_few:.2f} s CPU for {n_exact}, "
+          f"{int(np.sum(rel4 > 1e-6))} of {closing} too large (by up to {rel4.max() * 100:.0f} %): the walks stop at "
+          f"local minima, more walks find the nearest facet")
 
     print("\n-- rating and ranking 10,000 hypotheses (target < 50 ms) --")
     obj, H = made["box"]

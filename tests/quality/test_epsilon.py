@@ -92,6 +92,6 @@ def test_joggled_hulls_agree_with_exact_ones():
     p /= np.linalg.norm(p, axis=-1, keepdims=True)
     n = p + 0.3 * rng.normal(size=p.shape)
     n /= np.linalg.norm(n, axis=-1, keepdims=True)
-    exact = epsilon(p, n, 0.5)
-    joggled = epsilon(p, n, 0.5, joggle=True)
+    exact = epsilon(p, n, 0.5, method="qhull")
+    joggled = epsilon(p, n, 0.5, method="qhull", joggle=True)
     assert exact.max() > 0 and np.allclose(joggled, exact, atol=1e-9)
