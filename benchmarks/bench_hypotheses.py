@@ -89,8 +89,8 @@ def main() -> None:
     few, t_few, c_few = _timed_cpu(epsilon, P[:n_exact], N[:n_exact], 0.5, n_starts=4, **kw)
     rel4 = few[exact > 0] / exact[exact > 0] - 1.0
     print(f"with n_starts=4 instead of 12: {c_few:.2f} s CPU for {n_exact}, "
-          f"{int(np.sum(rel4 > 1e-6))} of {closing} too large (by up to {rel4.max() * 100:.0f} %): the walks stop at "
-          f"local minima, more walks find the nearest facet")
+          f"{int(np.sum(rel4 > 1e-6))} of {closing} too large (by up to "
+          f"{rel4.max() * 100:.0f} %): walks stop at local minima, more walks find the nearest")
 
     print("\n-- rating and ranking 10,000 hypotheses (target < 50 ms) --")
     obj, H = made["box"]
