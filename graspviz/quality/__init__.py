@@ -4,13 +4,16 @@
   normals, edges with normal component 1, ``n_edges = 8``, torque scale ``rho``).
 * :mod:`.positive_span`: whether the origin is strictly inside a point set's hull, exact
   and batched (rank by SVD, phase-1 simplex in lock step).
-* :mod:`.closure`: :func:`force_closure` (vectorised) and :func:`epsilon` (Qhull facets).
+* :mod:`.polar`: epsilon by walks on the vertices of the polar polytope, all grasps in
+  lock step (an upper bound, measured equal to Qhull's value to 1e-6 relative).
+* :mod:`.closure`: :func:`force_closure` (exact, vectorised) and :func:`epsilon`
+  (``method="polar"``, the default, or ``"qhull"``: one ``ConvexHull`` per grasp, exact).
 """
 
-from .closure import epsilon, force_closure, hull_epsilon
+from .closure import METHODS, epsilon, force_closure, hull_epsilon
 from .positive_span import origin_inside_hull, rank_full
 from .wrenches import DEFAULT_EDGES, contact_wrenches, friction_cone_edges, tangent_basis
 
-__all__ = ["DEFAULT_EDGES", "contact_wrenches", "epsilon", "force_closure",
+__all__ = ["DEFAULT_EDGES", "METHODS", "contact_wrenches", "epsilon", "force_closure",
            "friction_cone_edges", "hull_epsilon", "origin_inside_hull", "rank_full",
            "tangent_basis"]

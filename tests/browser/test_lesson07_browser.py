@@ -1,0 +1,105 @@
+"""Lesson 07 in a real page (Voila + headless Chromium): the medial-sphere explorer's sliders
+driven to both ends and back, and every object of its menu.
+
+After each move the student (``student.py``) checks the page (no error box, no traceback),
+the canvas (it changed when a new batch came) and the viewer's scene tree as the widget
+reported it back to Python (exactly the current Scene's paths). The explorer's counts are
+checked against :func:`graspviz.medial.medial_spheres` run here, headless, with the values
+the sliders show.
+"""
+
+from __future__ import annotations
+
+import re
+import time
+
+import numpy as np
+import pytest
+from harness import REPO, VIEWER, VoilaServer
+from student import Student
+
+pytestmark = pytest.mark.browser
+
+LESSON07 = REPO / "notebooks" / "07_medial_spheres.ipynb"
+SLIDERS = ["grid (mm)", "min radius (mm)", "min object angle (deg)"]
+LOAD_TIMEOUT_MS = 600_000
+
+
+@pytest.fixture(scope="module")
+def lesson07_server():
+    """Voila serving ``notebooks/07_medial_spheres.ipynb``; stopped by PID."""
+    server = VoilaServer(LESSON07).start()
+    try:
+        yield server
+    finally:
+        server.stop()
+
+
+def open_student(browser, url: str) -> Student:
+    """:meth:`Student.open` with a longer wait for the first render (a shared machine)."""
+    page = browser.new_page(viewport={"width": 1150, "height": 900})
+    errors: list[str] = []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    t0 = time.monotonic()
+    page.goto(url + "?graspviz-test=1", timeout=LOAD_TIMEOUT_MS)
+    page.wait_for_selector(f"{VIEWER}[data-graspviz-scene]", timeout=LOAD_TIMEOUT_MS)
+    st = Student(page)
+    st.page_errors = errors
+    st.timings["page ready (s)"] = time.monotonic() - t0
+    st.settle(timeout_s=120)
+    st.changed_pixels()
+    st.update = st.update_id()
+    return st
+
+
+def shown_counts(st: Student) -> tuple[int, int]:
+    """``(spheres, kept)`` as the explorer's summary states them."""
+    text = st.page.locator(".widget-html", has_text="medial spheres (largest radius").first
+    m = re.search(r"(\d+)\s+medial spheres.*the filter keeps\s+(\d+)", text.inner_text())
+    assert m, text.inner_text()
+    return int(m.group(1)), int(m.group(2))
+
+
+def headless_counts(kind: str, grid_mm: float, radius_mm: float, angle_deg: float):
+    from graspviz.human import paper_object
+    from graspviz.medial import medial_spheres
+    from graspviz.objects import Sphere
+
+    obj = Sphere(radius=0.03) if kind == "sphere" else paper_object(kind)
+    m = medial_spheres(obj, grid_mm / 1000)
+    return len(m), len(m.filter(min_radius=radius_mm / 1000, min_angle=np.radians(angle_deg)))
+
+
+def check_counts(st: Student, kind: str, what: str) -> None:
+    values = [float(st.readout(label)) for label in SLIDERS]
+    assert shown_counts(st) == headless_counts(kind, *values), f"after {what}: {values}"
+    red = st.page.locator('div[style*="color:#a00"]')  # the explorer's own error area
+    assert red.count() == 0, red.first.inner_text()
+
+
+def test_medial_explorer_sliders_to_both_ends_and_back_and_every_object(lesson07_server,
+                                                                        browser):
+    st = open_student(browser, lesson07_server.url)
+    report = st.check("page opened")
+    assert report["source"] == str(REPO / "graspviz"), report["source"]
+    assert {"object", "medial/all", "medial/kept", "medial/symmetry"} <= set(report["items"])
+    assert st.options("object") == ["cylinder", "box", "sphere"]
+    check_counts(st, "cylinder", "opening")
+    st.view.scroll_into_view_if_needed()
+    for label in SLIDERS:
+        st.drive_slider(label)
+        check_counts(st, "cylinder", f"{label} to both ends and back")
+    # at the largest minimum radius (35 mm, above the can's 31.5 mm) nothing is kept
+    st.type_value("min radius (mm)", "35")
+    report = st.check("min radius -> 35 mm", scene_changes=True)
+    assert shown_counts(st)[1] == 0
+    assert "medial/kept" not in report["items"] and "medial/all" in report["items"]
+    st.type_value("min radius (mm)", "10")
+    st.check("min radius -> 10 mm", scene_changes=True)
+    for kind in ("box", "sphere", "cylinder"):
+        st.select("object", kind)
+        st.check(f"object -> {kind}", scene_changes=True, min_changed=200)
+        check_counts(st, kind, f"object -> {kind}")
+    print(f"\nlesson 07: page ready in {st.timings['page ready (s)']:.0f} s; {st.actions} "
+          f"actions checked; {st.log}")
+    st.page.close()

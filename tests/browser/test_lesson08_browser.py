@@ -1,0 +1,125 @@
+"""Lesson 08 in a real page (Voila + headless Chromium): the selection explorer's ``object x``
+slider moves the box until the best-rated grasp becomes unreachable and the next one is
+chosen; the 3-D view follows.
+
+The expected selections come from an independent headless run of the same controller
+(``Controller(robot="alex_psyonic", object="box", object_z=0.2, plan_grasps=True)``, as the
+lesson builds it), started in a thread while the page loads. After each move the student
+(``student.py``) checks the page (no error box, no traceback), the canvas (it changed when a
+new batch came) and the viewer's scene tree as the widget reported it back to Python
+(exactly the current Scene's paths).
+"""
+
+from __future__ import annotations
+
+import re
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import pytest
+from harness import REPO, VIEWER, VoilaServer
+from student import Student
+
+pytestmark = pytest.mark.browser
+
+LESSON08 = REPO / "notebooks" / "08_human_like_selection.ipynb"
+X = "object x (m)"
+#: The x values tried, m (the slider's step is 0.01 m).
+STEPS = [round(0.10 + 0.02 * k, 2) for k in range(11)]
+#: The page runs every cell of the lesson (hypotheses for two objects) before the explorer
+#: shows; on a shared two-core machine that took minutes.
+LOAD_TIMEOUT_MS = 900_000
+
+
+@pytest.fixture(scope="module")
+def lesson08_server():
+    """Voila serving ``notebooks/08_human_like_selection.ipynb``; stopped by PID."""
+    server = VoilaServer(LESSON08).start()
+    try:
+        yield server
+    finally:
+        server.stop()
+
+
+def headless_ranks(xs: list[float]) -> dict[float, int]:
+    """The selected hypothesis's rank (0-based) at each object x, without a browser."""
+    from graspviz.controller import Controller
+
+    c = Controller(robot="alex_psyonic", object="box", object_z=0.2, plan_grasps=True)
+    out = {}
+    for x in xs:
+        c.set(object_x=x)
+        c.run_stage("select")
+        out[x] = c.selection.rank if c.selection.found else -1
+    return out
+
+
+def open_student(browser, url: str) -> Student:
+    """:meth:`Student.open` with a longer wait for the first render (the lesson is long)."""
+    page = browser.new_page(viewport={"width": 1150, "height": 900})
+    errors: list[str] = []
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    t0 = time.monotonic()
+    page.goto(url + "?graspviz-test=1", timeout=LOAD_TIMEOUT_MS)
+    page.wait_for_selector(f"{VIEWER}[data-graspviz-scene]", timeout=LOAD_TIMEOUT_MS)
+    st = Student(page)
+    st.page_errors = errors
+    st.timings["page ready (s)"] = time.monotonic() - t0
+    st.settle(timeout_s=120)
+    st.changed_pixels()
+    st.update = st.update_id()
+    return st
+
+
+def shown_rank(st: Student) -> int:
+    """The rank (1-based) the explorer's summary names, or -1 when nothing was selected."""
+    text = st.page.locator(".widget-html", has_text="selected: the hypothesis ranked")
+    if text.count() == 0:
+        return -1
+    m = re.search(r"ranked\s+(\d+)\s+of\s+(\d+)", text.first.inner_text())
+    assert m, text.first.inner_text()
+    return int(m.group(1))
+
+
+def no_explorer_error(st: Student) -> None:
+    """The explorer writes engine errors in red into its own area (not .graspviz-error)."""
+    red = st.page.locator('div[style*="color:#a00"]')
+    assert red.count() == 0, red.first.inner_text()
+
+
+def test_moving_the_box_changes_the_selected_grasp_and_the_view_follows(lesson08_server,
+                                                                         browser):
+    with ThreadPoolExecutor(1) as pool:
+        truth_job = pool.submit(headless_ranks, [0.0, *STEPS])
+        st = open_student(browser, lesson08_server.url)
+        truth = truth_job.result(timeout=900)
+    report = st.check("page opened")
+    assert report["source"] == str(REPO / "graspviz"), report["source"]  # this tree's code
+    assert {"select/wrist", "robot", "object"} <= set(report["items"]), report["items"]
+    # the lesson's last cell before the explorer puts the box back at x = 0
+    assert float(st.readout(X)) == pytest.approx(0.0)
+    assert shown_rank(st) == truth[0.0] + 1
+    st.view.scroll_into_view_if_needed()
+
+    first = None
+    changed_at = None
+    for x in STEPS:
+        st.type_value(X, f"{x:.2f}")
+        report = st.check(f"{X} -> {x:.2f}", scene_changes=True)
+        no_explorer_error(st)
+        assert float(st.readout(X)) == pytest.approx(x)
+        rank = shown_rank(st)
+        assert rank == truth[x] + 1, f"x = {x}: the page selected rank {rank}, headless " \
+                                     f"{truth[x] + 1}"
+        assert "select/wrist" in report["items"]
+        if first is None:
+            first = rank
+        elif rank != first:
+            changed_at = x
+            break
+    assert changed_at is not None, f"the selection never changed over x = {STEPS}: {st.log}"
+    # the move that changed the choice redrew the robot at another grasp: many pixels
+    assert st.last_changed > 500, f"the view barely changed ({st.last_changed} px): {st.log}"
+    print(f"\nlesson 08: page ready in {st.timings['page ready (s)']:.0f} s; selection "
+          f"changed from rank {first} to {shown_rank(st)} at x = {changed_at} m; {st.log}")
+    st.page.close()
