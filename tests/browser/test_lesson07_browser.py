@@ -77,6 +77,34 @@ def check_counts(st: Student, kind: str, what: str) -> None:
     assert red.count() == 0, red.first.inner_text()
 
 
+def drive(st: Student, label: str, kind: str) -> None:
+    """Slider ``label`` to its right end, its left end, then back (typed), like
+    :meth:`Student.drive_slider`, but expecting a new scene only where one is due: the
+    filter's thresholds change the scene exactly when the kept set changes (the filter is
+    monotone in them, so exactly when the kept count does; 120 and 180 deg keep the same
+    15 spheres on the can's axis), the grid always does."""
+    start = st.readout(label)
+    handle = st.slider(label).locator(".noUi-handle")
+    moves = []
+    for key in ("End", "Home", None):
+        values = [float(st.readout(x)) for x in SLIDERS]
+        before = headless_counts(kind, *values)
+        if key is None:
+            st.type_value(label, start)
+        else:
+            handle.focus()
+            st.page.keyboard.press(key)
+        st.page.wait_for_timeout(30)
+        now = [float(st.readout(x)) for x in SLIDERS]
+        due = now != values and (label == SLIDERS[0] or headless_counts(kind, *now) != before)
+        what = f"{label} -> {dict(End='right end', Home='left end').get(key, 'back')}"
+        st.check(what, due, min_changed=0)
+        check_counts(st, kind, what)
+        if due:
+            moves.append(st.last_changed)
+    assert moves and max(moves) >= 1, f"{label}: the canvas never changed: {moves} px"
+
+
 def test_medial_explorer_sliders_to_both_ends_and_back_and_every_object(lesson07_server,
                                                                         browser):
     st = open_student(browser, lesson07_server.url)
@@ -87,8 +115,7 @@ def test_medial_explorer_sliders_to_both_ends_and_back_and_every_object(lesson07
     check_counts(st, "cylinder", "opening")
     st.view.scroll_into_view_if_needed()
     for label in SLIDERS:
-        st.drive_slider(label)
-        check_counts(st, "cylinder", f"{label} to both ends and back")
+        drive(st, label, "cylinder")
     # at the largest minimum radius (35 mm, above the can's 31.5 mm) nothing is kept
     st.type_value("min radius (mm)", "35")
     report = st.check("min radius -> 35 mm", scene_changes=True)
