@@ -81,13 +81,15 @@ def _harris(slack: np.ndarray, S: np.ndarray, ok: np.ndarray) -> tuple[np.ndarra
 
     Returns ``(index, step)``; the step is ``inf`` where no constraint blocks.
     """
-    ratio = np.full(S.shape, np.inf)
-    np.divide(np.broadcast_to(slack, S.shape), S, out=ratio, where=ok)
+    slack = np.broadcast_to(slack, S.shape)
     relaxed = np.full(S.shape, np.inf)
-    np.divide(np.broadcast_to(slack + TOL, S.shape), S, out=relaxed, where=ok)
+    np.divide(slack + TOL, S, out=relaxed, where=ok)
     bound = relaxed.min(axis=-1, keepdims=True)
-    J = np.where(ratio <= bound, S, -np.inf).argmax(axis=-1)
-    T = np.take_along_axis(ratio, J[..., None], axis=-1)[..., 0]
+    # ratio <= bound, without dividing again (S > 0 where ok)
+    J = np.where(ok & (slack <= bound * S), S, -np.inf).argmax(axis=-1)
+    S_J = np.take_along_axis(S, J[..., None], axis=-1)[..., 0]
+    sl_J = np.take_along_axis(slack, J[..., None], axis=-1)[..., 0]
+    T = np.where(np.isfinite(bound[..., 0]), sl_J / np.where(S_J > 0, S_J, 1.0), np.inf)
     return J, T
 
 
@@ -169,15 +171,14 @@ def _climb(W: np.ndarray, basis: np.ndarray, group: np.ndarray | None = None
     y_out = np.zeros((P, d))
     b_out = np.zeros((P, d), dtype=np.int64)
     ids = np.arange(P)
-    Wa = W
     WT = np.ascontiguousarray(np.swapaxes(W, 1, 2))             # (P, d, N)
     basis = basis.copy()
-    Binv = _inv(np.take_along_axis(Wa, basis[:, :, None], axis=1))
+    Binv = _inv(np.take_along_axis(W, basis[:, :, None], axis=1))
     y = Binv.sum(axis=2)
     grp = np.zeros(P, dtype=np.int64) if group is None else np.asarray(group, dtype=np.int64)
     for it in range(MAX_PIVOTS):
         if it and it % REFACTOR == 0:
-            Binv = _inv(np.take_along_axis(Wa, basis[:, :, None], axis=1))
+            Binv = _inv(np.swapaxes(np.take_along_axis(WT, basis[:, None, :], axis=2), 1, 2))
             y = Binv.sum(axis=2)
         if ids.size > 1:   # walks at the same vertex: keep one
             key = grp * N ** d + (np.sort(basis, axis=1) * N ** np.arange(d)).sum(axis=1)
@@ -186,8 +187,8 @@ def _climb(W: np.ndarray, basis: np.ndarray, group: np.ndarray | None = None
                 keep = np.zeros(ids.size, dtype=bool)
                 keep[first] = True
                 status[ids[~keep]] = 3
-                ids, Wa, WT, basis, Binv, y, grp = (ids[keep], Wa[keep], WT[keep],
-                                                    basis[keep], Binv[keep], y[keep], grp[keep])
+                ids, WT, basis, Binv, y, grp = (ids[keep], WT[keep], basis[keep],
+                                                Binv[keep], y[keep], grp[keep])
         ET = -np.swapaxes(Binv, 1, 2)                    # rows: the d edge directions
         S = np.matmul(ET, WT)                            # (p, d, N): e_k . w_j
         slack = np.maximum(1.0 - np.matmul(y[:, None, :], WT)[:, 0], 0.0)
@@ -207,8 +208,8 @@ def _climb(W: np.ndarray, basis: np.ndarray, group: np.ndarray | None = None
             y_out[ids[done]] = y[done]
             b_out[ids[done]] = basis[done]
             keep = ~done
-            ids, Wa, WT, basis, Binv, y, ET, S, J, T, k, grp = (
-                ids[keep], Wa[keep], WT[keep], basis[keep], Binv[keep], y[keep], ET[keep],
+            ids, WT, basis, Binv, y, ET, S, J, T, k, grp = (
+                ids[keep], WT[keep], basis[keep], Binv[keep], y[keep], ET[keep],
                 S[keep], J[keep], T[keep], k[keep], grp[keep])
             if ids.size == 0:
                 return y_out, status, b_out
@@ -216,7 +217,7 @@ def _climb(W: np.ndarray, basis: np.ndarray, group: np.ndarray | None = None
         j = J[rows, k]
         e = ET[rows, k]
         y = y + T[rows, k][:, None] * e
-        u = np.einsum("pi,pij->pj", Wa[rows, j], Binv)
+        u = np.einsum("pi,pij->pj", WT[rows, :, j], Binv)
         u[rows, k] -= 1.0                                # (w_j - w_k)^T Binv
         # Sherman-Morrison, row k of B replaced by w_j: Binv e_k = -e, denominator -s_j
         Binv = Binv - e[:, :, None] * u[:, None, :] / S[rows, k, j][:, None, None]
