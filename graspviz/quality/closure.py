@@ -123,12 +123,12 @@ def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = D
     never returns less than epsilon (up to round-off, 1e-12 relative) and equals it when a
     walk reaches the nearest facet. **Measured agreement with Qhull** (relative error of
     the polar value, ``tests/quality/test_polar.py`` and ``benchmarks/bench_hypotheses.py``):
-    with the default ``n_starts = 12``, at most 1e-7 on all 8,062 closing grasps of the
-    benchmark (the Alex hand's hypotheses, perturbed) and on the seeded random grasps of
-    the tests (the 1e-7 is the joggle of the walks); with ``n_starts = 8``, 4 of those
-    8,062 came out too large, by up to 45 %. The stated tolerance is therefore 1e-6
-    relative for ``n_starts >= 12``, measured, not proved: pass ``method="qhull"`` where
-    an exact value is needed.
+    with the default ``n_starts = 12``, at most 2e-10 on all 8,062 closing grasps of the
+    benchmark (the Alex hand's hypotheses, perturbed) and within the tests' 1e-6 on their
+    seeded random, paper-box and planar grasps; with ``n_starts = 8``, 4 of those 8,062
+    came out too large, by up to 45 % (the walks stop at local minima). The stated
+    tolerance is therefore 1e-6 relative for ``n_starts >= 12``, measured, not proved:
+    pass ``method="qhull"`` where an exact value is needed.
 
     Returns
     -------
