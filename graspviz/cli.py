@@ -5,7 +5,9 @@
   [--json]``: seed 000's power-grasp preshape (the paper's planar model, or a Pinocchio hand
   in 3-D), both minima of Eq. 1;
 * ``graspviz synergies [--grasp-type T] [--hand NAME] [--json]``: seed 001's grasp space
-  (fitted on the synthetic demonstrations) and its explained variance.
+  (fitted on the synthetic demonstrations) and its explained variance;
+* ``graspviz class NOTEBOOK [--port 8866] [--ip 127.0.0.1] [--pool N] [--cull-idle S]``:
+  serve one lesson to a class as a Voila app (``graspviz.classroom``).
 
 Bad input ends with a one-line message on stderr and exit status 2; output that cannot
 be written (a full disk, ``/dev/full``, a closed pipe) with a one-line message and exit
@@ -154,7 +156,42 @@ def build_parser() -> argparse.ArgumentParser:
     p_syn.add_argument("--grasp-type", default="multi")
     p_syn.add_argument("--hand", choices=robots.HAND_NAMES, default="allegro")
     p_syn.add_argument("--json", action="store_true", help="print JSON for machines")
+    _add_class_parser(sub)
     return parser
+
+
+def _add_class_parser(sub) -> None:
+    from . import classroom as c
+
+    p = sub.add_parser("class", help="serve one lesson to a class as a Voila app",
+                       description="Serve one lesson (or the tour) to a class: Voila with "
+                       "warm kernels, idle kernels culled, nothing fetched from outside.")
+    p.add_argument("notebook", help="a lesson (00_tour, 01, meet_the_hands, ...) or a path "
+                   "to a .ipynb file")
+    p.add_argument("--port", type=int, default=c.PORT,
+                   help=f"port, {c.PORT_RANGE[0]}-{c.PORT_RANGE[1]} (default {c.PORT})")
+    p.add_argument("--ip", default="127.0.0.1", help="address to bind (default 127.0.0.1, "
+                   "this machine only; another address prints a warning)")
+    p.add_argument("--pool", type=int, default=c.POOL,
+                   help=f"warm kernels kept ready, {c.POOL_RANGE[0]}-{c.POOL_RANGE[1]} "
+                   f"(default {c.POOL}; about the number of students arriving at once)")
+    p.add_argument("--cull-idle", type=int, default=c.CULL_IDLE,
+                   help=f"seconds, {c.CULL_RANGE[0]}-{c.CULL_RANGE[1]}, after which a kernel "
+                   f"with no page connected is shut down (default {c.CULL_IDLE})")
+
+
+def _serve_class(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
+    """``graspviz class``: bad input exits 2, a missing package 1; else becomes Voila."""
+    from . import classroom
+    from .errors import GraspvizError
+
+    try:
+        classroom.serve(args.notebook, args.port, args.ip, args.pool, args.cull_idle)
+    except ValueError as exc:
+        parser.exit(2, f"graspviz class: error: {exc}\n")
+    except GraspvizError as exc:  # Voila or fontawesomefree missing
+        parser.exit(1, f"graspviz class: error: {exc}\n")
+    return 0  # pragma: no cover (serve replaces the process)
 
 
 def _drop_stdout() -> None:
@@ -175,6 +212,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``graspviz`` command; returns the exit status."""
     parser = build_parser()
     args = parser.parse_args(argv)
+    if args.command == "class":
+        return _serve_class(parser, args)
     try:
         if args.command == "info":
             data = info()

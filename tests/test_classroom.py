@@ -1,0 +1,241 @@
+"""``graspviz class``: the Voila command line it builds, its checks and messages (issue 15).
+
+The server itself is exercised in ``tests/browser/test_class_offline.py`` and
+``test_class_kernels.py``; here nothing is served: ``os.execve`` is replaced by a recorder.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import signal
+from pathlib import Path
+
+import pytest
+
+from graspviz import classroom, cli
+from graspviz.errors import InputError
+
+REPO = Path(__file__).resolve().parents[1]
+LESSONS = sorted(p.name for p in (REPO / "notebooks").glob("*.ipynb"))
+
+
+@pytest.fixture
+def execs(monkeypatch, tmp_path):
+    """Record ``os.execve`` instead of becoming Voila; the template goes to ``tmp_path``."""
+    calls = []
+    monkeypatch.setattr(classroom.os, "execve", lambda *a: calls.append(a))
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    return calls
+
+
+def _flag(argv: list[str], name: str) -> str:
+    values = [a.split("=", 1)[1] for a in argv if a.startswith(f"--{name}=")]
+    assert len(values) == 1, (name, argv)
+    return values[0]
+
+
+def test_default_is_loopback_with_warm_pool_and_culling(execs, capsys):
+    assert cli.main(["class", "01"]) == 0
+    (path, argv, env), = execs
+    assert path == argv[0] and argv[1:3] == ["-m", "voila"]
+    assert argv[3] == str(REPO / "notebooks" / "01_meet_the_hands.ipynb")
+    assert _flag(argv, "Voila.ip") == "127.0.0.1" and _flag(argv, "port") == "8866"
+    assert _flag(argv, "preheat_kernel") == "True"
+    assert _flag(argv, "pool_size") == str(classroom.POOL)
+    assert _flag(argv, "MappingKernelManager.cull_idle_timeout") == str(classroom.CULL_IDLE)
+    assert _flag(argv, "MappingKernelManager.cull_connected") == "False"
+    assert _flag(argv, "template") == classroom.TEMPLATE_NAME
+    captured = capsys.readouterr()
+    assert "warning" not in captured.err and "http://127.0.0.1:8866/" in captured.out
+    # the template folder Voila is told about holds the template and the local icons
+    root = Path(env["JUPYTER_PATH"].split(":")[0])
+    static = root / "voila" / "templates" / classroom.TEMPLATE_NAME / "static" / "fontawesome"
+    assert (static / "css" / "all.min.css").is_file()
+    assert (static / "webfonts" / "fa-solid-900.woff2").stat().st_size > 10_000
+
+
+@pytest.mark.parametrize("ip", ["0.0.0.0", "192.168.1.20", "::"])
+def test_another_address_must_be_asked_for_and_prints_the_warning(execs, capsys, ip):
+    assert cli.main(["class", "tour", "--ip", ip, "--port", "9000"]) == 0
+    argv = execs[0][1]
+    assert _flag(argv, "Voila.ip") == ip
+    err = capsys.readouterr().err
+    assert "warning" in err and "anyone who can reach this machine on port 9000" in err
+    assert "can open and use the app" in err
+
+
+@pytest.mark.parametrize("ip", ["127.0.0.1", "127.0.0.2", "::1", "localhost"])
+def test_loopback_addresses_print_no_warning(execs, capsys, ip):
+    assert cli.main(["class", "01", "--ip", ip]) == 0
+    assert "warning" not in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(("option", "value", "allowed"), [
+    ("--port", "0", "[1, 65535]"), ("--port", "65536", "[1, 65535]"),
+    ("--pool", "-1", "[0, 64]"), ("--pool", "65", "[0, 64]"),
+    ("--cull-idle", "0", "[1, 86400]"), ("--cull-idle", "86401", "[1, 86400]"),
+])
+def test_out_of_range_values_exit_2_naming_value_and_range(execs, capsys, option, value,
+                                                          allowed):
+    with pytest.raises(SystemExit) as exc:
+        cli.main(["class", "01", option, value])
+    assert exc.value.code == 2 and execs == []
+    err = capsys.readouterr().err
+    name = option[2:].replace("-", "_")
+    assert err.startswith("graspviz class: error: ")
+    assert name in err and allowed in err and f"got {value}" in err
+    assert "Traceback" not in err
+
+
+@pytest.mark.parametrize("option", ["--port", "--pool", "--cull-idle"])
+def test_non_integers_exit_2_naming_the_value(execs, capsys, option):
+    with pytest.raises(SystemExit) as exc:
+        cli.main(["class", "01", option, "1.5"])
+    assert exc.value.code == 2 and execs == []
+    assert "'1.5'" in capsys.readouterr().err
+
+
+def test_bad_ip_exits_2(execs, capsys):
+    with pytest.raises(SystemExit) as exc:
+        cli.main(["class", "01", "--ip", "my-laptop"])
+    assert exc.value.code == 2 and "'my-laptop'" in capsys.readouterr().err
+
+
+def test_unknown_notebook_names_the_lessons_that_exist(execs, capsys):
+    with pytest.raises(SystemExit) as exc:
+        cli.main(["class", "05_missing"])
+    assert exc.value.code == 2 and execs == []
+    err = capsys.readouterr().err
+    assert "'05_missing'" in err
+    assert len(LESSONS) >= 7 and all(name in err for name in LESSONS)
+
+
+@pytest.mark.parametrize("name", ["01", "01_meet_the_hands", "01_meet_the_hands.ipynb",
+                                  "meet_the_hands"])
+def test_a_lesson_by_number_stem_file_name_or_title(name):
+    assert classroom.find_notebook(name) == REPO / "notebooks" / "01_meet_the_hands.ipynb"
+
+
+def test_a_notebook_by_path(tmp_path):
+    nb = tmp_path / "mine.ipynb"
+    nb.write_text("{}")
+    assert classroom.find_notebook(str(nb)) == nb.resolve()
+    with pytest.raises(InputError, match="mine2.ipynb"):
+        classroom.find_notebook(str(tmp_path / "mine2.ipynb"))
+
+
+def test_cull_interval_is_half_the_timeout_between_1_and_60_s():
+    for idle in range(1, 2000):
+        interval = classroom.cull_interval(idle)
+        assert 1 <= interval <= 60 and interval <= max(1, idle / 2)
+    assert classroom.cull_interval(600) == 60 and classroom.cull_interval(6) == 3
+
+
+def test_template_replaces_the_cdn_links_of_its_parent(tmp_path):
+    """Our template, rendered over a stand-in for Voila's lab template with Jinja's
+    autoescaping (as Voila does), links the local copy and nothing on the CDN."""
+    import jinja2
+
+    root = classroom.prepare_template(tmp_path)
+    ours = root / "voila" / "templates" / classroom.TEMPLATE_NAME
+    cdn = classroom.FONT_AWESOME_CDN
+    parent = ("<head>{% block notebook_css %}"
+              f'<link rel="stylesheet" href="{cdn}all.min.css">'
+              f'<link rel="stylesheet" href="{cdn}v4-shims.min.css">'
+              "<style>a&b</style>{% endblock notebook_css %}</head>")
+    env = jinja2.Environment(autoescape=True, loader=jinja2.ChoiceLoader([
+        jinja2.FileSystemLoader(str(ours)),
+        jinja2.DictLoader({"lab/index.html.j2": parent})]))
+    html = env.get_template("index.html.j2").render(resources={"base_url": "/base/"})
+    local = f"/base/voila/templates/{classroom.TEMPLATE_NAME}/static/fontawesome/css/"
+    assert "cdn.jsdelivr" not in html and "https://" not in html
+    assert f'href="{local}all.min.css"' in html and f'href="{local}v4-shims.min.css"' in html
+    assert "<style>a&b</style>" in html  # the parent's markup is not escaped
+    for sheet in classroom.FONT_AWESOME_SHEETS:  # and the links resolve to files
+        assert (ours / "static" / "fontawesome" / "css" / sheet).is_file()
+    assert classroom.prepare_template(tmp_path) == root  # written once
+
+
+def test_installed_voila_template_links_the_cdn_we_replace():
+    """The string our template replaces is the one the installed Voila writes (if a new
+    Voila changes it, this fails rather than the page quietly reaching out)."""
+    from jupyter_core.paths import jupyter_path
+
+    found = [Path(d) / "voila" / "templates" / "lab" / "index.html.j2" for d in jupyter_path()]
+    text = next(p for p in found if p.is_file()).read_text()
+    links = [line for line in text.splitlines() if "https://" in line and "<link" in line]
+    assert links and all(classroom.FONT_AWESOME_CDN in line for line in links), links
+
+
+def test_voila_parses_the_command_into_its_own_settings(execs, monkeypatch):
+    """Voila's own application reads every option we pass (nothing is ignored)."""
+    from voila.app import Voila
+
+    from graspviz.classroom_kernels import ClassKernelManager
+
+    server = classroom.build("03", port=8999, pool=7, cull_idle=30)
+    monkeypatch.setenv("JUPYTER_PATH", server.env["JUPYTER_PATH"])
+    old = signal.getsignal(signal.SIGTERM)
+    try:
+        app = Voila()
+        app.initialize(server.argv[3:])
+    finally:
+        signal.signal(signal.SIGTERM, old)
+    conf = app.voila_configuration
+    assert conf.preheat_kernel is True and conf.default_pool_size == 7
+    assert conf.multi_kernel_manager_class is ClassKernelManager
+    assert app.port == 8999 and app.ip == "127.0.0.1"
+    assert Path(app.notebook_path).name == "03_synergies.ipynb"
+    km = ClassKernelManager(config=app.config)  # Jupyter Server's traits read the config
+    assert (km.cull_idle_timeout, km.cull_interval, km.cull_connected) == (30, 15, False)
+    assert any(classroom.TEMPLATE_NAME in p for p in app.template_paths)
+
+
+def test_pool_0_turns_preheating_off(execs):
+    argv = classroom.build("01", pool=0).argv
+    assert _flag(argv, "preheat_kernel") == "False" and _flag(argv, "pool_size") == "0"
+
+
+def test_culler_spares_a_handed_out_kernel_until_its_page_had_time_to_connect(monkeypatch):
+    """Jupyter Server's rule (delegated to, here a recorder) is asked only once a kernel has
+    had no page for ``cull_idle_timeout`` s as the ticks see it; a connection resets that."""
+    from types import SimpleNamespace
+
+    from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager
+
+    from graspviz import classroom_kernels
+
+    clock = SimpleNamespace(now=1000.0)
+    monkeypatch.setattr(classroom_kernels, "time", SimpleNamespace(monotonic=lambda: clock.now))
+    asked, alive, connections = [], {"k"}, {"k": 0}
+
+    async def parent_rule(self, kernel_id):  # Jupyter Server's: culls unconnected kernels
+        asked.append((clock.now, kernel_id))
+        if not connections[kernel_id]:
+            alive.discard(kernel_id)
+
+    monkeypatch.setattr(AsyncMappingKernelManager, "cull_kernel_if_idle", parent_rule)
+    monkeypatch.setattr(classroom_kernels.ClassKernelManager, "__contains__",
+                        lambda self, k: k in alive)
+    km = classroom_kernels.ClassKernelManager(cull_idle_timeout=10)
+    monkeypatch.setattr(km, "kernel_model", lambda k: {"connections": connections[k]})
+
+    def tick(t):
+        clock.now = t
+        asyncio.run(km.cull_kernel_if_idle("k"))
+
+    tick(1000)  # just handed to a page, stale since the pool ran it: spared
+    tick(1005)
+    assert asked == [] and "k" in alive
+    connections["k"] = 1  # the page connected: Jupyter's rule decides (keeps it)
+    tick(1008)
+    assert asked == [(1008, "k")] and "k" in alive
+    connections["k"] = 0  # the page closed: spared for 10 s more, then culled
+    tick(1012)
+    tick(1021)
+    assert asked == [(1008, "k")] and "k" in alive
+    tick(1022)
+    assert asked[-1] == (1022, "k") and "k" not in alive
+    assert km.unconnected_since == {}
+    tick(1030)  # a kernel already gone is left alone
+    assert len(asked) == 2
