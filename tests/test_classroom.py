@@ -197,8 +197,9 @@ def test_pool_0_turns_preheating_off(execs):
 
 
 def test_culler_spares_a_handed_out_kernel_until_its_page_had_time_to_connect(monkeypatch):
-    """Jupyter Server's rule (delegated to, here a recorder) is asked only once a kernel has
-    had no page for ``cull_idle_timeout`` s as the ticks see it; a connection resets that."""
+    """Jupyter Server's rule (delegated to; here a recorder that culls unconnected kernels)
+    is asked only once a kernel has had no page for ``connect_grace`` s if no page ever
+    connected, ``cull_idle_timeout`` s after its page closed; a connection resets that."""
     from types import SimpleNamespace
 
     from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager
@@ -207,9 +208,9 @@ def test_culler_spares_a_handed_out_kernel_until_its_page_had_time_to_connect(mo
 
     clock = SimpleNamespace(now=1000.0)
     monkeypatch.setattr(classroom_kernels, "time", SimpleNamespace(monotonic=lambda: clock.now))
-    asked, alive, connections = [], {"k"}, {"k": 0}
+    asked, alive, connections = [], {"a", "b"}, {"a": 0, "b": 0}
 
-    async def parent_rule(self, kernel_id):  # Jupyter Server's: culls unconnected kernels
+    async def parent_rule(self, kernel_id):
         asked.append((clock.now, kernel_id))
         if not connections[kernel_id]:
             alive.discard(kernel_id)
@@ -217,25 +218,31 @@ def test_culler_spares_a_handed_out_kernel_until_its_page_had_time_to_connect(mo
     monkeypatch.setattr(AsyncMappingKernelManager, "cull_kernel_if_idle", parent_rule)
     monkeypatch.setattr(classroom_kernels.ClassKernelManager, "__contains__",
                         lambda self, k: k in alive)
-    km = classroom_kernels.ClassKernelManager(cull_idle_timeout=10)
+    km = classroom_kernels.ClassKernelManager(cull_idle_timeout=10, connect_grace=30)
     monkeypatch.setattr(km, "kernel_model", lambda k: {"connections": connections[k]})
 
-    def tick(t):
+    def tick(t, kernel="a"):
         clock.now = t
-        asyncio.run(km.cull_kernel_if_idle("k"))
+        asyncio.run(km.cull_kernel_if_idle(kernel))
 
     tick(1000)  # just handed to a page, stale since the pool ran it: spared
-    tick(1005)
-    assert asked == [] and "k" in alive
-    connections["k"] = 1  # the page connected: Jupyter's rule decides (keeps it)
-    tick(1008)
-    assert asked == [(1008, "k")] and "k" in alive
-    connections["k"] = 0  # the page closed: spared for 10 s more, then culled
-    tick(1012)
-    tick(1021)
-    assert asked == [(1008, "k")] and "k" in alive
-    tick(1022)
-    assert asked[-1] == (1022, "k") and "k" not in alive
-    assert km.unconnected_since == {}
-    tick(1030)  # a kernel already gone is left alone
+    tick(1020)
+    assert asked == [] and "a" in alive
+    connections["a"] = 1  # the page connected: Jupyter's rule decides (keeps it)
+    tick(1024)
+    assert asked == [(1024, "a")] and "a" in alive
+    connections["a"] = 0  # the page closed: spared for cull_idle_timeout, then culled
+    tick(1026)
+    tick(1035)
+    assert asked == [(1024, "a")] and "a" in alive
+    tick(1036)
+    assert asked[-1] == (1036, "a") and "a" not in alive
+    assert km.unconnected_since == {} and km.ever_connected == set()
+    tick(1040)  # a kernel already gone is left alone
     assert len(asked) == 2
+    # a page that never connects: its kernel is culled after connect_grace, not before
+    tick(2000, "b")
+    tick(2029, "b")
+    assert "b" in alive and len(asked) == 2
+    tick(2030, "b")
+    assert "b" not in alive and asked[-1] == (2030, "b")
