@@ -98,14 +98,39 @@ class ClassServerProcess(VoilaServer):
             raise
 
     def wait_pool(self, timeout: float = 180.0) -> None:
-        """Wait until the warm pool holds ``pool`` pre-executed kernels."""
+        """Wait until the warm pool holds ``pool`` kernels that have run the notebook.
+
+        Voila logs "is filled" once the kernels are *started*; the notebook then runs in
+        them. So wait for ``pool`` kernel processes whose CPU time has stopped growing
+        (under 0.05 s in each of 3 consecutive seconds).
+        """
         deadline = time.monotonic() + timeout
+        steady, last = 0, None
         while time.monotonic() < deadline:
-            if self.log_text().count("is filled with") >= 1 or self.pool == 0:
-                return
-            time.sleep(0.5)
+            pids = self.kernel_pids()
+            if not self.pool or (len(pids) >= self.pool and "is filled with" in self.log_text()):
+                now = {k: _cpu_seconds(pid) for k, pid in pids.items()}
+                if last is not None and now.keys() == last.keys() and all(
+                        now[k] - last[k] < 0.05 for k in now):
+                    steady += 1
+                    if steady >= 3:
+                        return
+                else:
+                    steady = 0
+                last = now
+            time.sleep(1.0)
         raise TimeoutError(f"the warm pool did not fill in {timeout} s:\n"
                            f"{self.log_text()[-2000:]}")
+
+
+def _cpu_seconds(pid: int) -> float:
+    """User + system CPU time of a process (s), from /proc."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+    except OSError:
+        return float("nan")
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
 
 
 def page_kernel_id(page) -> str:

@@ -1,0 +1,183 @@
+"""A class on one server: N students open lesson 01 at once (issue 15).
+
+Run ``python benchmarks/bench_class.py`` (``--sizes 1 5 10 20``, ``--pool N`` to fix the
+warm pool, default: one warm kernel per student; ``--pool 0`` measures without it).
+
+For each N, a fresh ``graspviz class`` server (exactly the command ``graspviz class``
+runs, on 127.0.0.1) fills its warm pool (its kernels have run the notebook); then N
+headless Chromium pages (Debian ``/usr/bin/chromium``, one browser context per student,
+``harness.CHROMIUM_ARGS``) open the lesson at the same moment. Printed per N:
+
+* page ready, median / max (s): ``goto`` -> the viewer's first frame with the hand;
+* slider latency, median / p90 (ms): key press -> frame drawn with the resulting batch
+  (``harness.measure_slider_latency`` on lesson 01's "object x (m)" slider), on up to 5 of
+  the open pages, one after another;
+* kernel memory: resident memory (RSS, /proc) of the N students' kernels, their mean, and
+  of the warm kernels the server keeps beside them (the pool refilled);
+* errors: pages not ready in time, uncaught page errors.
+
+Targets (this 2-core machine): with the warm pool, page ready under 5 s at N = 10 and
+slider p90 under 100 ms. Note that the browsers run on the same two cores as the server
+here; in a classroom each student's browser has its own machine.
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import statistics
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tests" / "browser"))
+
+# issue 15's measurement: stock Voila, no warm pool, lesson 01, N pages at once
+ISSUE_TABLE = [
+    (1, "3.7 / 3.7 s", "28 / 35 ms", "276 MB"),
+    (3, "8.8 / 8.9 s", "30 / 37 ms", "827 MB"),
+    (6, "19.9 / 20.7 s", "33 / 38 ms", "1.7 GB"),
+    (10, "41.3 / 42.6 s", "35 / 68 ms", "2.8 GB"),
+]
+SLIDER = "object x (m)"  # lesson 01's object pose: every move redraws the object
+TARGET_READY_S = 5.0  # at N = 10, with the warm pool
+TARGET_P90_MS = 100.0
+
+
+def rss_mb(pid: int) -> float:
+    """Resident memory of one process (MB), from /proc."""
+    try:
+        with open(f"/proc/{pid}/status") as f:
+            for line in f:
+                if line.startswith("VmRSS:"):
+                    return int(line.split()[1]) / 1024.0
+    except OSError:
+        pass
+    return 0.0
+
+
+def p90(xs: list[float]) -> float:
+    xs = sorted(xs)
+    return xs[min(len(xs) - 1, int(round(0.9 * (len(xs) - 1))))]
+
+
+def run(n: int, pool: int, notebook: Path, moves: int, timeout_s: float) -> dict:
+    from harness import VIEWER, launch_chromium, measure_slider_latency
+    from playwright.sync_api import sync_playwright
+    from test_class_kernels import ClassServerProcess, page_kernel_id
+
+    server = ClassServerProcess(notebook, pool=pool).start()
+    out: dict = {"n": n, "pool": pool, "errors": []}
+    try:
+        t0 = time.monotonic()
+        server.wait_pool(timeout=60 + 30 * pool)
+        out["pool_fill_s"] = time.monotonic() - t0
+        time.sleep(3)  # let the machine settle after the pool's notebook runs
+        with sync_playwright() as p:
+            browser = launch_chromium(p)
+            pages, starts, page_errors = [], [], []
+            for _ in range(n):
+                ctx = browser.new_context(viewport={"width": 1150, "height": 900})
+                page = ctx.new_page()
+                page.on("pageerror", lambda e: page_errors.append(str(e)))
+                pages.append(page)
+            for page in pages:  # all at once: send every request, then wait
+                starts.append(time.time() * 1000.0)
+                page.goto(server.url, wait_until="commit", timeout=timeout_s * 1000)
+            ready, kernels = [], []
+            for page, start in zip(pages, starts, strict=True):
+                try:
+                    page.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]",
+                                           timeout=timeout_s * 1000)
+                except Exception as exc:  # noqa: BLE001 - a page that never draws is an error
+                    out["errors"].append(f"page not ready: {type(exc).__name__}")
+                    continue
+                first = float(page.get_attribute(VIEWER, "data-graspviz-first-render"))
+                ready.append((first - start) / 1000.0)
+                kernels.append(page_kernel_id(page))
+            out["ready"] = ready
+            latencies: list[float] = []
+            ok = [pg for pg in pages if pg.locator(f"{VIEWER}[data-graspviz-first-render]")
+                  .count()]
+            for page in ok[:: max(1, len(ok) // 5)][:5]:
+                page.bring_to_front()
+                page.wait_for_timeout(500)
+                handle = page.locator(".widget-slider").filter(has=page.locator(
+                    ".widget-label", has_text=re.compile(rf"^\s*{re.escape(SLIDER)}\s*$"))
+                ).first.locator(".noUi-handle")
+                try:
+                    handle.scroll_into_view_if_needed()
+                    latencies += measure_slider_latency(page, moves=moves, settle_s=0.35,
+                                                        handle=handle)
+                except Exception as exc:  # noqa: BLE001
+                    out["errors"].append(f"slider: {type(exc).__name__}: {str(exc)[:80]}")
+            out["latency"] = latencies
+            pids = server.kernel_pids()
+            out["student_mb"] = [rss_mb(pids[k]) for k in kernels if k in pids]
+            out["warm_mb"] = [rss_mb(pid) for k, pid in pids.items() if k not in kernels]
+            out["errors"] += [f"page error: {e[:80]}" for e in page_errors]
+            out["preheated"] = server.log_text().count("Using pre-heated kernel")
+            browser.close()
+    finally:
+        server.stop()
+    return out
+
+
+def fmt_gb(mb: float) -> str:
+    return f"{mb / 1024:.1f} GB" if mb >= 1000 else f"{mb:.0f} MB"
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--sizes", type=int, nargs="+", default=[1, 5, 10, 20])
+    parser.add_argument("--pool", type=int, default=None,
+                        help="warm kernels (default: N, one per student; 0: none)")
+    parser.add_argument("--notebook", default="01", help="lesson (default 01)")
+    parser.add_argument("--moves", type=int, default=10, help="slider moves per page")
+    parser.add_argument("--timeout", type=float, default=180.0, help="page timeout, s")
+    args = parser.parse_args()
+    from graspviz import classroom
+
+    notebook = classroom.find_notebook(args.notebook)
+    rows = []
+    for n in args.sizes:
+        pool = n if args.pool is None else args.pool
+        print(f"N = {n} (pool {pool}) ...", flush=True)
+        r = run(n, pool, notebook, args.moves, args.timeout)
+        rows.append(r)
+        print(f"  {r}", flush=True)
+
+    print(f"\ngraspviz class, {notebook.name}, N pages at once (this machine: 2 cores, "
+          f"browsers on the same cores)")
+    print("| students | warm pool | pool filled | page ready, median / max | slider latency, "
+          "median / p90 | students' kernel memory (per kernel) | warm kernels beside | "
+          "errors |")
+    print("|---|---|---|---|---|---|---|---|")
+    for r in rows:
+        ready, lat = r.get("ready") or [float("nan")], r.get("latency") or [float("nan")]
+        student, warm = r.get("student_mb", []), r.get("warm_mb", [])
+        per = statistics.mean(student) if student else float("nan")
+        print(f"| {r['n']} | {r['pool']} | {r.get('pool_fill_s', float('nan')):.0f} s | "
+              f"{statistics.median(ready):.1f} / {max(ready):.1f} s | "
+              f"{statistics.median(lat):.0f} / {p90(lat):.0f} ms | "
+              f"{fmt_gb(sum(student))} ({per:.0f} MB) | {len(warm)}: {fmt_gb(sum(warm))} | "
+              f"{len(r['errors'])}{': ' + '; '.join(r['errors'][:3]) if r['errors'] else ''} |")
+    print("\nissue 15 (stock Voila, no warm pool, same lesson):")
+    print("| students | page ready, median / max | slider latency, median / p90 | "
+          "kernel memory |")
+    print("|---|---|---|---|")
+    for row in ISSUE_TABLE:
+        print("| " + " | ".join(str(c) for c in row) + " |")
+    for r in rows:
+        if r["n"] == 10 and r.get("ready"):
+            worst = max(r["ready"])
+            print(f"\nN = 10: page ready max {worst:.1f} s, target < {TARGET_READY_S} s "
+                  f"(ratio {worst / TARGET_READY_S:.2f})")
+        if r.get("latency"):
+            print(f"N = {r['n']}: slider p90 {p90(r['latency']):.0f} ms, target < "
+                  f"{TARGET_P90_MS:.0f} ms (ratio {p90(r['latency']) / TARGET_P90_MS:.2f})")
+
+
+if __name__ == "__main__":
+    main()
