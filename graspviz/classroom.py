@@ -13,7 +13,9 @@ only *builds* the Voila command line and its environment, then replaces itself w
   connected and no activity for ``cull_idle`` seconds is shut down; open pages and the warm
   pool are never culled. Voila's own shutdown on page close fails (``403 '_xsrf' argument
   missing``, voila#1458): its ``beforeunload`` beacon sends the ``_xsrf`` cookie, which the
-  page handler never sets, so culling is what ends a closed page's kernel.
+  page handler never sets, so culling is what ends a closed page's kernel. The kernel
+  manager is Jupyter Server's with one race closed (:mod:`graspviz.classroom_kernels`: a
+  warm kernel just handed to a page is not culled before the page can connect).
 * **Nothing fetched from outside**: Voila's ``lab`` template links Font Awesome (the
   buttons' icons) from a CDN. :func:`prepare_template` writes a template of our own that
   extends ``lab`` and points those two links at a copy served by this server, from the
