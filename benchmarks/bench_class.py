@@ -5,8 +5,9 @@ warm pool, default: one warm kernel per student; ``--pool 0`` measures without i
 
 For each N, a fresh ``graspviz class`` server (exactly the command ``graspviz class``
 runs, on 127.0.0.1) fills its warm pool (its kernels have run the notebook); then N
-headless Chromium pages (Debian ``/usr/bin/chromium``, one browser context per student,
-``harness.CHROMIUM_ARGS``) open the lesson at the same moment. Printed per N:
+headless Chromium pages (Debian ``/usr/bin/chromium``, ``harness.CHROMIUM_ARGS``; a
+browser context per student, a browser per 8 students) open the lesson at the same
+moment. Printed per N:
 
 * page ready, median / max (s): ``goto`` -> the viewer's first frame with the hand;
 * slider latency, median / p90 (ms): key press -> frame drawn with the resulting batch
@@ -41,6 +42,7 @@ ISSUE_TABLE = [
     (10, "41.3 / 42.6 s", "35 / 68 ms", "2.8 GB"),
 ]
 SLIDER = "object x (m)"  # lesson 01's object pose: every move redraws the object
+PAGES_PER_BROWSER = 8
 TARGET_READY_S = 5.0  # at N = 10, with the warm pool
 TARGET_P90_MS = 100.0
 
@@ -62,12 +64,13 @@ def p90(xs: list[float]) -> float:
     return xs[min(len(xs) - 1, int(round(0.9 * (len(xs) - 1))))]
 
 
-def run(n: int, pool: int, notebook: Path, moves: int, timeout_s: float) -> dict:
+def run(n: int, pool: int, notebook: Path, moves: int, timeout_s: float,
+        extra: tuple[str, ...] = ()) -> dict:
     from harness import VIEWER, launch_chromium, measure_slider_latency
     from playwright.sync_api import sync_playwright
     from test_class_kernels import ClassServerProcess, page_kernel_id
 
-    server = ClassServerProcess(notebook, pool=pool).start()
+    server = ClassServerProcess(notebook, pool=pool, extra=extra).start()
     out: dict = {"n": n, "pool": pool, "errors": []}
     try:
         t0 = time.monotonic()
@@ -75,21 +78,26 @@ def run(n: int, pool: int, notebook: Path, moves: int, timeout_s: float) -> dict
         out["pool_fill_s"] = time.monotonic() - t0
         time.sleep(3)  # let the machine settle after the pool's notebook runs
         with sync_playwright() as p:
-            browser = launch_chromium(p)
+            # a browser per 8 students: Chromium keeps at most 16 WebGL contexts alive per
+            # browser and drops the oldest (students have a browser each)
+            browsers = [launch_chromium(p) for _ in range(-(-n // PAGES_PER_BROWSER))]
             pages, starts, page_errors = [], [], []
-            for _ in range(n):
-                ctx = browser.new_context(viewport={"width": 1150, "height": 900})
+            for i in range(n):
+                ctx = browsers[i // PAGES_PER_BROWSER].new_context(
+                    viewport={"width": 1150, "height": 900})
                 page = ctx.new_page()
                 page.on("pageerror", lambda e: page_errors.append(str(e)))
                 pages.append(page)
             for page in pages:  # all at once: send every request, then wait
                 starts.append(time.time() * 1000.0)
                 page.goto(server.url, wait_until="commit", timeout=timeout_s * 1000)
+            deadline = time.monotonic() + timeout_s
             ready, kernels = [], []
             for page, start in zip(pages, starts, strict=True):
                 try:
+                    left = max(1.0, deadline - time.monotonic())
                     page.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]",
-                                           timeout=timeout_s * 1000)
+                                           timeout=left * 1000)
                 except Exception as exc:  # noqa: BLE001 - a page that never draws is an error
                     out["errors"].append(f"page not ready: {type(exc).__name__}")
                     continue
@@ -118,10 +126,39 @@ def run(n: int, pool: int, notebook: Path, moves: int, timeout_s: float) -> dict
             out["warm_mb"] = [rss_mb(pid) for k, pid in pids.items() if k not in kernels]
             out["errors"] += [f"page error: {e[:80]}" for e in page_errors]
             out["preheated"] = server.log_text().count("Using pre-heated kernel")
-            browser.close()
+            for browser in browsers:
+                browser.close()
     finally:
         server.stop()
     return out
+
+
+def html_only(n: int, pool: int, notebook: Path) -> list[float]:
+    """Seconds for the server alone to return N pages requested at once (no browser)."""
+    import threading
+    import urllib.request
+
+    from test_class_kernels import ClassServerProcess
+
+    server = ClassServerProcess(notebook, pool=pool).start()
+    times: list[float] = []
+    try:
+        server.wait_pool(timeout=60 + 30 * pool)
+        time.sleep(3)
+
+        def get() -> None:
+            t0 = time.monotonic()
+            urllib.request.urlopen(server.url, timeout=600).read()
+            times.append(time.monotonic() - t0)
+
+        threads = [threading.Thread(target=get) for _ in range(n)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+    finally:
+        server.stop()
+    return sorted(times)
 
 
 def fmt_gb(mb: float) -> str:
@@ -136,15 +173,27 @@ def main() -> None:
     parser.add_argument("--notebook", default="01", help="lesson (default 01)")
     parser.add_argument("--moves", type=int, default=10, help="slider moves per page")
     parser.add_argument("--timeout", type=float, default=180.0, help="page timeout, s")
+    parser.add_argument("--html-only", action="store_true",
+                        help="no browser: time the server returning N pages at once")
+    parser.add_argument("--voila", nargs="*", default=[],
+                        help="more Voila options, e.g. --VoilaKernelManager.fill_delay=60")
     args = parser.parse_args()
     from graspviz import classroom
 
     notebook = classroom.find_notebook(args.notebook)
+    if args.html_only:
+        for n in args.sizes:
+            pool = n if args.pool is None else args.pool
+            t = html_only(n, pool, notebook)
+            print(f"N = {n}, pool {pool}: the server returned {n} pages in "
+                  f"{max(t):.2f} s (median {statistics.median(t):.2f} s); issue 15 without "
+                  "pool: 10 / 20 / 30 pages in 9.5 / 22 / 35 s")
+        return
     rows = []
     for n in args.sizes:
         pool = n if args.pool is None else args.pool
         print(f"N = {n} (pool {pool}) ...", flush=True)
-        r = run(n, pool, notebook, args.moves, args.timeout)
+        r = run(n, pool, notebook, args.moves, args.timeout, tuple(args.voila))
         rows.append(r)
         print(f"  {r}", flush=True)
 

@@ -40,9 +40,10 @@ class ClassServerProcess(VoilaServer):
     """
 
     def __init__(self, notebook: Path, pool: int, cull_idle: int = classroom.CULL_IDLE,
-                 port: int | None = None) -> None:
+                 port: int | None = None, extra: tuple[str, ...] = ()) -> None:
         super().__init__(notebook, port or free_port())
         self.pool, self.cull_idle = pool, cull_idle
+        self.extra = list(extra)  # more Voila options (benchmark experiments)
 
     def start(self, timeout: float = 60.0) -> ClassServerProcess:
         # kernels import graspviz from this checkout, as in harness.VoilaServer
@@ -51,7 +52,7 @@ class ClassServerProcess(VoilaServer):
         server = classroom.build(str(self.notebook), self.port, "127.0.0.1", self.pool,
                                  self.cull_idle, python=sys.executable, env=env)
         with open(self.log, "wb") as log:
-            self.proc = subprocess.Popen(server.argv, env=server.env, stdout=log,
+            self.proc = subprocess.Popen(server.argv + self.extra, env=server.env, stdout=log,
                                          stderr=subprocess.STDOUT, cwd=self.notebook.parent)
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
