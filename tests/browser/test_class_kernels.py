@@ -102,8 +102,8 @@ class ClassServerProcess(VoilaServer):
         """Wait until the warm pool holds ``pool`` kernels that have run the notebook.
 
         Voila logs "is filled" once the kernels are *started*; the notebook then runs in
-        them. So wait for ``pool`` kernel processes whose CPU time has stopped growing
-        (under 0.05 s in each of 3 consecutive seconds).
+        them. So wait for ``pool`` kernel processes whose CPU time, and the server's, has
+        stopped growing (under 0.05 s in each of 3 consecutive seconds).
         """
         deadline = time.monotonic() + timeout
         steady, last = 0, None
@@ -111,6 +111,7 @@ class ClassServerProcess(VoilaServer):
             pids = self.kernel_pids()
             if not self.pool or (len(pids) >= self.pool and "is filled with" in self.log_text()):
                 now = {k: _cpu_seconds(pid) for k, pid in pids.items()}
+                now["server"] = _cpu_seconds(self.proc.pid)
                 if last is not None and now.keys() == last.keys() and all(
                         now[k] - last[k] < 0.05 for k in now):
                     steady += 1
