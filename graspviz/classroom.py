@@ -230,7 +230,7 @@ def build(notebook: str, port: int = PORT, ip: str = "127.0.0.1", pool: int = PO
 
 
 def serve(notebook: str, port: int = PORT, ip: str = "127.0.0.1", pool: int = POOL,
-          cull_idle: int = CULL_IDLE) -> None:  # pragma: no cover (replaces the process)
+          cull_idle: int = CULL_IDLE) -> None:
     """Build the command (:func:`build`), print what is served, and become Voila."""
     server = build(notebook, port, ip, pool, cull_idle)
     if server.warning:

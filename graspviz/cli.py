@@ -191,7 +191,7 @@ def _serve_class(parser: argparse.ArgumentParser, args: argparse.Namespace) -> i
         parser.exit(2, f"graspviz class: error: {exc}\n")
     except GraspvizError as exc:  # Voila or fontawesomefree missing
         parser.exit(1, f"graspviz class: error: {exc}\n")
-    return 0  # pragma: no cover (serve replaces the process)
+    return 0  # reached only when os.execve is replaced (tests)
 
 
 def _drop_stdout() -> None:

@@ -246,3 +246,15 @@ def test_culler_spares_a_handed_out_kernel_until_its_page_had_time_to_connect(mo
     assert "b" in alive and len(asked) == 2
     tick(2030, "b")
     assert "b" not in alive and asked[-1] == (2030, "b")
+
+
+def test_a_missing_font_awesome_package_exits_1_saying_how_to_install_it(execs, capsys,
+                                                                          monkeypatch):
+    real = classroom.importlib.util.find_spec
+    monkeypatch.setattr(classroom.importlib.util, "find_spec",
+                        lambda name: None if name == "fontawesomefree" else real(name))
+    with pytest.raises(SystemExit) as exc:
+        cli.main(["class", "01"])
+    assert exc.value.code == 1 and execs == []
+    err = capsys.readouterr().err
+    assert "fontawesomefree" in err and "scripts/setup" in err
