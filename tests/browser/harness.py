@@ -154,6 +154,22 @@ class VoilaServer:
         self.stop()
 
 
+def voila_fixture(notebook: Path) -> Any:
+    """A module-scoped pytest fixture: Voila serving ``notebook``, stopped with its kernels
+    (``lesson05_server = voila_fixture(LESSON05)`` in a test module)."""
+    import pytest
+
+    @pytest.fixture(scope="module")
+    def server():
+        running = VoilaServer(notebook).start()
+        try:
+            yield running
+        finally:
+            running.stop()
+
+    return server
+
+
 def launch_chromium(playwright: Any, headless: bool = True) -> Any:
     """Debian Chromium via Playwright (never ``playwright install``)."""
     return playwright.chromium.launch(executable_path=CHROMIUM, headless=headless,

@@ -65,19 +65,22 @@ class Student:
 
     # -- opening and waiting -----------------------------------------------------------
     @classmethod
-    def open(cls, browser: Any, url: str, width: int = 1150, height: int = 900) -> Student:
+    def open(cls, browser: Any, url: str, width: int = 1150, height: int = 900,
+             load_timeout_ms: float = 180_000, settle_s: float = 30.0) -> Student:
+        """Open the lesson page, wait (up to ``load_timeout_ms``) for the viewer's first
+        scene report, then for the page to settle (up to ``settle_s``)."""
         page = browser.new_page(viewport={"width": width, "height": height})
         errors: list[str] = []
         page.on("pageerror", lambda e: errors.append(str(e)))
         page.on("console", lambda m: m.type == "error" and "ERR_NAME_NOT_RESOLVED" not in m.text
                 and print("[browser]", m.text[:300]))
         t0 = time.monotonic()
-        page.goto(url + "?graspviz-test=1", timeout=180_000)
-        page.wait_for_selector(f"{VIEWER}[data-graspviz-scene]", timeout=180_000)
+        page.goto(url + "?graspviz-test=1", timeout=load_timeout_ms)
+        page.wait_for_selector(f"{VIEWER}[data-graspviz-scene]", timeout=load_timeout_ms)
         me = cls(page)
         me.page_errors = errors
         me.timings["page ready (s)"] = time.monotonic() - t0
-        me.settle()
+        me.settle(timeout_s=settle_s)
         me.changed_pixels()
         me.update = me.update_id()
         return me

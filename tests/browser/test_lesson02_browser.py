@@ -18,7 +18,7 @@ import statistics
 import time
 
 import pytest
-from harness import REPO, VoilaServer, summary
+from harness import REPO, summary, voila_fixture
 from student import Student
 
 pytestmark = pytest.mark.browser
@@ -30,13 +30,7 @@ EXPLORER_SLIDERS = ("radius (mm)", "index inclination (°)", "palm thickness (mm
 IMAGE = ".widget-image"
 
 
-@pytest.fixture(scope="module")
-def lesson02_server():
-    server = VoilaServer(LESSON02).start()
-    try:
-        yield server
-    finally:
-        server.stop()
+lesson02_server = voila_fixture(LESSON02)
 
 
 # -- the explorer (a figure, not the 3-D view) ----------------------------------------------

@@ -7,21 +7,14 @@ import io
 
 import numpy as np
 import pytest
-from harness import REPO, VIEWER, VoilaServer, changed_pixels, non_background_pixels
+from harness import REPO, VIEWER, changed_pixels, non_background_pixels, voila_fixture
 
 pytestmark = pytest.mark.browser
 
 LESSON05 = REPO / "notebooks" / "05_dmps.ipynb"
 
 
-@pytest.fixture(scope="module")
-def lesson05_server():
-    """Lesson 05, ``notebooks/05_dmps.ipynb``, in Voila (stopped with its kernels)."""
-    server = VoilaServer(LESSON05).start()
-    try:
-        yield server
-    finally:
-        server.stop()
+lesson05_server = voila_fixture(LESSON05)
 
 
 def arm_left_home(before: np.ndarray, after: np.ndarray) -> int:

@@ -11,11 +11,10 @@ the sliders show.
 from __future__ import annotations
 
 import re
-import time
 
 import numpy as np
 import pytest
-from harness import REPO, VIEWER, VoilaServer
+from harness import REPO, voila_fixture
 from student import Student
 
 pytestmark = pytest.mark.browser
@@ -25,31 +24,12 @@ SLIDERS = ["grid (mm)", "min radius (mm)", "min object angle (deg)"]
 LOAD_TIMEOUT_MS = 600_000
 
 
-@pytest.fixture(scope="module")
-def lesson07_server():
-    """Voila serving ``notebooks/07_medial_spheres.ipynb``; stopped by PID."""
-    server = VoilaServer(LESSON07).start()
-    try:
-        yield server
-    finally:
-        server.stop()
+lesson07_server = voila_fixture(LESSON07)
 
 
 def open_student(browser, url: str) -> Student:
     """:meth:`Student.open` with a longer wait for the first render (a shared machine)."""
-    page = browser.new_page(viewport={"width": 1150, "height": 900})
-    errors: list[str] = []
-    page.on("pageerror", lambda e: errors.append(str(e)))
-    t0 = time.monotonic()
-    page.goto(url + "?graspviz-test=1", timeout=LOAD_TIMEOUT_MS)
-    page.wait_for_selector(f"{VIEWER}[data-graspviz-scene]", timeout=LOAD_TIMEOUT_MS)
-    st = Student(page)
-    st.page_errors = errors
-    st.timings["page ready (s)"] = time.monotonic() - t0
-    st.settle(timeout_s=120)
-    st.changed_pixels()
-    st.update = st.update_id()
-    return st
+    return Student.open(browser, url, load_timeout_ms=LOAD_TIMEOUT_MS, settle_s=120)
 
 
 def shown_counts(st: Student) -> tuple[int, int]:

@@ -13,11 +13,10 @@ new batch came) and the viewer's scene tree as the widget reported it back to Py
 from __future__ import annotations
 
 import re
-import time
 from concurrent.futures import ThreadPoolExecutor
 
 import pytest
-from harness import REPO, VIEWER, VoilaServer
+from harness import REPO, voila_fixture
 from student import Student
 
 pytestmark = pytest.mark.browser
@@ -31,14 +30,7 @@ STEPS = [round(0.10 + 0.02 * k, 2) for k in range(11)]
 LOAD_TIMEOUT_MS = 900_000
 
 
-@pytest.fixture(scope="module")
-def lesson08_server():
-    """Voila serving ``notebooks/08_human_like_selection.ipynb``; stopped by PID."""
-    server = VoilaServer(LESSON08).start()
-    try:
-        yield server
-    finally:
-        server.stop()
+lesson08_server = voila_fixture(LESSON08)
 
 
 def headless_ranks(xs: list[float]) -> dict[float, int]:
@@ -55,20 +47,8 @@ def headless_ranks(xs: list[float]) -> dict[float, int]:
 
 
 def open_student(browser, url: str) -> Student:
-    """:meth:`Student.open` with a longer wait for the first render (the lesson is long)."""
-    page = browser.new_page(viewport={"width": 1150, "height": 900})
-    errors: list[str] = []
-    page.on("pageerror", lambda e: errors.append(str(e)))
-    t0 = time.monotonic()
-    page.goto(url + "?graspviz-test=1", timeout=LOAD_TIMEOUT_MS)
-    page.wait_for_selector(f"{VIEWER}[data-graspviz-scene]", timeout=LOAD_TIMEOUT_MS)
-    st = Student(page)
-    st.page_errors = errors
-    st.timings["page ready (s)"] = time.monotonic() - t0
-    st.settle(timeout_s=120)
-    st.changed_pixels()
-    st.update = st.update_id()
-    return st
+    """:meth:`Student.open` with a longer wait for the first render (a shared machine)."""
+    return Student.open(browser, url, load_timeout_ms=LOAD_TIMEOUT_MS, settle_s=120)
 
 
 def shown_rank(st: Student) -> int:
