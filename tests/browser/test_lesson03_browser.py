@@ -186,7 +186,11 @@ def test_lesson03_every_control(lesson03_server, browser):
     pair, app = open_students(browser, lesson03_server.url)
     page = pair.page
     body = page.locator("body").inner_text()
-    assert "lesson 05" not in body and "Lesson 04" in body  # the link to the next lesson
+    # every lesson the page names exists (it once named a lesson 05 that did not), and it
+    # links the next one
+    for number in set(re.findall(r"[Ll]esson (\d\d)", body)):
+        assert list((REPO / "notebooks").glob(f"{number}_*.ipynb")), f"lesson {number}"
+    assert "Lesson 04" in body
     assert "Stages" in body and "PASSED" not in body
     assert app.report()["source"] == str(REPO / "graspviz")
     # one lesson, one panel: no model or object menu in the App
