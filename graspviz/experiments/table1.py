@@ -244,8 +244,8 @@ def fingertip_error_table(n: int = 50, seed: int = 0,
     rollout : bool
         Run the reach and grasp (Panda + hand) and measure at the grasp (Table I's
         setting); ``False``: the goal posture's fingertips. Only with ``variant="grasp"``
-        (the other variants have no latent DMPs); ignored otherwise, and the table's notes
-        say which was measured.
+        (the other variants have no latent DMPs); ignored otherwise, and the table's
+        ``end_posture`` says which was measured.
     """
     from ..goal import contacts_for_hand, estimate_goal
     from ..robots import load_hand
