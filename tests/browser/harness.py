@@ -257,22 +257,33 @@ _INSTALL_PROBES = """
 
 def measure_slider_latency(page: Any, moves: int = 20, key: str = "ArrowRight",
                            settle_s: float = 0.15, timeout_ms: float = 10_000,
-                           handle: Any = HANDLE) -> list[float]:
+                           handle: Any = HANDLE, allowed_misses: int = 0,
+                           misses: list[int] | None = None) -> list[float]:
     """Slider key press -> frame rendered with the resulting batch, ``moves`` times (ms).
 
     Both ends are timed in the page (``performance.now()``): a capture-phase keydown
-    listener and a MutationObserver on ``data-graspviz-update``.
+    listener and a MutationObserver on ``data-graspviz-update``. A press that brings no
+    frame within ``timeout_ms`` fails, unless ``allowed_misses`` are left: then its number
+    goes into ``misses`` (for the caller to report) and the next press is timed.
     """
     page.evaluate(_INSTALL_PROBES)
     if isinstance(handle, str):
         page.focus(handle)
     else:  # a Playwright locator
         handle.focus()
-    latencies = []
-    for _ in range(moves):
+    latencies: list[float] = []
+    missed: list[int] = [] if misses is None else misses
+    for i in range(moves):
         before = page.evaluate("window.__gv.updates.length")
         page.keyboard.press(key)
-        page.wait_for_function(f"window.__gv.updates.length > {before}", timeout=timeout_ms)
+        try:
+            page.wait_for_function(f"window.__gv.updates.length > {before}",
+                                   timeout=timeout_ms)
+        except Exception:
+            if len(missed) >= allowed_misses:
+                raise
+            missed.append(i)
+            continue
         k = page.evaluate("window.__gv.keys[window.__gv.keys.length - 1]")
         t = page.evaluate(f"window.__gv.updates[{before}][0]")
         latencies.append(float(t - k))

@@ -31,8 +31,10 @@ def shots_dir(tmp_path: Path) -> Path:
     return out
 
 
-def latency(st: Student, label: str, moves: int = 15) -> list[float]:
-    """Key press on slider ``label`` -> frame rendered with the resulting batch (ms)."""
+def latency(st: Student, label: str, moves: int = 15, allowed_misses: int = 0,
+            misses: list[int] | None = None) -> list[float]:
+    """Key press on slider ``label`` -> frame rendered with the resulting batch (ms)
+    (``allowed_misses``, ``misses``: see :func:`harness.measure_slider_latency`)."""
     handle = st.slider(label).locator(".noUi-handle")
     handle.scroll_into_view_if_needed()
     low = float(handle.get_attribute("aria-valuemin"))
@@ -43,7 +45,8 @@ def latency(st: Student, label: str, moves: int = 15) -> list[float]:
     handle.focus()
     # 0.35 s between moves: software rendering (SwiftShader) holds the page's main thread
     # for 0.1-0.2 s after a frame of a whole hand; the next key must not wait for that
-    out = measure_slider_latency(st.page, moves=moves, handle=handle, settle_s=0.35)
+    out = measure_slider_latency(st.page, moves=moves, handle=handle, settle_s=0.35,
+                                 allowed_misses=allowed_misses, misses=misses)
     st.settle()
     st.changed_pixels()
     st.update = st.update_id()
