@@ -223,8 +223,8 @@ sample):
   range. Without the range (10 targets) Lateral drops below the paper's value (4.2 mm) and
   Tripod comes close to it (14.0 mm); Surrounding is below it either way (1.0 mm).
 * **Multi is different**: 1.2 times the paper's value, and without the range it gains
-  little (7.4 mm against 8.5). The pooled space spans every type's postures already; what
-  limits it is that five synergies of all types together cannot match each type's contacts
+  little (7.4 mm against 8.5), so its latent range is not what holds it back. Our guess,
+  not measured: five synergies pooled over every type cannot match each type's contacts
   exactly.
 * Keeping $\\mathbf{g}$ in the range is the point of a grasp space (a posture of that grasp
   type, not any posture): the paper says as much, "we constrained the space of possible
