@@ -15,7 +15,15 @@ moment. Printed per N:
   the open pages, one after another;
 * kernel memory: resident memory (RSS, /proc) of the N students' kernels, their mean, and
   of the warm kernels the server keeps beside them (the pool refilled);
-* errors: pages not ready in time, uncaught page errors.
+* errors: pages not ready in time, uncaught page errors;
+* CPU seconds spent from the first ``goto`` until the last page was ready, by the
+  browsers (every Chromium process), the server and the kernels (``/proc``): on a
+  machine with C cores, N pages cannot all be ready before ``total CPU / C``.
+
+``--floor`` opens, the same way, a notebook holding one markdown cell and one ipywidgets
+slider (written to a temporary folder) instead of the lesson: what the browsers alone cost
+for the smallest Voila page, so that ``N * browser CPU per page / cores`` is a floor under
+any lesson's page-ready time when the N browsers share the server's cores.
 
 Targets (this 2-core machine): with the warm pool, page ready under 5 s at N = 10 and
 slider p90 under 100 ms. Note that the browsers run on the same two cores as the server
@@ -25,9 +33,11 @@ here; in a classroom each student's browser has its own machine.
 from __future__ import annotations
 
 import argparse
+import os
 import re
 import statistics
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -43,6 +53,7 @@ ISSUE_TABLE = [
 ]
 SLIDER = "object x (m)"  # lesson 01's object pose: every move redraws the object
 PAGES_PER_BROWSER = 8
+FLOOR_SELECTOR = ".widget-slider"  # the minimal notebook's one widget, drawn
 TARGET_READY_S = 5.0  # at N = 10, with the warm pool
 TARGET_P90_MS = 100.0
 
@@ -59,19 +70,73 @@ def rss_mb(pid: int) -> float:
     return 0.0
 
 
+def _cpu_s(pid: int) -> float:
+    """User + system CPU seconds of one process, from /proc."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+        return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+    except (OSError, IndexError, ValueError):
+        return 0.0
+
+
+def _kind(pid: int) -> str:
+    try:
+        with open(f"/proc/{pid}/cmdline", "rb") as f:
+            cmd = f.read().decode(errors="replace")
+    except OSError:
+        return "other"
+    if "chrom" in cmd.split("\0")[0]:
+        return "browsers"
+    if re.search(r"kernel-[0-9a-f-]{36}\.json", cmd):
+        return "kernels"
+    if "voila" in cmd:
+        return "server"
+    return "other"  # this script, Playwright's driver
+
+
+def cpu_by_kind() -> dict[str, float]:
+    """CPU seconds so far of this script's descendants, summed by kind: ``browsers``
+    (Chromium), ``server`` (Voila), ``kernels`` and ``other`` (Playwright's driver)."""
+    from harness import _descendants
+
+    out = {"browsers": 0.0, "server": 0.0, "kernels": 0.0, "other": 0.0}
+    for pid in _descendants(os.getpid()):
+        out[_kind(pid)] += _cpu_s(pid)
+    return out
+
+
+def minimal_notebook(folder: Path) -> Path:
+    """Write the floor's notebook (a title and one IntSlider) into ``folder``."""
+    import nbformat
+
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_markdown_cell("# The smallest Voila page"),
+                nbformat.v4.new_code_cell("import ipywidgets as W\nW.IntSlider(description='x')")]
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",
+                                 "language": "python"}
+    path = folder / "floor.ipynb"
+    nbformat.write(nb, path)
+    return path
+
+
 def p90(xs: list[float]) -> float:
     xs = sorted(xs)
     return xs[min(len(xs) - 1, int(round(0.9 * (len(xs) - 1))))]
 
 
 def run(n: int, pool: int, notebook: Path, moves: int, timeout_s: float,
-        extra: tuple[str, ...] = ()) -> dict:
+        extra: tuple[str, ...] = (), floor: bool = False,
+        refill_delay: float | None = None) -> dict:
     from harness import VIEWER, launch_chromium, measure_slider_latency
     from playwright.sync_api import sync_playwright
     from test_class_kernels import ClassServerProcess, page_kernel_id
 
-    server = ClassServerProcess(notebook, pool=pool, extra=extra).start()
-    out: dict = {"n": n, "pool": pool, "errors": []}
+    from graspviz import classroom
+
+    delay = classroom.REFILL_DELAY if refill_delay is None else refill_delay
+    server = ClassServerProcess(notebook, pool=pool, extra=extra, refill_delay=delay).start()
+    out: dict = {"n": n, "pool": pool, "refill_delay": delay, "errors": []}
     try:
         t0 = time.monotonic()
         server.wait_pool(timeout=60 + 30 * pool)
@@ -88,6 +153,7 @@ def run(n: int, pool: int, notebook: Path, moves: int, timeout_s: float,
                 page = ctx.new_page()
                 page.on("pageerror", lambda e: page_errors.append(str(e)))
                 pages.append(page)
+            cpu0 = cpu_by_kind()
             for page in pages:  # all at once: send every request, then wait
                 starts.append(time.time() * 1000.0)
                 page.goto(server.url, wait_until="commit", timeout=timeout_s * 1000)
@@ -96,18 +162,24 @@ def run(n: int, pool: int, notebook: Path, moves: int, timeout_s: float,
             for page, start in zip(pages, starts, strict=True):
                 try:
                     left = max(1.0, deadline - time.monotonic())
-                    page.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]",
-                                           timeout=left * 1000)
+                    if floor:  # drawn when Playwright sees it (polling: a few ms late)
+                        page.wait_for_selector(FLOOR_SELECTOR, timeout=left * 1000)
+                        ready.append(time.time() - start / 1000.0)
+                    else:
+                        page.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]",
+                                               timeout=left * 1000)
+                        first = float(page.get_attribute(VIEWER, "data-graspviz-first-render"))
+                        ready.append((first - start) / 1000.0)
                 except Exception as exc:  # noqa: BLE001 - a page that never draws is an error
                     out["errors"].append(f"page not ready: {type(exc).__name__}")
                     continue
-                first = float(page.get_attribute(VIEWER, "data-graspviz-first-render"))
-                ready.append((first - start) / 1000.0)
                 kernels.append(page_kernel_id(page))
+            cpu1 = cpu_by_kind()
+            out["cpu"] = {k: cpu1[k] - cpu0[k] for k in cpu0}
             out["ready"] = ready
             latencies: list[float] = []
-            ok = [pg for pg in pages if pg.locator(f"{VIEWER}[data-graspviz-first-render]")
-                  .count()]
+            ok = [] if floor else [
+                pg for pg in pages if pg.locator(f"{VIEWER}[data-graspviz-first-render]").count()]
             for page in ok[:: max(1, len(ok) // 5)][:5]:
                 page.bring_to_front()
                 page.wait_for_timeout(500)
@@ -175,12 +247,18 @@ def main() -> None:
     parser.add_argument("--timeout", type=float, default=180.0, help="page timeout, s")
     parser.add_argument("--html-only", action="store_true",
                         help="no browser: time the server returning N pages at once")
+    parser.add_argument("--refill-delay", type=float, default=None,
+                        help="graspviz class --refill-delay (default: its default)")
+    parser.add_argument("--floor", action="store_true",
+                        help="the smallest Voila page (one slider) instead of the lesson")
     parser.add_argument("--voila", nargs="*", default=[],
                         help="more Voila options, e.g. --VoilaKernelManager.fill_delay=60")
     args = parser.parse_args()
     from graspviz import classroom
 
     notebook = classroom.find_notebook(args.notebook)
+    if args.floor:
+        notebook = minimal_notebook(Path(tempfile.mkdtemp(prefix="bench-class-floor-")))
     if args.html_only:
         for n in args.sizes:
             pool = n if args.pool is None else args.pool
@@ -193,12 +271,15 @@ def main() -> None:
     for n in args.sizes:
         pool = n if args.pool is None else args.pool
         print(f"N = {n} (pool {pool}) ...", flush=True)
-        r = run(n, pool, notebook, args.moves, args.timeout, tuple(args.voila))
+        r = run(n, pool, notebook, args.moves, args.timeout, tuple(args.voila), args.floor,
+                args.refill_delay)
         rows.append(r)
         print(f"  {r}", flush=True)
 
-    print(f"\ngraspviz class, {notebook.name}, N pages at once (this machine: 2 cores, "
+    cores = len(os.sched_getaffinity(0))
+    print(f"\ngraspviz class, {notebook.name}, N pages at once (this machine: {cores} cores, "
           f"browsers on the same cores)")
+    print(f"refill delay {rows[0]['refill_delay']:g} s" if rows else "")
     print("| students | warm pool | pool filled | page ready, median / max | slider latency, "
           "median / p90 | students' kernel memory (per kernel) | warm kernels beside | "
           "errors |")
@@ -212,6 +293,20 @@ def main() -> None:
               f"{statistics.median(lat):.0f} / {p90(lat):.0f} ms | "
               f"{fmt_gb(sum(student))} ({per:.0f} MB) | {len(warm)}: {fmt_gb(sum(warm))} | "
               f"{len(r['errors'])}{': ' + '; '.join(r['errors'][:3]) if r['errors'] else ''} |")
+    print("\nCPU from the first request until the last page was ready (s): browsers / server "
+          "/ kernels / Playwright's driver; total / cores = the least time all N pages can "
+          "take here")
+    print("| students | browsers (per page) | server | kernels | driver | total / cores |")
+    print("|---|---|---|---|---|---|")
+    for r in rows:
+        c = r.get("cpu")
+        if c:
+            total = sum(c.values())
+            print(f"| {r['n']} | {c['browsers']:.1f} ({c['browsers'] / r['n']:.2f}) | "
+                  f"{c['server']:.1f} | {c['kernels']:.1f} | {c['other']:.1f} | "
+                  f"{total / cores:.1f} s |")
+    if args.floor:
+        return
     print("\nissue 15 (stock Voila, no warm pool, same lesson):")
     print("| students | page ready, median / max | slider latency, median / p90 | "
           "kernel memory |")

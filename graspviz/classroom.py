@@ -7,7 +7,10 @@ only *builds* the Voila command line and its environment, then replaces itself w
 * **Warm kernels**: Voila's kernel preheating (``VoilaConfiguration.preheat_kernel``,
   ``default_pool_size``): ``pool`` kernels run the notebook before anyone asks, and a
   student's page takes one of them instead of waiting for the notebook to run. Voila
-  refills the pool after each page (``VoilaKernelManager.fill_delay``, 1 s).
+  refills the pool ``refill_delay`` seconds after each page takes a kernel
+  (``VoilaKernelManager.fill_delay``; Voila's default is 1 s, ours :data:`REFILL_DELAY`):
+  a refill costs about 4 s of CPU (a kernel starts and runs the notebook), so refills that
+  start while a class is still arriving slow down the pages that are loading.
 * **No leaked kernels**: Jupyter Server's idle culling (``MappingKernelManager.
   cull_idle_timeout``, ``cull_interval``, ``cull_connected=False``): a kernel with no page
   connected and no activity for ``cull_idle`` seconds is shut down; open pages and the warm
@@ -36,10 +39,11 @@ import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
-from ._checks import check_int
+from ._checks import check_int, check_real
 from .errors import GraspvizError, InputError
 
-__all__ = ["CULL_IDLE", "LESSONS_DIR", "OPEN_WARNING", "POOL", "PORT", "TEMPLATE_NAME",
+__all__ = ["CULL_IDLE", "LESSONS_DIR", "OPEN_WARNING", "POOL", "PORT", "REFILL_DELAY",
+           "TEMPLATE_NAME",
            "ClassServer", "MissingDependencyError", "build", "cull_interval",
            "find_notebook", "is_loopback", "lessons", "prepare_template", "serve"]
 
@@ -47,6 +51,10 @@ LESSONS_DIR = Path(__file__).resolve().parent.parent / "notebooks"
 PORT = 8866  # Voila's own default
 POOL = 4  # warm kernels kept ready (about 0.3 GB each; raise it to the class size)
 CULL_IDLE = 600  # seconds without a page and without activity before a kernel is culled
+#: Seconds after a page takes a warm kernel before Voila starts its replacement: after the
+#: rush of a class arriving, not during it (a page beyond the pool waits this long too).
+REFILL_DELAY = 10.0
+REFILL_RANGE = (0.0, 3600.0)
 PORT_RANGE = (1, 65535)
 POOL_RANGE = (0, 64)
 CULL_RANGE = (1, 86400)
@@ -188,19 +196,22 @@ class ClassServer:
 
 def build(notebook: str, port: int = PORT, ip: str = "127.0.0.1", pool: int = POOL,
           cull_idle: int = CULL_IDLE, cache: Path | None = None,
-          python: str = sys.executable, env: dict[str, str] | None = None) -> ClassServer:
+          python: str = sys.executable, env: dict[str, str] | None = None,
+          refill_delay: float = REFILL_DELAY) -> ClassServer:
     """Check the options and build the Voila command serving ``notebook`` to a class.
 
     ``port`` in 1-65535; ``ip`` an address (loopback by default); ``pool`` warm kernels in
     0-64 (0: no preheating, every page runs the notebook); ``cull_idle`` seconds in 1-86400
-    after which a kernel with no page connected is shut down. Raises :class:`InputError`
-    for a bad value and :class:`MissingDependencyError` if Voila or fontawesomefree is
-    missing.
+    after which a kernel with no page connected is shut down; ``refill_delay`` seconds in
+    0-3600 from a page taking a warm kernel to the start of its replacement. Raises
+    :class:`InputError` for a bad value and :class:`MissingDependencyError` if Voila or
+    fontawesomefree is missing.
     """
     path = find_notebook(notebook)
     port = check_int("port", port, *PORT_RANGE)
     pool = check_int("pool", pool, *POOL_RANGE)
     cull_idle = check_int("cull_idle", cull_idle, *CULL_RANGE)
+    refill_delay = check_real("refill_delay", refill_delay, *REFILL_RANGE, unit="s")
     ip = _check_ip(ip)
     if importlib.util.find_spec("voila") is None:
         raise MissingDependencyError("Voila is not installed: run bash scripts/setup, or "
@@ -216,6 +227,7 @@ def build(notebook: str, port: int = PORT, ip: str = "127.0.0.1", pool: int = PO
         "graspviz.classroom_kernels.ClassKernelManager",
         # warm kernels: Voila's preheating (not compatible with progressive rendering)
         f"--preheat_kernel={pool > 0}", f"--pool_size={pool}",
+        f"--VoilaKernelManager.fill_delay={refill_delay:g}",
         # Jupyter Server's culling: kernels with no page connected, idle for cull_idle s
         f"--MappingKernelManager.cull_idle_timeout={cull_idle}",
         f"--MappingKernelManager.cull_interval={cull_interval(cull_idle)}",
@@ -230,12 +242,13 @@ def build(notebook: str, port: int = PORT, ip: str = "127.0.0.1", pool: int = PO
 
 
 def serve(notebook: str, port: int = PORT, ip: str = "127.0.0.1", pool: int = POOL,
-          cull_idle: int = CULL_IDLE) -> None:
+          cull_idle: int = CULL_IDLE, refill_delay: float = REFILL_DELAY) -> None:
     """Build the command (:func:`build`), print what is served, and become Voila."""
-    server = build(notebook, port, ip, pool, cull_idle)
+    server = build(notebook, port, ip, pool, cull_idle, refill_delay=refill_delay)
     if server.warning:
         print(server.warning, file=sys.stderr)
     print(f"graspviz class: serving {server.notebook.name} at {server.url} with {pool} warm "
-          f"kernel(s); kernels of closed pages end after {cull_idle} s idle", flush=True)
+          f"kernel(s), refilled {refill_delay:g} s after a page takes one; kernels of closed "
+          f"pages end after {cull_idle} s idle", flush=True)
     sys.stderr.flush()
     os.execve(server.argv[0], server.argv, server.env)

@@ -194,6 +194,10 @@ def _add_class_parser(sub) -> None:
     p.add_argument("--cull-idle", type=int, default=c.CULL_IDLE,
                    help=f"seconds, {c.CULL_RANGE[0]}-{c.CULL_RANGE[1]}, after which a kernel "
                    f"with no page connected is shut down (default {c.CULL_IDLE})")
+    p.add_argument("--refill-delay", type=float, default=c.REFILL_DELAY,
+                   help=f"seconds, {c.REFILL_RANGE[0]:g}-{c.REFILL_RANGE[1]:g}, from a page "
+                   "taking a warm kernel to the start of its replacement (default "
+                   f"{c.REFILL_DELAY:g}: after a class's rush, not during it)")
 
 
 def _serve_class(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
@@ -202,7 +206,8 @@ def _serve_class(parser: argparse.ArgumentParser, args: argparse.Namespace) -> i
     from .errors import GraspvizError
 
     try:
-        classroom.serve(args.notebook, args.port, args.ip, args.pool, args.cull_idle)
+        classroom.serve(args.notebook, args.port, args.ip, args.pool, args.cull_idle,
+                        args.refill_delay)
     except ValueError as exc:
         parser.exit(2, f"graspviz class: error: {exc}\n")
     except GraspvizError as exc:  # Voila or fontawesomefree missing

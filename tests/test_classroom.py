@@ -45,6 +45,7 @@ def test_default_is_loopback_with_warm_pool_and_culling(execs, capsys):
     assert _flag(argv, "MappingKernelManager.cull_idle_timeout") == str(classroom.CULL_IDLE)
     assert _flag(argv, "MappingKernelManager.cull_connected") == "False"
     assert _flag(argv, "template") == classroom.TEMPLATE_NAME
+    assert float(_flag(argv, "VoilaKernelManager.fill_delay")) == classroom.REFILL_DELAY
     captured = capsys.readouterr()
     assert "warning" not in captured.err and "http://127.0.0.1:8866/" in captured.out
     # the template folder Voila is told about holds the template and the local icons
@@ -74,6 +75,7 @@ def test_loopback_addresses_print_no_warning(execs, capsys, ip):
     ("--port", "0", "[1, 65535]"), ("--port", "65536", "[1, 65535]"),
     ("--pool", "-1", "[0, 64]"), ("--pool", "65", "[0, 64]"),
     ("--cull-idle", "0", "[1, 86400]"), ("--cull-idle", "86401", "[1, 86400]"),
+    ("--refill-delay", "-1", "[0, 3600]"), ("--refill-delay", "3601", "[0, 3600]"),
 ])
 def test_out_of_range_values_exit_2_naming_value_and_range(execs, capsys, option, value,
                                                           allowed):
@@ -173,7 +175,7 @@ def test_voila_parses_the_command_into_its_own_settings(execs, monkeypatch):
 
     from graspviz.classroom_kernels import ClassKernelManager
 
-    server = classroom.build("03", port=8999, pool=7, cull_idle=30)
+    server = classroom.build("03", port=8999, pool=7, cull_idle=30, refill_delay=42)
     monkeypatch.setenv("JUPYTER_PATH", server.env["JUPYTER_PATH"])
     old = signal.getsignal(signal.SIGTERM)
     try:
@@ -189,6 +191,25 @@ def test_voila_parses_the_command_into_its_own_settings(execs, monkeypatch):
     km = ClassKernelManager(config=app.config)  # Jupyter Server's traits read the config
     assert (km.cull_idle_timeout, km.cull_interval, km.cull_connected) == (30, 15, False)
     assert any(classroom.TEMPLATE_NAME in p for p in app.template_paths)
+    # the pool's refill delay: Voila's own kernel manager (the class it wraps ours in) reads it
+    from voila.voila_kernel_manager import voila_kernel_manager_factory
+
+    wrapped = voila_kernel_manager_factory(ClassKernelManager, True, 0)  # 0: nothing starts
+    assert wrapped.__name__ == "VoilaKernelManager"
+    assert wrapped(config=app.config, parent=app).fill_delay == 42.0
+
+
+@pytest.mark.parametrize(("given", "passed"), [("0", 0.0), ("2.5", 2.5), ("600", 600.0)])
+def test_refill_delay_reaches_voila_as_its_fill_delay(execs, capsys, given, passed):
+    assert cli.main(["class", "01", "--refill-delay", given]) == 0
+    assert float(_flag(execs[0][1], "VoilaKernelManager.fill_delay")) == passed
+    assert f"refilled {passed:g} s after" in capsys.readouterr().out
+
+
+def test_refill_delay_must_be_a_number(execs, capsys):
+    with pytest.raises(SystemExit) as exc:
+        cli.main(["class", "01", "--refill-delay", "soon"])
+    assert exc.value.code == 2 and execs == [] and "'soon'" in capsys.readouterr().err
 
 
 def test_pool_0_turns_preheating_off(execs):

@@ -40,9 +40,10 @@ class ClassServerProcess(VoilaServer):
     """
 
     def __init__(self, notebook: Path, pool: int, cull_idle: int = classroom.CULL_IDLE,
-                 port: int | None = None, extra: tuple[str, ...] = ()) -> None:
+                 port: int | None = None, extra: tuple[str, ...] = (),
+                 refill_delay: float = classroom.REFILL_DELAY) -> None:
         super().__init__(notebook, port or free_port())
-        self.pool, self.cull_idle = pool, cull_idle
+        self.pool, self.cull_idle, self.refill_delay = pool, cull_idle, refill_delay
         self.extra = list(extra)  # more Voila options (benchmark experiments)
 
     def start(self, timeout: float = 60.0) -> ClassServerProcess:
@@ -50,7 +51,8 @@ class ClassServerProcess(VoilaServer):
         path = os.pathsep.join(p for p in (str(REPO), os.environ.get("PYTHONPATH", "")) if p)
         env = dict(os.environ, PYTHONUNBUFFERED="1", PYTHONPATH=path)
         server = classroom.build(str(self.notebook), self.port, "127.0.0.1", self.pool,
-                                 self.cull_idle, python=sys.executable, env=env)
+                                 self.cull_idle, python=sys.executable, env=env,
+                                 refill_delay=self.refill_delay)
         with open(self.log, "wb") as log:
             self.proc = subprocess.Popen(server.argv + self.extra, env=server.env, stdout=log,
                                          stderr=subprocess.STDOUT, cwd=self.notebook.parent)
