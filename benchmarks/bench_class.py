@@ -205,6 +205,97 @@ def run(n: int, pool: int, notebook: Path, moves: int, timeout_s: float,
     return out
 
 
+def record_paths(notebook: Path, timeout_s: float) -> list[str]:
+    """The static paths a real Chromium page of ``notebook`` fetches (a server of its own)."""
+    from class_clients import record_static_paths
+    from harness import VIEWER, launch_chromium
+    from playwright.sync_api import sync_playwright
+    from test_class_kernels import ClassServerProcess, page_kernel_id
+
+    server = ClassServerProcess(notebook, pool=1).start()
+    try:
+        server.wait_pool(timeout=90)
+        with sync_playwright() as p:
+            browser = launch_chromium(p)
+            page = browser.new_page()
+            requests: list[tuple[str, str]] = []
+            page.on("request", lambda r: requests.append((r.method, r.url)))
+            page.goto(server.url, timeout=timeout_s * 1000)
+            page.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]",
+                                   timeout=timeout_s * 1000)
+            paths = record_static_paths(requests, server.url, page_kernel_id(page))
+            browser.close()
+    finally:
+        server.stop()
+    return paths
+
+
+def run_one_browser(n: int, pool: int, notebook: Path, moves: int, timeout_s: float,
+                    paths: list[str], refill_delay: float | None = None) -> dict:
+    """N students at once: one real Chromium page (timed) and N - 1 browserless students
+    (:mod:`class_clients`) whose browsers would run on their own machines."""
+    import asyncio
+    import threading
+
+    from class_clients import student
+    from harness import VIEWER, launch_chromium, measure_slider_latency
+    from playwright.sync_api import sync_playwright
+    from test_class_kernels import ClassServerProcess
+
+    from graspviz import classroom
+
+    delay = classroom.REFILL_DELAY if refill_delay is None else refill_delay
+    server = ClassServerProcess(notebook, pool=pool, refill_delay=delay).start()
+    out: dict = {"n": n, "pool": pool, "refill_delay": delay, "errors": [], "others": []}
+    try:
+        server.wait_pool(timeout=60 + 30 * pool)
+        time.sleep(3)
+        with sync_playwright() as p:
+            browser = launch_chromium(p)
+            page = browser.new_page(viewport={"width": 1150, "height": 900})
+            go = threading.Event()
+
+            def others() -> None:
+                async def all_of_them() -> list:
+                    go.wait()
+                    return await asyncio.gather(
+                        *(student(server.url, paths, timeout_s) for _ in range(n - 1)),
+                        return_exceptions=True)
+                for r in asyncio.run(all_of_them()):
+                    if isinstance(r, BaseException):
+                        out["errors"].append(f"student: {type(r).__name__}: {str(r)[:80]}")
+                    else:
+                        out["others"].append(r["ready_s"])
+
+            thread = threading.Thread(target=others)
+            thread.start()
+            cpu0 = cpu_by_kind()
+            go.set()
+            start = time.time() * 1000.0
+            page.goto(server.url, wait_until="commit", timeout=timeout_s * 1000)
+            try:
+                page.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]",
+                                       timeout=timeout_s * 1000)
+                first = float(page.get_attribute(VIEWER, "data-graspviz-first-render"))
+                out["ready"] = [(first - start) / 1000.0]
+            except Exception as exc:  # noqa: BLE001 - a page that never draws is an error
+                out["errors"].append(f"page not ready: {type(exc).__name__}")
+            thread.join(timeout_s)
+            cpu1 = cpu_by_kind()
+            out["cpu"] = {k: cpu1[k] - cpu0[k] for k in cpu0}
+            if out.get("ready"):
+                handle = page.locator(".widget-slider").filter(has=page.locator(
+                    ".widget-label", has_text=re.compile(rf"^\s*{re.escape(SLIDER)}\s*$"))
+                ).first.locator(".noUi-handle")
+                handle.scroll_into_view_if_needed()
+                out["latency"] = measure_slider_latency(page, moves=moves, settle_s=0.35,
+                                                        handle=handle)
+            browser.close()
+    finally:
+        server.stop()
+    return out
+
+
 def html_only(n: int, pool: int, notebook: Path) -> list[float]:
     """Seconds for the server alone to return N pages requested at once (no browser)."""
     import threading
@@ -237,6 +328,39 @@ def fmt_gb(mb: float) -> str:
     return f"{mb / 1024:.1f} GB" if mb >= 1000 else f"{mb:.0f} MB"
 
 
+def one_browser(args: argparse.Namespace, notebook: Path) -> None:
+    paths = record_paths(notebook, args.timeout)
+    print(f"a real page of {notebook.name} fetched {len(paths)} static files", flush=True)
+    rows = []
+    for n in args.sizes:
+        pool = n if args.pool is None else args.pool
+        print(f"N = {n} (pool {pool}) ...", flush=True)
+        r = run_one_browser(n, pool, notebook, args.moves, args.timeout, paths,
+                            args.refill_delay)
+        rows.append(r)
+        print(f"  {r}", flush=True)
+    cores = len(os.sched_getaffinity(0))
+    print(f"\ngraspviz class, {notebook.name}: N students at once, one real Chromium page "
+          f"timed, N - 1 browserless (their browsers elsewhere); {cores} cores; refill delay "
+          f"{rows[0]['refill_delay']:g} s")
+    print("| students | the real page ready | the others' scene, median / max | slider, "
+          "median / p90 | CPU: browser / server / kernels / students' emulation | errors |")
+    print("|---|---|---|---|---|---|")
+    for r in rows:
+        ready = r.get("ready") or [float("nan")]
+        others = r["others"] or [float("nan")]
+        lat = r.get("latency") or [float("nan")]
+        c = r["cpu"]
+        print(f"| {r['n']} | {ready[0]:.1f} s | {statistics.median(others):.1f} / "
+              f"{max(others):.1f} s | {statistics.median(lat):.0f} / {p90(lat):.0f} ms | "
+              f"{c['browsers']:.1f} / {c['server']:.1f} / {c['kernels']:.1f} / "
+              f"{c['other']:.1f} s | {len(r['errors'])}"
+              f"{': ' + '; '.join(r['errors'][:3]) if r['errors'] else ''} |")
+        if r["n"] == 10 and r.get("ready"):
+            print(f"N = 10: the real page ready in {ready[0]:.1f} s, target < "
+                  f"{TARGET_READY_S} s (ratio {ready[0] / TARGET_READY_S:.2f})")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sizes", type=int, nargs="+", default=[1, 5, 10, 20])
@@ -249,6 +373,9 @@ def main() -> None:
                         help="no browser: time the server returning N pages at once")
     parser.add_argument("--refill-delay", type=float, default=None,
                         help="graspviz class --refill-delay (default: its default)")
+    parser.add_argument("--one-browser", action="store_true",
+                        help="one real browser, N - 1 browserless students (their browsers "
+                        "on their own machines)")
     parser.add_argument("--floor", action="store_true",
                         help="the smallest Voila page (one slider) instead of the lesson")
     parser.add_argument("--voila", nargs="*", default=[],
@@ -266,6 +393,9 @@ def main() -> None:
             print(f"N = {n}, pool {pool}: the server returned {n} pages in "
                   f"{max(t):.2f} s (median {statistics.median(t):.2f} s); issue 15 without "
                   "pool: 10 / 20 / 30 pages in 9.5 / 22 / 35 s")
+        return
+    if args.one_browser:
+        one_browser(args, notebook)
         return
     rows = []
     for n in args.sizes:
