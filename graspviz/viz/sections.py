@@ -65,8 +65,14 @@ def slider(description: str, value: float, low: float, high: float, step: float,
 
 
 #: Seconds after the app itself set a slider during which the front end may still send
-#: the value it had before (see :func:`is_echo`).
+#: the values it had before, or its echo of the value written (see :func:`is_echo`).
 STALE_WINDOW = 1.0
+#: At most this many values of one slider are remembered as possible echoes.
+_MAX_PENDING = 8
+
+
+def _tolerance(widget: W.FloatSlider, step: float = 0.0) -> float:
+    return max(step, float(widget.step)) / 2 + 1e-12
 
 
 def is_echo(widget: W.FloatSlider, new: float, current: float) -> bool:
@@ -76,33 +82,81 @@ def is_echo(widget: W.FloatSlider, new: float, current: float) -> bool:
     is not on its step grid, or after a change of range (the value ``current`` snapped to
     the step); and a state update it had queued before the app set the slider arrives
     after, with the value the slider had before. Neither must move the controller: they
-    made the synergy sliders snap back. A stale value is answered by showing ``current``
-    again.
+    made the synergy sliders snap back, and a late echo of joint values the app had
+    written pulled the hand back while a synergy slider moved it on.
+
+    What the front end may still send is what :func:`mark_set` remembered: the value the
+    slider had before the app's first unanswered write, and each value written since
+    (each within half a step, for ``STALE_WINDOW`` seconds). The echo of the latest write
+    shows the front end has caught up, and a value none of them explains is a student's
+    move after it: either forgets them all, so that the student's next move, even back
+    onto one of them, is a move. A stale value is answered by showing ``current`` again.
     """
-    if abs(float(new) - float(current)) <= widget.step / 2 + 1e-12:
-        return True
     # ipywidgets holds _property_lock while it applies a state update from the front end
-    from_front_end = "value" in getattr(widget, "_property_lock", {})
-    at, before, step = getattr(widget, "_graspviz_before", (-1e9, 0.0, 0.0))
-    stale = (from_front_end and time.monotonic() - at < STALE_WINDOW
-             and abs(float(new) - before) <= max(step, widget.step) / 2 + 1e-12)
-    if stale:
-        widget._graspviz_before = (-1e9, 0.0, 0.0)
-        widget.value = float(np.clip(current, widget.min, widget.max))  # echo: no move
-    return stale
+    # (and while the app answers a stale value below: that write is the app's own)
+    from_front_end = ("value" in getattr(widget, "_property_lock", {})
+                      and not getattr(widget, "_graspviz_answering", False))
+    if abs(float(new) - float(current)) <= _tolerance(widget):
+        if from_front_end:
+            _forget_if_caught_up(widget, float(new))
+        return True
+    if not from_front_end:
+        return False
+    at, pending = getattr(widget, "_graspviz_pending", (-1e9, []))
+    if time.monotonic() - at >= STALE_WINDOW or not pending:
+        widget._graspviz_pending = (-1e9, [])
+        return False
+    near = [abs(float(new) - value) <= _tolerance(widget, step) for value, step in pending]
+    if near[-1]:  # the echo of the latest write: the front end has caught up
+        widget._graspviz_pending = (-1e9, [])
+    elif not any(near):  # a student's move, made after the front end saw every write
+        widget._graspviz_pending = (-1e9, [])
+        return False
+    else:  # a value from before the latest write: show the controller's again
+        shown = float(np.clip(current, widget.min, widget.max))
+        _remember(widget, float(widget.value), shown, generation=None)
+        widget._graspviz_answering = True
+        try:
+            widget.value = shown
+        finally:
+            widget._graspviz_answering = False
+    return True
+
+
+def _forget_if_caught_up(widget: W.Widget, new: float) -> None:
+    at, pending = getattr(widget, "_graspviz_pending", (-1e9, []))
+    if pending and abs(new - pending[-1][0]) <= _tolerance(widget, pending[-1][1]):
+        widget._graspviz_pending = (-1e9, [])
+
+
+def _remember(widget: W.Widget, old: float, new: float, generation: int | None) -> None:
+    """Add a write of the app (``old`` -> ``new``) to what the front end may send back."""
+    at, pending = getattr(widget, "_graspviz_pending", (-1e9, []))
+    now = time.monotonic()
+    if now - at >= STALE_WINDOW:
+        pending = []
+    step = float(widget.step)
+    same_block = generation is not None and getattr(
+        widget, "_graspviz_generation", None) == generation
+    if same_block and pending:  # one quiet() block: only its last value reaches the front end
+        pending = [*pending[:-1], (new, step)]
+    else:
+        if not pending:
+            pending = [(old, step)]
+        pending = [*pending, (new, step)][-_MAX_PENDING:]
+    widget._graspviz_generation = generation
+    widget._graspviz_pending = (now, pending)
 
 
 def mark_set(widget: W.Widget, change: dict, generation: int) -> None:
-    """Remember the value a slider had before the app (not the student) changed it.
+    """Remember that the app (not the student) changed a slider from ``change["old"]`` to
+    ``change["new"]``: the front end may send either back (see :func:`is_echo`).
 
     ``generation`` numbers the app's ``quiet()`` blocks: within one (a range change
-    clamps the value, then sets it) the value from before the block is kept.
+    clamps the value, then sets it) only the last value written is kept, with the value
+    from before the block.
     """
-    at, before, step = getattr(widget, "_graspviz_before", (-1e9, 0.0, 0.0))
-    if getattr(widget, "_graspviz_generation", None) != generation:
-        before, step = float(change["old"]), float(widget.step)
-    widget._graspviz_generation = generation
-    widget._graspviz_before = (time.monotonic(), before, step)
+    _remember(widget, float(change["old"]), float(change["new"]), generation)
 
 
 def show_value(widget: W.FloatSlider, value: float) -> None:

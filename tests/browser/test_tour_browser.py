@@ -113,13 +113,10 @@ def test_tour_full_app_every_control(tour_server, browser, tmp_path):
     st.check("grasp type surrounding", scene_changes=True)
     for k in range(1, 6):
         st.drive_slider(f"synergy {k}")
-    # one press of fifteen once brought no frame within 10 s in CI (cause not found; the
-    # same path is timed strictly in lesson 03's browser test): one miss is allowed here
-    # and printed, a second fails
-    missed: list[int] = []
-    synergy = latency(st, "synergy 1", allowed_misses=1, misses=missed)
-    if missed:
-        print(f"\ntour, synergy 1: key press {missed} brought no frame within 10 s")
+    # every press must bring a frame (allowed_misses=0): the one press of fifteen that
+    # once brought none in CI was a student's move taken for a stale echo (see
+    # tests/viz/test_slider_echo.py)
+    synergy = latency(st, "synergy 1", allowed_misses=0)
 
     # every model (the joints are lesson 01's), every object with its sizes, the pose
     for model in ["Allegro hand", "Panda + Allegro", "UR5 + Allegro", "Alex (Psyonic hands)",
