@@ -27,6 +27,7 @@ from graspviz.dmp import DMP
 from graspviz.plots import dmp as plots
 
 from ..viewer import Viewer
+from ._guard import guarded
 
 __all__ = ["DMPExplorer", "ReachExplorer", "minimum_jerk_demo"]
 
@@ -46,11 +47,6 @@ def _png(fig) -> bytes:
     buffer = io.BytesIO()
     fig.savefig(buffer, format="png", dpi=80)
     return buffer.getvalue()
-
-
-def _error(area: W.HTML, exc: Exception) -> None:
-    area.value = (f'<div style="color:#a00"><b>{type(exc).__name__}:</b> '
-                  f"{html.escape(str(exc))}</div>")
 
 
 class DMPExplorer:
@@ -88,12 +84,7 @@ class DMPExplorer:
 
     def update(self) -> None:
         """Refit for the basis slider, roll out for the others, redraw (errors to the panel)."""
-        try:
-            self._update()
-        except Exception as exc:  # noqa: BLE001 - every engine error reaches the panel
-            _error(self.error_area, exc)
-        else:
-            self.error_area.value = ""
+        guarded(self.error_area, self._update)
 
     def _update(self) -> None:
         if self.dmp is None or self.dmp.n_basis != self.n_basis.value:
@@ -154,12 +145,7 @@ class ReachExplorer:
         return self.controller.results.get("rollout")
 
     def _guard(self, fn) -> None:
-        try:
-            fn()
-        except Exception as exc:  # noqa: BLE001 - every engine error reaches the panel
-            _error(self.error_area, exc)
-        else:
-            self.error_area.value = ""
+        guarded(self.error_area, fn)
 
     def reset(self) -> None:
         """Apply the grasp type (dropping the rollout) and redraw."""

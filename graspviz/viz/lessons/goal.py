@@ -12,7 +12,6 @@ what a larger ``W`` or a lower precision does. Engine errors are shown in the pa
 
 from __future__ import annotations
 
-import html
 import io
 
 import ipywidgets as W
@@ -23,6 +22,7 @@ from graspviz.controller import Controller
 from graspviz.plots import goal as plots
 
 from ..viewer import Viewer
+from ._guard import guarded
 
 #: Slider ranges: log10 of the damping W and of the precisions (1/m²).
 LOG_DAMPING, LOG_PRECISION = (-3.0, 3.0), (2.0, 6.0)
@@ -96,7 +96,8 @@ class GoalExplorer:
 
         Returns the stage's result (``None`` after an error, which the panel shows)."""
         c = self.controller
-        try:
+
+        def run():
             options = dict(c.inputs["options"])
             options["goal"] = {**options.get("goal", {}), "damping": float(self.damping.value),
                                "adaptive": bool(self.adaptive.value),
@@ -104,12 +105,11 @@ class GoalExplorer:
                                                      map(float, self.precision_vector()),
                                                      strict=True))}
             c.set(options=options, warp_grasp=self.grasp_type.value)
-            result = c.run_stage("goal")
-        except Exception as exc:  # noqa: BLE001 - every engine error reaches the panel
-            self.error_area.value = (f'<div style="color:#a00"><b>{type(exc).__name__}:</b> '
-                                     f"{html.escape(str(exc))}</div>")
+            return c.run_stage("goal")
+
+        ok, result = guarded(self.error_area, run)
+        if not ok:
             return None
-        self.error_area.value = ""
         self.result = result
         self.viewer.draw(c.scene())
         goal = result.goal

@@ -12,8 +12,6 @@ into the panel.
 
 from __future__ import annotations
 
-import html
-
 import ipywidgets as W
 import numpy as np
 
@@ -23,6 +21,7 @@ from graspviz.objects import Sphere
 from graspviz.scene import Scene
 
 from ..viewer import Viewer
+from ._guard import guarded
 
 #: The objects the explorer offers.
 OBJECTS = ("cylinder", "box", "sphere")
@@ -74,13 +73,7 @@ class MedialExplorer:
 
     def update(self) -> None:
         """Recompute the spheres for the controls' values and redraw (errors to the panel)."""
-        try:
-            self._update()
-        except Exception as exc:  # noqa: BLE001 - every engine error reaches the panel
-            self.error_area.value = (f'<div style="color:#a00"><b>{type(exc).__name__}:</b> '
-                                     f"{html.escape(str(exc))}</div>")
-        else:
-            self.error_area.value = ""
+        guarded(self.error_area, self._update)
 
     def scene(self) -> Scene:
         """What the view shows now (object frame = world)."""

@@ -21,6 +21,7 @@ from graspviz.controller import Controller
 from graspviz.human import CRITERIA
 
 from ..viewer import Viewer
+from ._guard import guarded
 
 #: Where the view looks from (world, m).
 CAMERA = (0.7, -0.8, 0.75)
@@ -67,13 +68,7 @@ class SelectionExplorer:
         return self.widget._repr_mimebundle_(**kwargs)
 
     def _guard(self, fn) -> None:
-        try:
-            fn()
-        except Exception as exc:  # noqa: BLE001 - every engine error reaches the panel
-            self.error_area.value = (f'<div style="color:#a00"><b>{type(exc).__name__}:</b> '
-                                     f"{html.escape(str(exc))}</div>")
-        else:
-            self.error_area.value = ""
+        guarded(self.error_area, fn)
 
     @property
     def selection(self):

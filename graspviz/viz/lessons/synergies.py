@@ -24,6 +24,7 @@ from graspviz.controller import hand_pose_facing_down
 from graspviz.scene import Scene
 
 from ..viewer import Viewer
+from ._guard import guarded
 
 #: World x of each hand's palm origin in the shared view, metres (the camera looks along
 #: +y, so the human-like hand is on the left and the Allegro hand on the right).
@@ -78,13 +79,7 @@ class SynergyComparison:
         return self.widget._repr_mimebundle_(**kwargs)
 
     def _safe(self, fn) -> None:
-        try:
-            fn()
-        except Exception as exc:  # noqa: BLE001 - every engine error reaches the panel
-            self.error_area.value = (f'<div style="color:#a00"><b>{type(exc).__name__}:</b> '
-                                     f"{html.escape(str(exc))}</div>")
-        else:
-            self.error_area.value = ""
+        guarded(self.error_area, fn)
 
     def latent(self, name: str) -> np.ndarray:
         """The latent coordinates ``g (5,)`` the sliders mean for hand ``name``."""

@@ -13,8 +13,6 @@ its height) or any other engine error is shown in the panel.
 
 from __future__ import annotations
 
-import html
-
 import ipywidgets as W
 
 from graspviz.controller import Controller
@@ -22,6 +20,7 @@ from graspviz.objects.mug import HANDLE_SHAPES
 from graspviz.synergies import GRASP_TYPES
 
 from ..viewer import Viewer
+from ._guard import guarded
 
 #: Slider ranges (millimetres) and the number of points.
 RADIUS_MM, HEIGHT_MM, HANDLE_MM = (28.0, 55.0), (70.0, 130.0), (18.0, 45.0)
@@ -95,7 +94,8 @@ class WarpExplorer:
 
         Returns the stage's result (``None`` after an error, which the panel shows)."""
         c = self.controller
-        try:
+
+        def run():
             sizes = dict(c.inputs["object_size"])
             sizes.update(radius=self.radius.value / 1000, height=self.height.value / 1000,
                          handle_radius=self.handle.value / 1000,
@@ -104,12 +104,11 @@ class WarpExplorer:
             options["warp"] = {**options.get("warp", {}), "n_points": int(self.n_points.value),
                                "normal_constraint": bool(self.normal_constraint.value)}
             c.set(object_size=sizes, options=options, warp_grasp=self.grasp_type.value)
-            result = c.run_stage("warp")
-        except Exception as exc:  # noqa: BLE001 - every engine error reaches the panel
-            self.error_area.value = (f'<div style="color:#a00"><b>{type(exc).__name__}:</b> '
-                                     f"{html.escape(str(exc))}</div>")
+            return c.run_stage("warp")
+
+        ok, result = guarded(self.error_area, run)
+        if not ok:
             return None
-        self.error_area.value = ""
         self.result = result
         scene = c.scene()
         scene.robots = [r for r in scene.robots if r.name != "hand"]  # not this lesson's
