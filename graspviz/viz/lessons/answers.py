@@ -17,74 +17,15 @@ import ipywidgets as W
 import numpy as np
 
 
-class AnswerBox:
-    """Number boxes + Check + Show solution for a checker taking an array answer.
-
-    Parameters
-    ----------
-    checker : callable
-        ``checker(answer (n,)) -> ExerciseResult``.
-    fields : sequence of str
-        One label per component, e.g. ``("x (m)", "y (m)", "z (m)")``.
-    solution : str
-        The worked solution (Python source), shown verbatim on request.
-    explanation : str
-        HTML shown above the solution.
-    step : float
-        Step of the number boxes.
-    """
-
-    def __init__(self, checker: Callable[[Any], Any], fields: Sequence[str],
-                 solution: str = "", explanation: str = "", step: float = 0.001) -> None:
-        self.checker = checker
-        self.boxes = [W.FloatText(value=0.0, description=f, step=step,
-                                  style={"description_width": "60px"},
-                                  layout=W.Layout(width="190px")) for f in fields]
-        self.check_button = W.Button(description="Check", icon="check",
-                                     tooltip="check the numbers in the boxes")
-        self.solution_button = W.ToggleButton(value=False, description="Show solution",
-                                              icon="eye", tooltip="show the worked solution")
-        self.result = W.HTML()
-        self.solution = W.HTML(
-            f"{explanation}<pre style='background:#f6f6f6;padding:6px'>"
-            f"{html.escape(solution)}</pre>", layout=W.Layout(display="none"))
-        self.check_button.on_click(lambda _b: self.check())
-        self.solution_button.observe(self._toggle, names="value")
-        self.widget = W.VBox([W.HBox(self.boxes), W.HBox([self.check_button,
-                                                          self.solution_button]),
-                              self.result, self.solution])
-
-    def _repr_mimebundle_(self, **kwargs: Any) -> Any:
-        return self.widget._repr_mimebundle_(**kwargs)
-
-    @property
-    def answer(self) -> np.ndarray:
-        """The numbers in the boxes, shape ``(n,)``."""
-        return np.array([b.value for b in self.boxes], dtype=float)
-
-    def check(self) -> Any:
-        """Run the checker on the boxes and show its message; returns its result."""
-        try:
-            result = self.checker(self.answer)
-        except Exception as exc:  # noqa: BLE001 - a checker must never show a traceback
-            self.result.value = ("<div style='color:#b35900'>The checker could not read this "
-                                 f"answer: {html.escape(str(exc))}</div>")
-            return None
-        self.result.value = result._repr_html_()
-        return result
-
-    def _toggle(self, change: dict) -> None:
-        shown = bool(change["new"])
-        self.solution.layout.display = "block" if shown else "none"
-        self.solution_button.description = "Hide solution" if shown else "Show solution"
-
-
 class _SolutionToggle:
-    """The shared part: a result area and a solution revealed only on request."""
+    """The part every answer widget shares: a Check button whose checker's message (an
+    :class:`graspviz.exercises.ExerciseResult`, never a traceback) goes to ``result``, and
+    a solution revealed only on request. A subclass sets ``widget`` and ``check()``."""
 
-    def _build_solution(self, solution: str, explanation: str) -> None:
+    def _build_solution(self, solution: str, explanation: str,
+                        check_tooltip: str = "run the checker") -> None:
         self.check_button = W.Button(description="Check", icon="check",
-                                     tooltip="run the checker")
+                                     tooltip=check_tooltip)
         self.solution_button = W.ToggleButton(value=False, description="Show solution",
                                               icon="eye", tooltip="show the worked solution")
         self.result = W.HTML()
@@ -111,6 +52,45 @@ class _SolutionToggle:
         shown = bool(change["new"])
         self.solution.layout.display = "block" if shown else "none"
         self.solution_button.description = "Hide solution" if shown else "Show solution"
+
+
+class AnswerBox(_SolutionToggle):
+    """Number boxes + Check + Show solution for a checker taking an array answer.
+
+    Parameters
+    ----------
+    checker : callable
+        ``checker(answer (n,)) -> ExerciseResult``.
+    fields : sequence of str
+        One label per component, e.g. ``("x (m)", "y (m)", "z (m)")``.
+    solution : str
+        The worked solution (Python source), shown verbatim on request.
+    explanation : str
+        HTML shown above the solution.
+    step : float
+        Step of the number boxes.
+    """
+
+    def __init__(self, checker: Callable[[Any], Any], fields: Sequence[str],
+                 solution: str = "", explanation: str = "", step: float = 0.001) -> None:
+        self.checker = checker
+        self.boxes = [W.FloatText(value=0.0, description=f, step=step,
+                                  style={"description_width": "60px"},
+                                  layout=W.Layout(width="190px")) for f in fields]
+        self._build_solution(solution, explanation,
+                             check_tooltip="check the numbers in the boxes")
+        self.widget = W.VBox([W.HBox(self.boxes), W.HBox([self.check_button,
+                                                          self.solution_button]),
+                              self.result, self.solution])
+
+    @property
+    def answer(self) -> np.ndarray:
+        """The numbers in the boxes, shape ``(n,)``."""
+        return np.array([b.value for b in self.boxes], dtype=float)
+
+    def check(self) -> Any:
+        """Run the checker on the boxes and show its message; returns its result."""
+        return self._show(lambda: self.checker(self.answer))
 
 
 class ChoiceBox(_SolutionToggle):
