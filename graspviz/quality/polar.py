@@ -69,65 +69,44 @@ def _normalised(W: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return W / scale[:, None, None], scale
 
 
-def _matvec(W: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """``W (P, N, d) @ v (P, d) -> (P, N)``."""
-    return np.matmul(W, v[:, :, None])[:, :, 0]
-
-
-def _harris(slack: np.ndarray, S: np.ndarray, ok: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Ratio test along the last axis with Harris's rule: among the constraints whose ratio
-    ``slack / S`` is within ``TOL`` of the smallest, the one with the largest ``S`` (a
-    large pivot keeps the basis well conditioned where many constraints are tight).
-
-    Returns ``(index, step)``; the step is ``inf`` where no constraint blocks.
-    """
-    slack = np.broadcast_to(slack, S.shape)
-    relaxed = np.full(S.shape, np.inf)
-    np.divide(slack + TOL, S, out=relaxed, where=ok)
-    bound = relaxed.min(axis=-1, keepdims=True)
-    # ratio <= bound, without dividing again (S > 0 where ok)
-    J = np.where(ok & (slack <= bound * S), S, -np.inf).argmax(axis=-1)
-    S_J = np.take_along_axis(S, J[..., None], axis=-1)[..., 0]
-    sl_J = np.take_along_axis(slack, J[..., None], axis=-1)[..., 0]
-    T = np.where(np.isfinite(bound[..., 0]), sl_J / np.where(S_J > 0, S_J, 1.0), np.inf)
-    return J, T
-
-
-def _support(W: np.ndarray, y: np.ndarray) -> np.ndarray:
-    """``h(y / |y|) = max_j w_j . y / |y|`` for ``W (P, N, d)``, ``y (P, d)``: an upper bound
-    on epsilon for any ``y != 0`` (``inf`` for ``y = 0`` or non-finite ``y``), equal to the
-    facet distance ``1 / |y|`` when ``y`` is a vertex of ``Q``."""
-    norm = np.linalg.norm(y, axis=1)
-    good = np.isfinite(norm) & (norm > 0.0)
-    out = np.full(len(y), np.inf)
-    if good.any():
-        out[good] = _matvec(W[good], y[good]).max(axis=1) / norm[good]
-    return out
-
-
 def _inv(B: np.ndarray) -> np.ndarray:
-    """Batched inverse; a (round-off) singular basis gets its pseudo-inverse."""
+    """Batched inverse; an exactly singular basis gets its pseudo-inverse."""
     try:
         return np.linalg.inv(B)
     except np.linalg.LinAlgError:
-        return np.linalg.pinv(B)
+        out = np.empty_like(B)
+        singular = np.linalg.det(B) == 0.0        # the same LU factorisation as inv's
+        out[~singular] = np.linalg.inv(B[~singular])
+        out[singular] = np.linalg.pinv(B[singular])
+        return out
+
+
+def _grouped(W: np.ndarray, v: np.ndarray, M: int) -> np.ndarray:
+    """``w_j . v`` for ``W (g, N, d)`` and ``v (g * M, d)``, walk ``p`` on grasp ``p // M``:
+    ``(g * M, N)``, one matrix product per grasp."""
+    g, N, d = W.shape
+    return np.matmul(W, v.reshape(g, M, d).transpose(0, 2, 1)).transpose(0, 2, 1).reshape(-1, N)
 
 
 def _to_vertex(W: np.ndarray, u: np.ndarray):
-    """From ``y = 0`` move along ``u (P, d)``, then along its projection onto the tight
-    constraints' null space, until ``d`` constraints are tight: a vertex of ``Q``.
+    """From ``y = 0`` move along ``u (g * M, d)`` (``M`` directions per grasp of
+    ``W (g, N, d)``), then along its projection onto the tight constraints' null space,
+    until ``d`` constraints are tight: a vertex of ``Q``.
 
-    Returns ``(y (P, d), basis (P, d) int, ray (P,) bool)``; ``ray`` marks problems where a
-    direction met no constraint (``Q`` unbounded: not in force closure).
+    Returns ``(y (P, d), basis (P, d) int, ray (P,) bool)``, ``P = g * M``; ``ray`` marks
+    problems where a direction met no constraint (``Q`` unbounded: not in force closure).
     """
-    P, N, d = W.shape
+    g, N, d = W.shape
+    P = len(u)
+    M = P // g
     y = np.zeros((P, d))
     basis = np.zeros((P, d), dtype=np.int64)
     Qb = np.zeros((P, d, d))            # orthonormal basis of the tight rows' span
     ray = np.zeros(P, dtype=bool)
     slack = np.ones((P, N))
-    tight = np.zeros((P, N), dtype=bool)
+    inv = np.ones((P, N))               # 1 / slack, 0 on the tight rows
     rows = np.arange(P)
+    grp = rows // M
     fallback = direction_set(2 * d + 1, d, seed=1)[-1:]  # one generic direction
     v = u.copy()
     for k in range(d):
@@ -140,89 +119,113 @@ def _to_vertex(W: np.ndarray, u: np.ndarray):
                 qw = q[weak]
                 v[weak] = alt - np.einsum("pkd,pk->pd", qw, np.einsum("pkd,pd->pk", qw, alt))
         v /= np.maximum(np.linalg.norm(v, axis=1, keepdims=True), 1e-300)
-        s = _matvec(W, v)
-        ok = (s > TOL) & ~tight
-        ray |= ~ok.any(axis=1)
-        j, t = _harris(np.maximum(slack, 0.0), s, ok)
-        step = np.where(ray, 0.0, t)
+        s = _grouped(W, v, M)
+        # ratio test by the inverse ratios (s - tol) / slack: the largest blocks first
+        R = (s - TOL) * inv
+        j = R.argmax(axis=1)
+        blocked = R[rows, j] > 0.0
+        ray |= ~blocked
+        step = np.where(blocked, slack[rows, j] / np.where(blocked, s[rows, j], 1.0), 0.0)
         y += step[:, None] * v
         slack -= step[:, None] * s
-        tight[rows, j] = True
+        np.maximum(slack, 0.0, out=slack)
+        inv = 1.0 / np.maximum(slack, 1e-200)
         basis[:, k] = j
-        w = W[rows, j]
+        inv[rows[:, None], basis[:, :k + 1]] = 0.0
+        w = W[grp, j]
         if k:
             w = w - np.einsum("pkd,pk->pd", Qb[:, :k], np.einsum("pkd,pd->pk", Qb[:, :k], w))
         Qb[:, k] = w / np.maximum(np.linalg.norm(w, axis=1, keepdims=True), 1e-300)
     return y, basis, ray
 
 
-def _climb(W: np.ndarray, basis: np.ndarray, group: np.ndarray | None = None
+def _climb(W: np.ndarray, basis: np.ndarray, group: np.ndarray
            ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """From the vertices ``basis (P, d)`` of ``Q``, move to the adjacent vertex of largest
+    """From the vertices ``basis (P, d)`` of ``Q`` (walk ``p`` on the wrenches
+    ``W[group[p]]``, ``W (g, N, d)``), move to the adjacent vertex of largest
     norm while it is larger (all ``d`` edges are followed to their far ends at each step).
 
-    Walks of the same ``group (P,)`` (the same grasp) that meet at a vertex go on as one.
-    Returns ``(y (P, d), status (P,), basis (P, d))``: status 1 a vertex no neighbour of
-    which is farther, 2 an unbounded edge (``Q`` unbounded), 3 merged into another walk
-    (``y`` = 0), 0 stopped at ``MAX_PIVOTS``.
+    Each walk keeps a tableau ``A (d, d + N)``: its rows are the ``d`` edge directions
+    ``e_k`` followed by their products ``e_k . w_j`` with every wrench, and
+    ``z = [y, W y]``; a pivot is one rank-one update of both (the simplex method's tableau
+    update), so no matrix product per pivot. Walks of the same ``group (P,)`` (the same
+    grasp) that meet at a vertex go on as one. Returns ``(y (P, d), status (P,),
+    basis (P, d))``: status 1 a vertex no neighbour of which is farther, 2 an unbounded
+    edge (``Q`` unbounded), 3 merged into another walk (``y`` = 0), 0 stopped at
+    ``MAX_PIVOTS``.
     """
-    P, N, d = W.shape
+    _, N, d = W.shape
+    P = len(basis)
     status = np.zeros(P, dtype=np.int8)
     y_out = np.zeros((P, d))
     b_out = np.zeros((P, d), dtype=np.int64)
     ids = np.arange(P)
-    WT = np.ascontiguousarray(np.swapaxes(W, 1, 2))             # (P, d, N)
+    WT = np.swapaxes(W, 1, 2)                                   # (g, d, N)
     basis = basis.copy()
-    Binv = _inv(np.take_along_axis(W, basis[:, :, None], axis=1))
-    y = Binv.sum(axis=2)
-    grp = np.zeros(P, dtype=np.int64) if group is None else np.asarray(group, dtype=np.int64)
+    grp = np.asarray(group, dtype=np.int64)
+    powers = N ** np.arange(d)
+
+    def factor(grp, basis):
+        B = W[grp[:, None], basis]                              # (p, d, d)
+        Binv = _inv(B)
+        A = np.empty((len(basis), d, d + N))
+        A[:, :, :d] = -np.swapaxes(Binv, 1, 2)                  # rows: the edges e_k
+        np.matmul(A[:, :, :d], WT[grp], out=A[:, :, d:])        # e_k . w_j
+        z = np.empty((len(basis), d + N))
+        z[:, :d] = Binv.sum(axis=2)                             # y = B^-1 1
+        z[:, d:] = np.matmul(W[grp], z[:, :d, None])[:, :, 0]   # W y
+        return A, z
+
+    A, z = factor(grp, basis)
     for it in range(MAX_PIVOTS):
         if it and it % REFACTOR == 0:
-            Binv = _inv(np.swapaxes(np.take_along_axis(WT, basis[:, None, :], axis=2), 1, 2))
-            y = Binv.sum(axis=2)
+            A, z = factor(grp, basis)
         if ids.size > 1:   # walks at the same vertex: keep one
-            key = grp * N ** d + (np.sort(basis, axis=1) * N ** np.arange(d)).sum(axis=1)
+            key = grp * N ** d + (np.sort(basis, axis=1) * powers).sum(axis=1)
             _, first = np.unique(key, return_index=True)
             if first.size < ids.size:
                 keep = np.zeros(ids.size, dtype=bool)
                 keep[first] = True
                 status[ids[~keep]] = 3
-                ids, WT, basis, Binv, y, grp = (ids[keep], WT[keep], basis[keep],
-                                                Binv[keep], y[keep], grp[keep])
-        ET = -np.swapaxes(Binv, 1, 2)                    # rows: the d edge directions
-        S = np.matmul(ET, WT)                            # (p, d, N): e_k . w_j
-        slack = np.maximum(1.0 - np.matmul(y[:, None, :], WT)[:, 0], 0.0)
-        enorm = np.sqrt(np.einsum("pkd,pkd->pk", ET, ET))
-        ok = S > (TOL * enorm)[:, :, None]             # basis rows have e_k . w_i <= 0
-        J, T = _harris(slack[:, None, :], S, ok)
-        unbounded = ~np.isfinite(T).all(axis=1)
-        T = np.where(np.isfinite(T), T, 0.0)
-        cur = np.einsum("pi,pi->p", y, y)
-        norm2 = (cur[:, None] + 2.0 * T * np.einsum("pki,pi->pk", ET, y)
-                 + T * T * enorm * enorm)
-        k = norm2.argmax(axis=1)
+                ids, basis, A, z, grp = ids[keep], basis[keep], A[keep], z[keep], grp[keep]
         rows = np.arange(ids.size)
+        ET, S, y = A[:, :, :d], A[:, :, d:], z[:, :d]
+        # ratio test by the inverse ratios (S - tol) / slack, the largest blocking first
+        # (constraints with S <= tol never block); the basis rows (slack 0, S = -1 or 0)
+        # are left out; the step is then slack / S of the blocking constraint
+        slack = np.maximum(1.0 - z[:, d:], 0.0)
+        inv = 1.0 / np.maximum(slack, 1e-200)
+        inv[rows[:, None], basis] = 0.0
+        en2 = np.einsum("pkd,pkd->pk", ET, ET)
+        R = S - (TOL * np.sqrt(en2))[:, :, None]
+        R *= inv[:, None, :]
+        J = R.argmax(axis=2)                                    # (p, d)
+        blocked = np.take_along_axis(R, J[:, :, None], axis=2)[:, :, 0] > 0.0
+        unbounded = ~blocked.all(axis=1)
+        S_J = np.take_along_axis(S, J[:, :, None], axis=2)[:, :, 0]
+        T = np.where(blocked, slack[rows[:, None], J] / np.where(blocked, S_J, 1.0), 0.0)
+        cur = np.einsum("pi,pi->p", y, y)
+        norm2 = cur[:, None] + T * (2.0 * np.einsum("pki,pi->pk", ET, y) + T * en2)
+        k = norm2.argmax(axis=1)
         done = (norm2[rows, k] <= cur * (1.0 + 1e-12)) | unbounded
         if done.any():
             status[ids[done]] = np.where(unbounded[done], 2, 1)
             y_out[ids[done]] = y[done]
             b_out[ids[done]] = basis[done]
             keep = ~done
-            ids, WT, basis, Binv, y, ET, S, J, T, k, grp = (
-                ids[keep], WT[keep], basis[keep], Binv[keep], y[keep], ET[keep],
-                S[keep], J[keep], T[keep], k[keep], grp[keep])
+            ids, basis, A, z, J, T, k, grp = (ids[keep], basis[keep], A[keep], z[keep],
+                                              J[keep], T[keep], k[keep], grp[keep])
             if ids.size == 0:
                 return y_out, status, b_out
             rows = np.arange(ids.size)
         j = J[rows, k]
-        e = ET[rows, k]
-        y = y + T[rows, k][:, None] * e
-        u = np.einsum("pi,pij->pj", WT[rows, :, j], Binv)
-        u[rows, k] -= 1.0                                # (w_j - w_k)^T Binv
-        # Sherman-Morrison, row k of B replaced by w_j: Binv e_k = -e, denominator -s_j
-        Binv = Binv - e[:, :, None] * u[:, None, :] / S[rows, k, j][:, None, None]
+        row = A[rows, k]                                         # (p, d + N)
+        col = A[rows, :, d + j]                                  # (p, d): e_m . w_j
+        col[rows, k] += 1.0
+        z += T[rows, k][:, None] * row
+        A -= col[:, :, None] * (row / row[rows, d + j][:, None])[:, None, :]
         basis[rows, k] = j
-    y_out[ids] = y
+    y_out[ids] = z[:, :d]
     b_out[ids] = basis
     return y_out, status, b_out
 
@@ -269,23 +272,27 @@ def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STA
     for a in range(0, go.size, per):
         g = go[a:a + per]
         Wg = W[g]
-        h = np.matmul(Wg, D.T).max(axis=1)                         # (g, n_dirs)
+        h = np.matmul(Wg.reshape(-1, d), D.T).reshape(g.size, N, -1).max(axis=1)  # (g, dirs)
         starts = np.argsort(h, axis=1, kind="stable")[:, :M]
         best = h.min(axis=1)
+        Wj = Wg * jog[g][:, :, None]
         rep = np.repeat(np.arange(g.size), M)
-        Wj = Wg[rep] * jog[g][rep][:, :, None]
         y, basis, ray = _to_vertex(Wj, D[starts.reshape(-1)])
-        dist = np.full(rep.size, np.inf)
+        Y = np.zeros((2, rep.size, d))       # end vertices: joggled, and solved exactly
         live = np.flatnonzero(~ray)
         if live.size:
-            yv, status, bv = _climb(Wj[live], basis[live], rep[live])
-            Wl = Wg[rep[live]]
-            # the same bases solved on the exact wrenches
-            B = np.take_along_axis(Wl, bv[:, :, None], axis=1)
-            ye = np.einsum("pij,pj->pi", _inv(B), np.ones((live.size, d)))
-            fine = (status != 2) & (status != 3)
-            dist[live[fine]] = np.minimum(_support(Wl[fine], yv[fine]),
-                                          _support(Wl[fine], ye[fine]))
-        best = np.minimum(best, dist.reshape(g.size, M).min(axis=1))
+            yv, status, bv = _climb(Wj, basis[live], rep[live])
+            fine = live[(status != 2) & (status != 3)]
+            bv = bv[(status != 2) & (status != 3)]
+            Y[0, fine] = yv[(status != 2) & (status != 3)]
+            Y[1, fine] = _inv(Wg[rep[fine][:, None], bv]).sum(axis=2)
+        # the support function on the exact wrenches in those directions: a bound
+        Y = Y.reshape(2, g.size, M, d).transpose(1, 0, 2, 3).reshape(g.size, 2 * M, d)
+        norm = np.linalg.norm(Y, axis=2)
+        good = np.isfinite(norm) & (norm > 0.0)
+        Y = np.where(good[:, :, None], Y, 0.0)
+        hw = np.matmul(Wg, Y.transpose(0, 2, 1)).max(axis=1)           # (g, 2M)
+        dist = np.where(good, hw / np.where(good, norm, 1.0), np.inf)
+        best = np.minimum(best, dist.min(axis=1))
         out[g] = np.maximum(best, 0.0) * scale[g]
     return out
