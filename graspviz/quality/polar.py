@@ -33,6 +33,9 @@ exact wrenches in the walks' end directions: a bound whatever round-off did to a
 
 from __future__ import annotations
 
+import os
+from concurrent.futures import ThreadPoolExecutor
+
 import numpy as np
 
 __all__ = ["DEFAULT_DIRECTIONS", "DEFAULT_STARTS", "JOGGLE", "direction_set", "polar_epsilon"]
@@ -48,6 +51,9 @@ JOGGLE = 1e-7
 MAX_PIVOTS = 200
 #: Walks processed together (memory: about 20 kB each).
 PROBLEMS_PER_CHUNK = 4096
+#: Threads :func:`polar_epsilon` uses by default (two at most: the chunks share memory
+#: bandwidth, and a machine's other cores are often busy).
+WORKERS = min(2, os.cpu_count() or 1)
 #: Pivots between refactorisations of the basis inverse (rank-one updates drift).
 REFACTOR = 12
 
@@ -230,9 +236,35 @@ def _climb(W: np.ndarray, basis: np.ndarray, group: np.ndarray
     return y_out, status, b_out
 
 
+def _chunk(W: np.ndarray, Wj: np.ndarray, D: np.ndarray, M: int) -> np.ndarray:
+    """Normalised epsilon bound of the closing grasps ``W (g, N, d)`` (``Wj`` joggled)."""
+    g, N, d = W.shape
+    h = np.matmul(W.reshape(-1, d), D.T).reshape(g, N, -1).max(axis=1)   # (g, dirs)
+    starts = np.argsort(h, axis=1, kind="stable")[:, :M]
+    best = h.min(axis=1)
+    rep = np.repeat(np.arange(g), M)
+    y, basis, ray = _to_vertex(Wj, D[starts.reshape(-1)])
+    Y = np.zeros((2, rep.size, d))           # end vertices: joggled, and solved exactly
+    live = np.flatnonzero(~ray)
+    if live.size:
+        yv, status, bv = _climb(Wj, basis[live], rep[live])
+        ended = (status != 2) & (status != 3)
+        fine = live[ended]
+        Y[0, fine] = yv[ended]
+        Y[1, fine] = _inv(W[rep[fine][:, None], bv[ended]]).sum(axis=2)
+    # the support function on the exact wrenches in those directions: a bound
+    Y = Y.reshape(2, g, M, d).transpose(1, 0, 2, 3).reshape(g, 2 * M, d)
+    norm = np.linalg.norm(Y, axis=2)
+    good = np.isfinite(norm) & (norm > 0.0)
+    Y = np.where(good[:, :, None], Y, 0.0)
+    hw = np.matmul(W, Y.transpose(0, 2, 1)).max(axis=1)                 # (g, 2 M)
+    dist = np.where(good, hw / np.where(good, norm, 1.0), np.inf)
+    return np.maximum(np.minimum(best, dist.min(axis=1)), 0.0)
+
+
 def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STARTS,
                   n_directions: int = DEFAULT_DIRECTIONS, joggle: float = JOGGLE,
-                  seed: int = 0) -> np.ndarray:
+                  seed: int = 0, workers: int | None = None) -> np.ndarray:
     """Smallest facet distance found by ``n_starts`` norm-climbing walks per grasp.
 
     Parameters
@@ -248,6 +280,10 @@ def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STA
         The walks run on the wrenches scaled by ``1 + joggle * U(0, 1)`` (seeded), which
         makes the many degenerate vertices of grasp polars (a contact's cone edges share
         facets) simple; each end vertex's facet is then recomputed on the exact wrenches.
+    workers : int, optional
+        Threads that process chunks of ``PROBLEMS_PER_CHUNK`` walks side by side (numpy
+        releases the GIL inside its array operations); default :data:`WORKERS`. The result
+        does not depend on it (the chunks are independent, the joggle is drawn first).
 
     Returns
     -------
@@ -269,30 +305,17 @@ def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STA
     rng = np.random.default_rng(seed)
     jog = 1.0 + joggle * rng.uniform(size=(G, N))
     per = max(1, PROBLEMS_PER_CHUNK // M)
-    for a in range(0, go.size, per):
-        g = go[a:a + per]
-        Wg = W[g]
-        h = np.matmul(Wg.reshape(-1, d), D.T).reshape(g.size, N, -1).max(axis=1)  # (g, dirs)
-        starts = np.argsort(h, axis=1, kind="stable")[:, :M]
-        best = h.min(axis=1)
-        Wj = Wg * jog[g][:, :, None]
-        rep = np.repeat(np.arange(g.size), M)
-        y, basis, ray = _to_vertex(Wj, D[starts.reshape(-1)])
-        Y = np.zeros((2, rep.size, d))       # end vertices: joggled, and solved exactly
-        live = np.flatnonzero(~ray)
-        if live.size:
-            yv, status, bv = _climb(Wj, basis[live], rep[live])
-            fine = live[(status != 2) & (status != 3)]
-            bv = bv[(status != 2) & (status != 3)]
-            Y[0, fine] = yv[(status != 2) & (status != 3)]
-            Y[1, fine] = _inv(Wg[rep[fine][:, None], bv]).sum(axis=2)
-        # the support function on the exact wrenches in those directions: a bound
-        Y = Y.reshape(2, g.size, M, d).transpose(1, 0, 2, 3).reshape(g.size, 2 * M, d)
-        norm = np.linalg.norm(Y, axis=2)
-        good = np.isfinite(norm) & (norm > 0.0)
-        Y = np.where(good[:, :, None], Y, 0.0)
-        hw = np.matmul(Wg, Y.transpose(0, 2, 1)).max(axis=1)           # (g, 2M)
-        dist = np.where(good, hw / np.where(good, norm, 1.0), np.inf)
-        best = np.minimum(best, dist.min(axis=1))
-        out[g] = np.maximum(best, 0.0) * scale[g]
+    chunks = [go[a:a + per] for a in range(0, go.size, per)]
+
+    def run(g: np.ndarray) -> np.ndarray:
+        return _chunk(W[g], W[g] * jog[g][:, :, None], D, M)
+
+    n = WORKERS if workers is None else max(1, int(workers))
+    if n > 1 and len(chunks) > 1:
+        with ThreadPoolExecutor(max_workers=min(n, len(chunks))) as pool:
+            values = list(pool.map(run, chunks))
+    else:
+        values = [run(g) for g in chunks]
+    for g, v in zip(chunks, values, strict=True):
+        out[g] = v * scale[g]
     return out
