@@ -38,13 +38,17 @@ from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
-__all__ = ["DEFAULT_DIRECTIONS", "DEFAULT_STARTS", "JOGGLE", "direction_set", "polar_epsilon"]
+__all__ = ["DEFAULT_DIRECTIONS", "DEFAULT_STARTS", "JOGGLE", "direction_set", "neighbours",
+           "polar_epsilon"]
 
 #: Tolerance on ratios, relative to the largest wrench norm (scaled to 1).
 TOL = 1e-9
 #: Walks per grasp and the directions they are chosen from (see :func:`polar_epsilon`).
-DEFAULT_STARTS = 12
-DEFAULT_DIRECTIONS = 64
+DEFAULT_STARTS = 8
+DEFAULT_DIRECTIONS = 256
+#: Neighbours of a sampled direction that its support function is compared with when the
+#: walks' starts are picked (the local minima of ``h`` over this graph come first).
+NEIGHBOURS = 6
 #: Relative scaling noise that makes the walks' vertices simple.
 JOGGLE = 1e-7
 #: Pivots after which a walk stops (its vertex is still a facet: an upper bound).
@@ -66,6 +70,11 @@ def direction_set(n: int, d: int, seed: int = 0) -> np.ndarray:
     extra = rng.normal(size=(max(n - 2 * d, 0), d))
     extra /= np.linalg.norm(extra, axis=1, keepdims=True)
     return np.vstack([axes, extra])[:n]
+
+
+def neighbours(D: np.ndarray, k: int = 6) -> np.ndarray:
+    """For each direction of ``D (n, d)``, its ``k`` nearest others (by angle): ``(n, k)``."""
+    return np.argsort(-(D @ D.T), axis=1, kind="stable")[:, 1:k + 1]
 
 
 def _normalised(W: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -236,11 +245,15 @@ def _climb(W: np.ndarray, basis: np.ndarray, group: np.ndarray
     return y_out, status, b_out
 
 
-def _chunk(W: np.ndarray, Wj: np.ndarray, D: np.ndarray, M: int) -> np.ndarray:
+def _chunk(W: np.ndarray, Wj: np.ndarray, D: np.ndarray, nb: np.ndarray, M: int
+           ) -> np.ndarray:
     """Normalised epsilon bound of the closing grasps ``W (g, N, d)`` (``Wj`` joggled)."""
     g, N, d = W.shape
     h = np.matmul(W.reshape(-1, d), D.T).reshape(g, N, -1).max(axis=1)   # (g, dirs)
-    starts = np.argsort(h, axis=1, kind="stable")[:, :M]
+    # local minima of h over the directions' neighbour graph first (one start per basin),
+    # by increasing h, then the other directions by increasing h
+    low = (h[:, :, None] <= h[:, nb]).all(axis=2)
+    starts = np.argsort(np.where(low, h, h + 4.0), axis=1, kind="stable")[:, :M]
     best = h.min(axis=1)
     rep = np.repeat(np.arange(g), M)
     y, basis, ray = _to_vertex(Wj, D[starts.reshape(-1)])
@@ -302,13 +315,14 @@ def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STA
         return out
     D = direction_set(max(n_directions, n_starts), d, seed)
     M = min(n_starts, len(D))
+    nb = neighbours(D, NEIGHBOURS)
     rng = np.random.default_rng(seed)
     jog = 1.0 + joggle * rng.uniform(size=(G, N))
     per = max(1, PROBLEMS_PER_CHUNK // M)
     chunks = [go[a:a + per] for a in range(0, go.size, per)]
 
     def run(g: np.ndarray) -> np.ndarray:
-        return _chunk(W[g], W[g] * jog[g][:, :, None], D, M)
+        return _chunk(W[g], W[g] * jog[g][:, :, None], D, nb, M)
 
     n = WORKERS if workers is None else max(1, int(workers))
     if n > 1 and len(chunks) > 1:
