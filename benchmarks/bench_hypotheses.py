@@ -12,6 +12,7 @@ synthetic recordings (graspviz.human.synthetic_recordings, seed 0).
 
 from __future__ import annotations
 
+import os
 import time
 
 import numpy as np
@@ -36,7 +37,9 @@ def main() -> None:
     from graspviz.hypotheses import generate, select
     from graspviz.medial import medial_spheres
     from graspviz.objects import pose_xyz_yaw
-    from graspviz.quality import epsilon, force_closure
+    from graspviz.quality import contact_wrenches, epsilon, force_closure
+    from graspviz.quality.polar import DEFAULT_STARTS, WORKERS, polar_epsilon
+    from graspviz.quality.positive_span import origin_inside_hull
 
     alex = robots.load_robot("alex_psyonic")
     print(f"imports and the Alex model: {time.perf_counter() - t0:.2f} s (not counted below)")
@@ -64,6 +67,8 @@ def main() -> None:
     N /= np.linalg.norm(N, axis=-1, keepdims=True)
     rho = 0.5 * paper_object("box").size
     kw = dict(centre=np.zeros(3), torque_scale=rho)
+    print(f"load average before (1, 5, 15 min): {', '.join(f'{x:.1f}' for x in os.getloadavg())}"
+          f" on {os.cpu_count()} cores; threads: {WORKERS} (workers=None)")
     fc, t_fc, c_fc = _timed_cpu(force_closure, P, N, 0.5, **kw)
     print(f"force closure alone (exact, vectorised: SVD + lock-step simplex): {t_fc:.2f} s wall,"
           f" {c_fc:.2f} s CPU, {fc.mean() * 100:.0f} % in closure")
@@ -73,24 +78,31 @@ def main() -> None:
           f"when in closure): {t_eps:.2f} s wall, {c_eps:.2f} s CPU = force closure + "
           f"epsilon together: {t_eps / 0.5:.1f} x the 0.5 s target (wall), "
           f"{c_eps / 0.5:.1f} x (CPU): {'met' if t_eps < 0.5 else 'missed'}")
-    n_exact = 2000
-    exact, t_exact, c_exact = _timed_cpu(epsilon, P[:n_exact], N[:n_exact], 0.5,
-                                         method="qhull", **kw)
-    closing = int(fc[:n_exact].sum())
+    W, t_w, c_w = _timed_cpu(contact_wrenches, P, N, 0.5, **kw)
+    closed, t_c, c_c = _timed_cpu(origin_inside_hull, W)
+    _, t_p, c_p = _timed_cpu(polar_epsilon, W, closed)
+    print(f"  its parts: wrenches {t_w:.2f} s wall / {c_w:.2f} s CPU, closure test {t_c:.2f} / "
+          f"{c_c:.2f}, polar walks ({DEFAULT_STARTS} per closing grasp) {t_p:.2f} / {c_p:.2f}")
+    one, t_one, c_one = _timed_cpu(epsilon, P, N, 0.5, workers=1, **kw)
+    print(f"  on one thread (workers=1): {t_one:.2f} s wall, {c_one:.2f} s CPU, same values: "
+          f"{np.array_equal(one, eps)}")
+    exact, t_exact, c_exact = _timed_cpu(epsilon, P, N, 0.5, method="qhull", **kw)
+    closing = int(fc.sum())
     per = c_exact / max(closing, 1)
-    rel = np.abs(eps[:n_exact][exact > 0] / exact[exact > 0] - 1.0)
-    print(f"epsilon, exact Qhull facets (method='qhull', the reference), first {n_exact} grasps:"
-          f" {t_exact:.2f} s wall, {c_exact:.2f} s CPU ({1e3 * per:.2f} ms CPU per closing "
-          f"grasp; all 10,000 about {per * fc.sum():.0f} s CPU: polar is "
-          f"{per * fc.sum() / c_eps:.0f} x faster)")
+    rel = np.abs(eps[fc] / exact[fc] - 1.0)
+    print(f"epsilon, exact Qhull facets (method='qhull', the reference), all {G} grasps: "
+          f"{t_exact:.2f} s wall, {c_exact:.2f} s CPU ({1e3 * per:.2f} ms CPU per closing "
+          f"grasp: polar is {c_exact / c_eps:.0f} x faster in CPU)")
     print(f"polar vs Qhull on those {closing} closing grasps: largest relative difference "
           f"{rel.max():.1e} (stated tolerance 1e-6), zero pattern identical: "
-          f"{np.array_equal(eps[:n_exact] > 0, exact > 0)}")
-    few, t_few, c_few = _timed_cpu(epsilon, P[:n_exact], N[:n_exact], 0.5, n_starts=4, **kw)
-    rel4 = few[exact > 0] / exact[exact > 0] - 1.0
-    print(f"with n_starts=4 instead of 12: {c_few:.2f} s CPU for {n_exact}, "
-          f"{int(np.sum(rel4 > 1e-6))} of {closing} too large (by up to "
-          f"{rel4.max() * 100:.0f} %): walks stop at local minima, more walks find the nearest")
+          f"{np.array_equal(eps > 0, exact > 0)}")
+    for label, opts in (("n_starts=4", dict(n_starts=4)), ("n_starts=6", dict(n_starts=6)),
+                        ("starts='lowest', n_starts=12 (the previous default)",
+                         dict(starts="lowest", n_starts=12))):
+        other, t_o, c_o = _timed_cpu(epsilon, P, N, 0.5, **opts, **kw)
+        rel_o = other[fc] / exact[fc] - 1.0
+        print(f"with {label}: {t_o:.2f} s wall, {c_o:.2f} s CPU; {int(np.sum(rel_o > 1e-6))} of "
+              f"{closing} too large (by up to {rel_o.max() * 100:.2g} %)")
 
     print("\n-- rating and ranking 10,000 hypotheses (target < 50 ms) --")
     obj, H = made["box"]

@@ -33,7 +33,7 @@ from scipy.spatial import ConvexHull, QhullError
 
 from .._checks import check_int
 from ..errors import InputError
-from .polar import DEFAULT_STARTS, polar_epsilon
+from .polar import DEFAULT_STARTS, START_RULES, polar_epsilon
 from .positive_span import origin_inside_hull, rank_full
 from .wrenches import DEFAULT_EDGES, contact_wrenches
 
@@ -54,7 +54,8 @@ def _wrenches(points, normals, mu, n_edges, centre, torque_scale, torsion, valid
 def force_closure(points: np.ndarray, normals: np.ndarray, mu: float,
                   n_edges: int = DEFAULT_EDGES, centre: np.ndarray | None = None,
                   torque_scale: float | np.ndarray | None = None, torsion: float = 0.0,
-                  valid: np.ndarray | None = None) -> bool | np.ndarray:
+                  valid: np.ndarray | None = None, workers: int | None = None
+                  ) -> bool | np.ndarray:
     """Whether each grasp is in force closure (exact, vectorised; see the module docstring).
 
     Parameters
@@ -71,13 +72,15 @@ def force_closure(points: np.ndarray, normals: np.ndarray, mu: float,
         Soft-finger torsional friction, m (0: hard fingers).
     valid : ndarray of bool, shape (K,) or (G, K), optional
         Contacts that touch (others are ignored).
+    workers : int, optional
+        Threads for the simplex (default: up to 2; the answer does not depend on it).
 
     Returns
     -------
     bool, or ndarray of bool with shape (G,)
     """
     W, single = _wrenches(points, normals, mu, n_edges, centre, torque_scale, torsion, valid)
-    out = origin_inside_hull(W)
+    out = origin_inside_hull(W, workers=workers)
     return bool(out[0]) if single else out
 
 
@@ -108,7 +111,9 @@ def hull_epsilon(W: np.ndarray, joggle: bool = False) -> float:
 def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = DEFAULT_EDGES,
             centre: np.ndarray | None = None, torque_scale: float | np.ndarray | None = None,
             torsion: float = 0.0, valid: np.ndarray | None = None, joggle: bool = False,
-            method: str = "polar", n_starts: int = DEFAULT_STARTS) -> float | np.ndarray:
+            method: str = "polar", n_starts: int = DEFAULT_STARTS, starts: str = "lowest",
+            n_directions: int | None = None, workers: int | None = None
+            ) -> float | np.ndarray:
     """Ferrari-Canny epsilon (L1) of each grasp: 0 exactly when not in force closure.
 
     Same parameters and conventions as :func:`force_closure`. The value is dimensionless
@@ -137,10 +142,16 @@ def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = D
     if method not in METHODS:
         raise InputError(f"method must be one of {METHODS}, got {method!r}", "method", method)
     n_starts = check_int("n_starts", n_starts, 1, 1024)
+    if starts not in START_RULES:
+        raise InputError(f"starts must be one of {START_RULES}, got {starts!r}", "starts",
+                         starts)
+    if n_directions is not None:
+        n_directions = check_int("n_directions", n_directions, 1, 100_000)
     W, single = _wrenches(points, normals, mu, n_edges, centre, torque_scale, torsion, valid)
-    closed = origin_inside_hull(W)
+    closed = origin_inside_hull(W, workers=workers)
     if method == "polar":
-        out = polar_epsilon(W, closed, n_starts=n_starts)
+        out = polar_epsilon(W, closed, n_starts=n_starts, n_directions=n_directions,
+                            starts=starts, workers=workers)
     else:
         out = np.zeros(len(W))
         for g in np.flatnonzero(closed):

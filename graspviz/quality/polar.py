@@ -38,14 +38,21 @@ from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
+from ..errors import InputError
+
 __all__ = ["DEFAULT_DIRECTIONS", "DEFAULT_STARTS", "JOGGLE", "direction_set", "neighbours",
            "polar_epsilon"]
 
 #: Tolerance on ratios, relative to the largest wrench norm (scaled to 1).
 TOL = 1e-9
-#: Walks per grasp and the directions they are chosen from (see :func:`polar_epsilon`).
-DEFAULT_STARTS = 8
-DEFAULT_DIRECTIONS = 256
+#: Walks per grasp (see :func:`polar_epsilon`).
+DEFAULT_STARTS = 12
+#: How starts are picked: ``"lowest"`` (the directions of smallest ``h``, the default) or
+#: ``"basins"`` (the local minima of the sampled ``h`` first).
+START_RULES = ("lowest", "basins")
+#: Directions sampled for each rule when ``n_directions`` is not given.
+RULE_DIRECTIONS = {"lowest": 64, "basins": 256}
+DEFAULT_DIRECTIONS = RULE_DIRECTIONS["lowest"]
 #: Neighbours of a sampled direction that its support function is compared with when the
 #: walks' starts are picked (the local minima of ``h`` over this graph come first).
 NEIGHBOURS = 6
@@ -245,15 +252,23 @@ def _climb(W: np.ndarray, basis: np.ndarray, group: np.ndarray
     return y_out, status, b_out
 
 
-def _chunk(W: np.ndarray, Wj: np.ndarray, D: np.ndarray, nb: np.ndarray, M: int
+def _starts(h: np.ndarray, nb: np.ndarray | None, M: int) -> np.ndarray:
+    """The walks' start directions, ``(g, M)`` indices into the sampled directions, from
+    their support function ``h (g, n)``: with a neighbour graph ``nb (n, k)``, the local
+    minima of ``h`` over it first (one start per basin), each group by increasing ``h``;
+    without, the ``M`` directions of smallest ``h``."""
+    if nb is None:
+        return np.argsort(h, axis=1, kind="stable")[:, :M]
+    low = (h[:, :, None] <= h[:, nb]).all(axis=2)
+    return np.argsort(np.where(low, h, h + 4.0), axis=1, kind="stable")[:, :M]
+
+
+def _chunk(W: np.ndarray, Wj: np.ndarray, D: np.ndarray, nb: np.ndarray | None, M: int
            ) -> np.ndarray:
     """Normalised epsilon bound of the closing grasps ``W (g, N, d)`` (``Wj`` joggled)."""
     g, N, d = W.shape
     h = np.matmul(W.reshape(-1, d), D.T).reshape(g, N, -1).max(axis=1)   # (g, dirs)
-    # local minima of h over the directions' neighbour graph first (one start per basin),
-    # by increasing h, then the other directions by increasing h
-    low = (h[:, :, None] <= h[:, nb]).all(axis=2)
-    starts = np.argsort(np.where(low, h, h + 4.0), axis=1, kind="stable")[:, :M]
+    starts = _starts(h, nb, M)
     best = h.min(axis=1)
     rep = np.repeat(np.arange(g), M)
     y, basis, ray = _to_vertex(Wj, D[starts.reshape(-1)])
@@ -276,8 +291,9 @@ def _chunk(W: np.ndarray, Wj: np.ndarray, D: np.ndarray, nb: np.ndarray, M: int
 
 
 def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STARTS,
-                  n_directions: int = DEFAULT_DIRECTIONS, joggle: float = JOGGLE,
-                  seed: int = 0, workers: int | None = None) -> np.ndarray:
+                  n_directions: int | None = None, joggle: float = JOGGLE,
+                  seed: int = 0, workers: int | None = None,
+                  starts: str = "lowest") -> np.ndarray:
     """Smallest facet distance found by ``n_starts`` norm-climbing walks per grasp.
 
     Parameters
@@ -286,9 +302,13 @@ def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STA
         Wrenches of each grasp.
     closed : ndarray of bool, shape (G,)
         Force closure of each grasp (the others get 0).
-    n_starts, n_directions
-        Walks per grasp, started from the ``n_starts`` directions of smallest support
-        function out of :func:`direction_set` ``(n_directions, d, seed)``.
+    n_starts, n_directions, starts
+        Walks per grasp, started from ``n_starts`` of the directions
+        :func:`direction_set` ``(n_directions, d, seed)`` (default: 256 for ``"basins"``,
+        64 for ``"lowest"``). ``starts="basins"`` takes the local minima of the support
+        function over the directions' graph of :data:`NEIGHBOURS` nearest neighbours
+        first (by increasing ``h``), then the others by increasing ``h``;
+        ``starts="lowest"`` the directions of smallest ``h``.
     joggle : float
         The walks run on the wrenches scaled by ``1 + joggle * U(0, 1)`` (seeded), which
         makes the many degenerate vertices of grasp polars (a contact's cone edges share
@@ -307,6 +327,11 @@ def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STA
         and solved again on the exact wrenches. At a vertex of the exact ``Q``, ``h`` is
         its facet distance, so the value is epsilon when a walk ends on the nearest facet.
     """
+    if starts not in START_RULES:
+        raise InputError(f"starts must be one of {START_RULES}, got {starts!r}", "starts",
+                         starts)
+    if n_directions is None:
+        n_directions = RULE_DIRECTIONS[starts]
     W, scale = _normalised(W)
     G, N, d = W.shape
     out = np.zeros(G)
@@ -315,7 +340,7 @@ def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STA
         return out
     D = direction_set(max(n_directions, n_starts), d, seed)
     M = min(n_starts, len(D))
-    nb = neighbours(D, NEIGHBOURS)
+    nb = neighbours(D, NEIGHBOURS) if starts == "basins" else None
     rng = np.random.default_rng(seed)
     jog = 1.0 + joggle * rng.uniform(size=(G, N))
     per = max(1, PROBLEMS_PER_CHUNK // M)

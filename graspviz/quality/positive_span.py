@@ -20,12 +20,20 @@ optimum, relative to the largest point norm.
 
 from __future__ import annotations
 
+import os
+from concurrent.futures import ThreadPoolExecutor
+
 import numpy as np
 
 __all__ = ["origin_inside_hull", "rank_full"]
 
 #: Pivot, reduced-cost and optimum tolerance, relative to each set's largest point norm.
 TOL = 1e-9
+#: Problems pivoted together (a block's tableaux stay in cache: about 2.7 MB for 40 points
+#: in R^6) and the threads that take blocks side by side by default (numpy releases the GIL
+#: inside its array operations; the answer does not depend on either).
+BLOCK = 1024
+WORKERS = min(2, os.cpu_count() or 1)
 
 
 def rank_full(points: np.ndarray, tol: float = TOL) -> np.ndarray:
@@ -95,11 +103,13 @@ def _phase_one(A: np.ndarray, b: np.ndarray, tol: float) -> np.ndarray:
     return np.maximum(objective, 0.0)
 
 
-def origin_inside_hull(points: np.ndarray, tol: float = TOL) -> np.ndarray:
+def origin_inside_hull(points: np.ndarray, tol: float = TOL,
+                       workers: int | None = None) -> np.ndarray:
     """Whether the origin is strictly inside the convex hull of each set ``points (G, N, d)``.
 
     Returns ``(G,)`` bool; see the module docstring for the method. Zero rows are allowed
-    (they change nothing).
+    (they change nothing). ``workers``: threads (default :data:`WORKERS`), each pivoting
+    blocks of :data:`BLOCK` problems.
     """
     W = np.asarray(points, dtype=float)
     if W.ndim != 3:
@@ -115,6 +125,16 @@ def origin_inside_hull(points: np.ndarray, tol: float = TOL) -> np.ndarray:
         return out
     A = np.swapaxes(W[full], 1, 2)           # (g, d, N)
     b = -A.sum(axis=2)
-    objective = _phase_one(A, b, tol)
+    blocks = [slice(a, a + BLOCK) for a in range(0, len(A), BLOCK)]
+    n = WORKERS if workers is None else max(1, int(workers))
+
+    def run(k: slice) -> np.ndarray:
+        return _phase_one(A[k], b[k], tol)
+
+    if n > 1 and len(blocks) > 1:
+        with ThreadPoolExecutor(max_workers=min(n, len(blocks))) as pool:
+            objective = np.concatenate(list(pool.map(run, blocks)))
+    else:
+        objective = np.concatenate([run(k) for k in blocks])
     out[full] = objective <= tol * (1.0 + np.abs(b).sum(axis=1))
     return out
