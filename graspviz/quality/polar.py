@@ -167,14 +167,13 @@ def _climb(W: np.ndarray, basis: np.ndarray, group: np.ndarray
     ``W[group[p]]``, ``W (g, N, d)``), move to the adjacent vertex of largest
     norm while it is larger (all ``d`` edges are followed to their far ends at each step).
 
-    Each walk keeps a tableau ``A (d, d + N)``: its rows are the ``d`` edge directions
-    ``e_k`` followed by their products ``e_k . w_j`` with every wrench, and
-    ``z = [y, W y]``; a pivot is one rank-one update of both (the simplex method's tableau
-    update), so no matrix product per pivot. Walks of the same ``group (P,)`` (the same
-    grasp) that meet at a vertex go on as one. Returns ``(y (P, d), status (P,),
-    basis (P, d))``: status 1 a vertex no neighbour of which is farther, 2 an unbounded
-    edge (``Q`` unbounded), 3 merged into another walk (``y`` = 0), 0 stopped at
-    ``MAX_PIVOTS``.
+    Each walk keeps a tableau: the ``d`` edge directions ``E (d, d)`` (rows ``e_k``), their
+    products with every wrench ``S (d, N)``, ``S_kj = e_k . w_j``, the vertex ``y`` and
+    ``W y``; a pivot is one rank-one update of each (the simplex method's tableau update),
+    so no matrix product per pivot. Walks of the same ``group (P,)`` (the same grasp) that
+    meet at a vertex go on as one. Returns ``(y (P, d), status (P,), basis (P, d))``:
+    status 1 a vertex no neighbour of which is farther, 2 an unbounded edge (``Q``
+    unbounded), 3 merged into another walk (``y`` = 0), 0 stopped at ``MAX_PIVOTS``.
     """
     _, N, d = W.shape
     P = len(basis)
@@ -186,40 +185,48 @@ def _climb(W: np.ndarray, basis: np.ndarray, group: np.ndarray
     basis = basis.copy()
     grp = np.asarray(group, dtype=np.int64)
     powers = N ** np.arange(d)
+    R_buf = np.empty((P, d, N))                                 # scratch, sliced to [:p]
+    U_buf = np.empty((P, d, N))
 
     def factor(grp, basis):
-        B = W[grp[:, None], basis]                              # (p, d, d)
-        Binv = _inv(B)
-        A = np.empty((len(basis), d, d + N))
-        A[:, :, :d] = -np.swapaxes(Binv, 1, 2)                  # rows: the edges e_k
-        np.matmul(A[:, :, :d], WT[grp], out=A[:, :, d:])        # e_k . w_j
-        z = np.empty((len(basis), d + N))
-        z[:, :d] = Binv.sum(axis=2)                             # y = B^-1 1
-        z[:, d:] = np.matmul(W[grp], z[:, :d, None])[:, :, 0]   # W y
-        return A, z
+        Binv = _inv(W[grp[:, None], basis])                     # B: the basis wrenches
+        E = -np.swapaxes(Binv, 1, 2)                            # rows: the edges e_k
+        y = Binv.sum(axis=2)                                    # y = B^-1 1
+        return (np.ascontiguousarray(E), np.matmul(E, WT[grp]), y,
+                np.matmul(W[grp], y[:, :, None])[:, :, 0])
 
-    A, z = factor(grp, basis)
+    E, S, y, Wy = factor(grp, basis)
+    visited = np.empty(0, dtype=np.int64)           # keys (grasp, basis) of vertices seen
     for it in range(MAX_PIVOTS):
         if it and it % REFACTOR == 0:
-            A, z = factor(grp, basis)
-        if ids.size > 1:   # walks at the same vertex: keep one
-            key = grp * N ** d + (np.sort(basis, axis=1) * powers).sum(axis=1)
-            _, first = np.unique(key, return_index=True)
-            if first.size < ids.size:
-                keep = np.zeros(ids.size, dtype=bool)
-                keep[first] = True
-                status[ids[~keep]] = 3
-                ids, basis, A, z, grp = ids[keep], basis[keep], A[keep], z[keep], grp[keep]
-        rows = np.arange(ids.size)
-        ET, S, y = A[:, :, :d], A[:, :, d:], z[:, :d]
+            E, S, y, Wy = factor(grp, basis)
+        # walks at a vertex another walk of their grasp is at or has been at (the climb
+        # from a vertex is determined by it): keep the first, drop the others
+        key = grp * N ** d + (np.sort(basis, axis=1) * powers).sum(axis=1)
+        _, first = np.unique(key, return_index=True)
+        keep = np.zeros(ids.size, dtype=bool)
+        keep[first] = True
+        if visited.size:
+            at = np.searchsorted(visited, key)
+            keep &= visited[np.minimum(at, visited.size - 1)] != key
+        new = np.sort(key[keep])
+        visited = np.insert(visited, np.searchsorted(visited, new), new)   # stays sorted
+        if not keep.all():
+            status[ids[~keep]] = 3
+            ids, basis, E, S, y, Wy, grp = (ids[keep], basis[keep], E[keep], S[keep],
+                                            y[keep], Wy[keep], grp[keep])
+            if ids.size == 0:
+                return y_out, status, b_out
+        p = ids.size
+        rows = np.arange(p)
         # ratio test by the inverse ratios (S - tol) / slack, the largest blocking first
         # (constraints with S <= tol never block); the basis rows (slack 0, S = -1 or 0)
         # are left out; the step is then slack / S of the blocking constraint
-        slack = np.maximum(1.0 - z[:, d:], 0.0)
+        slack = np.maximum(1.0 - Wy, 0.0)
         inv = 1.0 / np.maximum(slack, 1e-200)
         inv[rows[:, None], basis] = 0.0
-        en2 = np.einsum("pkd,pkd->pk", ET, ET)
-        R = S - (TOL * np.sqrt(en2))[:, :, None]
+        en2 = np.einsum("pkd,pkd->pk", E, E)
+        R = np.subtract(S, (TOL * np.sqrt(en2))[:, :, None], out=R_buf[:p])
         R *= inv[:, None, :]
         J = R.argmax(axis=2)                                    # (p, d)
         blocked = np.take_along_axis(R, J[:, :, None], axis=2)[:, :, 0] > 0.0
@@ -227,7 +234,7 @@ def _climb(W: np.ndarray, basis: np.ndarray, group: np.ndarray
         S_J = np.take_along_axis(S, J[:, :, None], axis=2)[:, :, 0]
         T = np.where(blocked, slack[rows[:, None], J] / np.where(blocked, S_J, 1.0), 0.0)
         cur = np.einsum("pi,pi->p", y, y)
-        norm2 = cur[:, None] + T * (2.0 * np.einsum("pki,pi->pk", ET, y) + T * en2)
+        norm2 = cur[:, None] + T * (2.0 * np.einsum("pki,pi->pk", E, y) + T * en2)
         k = norm2.argmax(axis=1)
         done = (norm2[rows, k] <= cur * (1.0 + 1e-12)) | unbounded
         if done.any():
@@ -235,19 +242,26 @@ def _climb(W: np.ndarray, basis: np.ndarray, group: np.ndarray
             y_out[ids[done]] = y[done]
             b_out[ids[done]] = basis[done]
             keep = ~done
-            ids, basis, A, z, J, T, k, grp = (ids[keep], basis[keep], A[keep], z[keep],
-                                              J[keep], T[keep], k[keep], grp[keep])
+            ids, basis, E, S, y, Wy, J, T, k, grp = (
+                ids[keep], basis[keep], E[keep], S[keep], y[keep], Wy[keep], J[keep],
+                T[keep], k[keep], grp[keep])
             if ids.size == 0:
                 return y_out, status, b_out
-            rows = np.arange(ids.size)
+            p = ids.size
+            rows = np.arange(p)
         j = J[rows, k]
-        row = A[rows, k]                                         # (p, d + N)
-        col = A[rows, :, d + j]                                  # (p, d): e_m . w_j
+        e = E[rows, k]                                           # (p, d)
+        s_k = S[rows, k]                                         # (p, N): e . w_j
+        col = S[rows, :, j]                                      # (p, d): e_m . w_j
         col[rows, k] += 1.0
-        z += T[rows, k][:, None] * row
-        A -= col[:, :, None] * (row / row[rows, d + j][:, None])[:, None, :]
+        col /= S[rows, k, j][:, None]
+        step = T[rows, k]
+        y += step[:, None] * e
+        Wy += step[:, None] * s_k
+        E -= col[:, :, None] * e[:, None, :]
+        S -= np.multiply(col[:, :, None], s_k[:, None, :], out=U_buf[:p])
         basis[rows, k] = j
-    y_out[ids] = z[:, :d]
+    y_out[ids] = y
     b_out[ids] = basis
     return y_out, status, b_out
 
