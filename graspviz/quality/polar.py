@@ -161,6 +161,32 @@ def _to_vertex(W: np.ndarray, u: np.ndarray):
     return y, basis, ray
 
 
+def _keys(grp: np.ndarray, basis: np.ndarray, N: int) -> np.ndarray:
+    """One integer per (grasp, vertex): the grasp and the sorted basis in base ``N``."""
+    d = basis.shape[1]
+    return grp * N ** d + (np.sort(basis, axis=1) * N ** np.arange(d)).sum(axis=1)
+
+
+def _seen(grp: np.ndarray, basis: np.ndarray, N: int, visited: np.ndarray) -> np.ndarray:
+    """Walks at a vertex in the sorted ``visited`` keys, or at the vertex of an earlier
+    walk of the same grasp in this batch: ``(p,)`` bool."""
+    key = _keys(grp, basis, N)
+    _, first = np.unique(key, return_index=True)
+    out = np.ones(key.size, dtype=bool)
+    out[first] = False
+    if visited.size:
+        at = np.minimum(np.searchsorted(visited, key), visited.size - 1)
+        out |= visited[at] == key
+    return out
+
+
+def _add(visited: np.ndarray, grp: np.ndarray, basis: np.ndarray, N: int,
+         which: np.ndarray) -> np.ndarray:
+    """``visited`` with the keys of the walks ``which`` inserted (it stays sorted)."""
+    new = np.sort(_keys(grp[which], basis[which], N))
+    return np.insert(visited, np.searchsorted(visited, new), new)
+
+
 def _climb(W: np.ndarray, basis: np.ndarray, group: np.ndarray
            ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """From the vertices ``basis (P, d)`` of ``Q`` (walk ``p`` on the wrenches
@@ -184,7 +210,6 @@ def _climb(W: np.ndarray, basis: np.ndarray, group: np.ndarray
     WT = np.swapaxes(W, 1, 2)                                   # (g, d, N)
     basis = basis.copy()
     grp = np.asarray(group, dtype=np.int64)
-    powers = N ** np.arange(d)
     R_buf = np.empty((P, d, N))                                 # scratch, sliced to [:p]
     U_buf = np.empty((P, d, N))
 
@@ -197,26 +222,20 @@ def _climb(W: np.ndarray, basis: np.ndarray, group: np.ndarray
 
     E, S, y, Wy = factor(grp, basis)
     visited = np.empty(0, dtype=np.int64)           # keys (grasp, basis) of vertices seen
+    drop = _seen(grp, basis, N, visited)
+    visited = _add(visited, grp, basis, N, ~drop)
     for it in range(MAX_PIVOTS):
-        if it and it % REFACTOR == 0:
-            E, S, y, Wy = factor(grp, basis)
         # walks at a vertex another walk of their grasp is at or has been at (the climb
-        # from a vertex is determined by it): keep the first, drop the others
-        key = grp * N ** d + (np.sort(basis, axis=1) * powers).sum(axis=1)
-        _, first = np.unique(key, return_index=True)
-        keep = np.zeros(ids.size, dtype=bool)
-        keep[first] = True
-        if visited.size:
-            at = np.searchsorted(visited, key)
-            keep &= visited[np.minimum(at, visited.size - 1)] != key
-        new = np.sort(key[keep])
-        visited = np.insert(visited, np.searchsorted(visited, new), new)   # stays sorted
-        if not keep.all():
-            status[ids[~keep]] = 3
+        # from a vertex is determined by it) were marked in ``drop``: one compaction
+        if drop.any():
+            status[ids[drop]] = np.where(status[ids[drop]] == 0, 3, status[ids[drop]])
+            keep = ~drop
             ids, basis, E, S, y, Wy, grp = (ids[keep], basis[keep], E[keep], S[keep],
                                             y[keep], Wy[keep], grp[keep])
             if ids.size == 0:
                 return y_out, status, b_out
+        if it and it % REFACTOR == 0:
+            E, S, y, Wy = factor(grp, basis)
         p = ids.size
         rows = np.arange(p)
         # ratio test by the inverse ratios (S - tol) / slack, the largest blocking first
@@ -241,26 +260,21 @@ def _climb(W: np.ndarray, basis: np.ndarray, group: np.ndarray
             status[ids[done]] = np.where(unbounded[done], 2, 1)
             y_out[ids[done]] = y[done]
             b_out[ids[done]] = basis[done]
-            keep = ~done
-            ids, basis, E, S, y, Wy, J, T, k, grp = (
-                ids[keep], basis[keep], E[keep], S[keep], y[keep], Wy[keep], J[keep],
-                T[keep], k[keep], grp[keep])
-            if ids.size == 0:
-                return y_out, status, b_out
-            p = ids.size
-            rows = np.arange(p)
         j = J[rows, k]
         e = E[rows, k]                                           # (p, d)
         s_k = S[rows, k]                                         # (p, N): e . w_j
         col = S[rows, :, j]                                      # (p, d): e_m . w_j
         col[rows, k] += 1.0
-        col /= S[rows, k, j][:, None]
-        step = T[rows, k]
+        col /= np.where(done, 1.0, S[rows, k, j])[:, None]
+        col[done] = 0.0                                          # finished: unchanged
+        step = np.where(done, 0.0, T[rows, k])
         y += step[:, None] * e
         Wy += step[:, None] * s_k
         E -= col[:, :, None] * e[:, None, :]
         S -= np.multiply(col[:, :, None], s_k[:, None, :], out=U_buf[:p])
-        basis[rows, k] = j
+        basis[rows, k] = np.where(done, basis[rows, k], j)
+        drop = done | _seen(grp, basis, N, visited)
+        visited = _add(visited, grp, basis, N, ~drop)
     y_out[ids] = y
     b_out[ids] = basis
     return y_out, status, b_out
