@@ -96,9 +96,8 @@ def main() -> None:
     print(f"polar vs Qhull on those {closing} closing grasps: largest relative difference "
           f"{rel.max():.1e} (stated tolerance 1e-6), zero pattern identical: "
           f"{np.array_equal(eps > 0, exact > 0)}")
-    for label, opts in (("n_starts=4", dict(n_starts=4)), ("n_starts=6", dict(n_starts=6)),
-                        ("starts='lowest', n_starts=12 (the previous default)",
-                         dict(starts="lowest", n_starts=12))):
+    for label, opts in (("n_starts=4", dict(n_starts=4)), ("n_starts=8", dict(n_starts=8)),
+                        ("n_starts=24", dict(n_starts=24))):
         other, t_o, c_o = _timed_cpu(epsilon, P, N, 0.5, **opts, **kw)
         rel_o = other[fc] / exact[fc] - 1.0
         print(f"with {label}: {t_o:.2f} s wall, {c_o:.2f} s CPU; {int(np.sum(rel_o > 1e-6))} of "

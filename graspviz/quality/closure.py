@@ -33,7 +33,7 @@ from scipy.spatial import ConvexHull, QhullError
 
 from .._checks import check_int
 from ..errors import InputError
-from .polar import DEFAULT_STARTS, START_RULES, polar_epsilon
+from .polar import DEFAULT_DIRECTIONS, DEFAULT_STARTS, polar_epsilon
 from .positive_span import origin_inside_hull, rank_full
 from .wrenches import DEFAULT_EDGES, contact_wrenches
 
@@ -111,8 +111,8 @@ def hull_epsilon(W: np.ndarray, joggle: bool = False) -> float:
 def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = DEFAULT_EDGES,
             centre: np.ndarray | None = None, torque_scale: float | np.ndarray | None = None,
             torsion: float = 0.0, valid: np.ndarray | None = None, joggle: bool = False,
-            method: str = "polar", n_starts: int = DEFAULT_STARTS, starts: str = "lowest",
-            n_directions: int | None = None, workers: int | None = None
+            method: str = "polar", n_starts: int = DEFAULT_STARTS,
+            n_directions: int = DEFAULT_DIRECTIONS, workers: int | None = None
             ) -> float | np.ndarray:
     """Ferrari-Canny epsilon (L1) of each grasp: 0 exactly when not in force closure.
 
@@ -124,16 +124,22 @@ def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = D
 
     ``method="qhull"``: exact (Qhull's facets); ``joggle`` passes Qhull's ``QJ`` (see
     :func:`hull_epsilon`). ``method="polar"`` (default): vectorised walks on the polar
-    polytope, ``n_starts`` per grasp (:func:`graspviz.quality.polar.polar_epsilon`). It
-    never returns less than epsilon (up to round-off, 1e-12 relative) and equals it when a
-    walk reaches the nearest facet. **Measured agreement with Qhull** (relative error of
-    the polar value, ``tests/quality/test_polar.py`` and ``benchmarks/bench_hypotheses.py``):
-    with the default ``n_starts = 12``, at most 2e-10 on all 8,062 closing grasps of the
-    benchmark (the Alex hand's hypotheses, perturbed) and within the tests' 1e-6 on their
-    seeded random, paper-box and planar grasps; with ``n_starts = 8``, 4 of those 8,062
-    came out too large, by up to 45 % (the walks stop at local minima). The stated
-    tolerance is therefore 1e-6 relative for ``n_starts >= 12``, measured, not proved:
-    pass ``method="qhull"`` where an exact value is needed.
+    polytope, ``n_starts`` per grasp from the ``n_starts`` of ``n_directions`` sampled
+    directions with the smallest support function
+    (:func:`graspviz.quality.polar.polar_epsilon`); ``workers`` threads (default: up to 2)
+    share the walks and the closure test, with the same result. It never returns less
+    than epsilon (up to round-off, 1e-11 relative) and equals it when a walk reaches the
+    nearest facet. **Measured agreement with Qhull** (relative error of the polar value;
+    ``benchmarks/bench_hypotheses.py`` and ``tests/quality/test_polar.py``): with the
+    default ``n_starts = 12``, at most 1e-11 on all 8,062 closing grasps of the benchmark
+    (the Alex hand's hypotheses, perturbed), and at most 3e-11 on the tests' seeded
+    random, paper-box and planar grasps (about 3,000 closing ones); with ``n_starts = 8``,
+    6 of the 8,062 came out too large, by up to 45 %, with 4, 128 of them, by up to a
+    factor 8 (the walks stop at local minima). The stated tolerance is therefore 1e-6
+    relative for ``n_starts >= 12``, measured, not proved: pass ``method="qhull"`` where
+    an exact value is needed. Speed (same benchmark, 2 cores): see the figures the
+    benchmark prints; the issue's target (force closure and epsilon of 10,000 grasps in
+    0.5 s) is not met by this method in numpy.
 
     Returns
     -------
@@ -142,16 +148,12 @@ def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = D
     if method not in METHODS:
         raise InputError(f"method must be one of {METHODS}, got {method!r}", "method", method)
     n_starts = check_int("n_starts", n_starts, 1, 1024)
-    if starts not in START_RULES:
-        raise InputError(f"starts must be one of {START_RULES}, got {starts!r}", "starts",
-                         starts)
-    if n_directions is not None:
-        n_directions = check_int("n_directions", n_directions, 1, 100_000)
+    n_directions = check_int("n_directions", n_directions, 1, 100_000)
     W, single = _wrenches(points, normals, mu, n_edges, centre, torque_scale, torsion, valid)
     closed = origin_inside_hull(W, workers=workers)
     if method == "polar":
         out = polar_epsilon(W, closed, n_starts=n_starts, n_directions=n_directions,
-                            starts=starts, workers=workers)
+                            workers=workers)
     else:
         out = np.zeros(len(W))
         for g in np.flatnonzero(closed):

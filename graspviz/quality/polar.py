@@ -14,21 +14,35 @@ local maxima. A vectorised exact method would have to enumerate facets (Qhull fi
 2. from each of the ``n_starts`` directions with the smallest ``h``: move from ``y = 0``
    along it, then along its projection onto the tight constraints' null space, until ``d``
    constraints are tight (a vertex);
-3. **climb**: follow all ``d`` edges of the vertex to their far ends (a ratio test each,
-   the basis inverse kept by Sherman-Morrison updates), move to the farthest neighbour
-   while it is farther, stop at a vertex none of whose neighbours is (a locally nearest
-   facet of ``P``).
+3. **climb**: follow all ``d`` edges of the vertex to their far ends (a ratio test each),
+   move to the farthest neighbour while it is farther, stop at a vertex none of whose
+   neighbours is (a locally nearest facet of ``P``). Each walk keeps the simplex method's
+   tableau (its edge directions, their products with every wrench, the vertex and its
+   slacks), so a pivot is a rank-one update, no matrix product; the tableau is computed
+   afresh every ``REFACTOR`` pivots.
 
-Every walk, ``(G * n_starts, N, d)`` arrays in lock step, no Python loop per grasp. Each
-vertex visited is a facet, so the answer (the smallest over the walks and the sampled
-``h``) is an **upper bound** on epsilon, exact when one walk ends on the nearest facet.
-How often that happens is measured, not proved: see :func:`graspviz.quality.closure.epsilon`
-for the figures and ``tests/quality/test_polar.py`` for the check against Qhull. Grasp
-polars are highly degenerate (on the benchmark's grasps most end vertices have 11 tight
-wrenches: a facet that holds one contact's whole friction cone and 3 more), so the walks
-run on wrenches scaled by ``1 + joggle * U(0, 1)`` (seeded), and each end basis is solved
-again on the exact wrenches. The value reported is the support function ``h`` on the
-exact wrenches in the walks' end directions: a bound whatever round-off did to a walk.
+The walks run in lock step, ``(walks, d, N)`` arrays, no Python loop per grasp; a walk
+leaves the arrays when it ends, and also when it reaches a vertex that another walk of its
+grasp is at or has been at (the climb from a vertex is determined by the vertex, so it
+would only repeat that walk). Chunks of ``PROBLEMS_PER_CHUNK`` walks run on ``WORKERS``
+threads. Each vertex visited is a facet, so the answer (the smallest over the walks and
+the sampled ``h``) is an **upper bound** on epsilon, exact when one walk ends on the
+nearest facet. How often that happens is measured, not proved: see
+:func:`graspviz.quality.closure.epsilon` for the figures and ``tests/quality/test_polar.py``
+for the check against Qhull. Grasp polars are highly degenerate (on the benchmark's grasps
+most end vertices have 11 tight wrenches: a facet that holds one contact's whole friction
+cone and 3 more), so the walks run on wrenches scaled by ``1 + joggle * U(0, 1)``
+(seeded), and each end basis is solved again on the exact wrenches. The value reported is
+the support function ``h`` on the exact wrenches in the walks' end directions: a bound
+whatever round-off did to a walk.
+
+Where the time goes (``benchmarks/bench_hypotheses.py``, 10,000 grasps, 8,062 closing, 12
+starts, measured): 96,744 walks, 376,765 walk-pivot steps (ratio tests of a live walk) in
+19 lock-step pivots per chunk on average (24 at most); 73,284 walks stop at a vertex
+another walk of their grasp has visited (after 4 steps, median), the other 23,460 (2.9 per
+grasp) at a local maximum (after 3, median; 11 for 1 %). Every array operation of a step
+touches the ``d x N`` tableau of each live walk, so the climbs cost about three quarters
+of the time, reaching the start vertices one fifth, the sampled support function the rest.
 """
 
 from __future__ import annotations
@@ -38,24 +52,13 @@ from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
-from ..errors import InputError
-
-__all__ = ["DEFAULT_DIRECTIONS", "DEFAULT_STARTS", "JOGGLE", "direction_set", "neighbours",
-           "polar_epsilon"]
+__all__ = ["DEFAULT_DIRECTIONS", "DEFAULT_STARTS", "JOGGLE", "direction_set", "polar_epsilon"]
 
 #: Tolerance on ratios, relative to the largest wrench norm (scaled to 1).
 TOL = 1e-9
-#: Walks per grasp (see :func:`polar_epsilon`).
+#: Walks per grasp and the directions they are chosen from (see :func:`polar_epsilon`).
 DEFAULT_STARTS = 12
-#: How starts are picked: ``"lowest"`` (the directions of smallest ``h``, the default) or
-#: ``"basins"`` (the local minima of the sampled ``h`` first).
-START_RULES = ("lowest", "basins")
-#: Directions sampled for each rule when ``n_directions`` is not given.
-RULE_DIRECTIONS = {"lowest": 64, "basins": 256}
-DEFAULT_DIRECTIONS = RULE_DIRECTIONS["lowest"]
-#: Neighbours of a sampled direction that its support function is compared with when the
-#: walks' starts are picked (the local minima of ``h`` over this graph come first).
-NEIGHBOURS = 6
+DEFAULT_DIRECTIONS = 64
 #: Relative scaling noise that makes the walks' vertices simple.
 JOGGLE = 1e-7
 #: Pivots after which a walk stops (its vertex is still a facet: an upper bound).
@@ -77,11 +80,6 @@ def direction_set(n: int, d: int, seed: int = 0) -> np.ndarray:
     extra = rng.normal(size=(max(n - 2 * d, 0), d))
     extra /= np.linalg.norm(extra, axis=1, keepdims=True)
     return np.vstack([axes, extra])[:n]
-
-
-def neighbours(D: np.ndarray, k: int = 6) -> np.ndarray:
-    """For each direction of ``D (n, d)``, its ``k`` nearest others (by angle): ``(n, k)``."""
-    return np.argsort(-(D @ D.T), axis=1, kind="stable")[:, 1:k + 1]
 
 
 def _normalised(W: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -280,23 +278,11 @@ def _climb(W: np.ndarray, basis: np.ndarray, group: np.ndarray
     return y_out, status, b_out
 
 
-def _starts(h: np.ndarray, nb: np.ndarray | None, M: int) -> np.ndarray:
-    """The walks' start directions, ``(g, M)`` indices into the sampled directions, from
-    their support function ``h (g, n)``: with a neighbour graph ``nb (n, k)``, the local
-    minima of ``h`` over it first (one start per basin), each group by increasing ``h``;
-    without, the ``M`` directions of smallest ``h``."""
-    if nb is None:
-        return np.argsort(h, axis=1, kind="stable")[:, :M]
-    low = (h[:, :, None] <= h[:, nb]).all(axis=2)
-    return np.argsort(np.where(low, h, h + 4.0), axis=1, kind="stable")[:, :M]
-
-
-def _chunk(W: np.ndarray, Wj: np.ndarray, D: np.ndarray, nb: np.ndarray | None, M: int
-           ) -> np.ndarray:
+def _chunk(W: np.ndarray, Wj: np.ndarray, D: np.ndarray, M: int) -> np.ndarray:
     """Normalised epsilon bound of the closing grasps ``W (g, N, d)`` (``Wj`` joggled)."""
     g, N, d = W.shape
     h = np.matmul(W.reshape(-1, d), D.T).reshape(g, N, -1).max(axis=1)   # (g, dirs)
-    starts = _starts(h, nb, M)
+    starts = np.argsort(h, axis=1, kind="stable")[:, :M]
     best = h.min(axis=1)
     rep = np.repeat(np.arange(g), M)
     y, basis, ray = _to_vertex(Wj, D[starts.reshape(-1)])
@@ -319,9 +305,8 @@ def _chunk(W: np.ndarray, Wj: np.ndarray, D: np.ndarray, nb: np.ndarray | None, 
 
 
 def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STARTS,
-                  n_directions: int | None = None, joggle: float = JOGGLE,
-                  seed: int = 0, workers: int | None = None,
-                  starts: str = "lowest") -> np.ndarray:
+                  n_directions: int = DEFAULT_DIRECTIONS, joggle: float = JOGGLE,
+                  seed: int = 0, workers: int | None = None) -> np.ndarray:
     """Smallest facet distance found by ``n_starts`` norm-climbing walks per grasp.
 
     Parameters
@@ -330,13 +315,9 @@ def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STA
         Wrenches of each grasp.
     closed : ndarray of bool, shape (G,)
         Force closure of each grasp (the others get 0).
-    n_starts, n_directions, starts
-        Walks per grasp, started from ``n_starts`` of the directions
-        :func:`direction_set` ``(n_directions, d, seed)`` (default: 256 for ``"basins"``,
-        64 for ``"lowest"``). ``starts="basins"`` takes the local minima of the support
-        function over the directions' graph of :data:`NEIGHBOURS` nearest neighbours
-        first (by increasing ``h``), then the others by increasing ``h``;
-        ``starts="lowest"`` the directions of smallest ``h``.
+    n_starts, n_directions
+        Walks per grasp, started from the ``n_starts`` directions of smallest support
+        function out of :func:`direction_set` ``(n_directions, d, seed)``.
     joggle : float
         The walks run on the wrenches scaled by ``1 + joggle * U(0, 1)`` (seeded), which
         makes the many degenerate vertices of grasp polars (a contact's cone edges share
@@ -355,11 +336,6 @@ def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STA
         and solved again on the exact wrenches. At a vertex of the exact ``Q``, ``h`` is
         its facet distance, so the value is epsilon when a walk ends on the nearest facet.
     """
-    if starts not in START_RULES:
-        raise InputError(f"starts must be one of {START_RULES}, got {starts!r}", "starts",
-                         starts)
-    if n_directions is None:
-        n_directions = RULE_DIRECTIONS[starts]
     W, scale = _normalised(W)
     G, N, d = W.shape
     out = np.zeros(G)
@@ -368,14 +344,13 @@ def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STA
         return out
     D = direction_set(max(n_directions, n_starts), d, seed)
     M = min(n_starts, len(D))
-    nb = neighbours(D, NEIGHBOURS) if starts == "basins" else None
     rng = np.random.default_rng(seed)
     jog = 1.0 + joggle * rng.uniform(size=(G, N))
     per = max(1, PROBLEMS_PER_CHUNK // M)
     chunks = [go[a:a + per] for a in range(0, go.size, per)]
 
     def run(g: np.ndarray) -> np.ndarray:
-        return _chunk(W[g], W[g] * jog[g][:, :, None], D, nb, M)
+        return _chunk(W[g], W[g] * jog[g][:, :, None], D, M)
 
     n = WORKERS if workers is None else max(1, int(workers))
     if n > 1 and len(chunks) > 1:

@@ -70,6 +70,26 @@ def test_polar_epsilon_matches_qhull_in_the_plane():
     assert np.all(np.abs(fast[closed] / exact[closed] - 1.0) <= TOLERANCE)
 
 
+@pytest.mark.parametrize(("name", "make", "mu"), [
+    ("paper-box side grasps", lambda: box_grasps(11, 1500), 0.5),
+    ("5 contacts on a sphere", lambda: random_grasps(12, 1500, 5) + (None,), 0.5),
+    ("4 contacts on a sphere", lambda: random_grasps(13, 1500, 4) + (None,), 0.8),
+])
+def test_polar_epsilon_matches_qhull_on_a_thousand_grasps(name, make, mu):
+    # about 1,000 closing grasps per case, about 3,000 in all; measured worst relative
+    # error of the default (12 starts): 2.0e-11 (box), 3e-13 (5 contacts), 5e-13 (4)
+    p, n, rho = make()
+    kw = {} if rho is None else dict(centre=np.zeros(3), torque_scale=rho)
+    exact = epsilon(p, n, mu, method="qhull", **kw)
+    fast = epsilon(p, n, mu, **kw)
+    closed = exact > 0.0
+    assert closed.sum() > 900
+    assert np.array_equal(fast > 0.0, closed)
+    rel = fast[closed] / exact[closed] - 1.0
+    assert rel.min() >= -1e-10                     # an upper bound, up to round-off
+    assert rel.max() <= TOLERANCE
+
+
 def test_polar_epsilon_is_an_upper_bound_that_falls_with_more_walks():
     # whatever the number of walks, every value is the support function in some direction,
     # so never below the exact epsilon; more walks (a superset of starts) never raise it
@@ -122,3 +142,20 @@ def test_an_unknown_method_names_the_allowed_ones():
         epsilon(p, p, 0.5, method="sampled")
     with pytest.raises(ValueError, match="n_starts"):
         epsilon(p, p, 0.5, n_starts=0)
+
+
+def test_threads_do_not_change_the_values():
+    # chunks of walks and blocks of simplex problems are independent: one thread or two
+    # give the same bits (several chunks and blocks are needed for the threads to matter)
+    from graspviz.quality import polar, positive_span
+    p, n = random_grasps(14, 400, 5)
+    old = polar.PROBLEMS_PER_CHUNK, positive_span.BLOCK
+    polar.PROBLEMS_PER_CHUNK, positive_span.BLOCK = 600, 100
+    try:
+        one = epsilon(p, n, 0.5, workers=1), force_closure(p, n, 0.5, workers=1)
+        two = epsilon(p, n, 0.5, workers=2), force_closure(p, n, 0.5, workers=2)
+    finally:
+        polar.PROBLEMS_PER_CHUNK, positive_span.BLOCK = old
+    assert one[1].sum() > 50
+    assert np.array_equal(one[0], two[0]) and np.array_equal(one[1], two[1])
+    assert np.array_equal(one[0] > 0.0, one[1])
