@@ -3,7 +3,11 @@ ranking, selection by inverse kinematics. Printed as figures and ratios to the t
 
 Run ``python benchmarks/bench_hypotheses.py``. Targets (issue 14): force closure and epsilon
 for 10,000 grasps under 0.5 s together (vectorised), rating and ranking of 10,000 hypotheses
-under 50 ms. Wall and CPU seconds are both printed (the machine may be shared).
+under 50 ms. Wall and CPU seconds are both printed (the machine may be shared: the load
+average is printed too); epsilon runs on up to two threads by default, so its CPU seconds
+can exceed its wall seconds, and it is timed on one thread as well. Its exact reference
+(Qhull, one hull per closing grasp) runs on all 10,000 grasps, which takes about half a
+minute.
 The 10,000 grasps are the contacts of the generated hypotheses (Alex's Psyonic
 hand on the paper's cylinder and box), each repeated with its points moved by up to 2 mm
 and its normals turned by up to 0.1 rad (numpy seed 0). The human data are the labelled
