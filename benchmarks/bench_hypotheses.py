@@ -6,8 +6,8 @@ for 10,000 grasps under 0.5 s together (vectorised), rating and ranking of 10,00
 under 50 ms. Wall and CPU seconds are both printed (the machine may be shared: the load
 average is printed too); epsilon runs on up to two threads by default, so its CPU seconds
 can exceed its wall seconds, and it is timed on one thread as well. Its exact reference
-(Qhull, one hull per closing grasp) runs on all 10,000 grasps, which takes about half a
-minute.
+(Qhull, one hull per closing grasp) runs on all 10,000 grasps, which takes about a minute
+of CPU.
 The 10,000 grasps are the contacts of the generated hypotheses (Alex's Psyonic
 hand on the paper's cylinder and box), each repeated with its points moved by up to 2 mm
 and its normals turned by up to 0.1 rad (numpy seed 0). The human data are the labelled
@@ -104,8 +104,10 @@ def main() -> None:
                         ("n_starts=24", dict(n_starts=24))):
         other, t_o, c_o = _timed_cpu(epsilon, P, N, 0.5, **opts, **kw)
         rel_o = other[fc] / exact[fc] - 1.0
-        print(f"with {label}: {t_o:.2f} s wall, {c_o:.2f} s CPU; {int(np.sum(rel_o > 1e-6))} of "
-              f"{closing} too large (by up to {rel_o.max() * 100:.2g} %)")
+        bad = int(np.sum(rel_o > 1e-6))
+        worst = f"by up to {rel_o.max() * 100:.2g} %" if bad else f"worst {rel_o.max():.1e}"
+        print(f"with {label}: {t_o:.2f} s wall, {c_o:.2f} s CPU; {bad} of {closing} too large "
+              f"({worst})")
 
     print("\n-- rating and ranking 10,000 hypotheses (target < 50 ms) --")
     obj, H = made["box"]
