@@ -17,15 +17,14 @@ Both functions take one grasp (``points (K, D)``) or many (``(G, K, D)``), ``D =
 ``D = 2`` for planar grasps (wrench ``[fx, fy, tau / rho]``). :func:`force_closure` is
 exact and vectorised over grasps (:mod:`graspviz.quality.positive_span`: a rank test by
 batched SVD and a batched phase-1 simplex in cache-sized blocks on up to two threads, no
-Python loop per grasp). :func:`epsilon` has
-two methods. ``method="qhull"`` is exact: the facets of each closing grasp's hull from
-``scipy.spatial.ConvexHull`` (Qhull), one call per grasp in force closure (others are 0
-without a hull); it is the reference. ``method="polar"`` (the default) is vectorised
-(:mod:`graspviz.quality.polar`): walks on the vertices of the polar polytope, all grasps in
-lock step (simplex tableaux updated by rank-one steps), whose answer is always an upper
-bound on epsilon and is exact when a walk ends on the nearest facet. Sampling directions
-alone is not enough: even 200,000 random directions miss the 6-D minimum by about 17 %
-(measured), so the walks refine them.
+Python loop per grasp). :func:`epsilon` has two methods. ``method="qhull"`` is exact: the
+facets of each closing grasp's hull from ``scipy.spatial.ConvexHull`` (Qhull), one call
+per grasp in force closure (others are 0 without a hull); it is the reference.
+``method="polar"`` (the default) is vectorised (:mod:`graspviz.quality.polar`): walks on
+the vertices of the polar polytope, all grasps in lock step (simplex tableaux updated by
+rank-one steps), whose answer is always an upper bound on epsilon and is exact when a walk
+ends on the nearest facet. Sampling directions alone is not enough: even 200,000 random
+directions miss the 6-D minimum by about 17 % (measured), so the walks refine them.
 """
 
 from __future__ import annotations
