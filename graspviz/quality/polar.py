@@ -220,8 +220,12 @@ def _climb(W: np.ndarray, basis: np.ndarray, group: np.ndarray
 
     E, S, y, Wy = factor(grp, basis)
     visited = np.empty(0, dtype=np.int64)           # keys (grasp, basis) of vertices seen
-    drop = _seen(grp, basis, N, visited)
-    visited = _add(visited, grp, basis, N, ~drop)
+    # the keys are exact integers while (grasps) * N^d fits in int64 (5 contacts with up to
+    # 40 cone edges each); beyond, the walks run without meeting (slower, same bound)
+    track = (int(grp.max(initial=0)) + 1) * N ** d < 2 ** 62
+    drop = _seen(grp, basis, N, visited) if track else np.zeros(P, dtype=bool)
+    if track:
+        visited = _add(visited, grp, basis, N, ~drop)
     for it in range(MAX_PIVOTS):
         # walks at a vertex another walk of their grasp is at or has been at (the climb
         # from a vertex is determined by it) were marked in ``drop``: one compaction
@@ -271,8 +275,9 @@ def _climb(W: np.ndarray, basis: np.ndarray, group: np.ndarray
         E -= col[:, :, None] * e[:, None, :]
         S -= np.multiply(col[:, :, None], s_k[:, None, :], out=U_buf[:p])
         basis[rows, k] = np.where(done, basis[rows, k], j)
-        drop = done | _seen(grp, basis, N, visited)
-        visited = _add(visited, grp, basis, N, ~drop)
+        drop = done | _seen(grp, basis, N, visited) if track else done
+        if track:
+            visited = _add(visited, grp, basis, N, ~drop)
     y_out[ids] = y
     b_out[ids] = basis
     return y_out, status, b_out
