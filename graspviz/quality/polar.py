@@ -286,7 +286,9 @@ def _climb(W: np.ndarray, basis: np.ndarray, group: np.ndarray
 def _chunk(W: np.ndarray, Wj: np.ndarray, D: np.ndarray, M: int) -> np.ndarray:
     """Normalised epsilon bound of the closing grasps ``W (g, N, d)`` (``Wj`` joggled)."""
     g, N, d = W.shape
-    h = np.matmul(W.reshape(-1, d), D.T).reshape(g, N, -1).max(axis=1)   # (g, dirs)
+    # one small product per grasp: a single large one would start BLAS threads, whose
+    # spinning afterwards costs more CPU than the product
+    h = np.matmul(W, D.T).max(axis=1)                                   # (g, dirs)
     starts = np.argsort(h, axis=1, kind="stable")[:, :M]
     best = h.min(axis=1)
     rep = np.repeat(np.arange(g), M)
