@@ -138,9 +138,11 @@ def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = D
     6 of the 8,062 came out too large, by up to 45 %, with 4, 128 of them, by up to a
     factor 8 (the walks stop at local minima). The stated tolerance is therefore 1e-6
     relative for ``n_starts >= 12``, measured, not proved: pass ``method="qhull"`` where
-    an exact value is needed. Speed (same benchmark, 2 cores): see the figures the
-    benchmark prints; the issue's target (force closure and epsilon of 10,000 grasps in
-    0.5 s) is not met by this method in numpy.
+    an exact value is needed. **Speed** (the benchmark's 10,000 grasps, force closure
+    included, on the project's 2-core machine with a load average of 1 to 1.5 from other
+    work): 1.9 to 3.1 s wall (2.4 to 2.6 s CPU on one thread, 3.0 to 3.8 s on two), so the
+    issue's target of 0.5 s is missed by a factor of 4 to 6; Qhull takes about 8 ms CPU per
+    closing grasp, about 20 times longer.
 
     Returns
     -------

@@ -42,7 +42,8 @@ starts, measured): 96,744 walks, 376,765 walk-pivot steps (ratio tests of a live
 another walk of their grasp has visited (after 4 steps, median), the other 23,460 (2.9 per
 grasp) at a local maximum (after 3, median; 11 for 1 %). Every array operation of a step
 touches the ``d x N`` tableau of each live walk, so the climbs cost about three quarters
-of the time, reaching the start vertices one fifth, the sampled support function the rest.
+of the time (one CPU, about 5 microseconds per walk-pivot step), reaching the start
+vertices about a sixth, the sampled support function 2 %.
 """
 
 from __future__ import annotations
