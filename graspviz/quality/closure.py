@@ -16,13 +16,14 @@ on the edge count, the torque scale and the cone's orientation: quote all three.
 Both functions take one grasp (``points (K, D)``) or many (``(G, K, D)``), ``D = 3``, or
 ``D = 2`` for planar grasps (wrench ``[fx, fy, tau / rho]``). :func:`force_closure` is
 exact and vectorised over grasps (:mod:`graspviz.quality.positive_span`: a rank test by
-batched SVD and a batched phase-1 simplex, no Python loop per grasp). :func:`epsilon` has
-two methods. ``method="qhull"`` is exact: the facets of each closing grasp's hull from
-``scipy.spatial.ConvexHull`` (Qhull), one call per grasp in force closure (others are 0
-without a hull); it is the reference. ``method="polar"`` (the default) is vectorised
-(:mod:`graspviz.quality.polar`): walks on the vertices of the polar polytope, all grasps in
-lock step, whose answer is always an upper bound on epsilon and is exact when a walk ends
-on the nearest facet. Sampling directions alone is not enough: even 200,000 random
+batched SVD and a batched phase-1 simplex in cache-sized blocks on up to two threads, no
+Python loop per grasp). :func:`epsilon` has two methods. ``method="qhull"`` is exact: the
+facets of each closing grasp's hull from ``scipy.spatial.ConvexHull`` (Qhull), one call
+per grasp in force closure (others are 0 without a hull); it is the reference.
+``method="polar"`` (the default) is vectorised (:mod:`graspviz.quality.polar`): walks on
+the vertices of the polar polytope, all grasps in lock step (simplex tableaux updated by
+rank-one steps), whose answer is always an upper bound on epsilon and is exact when a walk
+ends on the nearest facet. Sampling directions alone is not enough: even 200,000 random
 directions miss the 6-D minimum by about 17 % (measured), so the walks refine them.
 """
 
@@ -33,7 +34,7 @@ from scipy.spatial import ConvexHull, QhullError
 
 from .._checks import check_int
 from ..errors import InputError
-from .polar import DEFAULT_STARTS, polar_epsilon
+from .polar import DEFAULT_DIRECTIONS, DEFAULT_STARTS, polar_epsilon
 from .positive_span import origin_inside_hull, rank_full
 from .wrenches import DEFAULT_EDGES, contact_wrenches
 
@@ -54,7 +55,8 @@ def _wrenches(points, normals, mu, n_edges, centre, torque_scale, torsion, valid
 def force_closure(points: np.ndarray, normals: np.ndarray, mu: float,
                   n_edges: int = DEFAULT_EDGES, centre: np.ndarray | None = None,
                   torque_scale: float | np.ndarray | None = None, torsion: float = 0.0,
-                  valid: np.ndarray | None = None) -> bool | np.ndarray:
+                  valid: np.ndarray | None = None, workers: int | None = None
+                  ) -> bool | np.ndarray:
     """Whether each grasp is in force closure (exact, vectorised; see the module docstring).
 
     Parameters
@@ -71,13 +73,15 @@ def force_closure(points: np.ndarray, normals: np.ndarray, mu: float,
         Soft-finger torsional friction, m (0: hard fingers).
     valid : ndarray of bool, shape (K,) or (G, K), optional
         Contacts that touch (others are ignored).
+    workers : int, optional
+        Threads for the simplex (default: up to 2; the answer does not depend on it).
 
     Returns
     -------
     bool, or ndarray of bool with shape (G,)
     """
     W, single = _wrenches(points, normals, mu, n_edges, centre, torque_scale, torsion, valid)
-    out = origin_inside_hull(W)
+    out = origin_inside_hull(W, workers=workers)
     return bool(out[0]) if single else out
 
 
@@ -108,7 +112,9 @@ def hull_epsilon(W: np.ndarray, joggle: bool = False) -> float:
 def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = DEFAULT_EDGES,
             centre: np.ndarray | None = None, torque_scale: float | np.ndarray | None = None,
             torsion: float = 0.0, valid: np.ndarray | None = None, joggle: bool = False,
-            method: str = "polar", n_starts: int = DEFAULT_STARTS) -> float | np.ndarray:
+            method: str = "polar", n_starts: int = DEFAULT_STARTS,
+            n_directions: int = DEFAULT_DIRECTIONS, workers: int | None = None
+            ) -> float | np.ndarray:
     """Ferrari-Canny epsilon (L1) of each grasp: 0 exactly when not in force closure.
 
     Same parameters and conventions as :func:`force_closure`. The value is dimensionless
@@ -119,16 +125,24 @@ def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = D
 
     ``method="qhull"``: exact (Qhull's facets); ``joggle`` passes Qhull's ``QJ`` (see
     :func:`hull_epsilon`). ``method="polar"`` (default): vectorised walks on the polar
-    polytope, ``n_starts`` per grasp (:func:`graspviz.quality.polar.polar_epsilon`). It
-    never returns less than epsilon (up to round-off, 1e-12 relative) and equals it when a
-    walk reaches the nearest facet. **Measured agreement with Qhull** (relative error of
-    the polar value, ``tests/quality/test_polar.py`` and ``benchmarks/bench_hypotheses.py``):
-    with the default ``n_starts = 12``, at most 2e-10 on all 8,062 closing grasps of the
-    benchmark (the Alex hand's hypotheses, perturbed) and within the tests' 1e-6 on their
-    seeded random, paper-box and planar grasps; with ``n_starts = 8``, 4 of those 8,062
-    came out too large, by up to 45 % (the walks stop at local minima). The stated
-    tolerance is therefore 1e-6 relative for ``n_starts >= 12``, measured, not proved:
-    pass ``method="qhull"`` where an exact value is needed.
+    polytope, ``n_starts`` per grasp from the ``n_starts`` of ``n_directions`` sampled
+    directions with the smallest support function
+    (:func:`graspviz.quality.polar.polar_epsilon`); ``workers`` threads (default: up to 2)
+    share the walks and the closure test, with the same result. It never returns less
+    than epsilon (up to round-off, 1e-11 relative) and equals it when a walk reaches the
+    nearest facet. **Measured agreement with Qhull** (relative error of the polar value;
+    ``benchmarks/bench_hypotheses.py`` and ``tests/quality/test_polar.py``): with the
+    default ``n_starts = 12``, at most 1e-11 on all 8,062 closing grasps of the benchmark
+    (the Alex hand's hypotheses, perturbed), and at most 3e-11 on the tests' seeded
+    random, paper-box and planar grasps (about 3,000 closing ones); with ``n_starts = 8``,
+    6 of the 8,062 came out too large, by up to 45 %, with 4, 128 of them, by up to a
+    factor 8 (the walks stop at local minima). The stated tolerance is therefore 1e-6
+    relative for ``n_starts >= 12``, measured, not proved: pass ``method="qhull"`` where
+    an exact value is needed. **Speed** (the benchmark's 10,000 grasps, force closure
+    included, on the project's 2-core machine with a load average of 1 to 1.5 from other
+    work): 1.9 to 3.1 s wall (2.4 to 2.6 s CPU on one thread, 3.0 to 3.8 s on two), so the
+    issue's target of 0.5 s is missed by a factor of 4 to 6; Qhull takes about 8 ms CPU per
+    closing grasp, about 20 times longer.
 
     Returns
     -------
@@ -137,10 +151,12 @@ def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = D
     if method not in METHODS:
         raise InputError(f"method must be one of {METHODS}, got {method!r}", "method", method)
     n_starts = check_int("n_starts", n_starts, 1, 1024)
+    n_directions = check_int("n_directions", n_directions, 1, 100_000)
     W, single = _wrenches(points, normals, mu, n_edges, centre, torque_scale, torsion, valid)
-    closed = origin_inside_hull(W)
+    closed = origin_inside_hull(W, workers=workers)
     if method == "polar":
-        out = polar_epsilon(W, closed, n_starts=n_starts)
+        out = polar_epsilon(W, closed, n_starts=n_starts, n_directions=n_directions,
+                            workers=workers)
     else:
         out = np.zeros(len(W))
         for g in np.flatnonzero(closed):

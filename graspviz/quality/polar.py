@@ -14,24 +14,42 @@ local maxima. A vectorised exact method would have to enumerate facets (Qhull fi
 2. from each of the ``n_starts`` directions with the smallest ``h``: move from ``y = 0``
    along it, then along its projection onto the tight constraints' null space, until ``d``
    constraints are tight (a vertex);
-3. **climb**: follow all ``d`` edges of the vertex to their far ends (a ratio test each,
-   the basis inverse kept by Sherman-Morrison updates), move to the farthest neighbour
-   while it is farther, stop at a vertex none of whose neighbours is (a locally nearest
-   facet of ``P``).
+3. **climb**: follow all ``d`` edges of the vertex to their far ends (a ratio test each),
+   move to the farthest neighbour while it is farther, stop at a vertex none of whose
+   neighbours is (a locally nearest facet of ``P``). Each walk keeps the simplex method's
+   tableau (its edge directions, their products with every wrench, the vertex and its
+   slacks), so a pivot is a rank-one update, no matrix product; the tableau is computed
+   afresh every ``REFACTOR`` pivots.
 
-Every walk, ``(G * n_starts, N, d)`` arrays in lock step, no Python loop per grasp. Each
-vertex visited is a facet, so the answer (the smallest over the walks and the sampled
-``h``) is an **upper bound** on epsilon, exact when one walk ends on the nearest facet.
-How often that happens is measured, not proved: see :func:`graspviz.quality.closure.epsilon`
-for the figures and ``tests/quality/test_polar.py`` for the check against Qhull. Grasp
-polars are highly degenerate (on the benchmark's grasps most end vertices have 11 tight
-wrenches: a facet that holds one contact's whole friction cone and 3 more), so the walks
-run on wrenches scaled by ``1 + joggle * U(0, 1)`` (seeded), and each end basis is solved
-again on the exact wrenches. The value reported is the support function ``h`` on the
-exact wrenches in the walks' end directions: a bound whatever round-off did to a walk.
+The walks run in lock step, ``(walks, d, N)`` arrays, no Python loop per grasp; a walk
+leaves the arrays when it ends, and also when it reaches a vertex that another walk of its
+grasp is at or has been at (the climb from a vertex is determined by the vertex, so it
+would only repeat that walk). Chunks of ``PROBLEMS_PER_CHUNK`` walks run on ``WORKERS``
+threads. Each vertex visited is a facet, so the answer (the smallest over the walks and
+the sampled ``h``) is an **upper bound** on epsilon, exact when one walk ends on the
+nearest facet. How often that happens is measured, not proved: see
+:func:`graspviz.quality.closure.epsilon` for the figures and ``tests/quality/test_polar.py``
+for the check against Qhull. Grasp polars are highly degenerate (on the benchmark's grasps
+most end vertices have 11 tight wrenches: a facet that holds one contact's whole friction
+cone and 3 more), so the walks run on wrenches scaled by ``1 + joggle * U(0, 1)``
+(seeded), and each end basis is solved again on the exact wrenches. The value reported is
+the support function ``h`` on the exact wrenches in the walks' end directions: a bound
+whatever round-off did to a walk.
+
+Where the time goes (``benchmarks/bench_hypotheses.py``, 10,000 grasps, 8,062 closing, 12
+starts, measured): 96,744 walks, 376,765 walk-pivot steps (ratio tests of a live walk) in
+19 lock-step pivots per chunk on average (24 at most); 73,284 walks stop at a vertex
+another walk of their grasp has visited (after 4 steps, median), the other 23,460 (2.9 per
+grasp) at a local maximum (after 3, median; 11 for 1 %). Every array operation of a step
+touches the ``d x N`` tableau of each live walk, so the climbs cost about three quarters
+of the time (one CPU, about 5 microseconds per walk-pivot step), reaching the start
+vertices about a sixth, the sampled support function 2 %.
 """
 
 from __future__ import annotations
+
+import os
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
@@ -48,6 +66,9 @@ JOGGLE = 1e-7
 MAX_PIVOTS = 200
 #: Walks processed together (memory: about 20 kB each).
 PROBLEMS_PER_CHUNK = 4096
+#: Threads :func:`polar_epsilon` uses by default (two at most: the chunks share memory
+#: bandwidth, and a machine's other cores are often busy).
+WORKERS = min(2, os.cpu_count() or 1)
 #: Pivots between refactorisations of the basis inverse (rank-one updates drift).
 REFACTOR = 12
 
@@ -69,65 +90,44 @@ def _normalised(W: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return W / scale[:, None, None], scale
 
 
-def _matvec(W: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """``W (P, N, d) @ v (P, d) -> (P, N)``."""
-    return np.matmul(W, v[:, :, None])[:, :, 0]
-
-
-def _harris(slack: np.ndarray, S: np.ndarray, ok: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Ratio test along the last axis with Harris's rule: among the constraints whose ratio
-    ``slack / S`` is within ``TOL`` of the smallest, the one with the largest ``S`` (a
-    large pivot keeps the basis well conditioned where many constraints are tight).
-
-    Returns ``(index, step)``; the step is ``inf`` where no constraint blocks.
-    """
-    slack = np.broadcast_to(slack, S.shape)
-    relaxed = np.full(S.shape, np.inf)
-    np.divide(slack + TOL, S, out=relaxed, where=ok)
-    bound = relaxed.min(axis=-1, keepdims=True)
-    # ratio <= bound, without dividing again (S > 0 where ok)
-    J = np.where(ok & (slack <= bound * S), S, -np.inf).argmax(axis=-1)
-    S_J = np.take_along_axis(S, J[..., None], axis=-1)[..., 0]
-    sl_J = np.take_along_axis(slack, J[..., None], axis=-1)[..., 0]
-    T = np.where(np.isfinite(bound[..., 0]), sl_J / np.where(S_J > 0, S_J, 1.0), np.inf)
-    return J, T
-
-
-def _support(W: np.ndarray, y: np.ndarray) -> np.ndarray:
-    """``h(y / |y|) = max_j w_j . y / |y|`` for ``W (P, N, d)``, ``y (P, d)``: an upper bound
-    on epsilon for any ``y != 0`` (``inf`` for ``y = 0`` or non-finite ``y``), equal to the
-    facet distance ``1 / |y|`` when ``y`` is a vertex of ``Q``."""
-    norm = np.linalg.norm(y, axis=1)
-    good = np.isfinite(norm) & (norm > 0.0)
-    out = np.full(len(y), np.inf)
-    if good.any():
-        out[good] = _matvec(W[good], y[good]).max(axis=1) / norm[good]
-    return out
-
-
 def _inv(B: np.ndarray) -> np.ndarray:
-    """Batched inverse; a (round-off) singular basis gets its pseudo-inverse."""
+    """Batched inverse; an exactly singular basis gets its pseudo-inverse."""
     try:
         return np.linalg.inv(B)
     except np.linalg.LinAlgError:
-        return np.linalg.pinv(B)
+        out = np.empty_like(B)
+        singular = np.linalg.det(B) == 0.0        # the same LU factorisation as inv's
+        out[~singular] = np.linalg.inv(B[~singular])
+        out[singular] = np.linalg.pinv(B[singular])
+        return out
+
+
+def _grouped(W: np.ndarray, v: np.ndarray, M: int) -> np.ndarray:
+    """``w_j . v`` for ``W (g, N, d)`` and ``v (g * M, d)``, walk ``p`` on grasp ``p // M``:
+    ``(g * M, N)``, one matrix product per grasp."""
+    g, N, d = W.shape
+    return np.matmul(W, v.reshape(g, M, d).transpose(0, 2, 1)).transpose(0, 2, 1).reshape(-1, N)
 
 
 def _to_vertex(W: np.ndarray, u: np.ndarray):
-    """From ``y = 0`` move along ``u (P, d)``, then along its projection onto the tight
-    constraints' null space, until ``d`` constraints are tight: a vertex of ``Q``.
+    """From ``y = 0`` move along ``u (g * M, d)`` (``M`` directions per grasp of
+    ``W (g, N, d)``), then along its projection onto the tight constraints' null space,
+    until ``d`` constraints are tight: a vertex of ``Q``.
 
-    Returns ``(y (P, d), basis (P, d) int, ray (P,) bool)``; ``ray`` marks problems where a
-    direction met no constraint (``Q`` unbounded: not in force closure).
+    Returns ``(y (P, d), basis (P, d) int, ray (P,) bool)``, ``P = g * M``; ``ray`` marks
+    problems where a direction met no constraint (``Q`` unbounded: not in force closure).
     """
-    P, N, d = W.shape
+    g, N, d = W.shape
+    P = len(u)
+    M = P // g
     y = np.zeros((P, d))
     basis = np.zeros((P, d), dtype=np.int64)
     Qb = np.zeros((P, d, d))            # orthonormal basis of the tight rows' span
     ray = np.zeros(P, dtype=bool)
     slack = np.ones((P, N))
-    tight = np.zeros((P, N), dtype=bool)
+    inv = np.ones((P, N))               # 1 / slack, 0 on the tight rows
     rows = np.arange(P)
+    grp = rows // M
     fallback = direction_set(2 * d + 1, d, seed=1)[-1:]  # one generic direction
     v = u.copy()
     for k in range(d):
@@ -140,96 +140,181 @@ def _to_vertex(W: np.ndarray, u: np.ndarray):
                 qw = q[weak]
                 v[weak] = alt - np.einsum("pkd,pk->pd", qw, np.einsum("pkd,pd->pk", qw, alt))
         v /= np.maximum(np.linalg.norm(v, axis=1, keepdims=True), 1e-300)
-        s = _matvec(W, v)
-        ok = (s > TOL) & ~tight
-        ray |= ~ok.any(axis=1)
-        j, t = _harris(np.maximum(slack, 0.0), s, ok)
-        step = np.where(ray, 0.0, t)
+        s = _grouped(W, v, M)
+        # ratio test by the inverse ratios (s - tol) / slack: the largest blocks first
+        R = (s - TOL) * inv
+        j = R.argmax(axis=1)
+        blocked = R[rows, j] > 0.0
+        ray |= ~blocked
+        step = np.where(blocked, slack[rows, j] / np.where(blocked, s[rows, j], 1.0), 0.0)
         y += step[:, None] * v
         slack -= step[:, None] * s
-        tight[rows, j] = True
+        np.maximum(slack, 0.0, out=slack)
+        inv = 1.0 / np.maximum(slack, 1e-200)
         basis[:, k] = j
-        w = W[rows, j]
+        inv[rows[:, None], basis[:, :k + 1]] = 0.0
+        w = W[grp, j]
         if k:
             w = w - np.einsum("pkd,pk->pd", Qb[:, :k], np.einsum("pkd,pd->pk", Qb[:, :k], w))
         Qb[:, k] = w / np.maximum(np.linalg.norm(w, axis=1, keepdims=True), 1e-300)
     return y, basis, ray
 
 
-def _climb(W: np.ndarray, basis: np.ndarray, group: np.ndarray | None = None
+def _keys(grp: np.ndarray, basis: np.ndarray, N: int) -> np.ndarray:
+    """One integer per (grasp, vertex): the grasp and the sorted basis in base ``N``."""
+    d = basis.shape[1]
+    return grp * N ** d + (np.sort(basis, axis=1) * N ** np.arange(d)).sum(axis=1)
+
+
+def _seen(grp: np.ndarray, basis: np.ndarray, N: int, visited: np.ndarray) -> np.ndarray:
+    """Walks at a vertex in the sorted ``visited`` keys, or at the vertex of an earlier
+    walk of the same grasp in this batch: ``(p,)`` bool."""
+    key = _keys(grp, basis, N)
+    _, first = np.unique(key, return_index=True)
+    out = np.ones(key.size, dtype=bool)
+    out[first] = False
+    if visited.size:
+        at = np.minimum(np.searchsorted(visited, key), visited.size - 1)
+        out |= visited[at] == key
+    return out
+
+
+def _add(visited: np.ndarray, grp: np.ndarray, basis: np.ndarray, N: int,
+         which: np.ndarray) -> np.ndarray:
+    """``visited`` with the keys of the walks ``which`` inserted (it stays sorted)."""
+    new = np.sort(_keys(grp[which], basis[which], N))
+    return np.insert(visited, np.searchsorted(visited, new), new)
+
+
+def _climb(W: np.ndarray, basis: np.ndarray, group: np.ndarray
            ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """From the vertices ``basis (P, d)`` of ``Q``, move to the adjacent vertex of largest
+    """From the vertices ``basis (P, d)`` of ``Q`` (walk ``p`` on the wrenches
+    ``W[group[p]]``, ``W (g, N, d)``), move to the adjacent vertex of largest
     norm while it is larger (all ``d`` edges are followed to their far ends at each step).
 
-    Walks of the same ``group (P,)`` (the same grasp) that meet at a vertex go on as one.
-    Returns ``(y (P, d), status (P,), basis (P, d))``: status 1 a vertex no neighbour of
-    which is farther, 2 an unbounded edge (``Q`` unbounded), 3 merged into another walk
-    (``y`` = 0), 0 stopped at ``MAX_PIVOTS``.
+    Each walk keeps a tableau: the ``d`` edge directions ``E (d, d)`` (rows ``e_k``), their
+    products with every wrench ``S (d, N)``, ``S_kj = e_k . w_j``, the vertex ``y`` and
+    ``W y``; a pivot is one rank-one update of each (the simplex method's tableau update),
+    so no matrix product per pivot. Walks of the same ``group (P,)`` (the same grasp) that
+    meet at a vertex go on as one. Returns ``(y (P, d), status (P,), basis (P, d))``:
+    status 1 a vertex no neighbour of which is farther, 2 an unbounded edge (``Q``
+    unbounded), 3 merged into another walk (``y`` = 0), 0 stopped at ``MAX_PIVOTS``.
     """
-    P, N, d = W.shape
+    _, N, d = W.shape
+    P = len(basis)
     status = np.zeros(P, dtype=np.int8)
     y_out = np.zeros((P, d))
     b_out = np.zeros((P, d), dtype=np.int64)
     ids = np.arange(P)
-    WT = np.ascontiguousarray(np.swapaxes(W, 1, 2))             # (P, d, N)
+    WT = np.swapaxes(W, 1, 2)                                   # (g, d, N)
     basis = basis.copy()
-    Binv = _inv(np.take_along_axis(W, basis[:, :, None], axis=1))
-    y = Binv.sum(axis=2)
-    grp = np.zeros(P, dtype=np.int64) if group is None else np.asarray(group, dtype=np.int64)
+    grp = np.asarray(group, dtype=np.int64)
+    R_buf = np.empty((P, d, N))                                 # scratch, sliced to [:p]
+    U_buf = np.empty((P, d, N))
+
+    def factor(grp, basis):
+        Binv = _inv(W[grp[:, None], basis])                     # B: the basis wrenches
+        E = -np.swapaxes(Binv, 1, 2)                            # rows: the edges e_k
+        y = Binv.sum(axis=2)                                    # y = B^-1 1
+        return (np.ascontiguousarray(E), np.matmul(E, WT[grp]), y,
+                np.matmul(W[grp], y[:, :, None])[:, :, 0])
+
+    E, S, y, Wy = factor(grp, basis)
+    visited = np.empty(0, dtype=np.int64)           # keys (grasp, basis) of vertices seen
+    # the keys are exact integers while (grasps) * N^d fits in int64 (5 contacts with up to
+    # 40 cone edges each); beyond, the walks run without meeting (slower, same bound)
+    track = (int(grp.max(initial=0)) + 1) * N ** d < 2 ** 62
+    drop = _seen(grp, basis, N, visited) if track else np.zeros(P, dtype=bool)
+    if track:
+        visited = _add(visited, grp, basis, N, ~drop)
     for it in range(MAX_PIVOTS):
+        # walks at a vertex another walk of their grasp is at or has been at (the climb
+        # from a vertex is determined by it) were marked in ``drop``: one compaction
+        if drop.any():
+            status[ids[drop]] = np.where(status[ids[drop]] == 0, 3, status[ids[drop]])
+            keep = ~drop
+            ids, basis, E, S, y, Wy, grp = (ids[keep], basis[keep], E[keep], S[keep],
+                                            y[keep], Wy[keep], grp[keep])
+            if ids.size == 0:
+                return y_out, status, b_out
         if it and it % REFACTOR == 0:
-            Binv = _inv(np.swapaxes(np.take_along_axis(WT, basis[:, None, :], axis=2), 1, 2))
-            y = Binv.sum(axis=2)
-        if ids.size > 1:   # walks at the same vertex: keep one
-            key = grp * N ** d + (np.sort(basis, axis=1) * N ** np.arange(d)).sum(axis=1)
-            _, first = np.unique(key, return_index=True)
-            if first.size < ids.size:
-                keep = np.zeros(ids.size, dtype=bool)
-                keep[first] = True
-                status[ids[~keep]] = 3
-                ids, WT, basis, Binv, y, grp = (ids[keep], WT[keep], basis[keep],
-                                                Binv[keep], y[keep], grp[keep])
-        ET = -np.swapaxes(Binv, 1, 2)                    # rows: the d edge directions
-        S = np.matmul(ET, WT)                            # (p, d, N): e_k . w_j
-        slack = np.maximum(1.0 - np.matmul(y[:, None, :], WT)[:, 0], 0.0)
-        enorm = np.sqrt(np.einsum("pkd,pkd->pk", ET, ET))
-        ok = S > (TOL * enorm)[:, :, None]             # basis rows have e_k . w_i <= 0
-        J, T = _harris(slack[:, None, :], S, ok)
-        unbounded = ~np.isfinite(T).all(axis=1)
-        T = np.where(np.isfinite(T), T, 0.0)
+            E, S, y, Wy = factor(grp, basis)
+        p = ids.size
+        rows = np.arange(p)
+        # ratio test by the inverse ratios (S - tol) / slack, the largest blocking first
+        # (constraints with S <= tol never block); the basis rows (slack 0, S = -1 or 0)
+        # are left out; the step is then slack / S of the blocking constraint
+        slack = np.maximum(1.0 - Wy, 0.0)
+        inv = 1.0 / np.maximum(slack, 1e-200)
+        inv[rows[:, None], basis] = 0.0
+        en2 = np.einsum("pkd,pkd->pk", E, E)
+        R = np.subtract(S, (TOL * np.sqrt(en2))[:, :, None], out=R_buf[:p])
+        R *= inv[:, None, :]
+        J = R.argmax(axis=2)                                    # (p, d)
+        blocked = np.take_along_axis(R, J[:, :, None], axis=2)[:, :, 0] > 0.0
+        unbounded = ~blocked.all(axis=1)
+        S_J = np.take_along_axis(S, J[:, :, None], axis=2)[:, :, 0]
+        T = np.where(blocked, slack[rows[:, None], J] / np.where(blocked, S_J, 1.0), 0.0)
         cur = np.einsum("pi,pi->p", y, y)
-        norm2 = (cur[:, None] + 2.0 * T * np.einsum("pki,pi->pk", ET, y)
-                 + T * T * enorm * enorm)
+        norm2 = cur[:, None] + T * (2.0 * np.einsum("pki,pi->pk", E, y) + T * en2)
         k = norm2.argmax(axis=1)
-        rows = np.arange(ids.size)
         done = (norm2[rows, k] <= cur * (1.0 + 1e-12)) | unbounded
         if done.any():
             status[ids[done]] = np.where(unbounded[done], 2, 1)
             y_out[ids[done]] = y[done]
             b_out[ids[done]] = basis[done]
-            keep = ~done
-            ids, WT, basis, Binv, y, ET, S, J, T, k, grp = (
-                ids[keep], WT[keep], basis[keep], Binv[keep], y[keep], ET[keep],
-                S[keep], J[keep], T[keep], k[keep], grp[keep])
-            if ids.size == 0:
-                return y_out, status, b_out
-            rows = np.arange(ids.size)
         j = J[rows, k]
-        e = ET[rows, k]
-        y = y + T[rows, k][:, None] * e
-        u = np.einsum("pi,pij->pj", WT[rows, :, j], Binv)
-        u[rows, k] -= 1.0                                # (w_j - w_k)^T Binv
-        # Sherman-Morrison, row k of B replaced by w_j: Binv e_k = -e, denominator -s_j
-        Binv = Binv - e[:, :, None] * u[:, None, :] / S[rows, k, j][:, None, None]
-        basis[rows, k] = j
+        e = E[rows, k]                                           # (p, d)
+        s_k = S[rows, k]                                         # (p, N): e . w_j
+        col = S[rows, :, j]                                      # (p, d): e_m . w_j
+        col[rows, k] += 1.0
+        col /= np.where(done, 1.0, S[rows, k, j])[:, None]
+        col[done] = 0.0                                          # finished: unchanged
+        step = np.where(done, 0.0, T[rows, k])
+        y += step[:, None] * e
+        Wy += step[:, None] * s_k
+        E -= col[:, :, None] * e[:, None, :]
+        S -= np.multiply(col[:, :, None], s_k[:, None, :], out=U_buf[:p])
+        basis[rows, k] = np.where(done, basis[rows, k], j)
+        drop = done | _seen(grp, basis, N, visited) if track else done
+        if track:
+            visited = _add(visited, grp, basis, N, ~drop)
     y_out[ids] = y
     b_out[ids] = basis
     return y_out, status, b_out
 
 
+def _chunk(W: np.ndarray, Wj: np.ndarray, D: np.ndarray, M: int) -> np.ndarray:
+    """Normalised epsilon bound of the closing grasps ``W (g, N, d)`` (``Wj`` joggled)."""
+    g, N, d = W.shape
+    # one small product per grasp: a single large one would start BLAS threads, whose
+    # spinning afterwards costs more CPU than the product
+    h = np.matmul(W, D.T).max(axis=1)                                   # (g, dirs)
+    starts = np.argsort(h, axis=1, kind="stable")[:, :M]
+    best = h.min(axis=1)
+    rep = np.repeat(np.arange(g), M)
+    y, basis, ray = _to_vertex(Wj, D[starts.reshape(-1)])
+    Y = np.zeros((2, rep.size, d))           # end vertices: joggled, and solved exactly
+    live = np.flatnonzero(~ray)
+    if live.size:
+        yv, status, bv = _climb(Wj, basis[live], rep[live])
+        ended = (status != 2) & (status != 3)
+        fine = live[ended]
+        Y[0, fine] = yv[ended]
+        Y[1, fine] = _inv(W[rep[fine][:, None], bv[ended]]).sum(axis=2)
+    # the support function on the exact wrenches in those directions: a bound
+    Y = Y.reshape(2, g, M, d).transpose(1, 0, 2, 3).reshape(g, 2 * M, d)
+    norm = np.linalg.norm(Y, axis=2)
+    good = np.isfinite(norm) & (norm > 0.0)
+    Y = np.where(good[:, :, None], Y, 0.0)
+    hw = np.matmul(W, Y.transpose(0, 2, 1)).max(axis=1)                 # (g, 2 M)
+    dist = np.where(good, hw / np.where(good, norm, 1.0), np.inf)
+    return np.maximum(np.minimum(best, dist.min(axis=1)), 0.0)
+
+
 def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STARTS,
                   n_directions: int = DEFAULT_DIRECTIONS, joggle: float = JOGGLE,
-                  seed: int = 0) -> np.ndarray:
+                  seed: int = 0, workers: int | None = None) -> np.ndarray:
     """Smallest facet distance found by ``n_starts`` norm-climbing walks per grasp.
 
     Parameters
@@ -245,6 +330,10 @@ def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STA
         The walks run on the wrenches scaled by ``1 + joggle * U(0, 1)`` (seeded), which
         makes the many degenerate vertices of grasp polars (a contact's cone edges share
         facets) simple; each end vertex's facet is then recomputed on the exact wrenches.
+    workers : int, optional
+        Threads that process chunks of ``PROBLEMS_PER_CHUNK`` walks side by side (numpy
+        releases the GIL inside its array operations); default :data:`WORKERS`. The result
+        does not depend on it (the chunks are independent, the joggle is drawn first).
 
     Returns
     -------
@@ -266,26 +355,17 @@ def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STA
     rng = np.random.default_rng(seed)
     jog = 1.0 + joggle * rng.uniform(size=(G, N))
     per = max(1, PROBLEMS_PER_CHUNK // M)
-    for a in range(0, go.size, per):
-        g = go[a:a + per]
-        Wg = W[g]
-        h = np.matmul(Wg, D.T).max(axis=1)                         # (g, n_dirs)
-        starts = np.argsort(h, axis=1, kind="stable")[:, :M]
-        best = h.min(axis=1)
-        rep = np.repeat(np.arange(g.size), M)
-        Wj = Wg[rep] * jog[g][rep][:, :, None]
-        y, basis, ray = _to_vertex(Wj, D[starts.reshape(-1)])
-        dist = np.full(rep.size, np.inf)
-        live = np.flatnonzero(~ray)
-        if live.size:
-            yv, status, bv = _climb(Wj[live], basis[live], rep[live])
-            Wl = Wg[rep[live]]
-            # the same bases solved on the exact wrenches
-            B = np.take_along_axis(Wl, bv[:, :, None], axis=1)
-            ye = np.einsum("pij,pj->pi", _inv(B), np.ones((live.size, d)))
-            fine = (status != 2) & (status != 3)
-            dist[live[fine]] = np.minimum(_support(Wl[fine], yv[fine]),
-                                          _support(Wl[fine], ye[fine]))
-        best = np.minimum(best, dist.reshape(g.size, M).min(axis=1))
-        out[g] = np.maximum(best, 0.0) * scale[g]
+    chunks = [go[a:a + per] for a in range(0, go.size, per)]
+
+    def run(g: np.ndarray) -> np.ndarray:
+        return _chunk(W[g], W[g] * jog[g][:, :, None], D, M)
+
+    n = WORKERS if workers is None else max(1, int(workers))
+    if n > 1 and len(chunks) > 1:
+        with ThreadPoolExecutor(max_workers=min(n, len(chunks))) as pool:
+            values = list(pool.map(run, chunks))
+    else:
+        values = [run(g) for g in chunks]
+    for g, v in zip(chunks, values, strict=True):
+        out[g] = v * scale[g]
     return out
