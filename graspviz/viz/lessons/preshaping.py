@@ -6,6 +6,11 @@ paper's Figure 3/4 and the wrap seen along the axis; both minima of Eq. 1 are pr
 below (the lower one drawn), with any finger that does not wrap and any minimum that lies
 on a kink or a bound flagged. A radius the hand cannot wrap, or any other engine error, is
 shown in the panel.
+
+The live drawing is a :class:`graspviz.viz.preshape_view.PreshapeView`: the browser draws
+both panels as SVG from the result's numbers (a few kB), so a slider move costs the
+optimisation and one small message, not a matplotlib figure (about 190 ms of CPU per PNG).
+:func:`figure_png` still gives the same two panels as a static matplotlib figure.
 """
 
 from __future__ import annotations
@@ -20,6 +25,7 @@ from matplotlib.figure import Figure
 
 from graspviz import preshape
 from graspviz.plots import preshape as plots
+from graspviz.viz.preshape_view import PreshapeView
 
 #: Radius slider range of the lesson, metres (validated by the engine as well).
 RADIUS_RANGE = (0.010, 0.060)
@@ -50,15 +56,13 @@ class PreshapeExplorer:
         self.printed = W.Checkbox(value=False, description="Table 1's printed t3 = 25 mm")
         self.summary = W.HTML()
         self.error_area = W.HTML()
-        # An Image widget, not an Output widget: capturing plt.show() in an Output widget
-        # sometimes left the cell's kernel status pending (seen with nbclient and Voila).
-        self.figure = W.Image(format="png", layout=W.Layout(max_width="100%"))
-        self.figure_box = W.Box([self.figure])  # empty while an error is shown
+        # drawn in the browser from the result's numbers (no Output widget, no PNG)
+        self.view = PreshapeView()
         self.result: preshape.PreshapeResult | None = None
         for w in (self.radius, self.inclination, self.palm, self.printed):
             w.observe(lambda _change: self.update(), names="value")
         self.widget = W.VBox([self.radius, self.inclination, self.palm, self.printed,
-                              self.summary, self.error_area, self.figure_box])
+                              self.summary, self.error_area, self.view])
         self.update()
 
     def _repr_mimebundle_(self, **kwargs):
@@ -67,37 +71,37 @@ class PreshapeExplorer:
     def update(self) -> preshape.PreshapeResult | None:
         """Rerun the optimisation for the sliders' values and redraw (errors to the panel).
 
-        On an error the summary, the figure and :attr:`result` are cleared, so that
-        nothing of the previous radius stays on show beside the message.
+        On an error the summary, the drawing (:meth:`PreshapeView.clear`) and :attr:`result`
+        are cleared, so that nothing of the previous radius stays on show beside the message.
+        The summary changes before the drawing, so once the view reports a result drawn
+        the summary beside it is that result's.
         """
         try:
             params = replace(preshape.HandParams.table1(printed=self.printed.value),
                              palm_thickness=self.palm.value / 1000)
             result = preshape.optimize_power_grasp(
                 self.radius.value / 1000, params, inclination=math.radians(self.inclination.value))
-            png = figure_png(result)  # before any widget changes: they change together
+            summary = summary_html(result)  # before any widget changes: they change together
         except Exception as exc:  # noqa: BLE001 - every engine error reaches the panel
             self.result = None
             self.summary.value = ""
-            self.figure.value = b""
-            self.figure_box.children = ()  # the old figure leaves the page
+            self.view.clear()  # the old drawing leaves the page
             self.error_area.value = (
                 '<div class="graspviz-explorer-error" style="color:#a00"><b>'
                 f"{type(exc).__name__}:</b> {html.escape(str(exc))}<br><i>nothing is drawn "
                 "for this radius; move the slider back into range</i></div>")
             return None
         self.result = result
-        self.figure.value = png
-        if not self.figure_box.children:
-            self.figure_box.children = (self.figure,)
-        self.summary.value = summary_html(result)
+        self.summary.value = summary
         self.error_area.value = ""
+        self.view.show(result)
         return result
 
 
 def figure_png(result: preshape.PreshapeResult) -> bytes:
-    """The explorer's figure of ``result`` as PNG bytes: the paper's Figure 3/4 (3-D) and
-    the wrap seen along the axis, each titled with the radius it shows."""
+    """The explorer's two panels of ``result`` as a static matplotlib figure, PNG bytes: the
+    paper's Figure 3/4 (3-D) and the wrap seen along the axis, each titled with the radius it
+    shows (the live explorer draws the same in the browser, :mod:`graspviz.viz.preshape_view`)."""
     fig = Figure(figsize=(11, 4.5))
     r = 1000 * result.radius
     plots.joint_positions(result, f"r = {r:.1f} mm: x = {1000 * result.x:.1f} mm, "
