@@ -162,7 +162,13 @@ any finger that does not wrap. The view along the axis draws each link with its 
 (shaded): a link that touches the cylinder touches the circle. At small radii joints
 reach their 90° limit before their link touches (a hollow square marks each such joint), so
 those links stay off the circle: try 10 mm, where the index finger's MCP and PIP both stop
-at their limit and only its distal link touches."""),
+at their limit and only its distal link touches.
+
+Your browser draws the two panels from the result's numbers (joint positions in mm, the
+cylinder, `x`, `α`), so a move redraws at once; the 3-D panel is a fixed parallel projection
+(azimuth −60°, elevation 30°), so lengths along the line of sight look shorter than they
+are. `graspviz.viz.lessons.preshaping.figure_png(result)` gives the same two panels as a
+static matplotlib figure."""),
     code("""PreshapeExplorer()"""),
     md("""## Fingers that do not wrap
 

@@ -4,8 +4,9 @@
 // .view_data: lengths in mm, angles in degrees) and an update id. Two panels, as in the
 // static matplotlib figure: the paper's Figure 3/4 in 3-D (a fixed parallel projection) and
 // the wrap seen along the axis. After drawing, in the animation frame that paints it, the
-// view writes the id into data-graspviz-drawn (and the radius drawn into
-// data-graspviz-radius); an update without a result clears the drawing.
+// view writes the id into data-graspviz-drawn (the radius drawn into data-graspviz-radius,
+// and when the data arrived, the SVG was built and the frame began into
+// data-graspviz-timing); an update without a result clears the drawing.
 
 const FONT = "DejaVu Sans, Verdana, Arial, sans-serif";
 const ORANGE = "#ffa500";
@@ -431,6 +432,7 @@ function render({ model, el }) {
   views += 1;
   const uid = `${views}${Math.random().toString(36).slice(2, 7)}`;
   const draw = () => {
+    const arrived = performance.now();
     const d = model.get("data") || {};
     const id = d.id === undefined ? "" : String(d.id);
     const has = d.radius_mm !== undefined;
@@ -445,11 +447,15 @@ function render({ model, el }) {
     } else {
       root.innerHTML = "";
     }
+    const built = performance.now();
     if (frame) cancelAnimationFrame(frame);
     frame = requestAnimationFrame(() => {
       frame = 0;
       if (has) el.setAttribute("data-graspviz-radius", String(d.radius_mm));
       else el.removeAttribute("data-graspviz-radius");
+      // when the data arrived, the SVG was built, this frame began (performance.now(), ms)
+      el.setAttribute("data-graspviz-timing",
+        [arrived, built, performance.now()].map((t) => t.toFixed(1)).join(","));
       el.setAttribute("data-graspviz-drawn", id);
     });
   };

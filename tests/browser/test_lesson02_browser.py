@@ -6,8 +6,10 @@ result stays) and the lesson's App (every model, every object, each size slider 
 ends and back, Step, Run, Reset, Reset view, Save HTML), then the exercise's menu. After
 each action the student checks the page (no error box, no traceback), the canvas (it
 changed if the scene did) and the viewer's scene tree as the widget reports it back to
-Python (exactly the current Scene's paths); see ``student.py``. Slider -> redrawn figure
-latency of the explorer is measured and printed.
+Python (exactly the current Scene's paths); see ``student.py``. The explorer's drawing is
+SVG drawn in the browser (``graspviz.viz.preshape_view``): each slider's key -> drawn
+latency is measured, printed and held to a median under 50 ms (issue 10). With
+``GRASPVIZ_EXPLORER_SHOTS=<folder>`` the test saves screenshots of the explorer there.
 """
 
 from __future__ import annotations
@@ -27,39 +29,57 @@ LESSON02 = REPO / "notebooks" / "02_preshaping.ipynb"
 MODELS = ["human-like hand", "Allegro hand", "Panda + Allegro", "UR5 + Allegro",
           "Alex (Psyonic hands)"]
 EXPLORER_SLIDERS = ("radius (mm)", "index inclination (°)", "palm thickness (mm)")
-IMAGE = ".widget-image"
 
 
 lesson02_server = voila_fixture(LESSON02)
 
 
-# -- the explorer (a figure, not the 3-D view) ----------------------------------------------
-_FIGURE_STATE = """([img]) => {
-  const el = document.querySelector(img);
+# -- the explorer (an SVG drawing in the browser, not the 3-D view) ------------------------
+DRAWING = ".graspviz-preshape-view"
+_DRAWING_STATE = """([sel]) => {
+  const el = document.querySelector(sel);
   const err = document.querySelector('.graspviz-explorer-error');
   const body = document.body.innerText;
-  return {src: el ? el.getAttribute('src') : null,
-          shown: el ? getComputedStyle(el).display !== 'none' : false,
+  const svgs = el ? el.querySelectorAll('svg') : [];
+  return {drawn: el ? el.getAttribute('data-graspviz-drawn') : null,
+          radius: el ? el.getAttribute('data-graspviz-radius') : null,
+          shown: svgs.length === 2,
+          titles: Array.from(svgs).map(s => s.querySelector('text').textContent),
+          failed: !!document.querySelector('.graspviz-preshape-view-error'),
           error: err ? err.innerText : '',
-          summary: (body.match(/optimum \\(the lower minimum, drawn\\)[^\\n]*/) || [''])[0]}; }"""
+          summary: (body.match(/optimum \\(the lower minimum, drawn\\)[^\\n]*/) || [''])[0]};
+}"""
 
 
-def figure_state(st: Student) -> dict:
-    return st.page.evaluate(_FIGURE_STATE, [IMAGE])
+def drawing_state(st: Student) -> dict:
+    return st.page.evaluate(_DRAWING_STATE, [DRAWING])
+
+
+def x_alpha(text: str) -> str:
+    """``x = ... mm, α = ...°`` of a title or of the summary line."""
+    m = re.search(r"x = [-0-9.]+ mm, α = [-0-9.]+°", text)
+    assert m, text
+    return m.group(0)
 
 
 def wait_explorer(st: Student, before: dict, timeout_ms: float = 20_000) -> dict:
-    """Wait until the explorer redrew (its image or its error changed) after a move."""
+    """Wait until the explorer redrew (a new update id drawn, or the error changed) after a
+    move, in one consistent state: an error and no drawing, or a drawing and no error."""
     st.page.wait_for_function(
-        """([img, src, error]) => {
-          const el = document.querySelector(img);
+        """([sel, drawn, error]) => {
+          const el = document.querySelector(sel);
           const err = document.querySelector('.graspviz-explorer-error');
-          // one consistent state: an error and no figure, or a new figure and no error
-          return (err && !el && err.innerText !== error) || (!err && el
-            && el.getAttribute('src') && el.getAttribute('src') !== src);
-        }""", arg=[IMAGE, before["src"], before["error"]], timeout=timeout_ms)
+          if (!el || el.getAttribute('data-graspviz-drawn') === drawn) return false;
+          const svgs = el.querySelectorAll('svg').length;
+          return (err && svgs === 0 && err.innerText !== error) || (!err && svgs === 2);
+        }""", arg=[DRAWING, before["drawn"], before["error"]], timeout=timeout_ms)
     st.page.wait_for_timeout(100)
-    return figure_state(st)
+    state = drawing_state(st)
+    assert not state["failed"], state
+    if state["shown"]:  # the drawing and the summary beside it show the same result
+        assert x_alpha(state["titles"][0]) == x_alpha(state["summary"]), state
+        assert f"r = {float(state['radius']):.1f} mm" in state["titles"][1], state
+    return state
 
 
 def drive_explorer_slider(st: Student, label: str) -> list[dict]:
@@ -69,7 +89,7 @@ def drive_explorer_slider(st: Student, label: str) -> list[dict]:
     handle.scroll_into_view_if_needed()
     states = []
     for key in ("End", "Home", None):
-        before = figure_state(st)
+        before = drawing_state(st)
         if key is None:
             st.type_value(label, start)
         else:
@@ -77,32 +97,69 @@ def drive_explorer_slider(st: Student, label: str) -> list[dict]:
             st.page.keyboard.press(key)
         state = wait_explorer(st, before)
         st.check(f"explorer {label} -> {key or 'back'}")
+        if label.startswith("radius") and state["shown"]:
+            assert float(state["radius"]) == pytest.approx(float(st.readout(label))), state
         states.append(state)
     return states
 
 
-def explorer_latency(st: Student, label: str, moves: int = 10) -> list[float]:
-    """Key press on an explorer slider -> the new figure in the page (ms)."""
+_PROBE = """([sel]) => {
+  const el = document.querySelector(sel);
+  if (!window.__gvDraw) {  // once per page: a second listener would count twice
+    window.__gvDraw = {keys: [], drawn: [], ids: [], timing: []};
+    document.addEventListener('keydown', () => window.__gvDraw.keys.push(performance.now()),
+                              true);
+    new MutationObserver(() => {
+      window.__gvDraw.drawn.push(performance.now());
+      window.__gvDraw.ids.push(el.getAttribute('data-graspviz-drawn'));
+      window.__gvDraw.timing.push(el.getAttribute('data-graspviz-timing').split(',').map(Number));
+    }).observe(el, {attributes: true, attributeFilter: ['data-graspviz-drawn']});
+  }
+  window.__gvDraw.keys.length = 0; window.__gvDraw.drawn.length = 0;
+  window.__gvDraw.ids.length = 0; window.__gvDraw.timing.length = 0; }"""
+
+
+def explorer_latency(st: Student, label: str, moves: int = 16,
+                     parts: dict | None = None) -> list[float]:
+    """Key press on an explorer slider -> the drawing of the new result marked drawn (in the
+    animation frame that paints it), ms. Each move is checked: the drawing shows the
+    slider's new radius, and the x, α of the summary beside it. ``parts`` (if given) gets
+    the split of each move: key -> data in the browser (the kernel's round trip), data ->
+    SVG built, built -> the frame that paints it (ms)."""
     handle = st.slider(label).locator(".noUi-handle")
     handle.scroll_into_view_if_needed()
-    st.page.evaluate("""([img]) => {
-      const el = document.querySelector(img);
-      window.__gvFig = {keys: [], imgs: []};
-      document.addEventListener('keydown', () => window.__gvFig.keys.push(performance.now()),
-                                true);
-      new MutationObserver(() => window.__gvFig.imgs.push(performance.now()))
-        .observe(el, {attributes: true, attributeFilter: ['src']}); }""", [IMAGE])
+    st.page.evaluate(_PROBE, [DRAWING])
     handle.focus()
     out = []
     for k in range(moves):
-        n = st.page.evaluate("window.__gvFig.imgs.length")
+        n = st.page.evaluate("window.__gvDraw.drawn.length")
         st.page.keyboard.press("ArrowRight" if k % 2 == 0 else "ArrowLeft")
-        st.page.wait_for_function(f"window.__gvFig.imgs.length > {n}", timeout=20_000)
-        key = st.page.evaluate("window.__gvFig.keys[window.__gvFig.keys.length - 1]")
-        shown = st.page.evaluate(f"window.__gvFig.imgs[{n}]")
+        st.page.wait_for_function(f"window.__gvDraw.drawn.length > {n}", timeout=20_000)
+        key = st.page.evaluate("window.__gvDraw.keys[window.__gvDraw.keys.length - 1]")
+        shown = st.page.evaluate(f"window.__gvDraw.drawn[{n}]")
         out.append(float(shown - key))
+        if parts is not None:
+            arrived, built, frame = st.page.evaluate(f"window.__gvDraw.timing[{n}]")
+            for name, ms in (("key -> data", arrived - key), ("data -> SVG", built - arrived),
+                             ("SVG -> frame", frame - built)):
+                parts.setdefault(name, []).append(float(ms))
         st.page.wait_for_timeout(150)
+        assert st.page.evaluate("window.__gvDraw.drawn.length") == n + 1  # one per key
+        state = drawing_state(st)
+        assert state["shown"] and not state["error"] and not state["failed"], state
+        assert x_alpha(state["titles"][0]) == x_alpha(state["summary"]), state
+        if label.startswith("radius"):
+            assert float(state["radius"]) == pytest.approx(float(st.readout(label))), state
     return out
+
+
+def shoot(st: Student, name: str) -> None:
+    """With GRASPVIZ_EXPLORER_SHOTS set to a folder, a screenshot of the explorer there."""
+    folder = os.environ.get("GRASPVIZ_EXPLORER_SHOTS")
+    if folder:
+        os.makedirs(folder, exist_ok=True)
+        st.page.locator(DRAWING).locator("..").locator("..").screenshot(
+            path=os.path.join(folder, name))
 
 
 # -- the App -------------------------------------------------------------------------------
@@ -147,23 +204,33 @@ def test_lesson02_every_control(lesson02_server, browser):
     assert any(i.startswith("preshape") for i in report["items"]), report["items"]
 
     # the explorer: each slider to both ends and back
+    shoot(st, "browser_r25.5.png")
     figures = {}
     for label in EXPLORER_SLIDERS:
         figures[label] = drive_explorer_slider(st, label)
+        if label.startswith("radius"):
+            shoot(st, "browser_back_r25.5.png")
     at_60, at_10, back = figures["radius (mm)"]
     assert "CannotWrapError" in at_60["error"] and "60.00 mm" in at_60["error"]
     assert not at_60["shown"] and at_60["summary"] == ""  # nothing of 45 or 25.5 mm stays
+    assert at_60["radius"] is None and at_60["titles"] == []
     assert at_10["shown"] and not at_10["error"] and at_10["summary"], at_10
-    assert back["shown"] and back["summary"] and back["src"] != at_10["src"]
+    assert at_10["titles"][0].startswith("r = 10.0 mm"), at_10
+    assert back["shown"] and back["summary"] and back["titles"][0].startswith("r = 25.5 mm")
     for label in EXPLORER_SLIDERS[1:]:
         assert all(s["shown"] and not s["error"] for s in figures[label]), label
     box = page.locator(".widget-checkbox", has_text="printed t3").locator("input").first
-    for _ in range(2):
-        before = figure_state(st)
+    for k in range(2):
+        before = drawing_state(st)
         box.click()
-        wait_explorer(st, before)
+        state = wait_explorer(st, before)
         st.check("explorer printed t3")
-    fig_latency = explorer_latency(st, "radius (mm)")
+        if k == 0:  # the printed t3 leaves the little finger short: the drawing says so
+            assert "does not wrap" in state["summary"], state
+            assert "does not wrap" in page.locator(DRAWING).inner_text()
+            shoot(st, "browser_printed_t3.png")
+    parts: dict[str, list[float]] = {}
+    latency = {label: explorer_latency(st, label, parts=parts) for label in EXPLORER_SLIDERS}
 
     # the App: Reset, then every object and its sizes (no result to invalidate)
     press(st, "Reset")
@@ -219,12 +286,16 @@ def test_lesson02_every_control(lesson02_server, browser):
     st.button("Hide solution").click()
     st.check("the exercise")
 
-    print(f"\nlesson 02, preshape explorer radius slider -> redrawn figure: "
-          f"{summary(fig_latency)}")
+    print()
+    for label, ms in latency.items():
+        print(f"lesson 02, preshape explorer {label} slider key -> drawn (SVG): {summary(ms)}")
+    print("lesson 02, preshape explorer, all sliders, split: " + "; ".join(
+        f"{name} median {statistics.median(ms):.1f} ms" for name, ms in parts.items()))
     print("lesson 02, Step (preshape) as the panel reports it: "
           + ", ".join(f"{m} {t:.2f} s" for m, t in step_times.items()))
     print(f"lesson 02: {st.actions} actions checked in {time.monotonic() - t0:.1f} s "
           f"(page ready {st.timings['page ready (s)']:.1f} s)")
     assert max(step_times.values()) < 2.0, step_times  # target 1 s; the machine is shared
-    assert statistics.median(fig_latency) < 1500, summary(fig_latency)
+    for label, ms in latency.items():  # issue 10: slider -> redrawn, median under 50 ms
+        assert statistics.median(ms) < 50, (label, summary(ms))
     page.close()
