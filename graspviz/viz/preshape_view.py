@@ -1,12 +1,13 @@
 """Lesson 02's preshape explorer drawn in the browser: the result's numbers in, SVG out.
 
 :class:`PreshapeView` is an `anywidget <https://anywidget.dev>`_ whose front end
-(``preshape_view.js``) draws the same two panels as
-:func:`graspviz.viz.lessons.preshaping.figure_png` (the paper's Figure 3/4 in 3-D and the
-wrap seen along the axis) as SVG. Python sends only the data of one result
-(:func:`view_data`: joint and fingertip positions in mm, the cylinder, ``x``, ``alpha``, the
-other minimum, the flags), about 3 kB, instead of a rendered PNG (about 190 ms of
-matplotlib per redraw): a slider move costs the optimisation and one small message.
+(``preshape_svg.js`` helpers, ``preshape_3d.js`` and ``preshape_view.js``, one ES module)
+draws the same two panels as :func:`graspviz.viz.lessons.preshaping.figure_png` (the
+paper's Figure 3/4 in 3-D and the wrap seen along the axis) as SVG. Python sends only the
+data of one result (:func:`view_data`: joint and fingertip positions in mm, the cylinder,
+``x``, ``alpha``, the other minimum, the flags), 2-3 kB, instead of a rendered PNG (about
+190 ms of matplotlib per redraw): a slider move costs the optimisation and one small
+message.
 
 The 3-D panel is a fixed parallel (orthographic) projection, from azimuth -60 degrees and
 elevation 30 degrees (matplotlib's default view of the static figure), and says so.
@@ -123,7 +124,8 @@ class PreshapeView(anywidget.AnyWidget):
     when cleared); ``n`` grows by one per :meth:`show` or :meth:`clear`.
     """
 
-    _esm = (_HERE / "preshape_view.js").read_text(encoding="utf-8")
+    _esm = "\n".join((_HERE / name).read_text(encoding="utf-8")
+                      for name in ("preshape_svg.js", "preshape_3d.js", "preshape_view.js"))
     data = traitlets.Dict().tag(sync=True)
 
     def __init__(self, **kwargs: Any) -> None:

@@ -97,6 +97,7 @@ def drive_explorer_slider(st: Student, label: str) -> list[dict]:
             st.page.keyboard.press(key)
         state = wait_explorer(st, before)
         st.check(f"explorer {label} -> {key or 'back'}")
+        shoot(st, f"browser_{label.split()[0]}_{key or 'back'}.png")
         if label.startswith("radius") and state["shown"]:
             assert float(state["radius"]) == pytest.approx(float(st.readout(label))), state
         states.append(state)
@@ -158,8 +159,8 @@ def shoot(st: Student, name: str) -> None:
     folder = os.environ.get("GRASPVIZ_EXPLORER_SHOTS")
     if folder:
         os.makedirs(folder, exist_ok=True)
-        st.page.locator(DRAWING).locator("..").locator("..").screenshot(
-            path=os.path.join(folder, name))
+        panel = st.page.locator(".widget-vbox", has=st.page.locator(DRAWING)).last
+        panel.screenshot(path=os.path.join(folder, name))
 
 
 # -- the App -------------------------------------------------------------------------------
@@ -208,8 +209,6 @@ def test_lesson02_every_control(lesson02_server, browser):
     figures = {}
     for label in EXPLORER_SLIDERS:
         figures[label] = drive_explorer_slider(st, label)
-        if label.startswith("radius"):
-            shoot(st, "browser_back_r25.5.png")
     at_60, at_10, back = figures["radius (mm)"]
     assert "CannotWrapError" in at_60["error"] and "60.00 mm" in at_60["error"]
     assert not at_60["shown"] and at_60["summary"] == ""  # nothing of 45 or 25.5 mm stays
