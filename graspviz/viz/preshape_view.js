@@ -5,8 +5,8 @@
 // static matplotlib figure: the paper's Figure 3/4 in 3-D (a fixed parallel projection) and
 // the wrap seen along the axis. After drawing, in the animation frame that paints it, the
 // view writes the id into data-graspviz-drawn (the radius drawn into data-graspviz-radius,
-// and when the data arrived, the SVG was built and the frame began into
-// data-graspviz-timing); an update without a result clears the drawing.
+// and when the data arrived, the SVG was built and the frame began, then the kernel's
+// compute time, into data-graspviz-timing); an update without a result clears the drawing.
 //
 // preshape_svg.js (helpers) and preshape_3d.js (the 3-D panel) are prepended to this file.
 
@@ -181,8 +181,8 @@ function render({ model, el }) {
       if (has) el.setAttribute("data-graspviz-radius", String(d.radius_mm));
       else el.removeAttribute("data-graspviz-radius");
       // when the data arrived, the SVG was built, this frame began (performance.now(), ms)
-      el.setAttribute("data-graspviz-timing",
-        [arrived, built, performance.now()].map((t) => t.toFixed(1)).join(","));
+      el.setAttribute("data-graspviz-timing", [arrived, built, performance.now()]
+        .map((t) => t.toFixed(1)).concat([String(d.compute_ms ?? "")]).join(","));
       el.setAttribute("data-graspviz-drawn", id);
     });
   };

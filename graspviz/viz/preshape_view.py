@@ -132,10 +132,15 @@ class PreshapeView(anywidget.AnyWidget):
         super().__init__(**kwargs)
         self.update_id = 0
 
-    def show(self, result: PreshapeResult) -> int:
-        """Draw ``result``; returns the update id the view will report once drawn."""
+    def show(self, result: PreshapeResult, compute_ms: float | None = None) -> int:
+        """Draw ``result``; returns the update id the view will report once drawn.
+        ``compute_ms``: how long the kernel took to compute it (ms), passed on to the view
+        for latency measurements (its ``data-graspviz-timing``)."""
         self.update_id += 1
-        self.data = {"id": self.update_id, **view_data(result)}
+        data = {"id": self.update_id, **view_data(result)}
+        if compute_ms is not None:
+            data["compute_ms"] = round(float(compute_ms), 2)
+        self.data = data
         return self.update_id
 
     def clear(self) -> int:

@@ -125,8 +125,8 @@ def explorer_latency(st: Student, label: str, moves: int = 16,
     """Key press on an explorer slider -> the drawing of the new result marked drawn (in the
     animation frame that paints it), ms. Each move is checked: the drawing shows the
     slider's new radius, and the x, α of the summary beside it. ``parts`` (if given) gets
-    the split of each move: key -> data in the browser (the kernel's round trip), data ->
-    SVG built, built -> the frame that paints it (ms)."""
+    the split of each move: key -> data in the browser (the kernel's round trip, and the
+    optimisation's share of it), data -> SVG built, built -> the frame that paints it (ms)."""
     handle = st.slider(label).locator(".noUi-handle")
     handle.scroll_into_view_if_needed()
     st.page.evaluate(_PROBE, [DRAWING])
@@ -140,9 +140,9 @@ def explorer_latency(st: Student, label: str, moves: int = 16,
         shown = st.page.evaluate(f"window.__gvDraw.drawn[{n}]")
         out.append(float(shown - key))
         if parts is not None:
-            arrived, built, frame = st.page.evaluate(f"window.__gvDraw.timing[{n}]")
-            for name, ms in (("key -> data", arrived - key), ("data -> SVG", built - arrived),
-                             ("SVG -> frame", frame - built)):
+            arrived, built, frame, kernel = st.page.evaluate(f"window.__gvDraw.timing[{n}]")
+            for name, ms in (("key -> data", arrived - key), ("of which kernel compute", kernel),
+                             ("data -> SVG", built - arrived), ("SVG -> frame", frame - built)):
                 parts.setdefault(name, []).append(float(ms))
         st.page.wait_for_timeout(150)
         assert st.page.evaluate("window.__gvDraw.drawn.length") == n + 1  # one per key

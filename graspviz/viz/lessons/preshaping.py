@@ -18,6 +18,7 @@ from __future__ import annotations
 import html
 import io
 import math
+import time
 from dataclasses import replace
 
 import ipywidgets as W
@@ -76,6 +77,7 @@ class PreshapeExplorer:
         The summary changes before the drawing, so once the view reports a result drawn
         the summary beside it is that result's.
         """
+        t0 = time.perf_counter()
         try:
             params = replace(preshape.HandParams.table1(printed=self.printed.value),
                              palm_thickness=self.palm.value / 1000)
@@ -94,7 +96,7 @@ class PreshapeExplorer:
         self.result = result
         self.summary.value = summary
         self.error_area.value = ""
-        self.view.show(result)
+        self.view.show(result, compute_ms=1000 * (time.perf_counter() - t0))
         return result
 
 
