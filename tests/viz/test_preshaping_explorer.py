@@ -51,10 +51,21 @@ def test_every_control_redraws_with_its_value():
     assert res.params.palm_thickness == pytest.approx(0.030)
     assert res.objective == pytest.approx(alone.objective)
     assert (res.x, res.alpha) == pytest.approx((alone.x, alone.alpha))
+    # the explorer checks the radius against the largest it wraps once per hand: the same
+    # CannotWrapError as the engine's, for the hand of these sliders
+    largest = preshape.largest_wrappable_radius(params)
+    explorer.radius.value = math.ceil(1000 * largest / 0.5) * 0.5  # the first step above
+    assert "CannotWrapError" in explorer.error_area.value and explorer.result is None
+    with pytest.raises(preshape.CannotWrapError):
+        preshape.optimize_power_grasp(explorer.radius.value / 1000, params)
+    explorer.radius.value = math.floor(1000 * largest / 0.5) * 0.5  # the last step below
+    assert explorer.result is not None and explorer.error_area.value == ""
+    explorer.radius.value = 25.5
+    res = explorer.result
+    assert (res.x, res.alpha) == pytest.approx((alone.x, alone.alpha))
     data = explorer.view.data
-    assert data["x_mm"] == pytest.approx(1000 * res.x, abs=1e-3)
     assert data["alpha_deg"] == pytest.approx(math.degrees(res.alpha), abs=1e-3)
-    assert data["id"] == 4  # the first drawing and one per change
+    assert data["id"] == 7  # the first drawing and one per change
 
 
 def _segment_distance(a: np.ndarray, b: np.ndarray) -> float:

@@ -60,6 +60,7 @@ class PreshapeExplorer:
         # drawn in the browser from the result's numbers (no Output widget, no PNG)
         self.view = PreshapeView()
         self.result: preshape.PreshapeResult | None = None
+        self._largest: dict[tuple[bool, float], float] = {}  # (printed, palm mm) -> m
         for w in (self.radius, self.inclination, self.palm, self.printed):
             w.observe(lambda _change: self.update(), names="value")
         self.widget = W.VBox([self.radius, self.inclination, self.palm, self.printed,
@@ -81,8 +82,15 @@ class PreshapeExplorer:
         try:
             params = replace(preshape.HandParams.table1(printed=self.printed.value),
                              palm_thickness=self.palm.value / 1000)
+            radius = self.radius.value / 1000
+            # the engine's own check (a bisection, ~1 ms) once per hand; above the largest
+            # radius the engine checks again and raises its CannotWrapError
+            key = (bool(self.printed.value), float(self.palm.value))
+            if key not in self._largest:
+                self._largest[key] = preshape.largest_wrappable_radius(params)
             result = preshape.optimize_power_grasp(
-                self.radius.value / 1000, params, inclination=math.radians(self.inclination.value))
+                radius, params, inclination=math.radians(self.inclination.value),
+                check_wrap=radius > self._largest[key])
             summary = summary_html(result)  # before any widget changes: they change together
         except Exception as exc:  # noqa: BLE001 - every engine error reaches the panel
             self.result = None
