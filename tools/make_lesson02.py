@@ -165,9 +165,9 @@ those links stay off the circle: try 10 mm, where the index finger's MCP and PIP
 at their limit and only its distal link touches.
 
 Your browser draws the two panels from the result's numbers (joint positions in mm, the
-cylinder, `x`, `α`), so a move redraws at once; the 3-D panel is a fixed parallel projection
-(azimuth −60°, elevation 30°), so lengths along the line of sight look shorter than they
-are. `graspviz.viz.lessons.preshaping.figure_png(result)` gives the same two panels as a
+cylinder, `x`, `α`: under 4 kB per move, not a rendered picture); the 3-D panel is a fixed
+parallel projection (azimuth −60°, elevation 30°), so lengths along the line of sight look
+shorter than they are. `graspviz.viz.lessons.preshaping.figure_png(result)` gives the same two panels as a
 static matplotlib figure."""),
     code("""PreshapeExplorer()"""),
     md("""## Fingers that do not wrap
