@@ -231,14 +231,24 @@ class Student:
         self.button("Save HTML").click()
         self.page.wait_for_selector("text=saved", timeout=20_000)
 
-    def wait_for_items(self, items: list[str], timeout_s: float = 60.0) -> dict:
+    def wait_for_items(self, items: list[str], timeout_s: float = 60.0,
+                       stable_s: float = 0.0) -> dict:
         """Poll the reported scene until its items are ``items`` (the kernel may still be
-        working through queued changes); the last report, whatever it holds."""
+        working through queued changes) and the report has not changed for ``stable_s``
+        seconds (queued changes can pass through ``items`` on their way); the last report,
+        whatever it holds."""
         deadline = time.monotonic() + timeout_s
         report = self.report()
-        while sorted(report.get("items", [])) != sorted(items) and time.monotonic() < deadline:
+        seen, since = json.dumps(report, sort_keys=True), time.monotonic()
+        while time.monotonic() < deadline:
+            if (sorted(report.get("items", [])) == sorted(items)
+                    and time.monotonic() - since >= stable_s):
+                break
             self.page.wait_for_timeout(200)
             report = self.report()
+            now = json.dumps(report, sort_keys=True)
+            if now != seen:
+                seen, since = now, time.monotonic()
         return report
 
     def select(self, description: str, option: str) -> None:

@@ -210,9 +210,10 @@ def test_model_switching_leaves_no_stale_geometry(lesson01_server, browser):
         assert report["items"] == sorted(["object", robot]), report["items"]
     for model in sequence[::-1] + sequence[1:] + ["human-like hand"]:  # no waiting
         st.select("model", model)
-    # the kernel works through the queued switches (slow on a loaded machine): wait for the
-    # last one to reach the view, then check that nothing stale is left
-    st.wait_for_items(["hand", "object"])
+    # the kernel works through the queued switches (slow on a loaded machine), passing through
+    # hand-only models on the way: wait until the view has held a hand and an object, with no
+    # new report, for 3 s; then the last switch must be the one shown, nothing stale left
+    st.wait_for_items(["hand", "object"], stable_s=3.0)
     report = st.check("fast switching", scene_changes=True)
     assert report["items"] == ["hand", "object"]
     assert st.dropdown("model").evaluate("s => s.selectedOptions[0].textContent") \
