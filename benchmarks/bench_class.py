@@ -44,6 +44,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests" / "browser"))
 
+from graspviz.classroom import REFILL_DELAY  # noqa: E402 - after the path set-up
+
 # issue 15's measurement: stock Voila, no warm pool, lesson 01, N pages at once
 ISSUE_TABLE = [
     (1, "3.7 / 3.7 s", "28 / 35 ms", "276 MB"),
@@ -120,6 +122,13 @@ def minimal_notebook(folder: Path) -> Path:
     return path
 
 
+def slider_handle(page):
+    """The handle of lesson 01's :data:`SLIDER` on ``page``."""
+    exact = re.compile(rf"^\s*{re.escape(SLIDER)}\s*$")
+    return page.locator(".widget-slider").filter(
+        has=page.locator(".widget-label", has_text=exact)).first.locator(".noUi-handle")
+
+
 def p90(xs: list[float]) -> float:
     xs = sorted(xs)
     return xs[min(len(xs) - 1, int(round(0.9 * (len(xs) - 1))))]
@@ -127,16 +136,14 @@ def p90(xs: list[float]) -> float:
 
 def run(n: int, pool: int, notebook: Path, moves: int, timeout_s: float,
         extra: tuple[str, ...] = (), floor: bool = False,
-        refill_delay: float | None = None) -> dict:
+        refill_delay: float = REFILL_DELAY) -> dict:
     from harness import VIEWER, launch_chromium, measure_slider_latency
     from playwright.sync_api import sync_playwright
     from test_class_kernels import ClassServerProcess, page_kernel_id
 
-    from graspviz import classroom
-
-    delay = classroom.REFILL_DELAY if refill_delay is None else refill_delay
-    server = ClassServerProcess(notebook, pool=pool, extra=extra, refill_delay=delay).start()
-    out: dict = {"n": n, "pool": pool, "refill_delay": delay, "errors": []}
+    server = ClassServerProcess(notebook, pool=pool, extra=extra,
+                                refill_delay=refill_delay).start()
+    out: dict = {"n": n, "pool": pool, "refill_delay": refill_delay, "errors": []}
     try:
         t0 = time.monotonic()
         server.wait_pool(timeout=60 + 30 * pool)
@@ -183,9 +190,7 @@ def run(n: int, pool: int, notebook: Path, moves: int, timeout_s: float,
             for page in ok[:: max(1, len(ok) // 5)][:5]:
                 page.bring_to_front()
                 page.wait_for_timeout(500)
-                handle = page.locator(".widget-slider").filter(has=page.locator(
-                    ".widget-label", has_text=re.compile(rf"^\s*{re.escape(SLIDER)}\s*$"))
-                ).first.locator(".noUi-handle")
+                handle = slider_handle(page)
                 try:
                     handle.scroll_into_view_if_needed()
                     latencies += measure_slider_latency(page, moves=moves, settle_s=0.35,
@@ -231,7 +236,7 @@ def record_paths(notebook: Path, timeout_s: float) -> list[str]:
 
 
 def run_one_browser(n: int, pool: int, notebook: Path, moves: int, timeout_s: float,
-                    paths: list[str], refill_delay: float | None = None) -> dict:
+                    paths: list[str], refill_delay: float = REFILL_DELAY) -> dict:
     """N students at once: one real Chromium page (timed) and N - 1 browserless students
     (:mod:`class_clients`) whose browsers would run on their own machines."""
     import asyncio
@@ -242,11 +247,9 @@ def run_one_browser(n: int, pool: int, notebook: Path, moves: int, timeout_s: fl
     from playwright.sync_api import sync_playwright
     from test_class_kernels import ClassServerProcess
 
-    from graspviz import classroom
-
-    delay = classroom.REFILL_DELAY if refill_delay is None else refill_delay
-    server = ClassServerProcess(notebook, pool=pool, refill_delay=delay).start()
-    out: dict = {"n": n, "pool": pool, "refill_delay": delay, "errors": [], "others": []}
+    server = ClassServerProcess(notebook, pool=pool, refill_delay=refill_delay).start()
+    out: dict = {"n": n, "pool": pool, "refill_delay": refill_delay, "errors": [],
+                 "others": []}
     try:
         server.wait_pool(timeout=60 + 30 * pool)
         time.sleep(3)
@@ -284,9 +287,7 @@ def run_one_browser(n: int, pool: int, notebook: Path, moves: int, timeout_s: fl
             cpu1 = cpu_by_kind()
             out["cpu"] = {k: cpu1[k] - cpu0[k] for k in cpu0}
             if out.get("ready"):
-                handle = page.locator(".widget-slider").filter(has=page.locator(
-                    ".widget-label", has_text=re.compile(rf"^\s*{re.escape(SLIDER)}\s*$"))
-                ).first.locator(".noUi-handle")
+                handle = slider_handle(page)
                 handle.scroll_into_view_if_needed()
                 out["latency"] = measure_slider_latency(page, moves=moves, settle_s=0.35,
                                                         handle=handle)
@@ -371,8 +372,9 @@ def main() -> None:
     parser.add_argument("--timeout", type=float, default=180.0, help="page timeout, s")
     parser.add_argument("--html-only", action="store_true",
                         help="no browser: time the server returning N pages at once")
-    parser.add_argument("--refill-delay", type=float, default=None,
-                        help="graspviz class --refill-delay (default: its default)")
+    parser.add_argument("--refill-delay", type=float, default=REFILL_DELAY,
+                        help=f"graspviz class --refill-delay (default {REFILL_DELAY:g} s, "
+                        "its default)")
     parser.add_argument("--one-browser", action="store_true",
                         help="one real browser, N - 1 browserless students (their browsers "
                         "on their own machines)")
