@@ -24,7 +24,7 @@ import re
 import ipywidgets as W
 import numpy as np
 
-from .sections import Section, is_echo, show_value
+from .sections import RangeFirstSlider, Section, is_echo, show_value
 
 #: Allegro: joint number -> (finger, role).
 ALLEGRO_ROLES: dict[int, tuple[str, str]] = {
@@ -114,7 +114,7 @@ class JointSlider:
                  description_width: str = "170px") -> None:
         self.name, self.label = name, label
         low, high = float(low), float(high)
-        self.slider = W.FloatSlider(
+        self.slider = RangeFirstSlider(
             value=float(np.clip(value, low, high)), min=low, max=high,
             step=STEP, description=label, readout_format=".3f",
             continuous_update=True, tooltip=f"{name} (radians)",

@@ -56,10 +56,35 @@ STYLE = {"description_width": "150px"}
 WIDE = W.Layout(width="100%")
 
 
+class RangeFirstSlider(W.FloatSlider):
+    """A ``FloatSlider`` whose state messages carry its range before its value.
+
+    ``hold_sync()`` collects the changed names in a ``set``, so the order of ``min``,
+    ``max``, ``step`` and ``value`` in the message it sends depended on the kernel's string
+    hash seed. ipywidgets' slider view handles a message's changes in that order: a
+    ``value`` handled before the new range was set into the old one, clamped or snapped to
+    the old step, and sent back; the app took that value for a student's move, so on most
+    hash seeds a change of grasp type moved the hand to a clamped synergy value and drew
+    it two or three times (``tests/viz/test_slider_order.py``). With the range first, the
+    view sets the new range and the value together.
+    """
+
+    _RANGE = ("min", "max", "step")
+
+    def send_state(self, key=None) -> None:  # noqa: ANN001 - ipywidgets' signature
+        if key is not None and not isinstance(key, str):
+            names = list(key)
+            key = ([n for n in self._RANGE if n in names]
+                   + sorted(n for n in names if n not in self._RANGE and n != "value")
+                   + (["value"] if "value" in names else []))
+        super().send_state(key)
+
+
 def slider(description: str, value: float, low: float, high: float, step: float,
            fmt: str = ".3f", disabled: bool = False) -> W.FloatSlider:
-    """A float slider of the panel's style (``value`` clipped into ``[low, high]``)."""
-    return W.FloatSlider(value=float(np.clip(value, low, high)), min=low, max=high, step=step,
+    """A float slider of the panel's style (``value`` clipped into ``[low, high]``); its
+    range reaches the front end before its value (:class:`RangeFirstSlider`)."""
+    return RangeFirstSlider(value=float(np.clip(value, low, high)), min=low, max=high, step=step,
                          description=description, readout_format=fmt, continuous_update=True,
                          layout=W.Layout(width="100%"), style=STYLE, disabled=disabled)
 

@@ -107,8 +107,13 @@ def test_tour_full_app_every_control(tour_server, browser, tmp_path):
     # grasp types and the five synergy sliders, each to both ends and back
     assert st.options("grasp type") == GRASP_TYPES
     for kind in GRASP_TYPES[1:] + GRASP_TYPES[:1]:
+        before = st.update_id()
         st.select("grasp type", kind)
         st.check(f"grasp type {kind}", scene_changes=True)
+        # drawn once: an echo of the synergy sliders' new range taken for a student's move
+        # drew the hand again at a clamped synergy (tests/viz/test_slider_order.py)
+        st.page.wait_for_timeout(400)
+        assert st.update_id() == before + 1, (kind, before, st.update_id())
     st.select("grasp type", "surrounding")
     st.check("grasp type surrounding", scene_changes=True)
     for k in range(1, 6):
