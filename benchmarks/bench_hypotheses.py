@@ -42,11 +42,18 @@ def main() -> None:
     from graspviz.medial import medial_spheres
     from graspviz.objects import pose_xyz_yaw
     from graspviz.quality import contact_wrenches, epsilon, force_closure
+    from graspviz.quality._backend import BACKENDS, resolve
     from graspviz.quality.polar import DEFAULT_STARTS, WORKERS, polar_epsilon
     from graspviz.quality.positive_span import origin_inside_hull
 
     alex = robots.load_robot("alex_psyonic")
     print(f"imports and the Alex model: {time.perf_counter() - t0:.2f} s (not counted below)")
+    # the compiled loops are compiled on first use and cached: time that first call alone
+    a = 2 * np.pi * np.arange(3) / 3
+    ring = np.stack([np.cos(a), np.sin(a), np.zeros(3)], axis=1)
+    _, t_first = _timed(epsilon, ring, ring, 0.5)
+    print(f"first epsilon call (numba compiles the loops, or loads them from its cache): "
+          f"{t_first:.2f} s (not counted below)")
 
     print("\n-- medial spheres (4 mm grid) and hypotheses (Alex's Psyonic hand) --")
     made = {}
@@ -72,24 +79,34 @@ def main() -> None:
     rho = 0.5 * paper_object("box").size
     kw = dict(centre=np.zeros(3), torque_scale=rho)
     print(f"load average before (1, 5, 15 min): {', '.join(f'{x:.1f}' for x in os.getloadavg())}"
-          f" on {os.cpu_count()} cores; threads: {WORKERS} (workers=None)")
+          f" on {os.cpu_count()} cores; threads: {WORKERS} (workers=None); backends: "
+          f"{', '.join(BACKENDS)} (default {resolve(None)!r})")
     fc, t_fc, c_fc = _timed_cpu(force_closure, P, N, 0.5, **kw)
-    print(f"force closure alone (exact, vectorised: SVD + lock-step simplex): {t_fc:.2f} s wall,"
-          f" {c_fc:.2f} s CPU, {fc.mean() * 100:.0f} % in closure")
-    eps, t_eps, c_eps = _timed_cpu(epsilon, P, N, 0.5, **kw)
+    print(f"force closure alone (exact: rank test + phase-1 simplex, compiled): {t_fc:.2f} s "
+          f"wall, {c_fc:.2f} s CPU, {fc.mean() * 100:.0f} % in closure")
+    runs = [_timed_cpu(epsilon, P, N, 0.5, **kw) for _ in range(3)]
+    eps = runs[0][0]
     assert np.array_equal(eps > 0, fc)
-    print(f"epsilon (method='polar', the default; its closure test included, eps > 0 exactly "
-          f"when in closure): {t_eps:.2f} s wall, {c_eps:.2f} s CPU = force closure + "
-          f"epsilon together: {t_eps / 0.5:.1f} x the 0.5 s target (wall), "
-          f"{c_eps / 0.5:.1f} x (CPU): {'met' if t_eps < 0.5 else 'missed'}")
+    walls = sorted(r[1] for r in runs)
+    t_eps, c_eps = walls[1], sorted(r[2] for r in runs)[1]
+    print(f"epsilon (method='polar', backend='compiled', the defaults; its closure test "
+          f"included, eps > 0 exactly when in closure), three runs: "
+          f"{', '.join(f'{t:.3f}' for t in walls)} s wall; median {t_eps:.3f} s wall, "
+          f"{c_eps:.2f} s CPU = force closure + epsilon together: {t_eps / 0.5:.2f} x the "
+          f"0.5 s target: {'met' if t_eps < 0.5 else 'missed'}")
     W, t_w, c_w = _timed_cpu(contact_wrenches, P, N, 0.5, **kw)
     closed, t_c, c_c = _timed_cpu(origin_inside_hull, W)
     _, t_p, c_p = _timed_cpu(polar_epsilon, W, closed)
-    print(f"  its parts: wrenches {t_w:.2f} s wall / {c_w:.2f} s CPU, closure test {t_c:.2f} / "
-          f"{c_c:.2f}, polar walks ({DEFAULT_STARTS} per closing grasp) {t_p:.2f} / {c_p:.2f}")
+    print(f"  its parts: wrenches {t_w:.3f} s wall / {c_w:.3f} s CPU, closure test {t_c:.3f} /"
+          f" {c_c:.3f}, polar walks ({DEFAULT_STARTS} per closing grasp) {t_p:.3f} / {c_p:.3f}")
     one, t_one, c_one = _timed_cpu(epsilon, P, N, 0.5, workers=1, **kw)
-    print(f"  on one thread (workers=1): {t_one:.2f} s wall, {c_one:.2f} s CPU, same values: "
+    print(f"  on one thread (workers=1): {t_one:.3f} s wall, {c_one:.2f} s CPU, same values: "
           f"{np.array_equal(one, eps)}")
+    slow, t_np, c_np = _timed_cpu(epsilon, P, N, 0.5, backend="numpy", **kw)
+    print(f"  backend='numpy' (the same algorithms in numpy lock step, no compiler): "
+          f"{t_np:.2f} s wall, {c_np:.2f} s CPU ({t_np / 0.5:.1f} x the target); largest "
+          f"relative difference to the compiled values {np.max(np.abs(slow[fc] / eps[fc] - 1)):.1e}"
+          f", closure identical: {np.array_equal(slow > 0, fc)}")
     exact, t_exact, c_exact = _timed_cpu(epsilon, P, N, 0.5, method="qhull", **kw)
     closing = int(fc.sum())
     per = c_exact / max(closing, 1)

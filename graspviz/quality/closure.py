@@ -15,16 +15,21 @@ on the edge count, the torque scale and the cone's orientation: quote all three.
 
 Both functions take one grasp (``points (K, D)``) or many (``(G, K, D)``), ``D = 3``, or
 ``D = 2`` for planar grasps (wrench ``[fx, fy, tau / rho]``). :func:`force_closure` is
-exact and vectorised over grasps (:mod:`graspviz.quality.positive_span`: a rank test by
-batched SVD and a batched phase-1 simplex in cache-sized blocks on up to two threads, no
-Python loop per grasp). :func:`epsilon` has two methods. ``method="qhull"`` is exact: the
-facets of each closing grasp's hull from ``scipy.spatial.ConvexHull`` (Qhull), one call
-per grasp in force closure (others are 0 without a hull); it is the reference.
-``method="polar"`` (the default) is vectorised (:mod:`graspviz.quality.polar`): walks on
-the vertices of the polar polytope, all grasps in lock step (simplex tableaux updated by
-rank-one steps), whose answer is always an upper bound on epsilon and is exact when a walk
-ends on the nearest facet. Sampling directions alone is not enough: even 200,000 random
-directions miss the 6-D minimum by about 17 % (measured), so the walks refine them.
+exact (:mod:`graspviz.quality.positive_span`: a rank test and a phase-1 simplex).
+:func:`epsilon` has two methods. ``method="qhull"`` is exact: the facets of each closing
+grasp's hull from ``scipy.spatial.ConvexHull`` (Qhull), one call per grasp in force
+closure (others are 0 without a hull); it is the reference. ``method="polar"`` (the
+default, :mod:`graspviz.quality.polar`): walks on the vertices of the polar polytope
+(simplex tableaux updated by rank-one steps), whose answer is always an upper bound on
+epsilon and is exact when a walk ends on the nearest facet. Sampling directions alone is
+not enough: even 200,000 random directions miss the 6-D minimum by about 17 % (measured),
+so the walks refine them.
+
+Neither has a Python loop per grasp. Two implementations of the simplex and the walks give
+the same answers (``backend``, :mod:`graspviz.quality._backend`): ``"compiled"``, the
+default, runs them one grasp after another as loops compiled by numba (their tableaux stay
+in the CPU's cache); ``"numpy"`` runs all grasps in lock step in numpy arrays (no
+compiler; about five times slower). Both split the grasps between up to two threads.
 """
 
 from __future__ import annotations
@@ -55,8 +60,8 @@ def _wrenches(points, normals, mu, n_edges, centre, torque_scale, torsion, valid
 def force_closure(points: np.ndarray, normals: np.ndarray, mu: float,
                   n_edges: int = DEFAULT_EDGES, centre: np.ndarray | None = None,
                   torque_scale: float | np.ndarray | None = None, torsion: float = 0.0,
-                  valid: np.ndarray | None = None, workers: int | None = None
-                  ) -> bool | np.ndarray:
+                  valid: np.ndarray | None = None, workers: int | None = None,
+                  backend: str | None = None) -> bool | np.ndarray:
     """Whether each grasp is in force closure (exact, vectorised; see the module docstring).
 
     Parameters
@@ -75,13 +80,16 @@ def force_closure(points: np.ndarray, normals: np.ndarray, mu: float,
         Contacts that touch (others are ignored).
     workers : int, optional
         Threads for the simplex (default: up to 2; the answer does not depend on it).
+    backend : {"compiled", "numpy"}, optional
+        The simplex as compiled loops (numba; the default when it is installed) or in
+        numpy lock step; the same answers (:mod:`graspviz.quality._backend`).
 
     Returns
     -------
     bool, or ndarray of bool with shape (G,)
     """
     W, single = _wrenches(points, normals, mu, n_edges, centre, torque_scale, torsion, valid)
-    out = origin_inside_hull(W, workers=workers)
+    out = origin_inside_hull(W, workers=workers, backend=backend)
     return bool(out[0]) if single else out
 
 
@@ -113,8 +121,8 @@ def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = D
             centre: np.ndarray | None = None, torque_scale: float | np.ndarray | None = None,
             torsion: float = 0.0, valid: np.ndarray | None = None, joggle: bool = False,
             method: str = "polar", n_starts: int = DEFAULT_STARTS,
-            n_directions: int = DEFAULT_DIRECTIONS, workers: int | None = None
-            ) -> float | np.ndarray:
+            n_directions: int = DEFAULT_DIRECTIONS, workers: int | None = None,
+            backend: str | None = None) -> float | np.ndarray:
     """Ferrari-Canny epsilon (L1) of each grasp: 0 exactly when not in force closure.
 
     Same parameters and conventions as :func:`force_closure`. The value is dimensionless
@@ -138,11 +146,14 @@ def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = D
     6 of the 8,062 came out too large, by up to 45 %, with 4, 128 of them, by up to a
     factor 8 (the walks stop at local minima). The stated tolerance is therefore 1e-6
     relative for ``n_starts >= 12``, measured, not proved: pass ``method="qhull"`` where
-    an exact value is needed. **Speed** (the benchmark's 10,000 grasps, force closure
-    included, on the project's 2-core machine with a load average of 1 to 1.5 from other
-    work): 1.9 to 3.1 s wall (2.4 to 2.6 s CPU on one thread, 3.0 to 3.8 s on two), so the
-    issue's target of 0.5 s is missed by a factor of 4 to 6; Qhull takes about 8 ms CPU per
-    closing grasp, about 20 times longer.
+    an exact value is needed. ``backend``: ``"compiled"`` (default, numba) or ``"numpy"``
+    (see the module docstring); they agree to 6e-12 relative on the benchmark's grasps.
+    **Speed** (the benchmark's 10,000 grasps, force closure included, on the project's
+    2-core machine, quiet): 0.36 to 0.40 s wall on two threads (0.62 s on one), within the
+    issue's target of 0.5 s; ``backend="numpy"`` 1.9 s. The first call in a fresh checkout
+    waits about 15 s for numba to compile the loops (``scripts/setup`` does that once;
+    numba caches them). Qhull takes about 8 ms CPU per closing grasp, about 100 times
+    longer than the compiled walks.
 
     Returns
     -------
@@ -153,10 +164,10 @@ def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = D
     n_starts = check_int("n_starts", n_starts, 1, 1024)
     n_directions = check_int("n_directions", n_directions, 1, 100_000)
     W, single = _wrenches(points, normals, mu, n_edges, centre, torque_scale, torsion, valid)
-    closed = origin_inside_hull(W, workers=workers)
+    closed = origin_inside_hull(W, workers=workers, backend=backend)
     if method == "polar":
         out = polar_epsilon(W, closed, n_starts=n_starts, n_directions=n_directions,
-                            workers=workers)
+                            workers=workers, backend=backend)
     else:
         out = np.zeros(len(W))
         for g in np.flatnonzero(closed):

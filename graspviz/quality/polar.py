@@ -36,7 +36,14 @@ cone and 3 more), so the walks run on wrenches scaled by ``1 + joggle * U(0, 1)`
 the support function ``h`` on the exact wrenches in the walks' end directions: a bound
 whatever round-off did to a walk.
 
-Where the time goes (``benchmarks/bench_hypotheses.py``, 10,000 grasps, 8,062 closing, 12
+Two implementations (``backend``): ``"compiled"`` (the default,
+:mod:`._polar_compiled`) runs the walks of one grasp after another as numba-compiled loops,
+so a walk's tableau stays in the CPU's cache; ``"numpy"`` runs them in lock step as
+described here. They agree to round-off (6e-12 relative on the benchmark's grasps). The
+compiled walks take 0.27 s wall on two threads for the benchmark's 10,000 grasps (0.48 s
+CPU; most of it reaching the start vertices, a third the climbs), the lock-step ones
+about 1.1 s on a quiet machine. In lock step (figures from
+``benchmarks/bench_hypotheses.py``, 10,000 grasps, 8,062 closing, 12
 starts, measured): 96,744 walks, 376,765 walk-pivot steps (ratio tests of a live walk) in
 19 lock-step pivots per chunk on average (24 at most); 73,284 walks stop at a vertex
 another walk of their grasp has visited (after 4 steps, median), the other 23,460 (2.9 per
@@ -52,6 +59,8 @@ import os
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
+
+from ._backend import resolve, split_run
 
 __all__ = ["DEFAULT_DIRECTIONS", "DEFAULT_STARTS", "JOGGLE", "direction_set", "polar_epsilon"]
 
@@ -312,9 +321,23 @@ def _chunk(W: np.ndarray, Wj: np.ndarray, D: np.ndarray, M: int) -> np.ndarray:
     return np.maximum(np.minimum(best, dist.min(axis=1)), 0.0)
 
 
+def _compiled(W: np.ndarray, jog: np.ndarray, ids: np.ndarray, D: np.ndarray,
+              M: int) -> np.ndarray:
+    """:func:`_chunk` of the grasps ``ids`` of ``W (G, N, d)`` by the compiled walks
+    (:mod:`._polar_compiled`)."""
+    from ._polar_compiled import polar_bounds
+
+    _, N, d = W.shape
+    fallback = direction_set(2 * d + 1, d, seed=1)[-1]
+    track = N ** d < 2 ** 62     # the vertex keys are exact integers
+    return polar_bounds(W, jog, ids, np.ascontiguousarray(D.T), M, TOL, MAX_PIVOTS,
+                        REFACTOR, track, fallback)
+
+
 def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STARTS,
                   n_directions: int = DEFAULT_DIRECTIONS, joggle: float = JOGGLE,
-                  seed: int = 0, workers: int | None = None) -> np.ndarray:
+                  seed: int = 0, workers: int | None = None,
+                  backend: str | None = None) -> np.ndarray:
     """Smallest facet distance found by ``n_starts`` norm-climbing walks per grasp.
 
     Parameters
@@ -331,9 +354,14 @@ def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STA
         makes the many degenerate vertices of grasp polars (a contact's cone edges share
         facets) simple; each end vertex's facet is then recomputed on the exact wrenches.
     workers : int, optional
-        Threads that process chunks of ``PROBLEMS_PER_CHUNK`` walks side by side (numpy
-        releases the GIL inside its array operations); default :data:`WORKERS`. The result
-        does not depend on it (the chunks are independent, the joggle is drawn first).
+        Threads that process parts of the grasps side by side (the compiled loops and
+        numpy's array operations release the GIL); default :data:`WORKERS`. The result
+        does not depend on it (the grasps are independent, the joggle is drawn first).
+    backend : {"compiled", "numpy"}, optional
+        ``"compiled"`` (default when numba is installed): the walks of one grasp after
+        another as compiled loops (:mod:`._polar_compiled`); ``"numpy"``: all walks in lock
+        step, in chunks of ``PROBLEMS_PER_CHUNK`` walks. The same algorithm: the two agree
+        to round-off.
 
     Returns
     -------
@@ -344,6 +372,7 @@ def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STA
         and solved again on the exact wrenches. At a vertex of the exact ``Q``, ``h`` is
         its facet distance, so the value is epsilon when a walk ends on the nearest facet.
     """
+    backend = resolve(backend)
     W, scale = _normalised(W)
     G, N, d = W.shape
     out = np.zeros(G)
@@ -354,13 +383,17 @@ def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STA
     M = min(n_starts, len(D))
     rng = np.random.default_rng(seed)
     jog = 1.0 + joggle * rng.uniform(size=(G, N))
+    n = WORKERS if workers is None else max(1, int(workers))
+    if backend == "compiled":
+        W = np.ascontiguousarray(W)
+        out[go] = split_run(lambda k: _compiled(W, jog, go[k], D, M), go.size, n) * scale[go]
+        return out
     per = max(1, PROBLEMS_PER_CHUNK // M)
     chunks = [go[a:a + per] for a in range(0, go.size, per)]
 
     def run(g: np.ndarray) -> np.ndarray:
         return _chunk(W[g], W[g] * jog[g][:, :, None], D, M)
 
-    n = WORKERS if workers is None else max(1, int(workers))
     if n > 1 and len(chunks) > 1:
         with ThreadPoolExecutor(max_workers=min(n, len(chunks))) as pool:
             values = list(pool.map(run, chunks))

@@ -16,6 +16,13 @@ shape ``(G, d + 1, N + d + 1)``, no Python loop per problem). Pivoting follows D
 rule (most negative reduced cost), switching to Bland's rule, which cannot cycle, after
 ``3 (N + d)`` pivots. The answer is exact up to the tolerance ``tol`` on the phase-1
 optimum, relative to the largest point norm.
+
+By default (``backend="compiled"``, when numba is installed) the same simplex runs one
+problem at a time as compiled loops (:mod:`._simplex_compiled`), and the rank test takes
+the eigenvalues of the ``d x d`` Gram matrices, falling back to the SVD for the rare sets
+whose Gram matrix cannot decide (``sigma_min / sigma_max`` below ``1e-6``, where its
+round-off could matter): the same decisions, about twice as fast (0.09 s instead of
+0.17 s for the benchmark's 10,000 grasps).
 """
 
 from __future__ import annotations
@@ -24,6 +31,8 @@ import os
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
+
+from ._backend import resolve, split_run
 
 __all__ = ["origin_inside_hull", "rank_full"]
 
@@ -34,15 +43,33 @@ TOL = 1e-9
 #: inside its array operations; the answer does not depend on either).
 BLOCK = 1024
 WORKERS = min(2, os.cpu_count() or 1)
+#: ``lambda_min / lambda_max`` of the Gram matrix above which a set has full rank for sure.
+GRAM_DECIDES = 1e-12
 
 
-def rank_full(points: np.ndarray, tol: float = TOL) -> np.ndarray:
-    """Whether each set of ``points (G, N, d)`` spans ``R^d``: ``(G,)`` bool (batched SVD)."""
+def rank_full(points: np.ndarray, tol: float = TOL, gram: bool = False) -> np.ndarray:
+    """Whether each set of ``points (G, N, d)`` spans ``R^d``: ``(G,)`` bool.
+
+    The test is ``sigma_min > tol * sigma_max`` on the singular values (batched SVD).
+    ``gram=True`` decides first from the eigenvalues of ``W^T W`` (``sigma^2``, computed
+    to about ``1e-15 sigma_max^2``): a set with ``lambda_min > 1e-12 lambda_max`` has
+    ``sigma_min / sigma_max`` above ``1e-6``, far above ``tol``; only the others get the
+    SVD. Same answers, faster.
+    """
     W = np.asarray(points, dtype=float)
-    s = np.linalg.svd(W, compute_uv=False)               # (G, min(N, d)), descending
-    if s.shape[-1] < W.shape[-1]:
-        return np.zeros(W.shape[0], dtype=bool)
-    return s[:, -1] > tol * np.maximum(s[:, 0], 1e-300)
+    G, N, d = W.shape
+    if N < d:
+        return np.zeros(G, dtype=bool)
+    out = np.zeros(G, dtype=bool)
+    todo = np.arange(G)
+    if gram:
+        lam = np.linalg.eigvalsh(np.matmul(np.swapaxes(W, 1, 2), W))   # ascending
+        out = lam[:, 0] > GRAM_DECIDES * np.maximum(lam[:, -1], 1e-300)
+        todo = np.flatnonzero(~out)
+    if todo.size:
+        s = np.linalg.svd(W[todo], compute_uv=False)     # (g, d), descending
+        out[todo] = s[:, -1] > tol * np.maximum(s[:, 0], 1e-300)
+    return out
 
 
 def _phase_one(A: np.ndarray, b: np.ndarray, tol: float) -> np.ndarray:
@@ -104,13 +131,15 @@ def _phase_one(A: np.ndarray, b: np.ndarray, tol: float) -> np.ndarray:
 
 
 def origin_inside_hull(points: np.ndarray, tol: float = TOL,
-                       workers: int | None = None) -> np.ndarray:
+                       workers: int | None = None, backend: str | None = None) -> np.ndarray:
     """Whether the origin is strictly inside the convex hull of each set ``points (G, N, d)``.
 
     Returns ``(G,)`` bool; see the module docstring for the method. Zero rows are allowed
     (they change nothing). ``workers``: threads (default :data:`WORKERS`), each pivoting
-    blocks of :data:`BLOCK` problems.
+    its share of the problems. ``backend``: ``"compiled"`` (default with numba) or
+    ``"numpy"`` (lock step, blocks of :data:`BLOCK` problems); the same answers.
     """
+    backend = resolve(backend)
     W = np.asarray(points, dtype=float)
     if W.ndim != 3:
         raise ValueError(f"points must have shape (G, N, d), got {W.shape}")
@@ -119,22 +148,27 @@ def origin_inside_hull(points: np.ndarray, tol: float = TOL,
     scale = np.max(np.linalg.norm(W, axis=-1), axis=1)
     scale = np.where(scale > 0.0, scale, 1.0)
     W = W / scale[:, None, None]
-    full = rank_full(W, tol)
+    full = rank_full(W, tol, gram=backend == "compiled")
     out = np.zeros(W.shape[0], dtype=bool)
     if not full.any():
         return out
-    A = np.swapaxes(W[full], 1, 2)           # (g, d, N)
+    A = np.ascontiguousarray(np.swapaxes(W[full], 1, 2))   # (g, d, N)
     b = -A.sum(axis=2)
-    blocks = [slice(a, a + BLOCK) for a in range(0, len(A), BLOCK)]
     n = WORKERS if workers is None else max(1, int(workers))
+    if backend == "compiled":
+        from ._simplex_compiled import phase_one_objectives
 
-    def run(k: slice) -> np.ndarray:
-        return _phase_one(A[k], b[k], tol)
-
-    if n > 1 and len(blocks) > 1:
-        with ThreadPoolExecutor(max_workers=min(n, len(blocks))) as pool:
-            objective = np.concatenate(list(pool.map(run, blocks)))
+        objective = split_run(lambda k: phase_one_objectives(A[k], b[k], tol), len(A), n)
     else:
-        objective = np.concatenate([run(k) for k in blocks])
+        blocks = [slice(a, a + BLOCK) for a in range(0, len(A), BLOCK)]
+
+        def run(k: slice) -> np.ndarray:
+            return _phase_one(A[k], b[k], tol)
+
+        if n > 1 and len(blocks) > 1:
+            with ThreadPoolExecutor(max_workers=min(n, len(blocks))) as pool:
+                objective = np.concatenate(list(pool.map(run, blocks)))
+        else:
+            objective = np.concatenate([run(k) for k in blocks])
     out[full] = objective <= tol * (1.0 + np.abs(b).sum(axis=1))
     return out

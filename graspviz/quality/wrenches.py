@@ -106,6 +106,28 @@ def friction_cone_edges(normals: np.ndarray, mu: float,
     return n_in[..., None, :] + mu * tang
 
 
+def _cone_wrenches(r: np.ndarray, n: np.ndarray, mu: float, n_edges: int,
+                   rho: np.ndarray) -> np.ndarray:
+    """``[f, r x f / rho]`` for the cone edges ``f = n_in + mu (cos t t1 + sin t t2)`` of
+    the contacts at ``r (G, K, 3)`` with outward normals ``n``: ``(G, K, E, 6)``. The
+    torques are combined from three cross products per contact (``r x n_in``, ``r x t1``,
+    ``r x t2``), not one per edge (the same values as ``friction_cone_edges``' edges)."""
+    mu = check_real("mu", mu, 0.0, None)
+    n_edges = check_int("n_edges", n_edges, 3, 256)
+    n_in = -n
+    t1, t2 = tangent_basis(n_in)
+    theta = 2.0 * np.pi * np.arange(n_edges) / n_edges
+    C = np.stack([np.ones(n_edges), mu * np.cos(theta), mu * np.sin(theta)], axis=1)
+    inv = 1.0 / rho[:, None, None]
+    G, K, _ = r.shape
+    V = np.empty((G, K, 6, 3))      # per contact: the wrenches of n_in, t1 and t2
+    for k, v in enumerate((n_in, t1, t2)):
+        V[..., :3, k] = v
+        V[..., 3:, k] = np.cross(r, v) * inv
+    w = V.reshape(-1, 3) @ C.T      # one product for all edges: (G K 6, E)
+    return np.ascontiguousarray(w.reshape(G, K, 6, n_edges).transpose(0, 1, 3, 2))
+
+
 def contact_wrenches(points: np.ndarray, normals: np.ndarray, mu: float,
                      n_edges: int = DEFAULT_EDGES, centre: np.ndarray | None = None,
                      torque_scale: float | np.ndarray | None = None, torsion: float = 0.0,
@@ -157,13 +179,12 @@ def contact_wrenches(points: np.ndarray, normals: np.ndarray, mu: float,
         if not np.all(np.isfinite(rho)) or np.any(rho <= 0.0):
             raise InputError(f"torque_scale must be a positive length in metres, got "
                              f"{torque_scale!r}", "torque_scale", torque_scale)
-    f = friction_cone_edges(n, mu, n_edges)                     # (G, K, E, D)
     if D == 2:
+        f = friction_cone_edges(n, mu, n_edges)                 # (G, K, E, D)
         tau = r[..., None, 0] * f[..., 1] - r[..., None, 1] * f[..., 0]
         w = np.concatenate([f, tau[..., None] / rho[:, None, None, None]], axis=-1)
     else:
-        tau = np.cross(r[..., None, :], f) / rho[:, None, None, None]
-        w = np.concatenate([f, tau], axis=-1)
+        w = _cone_wrenches(r, n, mu, n_edges, rho)
         if torsion > 0.0:
             n_in = -n
             base = np.cross(r, n_in)
@@ -171,6 +192,7 @@ def contact_wrenches(points: np.ndarray, normals: np.ndarray, mu: float,
             soft = np.concatenate([np.repeat(n_in[:, :, None], 2, axis=2),
                                    spin / rho[:, None, None, None]], axis=-1)
             w = np.concatenate([w, soft], axis=2)
-    w = w * mask[..., None, None]
+    if valid is not None:
+        w = w * mask[..., None, None]
     w = w.reshape(G, -1, w.shape[-1])
     return w[0] if single else w

@@ -1,4 +1,11 @@
-"""The shipped default demonstrations are exactly what the generator makes (seed 0)."""
+"""The shipped default demonstrations are what the generator makes (seed 0).
+
+Exactly on the machine that wrote them; on another CPU, OpenBLAS picks other kernels
+(``DYNAMIC_ARCH``) whose round-off the generator's fits amplify: on an AMD EPYC the joint
+angles came out up to 7e-8 rad (7e-8 of the wrist positions in m) from files written on
+the CI machine. So the floating-point fields are compared to ``ATOL``, far below anything
+a grasp space or a lesson can show, and the integer and text fields exactly.
+"""
 
 import numpy as np
 import pytest
@@ -9,6 +16,8 @@ from graspviz.demos.shipped import SHIPPED_DIR, shipped_demonstrations, shipped_
 from graspviz.demos.synthetic import MODEL_VERSION
 
 FIELDS = ("q", "t", "wrist", "subject", "object_size", "t_preshape")
+#: Largest difference allowed between shipped and generated values (rad, m, s).
+ATOL = 1e-6
 
 
 @pytest.mark.parametrize("grasp_type", SYNTHETIC_TYPES)
@@ -19,8 +28,12 @@ def test_shipped_file_equals_the_generator_output(grasp_type):
     shipped = shipped_demonstrations(grasp_type)
     made = synthetic_demonstrations(grasp_type, seed=0)
     for field in FIELDS:
-        np.testing.assert_array_equal(getattr(shipped, field), getattr(made, field),
-                                      err_msg=field)
+        a, b = np.asarray(getattr(shipped, field)), np.asarray(getattr(made, field))
+        assert a.shape == b.shape and a.dtype == b.dtype, field
+        if np.issubdtype(a.dtype, np.floating):
+            np.testing.assert_allclose(a, b, rtol=0.0, atol=ATOL, err_msg=field)
+        else:
+            np.testing.assert_array_equal(a, b, err_msg=field)
     assert shipped.object_name == made.object_name
     assert shipped.grasp_type == made.grasp_type
     assert shipped.source == made.source
