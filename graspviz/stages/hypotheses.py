@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from ..hypotheses import FIGURE3_COLORS, Hypotheses, figure3, generate
+from ..hypotheses import FIGURE3_COLORS, Hypotheses, figure3, generate, label_position
 from ..inputs import InputSpec
 from ..pipeline import Stage
 
@@ -80,7 +80,7 @@ class HypothesesStage(Stage):
         T = obj.T_object_to_world
         if not hyps:
             scene.add_label("hypotheses/label", "no grasp hypothesis in force closure",
-                            T[:3, 3] + np.array([0.0, 0.0, 0.15]))
+                            label_position(obj, 0))
             return
         fig = figure3(hyps, obj, T)
         for up, tag in ((True, "index_up"), (False, "index_down")):
@@ -95,4 +95,4 @@ class HypothesesStage(Stage):
                              size=0.005)
         scene.add_label("hypotheses/label", f"{len(hyps)} hypotheses in force closure "
                         f"({result.hypotheses.tried} approaches)",
-                        T[:3, 3] + np.array([0.0, 0.0, 0.15]))
+                        label_position(obj, 0))

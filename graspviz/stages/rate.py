@@ -30,7 +30,7 @@ from ..human import (
     rank,
     synthetic_recordings,
 )
-from ..hypotheses import FIGURE3_COLORS, figure3
+from ..hypotheses import FIGURE3_COLORS, figure3, label_position
 from ..inputs import InputSpec
 from ..pipeline import Stage
 
@@ -131,4 +131,4 @@ class RateStage(Stage):
         scene.add_label("rate/label", f"most human-like: {result.criterion} = "
                         f"{1000 * ranking.ratings[0]:.1f} mm (synthetic human data: "
                         f"synthetic_recordings seed {seed}, participant {result.participant})",
-                        fig.wrists[0] + np.array([0.0, 0.0, 0.05]))
+                        label_position(controller.object, 1))

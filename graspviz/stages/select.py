@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from ..hypotheses import FIGURE3_COLORS, Selection, figure3, select
+from ..hypotheses import FIGURE3_COLORS, Selection, figure3, label_position, select
 from ..pipeline import Stage
 from .rate import RATED_OBJECTS
 
@@ -78,7 +78,7 @@ class SelectStage(Stage):
             scene.add_points("select/skipped", fig.wrists, FIGURE3_COLORS["selected"],
                              size=0.004)
         if not s.found:
-            scene.add_label("select/label", s.summary, T[:3, 3] + np.array([0.0, 0.0, 0.2]))
+            scene.add_label("select/label", s.summary, label_position(obj, 2))
             return
         robot = controller.robot_model
         item = scene.get("robot")
@@ -86,4 +86,4 @@ class SelectStage(Stage):
         fig = figure3([s.selected], obj, T)
         scene.add_lines("select/ray", fig.ray_starts, fig.ray_ends, FIGURE3_COLORS["selected"])
         scene.add_points("select/wrist", fig.wrists, FIGURE3_COLORS["selected"], size=0.02)
-        scene.add_label("select/label", s.summary, fig.wrists[0] + np.array([0.0, 0.0, 0.08]))
+        scene.add_label("select/label", s.summary, label_position(obj, 2))

@@ -43,3 +43,47 @@ def test_moving_the_object_changes_the_selected_grasp_and_the_view_follows():
     view.x.value = 0.0
     view.execute()
     assert view.error_area.value == "" and c.scene().animation is not None
+
+
+def test_the_view_frames_the_object_and_its_hypotheses_not_the_humanoid():
+    from graspviz.viz import framing
+    from graspviz.viz.lessons import SelectionExplorer
+    from graspviz.viz.lessons.selection import figure3_part
+
+    c = Controller(robot="alex_psyonic", object="box", object_z=0.2, plan_grasps=True,
+                   options={"hypotheses": {"spacing": 0.04}})
+    view = SelectionExplorer(controller=c)
+    scene = c.scene()
+    part = figure3_part(scene)
+    assert not part.robots and not part.labels and part.meshes and part.lines
+    cam = view.viewer.camera
+    centre, radius = framing.bounding_sphere(view.viewer.scene_points(part))
+    assert np.allclose(cam["center"], centre) and cam["radius"] == pytest.approx(radius)
+    whole = framing.bounding_sphere(view.viewer.scene_points(scene))[1]
+    assert radius < 0.5 * whole                 # the humanoid would shrink Figure 3
+    # a small move keeps the student's camera; one that leaves the view frames again
+    seq = cam["seq"]
+    view.x.value = 0.02
+    assert view.viewer.camera["seq"] == seq
+    view.x.value = 0.6
+    assert view.viewer.camera["seq"] == seq + 1 and view.viewer.frames(figure3_part(c.scene()))
+
+
+def test_the_figure3_labels_stand_in_a_column_above_the_object():
+    from graspviz.hypotheses import label_position
+    from graspviz.hypotheses.figure3 import LABEL_ROW
+    from graspviz.objects import Box, pose_xyz_yaw
+
+    c = Controller(robot="alex_psyonic", object="box", object_z=0.2, plan_grasps=True,
+                   options={"hypotheses": {"spacing": 0.04}})
+    c.run_stage("select")
+    labels = {item.name: item for item in c.scene().labels}
+    assert set(labels) == {"hypotheses/label", "rate/label", "select/label"}
+    z = [labels[n].position[2] for n in ("hypotheses/label", "rate/label", "select/label")]
+    assert np.allclose(np.diff(z), LABEL_ROW)              # a row apart, in this order
+    top = c.object.T_object_to_world[2, 3] + c.object.size_z / 2
+    assert z[0] > top
+    # on a moved, turned box the column stays above its centre, at the same heights
+    box = Box(T_object_to_world=pose_xyz_yaw(0.3, -0.1, 0.2, 0.7))
+    p = label_position(box, 1)
+    assert np.allclose(p[:2], (0.3, -0.1)) and p[2] == pytest.approx(z[1])

@@ -19,12 +19,24 @@ import ipywidgets as W
 
 from graspviz.controller import Controller
 from graspviz.human import CRITERIA
+from graspviz.scene import Scene
 
 from ..viewer import Viewer
 from ._guard import guarded
 
-#: Where the view looks from (world, m).
+#: Where the view looks from (world, m) before the first framing.
 CAMERA = (0.7, -0.8, 0.75)
+#: Direction (target to camera, world) the view frames the object and its hypotheses from:
+#: the side of the object away from the robot, a little above: the arm reaching for it
+#: does not hide it, and the rays stay apart.
+VIEW = (1.0, -0.45, 0.6)
+
+
+def figure3_part(scene: Scene) -> Scene:
+    """What the view frames: the object and the paper's Figure 3 (rays, orientations,
+    wrists, human fingertips), not the whole humanoid or the labels."""
+    return Scene(meshes=list(scene.meshes), points=list(scene.points),
+                 lines=list(scene.lines))
 
 
 class SelectionExplorer:
@@ -59,8 +71,11 @@ class SelectionExplorer:
         self.criterion.observe(lambda _change: self.update(), names="value")
         self.execute_button.on_click(lambda _b: self.execute())
         controls = W.VBox([self.x, self.y, self.yaw, self.criterion, self.execute_button,
-                           self.summary, self.error_area])
-        self.viewer.widget.layout = W.Layout(flex="1 1 auto", min_width="300px")
+                           self.summary, self.error_area],
+                          layout=W.Layout(flex="0 0 440px", width="440px"))
+        # the summary wraps inside the controls' column: the view keeps the rest
+        self.viewer.widget.layout = W.Layout(flex="1 1 auto", min_width="420px")
+        self._framed = False
         self.widget = W.HBox([self.viewer.widget, controls])
         self.update()
 
@@ -90,7 +105,9 @@ class SelectionExplorer:
         c.run_stage("select")
         s = c.selection
         self.history.append((self.x.value, self.y.value, self.yaw.value, s.rank))
-        self.viewer.draw(c.scene())
+        scene = c.scene()
+        self.viewer.draw(scene)
+        self._frame(scene)
         ranking = c.ranking
         if s.found:
             why = {}
@@ -105,7 +122,17 @@ class SelectionExplorer:
         else:
             self.summary.value = f"<b>{html.escape(s.summary)}</b>"
 
+    def _frame(self, scene: Scene) -> None:
+        """Frame the object and its hypotheses the first time, then again only when they
+        leave the view (a student's own turn of the camera stays otherwise)."""
+        part = figure3_part(scene)
+        if not self._framed or not self.viewer.frames(part):
+            self.viewer.frame(part, direction=VIEW)
+            self._framed = True
+
     def _execute(self) -> None:
         c = self.controller
         c.run_stage("execute")
-        self.viewer.draw(c.scene())
+        scene = c.scene()
+        self.viewer.draw(scene)
+        self._frame(scene)
