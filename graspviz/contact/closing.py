@@ -71,6 +71,17 @@ class ClosedHand:
     normals: np.ndarray
 
 
+def _cross(k: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """``np.cross(k (3,), v (P, 3))`` by the same products and differences, without its
+    axis handling (most of its cost on a few points; this runs some 25,000 times per
+    object in :func:`graspviz.hypotheses.generate`)."""
+    out = np.empty_like(v)
+    out[:, 0] = k[1] * v[:, 2] - k[2] * v[:, 1]
+    out[:, 1] = k[2] * v[:, 0] - k[0] * v[:, 2]
+    out[:, 2] = k[0] * v[:, 1] - k[1] * v[:, 0]
+    return out
+
+
 def rodrigues(points: np.ndarray, pivot: np.ndarray, axis: np.ndarray,
               theta: np.ndarray) -> np.ndarray:
     """Rotate ``points (P, 3)`` about the line ``(pivot (3,), unit axis (3,))`` by each
@@ -78,7 +89,7 @@ def rodrigues(points: np.ndarray, pivot: np.ndarray, axis: np.ndarray,
     v = points - pivot
     c = np.cos(theta)[:, None, None]
     s = np.sin(theta)[:, None, None]
-    kxv = np.cross(axis, v)[None]
+    kxv = _cross(axis, v)[None]
     kdv = (v @ axis)[None, :, None]
     return pivot + v[None] * c + kxv * s + axis * kdv * (1.0 - c)
 
@@ -134,10 +145,20 @@ def _clearance(obj, starts: np.ndarray, ends: np.ndarray, half_t: np.ndarray,
     ternary-search steps (the distance along a segment near a smooth convex surface is
     unimodal), which finds the closest point to a small fraction of the spacing.
     """
+    return _clearances(obj, [(starts, ends, half_t)], n_link_samples, refine)[0]
+
+
+def _clearances(obj, parts: Sequence[tuple[np.ndarray, np.ndarray, np.ndarray]],
+                n_link_samples: int, refine: int = 6) -> list[np.ndarray]:
+    """:func:`_clearance` of several ``(starts, ends, half_t)`` at once: one signed-distance
+    call per step for all of them (each segment's arithmetic is its own, so the values are
+    those of separate calls, bit for bit)."""
     u = np.linspace(0.0, 1.0, n_link_samples)
-    shape = starts.shape[:-1]  # (..., L)
-    a, delta = starts.reshape(-1, 3), (ends - starts).reshape(-1, 3)
-    ht = np.broadcast_to(half_t, shape).reshape(-1)
+    shapes = [st.shape[:-1] for st, _, _ in parts]  # (..., L) each
+    a = np.concatenate([st.reshape(-1, 3) for st, _, _ in parts])
+    delta = np.concatenate([(en - st).reshape(-1, 3) for st, en, _ in parts])
+    ht = np.concatenate([np.broadcast_to(h, shape).reshape(-1)
+                         for (_, _, h), shape in zip(parts, shapes, strict=True)])
     points = a[:, None, :] + delta[:, None, :] * u[:, None]
     d = obj.signed_distance(points.reshape(-1, 3)).reshape(len(a), n_link_samples)
     best = d.min(axis=1)
@@ -155,36 +176,88 @@ def _clearance(obj, starts: np.ndarray, ends: np.ndarray, half_t: np.ndarray,
             hi, lo = np.where(left, m[:, 1], hi), np.where(left, lo, m[:, 0])
         mid = obj.signed_distance(a[near] + delta[near] * ((lo + hi) / 2.0)[:, None])
         best[near] = np.minimum(best[near], mid)
-    return np.min((best - ht).reshape(shape), axis=-1)
+    out, at = [], 0
+    for shape in shapes:
+        n = int(np.prod(shape))
+        out.append(np.min((best[at:at + n] - ht[at:at + n]).reshape(shape), axis=-1))
+        at += n
+    return out
+
+
+class _Closing:
+    """One finger's closing, joint by joint (see :func:`_close_fingers`)."""
+
+    def __init__(self, f: _Finger, n_samples: int, n_rounds: int) -> None:
+        self.f, self.n_rounds = f, n_rounds
+        self.points, self.axes = f.points.copy(), f.axes.copy()
+        self.thetas = np.zeros(len(f.q_index))
+        self.grid = np.linspace(0.0, 1.0, n_samples)
+        self.j = -1
+        self._next_joint()
+
+    @property
+    def done(self) -> bool:
+        return self.j >= len(self.f.q_index)
+
+    def _next_joint(self) -> None:
+        self.j += 1
+        if not self.done:
+            self.lo, self.hi, self.found, self.round = 0.0, float(self.f.spans[self.j]), False, 0
+
+    def request(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The segments of this round's samples of the joint's range: ``(starts, ends,
+        half_t)``, ``(S, P, 3)``."""
+        j, p = self.j, self.points
+        self.ts = self.lo + (self.hi - self.lo) * self.grid
+        moved = rodrigues(p[j + 1:], p[j], self.axes[j], self.ts)  # (S, P, 3)
+        starts = np.concatenate([np.broadcast_to(p[j], (len(self.ts), 1, 3)),
+                                 moved[:, :-1]], axis=1)
+        return starts, moved, self.f.half_t[j:]
+
+    def answer(self, clearance: np.ndarray) -> None:
+        """Narrow the range by this round's clearances ``(S,)``; the joint is set when its
+        range is free, it touches at the start, or the rounds are used up."""
+        touch = clearance <= 0.0
+        finished = False
+        if not touch.any():
+            if not self.found:  # free over the whole range: the joint goes to its limit
+                self.lo = self.hi = float(self.f.spans[self.j])
+            finished = True
+        else:
+            first = int(touch.argmax())
+            self.lo, self.hi = float(self.ts[max(first - 1, 0)]), float(self.ts[first])
+            self.found = True
+            self.round += 1
+            finished = first == 0 or self.round >= self.n_rounds  # touching at the start
+        if finished:
+            j, lo = self.j, self.lo
+            self.thetas[j] = lo
+            self.points[j + 1:] = rodrigues(self.points[j + 1:], self.points[j],
+                                            self.axes[j], np.array([lo]))[0]
+            self.axes[j + 1:] = rodrigues(self.axes[j + 1:], np.zeros(3), self.axes[j],
+                                          np.array([lo]))[0]
+            self._next_joint()
+
+
+def _close_fingers(obj, fingers: Sequence[_Finger], n_samples: int, n_rounds: int,
+                   n_link_samples: int) -> list[np.ndarray]:
+    """Closing angles ``(K,)`` rad relative to ``q_start`` of each finger (see the module
+    docstring). The fingers close independently; their rounds run side by side, with one
+    signed-distance call per step for all of them."""
+    closing = [_Closing(f, n_samples, n_rounds) for f in fingers]
+    while True:
+        live = [c for c in closing if not c.done]
+        if not live:
+            return [c.thetas for c in closing]
+        for c, clearance in zip(live, _clearances(obj, [c.request() for c in live],
+                                                  n_link_samples), strict=True):
+            c.answer(clearance)
 
 
 def _close_finger(obj, f: _Finger, n_samples: int, n_rounds: int, n_link_samples: int
                   ) -> np.ndarray:
     """Closing angles ``(K,)`` rad relative to ``q_start`` (see the module docstring)."""
-    points, axes = f.points.copy(), f.axes.copy()
-    K = len(f.q_index)
-    thetas = np.zeros(K)
-    grid = np.linspace(0.0, 1.0, n_samples)
-    for j in range(K):
-        lo, hi, found = 0.0, float(f.spans[j]), False
-        for _ in range(n_rounds):
-            ts = lo + (hi - lo) * grid
-            moved = rodrigues(points[j + 1:], points[j], axes[j], ts)  # (S, P, 3)
-            starts = np.concatenate([np.broadcast_to(points[j], (len(ts), 1, 3)),
-                                     moved[:, :-1]], axis=1)
-            touch = _clearance(obj, starts, moved, f.half_t[j:], n_link_samples) <= 0.0
-            if not touch.any():
-                if not found:  # free over the whole range: the joint goes to its limit
-                    lo = hi = float(f.spans[j])
-                break
-            first = int(touch.argmax())
-            lo, hi, found = float(ts[max(first - 1, 0)]), float(ts[first]), True
-            if first == 0:  # touching at the start: the joint stays
-                break
-        thetas[j] = lo
-        points[j + 1:] = rodrigues(points[j + 1:], points[j], axes[j], np.array([lo]))[0]
-        axes[j + 1:] = rodrigues(axes[j + 1:], np.zeros(3), axes[j], np.array([lo]))[0]
-    return thetas
+    return _close_fingers(obj, [f], n_samples, n_rounds, n_link_samples)[0]
 
 
 def close_hand(hand, obj, T_hand_to_world: np.ndarray, q_start: np.ndarray | None = None,
@@ -224,18 +297,21 @@ def close_hand(hand, obj, T_hand_to_world: np.ndarray, q_start: np.ndarray | Non
     n_rounds = check_int("n_rounds", n_rounds, 1, 20)
     n_link_samples = check_int("n_link_samples", n_link_samples, 2, 100)
     chains = _fingers(hand, q, T, names)
-    for f in chains:
-        q[f.q_index] += _close_finger(obj, f, n_samples, n_rounds, n_link_samples)
+    for f, theta in zip(chains, _close_fingers(obj, chains, n_samples, n_rounds,
+                                               n_link_samples), strict=True):
+        q[f.q_index] += theta
     closed = _fingers(hand, q, T, names)
-    clearance, tip_clearance, tip_points = [], [], []
     u = np.linspace(0.0, 1.0, n_link_samples)[:, None]
+    parts = []
     for f in closed:
         starts, ends = f.points[:-1], f.points[1:]
-        clearance.append(_clearance(obj, starts[None], ends[None], f.half_t, n_link_samples)[0])
-        tip_clearance.append(_clearance(obj, starts[None, -1:], ends[None, -1:],
-                                        f.half_t[-1:], n_link_samples)[0])
-        distal = starts[-1] + (ends[-1] - starts[-1]) * u
-        tip_points.append(distal[int(np.argmin(obj.signed_distance(distal)))])
+        parts += [(starts[None], ends[None], f.half_t),
+                  (starts[None, -1:], ends[None, -1:], f.half_t[-1:])]
+    values = [v[0] for v in _clearances(obj, parts, n_link_samples)]
+    clearance, tip_clearance = values[0::2], values[1::2]
+    distal = np.array([f.points[-2] + (f.points[-1] - f.points[-2]) * u for f in closed])
+    d = obj.signed_distance(distal.reshape(-1, 3)).reshape(len(closed), -1)
+    tip_points = distal[np.arange(len(closed)), np.argmin(d, axis=1)]
     contacts, normals = project_to_surface(obj, np.array(tip_points))
     clearance_a = np.array(clearance)
     return ClosedHand(
