@@ -27,6 +27,8 @@ The objective (seed 000, Eq. 1)
 
 from __future__ import annotations
 
+import functools
+import importlib.util
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -54,6 +56,18 @@ __all__ = [
 ]
 
 #: Smallest projection factor ``c_i`` at which a finger still wraps (below: along the axis).
+#: Whether :meth:`PlanarProblem.objective` runs compiled (:mod:`._contact_compiled`, numba)
+#: or in Python (:func:`.models.placement`, :func:`.contact.chain_distance_sum`).
+COMPILED = importlib.util.find_spec("numba") is not None
+
+
+@functools.cache
+def _compiled_objective():
+    """:func:`._contact_compiled.objective`, imported on first use (numba loads or compiles
+    it then)."""
+    from ._contact_compiled import objective
+
+    return objective
 _C_MIN = 1e-9
 
 
@@ -157,6 +171,8 @@ class PlanarProblem:
             "mcp": mcp_layout(self.params, self.model, self.betas),
             "lengths": self.params.link_lengths.tolist(),
             "upper": self.params.flexion_upper.tolist(),
+            "lengths_array": np.asarray(self.params.link_lengths, dtype=float),
+            "upper_array": np.asarray(self.params.flexion_upper, dtype=float),
         }
         object.__setattr__(self, "_cache", cache)
 
@@ -194,6 +210,8 @@ class PlanarProblem:
     def objective(self, x: float, alpha: float) -> float:
         """Eq. 1 at ``(x, alpha)``, m (``inf`` where a finger lies along the axis)."""
         cache = self._cache
+        if COMPILED:  # the same placement and sums compiled (numba): the explorer's time
+            return _compiled_objective()(float(x), float(alpha), *self._compiled_args())
         pl = placement(x, alpha, self.radius, self.params, self.gammas, self.betas,
                        self.object_position, self.model, cache["mcp"])
         if min(pl.c) <= _C_MIN:
@@ -203,6 +221,21 @@ class PlanarProblem:
             total += chain_distance_sum(pl.w[i], -pl.h0, pl.c[i], cache["lengths"], pl.radii,
                                         cache["upper"])
         return total
+
+    def _compiled_args(self) -> tuple:
+        """The problem's constants for :func:`._contact_compiled.objective` (once)."""
+        cache = self._cache
+        if "compiled" not in cache:
+            mcp = cache["mcp"]
+            pl = placement(0.0, 0.0, self.radius, self.params, self.gammas, self.betas,
+                           self.object_position, self.model, mcp)
+            cache["compiled"] = (
+                self.model == "exact", np.ascontiguousarray(mcp[:, 0], dtype=float),
+                np.ascontiguousarray(mcp[:, 1], dtype=float), float(self.object_position[0]),
+                np.asarray(pl.directions, dtype=float), float(pl.h0),
+                cache["lengths_array"], np.asarray(pl.radii, dtype=float),
+                cache["upper_array"], _C_MIN)
+        return cache["compiled"]
 
     def wrap(self, x: float, alpha: float) -> Wrap:
         """The hand wrapped at ``(x, alpha)`` (:class:`Wrap`)."""

@@ -2,8 +2,8 @@
 
 numba compiles the force-closure simplex and the epsilon walks on first use and caches the
 machine code beside their source (about 15 s once; later processes load it in well under a
-second). ``scripts/setup`` and Binder's ``postBuild`` run this, so that a lesson's first
-force-closure test does not wait for the compiler.
+second). :mod:`graspviz.warm_up`, which ``scripts/setup`` and Binder's ``postBuild`` run,
+calls this, so that a lesson's first force-closure test does not wait for the compiler.
 """
 
 from __future__ import annotations

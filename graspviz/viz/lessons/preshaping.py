@@ -83,14 +83,20 @@ class PreshapeExplorer:
             params = replace(preshape.HandParams.table1(printed=self.printed.value),
                              palm_thickness=self.palm.value / 1000)
             radius = self.radius.value / 1000
-            # the engine's own check (a bisection, ~1 ms) once per hand; above the largest
-            # radius the engine checks again and raises its CannotWrapError
+            # the largest wrappable radius is a bisection (about 25 ms) per hand, so a new
+            # palm thickness asks can_wrap (one fixed-alpha search, about 2 ms) whether this
+            # radius wraps; the bisection runs only where it does not, in the engine's own
+            # check, which then raises its CannotWrapError with the allowed range
             key = (bool(self.printed.value), float(self.palm.value))
-            if key not in self._largest:
-                self._largest[key] = preshape.largest_wrappable_radius(params)
+            if key in self._largest:
+                check = radius > self._largest[key]
+            else:
+                check = not preshape.can_wrap(radius, params)
+                if check:
+                    self._largest[key] = preshape.largest_wrappable_radius(params)
             result = preshape.optimize_power_grasp(
                 radius, params, inclination=math.radians(self.inclination.value),
-                check_wrap=radius > self._largest[key])
+                check_wrap=check)
             summary = summary_html(result)  # before any widget changes: they change together
         except Exception as exc:  # noqa: BLE001 - every engine error reaches the panel
             self.result = None
