@@ -3,8 +3,8 @@
 numba compiles on first use and caches the machine code beside the source; later
 processes load it in well under a second. ``scripts/setup`` and Binder's ``postBuild``
 run this, so that no lesson waits for the compiler: the force-closure simplex and the
-epsilon walks (:mod:`graspviz.quality`, about 15 s) and Eq. 1's finger sums
-(:mod:`graspviz.preshape`, a few seconds).
+epsilon walks (:mod:`graspviz.quality`, about 10 s) and Eq. 1's finger sums
+(:mod:`graspviz.preshape`, a few seconds): 12.7 s in all on the CI machine.
 """
 
 from __future__ import annotations

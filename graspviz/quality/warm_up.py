@@ -1,7 +1,7 @@
 """``python -m graspviz.quality.warm_up``: compile graspviz.quality's loops now.
 
 numba compiles the force-closure simplex and the epsilon walks on first use and caches the
-machine code beside their source (about 15 s once; later processes load it in well under a
+machine code beside their source (about 10 s once; later processes load it in well under a
 second). :mod:`graspviz.warm_up`, which ``scripts/setup`` and Binder's ``postBuild`` run,
 calls this, so that a lesson's first force-closure test does not wait for the compiler.
 """
