@@ -105,4 +105,23 @@ def test_moving_the_box_changes_the_selected_grasp_and_the_view_follows(lesson08
     assert "select/skipped" in report["items"]  # the skipped better-rated ones are drawn
     print(f"\nlesson 08: page ready in {st.timings['page ready (s)']:.0f} s; selection "
           f"changed from rank {first} to {shown_rank(st)} at x = {changed_at} m; {st.log}")
+
+    # the explorer's other controls, as the lesson asks ("move the object ... or turn it"):
+    # y and yaw to both ends and back, every criterion, then Execute
+    for label in ("object y (m)", "object yaw (rad)"):
+        st.drive_slider(label)
+        no_explorer_error(st)
+    criteria = st.options("criterion")
+    assert criteria == ["d_z", "euclidean", "nearest"], criteria
+    for criterion in [*criteria[1:], criteria[0]]:
+        st.select("criterion", criterion)
+        st.check(f"criterion {criterion}", scene_changes=True)
+        no_explorer_error(st)
+        summary = st.page.locator(".widget-html", has_text="selected:")
+        if summary.count():  # the rating the summary quotes is the chosen criterion's
+            assert f"({criterion} = " in summary.first.inner_text()
+    st.button("Execute").click()
+    report = st.check("Execute", scene_changes=True)
+    no_explorer_error(st)
+    assert "robot" in report["items"], report["items"]
     st.page.close()
