@@ -2,9 +2,9 @@
 
 Exactly on the machine that wrote them; on another CPU, OpenBLAS picks other kernels
 (``DYNAMIC_ARCH``) whose round-off the generator's fits amplify: on an AMD EPYC the joint
-angles came out up to 7e-8 rad (7e-8 of the wrist positions in m) from files written on
-the CI machine. So the floating-point fields are compared to ``ATOL``, far below anything
-a grasp space or a lesson can show, and the integer and text fields exactly.
+angles came out up to 7e-8 rad from the files, which the CI machine reproduces bit for
+bit. So the floating-point fields are compared to ``ATOL``, far below anything a grasp
+space or a lesson can show, and the integer and text fields exactly.
 """
 
 import numpy as np
