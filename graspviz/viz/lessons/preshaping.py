@@ -61,6 +61,7 @@ class PreshapeExplorer:
         self.view = PreshapeView()
         self.result: preshape.PreshapeResult | None = None
         self._largest: dict[tuple[bool, float], float] = {}  # (printed, palm mm) -> m
+        self._wraps: dict[tuple[bool, float], float] = {}  # largest radius seen to wrap, m
         for w in (self.radius, self.inclination, self.palm, self.printed):
             w.observe(lambda _change: self.update(), names="value")
         self.widget = W.VBox([self.radius, self.inclination, self.palm, self.printed,
@@ -85,15 +86,20 @@ class PreshapeExplorer:
             radius = self.radius.value / 1000
             # the largest wrappable radius is a bisection (about 25 ms) per hand, so a new
             # palm thickness asks can_wrap (one fixed-alpha search, about 2 ms) whether this
-            # radius wraps; the bisection runs only where it does not, in the engine's own
-            # check, which then raises its CannotWrapError with the allowed range
+            # radius wraps, and a smaller radius of the same hand then wraps too (the
+            # bisection's own assumption); the bisection runs only where it does not, and
+            # the engine's check (cached) raises its CannotWrapError with the allowed range
             key = (bool(self.printed.value), float(self.palm.value))
             if key in self._largest:
                 check = radius > self._largest[key]
+            elif radius <= self._wraps.get(key, 0.0):
+                check = False
             else:
                 check = not preshape.can_wrap(radius, params)
                 if check:
                     self._largest[key] = preshape.largest_wrappable_radius(params)
+                else:
+                    self._wraps[key] = radius
             result = preshape.optimize_power_grasp(
                 radius, params, inclination=math.radians(self.inclination.value),
                 check_wrap=check)
