@@ -10,7 +10,8 @@ every live walk's ``d x N`` tableau in several passes through memory; here a wal
 tableau (about 2 kB) stays in the CPU's cache. The walks of one grasp run one after the
 other, so a walk that meets an earlier one's vertex stops (the numpy code, with all walks
 in step, stops whichever arrives second): the same vertices are climbed to, and the two
-agree to round-off (``tests/quality/test_polar.py``).
+agree to round-off (``tests/quality/test_backends.py``; against Qhull:
+``tests/quality/test_polar.py``).
 
 numba compiles these functions on first use (a few seconds) and caches the machine code
 beside this file (``cache=True``); later processes load it.

@@ -40,9 +40,9 @@ Two implementations (``backend``): ``"compiled"`` (the default,
 :mod:`._polar_compiled`) runs the walks of one grasp after another as numba-compiled loops,
 so a walk's tableau stays in the CPU's cache; ``"numpy"`` runs them in lock step as
 described here. They agree to round-off (6e-12 relative on the benchmark's grasps). The
-compiled walks take 0.27 s wall on two threads for the benchmark's 10,000 grasps (0.48 s
-CPU; most of it reaching the start vertices, a third the climbs), the lock-step ones
-about 1.1 s on a quiet machine. In lock step (figures from
+compiled walks take 0.27 s wall on two threads for the benchmark's 10,000 grasps (0.52 s
+CPU; about three quarters of it reaching the start vertices, a quarter the climbs), the
+lock-step ones about 1.1 s on a quiet machine. In lock step (figures from
 ``benchmarks/bench_hypotheses.py``, 10,000 grasps, 8,062 closing, 12
 starts, measured): 96,744 walks, 376,765 walk-pivot steps (ratio tests of a live walk) in
 19 lock-step pivots per chunk on average (24 at most); 73,284 walks stop at a vertex
