@@ -15,18 +15,30 @@ module              holds
 ==================  =====================================================================
 """
 
-from .basis import WIDTH_FACTOR, GaussianBasis
+from .basis import MAX_BASIS, WIDTH_FACTOR, GaussianBasis
 from .canonical import DEFAULT_ALPHA_X, CanonicalSystem
 from .demonstrations import ReachDemonstrations, reach_demonstrations
-from .dmp import DEFAULT_ALPHA_Z, DEFAULT_BASIS, DMP
+from .dmp import (
+                  DEFAULT_ALPHA_Z,
+                  DEFAULT_BASIS,
+                  DMP,
+                  MAX_DIMS,
+                  MAX_STEP_CELLS,
+                  MAX_STEPS,
+                  MAX_TAU,
+                  MIN_TAU,
+                  RK4_STEP_BOUND,
+)
 from .latent import LatentDMP, LatentRollout
 from .orientation import OrientationDMP, OrientationTrajectory
-from .reach import ReachAndGrasp, reach_and_grasp
+from .reach import MAX_REACH_STEPS, ReachAndGrasp, reach_and_grasp
 from .shapes import WEIGHTINGS, NormalisedShapes, normalised_shapes
 from .trajectory import Trajectory
 
 __all__ = [
-    "DEFAULT_ALPHA_X", "DEFAULT_ALPHA_Z", "DEFAULT_BASIS", "DMP", "WEIGHTINGS", "WIDTH_FACTOR",
+    "DEFAULT_ALPHA_X", "DEFAULT_ALPHA_Z", "DEFAULT_BASIS", "DMP", "MAX_BASIS", "MAX_DIMS",
+    "MAX_REACH_STEPS", "MAX_STEPS", "MAX_STEP_CELLS", "MAX_TAU", "MIN_TAU", "RK4_STEP_BOUND",
+    "WEIGHTINGS", "WIDTH_FACTOR",
     "CanonicalSystem", "GaussianBasis", "LatentDMP", "LatentRollout", "NormalisedShapes",
     "OrientationDMP", "OrientationTrajectory", "ReachAndGrasp", "ReachDemonstrations",
     "Trajectory", "reach_and_grasp",

@@ -55,6 +55,22 @@ global regression, a choice: Ijspeert et al. also describe locally weighted regr
 :meth:`DMP.rollout` integrates the system in normalised time with the classical fourth-order
 Runge-Kutta method and the phase in closed form, so a rollout with ``tau = 2`` samples the
 ``tau = 1`` rollout at half the time, to rounding.
+
+Step size and stability
+-----------------------
+Explicit RK4 is stable for ``h lambda`` inside its stability region only (on the negative
+real axis down to about -2.785; on the imaginary axis to about 2.83), where ``lambda``
+are the eigenvalues of the spring-damper in normalised time, ``s^2 + alpha_z s +
+alpha_z beta_z = 0`` (``-alpha_z / 2``, twice, when critically damped). Sampled coarsely
+(2 or 3 samples) or stiff (``alpha_z = 1000``), the printed system would explode (to
+``1e114`` at the default 101 samples). graspviz therefore chooses the integration step
+from the stiffness: every sample interval ``h`` is split into ``ceil(h |lambda|_max /
+RK4_STEP_BOUND)`` RK4 sub-steps (``RK4_STEP_BOUND = 1``, well inside the region, a
+choice), and the rollout is returned at the requested samples only. Memory is bounded:
+the sub-steps times ``n_basis + n_dims`` may not exceed :data:`MAX_STEP_CELLS` (each float
+array of the integration is then at most 80 MB), and a rollout that overflows (a NaN or
+infinity anywhere, e.g. from ``|goal - y0|`` near ``1e308``) raises an
+:class:`~graspviz.errors.InputError` instead of returning it.
 """
 
 from __future__ import annotations
@@ -67,7 +83,8 @@ from .basis import WIDTH_FACTOR, GaussianBasis
 from .canonical import DEFAULT_ALPHA_X, CanonicalSystem
 from .trajectory import Trajectory
 
-__all__ = ["DEFAULT_ALPHA_Z", "DEFAULT_BASIS", "DMP", "MAX_DIMS", "MAX_STEPS"]
+__all__ = ["DEFAULT_ALPHA_Z", "DEFAULT_BASIS", "DMP", "MAX_DIMS", "MAX_STEPS", "MAX_STEP_CELLS",
+           "MAX_TAU", "MIN_TAU", "RK4_STEP_BOUND", "substeps"]
 
 #: Basis functions per dimension by default.
 DEFAULT_BASIS = 30
@@ -79,6 +96,14 @@ MAX_DIMS = 1000
 MAX_STEPS = 1_000_000
 #: Relative ridge on ``Phi^T Phi``.
 RIDGE = 1e-10
+#: Largest ``steps x (n_basis + n_dims)`` of one fit or rollout (RK4 sub-steps included):
+#: every float array of the computation then holds at most 1e7 numbers (80 MB).
+MAX_STEP_CELLS = 10_000_000
+#: Shortest and longest time scale ``tau`` (a demonstration's duration, a rollout's), s.
+MIN_TAU, MAX_TAU = 1e-3, 1e6
+#: Largest ``h |lambda|`` of one RK4 sub-step (normalised time; RK4's stability region
+#: reaches about 2.785 on the negative real axis): a choice, see the module docstring.
+RK4_STEP_BOUND = 1.0
 
 
 class DMP:
@@ -189,6 +214,16 @@ class DMP:
             k = int(np.flatnonzero(np.diff(t) <= 0)[0])
             raise InputError(f"t must increase strictly (s), but t[{k + 1}] = {t[k + 1]:.6g} "
                              f"<= t[{k}] = {t[k]:.6g}", "t", t)
+        with np.errstate(over="ignore"):
+            duration = float(t[-1] - t[0])
+        if not MIN_TAU <= duration <= MAX_TAU:
+            raise InputError(f"t must span [{MIN_TAU:g}, {MAX_TAU:g}] s (the duration tau), "
+                             f"got t[-1] - t[0] = {duration:.6g} s", "t", t)
+        cells = t.size * (self.n_basis + self.n_dims)
+        if cells > MAX_STEP_CELLS:
+            raise InputError(f"T x (n_basis + n_dims) = {t.size} x {self.n_basis + self.n_dims}"
+                             f" = {cells} is more than MAX_STEP_CELLS = {MAX_STEP_CELLS}: use "
+                             "fewer samples or basis functions", "t", t)
         y = check_array("y", y)
         if y.ndim == 1 and self.n_dims == 1:
             y = y[:, None]
@@ -213,11 +248,17 @@ class DMP:
             ``self``, with ``weights``, ``y0``, ``goal``, ``tau`` and ``n_steps`` set.
         """
         t, y = self._check_demo(t, y)
-        x, f, a = self.forcing_target(t, y)
-        Phi = self.basis.normalised(x)
-        A = Phi.T @ Phi
-        A += RIDGE * max(float(np.trace(A)) / self.n_basis, 1e-300) * np.eye(self.n_basis)
-        self.weights = np.linalg.solve(A, Phi.T @ f)
+        with np.errstate(over="ignore", invalid="ignore"):
+            x, f, a = self.forcing_target(t, y)
+            Phi = self.basis.normalised(x)
+            A = Phi.T @ Phi
+            A += RIDGE * max(float(np.trace(A)) / self.n_basis, 1e-300) * np.eye(self.n_basis)
+            weights = np.linalg.solve(A, Phi.T @ f) if np.all(np.isfinite(f)) else f[:1]
+        if not np.all(np.isfinite(weights)):
+            raise InputError(f"the demonstration's forcing target overflows (not finite): its "
+                             f"values or their second derivatives are too large (max |y| = "
+                             f"{np.abs(y).max():.3g})", "y", y)
+        self.weights = weights
         self.y0, self.goal = y[0].copy(), y[-1].copy()
         self.tau = float(t[-1] - t[0])
         self.n_steps = int(t.size)
@@ -231,8 +272,7 @@ class DMP:
     def time_grid(self, tau: float | None = None, dt: float | None = None,
                   n_steps: int | None = None) -> tuple[np.ndarray, float]:
         """The rollout's sample times ``(n_steps,)`` s and ``tau`` (see :meth:`rollout`)."""
-        tau = self.tau if tau is None else check_real("tau", tau, 0.0, 1e6, unit="s",
-                                                      low_open=True)
+        tau = self.tau if tau is None else check_real("tau", tau, MIN_TAU, MAX_TAU, unit="s")
         if n_steps is not None:
             n_steps = check_int("n_steps", n_steps, 2, MAX_STEPS)
         if dt is not None:
@@ -257,7 +297,8 @@ class DMP:
         y0, goal : ndarray, shape (D,), optional
             Start (at rest) and goal; default the demonstration's.
         tau : float, optional
-            Time scale, s, in ``(0, 1e6]``; default the demonstration's duration.
+            Time scale, s, in ``[MIN_TAU, MAX_TAU]`` = ``[1e-3, 1e6]``; default the
+            demonstration's duration.
         dt : float, optional
             Sample spacing, s, in ``(0, tau]``; default ``tau / (n_steps - 1)``.
         n_steps : int, optional
@@ -269,6 +310,12 @@ class DMP:
         -------
         Trajectory
             ``t`` from 0, ``y``, ``yd``, ``ydd`` ``(n_steps, D)`` and the phase ``x``.
+
+        Raises
+        ------
+        InputError
+            A value out of its range; more than :data:`MAX_STEP_CELLS` cells of work
+            (``substeps`` times ``n_basis + n_dims``); a rollout that is not finite.
         """
         y0 = self._check_vector("y0", y0, self.y0)
         g = self._check_vector("goal", goal, self.goal)
@@ -278,10 +325,56 @@ class DMP:
     def integrate(self, y0: np.ndarray, g: np.ndarray, t: np.ndarray, tau: float
                   ) -> Trajectory:
         """Integrate from ``y0 (D,)`` at rest towards ``g (D,)`` at the times ``t (T,)``
-        (from 0, s) with time scale ``tau`` (s): :meth:`rollout` without the checks."""
-        a = g - y0
+        (from 0, s) with time scale ``tau`` (s): :meth:`rollout` without the value checks.
+
+        Each sample interval is split into :func:`substeps` RK4 steps (see the module
+        docstring). Raises :class:`~graspviz.errors.InputError` for more than
+        :data:`MAX_STEP_CELLS` cells of work or a result that is not finite.
+        """
+        with np.errstate(over="ignore", invalid="ignore"):
+            a = g - y0
         az, bz = self.alpha_z, self.beta_z
         s = t / tau
+        m = substeps(az, bz, np.diff(s))
+        idx = np.concatenate([[0], np.cumsum(m)])
+        n = int(idx[-1]) + 1
+        cells = n * (self.n_basis + self.n_dims)
+        if cells > MAX_STEP_CELLS:
+            raise InputError(
+                f"this rollout needs {n} RK4 steps ({t.size} samples, up to {int(m.max())} "
+                f"sub-steps each for stability with alpha_z = {az:g}, beta_z = {bz:g}) and "
+                f"steps x (n_basis + n_dims) = {cells} is more than MAX_STEP_CELLS = "
+                f"{MAX_STEP_CELLS}: use fewer samples, a shorter span (n_steps dt / tau) or "
+                "fewer basis functions", "n_steps", t.size)
+        if n > t.size:  # the sub-step grid: each interval cut into m equal parts
+            start = np.repeat(idx[:-1], m)
+            frac = (np.arange(n - 1) - start) / np.repeat(m, m)
+            s_fine = np.append(np.repeat(s[:-1], m) + frac * np.repeat(np.diff(s), m), s[-1])
+        else:
+            s_fine = s
+        with np.errstate(over="ignore", invalid="ignore"):
+            Z, F = self._rk4(y0, g, a, s_fine)
+            Z, F = Z[idx], F[idx]
+            Y = Z[:, 0, :] + g
+            V = Z[:, 1, :]
+            acc = az * (bz * (g - Y) - V) + F
+            yd, ydd = V / tau, acc / tau ** 2
+        for name, arr in (("y", Y), ("yd", yd), ("ydd", ydd)):
+            if not np.all(np.isfinite(arr)):
+                k = int(np.flatnonzero(~np.all(np.isfinite(arr.reshape(len(arr), -1)),
+                                               axis=1))[0])
+                raise InputError(
+                    f"the rollout is not finite ({name} overflows at sample {k} of "
+                    f"{len(arr)}): the start, goal, weights or tau are too extreme (max |y0| "
+                    f"= {np.abs(y0).max():.3g}, max |goal| = {np.abs(g).max():.3g}, tau = "
+                    f"{tau:.3g} s)", name, arr)
+        return Trajectory(t=t, y=Y, yd=yd, ydd=ydd, x=self.canonical.phase_of_progress(s))
+
+    def _rk4(self, y0: np.ndarray, g: np.ndarray, a: np.ndarray, s: np.ndarray
+             ) -> tuple[np.ndarray, np.ndarray]:
+        """RK4 at the normalised times ``s (S,)``: the states ``(S, 2, D)`` of ``(y - g, y')``
+        and the amplitude-scaled forcing ``a f`` ``(S, D)``."""
+        az, bz = self.alpha_z, self.beta_z
         h = np.diff(s)
         # forcing at every sample and half step (the phase is exact; no integration error)
         s_half = s[:-1] + 0.5 * h
@@ -294,18 +387,25 @@ class DMP:
         M, Na, Nm, Nb = _rk4_linear(A, h)
         U = (Na[:, :, None] * F[:-1, None, :] + Nm[:, :, None] * F_half[:, None, :]
              + Nb[:, :, None] * F[1:, None, :])
-        n = t.size
+        n = s.size
         Z = np.empty((n, 2, self.n_dims))
         z = np.vstack([y0 - g, np.zeros(self.n_dims)])
         Z[0] = z
         for k in range(n - 1):
             z = M[k] @ z + U[k]
             Z[k + 1] = z
-        Y = Z[:, 0, :] + g
-        V = Z[:, 1, :]
-        acc = az * (bz * (g - Y) - V) + F
-        return Trajectory(t=t, y=Y, yd=V / tau, ydd=acc / tau ** 2,
-                          x=self.canonical.phase_of_progress(s))
+        return Z, F
+
+
+def substeps(alpha_z: float, beta_z: float, h: np.ndarray) -> np.ndarray:
+    """RK4 sub-steps ``(S,)`` (ints >= 1) of the sample intervals ``h (S,)`` (normalised
+    time): ``ceil(h |lambda|_max / RK4_STEP_BOUND)``, with ``lambda`` the roots of
+    ``s^2 + alpha_z s + alpha_z beta_z`` (see the module docstring)."""
+    disc = alpha_z * alpha_z - 4.0 * alpha_z * beta_z
+    # real roots: the larger magnitude is (alpha_z + sqrt(disc)) / 2; complex: sqrt(a b)
+    rho = (alpha_z + np.sqrt(disc)) / 2.0 if disc >= 0 else np.sqrt(alpha_z * beta_z)
+    steps = np.asarray(h, dtype=float) * rho / RK4_STEP_BOUND
+    return np.maximum(1, np.ceil(steps * (1.0 - 1e-12))).astype(np.int64)
 
 
 def _rk4_linear(A: np.ndarray, h: np.ndarray

@@ -31,7 +31,7 @@ from .._checks import check_array, check_int, check_real, check_transform
 from ..errors import InputError
 from .latent import LatentDMP
 
-__all__ = ["FINAL_ITERATIONS", "POSITION_TOL", "ROTATION_TOL", "ROTATION_WEIGHT",
+__all__ = ["FINAL_ITERATIONS", "MAX_REACH_STEPS", "POSITION_TOL", "ROTATION_TOL", "ROTATION_WEIGHT",
            "ReachAndGrasp", "reach_and_grasp"]
 
 #: Rotation error weight in the differential IK, m/rad.
@@ -42,6 +42,8 @@ ROTATION_TOL = 1e-2
 #: Damped least-squares steps per sample along the way, and at most at the goal.
 STEPS_PER_SAMPLE = 8
 FINAL_ITERATIONS = 200
+#: Largest number of samples of the reach (``n_steps``, at least 2) and of the lift.
+MAX_REACH_STEPS = 10000
 
 
 @dataclass(frozen=True)
@@ -237,11 +239,11 @@ def reach_and_grasp(robot, latent_dmp: LatentDMP, T_wrist_goal: np.ndarray,
                                                                 (robot.nq,))
     tau = latent_dmp.tau if tau is None else check_real("tau", tau, 0.0, 60.0, unit="s",
                                                         low_open=True)
-    n_steps = check_int("n_steps", n_steps, 2, 10000)
+    n_steps = check_int("n_steps", n_steps, 2, MAX_REACH_STEPS)
     lift_height = check_real("lift_height", lift_height, 0.0, 0.5, unit="m")
     lift_duration = check_real("lift_duration", lift_duration, 0.0, 60.0, unit="s",
                                low_open=True)
-    lift_steps = check_int("lift_steps", lift_steps, 1, 10000)
+    lift_steps = check_int("lift_steps", lift_steps, 1, MAX_REACH_STEPS)
     damping = check_real("damping", damping, 0.0, 1.0, unit="m")
 
     arm = _ArmFollower(robot, T_base, damping)

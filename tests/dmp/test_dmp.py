@@ -138,7 +138,7 @@ def test_bad_construction_names_value_and_range(kwargs, name, text):
 def test_bad_rollout_and_fit_input():
     t, y = minimum_jerk()
     dmp = DMP(1).fit(t, y)
-    with pytest.raises(InputError, match=r"tau must be in \(0, 1e\+06\] s, got -1") as err:
+    with pytest.raises(InputError, match=r"tau must be in \[0.001, 1e\+06\] s, got -1") as err:
         dmp.rollout(tau=-1.0)
     assert err.value.name == "tau" and err.value.value == -1.0
     with pytest.raises(InputError, match=r"goal must have shape \(1,\)"):

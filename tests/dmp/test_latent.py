@@ -146,7 +146,7 @@ def test_bad_input(tripod):
         ldmp.rollout(g_goal=np.zeros(4))
     with pytest.raises(InputError, match="T_wrist_goal"):
         ldmp.rollout(T_wrist_goal=np.zeros((4, 4)))
-    with pytest.raises(InputError, match=r"tau must be in \(0"):
+    with pytest.raises(InputError, match=r"tau must be in \[0.001"):
         ldmp.rollout(tau=-0.5)
     with pytest.raises(InputError, match="space must be a graspviz.synergies.GraspSpace"):
         LatentDMP("tripod")
