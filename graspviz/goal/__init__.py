@@ -26,8 +26,13 @@ Metres and radians.
 from .estimate import (
     DEFAULT_MAX_ITER,
     DEFAULT_PRECISION,
+    DEFAULT_REACH_TOL,
     DEFAULT_TOL,
     DEFAULT_WEIGHTS,
+    MAX_COORDINATE,
+    MAX_DAMPING_RATIO,
+    MAX_PRECISION,
+    MIN_DAMPING_RATIO,
     GoalResult,
     estimate_goal,
 )
@@ -35,6 +40,7 @@ from .fingers import contacts_for_hand, match_fingers
 from .kinematics import LatentHand, pose_to_vector, vector_to_pose
 from .start import downward_start
 
-__all__ = ["DEFAULT_MAX_ITER", "DEFAULT_PRECISION", "DEFAULT_TOL", "DEFAULT_WEIGHTS",
-           "GoalResult", "LatentHand", "contacts_for_hand", "downward_start", "estimate_goal",
-           "match_fingers", "pose_to_vector", "vector_to_pose"]
+__all__ = ["DEFAULT_MAX_ITER", "DEFAULT_PRECISION", "DEFAULT_REACH_TOL", "DEFAULT_TOL",
+           "DEFAULT_WEIGHTS", "MAX_COORDINATE", "MAX_DAMPING_RATIO", "MAX_PRECISION",
+           "MIN_DAMPING_RATIO", "GoalResult", "LatentHand", "contacts_for_hand", "downward_start",
+           "estimate_goal", "match_fingers", "pose_to_vector", "vector_to_pose"]

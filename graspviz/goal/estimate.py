@@ -37,7 +37,18 @@ graspviz's readings and choices (each in the lesson, 06_goal_estimation):
   kept (``GoalResult.starts`` says how many were tried).
 * Convergence: the step's largest component below ``tol`` (metres, radians, latent
   units); over-constrained contacts need not be reached exactly, so convergence does not
-  mean a small error: read ``mean_error``.
+  mean a small error. ``GoalResult.reached`` says whether every fingertip ended within
+  ``reach_tol`` of its contact (default ``DEFAULT_REACH_TOL`` = 5 mm, a choice: about a
+  third of the Allegro fingertip's radius); ``converged`` alone only says that the
+  iteration stopped moving (an unreachable contact, 0.5 m off, converges at 81 mm).
+* Ranges (graspviz's bounds, so that the step cannot vanish or overflow): precisions in
+  ``(0, MAX_PRECISION]`` = ``(0, 1e12]`` 1/m²; the damping-to-precision ratio
+  ``max(W) / min(C)`` at most ``MAX_DAMPING_RATIO`` (1e4; at 1e8 the first step is below
+  ``tol`` and nothing moves) and, with ``adaptive=True``, ``min(W) / max(C)`` at least
+  ``MIN_DAMPING_RATIO`` (1e-12; with ``W = 0`` or precisions of 1e14 the adapted step
+  never decreases the error and the run stops at its start); contacts and the start's
+  position within ``MAX_COORDINATE`` (10 m) of the origin, the start's rotation vector
+  within ``[-10, 10]`` rad and its latent part within the space's range.
 """
 
 from __future__ import annotations
@@ -48,15 +59,16 @@ from typing import Any
 
 import numpy as np
 
-from .._checks import check_array, check_int, check_points, check_real
+from .._checks import check_array, check_int, check_points, check_real, short_repr
 from ..errors import InputError
 from ..optim import damped_least_squares
 from .fingers import match_fingers
 from .kinematics import LatentHand, vector_to_pose
 from .start import downward_start
 
-__all__ = ["DEFAULT_PRECISION", "DEFAULT_RESTART_ERROR", "DEFAULT_WEIGHTS", "RESTART_YAWS",
-           "GoalResult", "estimate_goal"]
+__all__ = ["DEFAULT_PRECISION", "DEFAULT_REACH_TOL", "DEFAULT_RESTART_ERROR", "DEFAULT_WEIGHTS",
+           "MAX_COORDINATE", "MAX_DAMPING_RATIO", "MAX_PRECISION", "MIN_DAMPING_RATIO",
+           "RESTART_YAWS", "GoalResult", "estimate_goal"]
 
 #: Precision of each task variable, 1/m²: a fingertip standard deviation of 1 cm.
 DEFAULT_PRECISION = 1e4
@@ -68,6 +80,18 @@ DEFAULT_RESTART_ERROR = 1e-3
 #: Default iteration limit and step tolerance.
 DEFAULT_MAX_ITER = 100
 DEFAULT_TOL = 1e-7
+#: A goal is reached when every fingertip is within this of its contact, m.
+DEFAULT_REACH_TOL = 5e-3
+#: Largest precision, 1/m² (a fingertip standard deviation of 1 micrometre).
+MAX_PRECISION = 1e12
+#: Bounds of the damping-to-precision ratio: ``max(W) / min(C)`` and, adaptive,
+#: ``min(W) / max(C)`` (see the module docstring).
+MAX_DAMPING_RATIO = 1e4
+MIN_DAMPING_RATIO = 1e-12
+#: Largest coordinate of a contact or of the start's position, m.
+MAX_COORDINATE = 10.0
+#: Largest rotation-vector component of a start, rad.
+MAX_ROTATION = 10.0
 
 
 @dataclass(frozen=True)
@@ -93,6 +117,10 @@ class GoalResult:
     iterations : int
     converged : bool
         The step fell below ``tol`` within ``max_iter`` (not: the contacts were reached).
+    reached : bool
+        Every fingertip within ``reach_tol`` of its contact (``max_error <= reach_tol``).
+    reach_tol : float
+        The tolerance of ``reached``, m.
     history : ndarray, shape (iterations + 1, 6 + k)
         Every iterate ``y`` (palm origin, rotation vector, ``g``), the start first.
     history_fingertips : ndarray, shape (iterations + 1, F, 3)
@@ -125,6 +153,8 @@ class GoalResult:
     grasp_type: str = ""
     hand: str = ""
     starts: int = 1
+    reached: bool = False
+    reach_tol: float = DEFAULT_REACH_TOL
 
     @property
     def mean_error(self) -> float:
@@ -139,7 +169,8 @@ class GoalResult:
     def __repr__(self) -> str:
         return (f"GoalResult({self.grasp_type!r}, hand={self.hand!r}, mean_error="
                 f"{1000 * self.mean_error:.3f} mm, max_error={1000 * self.max_error:.3f} mm, "
-                f"iterations={self.iterations}, converged={self.converged})")
+                f"iterations={self.iterations}, converged={self.converged}, "
+                f"reached={self.reached})")
 
 
 def _space(space: Any, hand: Any):
@@ -160,14 +191,15 @@ def _space(space: Any, hand: Any):
 
 
 def _per_task(name: str, value: Any, F: int) -> np.ndarray:
-    """Precisions: a number, ``(F,)`` per contact or ``(3F,)`` per task variable; > 0."""
-    a = np.asarray(value, dtype=float) if not isinstance(value, str) else None
-    if a is None or a.shape not in ((), (F,), (3 * F,)):
+    """Precisions: a number, ``(F,)`` per contact or ``(3F,)`` per task variable; in
+    ``(0, MAX_PRECISION]``."""
+    a = check_array(name, value)  # refuses booleans and strings, NaN and inf
+    if a.shape not in ((), (F,), (3 * F,)):
         raise InputError(f"{name} must be a number, shape ({F},) or ({3 * F},), got "
-                         f"{value!r}", name, value)
-    a = check_array(name, a)
-    if np.any(a <= 0):
-        raise InputError(f"{name} must be > 0 (1/m², inverse variances), got {a}", name, value)
+                         f"{short_repr(value)}", name, value)
+    if np.any(a <= 0) or np.any(a > MAX_PRECISION):
+        raise InputError(f"{name} must be in (0, {MAX_PRECISION:g}] (1/m², inverse "
+                         f"variances), got {short_repr(a)}", name, value)
     if a.shape == ():
         return np.full(3 * F, float(a))
     return np.repeat(a, 3) if a.shape == (F,) else a
@@ -189,11 +221,10 @@ def _weights(value: Any, k: int) -> np.ndarray:
                             np.full(3, check_real("weights['rotation']", kinds["rotation"], 0.0)),
                             np.full(k, check_real("weights['latent']", kinds["latent"], 0.0))])
         return w
-    a = np.asarray(value, dtype=float) if not isinstance(value, str) else None
-    if a is None or a.shape not in ((), (n,)):
+    a = check_array("weights", value)  # refuses booleans and strings, NaN and inf
+    if a.shape not in ((), (n,)):
         raise InputError(f"weights must be a number, a dict or shape ({n},) (3 translation, "
-                         f"3 rotation, {k} latent), got {value!r}", "weights", value)
-    a = check_array("weights", a)
+                         f"3 rotation, {k} latent), got {short_repr(value)}", "weights", value)
     if np.any(a < 0):
         raise InputError(f"weights must be >= 0, got {a}", "weights", value)
     return np.full(n, float(a)) if a.shape == () else a
@@ -203,7 +234,8 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
                   precisions: Any = DEFAULT_PRECISION, max_iter: int = DEFAULT_MAX_ITER,
                   tol: float = DEFAULT_TOL, fingers: Sequence[str] | None = None,
                   y0: np.ndarray | None = None, adaptive: bool = True, restarts: int = 3,
-                  restart_error: float = DEFAULT_RESTART_ERROR) -> GoalResult:
+                  restart_error: float = DEFAULT_RESTART_ERROR,
+                  reach_tol: float = DEFAULT_REACH_TOL) -> GoalResult:
     """Estimate the wrist pose and latent posture that put the fingertips on ``contacts``.
 
     Parameters
@@ -212,12 +244,15 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
     space : graspviz.synergies.GraspSpace or str
         A grasp space fitted for ``hand``, or a grasp type (its default space).
     contacts : ndarray, shape (F, 3)
-        Metres, world frame, one per finger.
+        Metres, world frame, one per finger, each coordinate within
+        :data:`MAX_COORDINATE` (10 m).
     weights : None, float, dict or ndarray (6 + k,)
         The damping ``W`` (see the module docstring; default :data:`DEFAULT_WEIGHTS`;
-        a dict may give ``translation``, ``rotation``, ``latent``), ``>= 0``.
+        a dict may give ``translation``, ``rotation``, ``latent``), ``>= 0``, with
+        ``max(W) / min(C) <= MAX_DAMPING_RATIO`` and, adaptive,
+        ``min(W) / max(C) >= MIN_DAMPING_RATIO``.
     precisions : float or ndarray (F,) or (3F,)
-        ``C``, 1/m², ``> 0``.
+        ``C``, 1/m², in ``(0, MAX_PRECISION]``.
     max_iter : int
         1 to 100000.
     tol : float
@@ -226,20 +261,34 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
         The finger of each contact row (default: the hand's ``finger_names``, then ``F``
         must equal their number). See :mod:`graspviz.goal.fingers`.
     y0 : ndarray (6 + k,), optional
-        Start instead of :func:`graspviz.goal.downward_start` (no restarts then).
+        Start instead of :func:`graspviz.goal.downward_start` (no restarts then): position
+        within :data:`MAX_COORDINATE` m, rotation vector within ``[-10, 10]`` rad, latent
+        coordinates within the space's range.
     adaptive : bool
         Adapt the damping per step (default) or keep ``W`` fixed as printed in Eq. 8.
     restarts : int
         0 to 3 further downward starts when the error stays above ``restart_error`` (m).
+    reach_tol : float
+        m, ``> 0``: the result is ``reached`` when ``max_error <= reach_tol``.
 
     Raises
     ------
     InputError
-        Wrong shapes, non-finite values, negative or zero precisions, negative weights,
-        unknown grasp type or fingers, a space of another hand.
+        Wrong shapes or types, non-finite values, values out of the ranges above
+        (precisions, weights, their ratio, contacts, the start), unknown grasp type or
+        fingers, a space of another hand, a result that is not finite.
     """
     space = _space(space, hand)
     x_c = check_points("contacts", contacts)
+    if np.abs(x_c).max() > MAX_COORDINATE:
+        raise InputError(f"contacts must lie within [-{MAX_COORDINATE:g}, {MAX_COORDINATE:g}] m "
+                         f"on each axis, got a coordinate of {np.abs(x_c).max():.3g} m",
+                         "contacts", contacts)
+    if not isinstance(adaptive, bool | np.bool_):
+        raise InputError(f"adaptive must be True or False, got {short_repr(adaptive)}",
+                         "adaptive", adaptive)
+    adaptive = bool(adaptive)
+    reach_tol = check_real("reach_tol", reach_tol, 0.0, 1.0, unit="m", low_open=True)
     F = len(x_c)
     if fingers is None:
         if F != len(hand.finger_names):
@@ -260,6 +309,18 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
     c = _per_task("precisions", precisions, F)
     k = space.n_components
     w = _weights(weights, k)
+    ratio = float(w.max() / c.min())
+    if ratio > MAX_DAMPING_RATIO:
+        raise InputError(f"weights / precisions = {ratio:.3g} (largest W over smallest C) is "
+                         f"more than {MAX_DAMPING_RATIO:g}: the step of Eq. 8 vanishes and "
+                         "nothing moves; lower the damping or raise the precisions", "weights",
+                         weights)
+    if adaptive and float(w.min() / c.max()) < MIN_DAMPING_RATIO:
+        raise InputError(f"weights / precisions = {float(w.min() / c.max()):.3g} (smallest W "
+                         f"over largest C) is less than {MIN_DAMPING_RATIO:g}: adaptive damping "
+                         "scales W, so with W (nearly) 0 it cannot damp an overshooting step; "
+                         "raise the damping, lower the precisions or pass adaptive=False",
+                         "weights", weights)
     max_iter = check_int("max_iter", max_iter, 1, 100_000)
     tol = check_real("tol", tol, 0.0)
     lh = LatentHand(hand, space, tips)
@@ -271,7 +332,19 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
     if y0 is None:
         starts = [None, *RESTART_YAWS[:restarts]]  # made when needed
     else:
-        starts = [check_array("y0", y0, (6 + k,))]
+        start = check_array("y0", y0, (6 + k,))
+        if np.abs(start[:3]).max() > MAX_COORDINATE or np.abs(start[3:6]).max() > MAX_ROTATION:
+            raise InputError(f"y0 must have its position within [-{MAX_COORDINATE:g}, "
+                             f"{MAX_COORDINATE:g}] m and its rotation vector within "
+                             f"[-{MAX_ROTATION:g}, {MAX_ROTATION:g}] rad, got "
+                             f"{short_repr(start)}", "y0", y0)
+        out = (start[6:] < space.latent_lower) | (start[6:] > space.latent_upper)
+        if out.any():
+            i = int(np.flatnonzero(out)[0])
+            raise InputError(f"y0's latent coordinate {i} = {start[6 + i]:.6g} is outside the "
+                             f"space's range [{space.latent_lower[i]:.6g}, "
+                             f"{space.latent_upper[i]:.6g}]", "y0", y0)
+        starts = [start]
     target = x_c.reshape(-1)
     seen: dict[bytes, np.ndarray] = {}  # fingertips per iterate, for the history
 
@@ -298,6 +371,9 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
     tips_hist = np.array([seen[p.tobytes()] if p.tobytes() in seen else lh.fingertips(p)
                           for p in path])
     err_hist = np.linalg.norm(tips_hist - x_c, axis=2)
+    if not (np.all(np.isfinite(err_hist)) and np.all(np.isfinite(path))):
+        raise InputError("goal estimation produced non-finite values (an overflow): check the "
+                         "contacts, the start and the damping", "contacts", contacts)
     q, free = lh.posture(y[6:])
     names = tuple(n for n, f in zip(hand.joint_names, free, strict=True) if not f)
     bound = tuple(int(i) for i in np.flatnonzero(
@@ -311,4 +387,5 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
                       history_fingertips=tips_hist, history_errors=err_hist.mean(axis=1),
                       clipped=names, at_latent_bound=bound,
                       grasp_type=getattr(space, "grasp_type", ""), hand=hand.name,
-                      starts=tried)
+                      starts=tried, reached=bool(err_hist[-1].max() <= reach_tol),
+                      reach_tol=reach_tol)

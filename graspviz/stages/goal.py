@@ -167,8 +167,11 @@ class GoalStage(Stage):
             scene.add_trajectory(f"goal/paths/{finger}", goal.history_fingertips[:, k],
                                  color=tuple(colors[k]))
         scene.add_lines("goal/errors", goal.fingertips, goal.contacts, color="red")
+        reached = ("reached" if goal.reached else
+                   f"not reached (max error over {1000 * goal.reach_tol:g} mm)")
         text = (f"goal ({result.grasp_type} space): mean error {1000 * goal.mean_error:.1f} mm, "
-                f"{goal.iterations} iterations{'' if goal.converged else ' (not converged)'}")
+                f"{goal.iterations} iterations, "
+                f"{'converged' if goal.converged else 'not converged'}, {reached}")
         scene.add_label("goal/label", text, goal.contacts.mean(axis=0) + [0.0, 0.0, 0.14])
         if result.animation is not None:
             scene.animation = result.animation

@@ -13,7 +13,7 @@ C4 = np.array([[0.0, 0.0, 0.0], [0.05, 0.0, 0.0], [0.05, 0.03, 0.0], [0.05, 0.06
     ({"contacts": np.zeros((4, 2))}, "contacts", "(N, 3)"),
     ({"contacts": np.zeros((3, 3))}, "contacts", "4 fingers"),
     ({"contacts": np.full((4, 3), np.nan)}, "contacts", "non-finite"),
-    ({"precisions": -1.0}, "precisions", "> 0"),
+    ({"precisions": -1.0}, "precisions", "(0, 1e+12]"),
     ({"precisions": np.ones(5)}, "precisions", "(4,) or (12,)"),
     ({"weights": -1.0}, "weights", ">= 0"),
     ({"weights": np.ones(3)}, "weights", "(11,)"),

@@ -124,7 +124,9 @@ class GoalExplorer:
         self.summary.value = (
             f"<b>{result.grasp_type}</b> space: mean error <b>{1000 * goal.mean_error:.2f} mm"
             f"</b> ({errors} mm) after <b>{goal.iterations}</b> iterations"
-            f"{'' if goal.converged else ' (not converged)'}, {goal.starts} start(s)"
+            f"{'' if goal.converged else ' (not converged)'}, "
+            f"{'reached' if goal.reached else 'not reached'} (every fingertip within "
+            f"{1000 * goal.reach_tol:g} mm), {goal.starts} start(s)"
             + (f"; latent coordinates at the range bound: {list(goal.at_latent_bound)}"
                if goal.at_latent_bound else ""))
         fig = Figure(figsize=(6.0, 3.4))
