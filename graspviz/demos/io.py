@@ -11,7 +11,8 @@ the file, the line and the column.
 names, strings as unicode arrays, no pickles. The reader opens only the arrays it needs
 (:data:`NPZ_KEYS`, ``hand``, ``format``) and refuses, before decompressing it, an array
 whose declared size exceeds :data:`MAX_ARRAY_BYTES` (256 MiB; a 1 MB file can declare
-gigabytes of zeros).
+gigabytes of zeros), or arrays declaring more than ``graspviz._files.MAX_NPZ_BYTES`` in all:
+the file readers of every format are those of :mod:`graspviz._files`.
 
 CSV (:func:`write_csv` / :func:`read_csv`), one row per time step::
 
@@ -38,15 +39,13 @@ from __future__ import annotations
 import csv
 import io
 import math
-import struct
-import zipfile
-import zlib
 from collections.abc import Callable, Iterator, Mapping
 from pathlib import Path
 from typing import Any, TypeVar
 
 import numpy as np
 
+from .. import _files
 from .._checks import short_repr
 from ..errors import DemoDataError, DemoFileError
 
@@ -114,77 +113,16 @@ def write_csv(path: str | Path, fields: Mapping[str, Any]) -> Path:
 
 
 def _check_path(path: Path) -> None:
-    if not path.exists():
-        raise DemoFileError(path, "no such file")
-    if path.is_dir():
-        raise DemoFileError(path, "is a directory, not a file")
+    _files.check_file(path, DemoFileError)
 
 
 def _read_bytes(path: Path, limit: int) -> bytes:
-    _check_path(path)
-    try:
-        size = path.stat().st_size
-        if size > limit:
-            raise DemoFileError(path, f"file has {size} bytes, more than the limit of {limit} "
-                                "bytes (graspviz.demos.io.MAX_CSV_BYTES)")
-        return path.read_bytes()
-    except OSError as exc:
-        raise DemoFileError(path, f"cannot be read ({exc.strerror or exc})") from None
-
-
-def _npz_member(path: Path, zf: zipfile.ZipFile, key: str, limit: int) -> np.ndarray:
-    """One array of an ``.npz``, its declared sizes checked before it is decompressed."""
-    info = zf.getinfo(key + ".npy")
-    if info.file_size > limit:
-        raise DemoFileError(path, f"array declares {info.file_size} bytes uncompressed, more "
-                            f"than the limit of {limit} bytes (graspviz.demos.io."
-                            f"MAX_ARRAY_BYTES); not decompressed", column=key)
-    with zf.open(info) as fh:
-        version = np.lib.format.read_magic(fh)
-        if version == (1, 0):
-            shape, _fortran, dtype = np.lib.format.read_array_header_1_0(fh)
-        elif version == (2, 0):
-            shape, _fortran, dtype = np.lib.format.read_array_header_2_0(fh)
-        else:
-            raise DemoFileError(path, f"unsupported .npy format version {version}", column=key)
-    if any(n < 0 for n in shape):
-        raise DemoFileError(path, f"array header declares a negative shape {shape}",
-                            column=key)
-    if dtype.hasobject:
-        raise DemoFileError(path, "array holds Python objects (a pickle); graspviz never "
-                            "unpickles", column=key)
-    declared = math.prod(shape) * dtype.itemsize
-    if declared > limit or declared > info.file_size:
-        raise DemoFileError(path, f"array header declares shape {shape} of {dtype} "
-                            f"({declared} bytes) for {info.file_size} bytes of data (limit "
-                            f"{limit} bytes); not decompressed", column=key)
-    with zf.open(info) as fh:
-        return np.lib.format.read_array(fh, allow_pickle=False)
-
-
-#: What a damaged ``.npz`` can raise while it is read (zip, deflate, .npy header).
-_NPZ_ERRORS = (zipfile.BadZipFile, zipfile.LargeZipFile, zlib.error, EOFError, OSError,
-               ValueError, NotImplementedError, RuntimeError, struct.error, KeyError,
-               OverflowError, SyntaxError)
+    return _files.read_bytes(path, limit, DemoFileError, "graspviz.demos.io.MAX_CSV_BYTES")
 
 
 def _npz_arrays(path: Path, limit: int) -> dict[str, np.ndarray]:
-    _check_path(path)
-    try:
-        with path.open("rb") as fh:
-            magic = fh.read(6)
-        if magic == b"\x93NUMPY":
-            raise DemoFileError(path, "is a single .npy array, not an .npz archive (save the "
-                                "dataset with Demonstrations.save_npz)")
-        with zipfile.ZipFile(path) as zf:
-            names = set(zf.namelist())
-            return {k: _npz_member(path, zf, k, limit)
-                    for k in (*NPZ_KEYS, "hand", "format") if k + ".npy" in names}
-    except DemoFileError:
-        raise
-    except _NPZ_ERRORS as exc:
-        raise DemoFileError(path, f"not a readable .npz file ({type(exc).__name__}: "
-                            f"{short_repr(str(exc), 200)})") from None
+    return _files.read_npz(path, (*NPZ_KEYS, "hand", "format"), DemoFileError,
+                           max_array_bytes=limit, limit_name="graspviz.demos.io.MAX_ARRAY_BYTES")
 
 
 def _kind(arr: np.ndarray, kinds: str) -> bool:
@@ -248,21 +186,7 @@ def read_npz(path: str | Path, build: Callable[..., D],
 
 def _csv_text(path: Path) -> str:
     """The file's text: UTF-8 (a byte-order mark is dropped), else a clear DemoFileError."""
-    data = _read_bytes(path, MAX_CSV_BYTES)
-    if data.startswith((b"\xff\xfe", b"\xfe\xff")):
-        raise DemoFileError(path, "is UTF-16 text; save it as UTF-8", line=1)
-    if b"\x00" in data:
-        line = data.count(b"\n", 0, data.index(b"\x00")) + 1
-        raise DemoFileError(path, "holds NUL bytes: a binary file (or UTF-16 text), not "
-                            "UTF-8 CSV text", line=line)
-    try:
-        return data.decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        line = data.count(b"\n", 0, exc.start) + 1
-        col = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
-        raise DemoFileError(path, f"is not UTF-8 text (byte {data[exc.start]:#04x}; latin-1 "
-                            "or another encoding? save it as UTF-8)", line=line,
-                            column=f"byte {col}") from None
+    return _files.read_text(path, MAX_CSV_BYTES, DemoFileError, "graspviz.demos.io.MAX_CSV_BYTES")
 
 
 def read_csv(path: str | Path, build: Callable[..., D]) -> D:
