@@ -25,6 +25,13 @@ gaps.
 ``object_sizes`` (JSON), ``T_object_to_world``, ``marker_offsets``, ``source``,
 ``participant``, ``trial``, and for synthetic recordings the ground truth (``truth_*``);
 no pickles.
+
+Both formats are read through :mod:`graspviz._files` (the one hardened reader: size caps,
+including the declared decompressed size of every ``.npz`` member, UTF-8 text, no pickles,
+the file named in every error); a renamed ``.npy``, an array of the wrong type (strings
+for numbers, a float participant, numbers for the object's kind) or shape is refused with
+the file and the array named, and positions or speeds no hand reaches (a recording in
+millimetres) with a message asking "units?" (see :class:`graspviz.human.Recording`).
 """
 
 from __future__ import annotations
@@ -33,11 +40,11 @@ import csv
 import dataclasses
 import json
 import math
-import zipfile
 from pathlib import Path
 
 import numpy as np
 
+from .. import _files
 from ..errors import InputError, RecordingFileError
 from ..objects import OBJECT_TYPES, make_object
 from .recording import FINGERS, ContactTruth, Recording
@@ -50,6 +57,22 @@ CSV_COLUMNS: tuple[str, ...] = ("frame", "wrist_x", "wrist_y", "wrist_z", *(
     f"{f}_{c}" for f in FINGERS for c in "xyz"))
 _NPZ_KEYS = ("wrist", "fingertips", "rate", "object_kind", "object_sizes", "T_object_to_world",
              "marker_offsets", "source", "participant", "trial")
+_TRUTH_KEYS = ("truth_contact_frames", "truth_contacts", "truth_touching",
+               "truth_transport_end_frame")
+#: Largest CSV recording, bytes, and longest line, characters.
+MAX_CSV_BYTES = 2**30
+MAX_LINE_CHARS = 2**20
+#: Largest array of an ``.npz`` recording (declared uncompressed size), bytes.
+MAX_ARRAY_BYTES = 256 * 2**20
+#: The kind of every ``.npz`` array: ``"f"`` real numbers (array), ``"r"`` one real number,
+#: ``"i"`` one integer, ``"I"`` integers (array), ``"b"`` booleans (array), ``"s"`` one
+#: string.
+_NPZ_KINDS = {"wrist": "f", "fingertips": "f", "rate": "r", "object_kind": "s",
+              "object_sizes": "s", "T_object_to_world": "f", "marker_offsets": "f",
+              "source": "s", "participant": "i", "trial": "i", "truth_contact_frames": "I",
+              "truth_contacts": "f", "truth_touching": "b", "truth_transport_end_frame": "i"}
+_KIND_TEXT = {"f": "an array of real numbers", "r": "one real number", "i": "one integer",
+              "I": "an array of integers", "b": "an array of booleans", "s": "one string"}
 
 
 def object_sizes(obj) -> dict[str, float]:
@@ -125,7 +148,12 @@ def _numbers(path, text: str, count: int, line: int, what: str) -> list[float]:
 
 
 def _load_csv(path: Path) -> Recording:
-    lines = path.read_text().splitlines()
+    lines = _files.read_text(path, MAX_CSV_BYTES, RecordingFileError,
+                             "graspviz.human.io.MAX_CSV_BYTES").splitlines()
+    long = next((i for i, line in enumerate(lines) if len(line) > MAX_LINE_CHARS), None)
+    if long is not None:
+        raise RecordingFileError(path, f"line is longer than {MAX_LINE_CHARS} characters",
+                                 long + 1)
     if not lines or lines[0].strip() != CSV_MAGIC:
         raise RecordingFileError(path, f"not a graspviz recording: the first line must be "
                                  f"{CSV_MAGIC!r}", 1)
@@ -217,44 +245,66 @@ def _build(path, fields: dict) -> Recording:
         raise RecordingFileError(path, str(exc), column=exc.name) from None
 
 
+def _typed(path: Path, key: str, arr: np.ndarray):
+    """``arr`` checked against its kind in :data:`_NPZ_KINDS`: a Python value for a scalar
+    kind, the array otherwise."""
+    kind = _NPZ_KINDS[key]
+    dk = arr.dtype.kind
+    ok = {"f": dk in "iuf", "r": dk in "iuf" and arr.shape == (),
+          "i": dk in "iu" and arr.shape == (), "I": dk in "iu", "b": dk == "b",
+          "s": dk == "U" and arr.shape == ()}[kind]
+    if not ok:
+        raise RecordingFileError(path, f"array must be {_KIND_TEXT[kind]}, got dtype "
+                                 f"{arr.dtype}, shape {arr.shape}", column=key)
+    if kind == "r":
+        return float(arr)
+    if kind == "i":
+        return int(arr)
+    if kind == "s":
+        return str(arr)
+    return arr
+
+
 def _load_npz(path: Path) -> Recording:
+    arrays = _files.read_npz(path, (*_NPZ_KEYS, *_TRUTH_KEYS), RecordingFileError,
+                             max_array_bytes=MAX_ARRAY_BYTES,
+                             limit_name="graspviz.human.io.MAX_ARRAY_BYTES")
+    missing = [k for k in _NPZ_KEYS if k not in arrays]
+    if missing:
+        raise RecordingFileError(path, f"missing arrays {missing}; a recording holds "
+                                 f"{list(_NPZ_KEYS)}")
+    truth_keys = [k for k in _TRUTH_KEYS if k in arrays]
+    if truth_keys and len(truth_keys) != len(_TRUTH_KEYS):
+        raise RecordingFileError(path, f"the ground truth needs all of {list(_TRUTH_KEYS)}, "
+                                 f"got only {truth_keys}")
+    v = {k: _typed(path, k, a) for k, a in arrays.items()}
     try:
-        data = np.load(path, allow_pickle=False)
-    except (OSError, ValueError, zipfile.BadZipFile) as exc:
-        raise RecordingFileError(path, f"not a readable .npz file: {exc}") from None
-    with data:
-        missing = [k for k in _NPZ_KEYS if k not in data.files]
-        if missing:
-            raise RecordingFileError(path, f"missing arrays {missing}; a recording holds "
-                                     f"{list(_NPZ_KEYS)}")
+        sizes = json.loads(v["object_sizes"])
+    except json.JSONDecodeError:
+        raise RecordingFileError(path, "object_sizes must be a JSON object of sizes in "
+                                 "metres", column="object_sizes") from None
+    if not isinstance(sizes, dict):
+        raise RecordingFileError(path, "object_sizes must be a JSON object", column=
+                                 "object_sizes")
+    obj = _make_object(path, v["object_kind"], sizes)
+    truth = None
+    if truth_keys:
         try:
-            sizes = json.loads(str(data["object_sizes"]))
-        except json.JSONDecodeError:
-            raise RecordingFileError(path, "object_sizes must be a JSON object of sizes in "
-                                     "metres", column="object_sizes") from None
-        if not isinstance(sizes, dict):
-            raise RecordingFileError(path, "object_sizes must be a JSON object", column=
-                                     "object_sizes")
-        obj = _make_object(path, str(data["object_kind"]), sizes)
-        truth = None
-        if "truth_contact_frames" in data.files:
-            truth = ContactTruth(np.asarray(data["truth_contact_frames"]),
-                                 np.asarray(data["truth_contacts"]),
-                                 np.asarray(data["truth_touching"]),
-                                 int(data["truth_transport_end_frame"]))
-        fields = dict(wrist=np.asarray(data["wrist"]), fingertips=np.asarray(data["fingertips"]),
-                      obj=obj, T_object_to_world=np.asarray(data["T_object_to_world"]),
-                      rate=float(data["rate"]), marker_offsets=np.asarray(data["marker_offsets"]),
-                      source=str(data["source"]), participant=int(data["participant"]),
-                      trial=int(data["trial"]), truth=truth)
+            truth = ContactTruth(v["truth_contact_frames"], v["truth_contacts"],
+                                 v["truth_touching"], v["truth_transport_end_frame"])
+        except InputError as exc:
+            raise RecordingFileError(path, str(exc), column=f"truth_{exc.name}") from None
+    fields = dict(wrist=v["wrist"], fingertips=v["fingertips"], obj=obj,
+                  T_object_to_world=v["T_object_to_world"], rate=v["rate"],
+                  marker_offsets=v["marker_offsets"], source=v["source"],
+                  participant=v["participant"], trial=v["trial"], truth=truth)
     return _build(path, fields)
 
 
 def load_recording(path: str | Path) -> Recording:
     """Read a recording from ``path`` (``.csv`` or ``.npz``; see the module docstring)."""
     path = Path(path)
-    if not path.is_file():
-        raise RecordingFileError(path, "no such file")
+    _files.check_file(path, RecordingFileError)
     suffix = path.suffix.lower()
     if suffix == ".csv":
         return _load_csv(path)

@@ -10,6 +10,11 @@ and by testing the pad's distance (the marker's minus the offset) against 0.5 cm
 
 Every recording carries a ``source``: ``"synthetic ..."`` (generator, seed, participant,
 trial) for generated data, anything else (``"recorded ..."``) for real data.
+
+Plausibility (graspviz's bounds, a choice): every marker within :data:`MAX_POSITION`
+(10 m) of the origin and no marker faster than :data:`MAX_SPEED` (20 m/s between two
+samples; human reaches peak near 1-2 m/s). A recording in millimetres breaks both (its
+positions are 1000 times too large) and is refused with a message asking "units?".
 """
 
 from __future__ import annotations
@@ -18,15 +23,20 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .._checks import check_points, check_real, check_transform
+from .._checks import check_array, check_int, check_points, check_real, check_transform, short_repr
 from ..errors import InputError
 
-__all__ = ["FINGERS", "RATE", "ContactTruth", "Recording"]
+__all__ = ["FINGERS", "MAX_POSITION", "MAX_SPEED", "RATE", "ContactTruth", "Recording"]
 
 #: Finger order of every fingertip array (the paper's five fingers).
 FINGERS: tuple[str, ...] = ("thumb", "index", "middle", "ring", "little")
 #: The paper's sampling rate, Hz.
 RATE = 240.0
+#: Largest marker coordinate, m, and marker speed between two samples, m/s (plausibility).
+MAX_POSITION = 10.0
+MAX_SPEED = 20.0
+#: Largest participant and trial number.
+MAX_INDEX = 1_000_000
 
 
 @dataclass(frozen=True)
@@ -49,6 +59,24 @@ class ContactTruth:
     contacts: np.ndarray
     touching: np.ndarray
     transport_end_frame: int
+
+    def __post_init__(self) -> None:
+        frames = np.asarray(self.contact_frames)
+        if frames.shape != (len(FINGERS),) or frames.dtype.kind not in "iu":
+            raise InputError(f"contact_frames must be {len(FINGERS)} integers (one frame per "
+                             f"finger), got dtype {frames.dtype}, shape {frames.shape}",
+                             "contact_frames", self.contact_frames)
+        contacts = check_array("contacts", self.contacts, (len(FINGERS), 3), unit="m")
+        touching = np.asarray(self.touching)
+        if touching.shape != (len(FINGERS),) or touching.dtype.kind != "b":
+            raise InputError(f"touching must be {len(FINGERS)} booleans, got dtype "
+                             f"{touching.dtype}, shape {touching.shape}", "touching",
+                             self.touching)
+        end = check_int("transport_end_frame", self.transport_end_frame, 0)
+        object.__setattr__(self, "contact_frames", frames.astype(int))
+        object.__setattr__(self, "contacts", contacts)
+        object.__setattr__(self, "touching", touching.copy())
+        object.__setattr__(self, "transport_end_frame", end)
 
 
 @dataclass(frozen=True)
@@ -113,11 +141,36 @@ class Recording:
         if not isinstance(self.source, str) or not self.source.strip():
             raise InputError("source must be a non-empty string ('synthetic: ...' or "
                              "'recorded: ...')", "source", self.source)
+        rate = check_real("rate", self.rate, 1.0, 100000.0, unit="Hz")
+        for name, xyz in (("wrist", wrist), ("fingertips", tips)):
+            far = float(np.abs(xyz).max())
+            if far > MAX_POSITION:
+                raise InputError(f"{name} has a coordinate of {far:.4g} m, more than "
+                                 f"{MAX_POSITION:g} m from the recording's origin: units? "
+                                 "positions must be in metres (millimetres are 1000 times "
+                                 "too large)", name, far)
+            speed = float(np.linalg.norm(np.diff(xyz, axis=0), axis=-1).max()) * rate
+            if speed > MAX_SPEED:
+                raise InputError(f"{name} moves at {speed:.4g} m/s between two samples, more "
+                                 f"than {MAX_SPEED:g} m/s (a human reach peaks near 1-2 m/s): "
+                                 "units? positions must be in metres at the given rate (Hz)",
+                                 name, speed)
+        for name in ("participant", "trial"):
+            object.__setattr__(self, name, check_int(name, getattr(self, name), -1, MAX_INDEX))
+        if self.truth is not None:
+            if not isinstance(self.truth, ContactTruth):
+                raise InputError(f"truth must be a ContactTruth or None, got "
+                                 f"{type(self.truth).__name__}", "truth", self.truth)
+            last = len(wrist) - 1
+            frames = [*self.truth.contact_frames.tolist(), self.truth.transport_end_frame]
+            bad = [f for f in frames if not 0 <= f <= last]
+            if bad:
+                raise InputError(f"truth frames must be in [0, {last}] (the recording's "
+                                 f"frames), got {short_repr(bad)}", "truth", self.truth)
         object.__setattr__(self, "wrist", wrist)
         object.__setattr__(self, "fingertips", tips)
         object.__setattr__(self, "marker_offsets", offsets)
-        object.__setattr__(self, "rate", check_real("rate", self.rate, 1.0, 100000.0,
-                                                    unit="Hz"))
+        object.__setattr__(self, "rate", rate)
         object.__setattr__(self, "T_object_to_world",
                            check_transform("T_object_to_world", self.T_object_to_world))
         object.__setattr__(self, "obj", self.obj.with_pose(self.T_object_to_world))

@@ -14,6 +14,11 @@ target object's extent to the recorded object's (a cylinder: its radius in ``x``
 ``y``, its height in ``z``; a box: each side). graspviz reads "proportionally to the
 scaling of the object size" as this per-axis ratio; a single factor (the ratio of the
 bounding-box diagonals) is the ``uniform=True`` alternative.
+
+:func:`human_reference` checks that ``obj`` is the recorded object: processing projected
+every contact onto the recorded object's surface, so each touching contact must lie within
+:data:`SURFACE_TOL` (1 mm) of ``obj``'s surface (box grasps measured 4 mm off the paper's
+cylinder on average, up to 15 mm; on their own object 1e-14 m).
 """
 
 from __future__ import annotations
@@ -27,7 +32,10 @@ from ..errors import InputError
 from .processing import HumanGrasp
 from .recording import FINGERS
 
-__all__ = ["HumanReference", "human_reference"]
+__all__ = ["SURFACE_TOL", "HumanReference", "human_reference"]
+
+#: Largest distance of a touching contact from the reference object's surface, m.
+SURFACE_TOL = 1e-3
 
 
 def _extent(obj) -> np.ndarray:
@@ -92,8 +100,13 @@ def human_reference(grasps: Sequence[HumanGrasp], obj, participant: int | None =
     """Average one participant's processed grasps of ``obj`` (the recorded object).
 
     ``participant`` selects from ``grasps`` (default: all of them, which must then be one
-    participant's).
+    participant's). ``obj`` must be the object the grasps were recorded on (see the module
+    docstring): a touching contact farther than :data:`SURFACE_TOL` from its surface is an
+    :class:`~graspviz.errors.InputError`.
     """
+    if not hasattr(obj, "signed_distance") or not hasattr(obj, "kind"):
+        raise InputError(f"obj must be a graspviz.objects.Shape, got {type(obj).__name__}",
+                         "obj", obj)
     chosen = [g for g in grasps if participant is None or g.participant == participant]
     if not chosen:
         raise InputError(f"no grasps of participant {participant}", "participant", participant)
@@ -103,6 +116,15 @@ def human_reference(grasps: Sequence[HumanGrasp], obj, participant: int | None =
                          f"one participant's grasps (pass participant=...)", "participant",
                          sorted(who))
     contacts = np.array([np.where(g.touching[:, None], g.contacts, np.nan) for g in chosen])
+    touching = contacts[~np.isnan(contacts[:, :, 0])]
+    if touching.size:
+        off = np.abs(obj.signed_distance(obj.to_world(touching)))
+        if off.max() > SURFACE_TOL:
+            raise InputError(f"the grasps' contacts lie up to {1000 * off.max():.1f} mm (mean "
+                             f"{1000 * off.mean():.1f} mm) off the surface of this "
+                             f"{obj.kind}, more than {1000 * SURFACE_TOL:g} mm: they were "
+                             f"projected onto the recorded object, so obj is not it (grasps "
+                             f"of another object?)", "obj", obj.kind)
     counts = np.sum(~np.isnan(contacts[:, :, 0]), axis=0)
     mean = np.full((len(FINGERS), 3), np.nan)
     hit = counts > 0
