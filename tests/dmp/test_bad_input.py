@@ -177,3 +177,41 @@ def test_fit_then_rollout_is_finite_or_a_named_error(n_samples, span, values, n_
     except GraspvizError:
         return
     assert np.all(np.isfinite(traj.y)) and np.all(np.isfinite(traj.ydd))
+
+
+def test_the_rollout_stage_label_says_when_the_goal_was_not_reached():
+    from types import SimpleNamespace
+
+    from graspviz.stages.rollout import RolloutStage, RolloutStageResult
+
+    labels = {}
+
+    class Scene:
+        def add_label(self, name, text, where):
+            labels[name] = text
+
+        def __getattr__(self, name):
+            return lambda *a, **k: None
+
+    for reached in (True, False):
+        reach = SimpleNamespace(wrist_path=np.zeros((4, 3)), phase=np.linspace(1, 0, 4),
+                                T_wrist_target=np.tile(np.eye(4), (4, 1, 1)), reach_end=3,
+                                position_error=0.0101, rotation_error=0.0, reached=reached)
+        RolloutStage().draw(None, RolloutStageResult(reach, None, "default", None), Scene())
+        assert ("(goal not reached)" in labels["rollout/label"]) != reached
+        assert "10.10 mm" in labels["rollout/label"]
+
+
+@pytest.mark.parametrize("n_dims, n_basis", [(1, 1000), (1000, 1)])
+def test_memory_of_the_largest_rollout_allowed_stays_under_1_gib(n_dims, n_basis):
+    import tracemalloc
+
+    dmp = DMP(n_dims, n_basis=n_basis)
+    n_steps = MAX_STEP_CELLS // (n_dims + n_basis)
+    tracemalloc.start()
+    try:
+        dmp.rollout(y0=np.zeros(n_dims), goal=np.ones(n_dims), n_steps=n_steps)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 2**30  # measured 229 MB (n_basis 1000) and 543 MB (n_dims 1000)
