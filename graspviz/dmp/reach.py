@@ -29,6 +29,7 @@ import pinocchio as pin
 
 from .._checks import check_array, check_int, check_real, check_transform
 from ..errors import InputError
+from .dmp import MIN_TAU
 from .latent import LatentDMP
 
 __all__ = ["FINAL_ITERATIONS", "MAX_REACH_STEPS", "POSITION_TOL", "ROTATION_TOL", "ROTATION_WEIGHT",
@@ -208,7 +209,8 @@ def reach_and_grasp(robot, latent_dmp: LatentDMP, T_wrist_goal: np.ndarray,
     T_base_to_world : ndarray, shape (4, 4), optional
         The robot base's pose (default identity).
     tau : float, optional
-        Duration of the reach, s, in ``(0, 60]`` (default the demonstrations' mean).
+        Duration of the reach, s, in ``[MIN_TAU, 60]`` = ``[1e-3, 60]`` (default the
+        demonstrations' mean).
     n_steps : int
         Samples of the reach, 2 to 10000.
     lift_height : float
@@ -237,8 +239,7 @@ def reach_and_grasp(robot, latent_dmp: LatentDMP, T_wrist_goal: np.ndarray,
                                                                        T_base_to_world)
     q0 = robot.q_home.copy() if q_start is None else check_array("q_start", q_start,
                                                                 (robot.nq,))
-    tau = latent_dmp.tau if tau is None else check_real("tau", tau, 0.0, 60.0, unit="s",
-                                                        low_open=True)
+    tau = latent_dmp.tau if tau is None else check_real("tau", tau, MIN_TAU, 60.0, unit="s")
     n_steps = check_int("n_steps", n_steps, 2, MAX_REACH_STEPS)
     lift_height = check_real("lift_height", lift_height, 0.0, 0.5, unit="m")
     lift_duration = check_real("lift_duration", lift_duration, 0.0, 60.0, unit="s",
