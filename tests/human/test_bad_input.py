@@ -203,3 +203,16 @@ def _npy(arr: np.ndarray) -> bytes:
     buf = io.BytesIO()
     np.save(buf, arr)
     return buf.getvalue()
+
+
+def test_csv_size_and_line_limits_name_the_file(recording, tmp_path, monkeypatch):
+    from graspviz.human import io as human_io
+
+    path = save_recording(recording, tmp_path / "r.csv")
+    monkeypatch.setattr(human_io, "MAX_LINE_CHARS", 100)
+    with pytest.raises(RecordingFileError, match=r"r\.csv, line \d+: line is longer than 100"):
+        load_recording(path)
+    monkeypatch.setattr(human_io, "MAX_CSV_BYTES", path.stat().st_size - 1)
+    with pytest.raises(RecordingFileError, match=r"more than the limit of \d+ bytes "
+                                                 r"\(graspviz\.human\.io\.MAX_CSV_BYTES\)"):
+        load_recording(path)
