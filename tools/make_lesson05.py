@@ -143,8 +143,10 @@ dimension (the third to fifth components often move by a few hundredths of the f
 amplitude, with either sign) is *divided by almost nothing* when normalised: its curve
 shoots off the plot, and it drags a plain mean with it. graspviz's default is the
 least-squares common shape (the mean weighted by each demonstration's squared amplitude,
-`weighting="amplitude"`); the paper's plain mean over the demonstrations that move at least
-a quarter of the most is `weighting="plain"`. Both, for the first three dimensions:"""),
+`weighting="amplitude"`). The paper's Fig. 5 shows the plain mean of the normalised curves;
+`weighting="plain"` is that mean, over the demonstrations that move in the dimension by at
+least a quarter of the one that moves most. That 25 % threshold (`min_fraction=0.25`) is
+graspviz's choice: the paper gives no threshold. Both, for the first three dimensions:"""),
     code("""plain = dmp.LatentDMP(space).fit(demos, weighting="plain")
 for k in range(3):
     a, p = latent.shapes["latent"], plain.shapes["latent"]

@@ -7,9 +7,9 @@ cells = [
 
 **The question.** A robot knows the shape of a salt can and a cereal box. Before it thinks
 about *human-like* grasps (lesson 08), it needs candidates: grasps in which its hand wraps
-round the object, or its thumb opposes its fingers across it. Seed 002 (Vahrenkamp,
-Przybylski et al., *Human-Inspired Selection of Grasp Hypotheses for Execution on a Humanoid
-Robot*) finds them in the object's **medial axis**."""),
+round the object, or its thumb opposes its fingers across it. Seed 002 (*Human-Inspired
+Selection of Grasp Hypotheses for Execution on a Humanoid Robot*) finds them in the object's
+**medial axis**."""),
     md("""## The idea: inscribed spheres of maximal diameter
 
 The **medial axis transform** describes a solid by the spheres inscribed in it that cannot
@@ -26,9 +26,9 @@ symmetry**: principal component analysis of neighbouring centres finds *symmetry
 (centres on a line) and *symmetry planes* (centres on a sheet). Lesson 08 turns them into
 approach directions.
 
-**graspviz's method.** The paper's planner (Simox's MATPlanner) computes the medial axis
-with the power crust. graspviz uses the object's signed distance instead (a distance-field
-variant, documented in `graspviz.medial.spheres`): on a grid of cell `h`, a point inside
+**graspviz's method.** The paper does not say how it computes the medial axis (it refers
+to its reference [28] for the representation). graspviz's own way uses the object's signed
+distance (a distance-field variant, documented in `graspviz.medial.spheres`): on a grid of cell `h`, a point inside
 the object is the centre of a sphere of radius `-signed_distance`; it is *medial* when the
 medial surface passes within `h/2` of it; its object angle comes from the nearest surface
 points of 26 probes around it. So the grid of medial spheres is a band one cell thick."""),

@@ -18,9 +18,10 @@ default (``weighting="amplitude"``, a choice) is the least-squares common shape
     s_d(u) = sum_i a_id (y_id(u) - y_id(0)) / sum_i a_id^2
 
 (the mean of the normalised curves weighted by ``a_id^2``), which needs no threshold.
-``weighting="plain"`` is the paper's plain mean over the demonstrations whose
-``|a_id|`` is at least ``min_fraction`` (default 0.25) of the largest in that dimension;
-the others are left out (``included`` says which). Both are plotted in lesson 05.
+``weighting="plain"`` is the paper's plain mean, over the demonstrations whose
+``|a_id|`` is at least ``min_fraction`` of the largest in that dimension; the others are
+left out (``included`` says which). The default ``min_fraction = 0.25`` is graspviz's
+choice: the paper gives no threshold. Both are plotted in lesson 05.
 """
 
 from __future__ import annotations

@@ -14,7 +14,10 @@ from the data stream."
   ``C = (2^(1/2) - 1)^(1/4)``), so that the two passes together are -3 dB at about 15 Hz
   (the factor is the analogue filter's; after the bilinear transform the pair's gain at
   15 Hz is 0.713 rather than 0.707).
-  The paper does not say which it did; the lesson shows both.
+  The paper does not say which it did; the lesson shows both. ``zero_phase=False`` runs
+  the filter once, causally, started in the first sample's steady state
+  (``scipy.signal.lfilter_zi``); it lags slow movements by its low-frequency group delay,
+  3.6 frames (15 ms) at 240 Hz.
 * :func:`speeds`: the magnitude of the velocity, by central differences
   (``numpy.gradient``) of the filtered positions.
 """
@@ -71,7 +74,11 @@ def lowpass(x: np.ndarray, rate: float, cutoff: float = CUTOFF, order: int = ORD
     """``x`` filtered along its first axis (time), same shape.
 
     ``zero_phase`` (default) runs the filter forward and backward (``filtfilt``, its default
-    odd padding); ``False`` runs it once, causally (``lfilter``), with its phase lag.
+    odd padding); ``False`` runs it once, causally (``lfilter``), with its phase lag,
+    started in the steady state of the first sample (``scipy.signal.lfilter_zi`` times
+    ``x[0]``), as if the signal had rested there before the recording began. (Started from
+    a zero state the output would climb from 0 to ``x[0]`` in the first frames: a jump of
+    the markers' whole distance from the origin, seen as a large speed.)
     """
     x = np.asarray(x, dtype=float)
     b, a = butterworth(rate, cutoff, order, winter)
@@ -81,7 +88,11 @@ def lowpass(x: np.ndarray, rate: float, cutoff: float = CUTOFF, order: int = ORD
             raise InputError(f"a zero-phase filter needs more than {padlen} samples, got "
                              f"{len(x)}", "x", len(x))
         return signal.filtfilt(b, a, x, axis=0)
-    return signal.lfilter(b, a, x, axis=0)
+    if len(x) == 0:
+        return x.copy()
+    zi = signal.lfilter_zi(b, a).reshape((-1,) + (1,) * (x.ndim - 1)) * x[0]
+    y, _state = signal.lfilter(b, a, x, axis=0, zi=zi)
+    return y
 
 
 def speeds(positions: np.ndarray, rate: float) -> np.ndarray:

@@ -14,8 +14,11 @@ spheres' local symmetry):
 4. the touching fingers' contacts (the surface point nearest each distal link, with the
    outward normal there) are tested for force closure and rated by epsilon
    (:mod:`graspviz.quality`: ``mu`` = 0.5 by default, 8 cone edges, torques about the
-   centre of mass scaled by the object's largest radius about it, half its bounding-box
-   diagonal); an epsilon below ``MIN_EPSILON`` (1e-6) counts as not in closure.
+   centre of mass scaled by half the diagonal of the object's bounding box in its own
+   frame, ``rho = |high - low| / 2``). That is the largest radius about the centre of mass
+   for a box, and more than it for other shapes: 75.5 mm for the paper's cylinder, whose
+   farthest points (the rims) are 68.7 mm from it. An epsilon below ``MIN_EPSILON``
+   (1e-6) counts as not in closure.
 
 The paper keeps the hypotheses in force closure (``require_force_closure=True``). Poses are
 object-frame: ``T_hand_to_object`` places the palm frame; a hypothesis' world pose is

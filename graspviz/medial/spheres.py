@@ -3,7 +3,8 @@ a regular grid, with each sphere's object angle, and the filter that removes edg
 corners.
 
 graspviz's method (a distance-field variant of the medial axis transform, documented here
-because Simox's MATPlanner, by the paper's authors, uses the power crust instead):
+because the paper refers to its reference [28] for how the spheres are computed and does not
+say it):
 
 1. A grid of cell size ``resolution`` (m) in the object frame, aligned so that the object's
    origin (its centre of mass) is a grid point, covering the object's bounds.

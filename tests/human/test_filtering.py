@@ -74,3 +74,19 @@ def test_cutoff_above_nyquist_is_refused():
         butterworth(240.0, cutoff=130.0)
     with pytest.raises(ValueError, match="more than"):
         lowpass(np.zeros(5), 240.0)
+
+
+def test_the_one_pass_filter_starts_in_the_first_samples_steady_state():
+    # a marker resting 0.3 m from the origin stays there (from a zero state the filter's
+    # output would climb from 0 to 0.3 m in the first frames)
+    x = np.tile([0.03, 0.3, 0.05], (200, 1))
+    assert np.allclose(lowpass(x, 240.0, zero_phase=False), x, atol=1e-12)
+    marker = np.tile([[0.03, 0.3, 0.05]], (200, 5, 1))                 # (T, 5, 3) too
+    assert np.allclose(lowpass(marker, 240.0, zero_phase=False), marker, atol=1e-12)
+    # and it is scipy's lfilter started from lfilter_zi scaled by the first sample
+    rng = np.random.default_rng(1)
+    y = 0.2 + np.cumsum(rng.normal(0.0, 1e-3, size=(300, 3)), axis=0)
+    b, a = signal.butter(2, 15, fs=240)
+    ref = np.column_stack([signal.lfilter(b, a, y[:, k], zi=signal.lfilter_zi(b, a) * y[0, k])[0]
+                           for k in range(3)])
+    assert np.allclose(lowpass(y, 240.0, zero_phase=False), ref)

@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+from scipy import signal
 
 from graspviz import objects
 from graspviz.errors import SegmentationError
@@ -73,3 +74,28 @@ def test_a_recording_without_movement_is_a_clear_error():
     with pytest.raises(SegmentationError, match="never reaches 0.1 m/s") as info:
         process(rec)
     assert info.value.peak_speed == pytest.approx(0.0, abs=1e-12)
+
+
+def test_the_one_pass_filter_segments_like_the_zero_phase_default():
+    # 100 synthetic recordings (both objects, 5 participants x 10 trials). The causal filter
+    # delays slow movements by its group delay at low frequencies (scipy: 3.6 frames at
+    # 240 Hz), so its crossings come that much later; it also smooths less than the pair of
+    # passes, so noise sometimes dips the speed back under 0.1 m/s just after the crossing
+    # and the start moves to the next crossing. Started from a zero state it reported a
+    # movement of a few frames at the recording's start.
+    b, a = signal.butter(2, 15, fs=240)
+    delay = float(signal.group_delay((b, a), w=[1.0], fs=240)[1][0])
+    assert delay == pytest.approx(3.6, abs=0.1)
+    recs = synthetic_recordings("cylinder", seed=0) + synthetic_recordings("box", seed=0)
+    assert len(recs) == 100
+    d_start, d_end = [], []
+    for r in recs:
+        g0, g1 = process(r), process(r, zero_phase=False)
+        assert g1.movement_start > 30 and g1.movement_end - g1.movement_start > 100, r.source
+        d_start.append(g1.movement_start - g0.movement_start)
+        d_end.append(g1.movement_end - g0.movement_end)
+    d_start, d_end = np.array(d_start), np.array(d_end)
+    assert abs(np.median(d_start) - delay) <= 1 and abs(np.median(d_end) - delay) <= 1
+    assert np.sum(np.abs(d_end) <= 5) >= 99
+    assert np.sum(np.abs(d_start) <= 5) >= 95
+    assert np.abs(d_start).max() <= 12 and np.abs(d_end).max() <= 12

@@ -98,3 +98,19 @@ def test_placing_backs_off_until_free_and_reports_none_when_impossible(psyonic):
     assert abs(back - back2) <= 0.002
     huge = paper_object("box").__class__(size_x=1.0, size_y=1.0, size_z=1.0)  # the size limit
     assert place_hand(g, huge, app) is None
+
+
+def test_the_torque_scale_is_half_the_bounding_box_diagonal_not_the_largest_radius(
+        cylinder_hypotheses):
+    # the docstring's figures for the paper's cylinder: rho = 75.5 mm, largest radius 68.7 mm
+    obj, H = cylinder_hypotheses
+    rho = 0.5 * float(np.linalg.norm(np.subtract(*obj.bounds()[::-1])))
+    assert 1000 * rho == pytest.approx(75.5, abs=0.05)
+    largest = float(np.hypot(obj.radius, obj.height / 2))
+    assert 1000 * largest == pytest.approx(68.7, abs=0.05)
+    h = H.hypotheses[0]
+    on, normals = project_to_surface(obj, h.contacts)
+    assert epsilon(on, normals, 0.5, centre=np.zeros(3), torque_scale=rho) == \
+        pytest.approx(h.epsilon, rel=1e-6)
+    assert epsilon(on, normals, 0.5, centre=np.zeros(3), torque_scale=largest) != \
+        pytest.approx(h.epsilon, rel=1e-3)
