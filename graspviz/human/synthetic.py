@@ -11,12 +11,22 @@ participant and the trial.
 
 The model (graspviz's, documented so that a lesson can say what is made up):
 
-* **Participants** differ in where they hold the object: the index finger's height
-  between 35 % and 80 % of the way from the centre of mass to the top, finger spacing
-  17-21 mm, how far the fingers and thumb reach around. Participants 1 and 3 put the
+* **Participants** differ in where they hold the object. The **height** has no
+  preference built in: each participant's index-finger height is drawn uniformly over
+  every height at which the whole hand fits on the object's side, from the little finger's
+  pad :data:`EDGE_MARGIN` (10 mm) above the bottom edge (the table) to the index finger's
+  pad 10 mm below the top edge (:func:`grasp_height_range`). The index finger is the
+  highest finger and the hand spans 5-6 cm, so on the cylinder (12.2 cm high) the index
+  sits anywhere from 0-12 mm above the centre of mass to 51 mm above it, on the box
+  (15.4 cm) from 4-16 mm below it to 67 mm above; the five fingertips' mean height falls
+  about 2.5 cm below the index. Nothing else pulls a participant up or down. Finger
+  spacing 17-21 mm, the thumb 5-20 mm below the index, how far the fingers and thumb
+  reach around. Participants 1 and 3 put the
   little finger on the box's short side (``x = +4.2 cm``), as the paper's lower-row
   participant did; the others keep all fingers on the long side. Trials vary by a few
-  millimetres around a participant's choice (the paper: "quite consistent").
+  millimetres around a participant's choice (the paper: "quite consistent"); a trial that
+  would put a pad closer than :data:`PAD_RADIUS` (7 mm) to an edge is shifted up or down
+  to stay on the side.
 * **Transport**: the wrist follows a minimum-jerk path (Flash and Hogan) from behind the
   knob to its grasp position in 0.85-1.15 s, starting 0.3 s into the recording, and rests
   40 ms. Each fingertip is carried to a via point beside the object, 2.5-3.5 cm off its
@@ -28,8 +38,11 @@ The model (graspviz's, documented so that a lesson can say what is made up):
   deceleration; all five touch at the same frame, 40 ms after the wrist stops, and the
   hand then lifts the object with 8 m/s^2 upwards. So each finger has a sharp speed
   minimum at its contact frame. (Real fingers rest on the object for some 100 ms while
-  the grip force builds; there the minimum is flatter.) In one trial out of ten the
-  little finger stays 12 mm off the object (not touching).
+  the grip force builds; there the minimum is flatter.) Where a finger's closing arc would
+  take its pad into the object (round a box's vertical edges), the finger slides round
+  the surface at its marker's offset instead, so no pad is inside the object before
+  contact. Fingers resting on the table at the start keep their markers 12 mm above it.
+  In one trial out of ten the little finger stays 12 mm off the object (not touching).
 * **Markers** sit on the nails, 7-10 mm (little to thumb) off the pads along the surface
   normal, with white noise of 0.8 mm RMS of the 3-D position (0.46 mm per coordinate;
   the paper's Polhemus Liberty has a static accuracy of 0.8 mm RMS, here read as the
@@ -46,12 +59,14 @@ import math
 import numpy as np
 
 from .._checks import check_int
+from ..contact import project_to_surface
 from ..errors import InputError
 from ..objects import Box, Cylinder
 from .recording import RATE, ContactTruth, Recording
 
-__all__ = ["MARKER_NOISE", "MARKER_OFFSETS", "PAPER_OBJECTS", "SHORT_SIDE_PARTICIPANTS",
-           "paper_object", "synthetic_recordings"]
+__all__ = ["EDGE_MARGIN", "MARKER_NOISE", "MARKER_OFFSETS", "PAD_RADIUS", "PAPER_OBJECTS",
+           "SHORT_SIDE_PARTICIPANTS", "grasp_height_range", "paper_object",
+           "synthetic_recordings"]
 
 #: The paper's two objects (Sec. IV-A), metres.
 PAPER_OBJECTS = {
@@ -62,6 +77,10 @@ PAPER_OBJECTS = {
 MARKER_NOISE = 0.0008
 #: Nail marker to finger pad, m (thumb, index, middle, ring, little).
 MARKER_OFFSETS = np.array([0.010, 0.009, 0.009, 0.008, 0.007])
+#: A participant's preferred pads stay this far from the side's top and bottom edges, m.
+EDGE_MARGIN = 0.010
+#: No trial's pad comes closer than this to an edge (half a fingertip pad's width), m.
+PAD_RADIUS = 0.007
 #: Participants who put the little finger on the box's short side.
 SHORT_SIDE_PARTICIPANTS = (1, 3)
 #: Reach distance along y (object centre of mass from the start knob), m.
@@ -84,6 +103,24 @@ def paper_object(kind: str):
     raise InputError(f"the paper's objects are 'cylinder' and 'box', got {kind!r}", "obj", kind)
 
 
+def _half_height(obj) -> float:
+    return obj.height / 2 if hasattr(obj, "height") else obj.size_z / 2
+
+
+def grasp_height_range(obj, spacing: float) -> tuple[float, float]:
+    """The index-finger heights ``(low, high)`` (m, object frame: 0 at the centre of mass,
+    ``z`` up) at which a side grasp with fingers ``spacing`` m apart fits on ``obj``'s side:
+    the little finger, ``3 spacing`` below the index, at least :data:`EDGE_MARGIN` above the
+    bottom, the index at least that below the top. The synthetic participants' preferred
+    heights are drawn uniformly from it (the module docstring)."""
+    top = _half_height(obj)
+    low, high = -top + EDGE_MARGIN + 3.0 * spacing, top - EDGE_MARGIN
+    if low > high:
+        raise InputError(f"a hand with {1000 * spacing:.1f} mm finger spacing does not fit on "
+                         f"a side {2000 * top:.0f} mm high", "spacing", spacing)
+    return low, high
+
+
 def _minimum_jerk(s: np.ndarray) -> np.ndarray:
     s = np.clip(s, 0.0, 1.0)
     return s ** 3 * (10.0 - 15.0 * s + 6.0 * s ** 2)
@@ -91,7 +128,7 @@ def _minimum_jerk(s: np.ndarray) -> np.ndarray:
 
 def _participant(rng: np.random.Generator, kind: str, index: int) -> dict:
     return {
-        "height": rng.uniform(0.35, 0.8),           # index height, fraction of the half height
+        "height": rng.uniform(0.0, 1.0),            # index height, fraction of its range
         "spacing": rng.uniform(0.017, 0.021),       # m between neighbouring fingers
         "thumb_drop": rng.uniform(0.005, 0.02),     # m the thumb sits below the index
         "reach": rng.uniform(0.0, 1.0),             # how far the fingers reach round
@@ -104,14 +141,14 @@ def _contacts(obj, kind: str, pref: dict, rng: np.random.Generator
               ) -> tuple[np.ndarray, np.ndarray]:
     """Contact points and outward normals ``(5, 3)`` in the object frame for one trial."""
     jitter = lambda s: rng.normal(0.0, s)  # noqa: E731 - a short local helper
-    if kind == "cylinder":
-        top = obj.height / 2
-    else:
-        top = obj.size_z / 2
-    z_index = pref["height"] * top + jitter(0.003)
+    top = _half_height(obj)
+    low, high = grasp_height_range(obj, pref["spacing"])
+    z_index = low + pref["height"] * (high - low) + jitter(0.003)
     spacing = pref["spacing"] + jitter(0.0008)
     z = np.array([z_index - pref["thumb_drop"] + jitter(0.003), z_index,
                   z_index - spacing, z_index - 2 * spacing, z_index - 3 * spacing])
+    # keep every pad on the side: shift the whole hand off an edge it would overhang
+    z += max(0.0, -top + PAD_RADIUS - z.min()) - max(0.0, z.max() - (top - PAD_RADIUS))
     points, normals = np.zeros((5, 3)), np.zeros((5, 3))
     if kind == "cylinder":
         R = obj.radius
@@ -176,6 +213,7 @@ def _one(obj, kind: str, pref: dict, rng: np.random.Generator, source: str,
                                          [-0.005, 0.08, -0.035], [0.01, 0.075, -0.04],
                                          [0.022, 0.065, -0.045]])
     tips_start[0] = tips_start[1] = [0.0, 0.0, 0.012]      # thumb and index on the knob
+    tips_start[2:, 2] = np.maximum(tips_start[2:, 2], 0.012)  # the others rest on the table
     t0 = 0.3
     T_move = rng.uniform(0.85, 1.15)
     end_frame = int(round((t0 + T_move) * RATE))
@@ -200,6 +238,13 @@ def _one(obj, kind: str, pref: dict, rng: np.random.Generator, source: str,
         outward /= np.linalg.norm(outward)
         tips[:, i] = (tips_start[i] + (via - tips_start[i]) * _minimum_jerk(s)[:, None]
                       + aperture * bump[:, None] * outward + (path - via))
+        # no pad inside the object before contact: where the closing arc would cut into it
+        # (a box's edges), the finger slides round it at its marker's offset
+        local = tips[:contact_frame + 1, i] - p_obj
+        inside = obj.signed_distance(local) < MARKER_OFFSETS[i]
+        if inside.any():
+            surface, outward_n = project_to_surface(obj, local[inside])
+            tips[:contact_frame + 1, i][inside] = surface + MARKER_OFFSETS[i] * outward_n + p_obj
     tau = np.clip(t - t_c, 0.0, None)
     t1 = 0.06
     lift = np.where(tau < t1, 0.5 * LIFT_ACCELERATION * tau ** 2,

@@ -5,7 +5,7 @@ import pytest
 
 from graspviz import robots
 from graspviz.contact import project_to_surface
-from graspviz.human import human_reference, paper_object, process, rank, synthetic_recordings
+from graspviz.human import paper_object
 from graspviz.hypotheses import Approach, generate, hand_geometry, place_hand
 from graspviz.quality import epsilon, force_closure
 
@@ -67,20 +67,13 @@ def test_the_preshaped_hand_is_collision_free_and_the_closed_fingers_outside(whi
                 assert np.min(obj.signed_distance(seg)) >= t[k] / 2 - 1.5e-3, finger
 
 
-def test_top_ranked_grasps_hold_the_objects_between_top_and_centre_of_mass(
-        cylinder_hypotheses, box_hypotheses):
-    # the paper's Figure 3 finding, with synthetic human data (participant 0, seed 0)
-    for kind, (obj, H) in (("cylinder", cylinder_hypotheses), ("box", box_hypotheses)):
-        grasps = [process(r) for r in synthetic_recordings(kind, seed=0)]
-        human = human_reference(grasps, obj, participant=0)
-        ranked = rank(H.hypotheses, human, "d_z")
-        top = obj.height / 2 if kind == "cylinder" else obj.size_z / 2
-        for h in ranked.hypotheses[:5]:
-            z = h.fingertips[:, 2].mean()
-            assert 0.0 < z < top, (kind, z)
-        # not every hypothesis is there: the planner also holds the objects low and high
+def test_the_planner_holds_the_objects_low_and_high(cylinder_hypotheses, box_hypotheses):
+    # so where the most human-like sit (the paper's Figure 3) depends on the human data:
+    # tests/hypotheses/test_figure3_finding.py measures it
+    for obj, H in (cylinder_hypotheses, box_hypotheses):
         heights = np.array([h.fingertips[:, 2].mean() for h in H])
-        assert heights.min() < 0.0 < heights.max()
+        top = obj.bounds()[1][2]
+        assert heights.min() < -0.3 * top and heights.max() > 0.3 * top
 
 
 def test_a_four_finger_hand_gets_hypotheses_on_the_cylinder():
