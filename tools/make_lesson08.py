@@ -14,10 +14,15 @@ processing the recordings (Sec. III-B), rating (Sec. III-C), selecting and execu
     md("""> **Synthetic data.** The paper's recordings are not available here, so every human
 > grasp in this lesson comes from `graspviz.human.synthetic_recordings(obj, n_participants=5,
 > n_trials=10, seed=0)`: minimum-jerk reaches of 30 cm along `y` to the paper's cylinder
-> (6.3 cm x 12.2 cm) and box (8.4 x 5.2 x 15.4 cm), grasped from the side, per-participant
-> preferred contact heights (participants 1 and 3 put the little finger on the box's short
-> side, as one of the paper's participants did), 240 Hz, 0.8 mm RMS of marker noise. Its
-> model is documented in `graspviz.human.synthetic`; every recording's `source` says so.
+> (6.3 cm x 12.2 cm) and box (8.4 x 5.2 x 15.4 cm), grasped from the side, 240 Hz, 0.8 mm
+> RMS of marker noise. Each participant holds the object at its own height, drawn
+> **uniformly over every height at which the whole hand fits on the object's side** (the
+> little finger's pad 1 cm above the bottom at the lowest, the index finger's 1 cm below
+> the top at the highest): graspviz's choice, so that no height, and in particular not
+> the paper's finding of section 4, is built into the data. Trials vary by a few
+> millimetres around it. Participants 1 and 3 put the little finger on the box's short
+> side, as one of the paper's participants did. The model is documented in
+> `graspviz.human.synthetic`; every recording's `source` says so.
 > Real recordings load with `graspviz.human.load_recording(path)` (CSV or `.npz`)."""),
     code("""%matplotlib inline
 import numpy as np
@@ -117,11 +122,45 @@ cyl_ctrl.run_stage("rate")
 cylinder = cyl_ctrl.object
 yplots.figure3_plot(cyl_ctrl.ranking.hypotheses, cylinder, cyl_ctrl.ranking.ratings,
                     cyl_ctrl.results["rate"].human.mean, title="salt can (synthetic human data)")"""),
-    md("""The paper's finding: "for both objects the planned grasps most similar to the human
-grasps with respect to the `d_z` rating are located somewhere between the top and the center
-of mass of the objects". With graspviz's planner and the synthetic human data the same holds
-for the five best of each object (a test checks it); each dot below is one hypothesis:"""),
+    md("""Each dot below is one hypothesis on the box, rated against participant 0:"""),
     code("""yplots.ratings_against_height(ranking, box)"""),
+    md("""### Does the paper's finding emerge?
+
+The paper: "for both objects the planned grasps most similar to the human grasps with
+respect to the `d_z` rating are located somewhere between the top and the center of mass of
+the objects, just as we would anticipate from the human grasping experiments."
+
+Here the synthetic participants have no preferred height (see the box at the top), so the
+question is open. `graspviz.experiments.figure3.figure3_finding` rates this lesson's
+hypotheses against each participant in turn and says where the five best sit: their mean
+fingertip heights as a fraction of the span from the centre of mass (0) to the top (1),
+beside the participant's own mean fingertip height. A case shows the finding when all five
+lie strictly between 0 and 1."""),
+    code("""from graspviz.experiments.figure3 import figure3_finding
+
+planned = {"cylinder": (cylinder, cyl_ctrl.results["hypotheses"].hypotheses.hypotheses),
+           "box": (box, box_ctrl.results["hypotheses"].hypotheses.hypotheses)}
+finding = figure3_finding(planned, seeds=[0])      # this lesson's participants
+print(finding.table())
+print(finding.summary())"""),
+    md("""One seed is ten cases. More synthetic participants (seeds 0-4 of the generator,
+fifty cases), split by where each participant held the object:"""),
+    code("""more = figure3_finding(planned, seeds=range(5))
+print(more.summary())
+above = [c for c in more.cases if c.human_height > 0]
+below = [c for c in more.cases if c.human_height <= 0]
+print(f"participant's mean fingertip height above the centre of mass: {sum(c.between for c in above)} "
+      f"of {len(above)} cases show the finding; at or below it: {sum(c.between for c in below)} of {len(below)}")
+print("correlation of the best five's mean height with the participant's: "
+      f"{np.corrcoef([c.human_height for c in more.cases], [c.best_heights.mean() for c in more.cases])[0, 1]:.2f}")"""),
+    md("""Read the numbers above as the answer: with participants who hold the objects at
+any height where the hand fits, the paper's finding holds only in the cases where the
+participant happened to hold the object above its centre of mass. The rating puts the best
+grasps wherever the participant's fingers were (`d_z` compares heights and nothing else), so
+the finding is a statement about where the paper's participants held the objects, not
+something the planner and the rating produce by themselves. (Because the index finger is the
+highest finger and the hand spans 5-6 cm of the 12.2 cm can, uniform heights already put a
+little over half of the participants' mean fingertip heights above the centre of mass.)"""),
     md("""## 5. Selection: the first reachable grasp (Sec. III-D)
 
 The hypotheses are ordered by `d_z`; for each, inverse kinematics of Alex's right arm and
@@ -195,6 +234,9 @@ check_d_z(my_d_z)"""),
   when the object turns, and also what lets a grasp from an unusual side win.
 * Selection is a simple loop: rank, then the first reachable. How often the best grasps are
   unreachable depends on where the object stands; the explorer shows it.
+* Where the most human-like grasps sit is where the participant held the object: Figure 3's
+  "between the top and the center of mass" follows the human data, and with synthetic
+  participants who have no preferred height it holds only for those who held high.
 * Everything human here is synthetic (`graspviz.human.synthetic_recordings`, seed 0); the
   processing and rating code runs unchanged on real recordings."""),
     md("""This is the last lesson for now: back to the [tour](00_tour.ipynb), or try the full

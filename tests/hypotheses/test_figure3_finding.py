@@ -13,12 +13,12 @@ from graspviz.human import paper_object, process, synthetic_recordings
 def finding(cylinder_hypotheses, box_hypotheses):
     hyps = {"cylinder": (cylinder_hypotheses[0], cylinder_hypotheses[1].hypotheses),
             "box": (box_hypotheses[0], box_hypotheses[1].hypotheses)}
-    return hyps, figure3_finding(hyps, seeds=(0, 1))
+    return hyps, figure3_finding(hyps, seeds=range(5))      # what lesson 08 computes
 
 
 def test_each_case_is_the_brute_force_best_five(finding):
     hyps, f = finding
-    assert len(f) == 2 * 2 * 5 and f.n_best == 5
+    assert len(f) == 2 * 5 * 5 and f.n_best == 5
     for kind, (obj, H) in hyps.items():
         top = obj.size_z / 2 if kind == "box" else obj.height / 2
         tips = np.array([h.fingertips for h in H])                       # (N, 5, 3)
@@ -42,8 +42,13 @@ def test_each_case_is_the_brute_force_best_five(finding):
 
 
 def test_the_best_follow_the_participants_own_height(finding):
-    # Eq. 3 rates heights only: where the best sit is where the participant held the object
+    # Eq. 3 rates heights only: where the best sit is where the participant held the object.
+    # Lesson 08 says so on these 50 cases: the finding only where the participant held the
+    # object above its centre of mass, and a little over half of them did.
     _, f = finding
+    assert not any(c.between for c in f.cases if c.human_height <= 0.0)
+    assert sum(c.between for c in f.cases if c.human_height > 0.0) >= 0.8 * f.human_above
+    assert 0.5 < f.human_above / len(f) < 0.7
     hb = np.array([c.best_heights.mean() for c in f.cases])
     hh = np.array([c.human_height for c in f.cases])
     assert np.corrcoef(hh, hb)[0, 1] > 0.9
