@@ -127,7 +127,8 @@ def figure3_finding(hypotheses: Mapping[str, tuple[object, Sequence]],
     seeds : iterable of int
         Seeds of :func:`graspviz.human.synthetic_recordings`.
     n_best : int
-        How many of the best-rated to locate (5 in the issue's reading of the figure).
+        How many of the best-rated to locate (5: graspviz's reading of the paper's "the
+        planned grasps most similar to the human grasps", which gives no number).
     n_participants, n_trials : int
         Of the synthetic recordings (the paper: 5 and 10).
     """
