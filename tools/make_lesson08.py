@@ -132,7 +132,8 @@ the objects, just as we would anticipate from the human grasping experiments."
 
 Here the synthetic participants have no preferred height (see the box at the top), so the
 question is open. `graspviz.experiments.figure3.figure3_finding` rates this lesson's
-hypotheses against each participant in turn and says where the five best sit: their mean
+hypotheses against each participant in turn and says where the five best sit (five is
+graspviz's reading of "the planned grasps most similar"; the paper gives no number): their mean
 fingertip heights as a fraction of the span from the centre of mass (0) to the top (1),
 beside the participant's own mean fingertip height. A case shows the finding when all five
 lie strictly between 0 and 1."""),
