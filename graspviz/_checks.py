@@ -20,6 +20,7 @@ from .errors import InputError
 
 __all__ = ["check_array", "check_int", "check_points", "check_real", "check_seed",
            "check_transform", "short_repr"]
+__all__ += ["range_text"]
 
 
 def short_repr(value: Any, limit: int = 80) -> str:
@@ -37,6 +38,12 @@ def _range_text(low: float | None, high: float | None, low_open: bool) -> str:
     lo = "-inf" if low is None else f"{low:g}"
     hi = "inf" if high is None else f"{high:g}"
     return f"{'(' if low_open or low is None else '['}{lo}, {hi}{')' if high is None else ']'}"
+
+
+def range_text(low: float | None, high: float | None, low_open: bool = False) -> str:
+    """The interval ``[low, high]`` as messages print it (``(low, high]`` if ``low_open``;
+    ``None`` is an open, infinite end)."""
+    return _range_text(low, high, low_open)
 
 
 def check_real(name: str, value: Any, low: float | None = None, high: float | None = None,

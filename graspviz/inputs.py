@@ -15,12 +15,13 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass
+from numbers import Integral
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from . import objects
-from ._checks import check_array, check_real, short_repr
+from ._checks import check_array, check_int, check_real, range_text, short_repr
 from .errors import InputError
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -35,11 +36,17 @@ LIMIT_TOLERANCE = 1e-9
 
 @dataclass(frozen=True)
 class InputSpec:
-    """A controller input: default, allowed range (numbers) or choices, unit, meaning.
+    """A controller input or a stage option: default, allowed range or choices, unit, meaning.
 
-    ``low``/``high`` make it a real number in ``[low, high]`` (in ``unit``); ``choices``
-    make it one of a fixed tuple; with neither, the owner validates it (the controller for
-    its own structured inputs, a stage's :meth:`~graspviz.pipeline.Stage.check_input`).
+    ``low``/``high`` make it a real number in ``[low, high]`` (``(low, high]`` with
+    ``low_open``; either end may be ``None``, unbounded) in ``unit``, and ``integer`` an
+    integer in that range; ``choices`` make it one of a fixed tuple; with none of these,
+    the owner validates it (the controller for its own structured inputs, a stage's
+    :meth:`~graspviz.pipeline.Stage.check_input`).
+
+    Numpy scalars count as what they hold: ``np.int64(2)`` is the integer 2 and
+    ``np.True_`` is ``True``, each returned as the Python value. Booleans are never
+    numbers, and numbers never truth values.
     """
 
     name: str
@@ -49,21 +56,48 @@ class InputSpec:
     choices: tuple | None = None
     unit: str = ""
     doc: str = ""
+    integer: bool = False
+    low_open: bool = False
+
+    @property
+    def numeric(self) -> bool:
+        """Whether the value is a number (real, or an integer with ``integer``)."""
+        return self.integer or self.low is not None or self.high is not None
 
     def check(self, value: Any) -> Any:
         """``value`` validated (``InputError`` naming input, value and range) and normalised."""
         if self.choices is not None:
-            if not any(value is c or (type(value) is type(c) and value == c)
-                       for c in self.choices):
-                raise InputError(f"{self.name} must be one of {list(self.choices)}, "
-                                 f"got {value!r}", self.name, value)
-            return value
-        if self.low is not None:
+            for choice in self.choices:
+                if _is_choice(value, choice):
+                    return choice
+            if all(isinstance(c, bool) for c in self.choices):
+                raise InputError(f"{self.name} must be True or False, got {short_repr(value)}",
+                                 self.name, value)
+            raise InputError(f"{self.name} must be one of {list(self.choices)}, "
+                             f"got {short_repr(value)}", self.name, value)
+        if self.integer:
+            return check_int(self.name, value, self.low, self.high)
+        if self.numeric:
             if isinstance(value, str) or not hasattr(value, "__float__"):
-                raise InputError(f"{self.name} must be a number in [{self.low}, {self.high}] "
-                                 f"{self.unit}, got {value!r}", self.name, value)
-            return check_real(self.name, value, self.low, self.high, self.unit)
+                allowed = range_text(self.low, self.high, self.low_open)
+                raise InputError(f"{self.name} must be a number in {allowed}"
+                                 f"{' ' + self.unit if self.unit else ''}, got "
+                                 f"{short_repr(value)}", self.name, value)
+            return check_real(self.name, value, self.low, self.high, self.unit, self.low_open)
         return value
+
+
+def _is_choice(value: Any, choice: Any) -> bool:
+    """Whether ``value`` is ``choice``: a bool (or ``np.bool_``) for a bool, an integer
+    (or numpy integer, never a bool) for an integer, a string for a string."""
+    if isinstance(choice, bool):
+        return isinstance(value, bool | np.bool_) and bool(value) is choice
+    if isinstance(choice, Integral):
+        return (isinstance(value, Integral) and not isinstance(value, bool | np.bool_)
+                and int(value) == choice)
+    if isinstance(choice, str):
+        return isinstance(value, str) and str(value) == choice
+    return value is choice or (type(value) is type(choice) and value == choice)
 
 
 def check_q(hand: Hand, value: Any) -> np.ndarray:

@@ -9,7 +9,10 @@ preshape optimisation, fitting a grasp space, warping contacts, ... A stage says
   ``check_input``; e.g. the grasp-space stage owns ``grasp_type`` and ``synergy``);
 * whether it applies to the current inputs (``applies``; e.g. the paper's power-grasp
   preshape needs a cylinder);
-* its own settings with defaults (``options``), validated by ``check_option``;
+* its own settings (``option_specs``: one :class:`~graspviz.inputs.InputSpec` each, with
+  its default, range or choices and unit; ``options`` maps each to its default), checked
+  by ``check_option`` on the same path and with the same messages as inputs, when the
+  controller's ``options`` input is set, not when the stage runs;
 * how to run (``run``, which may report progress) and how to draw its result into a
   :class:`graspviz.scene.Scene` (``draw``);
 * what its current result does to the rest of the state: where it puts the hand
@@ -28,10 +31,12 @@ one file there and one line to :func:`graspviz.stages.default_stages`.
 
 from __future__ import annotations
 
+import dataclasses
+import math
 from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING, Any, ClassVar
 
-from ._checks import check_int, check_real, short_repr
+from ._checks import short_repr
 from .errors import InputError, StageError
 from .inputs import InputSpec
 
@@ -54,7 +59,11 @@ class Stage:
     inputs: ClassVar[tuple[str, ...]] = ()
     #: Stages that must run first (their invalidation drops this result too).
     after: ClassVar[tuple[str, ...]] = ()
-    #: This stage's settings and their defaults (``controller.set(options={name: ...})``).
+    #: This stage's settings: one InputSpec each (name, default, range or choices, unit).
+    option_specs: ClassVar[tuple[InputSpec, ...]] = ()
+    #: Their defaults, ``{name: default}`` (``controller.set(options={stage: {...}})``);
+    #: derived from ``option_specs``. A stage that declares only ``options`` gets specs
+    #: inferred from the defaults' types (see :func:`option_spec_from_default`).
     options: ClassVar[dict[str, Any]] = {}
     #: Inputs this stage adds to the controller (``controller.set(<name>=...)``).
     input_specs: ClassVar[tuple[InputSpec, ...]] = ()
@@ -63,29 +72,40 @@ class Stage:
     #: Names of methods ``method(controller, *args)`` published as controller actions.
     actions: ClassVar[tuple[str, ...]] = ()
 
+    def __init_subclass__(cls, **kwargs: Any) -> None:
+        super().__init_subclass__(**kwargs)
+        if "option_specs" in cls.__dict__:
+            cls.options = {spec.name: spec.default for spec in cls.option_specs}
+        elif "options" in cls.__dict__:
+            cls.option_specs = tuple(option_spec_from_default(k, v)
+                                     for k, v in cls.options.items())
+        names = [spec.name for spec in cls.option_specs]
+        if len(set(names)) != len(names):
+            raise TypeError(f"stage {cls.name!r} declares an option twice: {names}")
+        for spec in cls.option_specs:  # a default outside its own range is a bug
+            spec.check(spec.default)
+
     def applies(self, controller: Controller) -> bool:
         """Whether this stage is part of the pipeline for the current inputs."""
         return True
 
+    def option_spec(self, key: str) -> InputSpec:
+        """The spec of option ``key``, named ``"<stage>.<key>"`` so that its messages name
+        both (``InputError`` if the stage has no such option)."""
+        if "options" in self.__dict__ and "option_specs" not in self.__dict__:
+            specs = [option_spec_from_default(k, v) for k, v in self.options.items()]
+        else:  # an instance's own defaults, or the class's declaration
+            specs = list(self.option_specs)
+        spec = next((s for s in specs if isinstance(key, str) and s.name == key), None)
+        if spec is None:
+            raise InputError(f"stage {self.name!r} has no option {short_repr(key)}; "
+                             f"options are {sorted(self.options)}", f"{self.name}.{key}", key)
+        return dataclasses.replace(spec, name=f"{self.name}.{key}")
+
     def check_option(self, key: str, value: Any) -> Any:
-        """Validate one option value (``InputError`` naming it); return it normalised."""
-        if key not in self.options:
-            raise InputError(f"stage {self.name!r} has no option {key!r}; "
-                             f"options are {sorted(self.options)}", f"{self.name}.{key}", value)
-        default = self.options[key]
-        where = f"{self.name}.{key}"
-        if isinstance(default, bool):
-            if not isinstance(value, bool):
-                raise InputError(f"option {where} must be True or False, got "
-                                 f"{short_repr(value)}", where, value)
-        elif isinstance(default, int):
-            return check_int(f"option {where}", value)  # an integer, not a bool or 2.5
-        elif isinstance(default, float):
-            return check_real(f"option {where}", value)  # finite, not a bool or string
-        elif isinstance(default, str) and not isinstance(value, str):
-            raise InputError(f"option {where} must be a string, got {short_repr(value)}",
-                             where, value)
-        return value
+        """Validate one option value by its spec (``InputError`` naming ``<stage>.<key>``,
+        the value and the allowed range or choices); return it normalised."""
+        return self.option_spec(key).check(value)
 
     def check_input(self, controller: Controller, name: str, value: Any) -> Any:
         """Validate a value for one of this stage's ``input_specs``; return it normalised."""
@@ -139,3 +159,17 @@ class Stage:
 
     def __repr__(self) -> str:
         return f"<Stage {self.name}>"
+
+
+def option_spec_from_default(name: str, default: Any) -> InputSpec:
+    """The spec of an option declared only by its ``default``: a bool is ``True`` or
+    ``False``, an int any integer, a float any finite real number; anything else is
+    checked by the stage's own :meth:`Stage.check_option`. The default pipeline's stages
+    declare ``option_specs`` with ranges instead."""
+    if isinstance(default, bool):
+        return InputSpec(name, default, choices=(False, True))
+    if isinstance(default, int):
+        return InputSpec(name, default, integer=True)
+    if isinstance(default, float):
+        return InputSpec(name, default, low=-math.inf, high=math.inf)
+    return InputSpec(name, default)

@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 
 from ..hypotheses import ExecutionPlan, plan_execution
+from ..inputs import InputSpec
 from ..pipeline import Stage
 from ..scene import Animation, AnimationFrame
 from .select import SelectStage
@@ -38,7 +39,11 @@ class ExecuteStage(Stage):
     title = "Execute the selected grasp (seed 002)"
     inputs = SelectStage.inputs
     after = ("select",)
-    options = {"pre_distance": 0.08, "lift_height": 0.10}
+    option_specs = (
+        InputSpec("pre_distance", 0.08, 0.0, 0.5, unit="m",
+                  doc="the pre-pose: this far back along the approach"),
+        InputSpec("lift_height", 0.10, 0.0, 0.5, unit="m", doc="how high the object is lifted"),
+    )
 
     def applies(self, controller) -> bool:
         return SelectStage.applies(self, controller)

@@ -21,23 +21,30 @@ unknowns), ``max_iter``, ``adaptive``, ``restarts``, ``animate``.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
+from .._checks import short_repr
 from ..errors import InputError, StageError
 from ..goal import GoalResult, contacts_for_hand, estimate_goal, vector_to_pose
 from ..inputs import InputSpec
 from ..pipeline import Stage
 from ..scene import COLORS, FINGER_COLORS, Animation, AnimationFrame
 
-__all__ = ["FRAME_TIME", "GoalStage", "GoalStageResult"]
+__all__ = ["DAMPING_RANGE", "FRAME_TIME", "GoalStage", "GoalStageResult", "PRECISION_RANGE"]
 
 #: Seconds per iteration in the animation.
 FRAME_TIME = 0.25
 #: Diameter of the contact and fingertip spheres, metres.
 CONTACT_SIZE, TIP_SIZE = 0.012, 0.007
+#: The stage's ranges of the precisions C (1/m²: sigma from 1 m to 0.1 mm) and of the
+#: damping W. Inside them the estimation takes steps (at the four corners, on the default
+#: mug: 25 to 100 iterations); outside, a precision/damping ratio of 1e14 or a damping of
+#: 0 gave steps that vanish at once (0 iterations).
+PRECISION_RANGE, DAMPING_RANGE = (1.0, 1e8), (1e-3, 1e3)
 
 
 @dataclass
@@ -79,8 +86,16 @@ class GoalStage(Stage):
     title = "Goal estimation (seed 001 D)"
     inputs = ("hand", "robot", "estimate_goal")
     after = ("warp",)
-    options = {"precision": 1e4, "damping": 1.0, "max_iter": 100, "adaptive": True,
-               "restarts": 3, "animate": True}
+    option_specs = (
+        InputSpec("precision", 1e4, *PRECISION_RANGE, unit="1/m²",
+                  doc="precision C of every task variable, or a dict {finger: precision}"),
+        InputSpec("damping", 1.0, *DAMPING_RANGE, doc="step damping W of every unknown"),
+        InputSpec("max_iter", 100, 1, 10_000, integer=True, doc="iterations per start"),
+        InputSpec("adaptive", True, choices=(False, True),
+                  doc="adapt the damping per step (graspviz's) or keep W fixed (Eq. 8)"),
+        InputSpec("restarts", 3, 0, 3, integer=True, doc="further starts if the error stays"),
+        InputSpec("animate", True, choices=(False, True), doc="animate the iterations"),
+    )
     input_specs = (
         InputSpec("estimate_goal", False, choices=(False, True),
                   doc="run seed 001's goal estimation on the warped contacts (a mug)"),
@@ -92,20 +107,15 @@ class GoalStage(Stage):
 
     def check_option(self, key: str, value: Any) -> Any:
         if key == "precision" and isinstance(value, dict):  # per finger: {finger: 1/m²}
+            spec = self.option_spec(key)
             out = {}
             for finger, v in value.items():
-                out[str(finger)] = self.check_option("precision", v)
+                if not isinstance(finger, str):
+                    raise InputError(f"goal.precision's keys must be finger names, got "
+                                     f"{short_repr(finger)}", spec.name, value)
+                out[finger] = dataclasses.replace(spec, name=f"{spec.name}[{finger!r}]").check(v)
             return out
-        value = super().check_option(key, value)
-        limits = {"precision": (0.0, 1e12), "damping": (0.0, 1e12), "max_iter": (1, 10_000),
-                  "restarts": (0, 3)}
-        if key in limits:
-            lo, hi = limits[key]
-            if not (lo < value <= hi if key == "precision" else lo <= value <= hi):
-                raise InputError(f"option goal.{key} must be in "
-                                 f"{'(' if key == 'precision' else '['}{lo:g}, {hi:g}], got "
-                                 f"{value!r}", f"goal.{key}", value)
-        return value
+        return super().check_option(key, value)
 
     def attribute(self, controller, name: str) -> Any:
         result = controller.results.get(self.name)

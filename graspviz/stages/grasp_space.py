@@ -32,6 +32,11 @@ from ..synergies import FITTED_ON, GRASP_TYPES, GraspLibrary, GraspSpace, mapped
 
 #: Number of synergy coordinates the ``synergy`` input holds (seed 001: five).
 N_SYNERGIES = 5
+#: Largest magnitude of a ``synergy`` coordinate (rad). The grasp space's basis is
+#: orthonormal, so a posture ``q`` inside the joint limits has ``|g_i| <= ||q - m|| <=
+#: ||upper - lower||`` (6.2 rad for the human-like hand, 6.6 for the Allegro hand);
+#: beyond this bound every posture would be clipped into the limits.
+SYNERGY_LIMIT = 10.0
 
 
 @dataclass
@@ -61,7 +66,10 @@ class GraspSpaceStage(Stage):
     title = "Grasp space (seed 001 A)"
     # "library" changes when the student records a demonstration (the record action)
     inputs = ("hand", "robot", "grasp_type", "library")
-    options = {"fitted_on": "trajectory"}
+    option_specs = (
+        InputSpec("fitted_on", "trajectory", choices=tuple(FITTED_ON),
+                  doc="which demonstration samples the PCA is fitted on"),
+    )
     input_specs = (
         InputSpec("grasp_type", "surrounding", choices=GRASP_TYPES,
                   doc="grasp type (graspviz.synergies.GRASP_TYPES, or one you recorded)"),
@@ -74,12 +82,6 @@ class GraspSpaceStage(Stage):
     def applies(self, controller) -> bool:
         return controller.hand.name in mapped_hands()
 
-    def check_option(self, key: str, value: Any) -> Any:
-        if key == "fitted_on" and (not isinstance(value, str) or value not in FITTED_ON):
-            raise InputError(f"option grasp_space.fitted_on must be one of {list(FITTED_ON)}, "
-                             f"got {value!r}", "grasp_space.fitted_on", value)
-        return super().check_option(key, value)
-
     def check_input(self, controller, name: str, value: Any) -> Any:
         if name == "grasp_type":
             choices = (*GRASP_TYPES, *self.library(controller).custom_types())
@@ -87,12 +89,19 @@ class GraspSpaceStage(Stage):
                 raise InputError(f"grasp_type must be one of {list(choices)}, got "
                                  f"{short_repr(value)}", name, value)
             return value
+        allowed = f"[{-SYNERGY_LIMIT:g}, {SYNERGY_LIMIT:g}]"
         try:
             g = check_array(name, value, (N_SYNERGIES,))
         except InputError as exc:
             reason = str(exc).removeprefix(f"{name} ")
-            raise InputError(f"synergy must be five finite numbers, the grasp space's latent "
-                             f"coordinates ({reason})", name, value) from None
+            raise InputError(f"synergy must be five finite numbers in {allowed}, the grasp "
+                             f"space's latent coordinates ({reason})", name, value) from None
+        outside = np.flatnonzero(np.abs(g) > SYNERGY_LIMIT)
+        if outside.size:
+            i = int(outside[0])
+            raise InputError(f"synergy[{i}] must be in {allowed} (a latent coordinate, rad: "
+                             f"every posture inside a hand's joint limits has coordinates in "
+                             f"this range), got {g[i]:.6g}", name, value)
         g.flags.writeable = False
         return g
 

@@ -23,10 +23,20 @@ from ..hypotheses import FIGURE3_COLORS, Hypotheses, figure3, generate, label_po
 from ..inputs import InputSpec
 from ..pipeline import Stage
 
-__all__ = ["PLANNED_OBJECTS", "HypothesesStage", "HypothesesStageResult"]
+__all__ = ["MAX_DIRECTIONS", "MU_RANGE", "PLANNED_OBJECTS", "RESOLUTION_RANGE", "SPACING_RANGE",
+           "HypothesesStage", "HypothesesStageResult"]
 
 #: Object types the planner runs on.
 PLANNED_OBJECTS = ("cylinder", "box", "sphere")
+#: The stage's ranges (graspviz's choice, bounding the work a student can ask for):
+#: the medial grid (m); the approach spacing (m; on the default box at the default
+#: resolution, 1 cm gives 768 approaches where the default 2 cm gives 192, and 2 mm or
+#: less keeps every one of the 3888 centres' approaches); directions per centre (4 times
+#: the default); the friction coefficient.
+RESOLUTION_RANGE = (0.002, 0.01)
+SPACING_RANGE = (0.01, 0.1)
+MAX_DIRECTIONS = 32
+MU_RANGE = (0.0, 2.0)
 
 
 @dataclass
@@ -47,8 +57,17 @@ class HypothesesStage(Stage):
     name = "hypotheses"
     title = "Grasp hypotheses (seed 002)"
     inputs = ("hand", "robot", "object", "object_size", "plan_grasps")
-    options = {"resolution": 0.004, "spacing": 0.02, "n_directions": 8, "mu": 0.5,
-               "min_angle_deg": 120.0}
+    option_specs = (
+        InputSpec("resolution", 0.004, *RESOLUTION_RANGE, unit="m",
+                  doc="grid of the medial spheres"),
+        InputSpec("spacing", 0.02, *SPACING_RANGE, unit="m",
+                  doc="one approach centre per cell of this size"),
+        InputSpec("n_directions", 8, 1, MAX_DIRECTIONS, integer=True,
+                  doc="approach directions per centre"),
+        InputSpec("mu", 0.5, *MU_RANGE, doc="friction coefficient of the force-closure test"),
+        InputSpec("min_angle_deg", 120.0, 0.0, 180.0, unit="deg",
+                  doc="medial spheres with a smaller object angle are dropped"),
+    )
     input_specs = (
         InputSpec("plan_grasps", False, choices=(False, True),
                   doc="run seed 002's grasp planning stages (hypotheses, rate, select, "

@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import InputError, StageError
+from ..inputs import InputSpec
 from ..pipeline import Stage
 from ..preshape import (
     ALPHA_DOMAIN,
@@ -80,7 +81,12 @@ class PreshapeStage(Stage):
     title = "Preshape optimisation (seed 000)"
     inputs = ("hand", "robot", "object", "object_size", "object_x", "object_y", "object_z",
               "object_yaw")
-    options = {"include_thumb": False, "animate": True}
+    option_specs = (
+        InputSpec("include_thumb", False, choices=(False, True),
+                  doc="the thumb's joints count in Eq. 1 too"),
+        InputSpec("animate", True, choices=(False, True),
+                  doc="animate the best vertex of every Nelder-Mead iteration"),
+    )
 
     def applies(self, controller) -> bool:
         # a hand that wraps no cylinder (the Psyonic hand) has no power-grasp preshape

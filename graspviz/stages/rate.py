@@ -65,7 +65,12 @@ class RateStage(Stage):
     title = "Human-likeness rating (seed 002, Eq. 3)"
     inputs = ("object", "object_size", "plan_grasps", "criterion", "participant")
     after = ("hypotheses",)
-    options = {"seed": 0, "uniform_scaling": False}
+    option_specs = (
+        InputSpec("seed", 0, 0, 2**32 - 1, integer=True,
+                  doc="seed of graspviz.human.synthetic_recordings"),
+        InputSpec("uniform_scaling", False, choices=(False, True),
+                  doc="scale the human grasp uniformly (else per axis) to the object"),
+    )
     input_specs = (
         InputSpec("criterion", "d_z", choices=CRITERIA,
                   doc="rating: 'd_z' (the paper's Eq. 3), 'euclidean', 'nearest'"),

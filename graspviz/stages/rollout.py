@@ -29,12 +29,13 @@ from typing import Any
 import numpy as np
 
 from ..dmp import LatentDMP, ReachAndGrasp, reach_and_grasp, reach_demonstrations
+from ..inputs import InputSpec
 from ..pipeline import Stage
 from ..scene import COLORS, Animation, AnimationFrame
 from ..synergies import GRASP_TYPES, mapped_hands
 
-__all__ = ["DEFAULT_BACK", "DEFAULT_CLEARANCE", "PHASE_BINS", "RolloutStage",
-           "RolloutStageResult", "default_goal", "phase_color"]
+__all__ = ["DEFAULT_BACK", "DEFAULT_CLEARANCE", "MAX_BASIS", "PHASE_BINS", "RolloutStage",
+           "RolloutStageResult", "STEPS_RANGE", "default_goal", "phase_color"]
 
 #: The default wrist goal: palm this far above the object's top (m) ...
 DEFAULT_CLEARANCE = 0.05
@@ -42,6 +43,11 @@ DEFAULT_CLEARANCE = 0.05
 DEFAULT_BACK = 0.10
 #: The wrist path is drawn in this many pieces, each coloured by its mean phase.
 PHASE_BINS = 8
+#: The stage's ranges (graspviz's choice): basis functions per latent DMP, and steps of
+#: the reach (each one a differential inverse-kinematics step; at 2 or 3 steps the
+#: explicit integration diverged).
+MAX_BASIS = 100
+STEPS_RANGE = (20, 1000)
 
 def phase_color(x: float) -> tuple[float, float, float]:
     """Colour of phase ``x`` in [0, 1]: blue at 1 (the start) to red at 0."""
@@ -83,7 +89,13 @@ class RolloutStage(Stage):
     title = "Reach and grasp with latent DMPs (seed 001)"
     inputs = ("hand", "robot", "grasp_type", "object", "object_size", "object_x", "object_y",
               "object_z", "object_yaw")
-    options = {"n_basis": 30, "n_steps": 60, "lift_height": 0.10, "animate": True}
+    option_specs = (
+        InputSpec("n_basis", 30, 1, MAX_BASIS, integer=True,
+                  doc="basis functions of each latent DMP"),
+        InputSpec("n_steps", 60, *STEPS_RANGE, integer=True, doc="steps of the reach"),
+        InputSpec("lift_height", 0.10, 0.0, 0.5, unit="m", doc="how high the hand lifts"),
+        InputSpec("animate", True, choices=(False, True), doc="animate the reach"),
+    )
     attributes = ("latent_dmp",)
 
     after = ("grasp_space", "goal")

@@ -20,10 +20,14 @@ from typing import Any
 import numpy as np
 
 from ..hypotheses import FIGURE3_COLORS, Selection, figure3, label_position, select
+from ..inputs import InputSpec
 from ..pipeline import Stage
 from .rate import RATED_OBJECTS
 
-__all__ = ["SelectStage", "SelectStageResult"]
+__all__ = ["MAX_TRIES", "SelectStage", "SelectStageResult"]
+
+#: Largest ``max_tries`` (more than any object's hypotheses at the stage's ranges).
+MAX_TRIES = 100_000
 
 
 @dataclass
@@ -47,7 +51,10 @@ class SelectStage(Stage):
     inputs = ("robot", "object", "object_size", "object_x", "object_y", "object_z",
               "object_yaw", "plan_grasps")
     after = ("rate",)
-    options = {"max_tries": 0}   # 0: try them all
+    option_specs = (
+        InputSpec("max_tries", 0, 0, MAX_TRIES, integer=True,
+                  doc="examine at most this many hypotheses (0: all of them)"),
+    )
     attributes = ("selection",)
 
     def applies(self, controller) -> bool:

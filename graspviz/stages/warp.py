@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from ..errors import InputError, StageError
+from ..errors import StageError
 from ..inputs import InputSpec
 from ..objects import Mug, pose_xyz_yaw
 from ..pipeline import Stage
@@ -47,6 +47,10 @@ SOURCE_OFFSET = 0.22
 MAX_POINTS = 4000
 #: Diameter of the contact spheres, metres.
 CONTACT_SIZE = 0.012
+#: Most correspondences drawn as lines.
+MAX_LINES = 100_000
+#: Largest seed (numpy's seeds are 32-bit here, as everywhere in graspviz's stages).
+MAX_SEED = 2**32 - 1
 
 
 @dataclass
@@ -109,8 +113,18 @@ class WarpStage(Stage):
     title = "Contact warping (seed 001 B)"
     inputs = ("object", "object_size", "object_x", "object_y", "object_z", "object_yaw",
               "warp_source", "warp_grasp")
-    options = {"n_points": 500, "normal_constraint": True, "assignment": "auto",
-               "max_lines": 150, "seed": 0}
+    option_specs = (
+        InputSpec("n_points", 500, MIN_SURFLETS, MAX_POINTS, integer=True,
+                  doc="surflets sampled per shape"),
+        InputSpec("normal_constraint", True, choices=(False, True),
+                  doc="pair only surflets whose normals agree (seed 001 B)"),
+        InputSpec("assignment", "auto", choices=tuple(ASSIGNMENT_METHODS),
+                  doc="assignment solver"),
+        InputSpec("max_lines", 150, 0, MAX_LINES, integer=True,
+                  doc="correspondences drawn as lines (a seeded subset)"),
+        InputSpec("seed", 0, 0, MAX_SEED, integer=True,
+                  doc="seed of the surflet sampling and of the lines shown"),
+    )
     input_specs = (
         InputSpec("warp_source", "source", choices=tuple(mug_family()),
                   doc="source mug of the warp (a name of graspviz.warping.mug_family())"),
@@ -121,23 +135,6 @@ class WarpStage(Stage):
 
     def applies(self, controller) -> bool:
         return controller.inputs["object"] == "mug"
-
-    def check_option(self, key: str, value: Any) -> Any:
-        value = super().check_option(key, value)
-        if key == "assignment" and value not in ASSIGNMENT_METHODS:
-            raise InputError(f"option warp.assignment must be one of "
-                             f"{list(ASSIGNMENT_METHODS)}, got {value!r}", "warp.assignment",
-                             value)
-        limits = {"n_points": (MIN_SURFLETS, MAX_POINTS), "max_lines": (0, 100_000),
-                  "seed": (0, 2**32 - 1)}
-        if key in limits:
-            lo, hi = limits[key]
-            if isinstance(value, bool) or not isinstance(value, int | np.integer) or not (
-                    lo <= value <= hi):
-                raise InputError(f"option warp.{key} must be an integer in [{lo}, {hi}], got "
-                                 f"{value!r}", f"warp.{key}", value)
-            value = int(value)
-        return value
 
     def attribute(self, controller, name: str) -> Any:
         result = controller.results.get(self.name)
