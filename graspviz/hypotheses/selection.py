@@ -28,8 +28,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .._checks import check_int, check_transform
+from .._checks import check_int, check_real, check_transform, short_repr
+from ..errors import InputError
 from .execution import ExecutionPlan, plan_execution
+from .generate import GraspHypothesis
 from .hand_geometry import hand_geometry
 from .reach import IKResult, solve_ik
 
@@ -96,6 +98,20 @@ def _below_support(geom, T_hand_to_world: np.ndarray, support: float) -> bool:
     return bool(np.min(pts[:, 2] - geom.radii) < support)
 
 
+def _hypotheses(ranked) -> list[GraspHypothesis]:
+    """``ranked`` as a list of hypotheses (``InputError`` naming the first other item)."""
+    if isinstance(ranked, str | bytes | dict) or not hasattr(ranked, "__iter__"):
+        raise InputError(f"ranked must be a sequence of GraspHypothesis (or a "
+                         f"graspviz.human.Ranking), got {short_repr(ranked)}", "ranked", ranked)
+    hypotheses = list(ranked)
+    for k, item in enumerate(hypotheses):
+        if not isinstance(item, GraspHypothesis):
+            raise InputError(f"ranked[{k}] must be a GraspHypothesis "
+                             f"(graspviz.hypotheses.generate), got {short_repr(item)}",
+                             "ranked", item)
+    return hypotheses
+
+
 def select(ranked: Sequence, robot, T_object_to_world: np.ndarray,
            T_base_to_world: np.ndarray | None = None, support_height: float | None = None,
            obj=None, max_tries: int | None = None, plan: bool = True, **ik_options
@@ -111,8 +127,9 @@ def select(ranked: Sequence, robot, T_object_to_world: np.ndarray,
     T_base_to_world : ndarray, shape (4, 4), optional
         The robot's root in the world (default identity).
     support_height : float, optional
-        World ``z`` of the supporting surface, m (default: ``obj``'s lowest point if
-        ``obj`` is given, else no support test).
+        World ``z`` of the supporting surface, m, a finite real number (default:
+        ``obj``'s lowest point if ``obj`` is given, else no support test; NaN is refused,
+        not taken as "no support").
     obj : graspviz.objects.Shape, optional
         The object (for the default support and the execution's lift).
     max_tries : int, optional
@@ -121,17 +138,26 @@ def select(ranked: Sequence, robot, T_object_to_world: np.ndarray,
         Also plan the execution of the selected grasp.
     **ik_options
         Passed to :func:`solve_ik`.
+
+    Raises
+    ------
+    InputError
+        ``ranked`` is not a sequence of :class:`GraspHypothesis` (the item is named), or
+        ``support_height`` is not a finite number (NaN, inf, a string), or ``max_tries``
+        not an integer >= 0, or a transform is not a proper one.
     """
     start = time.perf_counter()
     T_obj = check_transform("T_object_to_world", T_object_to_world)
     T_base = np.eye(4) if T_base_to_world is None else check_transform("T_base_to_world",
                                                                        T_base_to_world)
-    if support_height is None and obj is not None:
+    if support_height is not None:
+        support_height = check_real("support_height", support_height, unit="m")
+    elif obj is not None:
         low, high = obj.with_pose(T_obj).bounds()
         corners = np.array([[x, y, z] for x in (low[0], high[0]) for y in (low[1], high[1])
                             for z in (low[2], high[2])])
         support_height = float(np.min((corners @ T_obj[:3, :3].T + T_obj[:3, 3])[:, 2]))
-    hypotheses = list(ranked)
+    hypotheses = _hypotheses(ranked)
     limit = len(hypotheses) if max_tries is None else check_int("max_tries", max_tries, 0)
     geom = hand_geometry(robot.hand)
     base_inv = np.linalg.inv(T_base)
