@@ -235,6 +235,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if args.command == "class":
         return _serve_class(parser, args)
+    if sys.stdout is None:  # started with stdout closed (`>&-`): nowhere to write the output
+        _error(f"graspviz {args.command}: error: cannot write the output (stdout is closed)\n")
+        return 1
     try:
         if args.command == "info":
             data = info()
@@ -257,14 +260,21 @@ def main(argv: Sequence[str] | None = None) -> int:
         sys.stdout.flush()
     except OSError as exc:  # a full disk (/dev/full), a closed pipe: say so, exit 1
         _drop_stdout()
-        try:
-            sys.stderr.write(f"graspviz {args.command}: error: cannot write the output "
-                             f"({exc.strerror or exc})\n")
-            sys.stderr.flush()
-        except OSError:
-            pass
+        _error(f"graspviz {args.command}: error: cannot write the output "
+               f"({exc.strerror or exc})\n")
         return 1
     return 0
+
+
+def _error(message: str) -> None:
+    """Write ``message`` to stderr if there is one that takes it (it may be closed too)."""
+    if sys.stderr is None:
+        return
+    try:
+        sys.stderr.write(message)
+        sys.stderr.flush()
+    except (OSError, ValueError):
+        pass
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -3,6 +3,7 @@
 import json
 import math
 import re
+import shlex
 import subprocess
 import sys
 
@@ -95,6 +96,17 @@ def test_a_closed_pipe_is_reported_too():
     err = proc.stderr.read().decode()
     assert proc.wait() == 1 and "cannot write the output (Broken pipe)" in err
     assert "Traceback" not in err and "Exception ignored" not in err
+
+
+@pytest.mark.parametrize("args", [["info", "--json"], ["info"], ["synergies", "--json"]])
+def test_a_closed_stdout_gets_a_message_and_exit_status_1(args):
+    # issue 23 item 15: `graspviz info --json >&-` printed an AttributeError traceback
+    # (Python sets sys.stdout to None when file descriptor 1 is closed at start)
+    command = " ".join(shlex.quote(a) for a in [sys.executable, "-m", "graspviz.cli", *args])
+    proc = subprocess.run(f"{command} >&-", shell=True, capture_output=True, text=True)
+    assert proc.returncode == 1
+    assert proc.stderr == (f"graspviz {args[0]}: error: cannot write the output "
+                           "(stdout is closed)\n")
 
 
 def _strict_json(text):
