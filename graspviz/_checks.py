@@ -35,8 +35,8 @@ def short_repr(value: Any, limit: int = 80) -> str:
 
 
 def _range_text(low: float | None, high: float | None, low_open: bool) -> str:
-    lo = "-inf" if low is None else f"{low:g}"
-    hi = "inf" if high is None else f"{high:g}"
+    lo = "-inf" if low is None else f"{low}" if isinstance(low, int) else f"{low:g}"
+    hi = "inf" if high is None else f"{high}" if isinstance(high, int) else f"{high:g}"
     return f"{'(' if low_open or low is None else '['}{lo}, {hi}{')' if high is None else ']'}"
 
 

@@ -83,7 +83,7 @@ class Stage:
         if len(set(names)) != len(names):
             raise TypeError(f"stage {cls.name!r} declares an option twice: {names}")
         for spec in cls.option_specs:  # a default outside its own range is a bug
-            spec.check(spec.default)
+            dataclasses.replace(spec, name=f"{cls.name}.{spec.name}").check(spec.default)
 
     def applies(self, controller: Controller) -> bool:
         """Whether this stage is part of the pipeline for the current inputs."""
