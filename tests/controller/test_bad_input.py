@@ -191,3 +191,93 @@ def test_a_synergy_equal_to_the_default_is_still_a_request():
     ctrl.set(synergy=np.zeros(5))  # same value as the default: still asked for
     space = ctrl.step().space
     assert np.allclose(ctrl.hand_q, ctrl.hand.clip(space.mean)[0])
+
+
+# -- issue 23, item 7: numpy scalars are numbers and flags; synergy coordinates bounded -------
+@pytest.mark.parametrize("name, value, expected", [
+    ("participant", np.int64(3), 3),
+    ("participant", np.int8(0), 0),
+    ("participant", np.uint16(4), 4),
+    ("plan_grasps", np.True_, True),
+    ("estimate_goal", np.True_, True),
+    ("plan_grasps", np.False_, False),
+    ("object_x", np.int64(0), 0.0),
+    ("object_yaw", np.float32(0.5), float(np.float32(0.5))),
+    ("criterion", np.str_("euclidean"), "euclidean"),
+    ("hand", np.str_("allegro"), "allegro"),
+])
+def test_numpy_scalars_are_taken_as_their_python_values(name, value, expected):
+    ctrl = Controller()
+    ctrl.set(**{name: value})
+    got = ctrl.inputs[name]
+    assert got == expected and type(got) is type(expected)
+    assert ctrl.set(**{name: expected}) == []  # the same value: nothing to recompute
+
+
+def test_a_numpy_flag_runs_the_stages_it_switches_on():
+    ctrl = Controller(object="mug", estimate_goal=np.True_)
+    assert "goal" in ctrl.stages
+    ctrl.set(estimate_goal=np.False_)
+    assert "goal" not in ctrl.stages
+
+
+@pytest.mark.parametrize("name, value, match", [
+    ("participant", 1.7, r"participant must be one of \[0, 1, 2, 3, 4\], got 1.7"),
+    ("participant", 2.0, r"participant must be one of \[0, 1, 2, 3, 4\], got 2.0"),
+    ("participant", True, r"participant must be one of \[0, 1, 2, 3, 4\], got True"),
+    ("participant", np.int64(5), r"participant must be one of \[0, 1, 2, 3, 4\]"),
+    ("participant", np.array([1]), r"participant must be one of"),
+    ("plan_grasps", 1, r"plan_grasps must be True or False, got 1"),
+    ("plan_grasps", np.int64(1), r"plan_grasps must be True or False"),
+    ("plan_grasps", "True", r"plan_grasps must be True or False, got 'True'"),
+    ("estimate_goal", np.array([True]), r"estimate_goal must be True or False"),
+    ("object_x", np.bool_(True), r"object_x must be a real number"),
+])
+def test_numbers_are_not_flags_nor_flags_numbers(name, value, match):
+    ctrl = Controller()
+    before = _snapshot(ctrl)
+    with pytest.raises(InputError, match=match):
+        ctrl.set(**{name: value})
+    _unchanged(ctrl, before)
+
+
+@pytest.mark.parametrize("g, match", [
+    ([1e300] * 5, r"synergy\[0\] must be in \[-10, 10\] \(a latent coordinate, rad.*got 1e\+300"),
+    ([0, 0, 0, 0, -10.5], r"synergy\[4\] must be in \[-10, 10\].*got -10.5"),
+    ([0, 11, 0, 0, 0], r"synergy\[1\] must be in \[-10, 10\]"),
+    ([math.nan] * 5, r"synergy must be five finite numbers in \[-10, 10\]"),
+])
+def test_synergy_coordinates_have_a_range_named_in_the_message(g, match):
+    ctrl = Controller(object="box")
+    ctrl.step()  # with a grasp space, a synergy would move the hand (and was clipped)
+    before = _snapshot(ctrl)
+    with pytest.raises(InputError, match=match):
+        ctrl.set(synergy=g)
+    _unchanged(ctrl, before)
+    ctrl.set(synergy=[10.0, -10.0, 0, 0, 0])  # the ends are allowed
+    assert np.array_equal(ctrl.synergy, [10.0, -10.0, 0, 0, 0])
+
+
+def test_every_posture_inside_the_joint_limits_has_synergy_coordinates_in_range():
+    # the bound is not arbitrary: the grasp spaces' bases are orthonormal, so |g_i| <=
+    # ||q - m|| <= ||upper - lower||; check it on seeded random postures of every space
+    from graspviz.robots import load_hand
+    from graspviz.stages.grasp_space import SYNERGY_LIMIT
+    from graspviz.synergies import GRASP_TYPES, grasp_space, mapped_hands
+
+    rng = np.random.default_rng(0)
+    largest = 0.0
+    for hand_name in mapped_hands():
+        hand = load_hand(hand_name)
+        lower, upper = np.asarray(hand.lower), np.asarray(hand.upper)
+        corners = np.where(rng.random((2000, hand.nq)) < 0.5, lower, upper)  # extremes
+        inside = lower + rng.random((2000, hand.nq)) * (upper - lower)
+        for grasp_type in GRASP_TYPES:
+            space = grasp_space(grasp_type, hand_name)
+            K = np.asarray(space.basis)
+            assert np.allclose(K.T @ K, np.eye(K.shape[1]), atol=1e-9)
+            for q in (corners, inside):
+                g = np.array([np.ravel(space.to_latent(x)) for x in q])
+                largest = max(largest, float(np.abs(g).max()))
+    assert largest <= SYNERGY_LIMIT
+    assert largest > 0.3 * SYNERGY_LIMIT  # and not far beyond what postures reach
