@@ -26,7 +26,7 @@ def test_plan_grasps_adds_the_stages_where_they_make_sense():
     assert c.stages == ["warp"]  # seed 002 plans nothing on a mug; seed 001 B warps it
     with pytest.raises(ValueError, match="criterion must be one of"):
         c.set(criterion="manhattan")
-    with pytest.raises(ValueError, match="plan_grasps must be one of"):
+    with pytest.raises(ValueError, match="plan_grasps must be True or False"):
         c.set(plan_grasps="yes")
 
 
