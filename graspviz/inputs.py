@@ -3,11 +3,15 @@
 The controller's own inputs (hand, robot, object, its pose, ``q``, ``options``) are
 listed in :data:`graspviz.controller.INPUTS`; a stage adds the inputs it owns through
 :attr:`graspviz.pipeline.Stage.input_specs` (the grasp-space stage adds ``grasp_type``
-and ``synergy``), so a new stage brings its inputs without editing the controller.
+and ``synergy``), so a new stage brings its inputs without editing the controller. A
+stage's settings are InputSpecs too (:attr:`graspviz.pipeline.Stage.option_specs`), so
+that an option is checked when ``options`` is set, by the same code and with the same
+messages as an input (``hypotheses.spacing must be in [0.01, 0.1] m, got -1``).
 
 The checks of the controller's structured inputs are here too: :func:`check_q` (a hand
 configuration inside the joint limits), :func:`check_size_dict` and :func:`check_sizes`
-(``object_size``), :func:`check_options` (``options``). Each raises
+(``object_size``), :func:`check_options` (``options``: each value by its stage's spec).
+Each raises
 :class:`~graspviz.errors.InputError` naming the input.
 """
 
@@ -132,7 +136,16 @@ def check_sizes(kind: str, sizes: dict[str, Any]) -> dict[str, Any]:
     except (TypeError, ValueError) as exc:
         raise InputError(f"object_size: {exc}", "object_size", sizes) from None
     options = objects.shape_options(kind)
-    return {k: getattr(shape, k) if k in options else float(getattr(shape, k)) for k in sizes}
+    # numpy scalars stored as Python values: np.float32 sizes as floats, np.str_ as str
+    return {k: _plain(getattr(shape, k)) if k in options else float(getattr(shape, k))
+            for k in sizes}
+
+
+def _plain(value: Any) -> Any:
+    """A numpy string or scalar as its Python value; anything else as it is."""
+    if isinstance(value, str):
+        return str(value)
+    return value.item() if isinstance(value, np.generic) else value
 
 
 def check_options(value: Any, stages: Iterable[Stage]) -> dict[str, dict[str, Any]]:

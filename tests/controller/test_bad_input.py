@@ -214,6 +214,17 @@ def test_numpy_scalars_are_taken_as_their_python_values(name, value, expected):
     assert ctrl.set(**{name: expected}) == []  # the same value: nothing to recompute
 
 
+def test_numpy_sizes_and_shape_choices_are_stored_as_python_values():
+    ctrl = Controller(stages=[], object="mug")
+    ctrl.set(object_size={"handle_shape": np.str_("square"), "radius": np.float32(0.04),
+                          "height": np.float64(0.1)})
+    sizes = ctrl.inputs["object_size"]
+    assert sizes == {"handle_shape": "square", "radius": float(np.float32(0.04)), "height": 0.1}
+    assert [type(v) for v in sizes.values()] == [str, float, float]
+    assert ctrl.set(object_size={"handle_shape": "square", "radius": float(np.float32(0.04)),
+                                 "height": 0.1}) == []
+
+
 def test_a_numpy_flag_runs_the_stages_it_switches_on():
     ctrl = Controller(object="mug", estimate_goal=np.True_)
     assert "goal" in ctrl.stages
