@@ -18,14 +18,18 @@ Inputs (``Controller.INPUTS`` lists them with ranges and defaults):
   mass) and ``object_yaw`` (radians, about the world ``z``);
 * ``q``: the hand's joint configuration ``(nq,)`` (radians, each joint inside its limits),
   set directly or through a stage (the grasp space's synergy);
-* ``options``: per-stage settings, ``{"preshape": {"include_thumb": True}}``;
+* ``options``: per-stage settings, ``{"preshape": {"include_thumb": True}}``, each checked
+  here, at ``set()``, by its stage's :attr:`~graspviz.pipeline.Stage.option_specs` (a range
+  or choices), not when the stage runs;
 * the inputs the stages add (:attr:`graspviz.pipeline.Stage.input_specs`): with the
   default pipeline, ``grasp_type`` and ``synergy`` (five latent coordinates of the grasp
   space), owned by the ``grasp_space`` stage.
 
 Every value is validated before any is applied: numbers must be real numbers (never
 booleans or strings), arrays of real numbers of the right shape, names one of their
-choices. A bad value raises :class:`~graspviz.errors.InputError` (a ``ValueError``) whose
+choices, flags ``True`` or ``False``. Numpy scalars count as the values they hold
+(``np.int64(2)`` for ``participant``, ``np.True_`` for a flag) and are stored as Python
+values. A bad value raises :class:`~graspviz.errors.InputError` (a ``ValueError``) whose
 message names the input, and leaves the state exactly as it was.
 
 Changing an input invalidates the results of the stages that read it, and of the stages
