@@ -28,14 +28,16 @@ __all__ = ["MAX_DIRECTIONS", "MU_RANGE", "PLANNED_OBJECTS", "RESOLUTION_RANGE", 
 
 #: Object types the planner runs on.
 PLANNED_OBJECTS = ("cylinder", "box", "sphere")
-#: The stage's ranges (graspviz's choice, bounding the work a student can ask for):
-#: the medial grid (m); the approach spacing (m; on the default box at the default
-#: resolution, 1 cm gives 768 approaches where the default 2 cm gives 192, and 2 mm or
-#: less keeps every one of the 3888 centres' approaches); directions per centre (4 times
-#: the default); the friction coefficient.
+#: The stage's ranges (graspviz's choice, bounding the work a student can ask for; the
+#: work grows with the number of approaches, about n_directions / spacing²): the medial
+#: grid (m); the approach spacing (m; on the default box at the default resolution, 1 cm
+#: gives 768 approaches where the default 2 cm gives 192, and 2 mm or less keeps every one
+#: of the 3888 centres' approaches); directions per centre (twice the default), so that
+#: on that box the options ask for at most 8 times the default's approaches (1536); the
+#: friction coefficient.
 RESOLUTION_RANGE = (0.002, 0.01)
 SPACING_RANGE = (0.01, 0.1)
-MAX_DIRECTIONS = 32
+MAX_DIRECTIONS = 16
 MU_RANGE = (0.0, 2.0)
 
 

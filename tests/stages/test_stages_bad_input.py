@@ -55,7 +55,7 @@ def _assert_unchanged(ctrl, before):
      r"goal.precision\['index'\] must be in \[1, 1e\+08\] 1/m², got -1.0"),
     ("goal", "precision", {3: 1e4}, r"goal.precision's keys must be finger names, got 3"),
     ("goal", "adaptive", "no", r"goal.adaptive must be True or False, got 'no'"),
-    ("hypotheses", "n_directions", 0, r"hypotheses.n_directions must be an integer in \[1, 32\]"),
+    ("hypotheses", "n_directions", 0, r"hypotheses.n_directions must be an integer in \[1, 16\]"),
     ("hypotheses", "resolution", 1e-6, r"hypotheses.resolution must be in \[0.002, 0.01\] m"),
     ("hypotheses", "mu", 1e160, r"hypotheses.mu must be in \[0, 2\], got 1e\+160"),
     ("hypotheses", "min_angle_deg", 400.0, r"hypotheses.min_angle_deg must be in \[0, 180\] deg"),
