@@ -15,6 +15,8 @@ import re
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from graspviz.controller import Controller
 from graspviz.errors import InputError
@@ -207,3 +209,39 @@ def test_goal_estimation_takes_steps_at_every_corner_of_its_ranges():
                 start = float(np.mean(np.linalg.norm(first - goal.contacts, axis=1)))
             assert goal.iterations >= 1, (precision, damping)
             assert goal.mean_error < 0.5 * start, (precision, damping, goal.mean_error)
+
+
+# -- any value: accepted inside the spec, or refused naming the option, nothing changed -------
+ANY_VALUE = st.one_of(
+    st.floats(allow_nan=True, allow_infinity=True), st.integers(-2**70, 2**70),
+    st.booleans(), st.none(), st.text(max_size=5), st.sampled_from(["auto", "final"]),
+    st.floats(-1e3, 1e3).map(np.float64), st.integers(-10**6, 10**6).map(np.int64),
+    st.booleans().map(np.bool_), st.lists(st.floats(0, 1), max_size=2))
+
+
+@pytest.fixture(scope="module")
+def one_controller():
+    return Controller()
+
+
+@pytest.mark.parametrize("stage, spec", OPTIONS, ids=[f"{s}.{o.name}" for s, o in OPTIONS])
+@settings(max_examples=60, derandomize=True, deadline=None, database=None)
+@given(value=ANY_VALUE)
+def test_any_option_value_is_inside_its_spec_or_refused_naming_it(one_controller, stage, spec,
+                                                                  value):
+    ctrl = one_controller
+    before = _snapshot(ctrl)
+    try:
+        ctrl.set(options={stage: {spec.name: value}})
+    except InputError as exc:
+        assert f"{stage}.{spec.name}" in str(exc)
+        _assert_unchanged(ctrl, before)
+        return
+    got = ctrl.options_for(stage)[spec.name]
+    if spec.choices is not None:
+        assert any(got is c for c in spec.choices)
+        assert not isinstance(value, list | type(None)) or value in spec.choices
+    else:
+        assert type(got) is (int if spec.integer else float)
+        assert spec.low <= got <= spec.high and not isinstance(value, bool | np.bool_)
+    ctrl.set(options={})
