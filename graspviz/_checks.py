@@ -35,9 +35,15 @@ def short_repr(value: Any, limit: int = 80) -> str:
 
 
 def _range_text(low: float | None, high: float | None, low_open: bool) -> str:
-    lo = "-inf" if low is None else f"{low}" if isinstance(low, int) else f"{low:g}"
-    hi = "inf" if high is None else f"{high}" if isinstance(high, int) else f"{high:g}"
+    lo = "-inf" if low is None else _number_text(low)
+    hi = "inf" if high is None else _number_text(high)
     return f"{'(' if low_open or low is None else '['}{lo}, {hi}{')' if high is None else ']'}"
+
+
+def _number_text(v: float) -> str:
+    """``v`` in ``%g`` form, unless that would round an integer (4294967295, not 4.29497e+09)."""
+    text = f"{v:g}"
+    return str(v) if isinstance(v, int) and float(text) != v else text
 
 
 def range_text(low: float | None, high: float | None, low_open: bool = False) -> str:

@@ -206,7 +206,7 @@ class Controller:
         try:
             return self._check_value(name, value)
         except (TypeError, ValueError) as exc:  # a stage's or a model's own check
-            if isinstance(exc, InputError) and name in str(exc):
+            if isinstance(exc, InputError) and (exc.name == name or name in str(exc)):
                 raise
             raise InputError(f"{name}: {exc}", name, value) from exc
 

@@ -164,5 +164,10 @@ def check_options(value: Any, stages: Iterable[Stage]) -> dict[str, dict[str, An
             raise InputError(f"options[{stage_name!r}] must be a dict {{option: value}}, got "
                              f"{short_repr(opts)}", name, value)
         stage = by_name[stage_name]
-        checked[stage_name] = {k: stage.check_option(k, v) for k, v in opts.items()}
+        checked[stage_name] = {}
+        for key, v in opts.items():
+            try:
+                checked[stage_name][key] = stage.check_option(key, v)
+            except InputError as exc:  # its own message, naming "<stage>.<option>"
+                raise InputError(str(exc), name, value) from None
     return checked
