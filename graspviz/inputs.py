@@ -3,11 +3,15 @@
 The controller's own inputs (hand, robot, object, its pose, ``q``, ``options``) are
 listed in :data:`graspviz.controller.INPUTS`; a stage adds the inputs it owns through
 :attr:`graspviz.pipeline.Stage.input_specs` (the grasp-space stage adds ``grasp_type``
-and ``synergy``), so a new stage brings its inputs without editing the controller.
+and ``synergy``), so a new stage brings its inputs without editing the controller. A
+stage's settings are InputSpecs too (:attr:`graspviz.pipeline.Stage.option_specs`), so
+that an option is checked when ``options`` is set, by the same code and with the same
+messages as an input (``hypotheses.spacing must be in [0.01, 0.1] m, got -1``).
 
 The checks of the controller's structured inputs are here too: :func:`check_q` (a hand
 configuration inside the joint limits), :func:`check_size_dict` and :func:`check_sizes`
-(``object_size``), :func:`check_options` (``options``). Each raises
+(``object_size``), :func:`check_options` (``options``: each value by its stage's spec).
+Each raises
 :class:`~graspviz.errors.InputError` naming the input.
 """
 
@@ -15,12 +19,13 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from dataclasses import dataclass
+from numbers import Integral
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from . import objects
-from ._checks import check_array, check_real, short_repr
+from ._checks import check_array, check_int, check_real, range_text, short_repr
 from .errors import InputError
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -35,11 +40,17 @@ LIMIT_TOLERANCE = 1e-9
 
 @dataclass(frozen=True)
 class InputSpec:
-    """A controller input: default, allowed range (numbers) or choices, unit, meaning.
+    """A controller input or a stage option: default, allowed range or choices, unit, meaning.
 
-    ``low``/``high`` make it a real number in ``[low, high]`` (in ``unit``); ``choices``
-    make it one of a fixed tuple; with neither, the owner validates it (the controller for
-    its own structured inputs, a stage's :meth:`~graspviz.pipeline.Stage.check_input`).
+    ``low``/``high`` make it a real number in ``[low, high]`` (``(low, high]`` with
+    ``low_open``; either end may be ``None``, unbounded) in ``unit``, and ``integer`` an
+    integer in that range; ``choices`` make it one of a fixed tuple; with none of these,
+    the owner validates it (the controller for its own structured inputs, a stage's
+    :meth:`~graspviz.pipeline.Stage.check_input`).
+
+    Numpy scalars count as what they hold: ``np.int64(2)`` is the integer 2 and
+    ``np.True_`` is ``True``, each returned as the Python value. Booleans are never
+    numbers, and numbers never truth values.
     """
 
     name: str
@@ -49,21 +60,48 @@ class InputSpec:
     choices: tuple | None = None
     unit: str = ""
     doc: str = ""
+    integer: bool = False
+    low_open: bool = False
+
+    @property
+    def numeric(self) -> bool:
+        """Whether the value is a number (real, or an integer with ``integer``)."""
+        return self.integer or self.low is not None or self.high is not None
 
     def check(self, value: Any) -> Any:
         """``value`` validated (``InputError`` naming input, value and range) and normalised."""
         if self.choices is not None:
-            if not any(value is c or (type(value) is type(c) and value == c)
-                       for c in self.choices):
-                raise InputError(f"{self.name} must be one of {list(self.choices)}, "
-                                 f"got {value!r}", self.name, value)
-            return value
-        if self.low is not None:
+            for choice in self.choices:
+                if _is_choice(value, choice):
+                    return choice
+            if all(isinstance(c, bool) for c in self.choices):
+                raise InputError(f"{self.name} must be True or False, got {short_repr(value)}",
+                                 self.name, value)
+            raise InputError(f"{self.name} must be one of {list(self.choices)}, "
+                             f"got {short_repr(value)}", self.name, value)
+        if self.integer:
+            return check_int(self.name, value, self.low, self.high)
+        if self.numeric:
             if isinstance(value, str) or not hasattr(value, "__float__"):
-                raise InputError(f"{self.name} must be a number in [{self.low}, {self.high}] "
-                                 f"{self.unit}, got {value!r}", self.name, value)
-            return check_real(self.name, value, self.low, self.high, self.unit)
+                allowed = range_text(self.low, self.high, self.low_open)
+                raise InputError(f"{self.name} must be a number in {allowed}"
+                                 f"{' ' + self.unit if self.unit else ''}, got "
+                                 f"{short_repr(value)}", self.name, value)
+            return check_real(self.name, value, self.low, self.high, self.unit, self.low_open)
         return value
+
+
+def _is_choice(value: Any, choice: Any) -> bool:
+    """Whether ``value`` is ``choice``: a bool (or ``np.bool_``) for a bool, an integer
+    (or numpy integer, never a bool) for an integer, a string for a string."""
+    if isinstance(choice, bool):
+        return isinstance(value, bool | np.bool_) and bool(value) is choice
+    if isinstance(choice, Integral):
+        return (isinstance(value, Integral) and not isinstance(value, bool | np.bool_)
+                and int(value) == choice)
+    if isinstance(choice, str):
+        return isinstance(value, str) and str(value) == choice
+    return value is choice or (type(value) is type(choice) and value == choice)
 
 
 def check_q(hand: Hand, value: Any) -> np.ndarray:
@@ -98,7 +136,16 @@ def check_sizes(kind: str, sizes: dict[str, Any]) -> dict[str, Any]:
     except (TypeError, ValueError) as exc:
         raise InputError(f"object_size: {exc}", "object_size", sizes) from None
     options = objects.shape_options(kind)
-    return {k: getattr(shape, k) if k in options else float(getattr(shape, k)) for k in sizes}
+    # numpy scalars stored as Python values: np.float32 sizes as floats, np.str_ as str
+    return {k: _plain(getattr(shape, k)) if k in options else float(getattr(shape, k))
+            for k in sizes}
+
+
+def _plain(value: Any) -> Any:
+    """A numpy string or scalar as its Python value; anything else as it is."""
+    if isinstance(value, str):
+        return str(value)
+    return value.item() if isinstance(value, np.generic) else value
 
 
 def check_options(value: Any, stages: Iterable[Stage]) -> dict[str, dict[str, Any]]:
@@ -117,5 +164,10 @@ def check_options(value: Any, stages: Iterable[Stage]) -> dict[str, dict[str, An
             raise InputError(f"options[{stage_name!r}] must be a dict {{option: value}}, got "
                              f"{short_repr(opts)}", name, value)
         stage = by_name[stage_name]
-        checked[stage_name] = {k: stage.check_option(k, v) for k, v in opts.items()}
+        checked[stage_name] = {}
+        for key, v in opts.items():
+            try:
+                checked[stage_name][key] = stage.check_option(key, v)
+            except InputError as exc:  # its own message, naming "<stage>.<option>"
+                raise InputError(str(exc), name, value) from None
     return checked
