@@ -10,7 +10,7 @@
 * :mod:`.figure3`: the paper's Figure 3 as arrays (rays, orientations, wrists, colours).
 """
 
-from .approach import Approach, approaches, thin
+from .approach import MAX_SPACING, MIN_SPACING, Approach, approaches, thin
 from .execution import PHASES, ExecutionPlan, plan_execution
 from .figure3 import FIGURE3_COLORS, Figure3, figure3, label_position, surface_entry
 from .generate import (
@@ -34,6 +34,7 @@ from .reach import IKResult, solve_ik
 from .selection import Selection, select
 
 __all__ = ["FIGURE3_COLORS", "Figure3", "figure3", "label_position", "surface_entry"]
+__all__ += ["MAX_SPACING", "MIN_SPACING"]
 __all__ += ["BACKOFFS", "DEFAULT_MU", "PALM_LENGTH", "PHASES", "PRESHAPES", "SHIFTS",
            "THUMB_OPENINGS", "Approach", "ExecutionPlan", "GraspHypothesis", "HandGeometry",
            "Hypotheses", "IKResult", "Selection", "approaches", "generate", "hand_geometry",

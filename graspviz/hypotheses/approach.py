@@ -34,7 +34,16 @@ import numpy as np
 from .._checks import check_int, check_real
 from ..medial import LocalSymmetry, MedialSpheres
 
-__all__ = ["Approach", "approaches", "thin"]
+__all__ = ["MAX_SPACING", "MIN_SPACING", "Approach", "approaches", "thin"]
+
+#: Smallest approach-centre ``spacing`` accepted, m (graspviz's bound). Below the medial
+#: grid's cell every sphere is its own centre and the approaches stop thinning; on the
+#: paper's box (4 mm grid, default filter) 0.02 m gives 192 approaches, 0.01 m gives 768
+#: and 0.005 m 2816, each closed by ``generate``, whose time grows with their number. 0.01 m
+#: keeps that within four times the stage's default of 0.02 m.
+MIN_SPACING = 0.01
+#: Largest ``spacing`` accepted, m: a cell of a metre already holds any graspable object.
+MAX_SPACING = 1.0
 
 
 @dataclass(frozen=True)
@@ -83,8 +92,8 @@ def _perpendicular(a: np.ndarray) -> np.ndarray:
 def approaches(spheres: MedialSpheres, symmetry: LocalSymmetry, spacing: float = 0.01,
                n_directions: int = 8) -> list[Approach]:
     """Approaches from filtered medial spheres and their local symmetry (see the module
-    docstring)."""
-    spacing = check_real("spacing", spacing, 0.0, None, unit="m", low_open=True)
+    docstring); ``spacing`` in ``[MIN_SPACING, MAX_SPACING]`` m."""
+    spacing = check_real("spacing", spacing, MIN_SPACING, MAX_SPACING, unit="m")
     n_directions = check_int("n_directions", n_directions, 1, 360)
     out: list[Approach] = []
     theta = 2.0 * np.pi * np.arange(n_directions) / n_directions

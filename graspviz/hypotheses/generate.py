@@ -34,7 +34,8 @@ from ..contact import close_hand
 from ..errors import InputError
 from ..medial import local_symmetry, medial_spheres
 from ..quality import epsilon, force_closure
-from .approach import Approach, approaches
+from ..quality.wrenches import MAX_MU
+from .approach import MAX_SPACING, MIN_SPACING, Approach, approaches
 from .hand_geometry import HandGeometry, hand_geometry, thumb_clearance
 
 __all__ = ["DEFAULT_MU", "GraspHypothesis", "Hypotheses", "generate", "place_hand"]
@@ -218,9 +219,11 @@ def generate(obj, hand, resolution: float = 0.004, min_radius: float | None = No
     min_angle : float
         Spheres with a smaller object angle are dropped, rad (default 120 deg).
     spacing, n_directions
-        Approach centres per cell of ``spacing`` m, directions per centre.
+        Approach centres per cell of ``spacing`` m (in ``[MIN_SPACING, MAX_SPACING]``,
+        :mod:`.approach`), directions per centre.
     mu : float
-        Friction coefficient of the force-closure test.
+        Friction coefficient of the force-closure test, in ``[0, MAX_MU]``
+        (:data:`graspviz.quality.MAX_MU`).
     require_force_closure : bool
         Keep only hypotheses in force closure (the paper).
     min_contacts : int
@@ -238,7 +241,9 @@ def generate(obj, hand, resolution: float = 0.004, min_radius: float | None = No
     Hypotheses
         A list-like of :class:`GraspHypothesis` with the steps that made it.
     """
-    mu = check_real("mu", mu, 0.0, None)
+    mu = check_real("mu", mu, 0.0, MAX_MU)
+    # checked before the medial spheres are computed, so a bad value fails at once
+    spacing = check_real("spacing", spacing, MIN_SPACING, MAX_SPACING, unit="m")
     min_contacts = check_int("min_contacts", min_contacts, 1, 10)
     local = obj.with_pose(np.eye(4))
     spheres = medial_spheres(local, resolution)

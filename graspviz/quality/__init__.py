@@ -12,8 +12,15 @@
 
 from .closure import METHODS, epsilon, force_closure, hull_epsilon
 from .positive_span import origin_inside_hull, rank_full
-from .wrenches import DEFAULT_EDGES, contact_wrenches, friction_cone_edges, tangent_basis
+from .wrenches import (
+    DEFAULT_EDGES,
+    MAX_MU,
+    check_mu,
+    contact_wrenches,
+    friction_cone_edges,
+    tangent_basis,
+)
 
-__all__ = ["DEFAULT_EDGES", "METHODS", "contact_wrenches", "epsilon", "force_closure",
-           "friction_cone_edges", "hull_epsilon", "origin_inside_hull", "rank_full",
-           "tangent_basis"]
+__all__ = ["DEFAULT_EDGES", "MAX_MU", "METHODS", "check_mu", "contact_wrenches", "epsilon",
+           "force_closure", "friction_cone_edges", "hull_epsilon", "origin_inside_hull",
+           "rank_full", "tangent_basis"]

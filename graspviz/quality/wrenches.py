@@ -32,13 +32,24 @@ from __future__ import annotations
 
 import numpy as np
 
-from .._checks import check_int, check_real
+from .._checks import check_array, check_int, check_real
 from ..errors import InputError
 
-__all__ = ["DEFAULT_EDGES", "contact_wrenches", "friction_cone_edges", "tangent_basis"]
+__all__ = ["DEFAULT_EDGES", "MAX_MU", "contact_wrenches", "friction_cone_edges",
+           "tangent_basis"]
 
 #: Default number of friction-cone edges in 3-D.
 DEFAULT_EDGES = 8
+#: Largest friction coefficient accepted (graspviz's bound). Cone edges grow with ``mu``;
+#: beyond about 1e150 the simplex's squared norms overflow and a grasp in closure came out
+#: "not in closure" (Qhull's epsilon was 0 at 1e100). 1e6 is far beyond any real material
+#: (rubber on rubber is about 1-2) and both methods agree there.
+MAX_MU = 1e6
+
+
+def check_mu(mu: float) -> float:
+    """``mu`` as a float in ``[0, MAX_MU]``, else an :class:`InputError` naming it."""
+    return check_real("mu", mu, 0.0, MAX_MU)
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
@@ -61,12 +72,8 @@ def tangent_basis(n: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _check_grasps(points, normals) -> tuple[np.ndarray, np.ndarray, bool]:
-    try:
-        p = np.array(points, dtype=float)
-        n = np.array(normals, dtype=float)
-    except (TypeError, ValueError):
-        raise InputError("points and normals must be arrays of shape (K, 3), (K, 2), "
-                         "(G, K, 3) or (G, K, 2)", "points", points) from None
+    p = check_array("points", points, finite=False)
+    n = check_array("normals", normals, finite=False)
     single = p.ndim == 2
     if single:
         p, n = p[None], n[None]
@@ -78,13 +85,30 @@ def _check_grasps(points, normals) -> tuple[np.ndarray, np.ndarray, bool]:
                          f"{np.shape(normals)}", "normals", normals)
     if not (np.all(np.isfinite(p)) and np.all(np.isfinite(n))):
         raise InputError("points and normals must be finite (no NaN or inf)", "points")
-    if p.shape[1] == 0:  # no contact at all: an empty wrench set (never in closure)
-        return p, n, single
+    if p.shape[0] == 0:
+        raise InputError(f"points hold 0 grasps (shape {np.shape(points)}): give at least one "
+                         f"grasp, G >= 1", "points", points)
+    if p.shape[1] == 0:
+        raise InputError(f"points hold 0 contacts (shape {np.shape(points)}): a grasp needs "
+                         f"at least one contact, K >= 1", "points", points)
     norm = np.linalg.norm(n, axis=-1)
     if np.any(norm < 1e-9):
         raise InputError("normals must be non-zero vectors (outward surface normals)",
                          "normals", normals)
     return p, n / norm[..., None], single
+
+
+def _check_valid(valid, G: int, K: int, single: bool) -> np.ndarray:
+    """``valid`` as a bool mask ``(G, K)``: of shape ``(K,)`` or ``(G, K)``, booleans only."""
+    v = np.asarray(valid)
+    allowed = f"({K},)" if single else f"({K},) or ({G}, {K})"
+    if v.dtype != bool:
+        raise InputError(f"valid must be booleans of shape {allowed} (one per contact), got "
+                         f"dtype {v.dtype}", "valid", valid)
+    if v.shape not in ((K,), (G, K)) or (single and v.shape != (K,)):
+        raise InputError(f"valid must have shape {allowed} (one flag per contact), got "
+                         f"{v.shape}", "valid", valid)
+    return np.broadcast_to(v, (G, K))
 
 
 def friction_cone_edges(normals: np.ndarray, mu: float,
@@ -94,7 +118,7 @@ def friction_cone_edges(normals: np.ndarray, mu: float,
     Returns ``(..., E, D)``: ``E = n_edges`` in 3-D, 2 in the plane; each edge has
     component 1 along ``n_in = -normal`` (see the module docstring).
     """
-    mu = check_real("mu", mu, 0.0, None)
+    mu = check_mu(mu)
     n_in = -_unit(np.asarray(normals, dtype=float))
     if n_in.shape[-1] == 2:
         t = np.stack([-n_in[..., 1], n_in[..., 0]], axis=-1)
@@ -112,7 +136,7 @@ def _cone_wrenches(r: np.ndarray, n: np.ndarray, mu: float, n_edges: int,
     the contacts at ``r (G, K, 3)`` with outward normals ``n``: ``(G, K, E, 6)``. The
     torques are combined from three cross products per contact (``r x n_in``, ``r x t1``,
     ``r x t2``), not one per edge (the same values as ``friction_cone_edges``' edges)."""
-    mu = check_real("mu", mu, 0.0, None)
+    mu = check_mu(mu)
     n_edges = check_int("n_edges", n_edges, 3, 256)
     n_in = -n
     t1, t2 = tangent_basis(n_in)
@@ -161,8 +185,7 @@ def contact_wrenches(points: np.ndarray, normals: np.ndarray, mu: float,
     torsion = check_real("torsion", torsion, 0.0, None, unit="m")
     if torsion > 0.0 and D == 2:
         raise InputError("torsion (soft fingers) needs 3-D contacts", "torsion", torsion)
-    mask = np.ones((G, K), dtype=bool) if valid is None else np.broadcast_to(
-        np.asarray(valid, dtype=bool), (G, K))
+    mask = np.ones((G, K), dtype=bool) if valid is None else _check_valid(valid, G, K, single)
     if centre is None:
         count = np.maximum(mask.sum(axis=1, keepdims=True), 1)
         c = (p * mask[..., None]).sum(axis=1) / count
