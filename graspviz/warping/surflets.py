@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from .._checks import check_int
+from .._checks import _real_array, check_int
 from ..errors import InputError, WarpError
 
 __all__ = ["MIN_SURFLETS", "NORMAL_TOLERANCE", "as_surflets", "facing"]
@@ -27,12 +27,12 @@ NORMAL_TOLERANCE = 1e-3
 
 
 def _array(name: str, value: Any) -> np.ndarray:
+    """``value`` as a float array; strings, booleans, complex numbers and objects that are
+    not real numbers are refused (a complex array would lose its imaginary part)."""
     try:
-        a = np.array(value, dtype=float)
-    except (TypeError, ValueError):
-        raise WarpError(f"{name} must be a numeric array of shape (N, 3), got {value!r}",
-                        name, value, "(N, 3) real numbers") from None
-    return a
+        return np.array(_real_array(name, value, "a numeric array of shape (N, 3)"))
+    except InputError as exc:
+        raise WarpError(str(exc), name, value, "(N, 3) real numbers") from None
 
 
 def as_surflets(name: str, shape: Any, n_points: int = 1000, seed: int = 0,
@@ -56,7 +56,8 @@ def as_surflets(name: str, shape: Any, n_points: int = 1000, seed: int = 0,
     Raises
     ------
     WarpError
-        Empty or tiny sets (fewer than ``min_points``), NaN or infinite values,
+        Empty or tiny sets (fewer than ``min_points``, or fewer distinct points),
+        strings, booleans or complex numbers, NaN or infinite values,
         normals not of unit length (within :data:`NORMAL_TOLERANCE`), points and normals of
         different shapes, or anything that is neither an object nor a pair of arrays.
     """
@@ -93,6 +94,12 @@ def as_surflets(name: str, shape: Any, n_points: int = 1000, seed: int = 0,
             raise WarpError(f"{name} {what} contain {int(bad.sum())} non-finite row(s) (NaN "
                             f"or inf), first at index {i}: {a[i].tolist()}", f"{name} {what}",
                             a[i], "finite real numbers")
+    distinct = len(np.unique(points, axis=0))
+    if distinct < max(min_points, 1):
+        raise WarpError(f"{name} surflet set has only {distinct} distinct points among its "
+                        f"{len(points)} (repeated points give no pairs to vote with)",
+                        f"{name} points", distinct,
+                        f"at least {max(min_points, 1)} distinct points")
     length = np.linalg.norm(normals, axis=1)
     off = np.abs(length - 1.0) > NORMAL_TOLERANCE
     if off.any():

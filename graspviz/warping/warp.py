@@ -24,9 +24,10 @@ from ..errors import InputError, WarpError
 from .alignment import Alignment, align
 from .assignment import METHODS, Assignment, assign
 from .interpolation import DEFAULT_NEIGHBOURS, ShepardMap
-from .surflets import as_surflets
+from .surflets import NORMAL_TOLERANCE, as_surflets
 
-__all__ = ["ASSIGNMENT_METHODS", "DENSE_LIMIT", "SMOOTHING_FRACTION", "Warp",
+__all__ = ["ASSIGNMENT_METHODS", "CONTACT_SPACINGS", "CONTACT_TOLERANCE", "DENSE_LIMIT",
+           "SMOOTHING_FRACTION", "Warp",
            "WarpedContacts", "coordinate_colors", "warp"]
 
 #: ``assignment=`` choices of :func:`warp`: ``"auto"`` or one of the assignment methods.
@@ -46,6 +47,14 @@ PROJECTION_TOLERANCE = 1e-5
 #: degrees of the contact's turned normal (among the ``NORMAL_MATCH_CANDIDATES`` nearest).
 NORMAL_MATCH_DEGREES = 45.0
 NORMAL_MATCH_CANDIDATES = 32
+#: :meth:`Warp.map_contacts` refuses a contact farther than this from the source object's
+#: surface (m, by its signed distance), graspviz's bound: a contact is on the surface.
+CONTACT_TOLERANCE = 0.005
+#: Without a source object (surflets given), the bound is ``CONTACT_TOLERANCE`` plus this
+#: many sample spacings (the median distance between neighbouring source surflets) from
+#: the nearest source surflet: the reference grasps' contacts on the source mug were at
+#: most 2.7 spacings from the nearest of 50, 100 or 1000 surflets.
+CONTACT_SPACINGS = 4.0
 
 
 def coordinate_colors(points: np.ndarray, lower: Any = None, upper: Any = None
@@ -116,6 +125,9 @@ class Warp:
     target : object or None
         The target object when one was given (``map_contacts`` projects onto its surface),
         else ``None`` (projection onto the nearest surflet's tangent plane).
+    source_object : object or None
+        The source object when one was given (``map_contacts`` checks that contacts lie on
+        its surface), else ``None`` (checked against the source surflets).
     timings : dict of str to float
         Seconds per step: ``"alignment"``, ``"assignment"``, ``"interpolation"``.
     """
@@ -134,6 +146,7 @@ class Warp:
     smoothing: float = 0.0
     target: Any = None
     timings: dict[str, float] = field(default_factory=dict)
+    source_object: Any = None
     _map: ShepardMap | None = field(default=None, init=False, repr=False)
     _target_tree: cKDTree | None = field(default=None, init=False, repr=False)
 
@@ -182,8 +195,18 @@ class Warp:
             :class:`graspviz.contact.ClosedHand`; its ``fingers`` / ``finger_names`` then
             name the result.
         normals : ndarray, shape (K, 3), optional
-            The source surface's outward normals at the contacts (taken from the grasp
-            when it has them).
+            The source surface's outward unit normals at the contacts (taken from the grasp
+            when it has them; length 1 within
+            :data:`graspviz.warping.surflets.NORMAL_TOLERANCE`).
+
+        Raises
+        ------
+        WarpError
+            Contacts that are not finite ``(K, 3)`` metres, normals of another shape or not
+            of unit length, and a contact off the source surface: farther than
+            :data:`CONTACT_TOLERANCE` from the source object's surface, or (surflets given)
+            than ``CONTACT_TOLERANCE + CONTACT_SPACINGS`` sample spacings from the nearest
+            source surflet.
 
         Each contact is mapped by :meth:`map`, then put on the target surface. With
         normals (graspviz's choice, so that a contact keeps to its part of the shape):
@@ -210,6 +233,16 @@ class Warp:
         except InputError as exc:
             raise WarpError(str(exc), exc.name or "contacts", exc.value,
                             "(K, 3) finite metres, one normal per contact") from None
+        if normals is not None:
+            length = np.linalg.norm(normals, axis=1)
+            off = np.abs(length - 1.0) > NORMAL_TOLERANCE
+            if off.any():
+                i = int(np.argmax(np.abs(length - 1.0)))
+                raise WarpError(f"normals must be unit vectors: {int(off.sum())} are not, the "
+                                f"worst, of contact {i}, has length {length[i]:.6g}",
+                                "normals", float(length[i]),
+                                f"length 1 +- {NORMAL_TOLERANCE:g}")
+        self._check_on_source(source)
         mapped = self.map(source)
         on_object = self.target is not None and hasattr(self.target, "signed_distance")
         if on_object:
@@ -228,6 +261,28 @@ class Warp:
                     p2, n2 = self._onto_object(p2)
                 points[off], out_normals[off] = p2, n2
         return WarpedContacts(source, mapped, points, out_normals, names)
+
+    def _check_on_source(self, contacts: np.ndarray) -> None:
+        """Raise a :class:`WarpError` for a contact off the source surface (see
+        :meth:`map_contacts`)."""
+        if self.source_object is not None and hasattr(self.source_object, "signed_distance"):
+            dist = np.abs(self.source_object.signed_distance(contacts))
+            limit, what = CONTACT_TOLERANCE, "the source object's surface"
+            allowed = f"|signed distance| <= {CONTACT_TOLERANCE:g} m"
+        else:
+            tree = cKDTree(self.source_points)
+            dist = tree.query(contacts)[0]
+            spacing = float(np.median(tree.query(self.source_points, k=2)[0][:, 1]))
+            limit = CONTACT_TOLERANCE + CONTACT_SPACINGS * spacing
+            what = "the nearest source surflet"
+            allowed = (f"<= {limit:.4g} m ({CONTACT_TOLERANCE:g} m + {CONTACT_SPACINGS:g} "
+                       f"sample spacings of {spacing:.3g} m)")
+        far = dist > limit
+        if far.any():
+            i = int(np.argmax(dist))
+            raise WarpError(f"contacts must lie on the source surface: {int(far.sum())} do not, "
+                            f"contact {i} is {dist[i]:.4g} m from {what}", "contacts",
+                            contacts[i], allowed)
 
     def _onto_object(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """``points (K, 3)`` projected onto the target object's surface along its distance
@@ -370,7 +425,8 @@ def warp(source: Any, target: Any, n_points: int = 1000, seed: int = 0,
     timings["assignment"] = time.perf_counter() - start
     out = Warp(src[0], src[1], tgt[0], tgt[1], T, result.pairs, result.unassigned_source,
                result.unassigned_target, alignment, result, neighbours, smoothing,
-               target if hasattr(target, "signed_distance") else None, timings)
+               target if hasattr(target, "signed_distance") else None, timings,
+               source if hasattr(source, "signed_distance") else None)
     if len(out.pairs):
         _ = out.interpolator  # build step 3 now, so its time is part of the warp's
     return out
