@@ -104,8 +104,10 @@ for degrees in (60, 90, 120, 150):
     md("""## Triangle meshes too
 
 Any object with a signed distance works, and `graspviz.medial.TriangleMesh` gives a closed
-triangle mesh one (exact distance to the nearest triangle, sign by the generalised winding
-number). For the box's own mesh the spheres are those of the analytic box (a test checks
+triangle mesh one (exact distance to the nearest triangle, found with a k-d tree and tested
+equal to the brute-force minimum over every triangle; the sign from the nearest feature's
+pseudonormal). It checks that the mesh is closed and consistently oriented, refuses an open
+one (whose spheres would be wrong) and turns an inside-out one. For the box's own mesh the spheres are those of the analytic box (a test checks
 centres and radii; object angles agree for 95 % of the spheres and otherwise within the
 probes' spread)."""),
     code("""mesh_spheres = medial_spheres(TriangleMesh.from_shape(box), resolution=0.004)
