@@ -42,9 +42,17 @@ mug), so nearest-neighbour candidates alone (k = 16 or 32) gave a different, cos
 answer. Measured on the same point sets (``benchmarks/bench_warping.py``, table 2), both
 methods and the paper's literal ``2N x 2N`` matrix gave identical assignments at N = 250
 to 2000, and the sparse method was the slower one throughout (at N = 2000 one sparse
-solve on the candidates alone took longer than the whole dense solve), so
-:func:`graspviz.warping.warp` solves densely up to 2000 x 2000 points; the sparse
-method's memory grows with the candidates only.
+solve on the candidates alone took longer than the whole dense solve; at 3000 and 5000
+points it also took more memory, its certificate adding candidates round after round),
+so :func:`graspviz.warping.warp` solves densely.
+
+**Memory.** The dense method holds one ``N_s x N_t`` matrix of float64 (``8 N_s N_t``
+bytes: 800 MB at 10,000 x 10,000) and builds it in place, row block by row block. Both
+methods refuse sets larger than :data:`graspviz.warping.surflets.MAX_POINTS` points each,
+naming the limit. The sparse method keeps at most ``MAX_CANDIDATES_PER_POINT (N_s + N_t)``
+candidate pairs and checks the certificate a block of rows at a time; when the
+certificate asks for more candidates than that, it solves densely instead (the same
+optimum).
 
 ``dummy_cost`` defaults to ``DUMMY_MARGIN`` times the diagonal of both point sets'
 bounding box, an upper bound of every real distance: the paper's rule. Smaller values
@@ -64,10 +72,10 @@ from scipy.spatial.distance import cdist
 
 from .._checks import check_int, check_real
 from ..errors import InputError, WarpError
-from .surflets import as_surflets
+from .surflets import MAX_POINTS, as_surflets
 
-__all__ = ["DUMMY_MARGIN", "METHODS", "Assignment", "assign", "assignment_cost",
-           "default_dummy_cost"]
+__all__ = ["DUMMY_MARGIN", "MAX_CANDIDATES_PER_POINT", "MAX_POINTS", "METHODS", "Assignment",
+           "assign", "assignment_cost", "default_dummy_cost"]
 
 #: The default dummy cost is this factor times an upper bound of every real distance.
 DUMMY_MARGIN = 1.05
@@ -81,6 +89,11 @@ ADD_PER_ROW = 8
 MAX_ROUNDS = 30
 #: Tolerance of the reduced-cost check, metres.
 TOLERANCE = 1e-10
+#: The sparse method's candidate budget per point (source and target points together);
+#: beyond it the dense solve is cheaper in memory.
+MAX_CANDIDATES_PER_POINT = 400
+#: Rows of the dense matrix prepared at once, and of the sparse certificate's check.
+ROW_BLOCK = 256
 
 
 @dataclass(frozen=True)
@@ -146,15 +159,22 @@ def _result(pairs, x, y, L, method, n_candidates, rounds, exact) -> Assignment:
 
 
 def _dense(x, n, y, m, L, constrained) -> Assignment:
-    D = cdist(x, y)
-    allowed = D < 2.0 * L
-    if constrained:
-        allowed &= (n @ m.T) >= 0.0
-    C = np.where(allowed, D - 2.0 * L, 0.0)
+    # C_ij = d_ij - 2 L where allowed, else 0, built in place a block of rows at a time
+    # (one N_s x N_t float64 matrix, no temporaries of its size)
+    C = cdist(x, y)
+    n_allowed = 0
+    for start in range(0, len(x), ROW_BLOCK):
+        block = C[start:start + ROW_BLOCK]
+        bad = block >= 2.0 * L
+        if constrained:
+            bad |= (n[start:start + ROW_BLOCK] @ m.T) < 0.0
+        block -= 2.0 * L
+        block[bad] = 0.0
+        n_allowed += int(bad.size - np.count_nonzero(bad))
     rows, cols = linear_sum_assignment(C)
-    keep = allowed[rows, cols]
+    keep = C[rows, cols] < 0.0   # allowed entries are d - 2 L < 0, forbidden ones 0
     pairs = np.column_stack([rows[keep], cols[keep]])
-    return _result(pairs, x, y, L, "dense", int(allowed.sum()), 1, True)
+    return _result(pairs, x, y, L, "dense", n_allowed, 1, True)
 
 
 def _candidates(x, n, y, m, L, k, constrained):
@@ -236,10 +256,22 @@ def _violations(x, n, y, m, L, u, v, constrained, known, tree):
     """Compatible pairs outside ``known`` with a negative reduced cost, the worst
     ``ADD_PER_ROW`` per source point: ``(i, j)``."""
     radius = u - L  # weights carry the offset L; v <= 0, so only d_ij < u_i - L can fail
-    rows = np.nonzero(radius > 0)[0]
+    all_rows = np.nonzero(radius > 0)[0]
     none = np.empty(0, np.int64), np.empty(0, np.int64)
-    if len(rows) == 0:
+    found_i, found_j = [], []
+    for start in range(0, len(all_rows), ROW_BLOCK):  # bounded lists of neighbours
+        rows = all_rows[start:start + ROW_BLOCK]
+        i, j = _violations_of(rows, x, n, y, m, L, u, v, constrained, known, tree, radius)
+        found_i.append(i)
+        found_j.append(j)
+    if not found_i:
         return none
+    return np.concatenate(found_i), np.concatenate(found_j)
+
+
+def _violations_of(rows, x, n, y, m, L, u, v, constrained, known, tree, radius):
+    """:func:`_violations` for the source points ``rows``."""
+    none = np.empty(0, np.int64), np.empty(0, np.int64)
     near = tree.query_ball_point(x[rows], r=radius[rows])
     lengths = np.fromiter((len(js) for js in near), dtype=np.int64, count=len(near))
     if lengths.sum() == 0:
@@ -280,8 +312,10 @@ def _sparse(x, n, y, m, L, constrained, k, certify) -> Assignment:
             return _result(pairs, x, y, L, "sparse", len(i), rounds, True)
         i, j = _filter(np.concatenate([i, add_i]), np.concatenate([j, add_j]),
                        x, n, y, m, L, constrained)
-    dense = _dense(x, n, y, m, L, constrained)  # pragma: no cover - never seen on mugs
-    return _result(dense.pairs, x, y, L, "sparse", dense.n_candidates, MAX_ROUNDS + 1, True)
+        if len(i) > MAX_CANDIDATES_PER_POINT * (Ns + Nt):
+            break  # the candidates would outgrow the dense matrix: solve densely
+    dense = _dense(x, n, y, m, L, constrained)
+    return _result(dense.pairs, x, y, L, "sparse", dense.n_candidates, rounds + 1, True)
 
 
 def assign(source, target, dummy_cost: float | None = None, normal_constraint: bool = True,
@@ -305,6 +339,12 @@ def assign(source, target, dummy_cost: float | None = None, normal_constraint: b
     certify : bool
         Sparse method: check optimality against every pair and add failing pairs until
         none fails. ``False`` returns the optimum over the first candidates only.
+
+    Raises
+    ------
+    WarpError
+        For bad sets or settings, and for a set of more than
+        :data:`graspviz.warping.surflets.MAX_POINTS` surflets.
     """
     x, n = as_surflets("source", source, min_points=1)
     y, m = as_surflets("target", target, min_points=1)

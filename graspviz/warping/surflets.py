@@ -16,11 +16,15 @@ import numpy as np
 from .._checks import _real_array, check_int
 from ..errors import InputError, WarpError
 
-__all__ = ["MIN_SURFLETS", "NORMAL_TOLERANCE", "as_surflets", "facing"]
+__all__ = ["MAX_POINTS", "MIN_SURFLETS", "NORMAL_TOLERANCE", "as_surflets", "facing"]
 
 #: The fewest surflets a shape may have: the alignment samples pairs of surflets and needs
 #: enough of them to vote (fewer than this is "tiny").
 MIN_SURFLETS = 10
+
+#: Most surflets per set (graspviz's bound, for objects' samples and given arrays alike):
+#: the assignment's dense ``N_s x N_t`` float64 matrix is then at most 800 MB.
+MAX_POINTS = 10_000
 
 #: How far from 1 a normal's length may be (normals must be unit vectors).
 NORMAL_TOLERANCE = 1e-3
@@ -47,7 +51,8 @@ def as_surflets(name: str, shape: Any, n_points: int = 1000, seed: int = 0,
         An object (``n_points`` surflets are sampled from it, world frame, with ``seed``)
         or a pair of arrays of shape ``(N, 3)``: points in metres and outward unit normals.
     n_points : int
-        Samples drawn from an object (``>= MIN_SURFLETS``); ignored for arrays.
+        Samples drawn from an object (``MIN_SURFLETS`` to ``MAX_POINTS``); ignored for
+        arrays.
     seed : int
         Sampling seed.
     min_points : int
@@ -63,10 +68,10 @@ def as_surflets(name: str, shape: Any, n_points: int = 1000, seed: int = 0,
     """
     if hasattr(shape, "sample_surface"):
         try:
-            n = check_int("n_points", n_points, min_points, 1_000_000)
+            n = check_int("n_points", n_points, min_points, MAX_POINTS)
         except InputError as exc:
             raise WarpError(str(exc), "n_points", n_points,
-                            f"an integer >= {min_points}") from None
+                            f"an integer in [{min_points}, {MAX_POINTS}]") from None
         points, normals = shape.sample_surface(n, seed=seed)
         return np.asarray(points, dtype=float), np.asarray(normals, dtype=float)
     if not isinstance(shape, tuple | list) or len(shape) != 2:
@@ -83,6 +88,10 @@ def as_surflets(name: str, shape: Any, n_points: int = 1000, seed: int = 0,
         raise WarpError(f"{name} points {points.shape} and normals {normals.shape} must have "
                         f"the same shape", f"{name} normals", normals.shape,
                         f"shape {points.shape}, one normal per point")
+    if len(points) > MAX_POINTS:
+        raise WarpError(f"{name} surflet set has {len(points)} surflets, at most {MAX_POINTS} "
+                        f"(the assignment's matrix would need more than 1 GB)",
+                        f"{name} points", len(points), f"N <= {MAX_POINTS} surflets")
     if len(points) < max(min_points, 1):
         what = "empty" if len(points) == 0 else f"too small ({len(points)} surflets)"
         raise WarpError(f"{name} surflet set is {what}", f"{name} points", len(points),

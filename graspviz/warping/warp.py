@@ -24,7 +24,7 @@ from ..errors import InputError, WarpError
 from .alignment import Alignment, align
 from .assignment import METHODS, Assignment, assign
 from .interpolation import DEFAULT_NEIGHBOURS, ShepardMap
-from .surflets import NORMAL_TOLERANCE, as_surflets
+from .surflets import MAX_POINTS, NORMAL_TOLERANCE, as_surflets
 
 __all__ = ["ASSIGNMENT_METHODS", "CONTACT_SPACINGS", "CONTACT_TOLERANCE", "DENSE_LIMIT",
            "SMOOTHING_FRACTION", "Warp",
@@ -32,10 +32,12 @@ __all__ = ["ASSIGNMENT_METHODS", "CONTACT_SPACINGS", "CONTACT_TOLERANCE", "DENSE
 
 #: ``assignment=`` choices of :func:`warp`: ``"auto"`` or one of the assignment methods.
 ASSIGNMENT_METHODS = ("auto", *METHODS)
-#: ``"auto"`` solves densely while ``N_s * N_t`` is at most this (2000 x 2000 points: the
-#: dense solver was the faster of the two up to there, see benchmarks/bench_warping.py),
-#: sparsely beyond (its memory grows with the candidates, not with ``N_s * N_t``).
-DENSE_LIMIT = 2000 * 2000
+#: ``"auto"`` solves densely while ``N_s * N_t`` is at most this, which is every size
+#: accepted (:data:`graspviz.warping.surflets.MAX_POINTS` squared): the dense solver was
+#: the faster at every size measured (benchmarks/bench_warping.py, N = 250 to 2000) and at
+#: 3000 and 5000 points also the smaller in memory, the sparse one's certificate adding
+#: candidates round after round.
+DENSE_LIMIT = MAX_POINTS * MAX_POINTS
 #: Default smoothing of the displacements, as a fraction of the target's bounding-box
 #: diagonal (0.065 x 0.167 m = 11 mm for the source mug).
 SMOOTHING_FRACTION = 0.065
@@ -364,7 +366,7 @@ def warp(source: Any, target: Any, n_points: int = 1000, seed: int = 0,
         with ``seed``, the target with ``seed + 1``) or surflet sets (metres, outward unit
         normals), at least :data:`graspviz.warping.surflets.MIN_SURFLETS` each.
     n_points : int
-        Surflets sampled per object.
+        Surflets sampled per object, at most :data:`graspviz.warping.surflets.MAX_POINTS`.
     seed : int
         Seed of the sampling and of the alignment's pair sampling.
     normal_constraint : bool
@@ -372,7 +374,7 @@ def warp(source: Any, target: Any, n_points: int = 1000, seed: int = 0,
         shows what happens without it.
     assignment : {"auto", "dense", "sparse"}
         Solver of the (same) assignment problem; ``"auto"`` is dense up to
-        :data:`DENSE_LIMIT` pairs, sparse beyond.
+        :data:`DENSE_LIMIT` pairs (every size accepted), sparse beyond.
     dummy_cost : float, optional
         The dummy points' cost ``L`` in metres (default: larger than every distance).
     neighbours : int
@@ -384,6 +386,10 @@ def warp(source: Any, target: Any, n_points: int = 1000, seed: int = 0,
         exactly). Why smooth: :mod:`graspviz.warping.interpolation`.
     n_pairs, icp_iterations : int
         Alignment settings (:func:`graspviz.warping.alignment.align`).
+
+    Memory: the dense assignment's ``N_s x N_t`` float64 matrix dominates (800 MB at
+    10,000 points each); sets of more than :data:`graspviz.warping.surflets.MAX_POINTS`
+    surflets are refused before any work.
 
     Raises
     ------

@@ -113,3 +113,60 @@ def test_zero_long_and_short_normals_are_refused(mug_warp, scale, match):
                                         rf"{match}") as info:
         mug_warp.map_contacts(grasp.contacts, normals)
     assert info.value.name == "normals"
+
+
+# ------------------------------------------------ item 8: bounded memory, stated limit
+def test_more_surflets_than_the_limit_are_refused_with_it(surflets):
+    from graspviz.warping import MAX_POINTS
+    assert MAX_POINTS == 10_000
+    with pytest.raises(WarpError, match=r"n_points must be an integer in \[10, 10000\], got "
+                                        r"10001"):
+        warp(SOURCE_MUG, O.Mug(radius=0.045), n_points=MAX_POINTS + 1)
+    rng = np.random.default_rng(3)
+    big = rng.normal(size=(MAX_POINTS + 1, 3))
+    normals = big / np.linalg.norm(big, axis=1, keepdims=True)
+    with pytest.raises(WarpError, match=r"target surflet set has 10001 surflets, at most "
+                                        r"10000 .*1 GB"):
+        warp(surflets, (big, normals))
+
+
+@pytest.fixture(scope="module")
+def mugs_1500():
+    return (O.Mug().sample_surface(1500, seed=0),
+            O.Mug(radius=0.045).sample_surface(1500, seed=1))
+
+
+@pytest.mark.parametrize("method", ["dense", "sparse"])
+def test_the_assignment_holds_about_one_matrix_not_several(mugs_1500, method):
+    import tracemalloc
+
+    from graspviz.warping import assign
+    src, tgt = mugs_1500
+    tracemalloc.start()
+    try:
+        result = assign(src, tgt, method=method)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    # one N x N float64 matrix is 8 N^2 bytes; before, dense held 25 N^2 and sparse 36 N^2
+    assert peak < 12 * 1500 ** 2
+    assert result.exact and len(result.pairs) > 0
+
+
+def test_the_sparse_method_beyond_its_candidate_budget_solves_densely(mugs_1500, monkeypatch):
+    from graspviz.warping import assign, assignment
+    src, tgt = (tuple(a[:300] for a in surflet_set) for surflet_set in mugs_1500)
+    dense = assign(src, tgt, method="dense")
+    monkeypatch.setattr(assignment, "MAX_CANDIDATES_PER_POINT", 1)
+    sparse = assign(src, tgt, method="sparse")
+    assert sparse.exact and sparse.rounds == 2   # one sparse round, then the dense solve
+    assert np.array_equal(sparse.pairs, dense.pairs) and sparse.cost == dense.cost
+
+
+def test_auto_solves_densely_beyond_the_old_2000_x_2000_switch():
+    from graspviz.warping import MAX_POINTS
+    from graspviz.warping.warp import DENSE_LIMIT
+    assert DENSE_LIMIT >= MAX_POINTS ** 2   # every accepted size: dense was cheaper
+    src = SOURCE_MUG.sample_surface(2050, seed=0)
+    w = warp(src, (src[0] + 0.01, src[1]), n_pairs=200, icp_iterations=2)
+    assert w.assignment.method == "dense" and len(w.pairs) == 2050

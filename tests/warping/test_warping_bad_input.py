@@ -62,7 +62,7 @@ def test_the_source_is_checked_the_same_way(surflets):
 
 
 @pytest.mark.parametrize("kwargs, match", [
-    ({"n_points": 5}, r"n_points must be an integer in \[10, 1e\+06\], got 5"),
+    ({"n_points": 5}, r"n_points must be an integer in \[10, 10000\], got 5"),
     ({"n_points": 2.5}, r"n_points must be an integer"),
     ({"assignment": "hungarian"}, r"assignment must be one of \['auto', 'sparse', 'dense'\]"),
     ({"seed": -1}, r"seed must be an integer in \[0, "),
