@@ -13,7 +13,7 @@ from typing import Any
 
 import numpy as np
 
-from .._checks import _real_array, check_int
+from .._checks import check_array, check_int, short_repr
 from ..errors import InputError, WarpError
 
 __all__ = ["MAX_POINTS", "MIN_SURFLETS", "NORMAL_TOLERANCE", "as_surflets", "facing"]
@@ -34,9 +34,11 @@ def _array(name: str, value: Any) -> np.ndarray:
     """``value`` as a float array; strings, booleans, complex numbers and objects that are
     not real numbers are refused (a complex array would lose its imaginary part)."""
     try:
-        return np.array(_real_array(name, value, "a numeric array of shape (N, 3)"))
-    except InputError as exc:
-        raise WarpError(str(exc), name, value, "(N, 3) real numbers") from None
+        return np.array(check_array(name, value, finite=False))
+    except InputError:
+        raise WarpError(f"{name} must be a numeric array of shape (N, 3) (real numbers, not "
+                        f"booleans, strings or complex numbers), got {short_repr(value)}",
+                        name, value, "(N, 3) real numbers") from None
 
 
 def as_surflets(name: str, shape: Any, n_points: int = 1000, seed: int = 0,
