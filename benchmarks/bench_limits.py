@@ -72,8 +72,6 @@ def main() -> None:
           f"{'rounds':>6s} {'cost m':>10s}")
     for n in sizes:
         for method in ("dense", "sparse"):
-            if method == "sparse" and n > 5000:
-                continue  # the sparse method solves densely there anyway (its budget)
             print(run(ASSIGN.replace("__N__", str(n)).replace("__METHOD__", method)), flush=True)
     print("2. mesh signed distance")
     print(run(MESH))

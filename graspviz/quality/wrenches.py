@@ -35,15 +35,15 @@ import numpy as np
 from .._checks import check_array, check_int, check_real
 from ..errors import InputError
 
-__all__ = ["DEFAULT_EDGES", "MAX_MU", "contact_wrenches", "friction_cone_edges",
+__all__ = ["DEFAULT_EDGES", "MAX_MU", "check_mu", "contact_wrenches", "friction_cone_edges",
            "tangent_basis"]
 
 #: Default number of friction-cone edges in 3-D.
 DEFAULT_EDGES = 8
-#: Largest friction coefficient accepted (graspviz's bound). Cone edges grow with ``mu``;
-#: beyond about 1e150 the simplex's squared norms overflow and a grasp in closure came out
-#: "not in closure" (Qhull's epsilon was 0 at 1e100). 1e6 is far beyond any real material
-#: (rubber on rubber is about 1-2) and both methods agree there.
+#: Largest friction coefficient accepted (graspviz's bound). Cone edges grow with ``mu``:
+#: at 1e160 a grasp in closure came out "not in closure" (overflow), and Qhull's epsilon
+#: was 0 at 1e100. 1e6 is orders of magnitude beyond the friction of real materials (of
+#: order 1); there both methods and both backends agree (tests/quality/test_bad_input.py).
 MAX_MU = 1e6
 
 

@@ -42,9 +42,9 @@ mug), so nearest-neighbour candidates alone (k = 16 or 32) gave a different, cos
 answer. Measured on the same point sets (``benchmarks/bench_warping.py``, table 2), both
 methods and the paper's literal ``2N x 2N`` matrix gave identical assignments at N = 250
 to 2000, and the sparse method was the slower one throughout (at N = 2000 one sparse
-solve on the candidates alone took longer than the whole dense solve; at 3000 and 5000
-points it also took more memory, its certificate adding candidates round after round),
-so :func:`graspviz.warping.warp` solves densely.
+solve on the candidates alone took longer than the whole dense solve; so did the whole
+sparse solve at 1000 to 5000 points, ``benchmarks/bench_limits.py``), so
+:func:`graspviz.warping.warp` solves densely.
 
 **Memory.** The dense method holds one ``N_s x N_t`` matrix of float64 (``8 N_s N_t``
 bytes: 800 MB at 10,000 x 10,000) and builds it in place, row block by row block. Both

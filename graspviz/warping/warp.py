@@ -33,10 +33,10 @@ __all__ = ["ASSIGNMENT_METHODS", "CONTACT_SPACINGS", "CONTACT_TOLERANCE", "DENSE
 #: ``assignment=`` choices of :func:`warp`: ``"auto"`` or one of the assignment methods.
 ASSIGNMENT_METHODS = ("auto", *METHODS)
 #: ``"auto"`` solves densely while ``N_s * N_t`` is at most this, which is every size
-#: accepted (:data:`graspviz.warping.surflets.MAX_POINTS` squared): the dense solver was
-#: the faster at every size measured (benchmarks/bench_warping.py, N = 250 to 2000) and at
-#: 3000 and 5000 points also the smaller in memory, the sparse one's certificate adding
-#: candidates round after round.
+#: accepted (:data:`graspviz.warping.surflets.MAX_POINTS` squared): the dense solver took
+#: the less time at every size measured (benchmarks/bench_warping.py, N = 250 to 2000;
+#: benchmarks/bench_limits.py, 1000 to 5000), and its memory stays within the limit
+#: (benchmarks/bench_limits.py measures both).
 DENSE_LIMIT = MAX_POINTS * MAX_POINTS
 #: Default smoothing of the displacements, as a fraction of the target's bounding-box
 #: diagonal (0.065 x 0.167 m = 11 mm for the source mug).
