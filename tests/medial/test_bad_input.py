@@ -134,7 +134,8 @@ def test_memory_of_a_query_stays_small_on_a_fine_mesh():
         peak = tracemalloc.get_traced_memory()[1]
     finally:
         tracemalloc.stop()
-    # brute force held about (points x faces x 3) floats many times over: 3.4 GB here
+    # brute force held (points x faces x 3) floats many times over: the issue measured
+    # 3.4 GB for 2048 points on 6144 faces
     assert peak < 200e6
     assert np.array_equal(np.abs(d[:64]), np.abs(brute_force(mesh, pts[:64])))
 
