@@ -19,7 +19,14 @@ from typing import Any
 
 import numpy as np
 
-from ..hypotheses import FIGURE3_COLORS, Hypotheses, figure3, generate, label_position
+from ..hypotheses import (
+    FIGURE3_COLORS,
+    MIN_SPACING,
+    Hypotheses,
+    figure3,
+    generate,
+    label_position,
+)
 from ..inputs import InputSpec
 from ..pipeline import Stage
 
@@ -36,7 +43,7 @@ PLANNED_OBJECTS = ("cylinder", "box", "sphere")
 #: on that box the options ask for at most 8 times the default's approaches (1536); the
 #: friction coefficient.
 RESOLUTION_RANGE = (0.002, 0.01)
-SPACING_RANGE = (0.01, 0.1)
+SPACING_RANGE = (MIN_SPACING, 0.1)  # the planner's own floor
 MAX_DIRECTIONS = 16
 MU_RANGE = (0.0, 2.0)
 
