@@ -29,12 +29,13 @@ The code is `graspviz.warping`: one module per step (`alignment`, `assignment`,
 `interpolation`) and the entry point `warp`. Each module's docstring quotes the paper and
 says what graspviz chose where the paper gives no detail."""),
     md("""> **Where the contacts come from.** The paper's contacts are human ones; no recordings can
-> be fetched here. graspviz makes its **reference grasps** with its own kinematics: the
-> human-like hand is placed at a palm pose with a preshape, one per grasp type, and
-> `graspviz.contact.close_hand` closes each finger joint by joint until its links touch the
-> mug. The palm poses are graspviz's choice (a seeded search, stored in
-> `graspviz.warping.REFERENCE_POSES`); the mugs are graspviz's parametric family
-> (`graspviz.warping.mug_family()`); every point set is sampled with a seed."""),
+> be fetched here. graspviz's **reference grasps** are **synthetic** demonstrations: one
+> trial per grasp type of the same generator the grasp spaces are fitted on
+> (`graspviz.demos.synthetic_demonstrations`, seed 0), made on a part of the source mug
+> (its body, its handle, or the mug from above; which part and which synthetic subject is
+> graspviz's choice, stored in `graspviz.warping.REFERENCE_DEMOS`). The mugs are
+> graspviz's parametric family (`graspviz.warping.mug_family()`); every point set is
+> sampled with a seed."""),
     code("""%matplotlib inline
 import numpy as np
 from scipy.spatial.transform import Rotation

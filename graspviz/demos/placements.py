@@ -259,7 +259,8 @@ def _sticking_out(names: list[str], objs: list, contact: np.ndarray, n: np.ndarr
     out = []
     for i, (name, obj) in enumerate(zip(names, objs, strict=True)):
         grip = PROPS[name].grip
-        half = float(obj.bounds()[1][2]) if grip in ("x", "radial") else 0.0
+        half = float(obj.bounds()[1][2]) if grip in ("x", "radial") \
+            and PROPS[name].parts is None else 0.0
         v = away[i] if grip == "radial" else np.cross(away[i], n[i])
         centre = contact[i] + max(0.0, half - HOLD_MARGIN) * away[i]
         out.append(object_pose(name, centre[None], n[i:i + 1], v[None]))

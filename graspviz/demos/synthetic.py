@@ -6,17 +6,18 @@ grasp each trial ends in (made with graspviz's own kinematics on a real object, 
 :mod:`graspviz.demos.postures`), the time course of the reach (:func:`minimum_jerk`,
 :func:`reach_trajectory`) and the wrist's transport onto the grasp
 (:func:`wrist_transport`). Every demonstration's ``source`` says ``"synthetic
-(graspviz.demos.synthetic_demonstrations, model 2, seed <seed>; not human recordings)"``,
+(graspviz.demos.synthetic_demonstrations, model 4, seed <seed>; not human recordings)"``,
 and :meth:`graspviz.demos.Demonstrations.object` gives the object it grasps.
 
-The synthetic model (:func:`synthetic_demonstrations`, model 3)
+The synthetic model (:func:`synthetic_demonstrations`, model 4)
 --------------------------------------------------------------
 Grasp types follow the GRASP taxonomy of Feix et al. (2016, IEEE Trans. Human-Machine
 Systems), with seed 001's names where it has them (:data:`~graspviz.demos.TAXONOMY`;
 power, intermediate and precision types in :data:`~graspviz.demos.GRASP_CLASS`). Angles
 in degrees below; every value ends up in radians in the data.
 
-1. **Objects.** Each type has four to six objects (:data:`~graspviz.demos.OBJECTS`,
+1. **Objects.** Each type has five to nine objects, among them parts of a mug (model 4:
+   the body, the handle, the mug from above) (:data:`~graspviz.demos.OBJECTS`,
    shapes in :mod:`graspviz.demos.props`). Subject ``s``'s trial ``k`` grasps object
    ``(k + s) mod n_objects``, so every subject grasps every object when
    ``n_per_subject`` is at least the number of objects (as in Santello et al. 1998,
@@ -63,6 +64,7 @@ Same arguments, same data.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 from dataclasses import dataclass
 
@@ -78,13 +80,13 @@ from .placements import SETUPS
 from .postures import OBJECTS, SYNTHETIC_TYPES
 from .power import PowerSetup, close_power
 from .precision import place_pads
-from .props import demo_object
+from .props import PROPS, demo_object, part_frames
 
 PRESHAPE_FRACTION = 0.75                # seed 001, Sec. III-A
 #: Standard deviation of the marker noise added to every final joint angle, degrees.
 MARKER_NOISE_DEG = 0.3
 #: The model's number in every synthetic ``source`` string.
-MODEL_VERSION = 3
+MODEL_VERSION = 4
 REST_DEG: dict[str, float] = {          # relaxed hand at the start of a reach
     **{f"{f}_mcp": 20.0 for f in FINGERS}, **{f"{f}_pip": 25.0 for f in FINGERS},
     **{f"{f}_dip": 15.0 for f in FINGERS}, **{f"{f}_mcp_abd": 0.0 for f in FINGERS},
@@ -238,6 +240,19 @@ MAX_REDRAWS = 8
 REDRAW_BATCH = 4
 
 
+def on_parts(setup, names: list[str], candidate: np.ndarray):
+    """``setup`` with each mug part's object posed so that the part's frame
+    (:func:`graspviz.demos.props.part_frames`, candidate ``candidate[i]`` modulo their
+    number) sits where the setup placed the gripped cylinder."""
+    if all(PROPS[n].parts is None for n in names):
+        return setup
+    T = setup.T_object_in_palm.copy()
+    for i, (name, obj) in enumerate(zip(names, setup.objects, strict=True)):
+        frames = part_frames(name, obj)
+        T[i] = T[i] @ np.linalg.inv(frames[candidate[i] % len(frames)])
+    return dataclasses.replace(setup, T_object_in_palm=T)
+
+
 def final_postures(grasp_type: str, names: list[str], sizes: np.ndarray,
                    params: dict[str, np.ndarray], rng: np.random.Generator
                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -272,6 +287,8 @@ def final_postures(grasp_type: str, names: list[str], sizes: np.ndarray,
         sub_names = [names[i] for i in take]
         sub_objs = [objs[i] for i in take]
         setup = SETUPS[grasp_type](hand, sizes[take], sub_names, sub_objs, sub, rng)
+        # a mug part's copies try its candidate frames in turn (the first copy the first)
+        setup = on_parts(setup, sub_names, np.arange(len(take)) % copies)
         if isinstance(setup, PowerSetup):
             q_r, T_r = close_power(hand, setup), setup.T_object_in_palm
         else:

@@ -36,12 +36,13 @@ from .alignment import Alignment, align, pair_features
 from .assignment import Assignment, assign, assignment_cost, default_dummy_cost
 from .category import SOURCE_MUG, box_family, cylinder_family, family, mug_family
 from .interpolation import ShepardMap
-from .reference import REFERENCE_POSES, ReferenceGrasp, reference_grasps
+from .reference import MU, REFERENCE_DEMOS, TOUCH, ReferenceGrasp, reference_grasps
 from .surflets import MIN_SURFLETS, as_surflets, facing
 from .warp import ASSIGNMENT_METHODS, Warp, WarpedContacts, coordinate_colors, warp
 
 __all__ = [
-    "ASSIGNMENT_METHODS", "MIN_SURFLETS", "REFERENCE_POSES", "SOURCE_MUG", "Alignment",
+    "ASSIGNMENT_METHODS", "MIN_SURFLETS", "MU", "REFERENCE_DEMOS", "SOURCE_MUG", "TOUCH",
+    "Alignment",
     "Assignment", "ReferenceGrasp", "ShepardMap", "Warp", "WarpError", "WarpedContacts",
     "align", "as_surflets", "assign", "assignment_cost", "box_family", "coordinate_colors",
     "cylinder_family", "default_dummy_cost", "facing", "family", "mug_family",

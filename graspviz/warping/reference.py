@@ -1,32 +1,42 @@
 """Known grasps on the source mug, one per grasp type: the contacts warping transfers.
 
 Seed 001 warps the contact points of *human* grasps on a known mug. graspviz has no
-recordings, so it makes them with its own kinematics: the human-like hand
-(``graspviz.robots.load_hand("humanlike")``) is placed at a palm pose with a preshape
-and :func:`graspviz.contact.close_hand` closes the chosen fingers joint by joint until
-their links touch the mug's signed distance. The contact of each finger is the surface
-point nearest its distal link, so the contacts are fingertip contacts, and the
-fingertips really touch (``tip_clearance`` below 0.5 mm; the tests check it, together
-with no link and no part of the palm inside the mug).
+recordings; its human grasps are the synthetic demonstrations
+(:func:`graspviz.demos.synthetic_demonstrations`), and the reference grasp of each type is
+**a demonstration of that type on the source mug by the same generator**: the final
+posture (before the marker noise) of one synthetic subject's trial on a part of
+:data:`graspviz.warping.category.SOURCE_MUG` (:data:`REFERENCE_DEMOS`), made by
+:func:`graspviz.demos.synthetic.final_postures` exactly as the generator makes every
+trial, so it passes the generator's checks (:func:`graspviz.demos.feasible.grasp_faults`:
+pads on the surface, no link inside the mug, no finger inside another, no joint at a
+limit). ``"multi"`` pools every type; its reference is a surrounding grasp of another
+subject.
 
-The palm poses and preshapes in :data:`REFERENCE_POSES` are graspviz's own: found by a
-seeded random search around a hand-picked approach per grasp type (score: fingertips
-touching; rejected: any link or the palm inside the mug), then rounded (0.1 mm, 1e-4 rad
-rotation vectors). :func:`reference_grasps` closes the hand anew on every first call, so
-the contacts are always what graspviz's kinematics give. The grasps, on
-:data:`graspviz.warping.category.SOURCE_MUG` (handle towards ``+x``):
+The contacts (``contacts``, one per finger) are what warping transfers: per finger of
+the type (:data:`graspviz.demos.CONTACT_FINGERS`) its fingertip frame projected onto the
+mug's surface (lateral: the thumb's pad and the index finger's side, the point of its
+links that touch nearest the thumb's tip). The grasp also holds the mug with the other links and
+the palm that touch it: ``hold_points`` are all of them (every link and the palm's
+face within :data:`TOUCH` of the surface), and ``epsilon`` is the Ferrari-Canny epsilon
+of those contacts at mu = :data:`MU` (hard fingers, :func:`graspviz.quality.epsilon`);
+``tip_epsilon`` that of the fingertip contacts alone.
 
 ===============  ====================================================================
-grasp type       the grasp
+grasp type       the grasp (generator type on a mug part, :data:`REFERENCE_DEMOS`)
 ===============  ====================================================================
-``multi``        the body from its ``+y`` side, five fingers around it
-``tripod``       thumb, index, middle and ring fingertips on the body (no palm contact)
-``surrounding``  a power grasp of the body from the side opposite the handle
-``lateral``      thumb, index and middle on the handle, ring and little on the body
-``pinch``        four fingertips on the body from above, the palm well clear
-``sphere``       from above, five spread fingers on the body's top
-``hook``         index to little curled on the handle, the thumb free
+``multi``        a surrounding grasp of the body (subject 1)
+``tripod``       thumb against index and middle across the handle's tube
+``surrounding``  the body across the palm, the fingers around it (subject 0)
+``lateral``      the handle between the thumb's pad and the index finger's side
+``pinch``        thumb against index across the handle's tube
+``sphere``       the mug from above, five fingers down its sides (subject 4)
+``hook``         index to little curled onto the body beside the handle, thumb free
 ===============  ====================================================================
+
+The hook is not a hook of the handle: the generator's checks (pads on the mug, nothing
+inside it) pass for fingers curled onto the body beside it. The lateral (two contacts),
+the sphere and the hook are not in force closure at mu = 0.5 with hard contacts
+(``epsilon`` 0); multi, tripod, surrounding and pinch are.
 """
 
 from __future__ import annotations
@@ -36,41 +46,27 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..contact import close_hand, rodrigues
 from ..errors import InputError
 from ..objects import Mug
-from ..robots import load_hand
 from .category import SOURCE_MUG
 
-__all__ = ["REFERENCE_POSES", "ReferenceGrasp", "reference_grasps"]
+__all__ = ["MU", "REFERENCE_DEMOS", "TOUCH", "ReferenceGrasp", "reference_grasps"]
 
-#: Per grasp type: palm origin (m, source-mug frame), palm rotation vector (rad), preshape
-#: ``{joint: rad}`` on top of the open hand, and the fingers closed (``None``: all five).
-REFERENCE_POSES: dict[str, tuple] = {
-    "multi": ((0.0559, 0.0500, 0.0333), (-0.0400, -2.6486, -2.1826),
-              {"thumb_cmc_abd": 1.0}, None),
-    "tripod": ((-0.0651, 0.0513, 0.0254), (1.2125, -1.2854, -1.0536),
-               {"thumb_cmc_abd": 1.1}, ("thumb", "index", "middle", "ring")),
-    "surrounding": ((-0.0533, 0.0560, 0.0233), (1.0118, -1.3029, -1.1868),
-                    {"thumb_cmc_abd": 1.0}, None),
-    "lateral": ((0.0472, 0.0744, 0.0598), (-0.1769, -0.0666, -1.5216),
-                {"thumb_cmc_abd": 1.131, "index_mcp": 0.547, "middle_mcp": 0.423,
-                 "ring_mcp": 0.695, "little_mcp": 0.39, "index_mcp_abd": -0.167,
-                 "little_mcp_abd": -0.114}, None),
-    "pinch": ((0.0783, 0.0128, 0.0881), (-0.0622, 0.1237, 3.0572),
-              {"thumb_cmc_abd": 1.1, "index_mcp": 0.5, "middle_mcp": 0.5, "ring_mcp": 0.5},
-              ("thumb", "index", "middle", "ring")),
-    "sphere": ((0.0648, 0.0086, 0.0846), (0.2426, 0.2358, -2.9348),
-               {"index_mcp_abd": -0.2, "ring_mcp_abd": 0.2, "little_mcp_abd": 0.3,
-                "thumb_cmc_abd": 1.1}, None),
-    "hook": ((0.0976, 0.0460, 0.0106), (-1.2106, 0.8655, -0.9264),
-             {"thumb_cmc_abd": 0.016, "thumb_cmc_flex": -0.119, "index_mcp": 0.567,
-              "middle_mcp": 0.289, "ring_mcp": 0.287, "little_mcp": 0.769},
-             ("index", "middle", "ring", "little")),
+#: Per grasp type: the generator's type, the mug part it grasps (a prop of
+#: :data:`graspviz.demos.PROPS`) and the synthetic subject whose trial it is.
+REFERENCE_DEMOS: dict[str, tuple[str, str, int]] = {
+    "multi": ("surrounding", "mug", 1),
+    "tripod": ("tripod", "mug handle", 0),
+    "surrounding": ("surrounding", "mug", 0),
+    "lateral": ("lateral", "mug handle", 0),
+    "pinch": ("pinch", "mug handle", 0),
+    "sphere": ("sphere", "mug top", 4),
+    "hook": ("hook", "mug handle", 0),
 }
-
-#: Points per link segment at which closing tests the distance (finer than the default).
-LINK_SAMPLES = 12
+#: Friction coefficient of ``epsilon``.
+MU = 0.5
+#: A link or the palm closer than this to the surface (m) touches it.
+TOUCH = 1.0e-3
 
 
 @dataclass(frozen=True)
@@ -85,19 +81,26 @@ class ReferenceGrasp:
     hand : str
         ``"humanlike"``.
     q : ndarray, shape (nq,)
-        The closed hand's configuration, rad.
+        The hand's configuration, rad.
     T_hand_to_world : ndarray, shape (4, 4)
         The palm pose, mug frame.
     fingers : tuple of str
         The fingers with a contact, in the order of the arrays.
     contacts, normals : ndarray, shape (F, 3)
-        Fingertip contacts on the mug's surface (m) and the mug's outward normals there.
+        Contacts on the mug's surface (m) and the mug's outward normals there.
     fingertips : ndarray, shape (F, 3)
         Fingertip frame positions, m.
     tip_clearance : ndarray, shape (F,)
-        Gap between each distal link's surface and the mug, m (0 to 0.5 mm: touching).
+        Gap between each contact finger's pad (its fingertip frame less half the distal
+        link's thickness; lateral's index: its side) and the mug, m.
     on_handle : ndarray of bool, shape (F,)
         Contacts on the handle.
+    hold_points, hold_normals : ndarray, shape (H, 3)
+        Every contact of the grasp (links and palm within :data:`TOUCH`), m.
+    epsilon, tip_epsilon : float
+        Ferrari-Canny epsilon at mu = :data:`MU` of ``hold_points`` and of ``contacts``.
+    demo : tuple
+        ``(generator type, mug part, subject)`` of the demonstration.
     """
 
     grasp_type: str
@@ -111,45 +114,138 @@ class ReferenceGrasp:
     fingertips: np.ndarray
     tip_clearance: np.ndarray
     on_handle: np.ndarray
+    hold_points: np.ndarray
+    hold_normals: np.ndarray
+    epsilon: float
+    tip_epsilon: float
+    demo: tuple
 
 
-def _pose(origin, rotvec) -> np.ndarray:
-    w = np.asarray(rotvec, dtype=float)
-    angle = float(np.linalg.norm(w))
-    T = np.eye(4)
-    if angle > 0:  # rotating the basis vectors as points gives the rows of R^T
-        T[:3, :3] = rodrigues(np.eye(3), np.zeros(3), w / angle, np.array([angle]))[0].T
-    T[:3, 3] = origin
-    return T
+def _normals(obj, p: np.ndarray, h: float = 1e-6) -> np.ndarray:
+    g = np.column_stack([(obj.signed_distance(p + h * e) - obj.signed_distance(p - h * e))
+                         / (2 * h) for e in np.eye(3)])
+    return g / np.linalg.norm(g, axis=1, keepdims=True)
+
+
+def project(obj, points: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The surface points nearest ``points (K, 3)`` (m) and the outward normals there: the
+    nearest of 200000 surface samples (seed 0, about 0.5 mm apart on the source mug), then
+    steps along the signed distance's gradient while they bring the point closer to the
+    surface."""
+    from scipy.spatial import cKDTree
+
+    surface, _ = obj.sample_surface(200_000, seed=0)
+    p = surface[cKDTree(surface).query(np.asarray(points, dtype=float))[1]]
+    for _ in range(4):
+        step = p - obj.signed_distance(p)[:, None] * _normals(obj, p)
+        better = np.abs(obj.signed_distance(step)) < np.abs(obj.signed_distance(p))
+        p = np.where(better[:, None], step, p)
+    return p, _normals(obj, p)
+
+
+def link_samples(hand, q: np.ndarray, T: np.ndarray, finger: str, n: int = 25
+                 ) -> tuple[np.ndarray, np.ndarray]:
+    """Points ``(K, n, 3)`` along each link's centre line of ``finger`` (world frame, m)
+    and the links' half thicknesses ``(K,)`` (the capsules of the hand's links)."""
+    c = hand.joint_centres(q, T)[finger]
+    half = 0.5 * np.asarray(hand.link_thickness[finger][-(len(c) - 1):])
+    u = np.linspace(0.0, 1.0, n)[None, :, None]
+    return c[:-1, None] + (c[1:] - c[:-1])[:, None] * u, half
+
+
+def palm_face(hand, T: np.ndarray, n: int = 16) -> np.ndarray:
+    """Points ``(n * n, 3)`` (world, m) on the palm's face (``z = -palm_thickness / 2``
+    of the palm frame, ``x`` 0 to 75 mm, ``y`` -49 to 35.5 mm)."""
+    gx, gy = np.meshgrid(np.linspace(0.0, 0.075, n), np.linspace(-0.049, 0.0355, n))
+    p = np.column_stack([gx.ravel(), gy.ravel(),
+                         np.full(gx.size, -0.5 * hand.palm_thickness)])
+    return p @ T[:3, :3].T + T[:3, 3]
+
+
+def _demo(grasp_type: str):
+    from ..demos.postures import SYNTHETIC_TYPES
+    from ..demos.props import demo_object
+    from ..demos.synthetic import draw_subject, final_postures, trial_parameters
+
+    gen, part, subject = REFERENCE_DEMOS[grasp_type]
+    size = {"mug": SOURCE_MUG.radius, "mug top": SOURCE_MUG.radius,
+            "mug handle": SOURCE_MUG.handle_thickness / 2}[part]
+    obj = demo_object(part, size)
+    assert (obj.radius, obj.height, obj.handle_radius, obj.handle_thickness, obj.wall) == (
+        SOURCE_MUG.radius, SOURCE_MUG.height, SOURCE_MUG.handle_radius,
+        SOURCE_MUG.handle_thickness, SOURCE_MUG.wall)
+    rng = np.random.default_rng([0, 1 + SYNTHETIC_TYPES.index(gen), 7919, subject])
+    q, T, _ = final_postures(gen, [part], np.array([size]),
+                             trial_parameters([draw_subject(0, subject)], np.array([0])), rng)
+    return gen, part, subject, q[0], np.linalg.inv(T[0])
+
+
+def _grasp(hand, grasp_type: str) -> ReferenceGrasp:
+    from .. import quality
+    from ..demos.postures import CONTACT_FINGERS
+
+    gen, part, subject, q, T = _demo(grasp_type)
+    mug = SOURCE_MUG
+    fingers = ("thumb", "index") if gen == "lateral" else CONTACT_FINGERS[gen]
+    tips = hand.fingertips(q, T)
+    names = list(hand.finger_names)
+    near, gap = [], []
+    for f in fingers:
+        tip = tips[names.index(f)]
+        if gen == "lateral" and f == "index":   # its side, opposite the thumb's pad
+            pts, half = link_samples(hand, q, T, f)
+            clear = mug.signed_distance(pts.reshape(-1, 3)).reshape(pts.shape[:2]) \
+                - half[:, None]
+            d = np.linalg.norm(pts - tips[names.index("thumb")], axis=-1)
+            d[clear > TOUCH] = np.inf        # of the points that touch, nearest the thumb
+            k, j = np.unravel_index(np.argmin(d), d.shape)
+            near.append(pts[k, j])
+            gap.append(float(mug.signed_distance(pts[k, j][None])[0]) - half[k])
+        else:
+            near.append(tip)
+            gap.append(float(mug.signed_distance(tip[None])[0])
+                       - 0.5 * hand.link_thickness[f][-1])
+    contacts, normals = project(mug, np.array(near))
+    hold = []
+    for f in hand.finger_names:
+        pts, half = link_samples(hand, q, T, f)
+        clear = mug.signed_distance(pts.reshape(-1, 3)).reshape(pts.shape[:2]) - half[:, None]
+        for k in range(len(pts)):
+            j = int(np.argmin(clear[k]))
+            if clear[k, j] < TOUCH:
+                hold.append(pts[k, j])
+    palm = palm_face(hand, T)
+    d = mug.signed_distance(palm)
+    if d.min() < TOUCH:
+        hold.append(palm[int(np.argmin(d))])
+    hold_points, hold_normals = project(mug, np.array(hold))
+    arrays = [q, T, contacts, normals, tips, hold_points, hold_normals]
+    for a in arrays:
+        a.flags.writeable = False
+    index = [names.index(f) for f in fingers]
+    return ReferenceGrasp(
+        grasp_type=grasp_type, object=mug, hand="humanlike", q=q, T_hand_to_world=T,
+        fingers=tuple(fingers), contacts=contacts, normals=normals,
+        fingertips=tips[index], tip_clearance=np.array(gap),
+        on_handle=mug.on_handle(contacts), hold_points=hold_points,
+        hold_normals=hold_normals,
+        epsilon=float(quality.epsilon(hold_points, hold_normals, MU)),
+        tip_epsilon=float(quality.epsilon(contacts, normals, MU)), demo=(gen, part, subject))
 
 
 @functools.lru_cache(maxsize=1)
 def _all() -> dict[str, ReferenceGrasp]:
+    from ..robots import load_hand
+
     hand = load_hand("humanlike")
-    mug = SOURCE_MUG
-    out = {}
-    for grasp_type, (origin, rotvec, preshape, fingers) in REFERENCE_POSES.items():
-        T = _pose(origin, rotvec)
-        q = hand.q_open.copy()
-        for joint, value in preshape.items():
-            q[hand.q_index(joint)] = value
-        closed = close_hand(hand, mug, T, q_start=q, fingers=fingers,
-                            n_link_samples=LINK_SAMPLES)
-        for array in (closed.q, closed.contacts, closed.normals, closed.fingertips):
-            array.flags.writeable = False
-        out[grasp_type] = ReferenceGrasp(
-            grasp_type=grasp_type, object=mug, hand="humanlike", q=closed.q,
-            T_hand_to_world=closed.T_hand_to_world, fingers=closed.finger_names,
-            contacts=closed.contacts, normals=closed.normals, fingertips=closed.fingertips,
-            tip_clearance=closed.tip_clearance, on_handle=mug.on_handle(closed.contacts))
-    return out
+    return {t: _grasp(hand, t) for t in REFERENCE_DEMOS}
 
 
 def reference_grasps(grasp_type: str | None = None):
     """The reference grasps on the source mug: a dict ``{grasp type: ReferenceGrasp}`` in
     the order of :data:`graspviz.synergies.GRASP_TYPES`, or one grasp for ``grasp_type``.
 
-    Computed once per session (about 0.2 s: seven closings of the human-like hand).
+    Computed once per session (seven trials of the synthetic generator on the mug).
     """
     grasps = _all()
     if grasp_type is None:

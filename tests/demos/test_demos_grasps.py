@@ -50,18 +50,12 @@ def _links(hand, d, i):
     return out
 
 
-def _chord(obj, direction):
-    """The object's width along ``direction`` through its centre, by bisection on its
-    signed distance."""
-    width = 0.0
-    for sign in (1.0, -1.0):
-        lo, hi = 0.0, 0.5
-        for _ in range(60):
-            mid = 0.5 * (lo + hi)
-            p = obj.centre_of_mass + sign * mid * direction
-            lo, hi = (mid, hi) if obj.signed_distance(p[None])[0] <= 0.0 else (lo, mid)
-        width += lo
-    return width
+def _chord_between(obj, a, b, n=20001):
+    """The length (m) of the segment from ``a`` to ``b`` that lies inside the object
+    (the width the pads hold between them: for a mug's handle, its tube alone)."""
+    s = np.linspace(0.0, 1.0, n)[:, None]
+    inside = obj.signed_distance(a + (b - a) * s) < 0.0
+    return float(inside.mean() * np.linalg.norm(b - a))
 
 
 def test_the_taxonomy_decides_power_and_precision_per_type():
@@ -106,9 +100,8 @@ def test_a_precision_grasps_aperture_is_the_objects_width(hand, multi, grasp_typ
         pads, tips = _pads(hand, d, i)
         assert np.abs(pads[[0, *opposing]]).max() <= TOL   # thumb and opposing pads on it
         centre = tips[opposing].mean(axis=0)
-        u = (centre - tips[0]) / np.linalg.norm(centre - tips[0])
         aperture = np.linalg.norm(centre - tips[0]) - half[0] - half[opposing].mean()
-        width = _chord(d.object(i), u)
+        width = _chord_between(d.object(i), tips[0], centre)
         misfit.append(aperture - width)
         widths.append(width)
     assert np.max(np.abs(misfit)) <= TOL, f"worst misfit {1e3 * np.max(np.abs(misfit)):.2f} mm"

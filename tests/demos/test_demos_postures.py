@@ -29,10 +29,20 @@ def test_every_synthetic_type_has_a_setup_objects_a_class_and_a_taxonomy_name():
     assert tuple(demos.GRASP_CLASS) == tuple(demos.CONTACT_FINGERS) == SYNTHETIC_TYPES
     for grasp_type, objects in OBJECTS.items():
         assert demos.GRASP_CLASS[grasp_type] in TAXONOMY[grasp_type]
-        sizes = [s for _, s in objects]
+        sizes = [s for n, s in objects if demos.PROPS[n].parts is None]
         assert sizes == sorted(sizes) and len(set(sizes)) == len(sizes)  # distinct sizes
         for name, _ in objects:
             assert name in demos.PROPS
+    # every type grasps a part of a mug, at the sizes of Table I's target mugs
+    from graspviz.experiments import TARGET_RANGES
+
+    for grasp_type, objects in OBJECTS.items():
+        parts = [(n, s) for n, s in objects if demos.PROPS[n].parts is not None]
+        assert parts or grasp_type == "hook", grasp_type  # no hook of a mug handle yet
+        for name, size in parts:
+            lo, hi = (TARGET_RANGES["radius"] if name != "mug handle" else
+                      tuple(0.5 * v for v in TARGET_RANGES["handle_thickness"]))
+            assert lo <= size <= hi, (grasp_type, name, size)
 
 
 def test_object_pose_puts_the_grip_axis_along_n_and_is_a_rigid_transform():

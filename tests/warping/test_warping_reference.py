@@ -1,4 +1,6 @@
-"""The reference grasps really touch the source mug; the mug family is valid, including the
+"""The reference grasps are demonstrations of the generator on the source mug and real
+grasps (forward kinematics, signed distance, graspviz.quality); the mug family is valid,
+including the
 square handle (checked against the signed distance and a grid integration)."""
 
 import numpy as np
@@ -38,24 +40,141 @@ def capsule_clearance(hand, q, T, obj, finger, n=25):
                for a, b, t in zip(centres[:-1], centres[1:], thickness, strict=True))
 
 
-def test_one_grasp_per_grasp_type_with_four_or_five_touching_fingertips(grasps, hand):
+def pads(hand, g):
+    """Per contact finger, the gap (m) between its pad and the mug from the hand's forward
+    kinematics: the fingertip frame's signed distance less half the distal link's
+    thickness; lateral's index (it holds with its side): its links' smallest clearance."""
+    tips = hand.fingertips(g.q, g.T_hand_to_world)
+    out = []
+    for f in g.fingers:
+        if g.grasp_type == "lateral" and f == "index":
+            out.append(capsule_clearance(hand, g.q, g.T_hand_to_world, SOURCE_MUG, f, 60))
+        else:
+            tip = tips[list(hand.finger_names).index(f)]
+            out.append(float(SOURCE_MUG.signed_distance(tip[None])[0])
+                       - hand.link_thickness[f][-1] / 2)
+    return np.array(out)
+
+
+def outward(p, h=1e-6):
+    g = np.column_stack([(SOURCE_MUG.signed_distance(p + h * e)
+                          - SOURCE_MUG.signed_distance(p - h * e)) / (2 * h) for e in np.eye(3)])
+    return g / np.linalg.norm(g, axis=1, keepdims=True)
+
+
+def touching(hand, g, n=40, tol=1e-3):
+    """Every point of the hand (link capsules sampled at ``n`` points, a 24 x 24 grid on
+    the palm's face) within ``tol`` of the mug, projected onto the surface, and the normals."""
+    T = g.T_hand_to_world
+    pts = []
+    for finger in hand.finger_names:
+        c = hand.joint_centres(g.q, T)[finger]
+        th = hand.link_thickness[finger][-(len(c) - 1):]
+        u = np.linspace(0.0, 1.0, n)[:, None]
+        for a, b, t in zip(c[:-1], c[1:], th, strict=True):
+            s = a + (b - a) * u
+            d = SOURCE_MUG.signed_distance(s) - t / 2
+            pts.append(s[d < tol])
+    gx, gy = np.meshgrid(np.linspace(0, 0.075, 24), np.linspace(-0.049, 0.0355, 24))
+    face = np.column_stack([gx.ravel(), gy.ravel(), np.full(gx.size, -hand.palm_thickness / 2)])
+    face = face @ T[:3, :3].T + T[:3, 3]
+    pts.append(face[SOURCE_MUG.signed_distance(face) < tol])
+    p = np.vstack(pts)
+    for _ in range(4):
+        p = p - SOURCE_MUG.signed_distance(p)[:, None] * outward(p)
+    return p, outward(p)
+
+
+def test_one_grasp_per_type_each_a_generator_demonstration_on_the_source_mug(grasps, hand):
+    from graspviz.demos.feasible import grasp_faults
+
     assert list(grasps) == list(GRASP_TYPES)
     for name, g in grasps.items():
         assert g.grasp_type == name and g.hand == "humanlike" and g.object is SOURCE_MUG
-        assert len(g.fingers) in (4, 5)
+        generator_type, part, _ = g.demo
+        assert generator_type == (name if name != "multi" else "surrounding")
+        assert part in ("mug", "mug handle", "mug top")
         assert g.contacts.shape == g.normals.shape == (len(g.fingers), 3)
-        # fingertip contacts: the distal links touch (0 to 0.5 mm), contacts on the surface
-        assert np.all(g.tip_clearance >= -1e-9) and np.all(g.tip_clearance < 5e-4), name
+        # the generator's own feasibility checks pass on the source mug
+        T_object_in_palm = np.linalg.inv(g.T_hand_to_world)[None]
+        assert grasp_faults(hand, generator_type, g.q[None], T_object_in_palm,
+                            [SOURCE_MUG])[0] == 0, name
+
+
+def test_fingertips_on_the_surface_within_1_mm_by_forward_kinematics(grasps, hand):
+    for name, g in grasps.items():
+        assert np.all(np.abs(pads(hand, g)) <= 1e-3), (name, pads(hand, g))
         assert np.all(np.abs(SOURCE_MUG.signed_distance(g.contacts)) < 1e-6)
         step = SOURCE_MUG.signed_distance(g.contacts + 1e-4 * g.normals)
         assert np.all(step > 0.5e-4)  # outward normals
-        # each contact is on the distal link: within its length (and half its thickness)
-        # of the fingertip frame
+        # each contact is within its finger's reach of the fingertip frame
         centres = hand.joint_centres(g.q, g.T_hand_to_world)
         for k, finger in enumerate(g.fingers):
-            reach = np.linalg.norm(centres[finger][-1] - centres[finger][-2])
-            reach += hand.link_thickness[finger][-1] / 2
-            assert np.linalg.norm(g.contacts[k] - g.fingertips[k]) <= reach + 1e-6, name
+            reach = sum(np.linalg.norm(np.diff(centres[finger][-4:], axis=0), axis=1))
+            assert np.linalg.norm(g.contacts[k] - g.fingertips[k]) <= reach, name
+
+
+def test_no_finger_inside_another_using_the_links_thickness(grasps, hand):
+    u = np.linspace(0.0, 1.0, 30)[:, None]
+
+    def capsules(g, finger):
+        c = hand.joint_centres(g.q, g.T_hand_to_world)[finger]
+        th = hand.link_thickness[finger][-(len(c) - 1):]
+        return [(a + (b - a) * u, t / 2) for a, b, t in zip(c[:-1], c[1:], th, strict=True)]
+
+    names = list(hand.finger_names)
+    for name, g in grasps.items():
+        for i, f in enumerate(names):
+            for other in names[i + 1:]:
+                gap = min(float(np.min(np.linalg.norm(p[:, None] - r[None], axis=-1))) - a - b
+                          for p, a in capsules(g, f) for r, b in capsules(g, other))
+                assert gap > -5e-4, (name, f, other, gap)
+
+
+#: The reference grasps in force closure at mu = 0.5 with hard contacts. The lateral
+#: (two contacts: the thumb's pad and the index's side), the sphere (from above) and the
+#: hook (no opposing thumb) are not.
+FORCE_CLOSURE_TYPES = ("multi", "tripod", "surrounding", "pinch")
+
+
+@pytest.mark.parametrize("grasp_type", FORCE_CLOSURE_TYPES)
+def test_force_closure_at_mu_one_half_from_the_touching_hand(grasps, hand, grasp_type):
+    from graspviz import quality
+
+    g = grasps[grasp_type]
+    p, n = touching(hand, g)
+    assert quality.force_closure(p, n, 0.5)
+    eps = quality.epsilon(p, n, 0.5)
+    assert eps > 0.01
+    assert g.epsilon > 0.01 and quality.epsilon(g.hold_points, g.hold_normals, 0.5) > 0
+
+
+@pytest.mark.parametrize("grasp_type", ["tripod", "pinch"])
+def test_precision_aperture_equals_the_local_width_within_3_mm(grasps, hand, grasp_type):
+    g = grasps[grasp_type]
+    names = list(hand.finger_names)
+    tips = hand.fingertips(g.q, g.T_hand_to_world)
+    thumb = tips[names.index("thumb")]
+    opposing = [f for f in g.fingers if f != "thumb"]
+    other = np.mean([tips[names.index(f)] for f in opposing], axis=0)
+    t = hand.link_thickness
+    aperture = np.linalg.norm(other - thumb) - t["thumb"][-1] / 2 - t["index"][-1] / 2
+    # the mug's width along the line between the pads: the length of it inside the mug
+    s = np.linspace(0.0, 1.0, 20001)[:, None]
+    line = thumb + (other - thumb) * s
+    inside = SOURCE_MUG.signed_distance(line) < 0
+    width = inside.mean() * np.linalg.norm(other - thumb)
+    assert width > 0.008
+    assert abs(aperture - width) <= 3e-3, (aperture, width)
+
+
+def test_each_reference_posture_projects_inside_its_grasp_space_latent_range(grasps, hand):
+    from graspviz.synergies import grasp_space
+
+    for name, g in grasps.items():
+        space = grasp_space(name, "humanlike")
+        z = space.to_latent(np.asarray(g.q)[[hand.q_index(j) for j in space.joint_names]])
+        assert np.all(z >= space.latent_lower) and np.all(z <= space.latent_upper), name
 
 
 def test_no_link_and_no_palm_inside_the_mug(grasps, hand):
@@ -66,15 +185,13 @@ def test_no_link_and_no_palm_inside_the_mug(grasps, hand):
         T = g.T_hand_to_world
         for finger in hand.finger_names:
             assert capsule_clearance(hand, g.q, T, SOURCE_MUG, finger) > -5e-4, (name, finger)
-        assert SOURCE_MUG.signed_distance(palm @ T[:3, :3].T + T[:3, 3]).min() > 0.0, name
+        assert SOURCE_MUG.signed_distance(palm @ T[:3, :3].T + T[:3, 3]).min() > -5e-4, name
 
 
 def test_handle_grasps_touch_the_handle(grasps):
-    assert grasps["hook"].on_handle.all()
-    assert grasps["lateral"].on_handle.sum() == 3
+    for name in ("tripod", "lateral", "pinch"):
+        assert grasps[name].on_handle.all(), name
     assert not grasps["surrounding"].on_handle.any()
-    body, handle = SOURCE_MUG.part_distances(grasps["hook"].contacts)
-    assert np.all(np.abs(handle) < 1e-6) and np.all(body > 0.005)
 
 
 def test_one_grasp_by_name_and_a_bad_name(grasps):
