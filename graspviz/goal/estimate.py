@@ -203,7 +203,8 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
                   precisions: Any = DEFAULT_PRECISION, max_iter: int = DEFAULT_MAX_ITER,
                   tol: float = DEFAULT_TOL, fingers: Sequence[str] | None = None,
                   y0: np.ndarray | None = None, adaptive: bool = True, restarts: int = 3,
-                  restart_error: float = DEFAULT_RESTART_ERROR) -> GoalResult:
+                  restart_error: float = DEFAULT_RESTART_ERROR, obstacle: Any = None,
+                  collision_precision: float | None = None) -> GoalResult:
     """Estimate the wrist pose and latent posture that put the fingertips on ``contacts``.
 
     Parameters
@@ -231,6 +232,14 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
         Adapt the damping per step (default) or keep ``W`` fixed as printed in Eq. 8.
     restarts : int
         0 to 3 further downward starts when the error stays above ``restart_error`` (m).
+    obstacle : graspviz.objects.Shape, optional
+        The object (world frame). Given, the fit keeps the hand's link capsules out of it
+        and out of each other by a penalty (:mod:`graspviz.goal.collisions`), and aims
+        each fingertip frame half its link's thickness out along the object's normal, so
+        that the pad touches the contact; ``errors`` are then measured to those points.
+    collision_precision : float, optional
+        The penalty's precision, 1/m² (default
+        :data:`graspviz.goal.collisions.DEFAULT_COLLISION_PRECISION`); with ``obstacle``.
 
     Raises
     ------
@@ -272,13 +281,28 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
         starts = [None, *RESTART_YAWS[:restarts]]  # made when needed
     else:
         starts = [check_array("y0", y0, (6 + k,))]
-    target = x_c.reshape(-1)
+    aim = x_c
+    penalty = None
+    if obstacle is not None:
+        from .collisions import DEFAULT_COLLISION_PRECISION, HandCollisions, pad_targets
+
+        aim = pad_targets(hand, obstacle, x_c, fingers)
+        penalty = HandCollisions(lh, obstacle)
+        c_pen = check_real("collision_precision", DEFAULT_COLLISION_PRECISION
+                           if collision_precision is None else collision_precision, 0.0)
+        n_rows = len(penalty.depths(np.zeros(6 + k)))
+        c = np.concatenate([c, np.full(n_rows, c_pen)])
+    target = aim.reshape(-1)
     seen: dict[bytes, np.ndarray] = {}  # fingertips per iterate, for the history
 
     def residual(y):
         tips_w, J = lh.fingertips_and_jacobian(y)
         seen[y.tobytes()] = tips_w
-        return tips_w.reshape(-1) - target, J
+        r = tips_w.reshape(-1) - target
+        if penalty is None:
+            return r, J
+        d, Jd = penalty.residual_and_jacobian(y)
+        return np.concatenate([r, d]), np.vstack([J, Jd])
 
     res, tried = None, 0
     for start in starts:
@@ -291,13 +315,14 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
         tried += 1
         if res is None or run.residual_norm < res.residual_norm:
             res = run
-        if np.mean(np.linalg.norm(res.residual.reshape(-1, 3), axis=1)) <= restart_error:
+        if np.mean(np.linalg.norm(res.residual[:3 * F].reshape(-1, 3), axis=1)) \
+                <= restart_error:
             break
     y = res.x
     path = res.path
     tips_hist = np.array([seen[p.tobytes()] if p.tobytes() in seen else lh.fingertips(p)
                           for p in path])
-    err_hist = np.linalg.norm(tips_hist - x_c, axis=2)
+    err_hist = np.linalg.norm(tips_hist - aim, axis=2)
     q, free = lh.posture(y[6:])
     names = tuple(n for n, f in zip(hand.joint_names, free, strict=True) if not f)
     bound = tuple(int(i) for i in np.flatnonzero(

@@ -30,11 +30,14 @@ grasp type       the grasp (generator type on a mug part, :data:`REFERENCE_DEMOS
 ``lateral``      the handle between the thumb's pad and the index finger's side
 ``pinch``        thumb against index across the handle's tube
 ``sphere``       the mug from above, five fingers down its sides (subject 4)
-``hook``         index to little curled onto the body beside the handle, thumb free
+``hook``         index to little curled on the handle, the thumb free (:data:`HOOK_POSE`)
 ===============  ====================================================================
 
-The hook is not a hook of the handle: the generator's checks (pads on the mug, nothing
-inside it) pass for fingers curled onto the body beside it. The lateral (two contacts),
+The hook is not a demonstration: the generator's hooks of the mug's handle end with the
+fingertips on the body beside it (its checks, pads on the mug and nothing inside it, pass
+them), so the mug handle is not among the hook's objects and the hook's reference is made
+as graspviz's reference grasps were before, by closing the hand from :data:`HOOK_POSE`.
+The lateral (two contacts),
 the sphere and the hook are not in force closure at mu = 0.5 with hard contacts
 (``epsilon`` 0); multi, tripod, surrounding and pinch are.
 """
@@ -50,7 +53,7 @@ from ..errors import InputError
 from ..objects import Mug
 from .category import SOURCE_MUG
 
-__all__ = ["MU", "REFERENCE_DEMOS", "TOUCH", "ReferenceGrasp", "reference_grasps"]
+__all__ = ["HOOK_POSE", "MU", "REFERENCE_DEMOS", "TOUCH", "ReferenceGrasp", "reference_grasps"]
 
 #: Per grasp type: the generator's type, the mug part it grasps (a prop of
 #: :data:`graspviz.demos.PROPS`) and the synthetic subject whose trial it is.
@@ -61,8 +64,15 @@ REFERENCE_DEMOS: dict[str, tuple[str, str, int]] = {
     "lateral": ("lateral", "mug handle", 0),
     "pinch": ("pinch", "mug handle", 0),
     "sphere": ("sphere", "mug top", 4),
-    "hook": ("hook", "mug handle", 0),
+    "hook": ("hook", "mug handle", -1),
 }
+#: The hook: the generator makes no hook of a mug's handle (its fingers end up on the body
+#: beside it), so the hook's reference is the human-like hand closed on the handle from a
+#: palm pose (origin m, rotation vector rad) and preshape of graspviz's choice
+#: (:func:`graspviz.contact.close_hand`, index to little).
+HOOK_POSE = ((0.0976, 0.0460, 0.0106), (-1.2106, 0.8655, -0.9264),
+             {"thumb_cmc_abd": 0.016, "thumb_cmc_flex": -0.119, "index_mcp": 0.567,
+              "middle_mcp": 0.289, "ring_mcp": 0.287, "little_mcp": 0.769})
 #: Friction coefficient of ``epsilon``.
 MU = 0.5
 #: A link or the palm closer than this to the surface (m) touches it.
@@ -162,12 +172,33 @@ def palm_face(hand, T: np.ndarray, n: int = 16) -> np.ndarray:
     return p @ T[:3, :3].T + T[:3, 3]
 
 
+def _pose(origin, rotvec) -> np.ndarray:
+    from scipy.spatial.transform import Rotation
+
+    T = np.eye(4)
+    T[:3, :3] = Rotation.from_rotvec(rotvec).as_matrix()
+    T[:3, 3] = origin
+    return T
+
+
 def _demo(grasp_type: str):
     from ..demos.postures import SYNTHETIC_TYPES
     from ..demos.props import demo_object
     from ..demos.synthetic import draw_subject, final_postures, trial_parameters
 
     gen, part, subject = REFERENCE_DEMOS[grasp_type]
+    if subject < 0:
+        from ..contact import close_hand
+        from ..robots import load_hand
+
+        hand = load_hand("humanlike")
+        origin, rotvec, preshape = HOOK_POSE
+        q = hand.q_open.copy()
+        for joint, value in preshape.items():
+            q[hand.q_index(joint)] = value
+        closed = close_hand(hand, SOURCE_MUG, _pose(origin, rotvec), q_start=q,
+                            fingers=("index", "middle", "ring", "little"), n_link_samples=12)
+        return gen, part, subject, closed.q.copy(), closed.T_hand_to_world.copy()
     size = {"mug": SOURCE_MUG.radius, "mug top": SOURCE_MUG.radius,
             "mug handle": SOURCE_MUG.handle_thickness / 2}[part]
     obj = demo_object(part, size)

@@ -1,7 +1,6 @@
 """The reference grasps are demonstrations of the generator on the source mug and real
-grasps (forward kinematics, signed distance, graspviz.quality); the mug family is valid,
-including the
-square handle (checked against the signed distance and a grid integration)."""
+grasps (forward kinematics, signed distance, graspviz.quality); the mug family is valid, including
+the square handle (checked against the signed distance and a grid integration)."""
 
 import numpy as np
 import pytest
@@ -91,8 +90,11 @@ def test_one_grasp_per_type_each_a_generator_demonstration_on_the_source_mug(gra
     assert list(grasps) == list(GRASP_TYPES)
     for name, g in grasps.items():
         assert g.grasp_type == name and g.hand == "humanlike" and g.object is SOURCE_MUG
-        generator_type, part, _ = g.demo
+        generator_type, part, subject = g.demo
         assert generator_type == (name if name != "multi" else "surrounding")
+        if name == "hook":  # closed from HOOK_POSE: the generator has no hook of a handle
+            assert subject == -1
+            continue
         assert part in ("mug", "mug handle", "mug top")
         assert g.contacts.shape == g.normals.shape == (len(g.fingers), 3)
         # the generator's own feasibility checks pass on the source mug
@@ -172,6 +174,8 @@ def test_each_reference_posture_projects_inside_its_grasp_space_latent_range(gra
     from graspviz.synergies import grasp_space
 
     for name, g in grasps.items():
+        if name == "hook":   # not a demonstration (HOOK_POSE): not checked here
+            continue
         space = grasp_space(name, "humanlike")
         z = space.to_latent(np.asarray(g.q)[[hand.q_index(j) for j in space.joint_names]])
         assert np.all(z >= space.latent_lower) and np.all(z <= space.latent_upper), name
@@ -189,7 +193,7 @@ def test_no_link_and_no_palm_inside_the_mug(grasps, hand):
 
 
 def test_handle_grasps_touch_the_handle(grasps):
-    for name in ("tripod", "lateral", "pinch"):
+    for name in ("tripod", "lateral", "pinch", "hook"):
         assert grasps[name].on_handle.all(), name
     assert not grasps["surrounding"].on_handle.any()
 

@@ -1,0 +1,137 @@
+"""Collisions of the robot hand in goal estimation: a penalty and its Jacobian (seed 001 D).
+
+Seed 001's Eq. 8 puts fingertips on contacts and knows nothing of the hand's volume.
+graspviz's choice, used when :func:`graspviz.goal.estimate_goal` is given the object
+(``obstacle=``): a **penalty** (not a constraint) added to Eq. 8's residual, one row per
+sample point of the hand's links, so that the same damped least squares minimises
+
+    sum_i c_i |phi_i(y) - x_i|^2  +  c_pen * sum_j depth_j(y)^2
+
+Each link is a **capsule**: the segment between consecutive joint centres
+(:meth:`graspviz.robots.Hand.joint_centres`) with the hand's ``link_thickness`` as its
+diameter (19.6 mm for every Allegro link), sampled at :data:`LINK_SAMPLES` points.
+``depth_j`` is
+
+* against the object: ``max(0, t/2 - sdf(p_j))`` (the object's signed distance, metres),
+  for every link, the fingertips' included;
+* between fingers: ``max(0, t_a/2 + t_b/2 - |p_a - p_b|)`` for sample points of two
+  different fingers.
+
+Since a capsule's end lies half its thickness beyond the fingertip frame, a fingertip
+frame *on* a contact is a pad half a link deep in the object. With an obstacle the
+fingertips are therefore aimed at ``x_C + (t/2) n``, half a link out along the object's
+outward normal ``n`` at the contact, where the pad touches the contact
+(:func:`pad_targets`), and :func:`penetration` measures the deepest point afterwards.
+The Jacobian of the penalty rows is by central differences over ``y`` (6 + k columns).
+Metres, radians.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+__all__ = ["DEFAULT_COLLISION_PRECISION", "LINK_SAMPLES", "HandCollisions", "pad_targets",
+           "penetration"]
+
+#: Points per link capsule.
+LINK_SAMPLES = 5
+#: Precision of a penetration depth, 1/m^2: (1 mm)^-2, 100 times a fingertip's default.
+DEFAULT_COLLISION_PRECISION = 1e6
+
+
+def _normals(obj: Any, p: np.ndarray, h: float = 1e-6) -> np.ndarray:
+    g = np.column_stack([(obj.signed_distance(p + h * e) - obj.signed_distance(p - h * e))
+                         / (2 * h) for e in np.eye(3)])
+    return g / np.maximum(np.linalg.norm(g, axis=1, keepdims=True), 1e-12)
+
+
+def pad_targets(hand: Any, obstacle: Any, contacts: np.ndarray, fingers) -> np.ndarray:
+    """Fingertip-frame targets ``(F, 3)`` (m): each contact moved half its finger's distal
+    link thickness out along the obstacle's outward normal there."""
+    half = np.array([0.5 * hand.link_thickness[f][-1] for f in fingers])
+    return contacts + half[:, None] * _normals(obstacle, contacts)
+
+
+def _capsules(hand: Any, q: np.ndarray, T: np.ndarray, n: int
+              ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Sample points ``(P, 3)`` of every link (world), their radii ``(P,)`` and finger
+    index ``(P,)``."""
+    centres = hand.joint_centres(q, T)
+    u = np.linspace(0.0, 1.0, n)[:, None]
+    pts, rad, who = [], [], []
+    for k, f in enumerate(hand.finger_names):
+        c = centres[f]
+        th = hand.link_thickness[f][-(len(c) - 1):]
+        for a, b, t in zip(c[:-1], c[1:], th, strict=True):
+            pts.append(a + (b - a) * u)
+            rad.append(np.full(n, 0.5 * t))
+            who.append(np.full(n, k))
+    return np.vstack(pts), np.concatenate(rad), np.concatenate(who)
+
+
+def penetration(hand: Any, q: np.ndarray, T_hand_to_world: np.ndarray, obstacle: Any = None,
+                n: int = 25) -> dict[str, float]:
+    """The deepest penetration (m, 0 if none) of the hand's link capsules into
+    ``obstacle`` (``"object"``) and into each other (``"fingers"``), capsules sampled at
+    ``n`` points per link."""
+    p, r, who = _capsules(hand, np.asarray(q, dtype=float), np.asarray(T_hand_to_world), n)
+    out = {"object": 0.0, "fingers": 0.0}
+    if obstacle is not None:
+        out["object"] = float(max(0.0, np.max(r - obstacle.signed_distance(p))))
+    d = np.linalg.norm(p[:, None] - p[None], axis=-1) - r[:, None] - r[None]
+    other = who[:, None] != who[None]
+    out["fingers"] = float(max(0.0, -np.min(np.where(other, d, np.inf))))
+    return out
+
+
+@dataclass
+class HandCollisions:
+    """The penalty rows of the module docstring for a :class:`LatentHand` ``lh``.
+
+    ``obstacle``: the object (world frame) or ``None`` (fingers only); ``n`` points per
+    link; ``fingers``: also penalise fingers inside each other.
+    """
+
+    lh: Any
+    obstacle: Any = None
+    n: int = LINK_SAMPLES
+    fingers: bool = True
+
+    def __post_init__(self) -> None:
+        from .kinematics import vector_to_pose
+
+        self._pose = vector_to_pose
+        _, _, who = _capsules(self.lh.hand, self.lh.hand.q_open, np.eye(4), self.n)
+        i, j = np.nonzero(who[:, None] < who[None])
+        self._pairs = (i, j)
+
+    def depths(self, y: np.ndarray) -> np.ndarray:
+        """Penetration depths ``(m,)`` metres at ``y`` (0 where clear)."""
+        q, _ = self.lh.posture(np.asarray(y[6:], dtype=float))
+        p, r, _ = _capsules(self.lh.hand, q, self._pose(y), self.n)
+        rows = []
+        if self.obstacle is not None:
+            rows.append(np.maximum(0.0, r - self.obstacle.signed_distance(p)))
+        if self.fingers:
+            i, j = self._pairs
+            rows.append(np.maximum(0.0, r[i] + r[j] - np.linalg.norm(p[i] - p[j], axis=1)))
+        return np.concatenate(rows)
+
+    def residual_and_jacobian(self, y: np.ndarray, h: float = 1e-6
+                              ) -> tuple[np.ndarray, np.ndarray]:
+        """Depths ``(m,)`` and their Jacobian ``(m, 6 + k)`` for the step of
+        :meth:`LatentHand.integrate` (central differences of ``h``)."""
+        y = np.asarray(y, dtype=float)
+        d = self.depths(y)
+        J = np.zeros((len(d), len(y)))
+        if not np.any(d > 0):
+            return d, J
+        for k in range(len(y)):
+            e = np.zeros(len(y))
+            e[k] = h
+            J[:, k] = (self.depths(self.lh.integrate(y, e))
+                       - self.depths(self.lh.integrate(y, -e))) / (2 * h)
+        return d, J
