@@ -38,7 +38,7 @@ from ..errors import InputError
 from .targets import TARGET_RANGES, random_target_mug
 from .variants import space_variant
 
-__all__ = ["BASE_DISTANCE", "BASE_YAWS", "END_POSTURE", "GOAL_POSTURE", "PAPER_SECONDS",
+__all__ = ["BASE_DISTANCE", "BASE_YAWS", "CONTROLS", "END_POSTURE", "GOAL_POSTURE", "PAPER_SECONDS",
            "PAPER_TABLE1", "TABLE1_ARM",
            "TABLE1_TYPES", "Table1", "Table1Row", "after_grasp_fingertips",
            "fingertip_error_table"]
@@ -56,6 +56,14 @@ END_POSTURE = ("the reach and grasp (graspviz.dmp.reach_and_grasp, Panda + hand)
 GOAL_POSTURE = "the goal posture (no rollout: where the DMPs end if the arm tracks exactly)"
 #: The arm of the reach and grasp.
 TABLE1_ARM = "panda"
+#: The control rows of :func:`fingertip_error_table` (goal postures, no rollout).
+CONTROLS = {
+    "no warp": "the fit to the source mug's own reference contacts (no warp, one fit per "
+               "grasp space): what the grasp space and the hand cost without any transfer",
+    "all joints": "the same warped contacts with every joint free within its limits "
+                  "(graspviz.experiments.space_variant 'joints'): what the hand's own reach "
+                  "costs, without a grasp space",
+}
 
 
 #: Where the arm stands for the reach and grasp: its base this far (m) from the wrist goal,
@@ -121,6 +129,10 @@ class Table1Row:
         Iterations of the start that was kept.
     converged : ndarray of bool, shape (n,)
     fingers : tuple of str
+    penetration : ndarray, shape (n,), optional
+        Per trial, the deepest point of the robot hand's link capsules inside the target
+        mug or inside another finger at the goal posture, metres
+        (:func:`graspviz.goal.collisions.penetration`).
     """
 
     grasp_type: str
@@ -132,6 +144,7 @@ class Table1Row:
     iterations: np.ndarray
     converged: np.ndarray
     fingers: tuple[str, ...]
+    penetration: np.ndarray | None = None
 
     @property
     def mean(self) -> float:
@@ -155,7 +168,11 @@ class Table1Row:
                 "median_seconds": float(np.median(self.seconds)),
                 "median_cpu_seconds": float(np.median(self.cpu_seconds)),
                 "median_iterations": float(np.median(self.iterations)),
-                "converged_fraction": float(np.mean(self.converged))}
+                "converged_fraction": float(np.mean(self.converged)),
+                "max_penetration_m": None if self.penetration is None
+                else float(np.max(self.penetration)),
+                "mean_penetration_m": None if self.penetration is None
+                else float(np.mean(self.penetration))}
 
 
 @dataclass(frozen=True)
@@ -172,6 +189,7 @@ class Table1:
     warp_seconds: float
     end_posture: str = END_POSTURE
     notes: tuple[str, ...] = field(default=())
+    controls: dict[str, dict[str, Table1Row]] = field(default_factory=dict)
 
     def as_dict(self) -> dict:
         """Plain data (``graspviz table1 --json``)."""
@@ -184,7 +202,10 @@ class Table1:
                 "paper_seconds_per_estimation": list(PAPER_SECONDS),
                 "total_seconds": self.seconds, "total_cpu_seconds": self.cpu_seconds,
                 "warp_seconds": self.warp_seconds, "notes": list(self.notes),
-                "rows": [r.as_dict() for r in self.rows.values()]}
+                "rows": [r.as_dict() for r in self.rows.values()],
+                "controls": {name: [r.as_dict() for r in rows.values()]
+                             for name, rows in self.controls.items()},
+                "control_notes": dict(CONTROLS)}
 
     def to_json(self) -> str:
         return json.dumps(self.as_dict(), indent=2)
@@ -195,16 +216,24 @@ class Table1:
                  f"(seed {self.seed}), fingertips after grasping vs warped contacts",
                  f"{'grasp type':12s} {'paper m':>8s} {'ours m':>8s} {'std':>7s} "
                  f"{'p95':>7s} {'ours/paper':>10s} {'s/estim.':>9s} {'CPU s':>7s} "
-                 f"{'vs 1-5 s':>12s}"]
+                 f"{'vs 1-5 s':>12s} {'pen. mm':>8s}"]
         for r in self.rows.values():
             d = r.as_dict()
             ratio = "" if r.paper is None else f"{r.mean / r.paper:10.2f}"
             paper = "-" if r.paper is None else f"{r.paper:.4f}"
             t = d["median_seconds"]
             speed = f"{PAPER_SECONDS[0] / t:.0f}-{PAPER_SECONDS[1] / t:.0f}x"
+            pen = "-" if r.penetration is None else f"{1e3 * d['max_penetration_m']:8.2f}"
             lines.append(f"{r.grasp_type:12s} {paper:>8s} {r.mean:8.4f} {r.std:7.4f} "
                          f"{d['p95_m']:7.4f} {ratio:>10s} {t:9.4f} "
-                         f"{d['median_cpu_seconds']:7.4f} {speed:>12s}")
+                         f"{d['median_cpu_seconds']:7.4f} {speed:>12s} {pen:>8s}")
+        for name, rows in self.controls.items():
+            lines.append(f"control {name!r}: {CONTROLS[name]}")
+            for r in rows.values():
+                pen = "-" if r.penetration is None else \
+                    f"{1e3 * float(np.max(r.penetration)):.2f}"
+                lines.append(f"  {r.grasp_type:12s} ours {r.mean:8.4f} m (std {r.std:.4f}), "
+                             f"largest penetration {pen} mm")
         lines.append(f"end posture: {self.end_posture}")
         lines.append(f"total {self.seconds:.1f} s ({self.cpu_seconds:.1f} CPU s), of which "
                      f"warping {self.warp_seconds:.1f} s; the paper: "
@@ -218,7 +247,8 @@ def fingertip_error_table(n: int = 50, seed: int = 0,
                           n_points: int = 500,
                           estimate: dict[str, Any] | None = None, variant: str = "grasp",
                           progress: Callable[[float, str], None] | None = None,
-                          rollout: bool = True) -> Table1:
+                          rollout: bool = True, collisions: bool = True,
+                          controls: bool = True) -> Table1:
     """Seed 001's Table I for ``n`` random target mugs (see the module docstring).
 
     Parameters
@@ -246,8 +276,20 @@ def fingertip_error_table(n: int = 50, seed: int = 0,
         setting); ``False``: the goal posture's fingertips. Only with ``variant="grasp"``
         (the other variants have no latent DMPs); ignored otherwise, and the table's
         ``end_posture`` says which was measured.
+    collisions : bool
+        Estimate the goals with the target mug as an obstacle
+        (:func:`graspviz.goal.estimate_goal` ``obstacle=``: the links' capsules kept out
+        of the mug and of each other by a penalty, each fingertip aimed half its link's
+        thickness out along the mug's normal, so that its pad touches the contact); the
+        distance is then from each fingertip frame to that point (its pad's centre, half
+        a link from the contact). ``False``: the fingertip frames to the contacts
+        themselves, as before (the pads then sit half a link inside the mug). Every row
+        reports the deepest penetration.
+    controls : bool
+        Add the control rows of :data:`CONTROLS` (``Table1.controls``).
     """
     from ..goal import contacts_for_hand, estimate_goal
+    from ..goal.collisions import pad_targets, penetration
     from ..robots import load_hand
     from ..synergies import GRASP_TYPES, grasp_space
     from ..warping import SOURCE_MUG, reference_grasps, warp
@@ -280,7 +322,29 @@ def fingertip_error_table(n: int = 50, seed: int = 0,
     missed = 0
     estimate = dict(estimate or {})
     rng = np.random.default_rng(seed)
-    data = {t: {"err": [], "fing": [], "sec": [], "cpu": [], "it": [], "conv": []} for t in types}
+    keys = ("err", "fing", "sec", "cpu", "it", "conv", "pen")
+    data = {t: {k: [] for k in keys} for t in types}
+    joints = {t: {k: [] for k in keys} for t in types}
+    joint_spaces = {t: space_variant(spaces[t], "joints") for t in types} if controls else {}
+
+    def fit(space, contacts, names, obstacle, rec, robot_=None, dmp=None):
+        t0, c0 = time.perf_counter(), time.process_time()
+        goal = estimate_goal(robot_hand, space, contacts, fingers=names,
+                             obstacle=obstacle if collisions else None, **estimate)
+        sec, cpu = time.perf_counter() - t0, time.process_time() - c0
+        tips, arm_reached = after_grasp_fingertips(robot_hand, goal, robot_, dmp)
+        aim = pad_targets(robot_hand, obstacle, contacts, names) if collisions else contacts
+        d = np.linalg.norm(tips - aim, axis=1)
+        pen = penetration(robot_hand, goal.q, goal.T_hand_to_world, obstacle)
+        rec["err"].append(float(d.mean()))
+        rec["fing"].append(d)
+        rec["sec"].append(sec)
+        rec["cpu"].append(cpu)
+        rec["it"].append(goal.iterations)
+        rec["conv"].append(goal.converged)
+        rec["pen"].append(max(pen.values()))
+        return arm_reached
+
     fingers = {}
     start, cpu_start = time.perf_counter(), time.process_time()
     warp_seconds = 0.0
@@ -291,19 +355,9 @@ def fingertip_error_table(n: int = 50, seed: int = 0,
         warp_seconds += time.perf_counter() - t0
         for t in types:
             contacts, names = contacts_for_hand(robot_hand, w.map_contacts(refs[t]))
-            t0, c0 = time.perf_counter(), time.process_time()
-            goal = estimate_goal(robot_hand, spaces[t], contacts, fingers=names, **estimate)
-            sec, cpu = time.perf_counter() - t0, time.process_time() - c0
-            tips, arm_reached = after_grasp_fingertips(robot_hand, goal, robot, dmps.get(t))
-            missed += not arm_reached
-            d = np.linalg.norm(tips - contacts, axis=1)
-            rec = data[t]
-            rec["err"].append(float(d.mean()))
-            rec["fing"].append(d)
-            rec["sec"].append(sec)
-            rec["cpu"].append(cpu)
-            rec["it"].append(goal.iterations)
-            rec["conv"].append(goal.converged)
+            missed += not fit(spaces[t], contacts, names, target, data[t], robot, dmps.get(t))
+            if controls:
+                fit(joint_spaces[t], contacts, names, target, joints[t])
             fingers[t] = names
         if progress is not None:
             progress((i + 1) / n, f"trial {i + 1}/{n}")
@@ -311,10 +365,27 @@ def fingertip_error_table(n: int = 50, seed: int = 0,
         notes.append(f"the arm reached the wrist goal in {n * len(types) - missed} of "
                      f"{n * len(types)} reaches (base {BASE_DISTANCE} m from the goal, "
                      f"first side that reaches)")
-    rows = {t: Table1Row(t, PAPER_TABLE1.get(t), np.array(d["err"]), np.array(d["fing"]),
-                         np.array(d["sec"]), np.array(d["cpu"]), np.array(d["it"]),
-                         np.array(d["conv"]), fingers[t]) for t, d in data.items()}
-    return Table1(rows, n, seed, hand, n_points, time.perf_counter() - start,
-                  time.process_time() - cpu_start, warp_seconds,
+    def rows_of(records, names_of):
+        return {t: Table1Row(t, PAPER_TABLE1.get(t), np.array(d["err"]),
+                             np.array(d["fing"]), np.array(d["sec"]), np.array(d["cpu"]),
+                             np.array(d["it"]), np.array(d["conv"]), names_of[t],
+                             np.array(d["pen"])) for t, d in records.items()}
+
+    control_rows = {}
+    if controls:
+        own = {t: {k: [] for k in keys} for t in types}
+        own_names = {}
+        for t in types:
+            contacts, names = contacts_for_hand(robot_hand, refs[t])
+            fit(spaces[t], contacts, names, SOURCE_MUG, own[t])
+            own_names[t] = names
+        control_rows = {"no warp": rows_of(own, own_names),
+                        "all joints": rows_of(joints, fingers)}
+    if collisions:
+        notes.append("goals estimated with the target mug as an obstacle (link capsules "
+                     "kept out of it and of each other by a penalty); distances from each "
+                     "fingertip frame to the point half a link out from its contact")
+    return Table1(rows_of(data, fingers), n, seed, hand, n_points,
+                  time.perf_counter() - start, time.process_time() - cpu_start, warp_seconds,
                   end_posture=END_POSTURE if robot is not None else GOAL_POSTURE,
-                  notes=tuple(notes))
+                  notes=tuple(notes), controls=control_rows)

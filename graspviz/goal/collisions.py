@@ -22,8 +22,7 @@ frame *on* a contact is a pad half a link deep in the object. With an obstacle t
 fingertips are therefore aimed at ``x_C + (t/2) n``, half a link out along the object's
 outward normal ``n`` at the contact, where the pad touches the contact
 (:func:`pad_targets`), and :func:`penetration` measures the deepest point afterwards.
-The Jacobian of the penalty rows is by central differences over ``y`` (6 + k columns).
-Metres, radians.
+The penalty rows' Jacobian is analytic (:class:`HandCollisions`). Metres, radians.
 """
 
 from __future__ import annotations
@@ -43,8 +42,10 @@ DEFAULT_COLLISION_PRECISION = 1e6
 
 
 def _normals(obj: Any, p: np.ndarray, h: float = 1e-6) -> np.ndarray:
-    g = np.column_stack([(obj.signed_distance(p + h * e) - obj.signed_distance(p - h * e))
-                         / (2 * h) for e in np.eye(3)])
+    """Outward unit normals ``(P, 3)``: central differences of the signed distance."""
+    steps = np.concatenate([h * np.eye(3), -h * np.eye(3)])         # (6, 3)
+    d = obj.signed_distance((p[None] + steps[:, None]).reshape(-1, 3)).reshape(6, len(p))
+    g = ((d[:3] - d[3:]) / (2 * h)).T
     return g / np.maximum(np.linalg.norm(g, axis=1, keepdims=True), 1e-12)
 
 
@@ -92,7 +93,9 @@ class HandCollisions:
     """The penalty rows of the module docstring for a :class:`LatentHand` ``lh``.
 
     ``obstacle``: the object (world frame) or ``None`` (fingers only); ``n`` points per
-    link; ``fingers``: also penalise fingers inside each other.
+    link; ``fingers``: also penalise fingers inside each other. The sample points are
+    fixed mixtures of the joint centres, so their Jacobian is the same mixture of the
+    joint centres' frame Jacobians (as for the fingertips, :mod:`graspviz.goal.kinematics`).
     """
 
     lh: Any
@@ -101,37 +104,80 @@ class HandCollisions:
     fingers: bool = True
 
     def __post_init__(self) -> None:
-        from .kinematics import vector_to_pose
+        from .kinematics import LatentHand
 
-        self._pose = vector_to_pose
-        _, _, who = _capsules(self.lh.hand, self.lh.hand.q_open, np.eye(4), self.n)
-        i, j = np.nonzero(who[:, None] < who[None])
-        self._pairs = (i, j)
+        hand = self.lh.hand
+        model = hand.model
+        ids, rows, rad, who = [], [], [], []
+        u = np.linspace(0.0, 1.0, self.n)
+        for k, (f, tip) in enumerate(zip(hand.finger_names, hand.fingertip_frames,
+                                         strict=True)):
+            frames = list(hand.finger_joints[f]) + [tip]
+            pts = hand.frame_positions(hand.q_open, frames)
+            keep = [0] + [j for j in range(1, len(pts))
+                          if np.linalg.norm(pts[j] - pts[j - 1]) > 1e-9]
+            first = len(ids)
+            ids += [model.getFrameId(frames[j]) for j in keep]
+            th = hand.link_thickness[f][-(len(keep) - 1):]
+            for s_, t in enumerate(th):
+                for x in u:
+                    rows.append((first + s_, first + s_ + 1, x))
+                    rad.append(0.5 * t)
+                    who.append(k)
+        self._centres = LatentHand(hand, self.lh.space, self.lh.tips)
+        self._centres._frame_ids = ids
+        self._centres.tips = tuple(range(len(ids)))   # its "tips" are the joint centres
+        M = np.zeros((len(rows), len(ids)))
+        for r, (a, b, x) in enumerate(rows):
+            M[r, a] += 1.0 - x
+            M[r, b] += x
+        self._M = M
+        self._r = np.array(rad)
+        who = np.array(who)
+        self._pairs = np.nonzero(who[:, None] < who[None])
+
+    def _points(self, y: np.ndarray, jacobian: bool):
+        if not jacobian:
+            return self._M @ self._centres.fingertips(y), None
+        c, J = self._centres.fingertips_and_jacobian(y)
+        Jc = J.reshape(len(c), 3, -1)
+        return self._M @ c, np.einsum("pc,cin->pin", self._M, Jc)
 
     def depths(self, y: np.ndarray) -> np.ndarray:
         """Penetration depths ``(m,)`` metres at ``y`` (0 where clear)."""
-        q, _ = self.lh.posture(np.asarray(y[6:], dtype=float))
-        p, r, _ = _capsules(self.lh.hand, q, self._pose(y), self.n)
-        rows = []
+        return self.residual_and_jacobian(y, jacobian=False)[0]
+
+    def residual_and_jacobian(self, y: np.ndarray, jacobian: bool = True
+                              ) -> tuple[np.ndarray, np.ndarray | None]:
+        """Depths ``(m,)`` and their Jacobian ``(m, 6 + k)`` for the step of
+        :meth:`LatentHand.integrate` (the depth's gradient, the object's outward normal or
+        the unit vector between two points, times the points' Jacobian)."""
+        y = np.asarray(y, dtype=float)
+        p, Jp = self._points(y, jacobian)
+        r = self._r
+        rows, jac = [], []
         if self.obstacle is not None:
-            rows.append(np.maximum(0.0, r - self.obstacle.signed_distance(p)))
+            d = r - self.obstacle.signed_distance(p)
+            rows.append(np.maximum(0.0, d))
+            if jacobian:
+                Jo = np.zeros((len(p), Jp.shape[-1]))
+                hit = d > 0
+                if hit.any():
+                    nrm = _normals(self.obstacle, p[hit])
+                    Jo[hit] = -np.einsum("pi,pin->pn", nrm, Jp[hit])
+                jac.append(Jo)
         if self.fingers:
             i, j = self._pairs
-            rows.append(np.maximum(0.0, r[i] + r[j] - np.linalg.norm(p[i] - p[j], axis=1)))
-        return np.concatenate(rows)
-
-    def residual_and_jacobian(self, y: np.ndarray, h: float = 1e-6
-                              ) -> tuple[np.ndarray, np.ndarray]:
-        """Depths ``(m,)`` and their Jacobian ``(m, 6 + k)`` for the step of
-        :meth:`LatentHand.integrate` (central differences of ``h``)."""
-        y = np.asarray(y, dtype=float)
-        d = self.depths(y)
-        J = np.zeros((len(d), len(y)))
-        if not np.any(d > 0):
-            return d, J
-        for k in range(len(y)):
-            e = np.zeros(len(y))
-            e[k] = h
-            J[:, k] = (self.depths(self.lh.integrate(y, e))
-                       - self.depths(self.lh.integrate(y, -e))) / (2 * h)
-        return d, J
+            v = p[i] - p[j]
+            dist = np.linalg.norm(v, axis=1)
+            d = r[i] + r[j] - dist
+            rows.append(np.maximum(0.0, d))
+            if jacobian:
+                Jf = np.zeros((len(i), Jp.shape[-1]))
+                hit = d > 0
+                if hit.any():
+                    e = v[hit] / np.maximum(dist[hit], 1e-12)[:, None]
+                    Jf[hit] = -np.einsum("pi,pin->pn", e, Jp[i[hit]] - Jp[j[hit]])
+                jac.append(Jf)
+        out = np.concatenate(rows)
+        return out, (np.vstack(jac) if jacobian else None)

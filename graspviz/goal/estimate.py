@@ -233,10 +233,11 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
     restarts : int
         0 to 3 further downward starts when the error stays above ``restart_error`` (m).
     obstacle : graspviz.objects.Shape, optional
-        The object (world frame). Given, the fit keeps the hand's link capsules out of it
-        and out of each other by a penalty (:mod:`graspviz.goal.collisions`), and aims
-        each fingertip frame half its link's thickness out along the object's normal, so
-        that the pad touches the contact; ``errors`` are then measured to those points.
+        The object (world frame). Given, each fingertip frame is aimed half its link's
+        thickness out along the object's normal, so that the pad touches the contact
+        (``errors`` are then measured to those points), and every start is fitted with a
+        penalty that keeps the hand's link capsules out of the object and out of each
+        other (:mod:`graspviz.goal.collisions`).
     collision_precision : float, optional
         The penalty's precision, 1/m² (default
         :data:`graspviz.goal.collisions.DEFAULT_COLLISION_PRECISION`); with ``obstacle``.
@@ -298,9 +299,10 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
     def residual(y):
         tips_w, J = lh.fingertips_and_jacobian(y)
         seen[y.tobytes()] = tips_w
-        r = tips_w.reshape(-1) - target
-        if penalty is None:
-            return r, J
+        return tips_w.reshape(-1) - target, J
+
+    def penalised(y):
+        r, J = residual(y)
         d, Jd = penalty.residual_and_jacobian(y)
         return np.concatenate([r, d]), np.vstack([J, Jd])
 
@@ -308,7 +310,8 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
     for start in starts:
         if y0 is None:
             start = downward_start(lh, x_c, thumb, yaw=0.0 if start is None else start)
-        run = damped_least_squares(residual, start, lower=lo, upper=hi, tol=0.0,
+        run = damped_least_squares(residual if penalty is None else penalised, start,
+                                   lower=lo, upper=hi, tol=0.0,
                                    max_iterations=max_iter, integrate=lh.integrate,
                                    precisions=c, damping_weights=w, step_tol=tol,
                                    record=True, adaptive=adaptive)

@@ -47,12 +47,14 @@ def test_sliders_change_the_stage_options_and_the_plot_keeps_runs(panel):
 
 def test_per_finger_precisions_weight_the_contacts(panel):
     # a much lower precision on one contact lets its error grow relative to the others
+    # (surrounding: four contacts, over-constrained; the tripod's three are met exactly)
+    panel.grasp_type.value = "surrounding"
     c = panel.controller
     c.set(options={**c.inputs["options"],
                    "goal": {"precision": 1e4, "damping": 1.0, "adaptive": True}})
     even = c.run_stage("goal").goal
     c.set(options={**c.inputs["options"],
-                   "goal": {"precision": {"ring": 1.0}, "damping": 1.0, "adaptive": True}})
+                   "goal": {"precision": {"middle": 1.0}, "damping": 1.0, "adaptive": True}})
     loose = c.run_stage("goal").goal
-    k = loose.fingers.index("ring")
+    k = loose.fingers.index("middle")
     assert loose.errors[k] > even.errors[k]
