@@ -29,6 +29,7 @@ import json
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -38,10 +39,19 @@ from ..errors import InputError
 from .targets import TARGET_RANGES, random_target_mug
 from .variants import space_variant
 
-__all__ = ["BASE_DISTANCE", "BASE_YAWS", "CONTROLS", "END_POSTURE", "GOAL_POSTURE", "PAPER_SECONDS",
-           "PAPER_TABLE1", "TABLE1_ARM",
+__all__ = ["BASE_DISTANCE", "BASE_YAWS", "CONTROLS", "END_POSTURE", "GOAL_POSTURE",
+           "PAPER_SECONDS", "PAPER_TABLE1", "SHIPPED_TABLE1", "TABLE1_ARM",
            "TABLE1_TYPES", "Table1", "Table1Row", "after_grasp_fingertips",
-           "fingertip_error_table"]
+           "fingertip_error_table", "shipped_table1"]
+
+#: ``graspviz table1 --n 50`` (seed 0) as JSON, written by ``tools/make_table1.py``.
+SHIPPED_TABLE1 = Path(__file__).resolve().parents[1] / "data" / "table1.json"
+
+
+def shipped_table1() -> dict:
+    """The shipped ``graspviz table1 --n 50 --json`` output (:data:`SHIPPED_TABLE1`): what
+    lesson 06 shows; a test checks it against a fresh run of its first trial."""
+    return json.loads(SHIPPED_TABLE1.read_text())
 
 #: Seed 001's Table I: mean distance between warped contacts and fingertips, metres.
 PAPER_TABLE1 = {"multi": 0.007, "tripod": 0.013, "surrounding": 0.0157, "lateral": 0.014}
@@ -172,7 +182,10 @@ class Table1Row:
                 "max_penetration_m": None if self.penetration is None
                 else float(np.max(self.penetration)),
                 "mean_penetration_m": None if self.penetration is None
-                else float(np.mean(self.penetration))}
+                else float(np.mean(self.penetration)),
+                "errors_m": [float(e) for e in self.errors],
+                "penetration_m": None if self.penetration is None
+                else [float(e) for e in self.penetration]}
 
 
 @dataclass(frozen=True)

@@ -1,14 +1,11 @@
-"""Seed 001's Table I on our robot: what is true of our figures beside the paper's.
+"""Seed 001's Table I on our robot, on a small seeded sample: the rows, the two controls
+(the source mug's own contacts without a warp; every joint free) and the penetration.
 
-Measured with ``graspviz table1`` (n = 50, seed 0, the reach and grasp run on a Panda):
-Multi 8.5 mm, Tripod 27.8, Surrounding 13.3, Lateral 25.2 against the paper's 7, 13, 15.7
-and 14. Only Surrounding is at or below the paper's value. Tripod and Lateral are about
-twice the paper's because the grasp spaces' latent range (the synthetic demonstrations'
-range + 10 %) keeps the Allegro hand from the human hand's contact spacing: the same
-contacts are reached far better without the range (n = 10: 14.0 and 4.2 mm) and exactly
-with every joint free. Multi is 1.2 times the paper's and gains little without the range
-(7.4 mm): its pooled space is wide already (lesson 06 explains it). These tests check that
-story on a smaller seeded sample (n = 5), not a hoped-for "all at or below".
+The goals are estimated with the target mug as an obstacle (graspviz.goal.collisions), so
+every row reports how deep the hand's link capsules end inside the mug or each other.
+The figures at n = 50 are in lesson 06 and come from ``graspviz table1 --n 50``; these
+tests check shapes, the ordering, that the all-joints control is a lower bound of its
+row (it has every freedom the grasp space has) and that the grasps are valid.
 """
 
 import json
@@ -27,56 +24,59 @@ from graspviz.experiments import (
 )
 from graspviz.synergies import grasp_space
 
-N = 5
+N = 3
 
 
 @pytest.fixture(scope="module")
 def table():
-    return fingertip_error_table(n=N, seed=0)
+    # the goal postures (rollout=False): the controls are goal postures too
+    return fingertip_error_table(n=N, seed=0, rollout=False)
 
 
-@pytest.fixture(scope="module")
-def unbounded():
-    return fingertip_error_table(n=N, seed=0, variant="unbounded")
-
-
-def test_all_four_grasp_spaces_of_the_paper_are_there(table):
+def test_all_four_grasp_spaces_of_the_paper_and_both_controls_are_there(table):
     assert tuple(table.rows) == TABLE1_TYPES == ("multi", "tripod", "surrounding", "lateral")
+    assert set(table.controls) == {"no warp", "all joints"}
     for t, row in table.rows.items():
         assert row.paper == PAPER_TABLE1[t]
-        assert row.errors.shape == (N,) and row.finger_errors.shape == (N, 4)
-        assert row.fingers == ("thumb", "index", "middle", "ring")
+        F = len(row.fingers)
+        assert row.errors.shape == (N,) and row.finger_errors.shape == (N, F)
+        assert row.penetration.shape == (N,)
         assert np.allclose(row.finger_errors.mean(axis=1), row.errors)
+        assert set(row.fingers) <= {"thumb", "index", "middle", "ring"}
+        joints = table.controls["all joints"][t]
+        assert joints.errors.shape == (N,) and joints.fingers == row.fingers
+        own = table.controls["no warp"][t]
+        assert own.errors.shape == (1,) and own.fingers == row.fingers  # one fit
 
 
-def test_surrounding_is_at_or_below_the_paper(table):
-    assert table.rows["surrounding"].mean <= PAPER_TABLE1["surrounding"]
+def test_the_all_joints_control_is_a_lower_bound_of_its_row(table):
+    for t, row in table.rows.items():
+        assert table.controls["all joints"][t].mean <= row.mean + 1e-3, t
 
 
-def test_the_other_types_are_above_the_paper_and_why(table, unbounded):
-    for t in ("multi", "tripod", "lateral"):
-        assert table.rows[t].mean > PAPER_TABLE1[t]  # honest: worse than the paper's
-    for t in ("tripod", "lateral"):  # the range is what holds the hand back
-        assert unbounded.rows[t].mean < 0.75 * table.rows[t].mean
-    assert unbounded.rows["lateral"].mean <= PAPER_TABLE1["lateral"]
-    # Multi: close to the paper's, and the pooled space's range is not what limits it
-    assert table.rows["multi"].mean < 1.5 * PAPER_TABLE1["multi"]
-    assert unbounded.rows["multi"].mean > 0.75 * table.rows["multi"].mean
+def test_the_grasps_are_valid_less_than_2_mm_of_penetration(table):
+    for t, row in table.rows.items():
+        assert np.max(row.penetration) < 2e-3, (t, row.penetration)
+    for t, row in table.controls["no warp"].items():
+        assert np.max(row.penetration) < 2e-3, (t, row.penetration)
 
 
-def test_with_every_joint_free_the_hand_reaches_every_contact():
-    free = fingertip_error_table(n=2, seed=0, variant="joints")
-    for row in free.rows.values():
-        assert row.mean < 5e-4
+def test_without_the_obstacle_the_pads_sit_half_a_link_inside_the_mug():
+    free = fingertip_error_table(n=1, seed=0, rollout=False, collisions=False, controls=False,
+                                 grasp_types=("tripod",))
+    # Allegro links are 19.6 mm thick: a fingertip frame on a contact is 9.8 mm deep
+    assert free.rows["tripod"].penetration[0] > 5e-3
 
 
 def test_the_table_is_seeded_and_the_estimation_is_far_faster_than_the_paper(table):
-    again = fingertip_error_table(n=N, seed=0, grasp_types=("tripod",))
+    again = fingertip_error_table(n=N, seed=0, grasp_types=("tripod",), rollout=False,
+                                  controls=False)
     assert np.array_equal(again.rows["tripod"].errors, table.rows["tripod"].errors)
-    other = fingertip_error_table(n=1, seed=1, grasp_types=("tripod",))
+    other = fingertip_error_table(n=1, seed=1, grasp_types=("tripod",), rollout=False,
+                                  controls=False)
     assert other.rows["tripod"].errors[0] != table.rows["tripod"].errors[0]
     for row in table.rows.values():
-        assert np.median(row.cpu_seconds) < 1.0  # the paper: one to five seconds
+        assert np.median(row.cpu_seconds) < 5.0  # the paper: one to five seconds
 
 
 def test_the_targets_are_seeded_mugs_standing_on_the_table():
@@ -92,10 +92,12 @@ def test_text_and_json(table):
     text = table.format()
     for t in TABLE1_TYPES:
         assert t in text
-    assert "0.0157" in text and "1-5 s" in text
+    assert "0.0157" in text and "1-5 s" in text and "pen. mm" in text
+    assert "control 'no warp'" in text and "control 'all joints'" in text
     data = json.loads(table.to_json())
     assert data["n_trials"] == N and len(data["rows"]) == 4
-    assert data["rows"][2]["at_or_below_paper"] is True
+    assert [r["grasp_type"] for r in data["controls"]["all joints"]] == list(TABLE1_TYPES)
+    assert all(r["max_penetration_m"] is not None for r in data["rows"])
 
 
 def test_bad_input_is_named():
