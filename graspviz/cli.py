@@ -6,8 +6,9 @@
   in 3-D), both minima of Eq. 1;
 * ``graspviz synergies [--grasp-type T] [--hand NAME] [--json]``: seed 001's grasp space
   (fitted on the synthetic demonstrations) and its explained variance;
-* ``graspviz table1 [--n N] [--seed S] [--json]``: seed 001's Table I (fingertip-to-contact
-  distance after grasping per grasp space, on N random target mugs) beside the paper's.
+* ``graspviz table1 [--n N] [--seed S] [--no-rollout] [--json]``: seed 001's Table I
+  (fingertip-to-contact distance after grasping per grasp space, on N random target mugs)
+  beside the paper's.
 * ``graspviz class NOTEBOOK [--port 8866] [--ip 127.0.0.1] [--pool N] [--cull-idle S]``:
   serve one lesson to a class as a Voila app (``graspviz.classroom``).
 
@@ -126,12 +127,13 @@ def synergy_summary(grasp_type: str, hand: str) -> dict:
                     "seed 0)"}
 
 
-def table1(n: int = 50, seed: int = 0) -> dict:
+def table1(n: int = 50, seed: int = 0, rollout: bool = True) -> dict:
     """Seed 001's Table I (:func:`graspviz.experiments.fingertip_error_table`) as plain data,
-    with its text form under ``"text"``."""
+    with its text form under ``"text"``; ``rollout=False`` (``--no-rollout``): the goal
+    postures' fingertips, without the Panda's reach and grasp."""
     from .experiments import fingertip_error_table
 
-    table = fingertip_error_table(n=n, seed=seed)
+    table = fingertip_error_table(n=n, seed=seed, rollout=rollout)
     return {**table.as_dict(), "text": table.format()}
 
 
@@ -171,6 +173,8 @@ def build_parser() -> argparse.ArgumentParser:
     p_t1.add_argument("--n", type=int, default=50, help="random target mugs (>= 50 for the "
                       "paper's table)")
     p_t1.add_argument("--seed", type=int, default=0, help="seed of the targets")
+    p_t1.add_argument("--no-rollout", action="store_true", help="fingertips of the goal "
+                      "postures, without the arm's reach and grasp (much faster)")
     p_t1.add_argument("--json", action="store_true", help="print JSON for machines")
     _add_class_parser(sub)
     return parser
@@ -241,7 +245,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         elif args.command == "preshape":
             data = preshape(args.radius, args.inclination, args.hand, args.include_thumb)
         elif args.command == "table1":
-            data = table1(args.n, args.seed)
+            data = table1(args.n, args.seed, rollout=not args.no_rollout)
         else:  # "synergies" (argparse allows nothing else)
             data = synergy_summary(args.grasp_type, args.hand)
     except ValueError as exc:  # bad input: a clear message and exit status 2, no traceback

@@ -1,6 +1,50 @@
 """Write notebooks/06_goal_estimation.ipynb (outputs stripped). Run: python tools/make_lesson06.py"""
 
+import json
+from pathlib import Path
+
 from lesson_writer import code, md, write
+
+#: The shipped `graspviz table1 --n 50` (tools/make_table1.py): the findings below are
+#: formatted from it, never typed in.
+TABLE = json.loads((Path(__file__).resolve().parents[1] / "graspviz" / "data"
+                    / "table1.json").read_text())
+
+
+def _findings(table: dict) -> str:
+    controls = {name: {r["grasp_type"]: r for r in rows}
+                for name, rows in table["controls"].items()}
+    mm = 1000.0
+    at = [r["grasp_type"].capitalize() for r in table["rows"] if r["at_or_below_paper"]]
+    above = [r for r in table["rows"] if not r["at_or_below_paper"]]
+    pen = mm * max(r["max_penetration_m"] for r in table["rows"])
+    lines = [f"What the shipped table shows (n = {table['n_trials']}):", ""]
+    lines.append(f"* **At or below the paper's value:** {', '.join(at) if at else 'none'}; "
+                 f"the deepest penetration of any row is {pen:.2f} mm.")
+    for r in above:
+        t = r["grasp_type"]
+        own = mm * controls["no warp"][t]["mean_m"]
+        free = mm * controls["all joints"][t]["mean_m"]
+        ours, paper = mm * r["mean_m"], mm * r["paper_m"]
+        text = f"* **{t.capitalize()} stays above the paper's** ({ours:.1f} mm against {paper:.1f}). "
+        if own >= 0.8 * ours:
+            text += (f"Without any warp, on the source mug's own contacts, its grasp space "
+                     f"already leaves {own:.1f} mm: the error is not made by the warp. ")
+        else:
+            text += (f"On the source mug's own contacts its grasp space leaves {own:.1f} mm: "
+                     f"most of the error comes with the warp. ")
+        if free <= 0.5 * ours:
+            text += (f"With every joint free the hand gets to {free:.1f} mm of the same "
+                     f"contacts: the hand's size is not the limit, the grasp space is (the "
+                     f"next cell measures whether its latent range or its synergies).")
+        else:
+            text += (f"With every joint free the hand still leaves {free:.1f} mm: the hand "
+                     f"itself (its size, its thickness) is part of the limit.")
+        lines.append(text)
+    return "\n".join(lines)
+
+
+TABLE1_FINDINGS = _findings(TABLE)
 
 cells = [
     md("""# Lesson 06 · Goal estimation: where the wrist and the fingers must end (seed 001, Sec. II-D)
@@ -182,7 +226,8 @@ the warped contacts and the fingertips, per grasp space: Multi 7 mm, Tripod 13, 
 targets** (`graspviz.experiments.random_target_mugs`, seeded: sizes across the mug family,
 upright on the table at random positions and yaws): one warp per target from the reference
 grasps' mug, then per grasp type the contacts, the goal in that type's grasp space, and the
-fingertips after grasping.
+fingertips after grasping. The reference grasps are **synthetic** demonstrations on the source
+mug, made by the same generator as the grasp spaces' data (lesson 04).
 
 **Choices to know about.** The fingertips after grasping are measured after the whole reach
 and grasp of lesson 05 (`graspviz.dmp.reach_and_grasp`): a Panda arm with the Allegro hand,
@@ -190,62 +235,95 @@ the wrist's DMPs ending at the estimated palm pose, the latent DMPs at the estim
 $\\mathbf{g}$, the arm following by differential inverse kinematics, measured at the grasp
 before the lift. Where the arm stands is graspviz's choice: its base 0.5 m from the wrist
 goal, on the first of four sides from which it reaches it
-(`graspviz.experiments.after_grasp_fingertips`). `rollout=False` measures the goal posture
-instead; the two differ only by the arm's tracking error.
+(`graspviz.experiments.after_grasp_fingertips`)."""),
+    md("""## Fingers have thickness: a collision penalty (graspviz's choice)
 
-Here 20 targets (about half a minute); `graspviz table1` runs 50:"""),
-    code("""from graspviz.experiments import fingertip_error_table, PAPER_TABLE1
+Eq. 8 knows only fingertip *points*. The Allegro hand's links are 19.6 mm thick, and its
+fingertip frame lies on the link's axis, so a fingertip frame placed exactly on a contact puts
+the pad half a link (9.8 mm) inside the mug, and nothing stops two fingertips from meeting
+inside each other. graspviz therefore gives the estimation the target mug
+(`estimate_goal(..., obstacle=mug)`, `graspviz.goal.collisions`):
 
-table = fingertip_error_table(n=20, seed=0)
-print(table.format())"""),
-    md("""With 50 targets (`graspviz table1`, seed 0) we measured: Multi **8.5 mm** (std 1.4),
-Tripod **27.8** (2.1), Surrounding **13.3** (1.8), Lateral **25.2** (2.8), beside the paper's
-7, 13, 15.7 and 14. **Only Surrounding is at or below the paper's value.** Why the others are
-above it is measurable: estimate the same goals in less constrained spaces,
-`variant="unbounded"` (the same $\\mathbf{q} = \\mathbf{m} + \\mathbf{K}\\mathbf{g}$ without the
-latent range) and `variant="joints"` (every joint free within its limits):"""),
-    code("""unbounded = fingertip_error_table(n=10, seed=0, variant="unbounded")
-joints = fingertip_error_table(n=10, seed=0, variant="joints")
-print(f"{'grasp space':12s} {'paper':>7s} {'ours':>7s} {'no range':>9s} {'all joints':>11s}   (mm)")
-for t, row in table.rows.items():
-    print(f"{t:12s} {1000 * row.paper:7.1f} {1000 * row.mean:7.1f} "
-          f"{1000 * unbounded.rows[t].mean:9.1f} {1000 * joints.rows[t].mean:11.2f}")
-gplots.table1(table, {"no latent range (n=10)": unbounded})"""),
-    md("""What this shows (the tests in `tests/experiments/test_experiments_table1.py` check it on a smaller
-sample):
+* each link is a **capsule** (the segment between two joint centres, the link's thickness as
+  its diameter), sampled at 5 points;
+* a **penalty**, not a hard constraint: one extra residual row per sample point, its depth
+  inside the mug (signed distance) or inside another finger's capsule, weighted by a
+  precision of $(1\\,\\text{mm})^{-2}$, 100 times a fingertip's; the same damped least squares
+  (Eq. 8) then trades a fingertip's distance against penetration;
+* each fingertip is aimed **half a link out** along the mug's normal at its contact, where its
+  pad touches the contact; Table I's distance is measured to that point.
 
-* **The Allegro hand can reach every warped contact**: with every joint free the error is
-  essentially zero. So neither the solver nor the hand's size is the limit.
-* **The grasp space's latent range is.** Our grasp spaces are fitted on **synthetic**
-  demonstrations (`graspviz.demos`, lesson 03) mapped to the Allegro hand, and their range is
-  what those demonstrations did, plus 10 %. The contacts come from the *human-like* hand's
-  reference grasps, whose spacing the Allegro hand matches only with postures outside that
-  range. Without the range (10 targets) Lateral drops below the paper's value (4.2 mm) and
-  Tripod comes close to it (14.0 mm); Surrounding is below it either way (1.0 mm).
-* **Multi is different**: 1.2 times the paper's value, and without the range it gains
-  little (7.4 mm against 8.5), so its latent range is not what holds it back. Our guess,
-  not measured: five synergies pooled over every type cannot match each type's contacts
-  exactly.
-* Keeping $\\mathbf{g}$ in the range is the point of a grasp space (a posture of that grasp
-  type, not any posture): the paper says as much, "we constrained the space of possible
-  solutions to a specific grasp type". With human demonstrations and a hand closer to the
-  human one, the range would cover more of the contacts: the human-like hand itself gets a
-  few millimetres in the Surrounding space (`Controller(object="mug", estimate_goal=True)`
-  with its default hand).
+Below, one target, the tripod, with and without the mug as an obstacle:"""),
+    code("""from graspviz.experiments import random_target_mugs
+from graspviz.goal.collisions import penetration
+from graspviz.warping import SOURCE_MUG, reference_grasps, warp
 
-Per finger, the error is not shared evenly:"""),
-    code("""gplots.finger_errors(table)"""),
+target = random_target_mugs(1, seed=0)[0]
+w = warp(SOURCE_MUG, target, n_points=500, seed=0)
+tri_contacts, tri_fingers = contacts_for_hand(hand, w.map_contacts(reference_grasps("tripod")))
+tri_space = grasp_space("tripod", "allegro")
+for obstacle in (None, target):
+    goal = estimate_goal(hand, tri_space, tri_contacts, fingers=tri_fingers, obstacle=obstacle)
+    pen = penetration(hand, goal.q, goal.T_hand_to_world, target)
+    print(f"obstacle {'the mug' if obstacle is not None else 'none':8s}: mean distance "
+          f"{1000 * goal.mean_error:5.1f} mm, deepest link in the mug {1000 * pen['object']:5.1f} mm, "
+          f"between fingers {1000 * pen['fingers']:5.1f} mm")"""),
+    md("""## The measured table, with two controls
+
+`graspviz table1 --n 50 --no-rollout` (seed 0) takes many minutes, so its output is shipped
+(`graspviz.experiments.shipped_table1()`, written by `tools/make_table1.py`; a test checks its
+first trial and its controls against a fresh run of the same command). It measures the **goal
+postures' fingertips** (`--no-rollout`: where the DMPs end if the arm tracks the wrist
+exactly); `graspviz table1` without the flag runs the Panda's reach and grasp for every goal
+as well, which takes over an hour for 50 targets. Beside each row, two **controls**, also
+goal postures: **no warp**, the fit to the source mug's own
+reference contacts (what the grasp space and the hand cost without any transfer), and **all
+joints**, the same warped contacts with every joint free within its limits (what the hand's
+reach costs without a grasp space). And the deepest **penetration** of any link into the mug
+or another finger."""),
+    code("""from graspviz.experiments import shipped_table1, PAPER_TABLE1
+
+data = shipped_table1()
+controls = {name: {r["grasp_type"]: r for r in rows} for name, rows in data["controls"].items()}
+print(f"n = {data['n_trials']} targets, seed {data['seed']}; {data['end_posture']}; mm")
+print(f"{'grasp space':12s} {'paper':>6s} {'ours':>6s} {'std':>5s} {'no warp':>8s} "
+      f"{'all joints':>10s} {'penetration':>11s}")
+for r in data["rows"]:
+    t = r["grasp_type"]
+    print(f"{t:12s} {1000 * r['paper_m']:6.1f} {1000 * r['mean_m']:6.1f} {1000 * r['std_m']:5.1f} "
+          f"{1000 * controls['no warp'][t]['mean_m']:8.1f} "
+          f"{1000 * controls['all joints'][t]['mean_m']:10.1f} "
+          f"{1000 * r['max_penetration_m']:11.2f}")
+for note in data["notes"]:
+    print("note:", note)"""),
+    md(TABLE1_FINDINGS),
+    code("""# the latent range or the synergies? the rows above the paper in their space without the
+# latent range (variant "unbounded"), goal postures, 3 targets (about a minute)
+above = [r["grasp_type"] for r in data["rows"] if not r["at_or_below_paper"]]
+if above:
+    from graspviz.experiments import fingertip_error_table
+    small = {v: fingertip_error_table(n=3, seed=0, grasp_types=above, variant=v, rollout=False,
+                                      controls=False) for v in ("grasp", "unbounded")}
+    for t in above:
+        print(f"{t:12s} in its space {1000 * small['grasp'].rows[t].mean:5.1f} mm, without the "
+              f"latent range {1000 * small['unbounded'].rows[t].mean:5.1f} mm (goal postures, n = 3)")
+else:
+    print("every row is at or below the paper's value")"""),
+    md("""Per finger, the error is not shared evenly:"""),
+    code("""for r in data["rows"]:
+    per = ", ".join(f"{f} {1000 * v:.1f}" for f, v in r["per_finger_mean_m"].items())
+    print(f"{r['grasp_type']:12s} {per} (mm)")"""),
     md("""## How long it takes
 
 The paper: "about one to five seconds" per estimation. Below: the median CPU time per
-estimation in the table above, and the ratio. On contacts a hand can reach exactly (the
-synthetic cases above) an estimation takes a few milliseconds; on the warped contacts it runs
-up to 100 iterations from up to four starts, because the error never falls below the 1 mm that
-stops the restarts. `python benchmarks/bench_goal.py` prints both, wall-clock and CPU time
-(the machine may be shared)."""),
-    code("""for t, row in table.rows.items():
-    cpu = np.median(row.cpu_seconds)
-    print(f"{t:12s} {1000 * cpu:7.1f} ms CPU per estimation: {1 / cpu:5.0f} to {5 / cpu:5.0f} "
+estimation in the shipped table (the machine that made it may have been shared), and the
+ratio. With the mug as an obstacle every iteration also evaluates the penalty rows, and
+on warped contacts the estimation runs up to 100 iterations from up to four starts, because
+the error rarely falls below the 1 mm that stops the restarts.
+`python benchmarks/bench_goal.py` prints timings of the estimation alone."""),
+    code("""for r in data["rows"]:
+    cpu = r["median_cpu_seconds"]
+    print(f"{r['grasp_type']:12s} {cpu:6.2f} s CPU per estimation: {1 / cpu:5.1f} to {5 / cpu:5.1f} "
           f"times faster than the paper's 1-5 s")"""),
     md("""## What to notice
 
@@ -254,7 +332,10 @@ stops the restarts. `python benchmarks/bench_goal.py` prints both, wall-clock an
   $\\mathbf{y}$ generally leaves an error; when the contacts come from the same hand and space,
   it is zero and Eq. 8 finds it from a downward start in a dozen iterations.
 * The grasp space is a constraint as much as a simplification: it makes the goal a posture
-  of the grasp type, and it is what keeps our Tripod and Lateral errors above the paper's.
+  of the grasp type. The controls of Table I separate what it costs from what the warp and
+  the hand cost.
+* Fingers have thickness: a fingertip point on a contact is a pad inside the object. The
+  collision penalty keeps the links out at the price of a few millimetres of distance.
 * Next: the goal's wrist pose and latent coordinates are the goals of the latent-space DMPs
   (lesson 05) that move arm and hand together. Then seed 002 plans grasps from an object's
   shape: [Lesson 07 · Medial spheres](07_medial_spheres.ipynb)."""),

@@ -11,6 +11,7 @@
 from .table1 import (
     CONTROLS,
     END_POSTURE,
+    GOAL_POSTURE,
     PAPER_SECONDS,
     PAPER_TABLE1,
     TABLE1_TYPES,
@@ -23,8 +24,8 @@ from .table1 import (
 from .targets import TARGET_RANGES, random_target_mug, random_target_mugs
 from .variants import SPACE_VARIANTS, space_variant
 
-__all__ = ["CONTROLS", "END_POSTURE", "PAPER_SECONDS", "PAPER_TABLE1", "TABLE1_TYPES",
-           "TARGET_RANGES",
+__all__ = ["CONTROLS", "END_POSTURE", "GOAL_POSTURE", "PAPER_SECONDS", "PAPER_TABLE1",
+           "TABLE1_TYPES", "TARGET_RANGES",
            "Table1", "Table1Row", "after_grasp_fingertips", "fingertip_error_table",
            "random_target_mug", "random_target_mugs", "SPACE_VARIANTS", "shipped_table1",
            "space_variant"]

@@ -44,13 +44,14 @@ __all__ = ["BASE_DISTANCE", "BASE_YAWS", "CONTROLS", "END_POSTURE", "GOAL_POSTUR
            "TABLE1_TYPES", "Table1", "Table1Row", "after_grasp_fingertips",
            "fingertip_error_table", "shipped_table1"]
 
-#: ``graspviz table1 --n 50`` (seed 0) as JSON, written by ``tools/make_table1.py``.
+#: ``graspviz table1 --n 50 --no-rollout`` (seed 0) as JSON, by ``tools/make_table1.py``.
 SHIPPED_TABLE1 = Path(__file__).resolve().parents[1] / "data" / "table1.json"
 
 
 def shipped_table1() -> dict:
-    """The shipped ``graspviz table1 --n 50 --json`` output (:data:`SHIPPED_TABLE1`): what
-    lesson 06 shows; a test checks it against a fresh run of its first trial."""
+    """The shipped ``graspviz table1 --n 50 --no-rollout --json`` output
+    (:data:`SHIPPED_TABLE1`): what lesson 06 shows; a test checks it against a fresh run of
+    its first trial."""
     return json.loads(SHIPPED_TABLE1.read_text())
 
 #: Seed 001's Table I: mean distance between warped contacts and fingertips, metres.

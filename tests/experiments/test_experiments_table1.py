@@ -16,10 +16,12 @@ import pytest
 from graspviz.cli import main
 from graspviz.errors import InputError
 from graspviz.experiments import (
+    GOAL_POSTURE,
     PAPER_TABLE1,
     TABLE1_TYPES,
     fingertip_error_table,
     random_target_mugs,
+    shipped_table1,
     space_variant,
 )
 from graspviz.synergies import grasp_space
@@ -107,6 +109,26 @@ def test_bad_input_is_named():
         fingertip_error_table(n=0)
     with pytest.raises(InputError, match="space variant"):
         space_variant(grasp_space("multi", "allegro"), "loose")
+
+
+def test_the_shipped_table_lesson_06_shows_is_the_commands_output():
+    """Lesson 06 reads graspviz/data/table1.json (``graspviz table1 --n 50 --no-rollout``):
+    its first trial and its no-warp controls must be what the same command gives now."""
+    shipped = shipped_table1()
+    assert shipped["n_trials"] == 50 and shipped["seed"] == 0
+    assert shipped["end_posture"] == GOAL_POSTURE
+    fresh = json.loads(fingertip_error_table(n=1, seed=0, rollout=False).to_json())
+    for a, b in zip(shipped["rows"], fresh["rows"], strict=True):
+        assert a["grasp_type"] == b["grasp_type"]
+        assert len(a["errors_m"]) == 50
+        assert a["errors_m"][0] == pytest.approx(b["errors_m"][0], abs=1e-6)
+        assert a["penetration_m"][0] == pytest.approx(b["penetration_m"][0], abs=1e-6)
+        assert a["mean_m"] == pytest.approx(np.mean(a["errors_m"]))
+    for a, b in zip(shipped["controls"]["no warp"], fresh["controls"]["no warp"], strict=True):
+        assert a["mean_m"] == pytest.approx(b["mean_m"], abs=1e-6)
+    for a, b in zip(shipped["controls"]["all joints"], fresh["controls"]["all joints"],
+                    strict=True):
+        assert a["errors_m"][0] == pytest.approx(b["errors_m"][0], abs=1e-6)
 
 
 def test_the_cli_prints_the_table_as_json(capsys):
