@@ -229,7 +229,7 @@ def _thumb_half_thickness(hand) -> float:
 #: middle flex 8 degrees more at the MCP than model 2 had them: their pads then meet the
 #: thumb inside its workspace rather than at its edge, where a millimetre of grip noise
 #: swung the thumb's MCP and IP by about 9 degrees (their variance was 77-83 deg^2, now
-#: 19-22) and object size explained only 16 % of the tripod's variance (now 32 %).
+#: 19-22) and object size explained only 16 % of the tripod's variance (32 % in model 3).
 REFERENCE: dict[str, dict[str, tuple[float, float, float]]] = {
     "pinch": {"index": (0.0, 45.0, 45.0), "middle": (-2.0, 55.0, 65.0),
               "ring": (-4.0, 62.0, 70.0), "little": (-6.0, 65.0, 72.0)},

@@ -21,6 +21,15 @@ kinematics; the arm's base is placed beside each goal where it reaches it:
 :data:`BASE_YAWS`) and the fingertips are taken at the grasp, before the lift.
 ``rollout=False`` takes the goal posture's fingertips instead (where the DMPs end if the
 arm tracks the wrist exactly); the two differ by the arm's tracking error.
+
+graspviz's additions (``collisions=True``, ``controls=True``, the defaults): the goals are
+estimated with the target mug as an obstacle (:mod:`graspviz.goal.collisions`: the
+Allegro links' capsules, 19.6 mm thick, kept out of the mug and out of each other by a
+penalty; each fingertip aimed half a link out along the mug's normal, where its pad
+touches the contact, and the distance measured to that point), every row reports the
+deepest penetration, and two control rows of goal postures (:data:`CONTROLS`) tell what
+the grasp space costs without a warp and what the hand's reach costs without a grasp
+space.
 """
 
 from __future__ import annotations
