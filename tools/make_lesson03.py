@@ -42,8 +42,7 @@ and `multi`, which pools them."""),
 > `graspviz.demos.synthetic_demonstrations(grasp_type, n_subjects=9, n_per_subject=8,
 > seed=0)` (model 4; every demonstration's `source` says so). They are not human data:
 > they are grasps graspviz's human-like hand can perform on real objects, among them the
-> parts of a mug (its body, its handle, the mug from above) at the sizes of the mugs
-> lesson 06 grasps. **Power** grasps
+> parts of a mug (its body, its handle) at the sizes of the mugs lesson 06 grasps. **Power** grasps
 > (surrounding, sphere, hook) place the object against the palm or under the fingers and
 > **close the hand until its fingers touch it** (`graspviz.contact.close_coupled`: each
 > finger's joints turn together until its links touch the object's signed distance).
@@ -186,15 +185,13 @@ object's size explains (least squares on the joint angles, summed over joints):"
 for grasp_type, share in shares.items():
     print(f"{grasp_type:12s} {100 * share:5.1f} % of the final-posture variance")
 splots.size_variance(shares)"""),
-    md("""What the figures show, and why: in the surrounding and hook grasps the hand closes
-*on* the object, so the object's radius sets how far every finger flexes. In a precision
-grasp only the opening between the thumb and the opposing pads must follow the size; how
-each subject holds the object (the grip point, the thumb's spare joint, the curl of the
-fingers off the object) varies as well, so size explains less. The tripod's objects are
-also the smallest (radius 5 to 14 mm, a choice of the model), so its opening varies least:
-size explains least there. The sphere is the exception among the power grasps: its objects
-include the mug held from above, a different shape at an apple's size, and without those
-trials size explains most of its variance too (the tests check both)."""),
+    md("""What the figures show, and why: in a power grasp the hand closes *on* the object, so
+the object's radius sets how far every finger flexes. In a precision grasp only the opening
+between the thumb and the opposing pads must follow the size; how each subject holds the
+object (the grip point, the thumb's spare joint, the curl of the fingers off the object)
+varies as well, so size explains less. The tripod's objects are also the smallest (radius
+5 to 14 mm, a choice of the model), so its opening varies least: size explains least
+there."""),
     md("""## The paper's Figure 5: latent trajectories
 
 Projected into the grasp space, every demonstration's closing movement is a smooth, sigmoid

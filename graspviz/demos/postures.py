@@ -74,10 +74,11 @@ CONTACT_FINGERS: dict[str, tuple[str, ...]] = {
 OPPOSING: dict[str, tuple[str, ...]] = {"tripod": ("index", "middle"), "pinch": ("index",)}
 
 #: Objects per synthetic type: (name, size in metres: radius or half the gripped width).
-#: The mug parts (``"mug"``: the body, ``"mug handle"``, ``"mug top"``: from above; see
-#: :mod:`graspviz.demos.props`) cover the mugs of seed 001's Table I (body radius 32-48
-#: mm, handle tube 10-14 mm thick: :data:`graspviz.experiments.TARGET_RANGES`); the
-#: reference grasps of :func:`graspviz.warping.reference_grasps` are trials on them.
+#: The mug parts (``"mug"``: the body, ``"mug handle"``; see :mod:`graspviz.demos.props`)
+#: cover the mugs of seed 001's Table I (body radius 32-48 mm, handle tube 10-14 mm thick:
+#: :data:`graspviz.experiments.TARGET_RANGES`) in the surrounding, tripod, lateral and
+#: pinch types; the reference grasps of :func:`graspviz.warping.reference_grasps` are
+#: trials on them.
 OBJECTS: dict[str, tuple[tuple[str, float], ...]] = {
     "tripod": (("AAA battery", 0.0053), ("marker pen", 0.008),
                ("lipstick", 0.010), ("chess piece", 0.012), ("glue stick", 0.014),
@@ -91,7 +92,7 @@ OBJECTS: dict[str, tuple[tuple[str, float], ...]] = {
     "pinch": (("coin", 0.001), ("key", 0.0015), ("pencil", 0.004), ("sugar cube", 0.008),
               ("eraser", 0.011), ("mug handle", 0.006)),
     "sphere": (("orange", 0.036), ("apple", 0.040), ("grapefruit", 0.044),
-               ("softball", 0.048), ("pomelo", 0.052), ("mug top", 0.040)),
+               ("softball", 0.048), ("pomelo", 0.052)),
     "hook": (("bag handle", 0.009), ("drawer handle", 0.012), ("suitcase handle", 0.015),
              ("kettlebell handle", 0.0175)),
 }

@@ -16,10 +16,10 @@ Systems), with seed 001's names where it has them (:data:`~graspviz.demos.TAXONO
 power, intermediate and precision types in :data:`~graspviz.demos.GRASP_CLASS`). Angles
 in degrees below; every value ends up in radians in the data.
 
-1. **Objects.** Each type has five to nine objects, among them parts of a mug (model 4:
-   the body, the handle, the mug from above) (:data:`~graspviz.demos.OBJECTS`,
-   shapes in :mod:`graspviz.demos.props`). Subject ``s``'s trial ``k`` grasps object
-   ``(k + s) mod n_objects``, so every subject grasps every object when
+1. **Objects.** Each type has four to nine objects (:data:`~graspviz.demos.OBJECTS`,
+   shapes in :mod:`graspviz.demos.props`), among them parts of a mug (model 4: the body
+   for surrounding, the handle for tripod, lateral and pinch). Subject ``s``'s trial
+   ``k`` grasps object ``(k + s) mod n_objects``, so every subject grasps every object when
    ``n_per_subject`` is at least the number of objects (as in Santello et al. 1998,
    where each subject grasped every object).
 2. **Subjects** (9 by default; the same in every grasp type for one ``seed``): curl gain of

@@ -37,7 +37,11 @@ The hook is not a demonstration: the generator's hooks of the mug's handle end w
 fingertips on the body beside it (its checks, pads on the mug and nothing inside it, pass
 them), so the mug handle is not among the hook's objects and the hook's reference is made
 as graspviz's reference grasps were before, by closing the hand from :data:`HOOK_POSE`.
-The lateral (two contacts),
+The sphere is a trial of the generator on the mug held from
+above, but the sphere's demonstrations do not include it (the mug from above made size
+explain less of the sphere's variance than of a power grasp's and its first synergy not
+a plain closing), and its posture lies outside the sphere space's latent range, as the
+hook's does. The lateral (two contacts),
 the sphere and the hook are not in force closure at mu = 0.5 with hard contacts
 (``epsilon`` 0); multi, tripod, surrounding and pinch are.
 """

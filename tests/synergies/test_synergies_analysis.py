@@ -80,13 +80,8 @@ def test_size_shares_per_type_and_what_lesson_03_says_about_them():
     multi = synergies.default_demonstrations("multi")
     shares = synergies.size_variance_shares(multi)
     assert list(shares) == list(demos.SYNTHETIC_TYPES)
+    power = [shares[g] for g, c in demos.GRASP_CLASS.items() if c == "power"]
     precision = [shares[g] for g, c in demos.GRASP_CLASS.items() if c == "precision"]
-    # lesson 03: the hand closes on the object in the wraps and the hook, so size is a main
-    # source there; less in the precision grasps, least for the tripod
-    assert min(shares["surrounding"], shares["hook"]) > 0.5 > max(precision)
-    assert min(shares, key=shares.get) == "tripod"
-    # the sphere's objects include the mug held from above (model 4), a different shape at an
-    # apple's size: without those trials size explains most of the sphere's variance too
-    sphere = multi.select(grasp_type="sphere")
-    fruit = sphere._take(np.flatnonzero([n != "mug top" for n in sphere.object_name]))
-    assert shares["sphere"] < 0.5 < synergies.size_variance_share(fruit)
+    assert min(power) > max(precision)              # lesson 03: size explains less there
+    assert min(shares, key=shares.get) == "tripod"  # ... and least for the tripod
+    assert min(power) > 0.5                          # size is a main source in power grasps

@@ -174,7 +174,7 @@ def test_each_reference_posture_projects_inside_its_grasp_space_latent_range(gra
     from graspviz.synergies import grasp_space
 
     for name, g in grasps.items():
-        if name == "hook":   # not a demonstration (HOOK_POSE): not checked here
+        if name in ("hook", "sphere"):   # not among their spaces' data (module docstring)
             continue
         space = grasp_space(name, "humanlike")
         z = space.to_latent(np.asarray(g.q)[[hand.q_index(j) for j in space.joint_names]])
