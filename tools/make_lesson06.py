@@ -21,6 +21,14 @@ def _findings(table: dict) -> str:
     lines = [f"What the shipped table shows (n = {table['n_trials']}):", ""]
     lines.append(f"* **At or below the paper's value:** {', '.join(at) if at else 'none'}; "
                  f"the deepest penetration of any row is {pen:.2f} mm.")
+    for r in table["rows"]:
+        if r["max_penetration_m"] >= 2e-3:
+            deep = sum(p >= 2e-3 for p in r["penetration_m"])
+            lines.append(f"* **{r['grasp_type'].capitalize()}: not every grasp is valid.** In "
+                         f"{deep} of {table['n_trials']} trials a link ends 2 mm or more inside "
+                         f"the mug or another finger (at most "
+                         f"{mm * r['max_penetration_m']:.1f} mm): the penalty is not a "
+                         f"constraint, and those fits end in a local minimum.")
     for r in above:
         t = r["grasp_type"]
         own = mm * controls["no warp"][t]["mean_m"]
@@ -33,10 +41,12 @@ def _findings(table: dict) -> str:
         else:
             text += (f"On the source mug's own contacts its grasp space leaves {own:.1f} mm: "
                      f"most of the error comes with the warp. ")
+        free_pen = mm * controls["all joints"][t]["max_penetration_m"]
         if free <= 0.5 * ours:
             text += (f"With every joint free the hand gets to {free:.1f} mm of the same "
-                     f"contacts: the hand's size is not the limit, the grasp space is (the "
-                     f"next cell measures whether its latent range or its synergies).")
+                     f"contacts (its deepest penetration there {free_pen:.1f} mm): the hand's "
+                     f"size is not the limit, the grasp space is (the next cell measures "
+                     f"whether its latent range or its synergies).")
         else:
             text += (f"With every joint free the hand still leaves {free:.1f} mm: the hand "
                      f"itself (its size, its thickness) is part of the limit.")
