@@ -229,7 +229,7 @@ def _thumb_half_thickness(hand) -> float:
 #: middle flex 8 degrees more at the MCP than model 2 had them: their pads then meet the
 #: thumb inside its workspace rather than at its edge, where a millimetre of grip noise
 #: swung the thumb's MCP and IP by about 9 degrees (their variance was 77-83 deg^2, now
-#: 19-22) and object size explained only 16 % of the tripod's variance (now 32 %).
+#: 19-22) and object size explained only 16 % of the tripod's variance (32 % in model 3).
 REFERENCE: dict[str, dict[str, tuple[float, float, float]]] = {
     "pinch": {"index": (0.0, 45.0, 45.0), "middle": (-2.0, 55.0, 65.0),
               "ring": (-4.0, 62.0, 70.0), "little": (-6.0, 65.0, 72.0)},
@@ -259,7 +259,8 @@ def _sticking_out(names: list[str], objs: list, contact: np.ndarray, n: np.ndarr
     out = []
     for i, (name, obj) in enumerate(zip(names, objs, strict=True)):
         grip = PROPS[name].grip
-        half = float(obj.bounds()[1][2]) if grip in ("x", "radial") else 0.0
+        half = float(obj.bounds()[1][2]) if grip in ("x", "radial") \
+            and PROPS[name].parts is None else 0.0
         v = away[i] if grip == "radial" else np.cross(away[i], n[i])
         centre = contact[i] + max(0.0, half - HOLD_MARGIN) * away[i]
         out.append(object_pose(name, centre[None], n[i:i + 1], v[None]))

@@ -235,7 +235,8 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
                   tol: float = DEFAULT_TOL, fingers: Sequence[str] | None = None,
                   y0: np.ndarray | None = None, adaptive: bool = True, restarts: int = 3,
                   restart_error: float = DEFAULT_RESTART_ERROR,
-                  reach_tol: float = DEFAULT_REACH_TOL) -> GoalResult:
+                  reach_tol: float = DEFAULT_REACH_TOL, obstacle: Any = None,
+                  collision_precision: float | None = None) -> GoalResult:
     """Estimate the wrist pose and latent posture that put the fingertips on ``contacts``.
 
     Parameters
@@ -270,6 +271,15 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
         0 to 3 further downward starts when the error stays above ``restart_error`` (m).
     reach_tol : float
         m, ``> 0``: the result is ``reached`` when ``max_error <= reach_tol``.
+    obstacle : graspviz.objects.Shape, optional
+        The object (world frame). Given, each fingertip frame is aimed half its link's
+        thickness out along the object's normal, so that the pad touches the contact
+        (``errors`` are then measured to those points), and every start is fitted with a
+        penalty that keeps the hand's link capsules out of the object and out of each
+        other (:mod:`graspviz.goal.collisions`).
+    collision_precision : float, optional
+        The penalty's precision, 1/m² (default
+        :data:`graspviz.goal.collisions.DEFAULT_COLLISION_PRECISION`); with ``obstacle``.
 
     Raises
     ------
@@ -345,7 +355,18 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
                              f"space's range [{space.latent_lower[i]:.6g}, "
                              f"{space.latent_upper[i]:.6g}]", "y0", y0)
         starts = [start]
-    target = x_c.reshape(-1)
+    aim = x_c
+    penalty = None
+    if obstacle is not None:
+        from .collisions import DEFAULT_COLLISION_PRECISION, HandCollisions, pad_targets
+
+        aim = pad_targets(hand, obstacle, x_c, fingers)
+        penalty = HandCollisions(lh, obstacle)
+        c_pen = check_real("collision_precision", DEFAULT_COLLISION_PRECISION
+                           if collision_precision is None else collision_precision, 0.0)
+        n_rows = len(penalty.depths(np.zeros(6 + k)))
+        c = np.concatenate([c, np.full(n_rows, c_pen)])
+    target = aim.reshape(-1)
     seen: dict[bytes, np.ndarray] = {}  # fingertips per iterate, for the history
 
     def residual(y):
@@ -353,24 +374,31 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
         seen[y.tobytes()] = tips_w
         return tips_w.reshape(-1) - target, J
 
+    def penalised(y):
+        r, J = residual(y)
+        d, Jd = penalty.residual_and_jacobian(y)
+        return np.concatenate([r, d]), np.vstack([J, Jd])
+
     res, tried = None, 0
     for start in starts:
         if y0 is None:
             start = downward_start(lh, x_c, thumb, yaw=0.0 if start is None else start)
-        run = damped_least_squares(residual, start, lower=lo, upper=hi, tol=0.0,
+        run = damped_least_squares(residual if penalty is None else penalised, start,
+                                   lower=lo, upper=hi, tol=0.0,
                                    max_iterations=max_iter, integrate=lh.integrate,
                                    precisions=c, damping_weights=w, step_tol=tol,
                                    record=True, adaptive=adaptive)
         tried += 1
         if res is None or run.residual_norm < res.residual_norm:
             res = run
-        if np.mean(np.linalg.norm(res.residual.reshape(-1, 3), axis=1)) <= restart_error:
+        if np.mean(np.linalg.norm(res.residual[:3 * F].reshape(-1, 3), axis=1)) \
+                <= restart_error:
             break
     y = res.x
     path = res.path
     tips_hist = np.array([seen[p.tobytes()] if p.tobytes() in seen else lh.fingertips(p)
                           for p in path])
-    err_hist = np.linalg.norm(tips_hist - x_c, axis=2)
+    err_hist = np.linalg.norm(tips_hist - aim, axis=2)
     if not (np.all(np.isfinite(err_hist)) and np.all(np.isfinite(path))):
         raise InputError("goal estimation produced non-finite values (an overflow): check the "
                          "contacts, the start and the damping", "contacts", contacts)
