@@ -151,10 +151,18 @@ def test_rollout_is_finite_or_a_named_error(alpha_z, beta_ratio, n_basis, n_step
     dmp = DMP(1, n_basis=n_basis, alpha_z=alpha_z, beta_z=min(alpha_z * beta_ratio, 1000.0))
     w = np.resize(np.array(weights), n_basis)
     dmp.weights = w[:, None]
+    import tracemalloc
+
+    tracemalloc.start()
     try:
         traj = dmp.rollout(y0=[y0], goal=[goal], tau=tau, n_steps=n_steps)
     except GraspvizError:
         return
+    finally:
+        peak = tracemalloc.get_traced_memory()[1]
+        tracemalloc.stop()
+        # bounded by MAX_STEP_CELLS whatever the stiffness asks of the sub-steps
+        assert peak < 1024**3, f"rollout peaked at {peak / 2**20:.0f} MiB"
     for arr in (traj.y, traj.yd, traj.ydd, traj.x):
         assert np.all(np.isfinite(arr))
     assert traj.y.shape == (n_steps, 1)

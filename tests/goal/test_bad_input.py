@@ -131,12 +131,19 @@ def test_estimate_goal_is_finite_or_a_named_error(allegro, case, offsets, log_pr
                                                   log_ratio, adaptive, max_iter):
     space, _, contacts = case
     c = 10.0 ** log_precision
+    import tracemalloc
+
+    tracemalloc.start()
     try:
         res = estimate_goal(allegro, space, contacts + np.reshape(offsets, (4, 3)),
                             precisions=c, weights=c * 10.0 ** log_ratio, adaptive=adaptive,
                             max_iter=max_iter, restarts=0)
     except GraspvizError:
         return
+    finally:
+        peak = tracemalloc.get_traced_memory()[1]
+        tracemalloc.stop()
+        assert peak < 100 * 2**20, f"goal estimation peaked at {peak / 2**20:.0f} MiB"
     for arr in (res.T_hand_to_world, res.g, res.q, res.errors, res.history_errors):
         assert np.all(np.isfinite(arr))
     assert res.reached == (res.max_error <= res.reach_tol)
