@@ -14,11 +14,21 @@ own callbacks, and after every notebook cell (IPython's ``post_run_cell``), so h
 calls such as ``app.controller.run()`` show too. The view frames the hand, robot and
 object whenever the model or the object changes, or something leaves the view.
 
-"Save HTML" writes only inside the app's ``html_dir``: the name typed is a bare file name
-ending in ``.html`` (no path separator, no ``..``, no control character), and an existing
-file is replaced only when the "overwrite" box is ticked, by renaming a fresh file over it
-(a symbolic link there is replaced, never followed). Under Voila a viewer who cannot run
-code can therefore write nothing outside ``html_dir``.
+"Save HTML" has two modes (:data:`SAVE_MODES`):
+
+* ``"download"`` (under Voila, hence under ``graspviz class``): the kernel sends the page
+  to the student's browser over the widget's comm, and the browser saves it as a download
+  on the student's own machine. Nothing is written on the server's disk, whatever a client
+  sends to the widgets.
+* ``"file"`` (JupyterLab on one's own machine): the page is written inside the app's
+  ``html_dir``. The name typed is a bare file name ending in ``.html`` (no path separator,
+  no ``..``, no control character), and an existing file is replaced only when the
+  "overwrite" box is ticked, by renaming a fresh file over it (a symbolic link there is
+  replaced, never followed).
+
+The mode is ``"download"`` when the kernel runs under Voila (Voila puts ``VOILA_BASE_URL``
+in every kernel's environment) or ``graspviz class`` (``GRASPVIZ_CLASS``), else
+``"file"``; ``App(save_mode=...)`` chooses it explicitly.
 """
 
 from __future__ import annotations
@@ -28,6 +38,8 @@ import html
 import os
 import tempfile
 import traceback
+import unicodedata
+import uuid
 import weakref
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
@@ -79,9 +91,20 @@ SYNC_INTERVAL = 0.12
 
 #: Longest file name (UTF-8 bytes) "Save HTML" accepts.
 MAX_NAME_BYTES = 200
+#: What "Save HTML" does: send the page to the browser as a download, or write a file.
+SAVE_MODES = ("download", "file")
+#: Environment variables whose presence means a served app (Voila, ``graspviz class``).
+SERVED_ENV = ("VOILA_BASE_URL", "VOILA_KERNEL_ID", "GRASPVIZ_CLASS")
 
-__all__ = ["App", "LESSON_01", "LESSON_02", "LESSON_03", "MODELS", "SECTIONS",
-           "SIZE_RANGES"]
+
+def default_save_mode(environ: Any = None) -> str:
+    """``"download"`` if the kernel is served (any of :data:`SERVED_ENV` is set in
+    ``environ``, ``os.environ`` by default), else ``"file"``."""
+    env = os.environ if environ is None else environ
+    return "download" if any(env.get(k) for k in SERVED_ENV) else "file"
+
+__all__ = ["App", "LESSON_01", "LESSON_02", "LESSON_03", "MODELS", "SAVE_MODES", "SECTIONS",
+           "SIZE_RANGES", "default_save_mode"]
 
 _LIVE: weakref.WeakSet = weakref.WeakSet()
 _HOOKED = False
@@ -119,7 +142,11 @@ class App:
     joints : bool
         Show the joint sliders (``False`` drops the ``"joints"`` section).
     html_dir : str or Path
-        The one directory "Save HTML" writes into (see the module docstring).
+        The one directory "Save HTML" writes into in ``"file"`` mode (see the module
+        docstring).
+    save_mode : {"download", "file"}, optional
+        What "Save HTML" does; :func:`default_save_mode` if omitted (``"download"`` under
+        Voila and ``graspviz class``: nothing is written on the server).
     sections : sequence of str, optional
         The sections to show (names of :data:`SECTIONS`, shown in that order); all of
         them by default. :data:`LESSON_01`, :data:`LESSON_02` and :data:`LESSON_03`
@@ -128,11 +155,16 @@ class App:
 
     def __init__(self, controller: Controller | None = None, viewer: Viewer | None = None,
                  joints: bool = True, html_dir: str | Path = ".",
-                 sections: Any = None) -> None:
+                 sections: Any = None, save_mode: str | None = None) -> None:
         self.controller = controller or Controller()
         self.viewer = viewer or Viewer(camera_position=DEFAULT_CAMERA)
         self.viewer.scene_source = self.current_scene
         self.html_dir = Path(html_dir)
+        self.save_mode = default_save_mode() if save_mode is None else save_mode
+        if self.save_mode not in SAVE_MODES:
+            raise InputError(f"save_mode must be one of {list(SAVE_MODES)}, got "
+                             f"{save_mode!r}", "save_mode", save_mode)
+        self.downloads_sent = 0  # pages sent to the browser by "Save HTML" (download mode)
         self.errors: list[str] = []  # every message shown, for tests and the curious
         self.record_errors: list[str] = []  # what the Record button raised
         self.arm_q: dict[str, float] = {}  # arm joints the student moved (radians)
@@ -161,6 +193,10 @@ class App:
         self.save_overwrite = W.Checkbox(value=False, description="overwrite", indent=False,
                                          layout=W.Layout(width="100px"))
         self.save_result = W.HTML()
+        if self.save_mode == "download":  # the browser saves it: nothing to overwrite here
+            self.save_overwrite.layout.display = "none"
+            self.save_button.tooltip = ("download the current scene as a standalone page "
+                                        "(your browser saves it)")
         # classes for scripts and browser tests (the text box has no label of its own)
         self.save_name.add_class("graspviz-save-name")
         self.save_overwrite.add_class("graspviz-save-overwrite")
@@ -405,35 +441,75 @@ class App:
 
     def _on_save(self, _button: Any) -> None:
         self.save_result.value = ""
+        if self.save_mode == "download":
+            name, size = self.send_download(self.save_name.value)
+            self.save_result.value = (f"sent <code>{html.escape(name)}</code> "
+                                      f"({size / 1e3:.0f} kB) to your browser, which saves "
+                                      f"it")
+            return
         path = self.save_named(self.save_name.value, overwrite=self.save_overwrite.value)
         self.save_overwrite.value = False  # every overwrite is asked for again
         self.save_result.value = f"saved <code>{html.escape(str(path))}</code>"
 
-    def save_named(self, name: str, overwrite: bool = False) -> Path:
-        """What "Save HTML" does: save the scene as the file ``name`` inside ``html_dir``.
+    def send_download(self, name: str) -> tuple[str, int]:
+        """What "Save HTML" does in ``"download"`` mode: send the scene's standalone page
+        to the browser, which saves it as the download ``name``. Nothing is written on
+        this machine's disk.
 
-        ``name`` must be a bare file name ending in ``.html``, at most
-        :data:`MAX_NAME_BYTES` bytes, with no path separator, no ``..``, no control
-        character and no leading dot (:class:`~graspviz.errors.InputError` otherwise). An
-        existing file is replaced only with ``overwrite=True`` (``FileExistsError``
-        otherwise). Returns the path written.
+        ``name`` follows :meth:`check_name`'s rules. Returns ``(name, bytes sent)``.
+        Raises :class:`~graspviz.errors.InputError` if the view has no widget (a meshcat
+        server view cannot carry a download).
         """
+        name = self.check_name(name)
+        widget = self.viewer.widget
+        if widget is None:
+            raise InputError("this view is a meshcat server, not a widget: it cannot send a "
+                             "download; use save_html(path) from code", "viewer", None)
+        self.viewer.flush()
+        data = self.viewer.static_html().encode("utf-8")
+        self.downloads_sent += 1
+        widget.send({"type": "download", "name": name, "mime": "text/html",
+                     "id": uuid.uuid4().hex}, [data])
+        return name, len(data)
+
+    def check_name(self, name: str) -> str:
+        """``name`` if it is a bare file name ending in ``.html``, at most
+        :data:`MAX_NAME_BYTES` bytes, with no path separator, no ``..``, no control
+        character and no leading dot; else :class:`~graspviz.errors.InputError`."""
         if not isinstance(name, str) or not name.strip():
             raise InputError("give a file name ending in .html", "file name", name)
         seps = {"/", "\\", os.sep, os.altsep} - {None}
         if any(sep in name for sep in seps):
+            where = self.html_dir if self.save_mode == "file" else "your downloads"
             raise InputError(f"the file name must be a bare name (it is saved in "
-                             f"{self.html_dir}), with no path separator, got {name!r}",
+                             f"{where}), with no path separator, got {name!r}",
                              "file name", name)
         if ".." in name or name.startswith("."):
             raise InputError(f"the file name must not contain '..' nor start with '.', got "
                              f"{name!r}", "file name", name)
-        if any(ord(ch) < 32 or ord(ch) == 127 for ch in name):
-            raise InputError(f"the file name must not contain control characters, got "
-                             f"{name!r}", "file name", name)
+        if any(unicodedata.category(ch) in ("Cc", "Cf") for ch in name):
+            raise InputError(f"the file name must not contain control characters (nor format "
+                             f"characters such as a right-to-left override), got {name!r}",
+                             "file name", name)
         if len(name.encode("utf-8", "surrogatepass")) > MAX_NAME_BYTES:
             raise InputError(f"the file name must be at most {MAX_NAME_BYTES} bytes long",
                              "file name", name)
+        if not name.lower().endswith(".html"):
+            raise InputError(f"the file name must end in .html, got {name!r}",
+                             "file name", name)
+        return name
+
+    def save_named(self, name: str, overwrite: bool = False) -> Path:
+        """What "Save HTML" does in ``"file"`` mode: save the scene as the file ``name``
+        inside ``html_dir``.
+
+        ``name`` follows :meth:`check_name`'s rules. An existing file is replaced only with
+        ``overwrite=True`` (``FileExistsError`` otherwise). Returns the path written.
+        """
+        if self.save_mode != "file":
+            raise InputError(f"Save HTML writes no file in {self.save_mode!r} mode (the "
+                             f"browser saves the download)", "save_mode", self.save_mode)
+        name = self.check_name(name)
         return self.save_html(self.html_dir / name, overwrite=overwrite)
 
     def save_html(self, path: str | Path, overwrite: bool = False) -> Path:

@@ -33,6 +33,7 @@ the origin).
 
 from __future__ import annotations
 
+import os
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -42,6 +43,7 @@ import meshcat.animation as mca
 import meshcat.geometry as mg
 import numpy as np
 
+from graspviz.errors import InputError
 from graspviz.scene import Animation, RobotItem, Scene
 
 from . import animation as anim
@@ -294,9 +296,31 @@ class Viewer(SceneDrawer):
         return static_html_from_commands(self.cache.commands(), title, camera=self.camera)
 
     def save_html(self, path: str | Path, title: str = "graspviz") -> Path:
-        """Write :meth:`static_html` to ``path`` and return it."""
+        """Write :meth:`static_html` to ``path`` (a file name ending in ``.html``) and
+        return it.
+
+        Refuses, with :class:`~graspviz.errors.InputError`, any other suffix and a path
+        that is a symbolic link (a link is never written through, even one created between
+        the check and the write: the file is opened with ``O_NOFOLLOW``).
+        """
         path = Path(path)
-        path.write_text(self.static_html(title), encoding="utf-8")
+        if path.suffix.lower() != ".html":
+            raise InputError(f"save_html writes only .html files, got {path.name!r}",
+                             "path", str(path))
+        if path.is_symlink():
+            raise InputError(f"save_html does not write through a symbolic link: {path} "
+                             f"is one", "path", str(path))
+        data = self.static_html(title).encode("utf-8")
+        flags = os.O_WRONLY | os.O_CREAT | os.O_TRUNC | getattr(os, "O_NOFOLLOW", 0)
+        try:
+            fd = os.open(path, flags, 0o644)
+        except OSError as exc:
+            if path.is_symlink():  # a link appeared after the check
+                raise InputError(f"save_html does not write through a symbolic link: "
+                                 f"{path} is one", "path", str(path)) from None
+            raise exc
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
         return path
 
     def close(self) -> None:

@@ -255,6 +255,21 @@ function render({ model, el }) {
       else queue.push([msg, buffers]);
     } else if (msg.type === "report_scene") {
       sendReport(true);
+    } else if (msg.type === "download") {
+      // "Save HTML" on a served app: the browser saves the page the kernel sent (once per
+      // message, however many views of this widget the page shows)
+      if (G.__graspvizDownloaded === msg.id) return;
+      G.__graspvizDownloaded = msg.id;
+      const blob = new Blob([asUint8(buffers[0])], { type: msg.mime || "text/html" });
+      const url = URL.createObjectURL(blob);
+      const a = document.createElement("a");
+      a.href = url;
+      a.download = msg.name || "graspviz_scene.html";
+      a.style.display = "none";
+      document.body.appendChild(a);
+      a.click();
+      a.remove();
+      setTimeout(() => URL.revokeObjectURL(url), 60000);
     } else if (msg.type === "scene_report") {
       wrapper.dataset.graspvizScene = JSON.stringify(msg.report || {});
     }

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from graspviz.controller import Controller
+from graspviz.errors import InputError
 from graspviz.pipeline import Stage
 from graspviz.viz import App, Viewer
 
@@ -179,3 +180,83 @@ def test_step_syncs_joint_sliders_to_the_stage_result(tmp_path):
 def test_model_label_follows_a_robot_controller(tmp_path):
     app = App(Controller(robot="alex_psyonic", stages=[]), Viewer(), html_dir=tmp_path)
     assert app.model.value == "Alex (Psyonic hands)"
+
+
+# -- issue 20, item 1: on a served app Save HTML is a download, never a file ---------------
+@pytest.mark.parametrize(("env", "mode"), [
+    ({}, "file"), ({"VOILA_BASE_URL": "/"}, "download"), ({"VOILA_KERNEL_ID": "k"}, "download"),
+    ({"GRASPVIZ_CLASS": "1"}, "download"), ({"VOILA_BASE_URL": ""}, "file"),
+])
+def test_save_mode_follows_the_kernel_environment(env, mode):
+    from graspviz.viz.panel import default_save_mode
+
+    assert default_save_mode(env) == mode
+
+
+def test_a_voila_kernel_gets_download_mode(monkeypatch, tmp_path):
+    monkeypatch.setenv("VOILA_BASE_URL", "/")
+    app = App(Controller(stages=[]), Viewer(), html_dir=tmp_path)
+    assert app.save_mode == "download" and app.save_overwrite.layout.display == "none"
+
+
+def test_download_mode_sends_the_page_and_writes_nothing(tmp_path, monkeypatch):
+    """The button, pressed with any name a client can type, sends the standalone page over
+    the comm (the browser saves it) and no file appears, in html_dir or the working
+    directory."""
+    monkeypatch.chdir(tmp_path)
+    out = tmp_path / "out"
+    out.mkdir()
+    app = App(Controller(stages=[]), Viewer(), html_dir=out, save_mode="download")
+    sent = []
+    monkeypatch.setattr(app.viewer.widget, "send",
+                        lambda msg, buffers=None: sent.append((msg, buffers)))
+    app.save_name.value = "mine.html"
+    app.save_button.click()
+    (msg, buffers), = sent
+    assert msg["type"] == "download" and msg["name"] == "mine.html"
+    page = buffers[0].decode()
+    assert page == app.viewer.static_html() and "<html" in page[:2000].lower()
+    assert "sent" in app.save_result.value and "mine.html" in app.save_result.value
+    app.save_button.click()  # twice: two messages with distinct ids (the page saves both)
+    assert len(sent) == 2 and sent[0][0]["id"] != sent[1][0]["id"]
+    for name in ["../up.html", "x\u202elmth.exe.html", "a.txt", "evil\x00.html"]:
+        app.save_name.value = name
+        app.save_button.click()
+        assert len(sent) == 2 and app.errors, name  # refused, shown beside the control
+    assert sorted(p.name for p in tmp_path.rglob("*")) == ["out"]
+    with pytest.raises(InputError, match="download"):
+        app.save_named("mine.html")  # the file path is closed in download mode
+
+
+def test_save_mode_must_be_known(tmp_path):
+    with pytest.raises(InputError, match="'disk'"):
+        App(Controller(stages=[]), Viewer(), html_dir=tmp_path, save_mode="disk")
+
+
+def test_right_to_left_override_is_refused_in_file_mode_too(boxed):
+    app, out, _ = boxed
+    app.save_name.value = "x\u202elmth.exe.html"
+    app.save_button.click()
+    assert list(out.iterdir()) == [] and "right-to-left" in app.errors[-1]
+
+
+@pytest.mark.parametrize("name", ["scene.txt", "scene.html.exe", "scene", "scene.htm"])
+def test_viewer_save_html_refuses_other_suffixes(tmp_path, name):
+    with pytest.raises(InputError, match=".html"):
+        Viewer().save_html(tmp_path / name)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_viewer_save_html_refuses_symlinks(tmp_path):
+    target = tmp_path / "target.txt"
+    target.write_text("keep")
+    link = tmp_path / "link.html"
+    link.symlink_to(target)
+    dangling = tmp_path / "dangling.html"
+    dangling.symlink_to(tmp_path / "nowhere.html")
+    for path in (link, dangling):
+        with pytest.raises(InputError, match="symbolic link"):
+            Viewer().save_html(path)
+    assert target.read_text() == "keep" and not (tmp_path / "nowhere.html").exists()
+    written = Viewer().save_html(tmp_path / "ok.html")  # a plain file is written
+    assert "<html" in written.read_text()[:2000].lower()
