@@ -8,8 +8,9 @@
   (fitted on the synthetic demonstrations) and its explained variance;
 * ``graspviz table1 [--n N] [--seed S] [--json]``: seed 001's Table I (fingertip-to-contact
   distance after grasping per grasp space, on N random target mugs) beside the paper's.
-* ``graspviz class NOTEBOOK [--port 8866] [--ip 127.0.0.1] [--pool N] [--cull-idle S]``:
-  serve one lesson to a class as a Voila app (``graspviz.classroom``).
+* ``graspviz class [NOTEBOOK] [--root DIR] [--port 8866] [--ip 127.0.0.1] [--pool N]
+  [--max-kernels N] [--cull-idle S] ...``: serve the whole course (or one lesson) to a
+  class as a Voila app (``graspviz.classroom``).
 
 Bad input ends with a one-line message on stderr and exit status 2; output that cannot
 be written (a full disk, ``/dev/full``, a closed pipe) with a one-line message and exit
@@ -179,21 +180,41 @@ def build_parser() -> argparse.ArgumentParser:
 def _add_class_parser(sub) -> None:
     from . import classroom as c
 
-    p = sub.add_parser("class", help="serve one lesson to a class as a Voila app",
-                       description="Serve one lesson (or the tour) to a class: Voila with "
-                       "warm kernels, idle kernels culled, nothing fetched from outside.")
-    p.add_argument("notebook", help="a lesson (00_tour, 01, meet_the_hands, ...) or a path "
-                   "to a .ipynb file")
+    p = sub.add_parser("class", help="serve the course (or one lesson) to a class as a "
+                       "Voila app",
+                       description="Serve the whole course (the tour and every lesson), or "
+                       "one notebook, to a class: Voila with warm kernels, a cap on kernels, "
+                       "idle kernels culled, nothing served but the course, nothing fetched "
+                       "from outside.")
+    p.add_argument("notebook", nargs="?", default=None,
+                   help="one notebook only: a lesson (00_tour, 01, meet_the_hands, ...) or a "
+                   "path to a .ipynb file in the served folder (default: the whole course)")
+    p.add_argument("--root", default=None, help="the folder to serve (default: graspviz's "
+                   "own lessons, " + str(c.LESSONS_DIR) + ")")
     p.add_argument("--port", type=int, default=c.PORT,
                    help=f"port, {c.PORT_RANGE[0]}-{c.PORT_RANGE[1]} (default {c.PORT})")
     p.add_argument("--ip", default="127.0.0.1", help="address to bind (default 127.0.0.1, "
                    "this machine only; another address prints a warning)")
     p.add_argument("--pool", type=int, default=c.POOL,
-                   help=f"warm kernels kept ready, {c.POOL_RANGE[0]}-{c.POOL_RANGE[1]} "
-                   f"(default {c.POOL}; about the number of students arriving at once)")
+                   help=f"warm kernels of the tour (or the one notebook), "
+                   f"{c.POOL_RANGE[0]}-{c.POOL_RANGE[1]} (default {c.POOL}; about the number "
+                   f"of students arriving at once)")
+    p.add_argument("--lesson-pool", type=int, default=c.LESSON_POOL,
+                   help=f"warm kernels of every other lesson, {c.POOL_RANGE[0]}-"
+                   f"{c.POOL_RANGE[1]} (default {c.LESSON_POOL})")
+    p.add_argument("--max-kernels", type=int, default=None,
+                   help=f"most kernels running at once, {c.MAX_KERNELS_RANGE[0]}-"
+                   f"{c.MAX_KERNELS_RANGE[1]}, at least the warm kernels (default: "
+                   f"{c.MEMORY_SHARE:.0%} of this machine's memory at {c.GB_PER_KERNEL} GB "
+                   f"a kernel, {c.default_max_kernels()} here); past it a page says the "
+                   f"class is full (HTTP 503)")
     p.add_argument("--cull-idle", type=int, default=c.CULL_IDLE,
                    help=f"seconds, {c.CULL_RANGE[0]}-{c.CULL_RANGE[1]}, after which a kernel "
-                   f"with no page connected is shut down (default {c.CULL_IDLE})")
+                   f"whose page closed is shut down (default {c.CULL_IDLE})")
+    p.add_argument("--connect-grace", type=int, default=c.CONNECT_GRACE,
+                   help=f"seconds, {c.GRACE_RANGE[0]}-{c.GRACE_RANGE[1]}, after which a "
+                   f"kernel that no page connected to is shut down (default "
+                   f"{c.CONNECT_GRACE})")
     p.add_argument("--refill-delay", type=float, default=c.REFILL_DELAY,
                    help=f"seconds, {c.REFILL_RANGE[0]:g}-{c.REFILL_RANGE[1]:g}, from a page "
                    "taking a warm kernel to the start of its replacement (default "
@@ -207,7 +228,8 @@ def _serve_class(parser: argparse.ArgumentParser, args: argparse.Namespace) -> i
 
     try:
         classroom.serve(args.notebook, args.port, args.ip, args.pool, args.cull_idle,
-                        args.refill_delay)
+                        args.refill_delay, root=args.root, max_kernels=args.max_kernels,
+                        connect_grace=args.connect_grace, lesson_pool=args.lesson_pool)
     except ValueError as exc:
         parser.exit(2, f"graspviz class: error: {exc}\n")
     except GraspvizError as exc:  # Voila or fontawesomefree missing

@@ -1,4 +1,5 @@
-"""``graspviz class``: the Voila command line it builds, its checks and messages (issue 15).
+"""``graspviz class``: the Voila command line it builds, its checks and messages (issues 15
+and 20).
 
 The server itself is exercised in ``tests/browser/test_class_offline.py`` and
 ``test_class_kernels.py``; here nothing is served: ``os.execve`` is replaced by a recorder.
@@ -7,6 +8,7 @@ The server itself is exercised in ``tests/browser/test_class_offline.py`` and
 from __future__ import annotations
 
 import asyncio
+import json
 import signal
 from pathlib import Path
 
@@ -37,7 +39,7 @@ def _flag(argv: list[str], name: str) -> str:
 def test_default_is_loopback_with_warm_pool_and_culling(execs, capsys):
     assert cli.main(["class", "01"]) == 0
     (path, argv, env), = execs
-    assert path == argv[0] and argv[1:3] == ["-m", "voila"]
+    assert path == argv[0] and argv[1:3] == ["-m", "graspviz.classroom_app"]
     assert argv[3] == str(REPO / "notebooks" / "01_meet_the_hands.ipynb")
     assert _flag(argv, "Voila.ip") == "127.0.0.1" and _flag(argv, "port") == "8866"
     assert _flag(argv, "preheat_kernel") == "True"
@@ -48,6 +50,9 @@ def test_default_is_loopback_with_warm_pool_and_culling(execs, capsys):
     assert float(_flag(argv, "VoilaKernelManager.fill_delay")) == classroom.REFILL_DELAY
     captured = capsys.readouterr()
     assert "warning" not in captured.err and "http://127.0.0.1:8866/" in captured.out
+    assert str(REPO / "notebooks") in captured.out  # the served folder is printed
+    assert env["GRASPVIZ_CLASS"] == "1"  # the kernels' Save HTML is a download
+    assert _flag(argv, "VoilaConfiguration.file_allowlist") == "[]"
     # the template folder Voila is told about holds the template and the local icons
     root = Path(env["JUPYTER_PATH"].split(":")[0])
     static = root / "voila" / "templates" / classroom.TEMPLATE_NAME / "static" / "fontawesome"
@@ -57,12 +62,34 @@ def test_default_is_loopback_with_warm_pool_and_culling(execs, capsys):
 
 @pytest.mark.parametrize("ip", ["0.0.0.0", "192.168.1.20", "::"])
 def test_another_address_must_be_asked_for_and_prints_the_warning(execs, capsys, ip):
-    assert cli.main(["class", "tour", "--ip", ip, "--port", "9000"]) == 0
+    assert cli.main(["class", "--ip", ip, "--port", "9000", "--max-kernels", "30"]) == 0
     argv = execs[0][1]
     assert _flag(argv, "Voila.ip") == ip
     err = capsys.readouterr().err
     assert "warning" in err and "anyone who can reach this machine on port 9000" in err
-    assert "can open and use the app" in err
+    # what a student can do, and cannot
+    can = err[err.index("A student can:"):err.index("A student cannot:")]
+    assert "every lesson" in can and all(n[:-6] in can for n in LESSONS)
+    assert "up to the cap of 30" in can
+    cannot = err[err.index("A student cannot:"):]
+    assert all(w in cannot for w in ("run code", "read files", "write files"))
+    # the address to give students: this machine's, never the any-address
+    given = err.split("Give students this address: ")[1].split()[0]
+    assert given.startswith("http://") and given.endswith(":9000/")
+    assert "0.0.0.0" not in given and "[::]" not in given
+    if ip == "192.168.1.20":
+        assert given == "http://192.168.1.20:9000/"
+
+
+def test_student_address_of_an_any_address_bind_is_this_machine():
+    import socket
+
+    for ip in ("0.0.0.0", "::"):
+        address = classroom.student_address(ip)
+        assert address not in ("0.0.0.0", "::", "")
+        if address != socket.gethostname():  # an address on the default route
+            assert not classroom.is_loopback(address)
+    assert classroom.student_address("10.1.2.3") == "10.1.2.3"
 
 
 @pytest.mark.parametrize("ip", ["127.0.0.1", "127.0.0.2", "::1", "localhost"])
@@ -76,6 +103,9 @@ def test_loopback_addresses_print_no_warning(execs, capsys, ip):
     ("--pool", "-1", "[0, 64]"), ("--pool", "65", "[0, 64]"),
     ("--cull-idle", "0", "[1, 86400]"), ("--cull-idle", "86401", "[1, 86400]"),
     ("--refill-delay", "-1", "[0, 3600]"), ("--refill-delay", "3601", "[0, 3600]"),
+    ("--max-kernels", "0", "[1, 1024]"), ("--max-kernels", "1025", "[1, 1024]"),
+    ("--connect-grace", "0", "[1, 3600]"), ("--connect-grace", "3601", "[1, 3600]"),
+    ("--lesson-pool", "-1", "[0, 64]"), ("--lesson-pool", "65", "[0, 64]"),
 ])
 def test_out_of_range_values_exit_2_naming_value_and_range(execs, capsys, option, value,
                                                           allowed):
@@ -126,6 +156,62 @@ def test_a_notebook_by_path(tmp_path):
         classroom.find_notebook(str(tmp_path / "mine2.ipynb"))
 
 
+def test_a_notebook_outside_the_lessons_needs_root(execs, tmp_path, capsys):
+    """Issue 20, item 3: a path elsewhere is not served (its folder would become the
+    server's root) unless --root names that folder, which is printed."""
+    home = tmp_path / "home"
+    home.mkdir()
+    nb = home / "mine.ipynb"
+    nb.write_text("{}")
+    with pytest.raises(SystemExit) as exc:
+        cli.main(["class", str(nb)])
+    assert exc.value.code == 2 and execs == []
+    err = capsys.readouterr().err
+    assert "outside the served folder" in err and "--root" in err
+    assert cli.main(["class", str(nb), "--root", str(home)]) == 0
+    argv = execs[0][1]
+    assert _flag(argv, "Voila.root_dir") == str(home.resolve())
+    assert str(home.resolve()) in capsys.readouterr().out
+    with pytest.raises(InputError, match="folder"):
+        classroom.build(root=nb)  # a file is no root
+    with pytest.raises(InputError, match="no notebook"):
+        classroom.build(root=tmp_path / "home" / ".." / "home" / "..")  # none at top
+
+
+def test_the_whole_course_by_default_one_pool_per_lesson(execs, capsys):
+    """Issue 20, item 4: no notebook serves the lessons' folder, a warm pool per lesson
+    (the tour's ``--pool``, the others' ``--lesson-pool``), the cap above their total."""
+    assert cli.main(["class", "--pool", "3", "--lesson-pool", "2", "--max-kernels",
+                     "40"]) == 0
+    (_, argv, _), = execs
+    assert argv[3] == str(REPO / "notebooks") and len(LESSONS) == 9
+    pools = json.loads(_flag(argv, "VoilaKernelManager.kernel_pools_config"))
+    assert pools.pop("default") == {"pool_size": 0}  # nothing else gets a pool
+    assert pools == {n: {"pool_size": 3 if n.startswith("00_") else 2} for n in LESSONS}
+    assert _flag(argv, "ClassKernelManager.max_kernels") == "40"
+    out = capsys.readouterr().out
+    assert "the course (9 notebooks)" in out and "at most 40 kernels" in out
+
+
+def test_the_cap_must_hold_the_warm_pools(execs, capsys):
+    with pytest.raises(SystemExit) as exc:
+        cli.main(["class", "--pool", "4", "--lesson-pool", "1", "--max-kernels", "11"])
+    assert exc.value.code == 2 and execs == []
+    err = capsys.readouterr().err
+    assert "at least the 12 warm kernel(s)" in err and "got 11" in err
+    assert classroom.build("01", pool=4, max_kernels=4).max_kernels == 4  # one pool of 4
+
+
+def test_default_cap_follows_the_memory_with_the_pools_as_floor():
+    gb = 1e9
+    for memory in (1 * gb, 4 * gb, 16 * gb, 64 * gb, 1000 * gb):
+        cap = classroom.default_max_kernels(0, int(memory))
+        expected = memory * classroom.MEMORY_SHARE / (classroom.GB_PER_KERNEL * gb)
+        assert cap == max(1, min(1024, int(expected)))
+    assert classroom.default_max_kernels(12, int(1 * gb)) == 12  # the floor: the pools
+    assert classroom.default_max_kernels(0) >= 1  # this machine's memory
+
+
 def test_cull_interval_is_half_the_timeout_between_1_and_60_s():
     for idle in range(1, 2000):
         interval = classroom.cull_interval(idle)
@@ -171,11 +257,11 @@ def test_installed_voila_template_links_the_cdn_we_replace():
 
 def test_voila_parses_the_command_into_its_own_settings(execs, monkeypatch):
     """Voila's own application reads every option we pass (nothing is ignored)."""
-    from voila.app import Voila
-
+    from graspviz.classroom_app import ClassVoila as Voila
     from graspviz.classroom_kernels import ClassKernelManager
 
-    server = classroom.build("03", port=8999, pool=7, cull_idle=30, refill_delay=42)
+    server = classroom.build("03", port=8999, pool=7, cull_idle=30, refill_delay=42,
+                             max_kernels=9, connect_grace=20)
     monkeypatch.setenv("JUPYTER_PATH", server.env["JUPYTER_PATH"])
     old = signal.getsignal(signal.SIGTERM)
     try:
@@ -189,14 +275,19 @@ def test_voila_parses_the_command_into_its_own_settings(execs, monkeypatch):
     assert app.port == 8999 and app.ip == "127.0.0.1"
     assert Path(app.notebook_path).name == "03_synergies.ipynb"
     km = ClassKernelManager(config=app.config)  # Jupyter Server's traits read the config
-    assert (km.cull_idle_timeout, km.cull_interval, km.cull_connected) == (30, 15, False)
+    # the culler looks every half of the shorter wait (connect_grace 20 s)
+    assert (km.cull_idle_timeout, km.cull_interval, km.cull_connected) == (30, 10, False)
+    assert (km.max_kernels, km.connect_grace) == (9, 20.0)
+    assert conf.file_allowlist == []  # /voila/files/ serves nothing
     assert any(classroom.TEMPLATE_NAME in p for p in app.template_paths)
     # the pool's refill delay: Voila's own kernel manager (the class it wraps ours in) reads it
     from voila.voila_kernel_manager import voila_kernel_manager_factory
 
     wrapped = voila_kernel_manager_factory(ClassKernelManager, True, 0)  # 0: nothing starts
     assert wrapped.__name__ == "VoilaKernelManager"
-    assert wrapped(config=app.config, parent=app).fill_delay == 42.0
+    manager = wrapped(config=app.config, parent=app)
+    assert manager.fill_delay == 42.0 and manager.max_kernels == 9
+    assert manager.kernel_pools_config["03_synergies.ipynb"] == {"pool_size": 7}
 
 
 @pytest.mark.parametrize(("given", "passed"), [("0", 0.0), ("2.5", 2.5), ("600", 600.0)])
@@ -241,6 +332,13 @@ def test_culler_spares_a_handed_out_kernel_until_its_page_had_time_to_connect(mo
                         lambda self, k: k in alive)
     km = classroom_kernels.ClassKernelManager(cull_idle_timeout=10, connect_grace=30)
     monkeypatch.setattr(km, "kernel_model", lambda k: {"connections": connections[k]})
+    shut = []
+
+    async def shutdown(kernel_id, *args, **kwargs):
+        shut.append((clock.now, kernel_id))
+        alive.discard(kernel_id)
+
+    monkeypatch.setattr(km, "shutdown_kernel", shutdown)
 
     def tick(t, kernel="a"):
         clock.now = t
@@ -261,12 +359,15 @@ def test_culler_spares_a_handed_out_kernel_until_its_page_had_time_to_connect(mo
     assert km.unconnected_since == {} and km.ever_connected == set()
     tick(1040)  # a kernel already gone is left alone
     assert len(asked) == 2
-    # a page that never connects: its kernel is culled after connect_grace, not before
+    # a page that never connects: its kernel is shut down after connect_grace, not before,
+    # whatever Jupyter's idle rule says (a longer cull_idle_timeout does not keep it)
+    km.cull_idle_timeout = 600
     tick(2000, "b")
     tick(2029, "b")
-    assert "b" in alive and len(asked) == 2
+    assert "b" in alive and len(asked) == 2 and shut == []
     tick(2030, "b")
-    assert "b" not in alive and asked[-1] == (2030, "b")
+    assert "b" not in alive and shut == [(2030, "b")] and len(asked) == 2
+    assert km.unconnected_since == {} and km.ever_connected == set()
 
 
 def test_a_missing_font_awesome_package_exits_1_saying_how_to_install_it(execs, capsys,
@@ -279,3 +380,47 @@ def test_a_missing_font_awesome_package_exits_1_saying_how_to_install_it(execs, 
     assert exc.value.code == 1 and execs == []
     err = capsys.readouterr().err
     assert "fontawesomefree" in err and "scripts/setup" in err
+
+
+def test_kernels_past_the_cap_get_503_and_restarts_are_not_counted(monkeypatch):
+    """Issue 20, item 2: ``max_kernels`` bounds kernels running or starting; a start past
+    it raises HTTP 503 (the "class is full" page), a restart of a running kernel passes."""
+    from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager
+
+    from graspviz import classroom_kernels
+
+    running: list[str] = []
+    numbers = iter(range(100))
+    gate = asyncio.Event()
+
+    async def parent_start(self, *args, kernel_id=None, **kwargs):
+        if kernel_id is None:
+            await gate.wait()  # a start under way counts before it ends
+            kernel_id = f"k{next(numbers)}"
+            running.append(kernel_id)
+        return kernel_id
+
+    monkeypatch.setattr(AsyncMappingKernelManager, "start_kernel", parent_start)
+    km = classroom_kernels.ClassKernelManager(max_kernels=3)
+    monkeypatch.setattr(km, "list_kernel_ids", lambda: list(running))
+    monkeypatch.setattr(classroom_kernels.ClassKernelManager, "__contains__",
+                        lambda self, k: k in running)
+
+    async def scenario():
+        starts = [asyncio.create_task(km.start_kernel()) for _ in range(5)]
+        await asyncio.sleep(0)
+        assert km.kernel_count() == 3  # three under way, two refused at once
+        gate.set()
+        results = await asyncio.gather(*starts, return_exceptions=True)
+        full = [r for r in results if isinstance(r, classroom_kernels.ClassFullError)]
+        assert len(full) == 2 and all(e.status_code == 503 for e in full)
+        assert sorted(r for r in results if isinstance(r, str)) == ["k0", "k1", "k2"]
+        with pytest.raises(classroom_kernels.ClassFullError):
+            await km.start_kernel()
+        assert await km.start_kernel(kernel_id="k1") == "k1"  # a restart
+        running.remove("k0")  # one kernel ends: there is room again
+        assert await km.start_kernel() == "k3"
+
+    asyncio.run(scenario())
+    assert km.refused == 3 and km.peak == 3 and km.starting == 0
+    assert classroom_kernels.ClassKernelManager().max_kernels == 0  # no cap unless asked

@@ -212,5 +212,6 @@ reach_panel"""),
 
 Next: [lesson 06, goal estimation](06_goal_estimation.ipynb): the wrist pose and the latent
 goal from warped contact points, the over-constrained inverse kinematics of Sec. II-D."""),
+    md("""Back to the [tour](00_tour.ipynb)."""),
 ]
 write(cells, "notebooks/05_dmps.ipynb")

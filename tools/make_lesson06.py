@@ -258,5 +258,6 @@ stops the restarts. `python benchmarks/bench_goal.py` prints both, wall-clock an
 * Next: the goal's wrist pose and latent coordinates are the goals of the latent-space DMPs
   (lesson 05) that move arm and hand together. Then seed 002 plans grasps from an object's
   shape: [Lesson 07 · Medial spheres](07_medial_spheres.ipynb)."""),
+    md("""Back to the [tour](00_tour.ipynb)."""),
 ]
 write(cells, "notebooks/06_goal_estimation.ipynb")
