@@ -1,7 +1,7 @@
 """The Voila application of ``graspviz class``: Voila's own, tightened.
 
 ``python -m graspviz.classroom_app`` takes Voila's command line (``graspviz.classroom``
-builds it) and runs :class:`ClassVoila`, a :class:`voila.app.Voila` that differs in three
+builds it) and runs :class:`ClassVoila`, a :class:`voila.app.Voila` that differs in four
 places only:
 
 * **Template URLs**: Voila's template static handler answers a URL of the template folder
@@ -9,6 +9,10 @@ places only:
   ``.../index.html.j2``) with HTTP 500 (an ``assert`` in ``parse_url_path``).
   :class:`TemplateStaticFiles` answers 404 instead, and serves nothing but files under a
   template's ``static`` folder.
+* **Notebooks of the course only**: in folder mode Voila renders any notebook the contents
+  manager reaches, and it follows a symbolic link out of the served folder.
+  :class:`CourseNotebooks` renders a ``.ipynb`` file only if its real path is the file
+  itself inside the served folder (no link on the way), else 404.
 * **No contents API**: in folder mode Voila adds ``/voila/api/contents`` (a listing of the
   served folder, for its JavaScript tree page); the class template's course index is
   rendered on the server, so :class:`ClassVoila` leaves that handler out (404).
@@ -22,6 +26,8 @@ Nothing else in graspviz imports this module; Voila's settings stay Voila's.
 
 from __future__ import annotations
 
+import os
+import posixpath
 import warnings
 from typing import Any
 
@@ -29,8 +35,9 @@ import tornado.web
 from voila.app import Voila
 from voila.static_file_handler import TemplateStaticFileHandler
 from voila.tornado.contentshandler import VoilaContentsHandler
+from voila.tornado.handler import TornadoVoilaHandler
 
-__all__ = ["ClassVoila", "TemplateStaticFiles", "main"]
+__all__ = ["ClassVoila", "CourseNotebooks", "TemplateStaticFiles", "main"]
 
 
 class TemplateStaticFiles(TemplateStaticFileHandler):
@@ -39,9 +46,23 @@ class TemplateStaticFiles(TemplateStaticFileHandler):
 
     def parse_url_path(self, path: str) -> str:
         parts = path.split("/", 2)
-        if len(parts) != 3 or not parts[0] or parts[1] != "static" or not parts[2]:
+        if (len(parts) != 3 or not parts[0] or parts[1] != "static" or not parts[2]
+                or ".." in path.split("/") or posixpath.normpath(path) != path):
             raise tornado.web.HTTPError(404)
         return super().parse_url_path(path)
+
+
+class CourseNotebooks(TornadoVoilaHandler):
+    """Voila's notebook page (folder mode), for a ``.ipynb`` file of the served folder
+    reached without a symbolic link; anything else is 404."""
+
+    async def get(self, path: str | None = None) -> None:
+        root = os.path.realpath(self.contents_manager.root_dir)
+        wanted = os.path.normpath(os.path.join(root, path or ""))
+        if (not wanted.startswith(root + os.sep) or not wanted.endswith(".ipynb")
+                or os.path.realpath(wanted) != wanted or not os.path.isfile(wanted)):
+            raise tornado.web.HTTPError(404)
+        await super().get(path)
 
 
 class ClassVoila(Voila):
@@ -58,6 +79,8 @@ class ClassVoila(Voila):
         for spec in super().init_handlers():
             if spec[1] is VoilaContentsHandler:
                 continue
+            if spec[1] is TornadoVoilaHandler and "render" in spec[0]:
+                spec = (spec[0], CourseNotebooks, *spec[2:])
             if spec[1] is TemplateStaticFileHandler:
                 spec = (spec[0], TemplateStaticFiles, *spec[2:])
             handlers.append(spec)
@@ -68,7 +91,7 @@ def main() -> None:
     """Run :class:`ClassVoila` with the command line's arguments."""
     # an empty list option (file_allowlist=[]) is the only way to say "nothing" on
     # Voila's command line; traitlets warns that list literals are old style
-    warnings.filterwarnings("ignore", message=r"--\S+=\[.*for containers is deprecated")
+    warnings.filterwarnings("ignore", message=r"--\S+=.* is deprecated in traitlets 5")
     ClassVoila.launch_instance()
 
 

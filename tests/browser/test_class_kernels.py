@@ -19,6 +19,7 @@ import os
 import re
 import subprocess
 import sys
+import tempfile
 import time
 import urllib.error
 import urllib.request
@@ -33,26 +34,45 @@ pytestmark = pytest.mark.browser
 
 
 class ClassServerProcess(VoilaServer):
-    """``graspviz class NOTEBOOK --pool POOL --cull-idle CULL`` on 127.0.0.1, a free port.
+    """``graspviz class [NOTEBOOK] --pool POOL --cull-idle CULL ...`` on 127.0.0.1, a free
+    port; ``notebook=None`` serves the whole course (the lessons' folder).
 
     The command and environment are :func:`graspviz.classroom.build`'s, run as a child
-    (instead of ``exec``) so that the test can stop it and its kernels by PID.
+    (instead of ``exec``) so that the test can stop it and its kernels by PID. A notebook
+    outside the lessons is served with its folder as ``--root``. The log is kept outside
+    the served folder.
     """
 
-    def __init__(self, notebook: Path, pool: int, cull_idle: int = classroom.CULL_IDLE,
+    def __init__(self, notebook: Path | None, pool: int, cull_idle: int = classroom.CULL_IDLE,
                  port: int | None = None, extra: tuple[str, ...] = (),
-                 refill_delay: float = classroom.REFILL_DELAY) -> None:
-        super().__init__(notebook, port or free_port())
+                 refill_delay: float = classroom.REFILL_DELAY, *,
+                 max_kernels: int | None = None,
+                 connect_grace: int = classroom.CONNECT_GRACE,
+                 lesson_pool: int = 0) -> None:
+        super().__init__(notebook or classroom.LESSONS_DIR / "00_tour.ipynb", port or free_port())
+        self.course = notebook is None
+        lessons = classroom.LESSONS_DIR.resolve()
+        self.root = None if self.notebook.parent.resolve() == lessons else self.notebook.parent
         self.pool, self.cull_idle, self.refill_delay = pool, cull_idle, refill_delay
+        self.max_kernels, self.connect_grace = max_kernels, connect_grace
+        self.lesson_pool = lesson_pool
         self.extra = list(extra)  # more Voila options (benchmark experiments)
+        self.log = Path(tempfile.gettempdir()) / f"graspviz-class-{self.port}.log"
+        self.server: classroom.ClassServer | None = None
 
     def start(self, timeout: float = 60.0) -> ClassServerProcess:
         # kernels import graspviz from this checkout, as in harness.VoilaServer
         path = os.pathsep.join(p for p in (str(REPO), os.environ.get("PYTHONPATH", "")) if p)
         env = dict(os.environ, PYTHONUNBUFFERED="1", PYTHONPATH=path)
-        server = classroom.build(str(self.notebook), self.port, "127.0.0.1", self.pool,
-                                 self.cull_idle, python=sys.executable, env=env,
-                                 refill_delay=self.refill_delay)
+        server = classroom.build(None if self.course else str(self.notebook), self.port,
+                                 "127.0.0.1", self.pool, self.cull_idle,
+                                 python=sys.executable, env=env,
+                                 refill_delay=self.refill_delay, root=self.root,
+                                 max_kernels=self.max_kernels,
+                                 connect_grace=self.connect_grace,
+                                 lesson_pool=self.lesson_pool)
+        self.server = server
+        self.warm = sum(server.pools.values())  # warm kernels of every pool
         with open(self.log, "wb") as log:
             self.proc = subprocess.Popen(server.argv + self.extra, env=server.env, stdout=log,
                                          stderr=subprocess.STDOUT, cwd=self.notebook.parent)
@@ -111,7 +131,7 @@ class ClassServerProcess(VoilaServer):
         steady, last = 0, None
         while time.monotonic() < deadline:
             pids = self.kernel_pids()
-            if not self.pool or (len(pids) >= self.pool and "is filled with" in self.log_text()):
+            if not self.warm or (len(pids) >= self.warm and "is filled with" in self.log_text()):
                 now = {k: _cpu_seconds(pid) for k, pid in pids.items()}
                 now["server"] = _cpu_seconds(self.proc.pid)
                 if last is not None and now.keys() == last.keys() and all(
