@@ -96,9 +96,25 @@ class ClassKernelManager(AsyncMappingKernelManager):
             self.starting -= new
 
     async def cull_kernels(self) -> None:
-        """Jupyter Server's cull tick, then the warm pools refilled while there is room."""
+        """Jupyter Server's cull tick, then the warm pools refilled while there is room.
+
+        A kernel waiting in a warm pool has no page yet, and none is due: its wait for a
+        page starts when Voila hands it to one, so what earlier ticks saw of it (while it
+        started, before its pool entry was ready) is forgotten first.
+        """
+        for kernel_id in self.pooled():
+            self._forget(kernel_id)
         await super().cull_kernels()
         self.refill_pools()
+
+    def pooled(self) -> list[str]:
+        """The kernels waiting in Voila's warm pools (none without preheating)."""
+        out = []
+        for pool in getattr(self, "_pools", {}).values():
+            for task in pool:
+                if task.done() and not task.cancelled() and task.exception() is None:
+                    out.append(task.result().get("kernel_id"))
+        return out
 
     def refill_pools(self) -> None:
         """Drop the warm-pool entries whose start failed (at the cap) and refill each pool
@@ -109,8 +125,8 @@ class ClassKernelManager(AsyncMappingKernelManager):
         for name, pool in pools.items():
             for task in [t for t in pool if t.done() and (t.cancelled() or t.exception())]:
                 pool.remove(task)
-            config = self.kernel_pools_config.get(name, self.kernel_pools_config.get(
-                "default", {}))
+            configs = getattr(self, "kernel_pools_config", {})
+            config = configs.get(name, configs.get("default", {}))
             missing = config.get("pool_size", 0) - len(pool)
             room = (self.max_kernels - self.kernel_count()) if self.max_kernels else missing
             if 0 < missing <= room:

@@ -424,3 +424,48 @@ def test_kernels_past_the_cap_get_503_and_restarts_are_not_counted(monkeypatch):
     asyncio.run(scenario())
     assert km.refused == 3 and km.peak == 3 and km.starting == 0
     assert classroom_kernels.ClassKernelManager().max_kernels == 0  # no cap unless asked
+
+
+def test_a_warm_kernel_s_wait_for_a_page_starts_when_it_is_handed_out(monkeypatch):
+    """A tick that saw a warm kernel while it started (before its pool entry was ready)
+    must not start its connect grace: the grace starts when Voila hands it to a page
+    (else the page's kernel is shut down the moment the page gets it)."""
+    from types import SimpleNamespace
+
+    from jupyter_server.services.kernels.kernelmanager import AsyncMappingKernelManager
+
+    from graspviz import classroom_kernels
+
+    clock = SimpleNamespace(now=1000.0)
+    monkeypatch.setattr(classroom_kernels, "time", SimpleNamespace(monotonic=lambda: clock.now))
+    alive = {"p"}
+
+    async def no_parent_tick(self):
+        return None
+
+    monkeypatch.setattr(AsyncMappingKernelManager, "cull_kernels", no_parent_tick)
+    monkeypatch.setattr(classroom_kernels.ClassKernelManager, "__contains__",
+                        lambda self, k: k in alive)
+    km = classroom_kernels.ClassKernelManager(cull_idle_timeout=10, connect_grace=30)
+    monkeypatch.setattr(km, "kernel_model", lambda k: {"connections": 0})
+
+    async def shutdown(kernel_id, *args, **kwargs):
+        alive.discard(kernel_id)
+
+    monkeypatch.setattr(km, "shutdown_kernel", shutdown)
+
+    async def scenario():
+        await km.cull_kernel_if_idle("p")  # seen while starting, not yet in the pool
+        ready = asyncio.get_running_loop().create_future()
+        ready.set_result({"kernel_id": "p"})
+        km._pools = {"00_tour.ipynb": [ready]}
+        clock.now = 1035.0
+        await km.cull_kernels()  # in the pool: what the first tick saw is forgotten
+        assert km.pooled() == ["p"] and "p" not in km.unconnected_since
+        km._pools["00_tour.ipynb"].clear()  # handed to a page at 1040
+        for t, left in ((1040.0, True), (1069.0, True), (1070.0, False)):
+            clock.now = t
+            await km.cull_kernel_if_idle("p")
+            assert ("p" in alive) is left, t
+
+    asyncio.run(scenario())

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import json
 import os
+import queue
 import re
 import struct
 import threading
@@ -174,8 +175,28 @@ class Channels:
         import websocket
 
         ws_url = url.replace("http://", "ws://") + f"api/kernels/{kernel}/channels"
-        self.ws = websocket.create_connection(ws_url, timeout=30)
+        self.ws = websocket.create_connection(ws_url, timeout=None)
         self.session = uuid.uuid4().hex
+        # one reader thread with blocking reads: a read timeout inside a large frame (the
+        # 0.9 MB download) would lose its bytes
+        self.inbox: queue.Queue = queue.Queue()
+        threading.Thread(target=self._read, daemon=True).start()
+
+    def _read(self) -> None:
+        import websocket
+
+        while True:
+            try:
+                opcode, data = self.ws.recv_data()
+            except (websocket.WebSocketException, OSError):
+                return
+            if opcode == websocket.ABNF.OPCODE_BINARY:
+                n = struct.unpack("!I", data[:4])[0]
+                offsets = list(struct.unpack(f"!{n}I", data[4:4 + 4 * n])) + [len(data)]
+                msg = json.loads(data[offsets[0]:offsets[1]])
+                self.inbox.put((msg, [data[offsets[i]:offsets[i + 1]] for i in range(1, n)]))
+            elif opcode == websocket.ABNF.OPCODE_TEXT:
+                self.inbox.put((json.loads(data), []))
 
     def send(self, msg_type: str, content: dict, channel: str = "shell") -> str:
         msg_id = uuid.uuid4().hex
@@ -187,19 +208,10 @@ class Channels:
         return msg_id
 
     def receive(self, timeout: float) -> tuple[dict, list[bytes]] | None:
-        import websocket
-
-        self.ws.settimeout(timeout)
         try:
-            opcode, data = self.ws.recv_data()
-        except websocket.WebSocketTimeoutException:
+            return self.inbox.get(timeout=timeout)
+        except queue.Empty:
             return None
-        if opcode == websocket.ABNF.OPCODE_BINARY:
-            n = struct.unpack("!I", data[:4])[0]
-            offsets = list(struct.unpack(f"!{n}I", data[4:4 + 4 * n])) + [len(data)]
-            msg = json.loads(data[offsets[0]:offsets[1]])
-            return msg, [data[offsets[i]:offsets[i + 1]] for i in range(1, n)]
-        return json.loads(data), []
 
     def messages(self, seconds: float):
         deadline = time.monotonic() + seconds
@@ -209,9 +221,6 @@ class Channels:
                 yield got
 
 
-@pytest.mark.xfail(strict=True, reason="issue 20 item 1, not finished: with no front-end "
-                   "view connected, the kernel answers the name update (echo) but no "
-                   "download message comes back after the click; not yet explained")
 def test_save_html_through_the_websocket_writes_no_file(course):
     status, _, page = get(course.url + TOUR)
     assert status == 200
@@ -252,7 +261,7 @@ def test_save_html_through_the_websocket_writes_no_file(course):
                 "method": "update", "state": {"value": typed}, "buffer_paths": []}})
             ch.send("comm_msg", {"comm_id": save[0], "data": {
                 "method": "custom", "content": {"event": "click"}}})
-            for msg, buffers in ch.messages(30 if typed == names[0] else 8):
+            for msg, buffers in ch.messages(20):
                 content = msg.get("content", {})
                 seen.append((msg["msg_type"], str(content)[:300], len(buffers)))
                 if msg["msg_type"] == "execute_reply":
