@@ -1,7 +1,7 @@
 """The Voila application of ``graspviz class``: Voila's own, tightened.
 
 ``python -m graspviz.classroom_app`` takes Voila's command line (``graspviz.classroom``
-builds it) and runs :class:`ClassVoila`, a :class:`voila.app.Voila` that differs in four
+builds it) and runs :class:`ClassVoila`, a :class:`voila.app.Voila` that differs in five
 places only:
 
 * **Template URLs**: Voila's template static handler answers a URL of the template folder
@@ -13,6 +13,13 @@ places only:
   manager reaches, and it follows a symbolic link out of the served folder.
   :class:`CourseNotebooks` renders a ``.ipynb`` file only if its real path is the file
   itself inside the served folder (no link on the way), else 404.
+* **Kernel websockets speak the page's protocol only**: the Voila page opens its kernel's
+  websocket with Jupyter's ``v1.kernel.websocket.jupyter.org`` subprotocol. A client that
+  offers none gets Jupyter Server's legacy protocol, and there a widget message carrying a
+  buffer of about 1 MB (Save HTML's download) kept the server's event loop busy and its
+  memory growing by about 16 MB/s until it was killed (measured here; the cause inside
+  Jupyter Server is not pinned down). :class:`PageProtocolWebsocket` answers such a
+  client 400 instead.
 * **No contents API**: in folder mode Voila adds ``/voila/api/contents`` (a listing of the
   served folder, for its JavaScript tree page); the class template's course index is
   rendered on the server, so :class:`ClassVoila` leaves that handler out (404).
@@ -36,8 +43,13 @@ from voila.app import Voila
 from voila.static_file_handler import TemplateStaticFileHandler
 from voila.tornado.contentshandler import VoilaContentsHandler
 from voila.tornado.handler import TornadoVoilaHandler
+from voila.tornado.kernel_websocket_handler import VoilaKernelWebsocketHandler
 
-__all__ = ["ClassVoila", "CourseNotebooks", "TemplateStaticFiles", "main"]
+__all__ = ["PAGE_PROTOCOL", "ClassVoila", "CourseNotebooks", "PageProtocolWebsocket",
+           "TemplateStaticFiles", "main"]
+
+#: The kernel websocket subprotocol the Voila page speaks (JupyterLab's services).
+PAGE_PROTOCOL = "v1.kernel.websocket.jupyter.org"
 
 
 class TemplateStaticFiles(TemplateStaticFileHandler):
@@ -65,6 +77,18 @@ class CourseNotebooks(TornadoVoilaHandler):
         await super().get(path)
 
 
+class PageProtocolWebsocket(VoilaKernelWebsocketHandler):
+    """Voila's kernel websocket, for clients that offer :data:`PAGE_PROTOCOL` only (HTTP
+    400 otherwise)."""
+
+    async def get(self, *args: Any, **kwargs: Any) -> Any:
+        offered = self.request.headers.get("Sec-WebSocket-Protocol", "")
+        if PAGE_PROTOCOL not in [p.strip() for p in offered.split(",")]:
+            raise tornado.web.HTTPError(400, f"kernel websockets must offer the "
+                                        f"{PAGE_PROTOCOL} subprotocol, as the page does")
+        return await super().get(*args, **kwargs)
+
+
 class ClassVoila(Voila):
     """Voila with :class:`TemplateStaticFiles` and one template environment for every
     error page (see the module docstring)."""
@@ -79,6 +103,8 @@ class ClassVoila(Voila):
         for spec in super().init_handlers():
             if spec[1] is VoilaContentsHandler:
                 continue
+            if spec[1] is VoilaKernelWebsocketHandler:
+                spec = (spec[0], PageProtocolWebsocket, *spec[2:])
             if spec[1] is TornadoVoilaHandler and "render" in spec[0]:
                 spec = (spec[0], CourseNotebooks, *spec[2:])
             if spec[1] is TemplateStaticFileHandler:

@@ -21,7 +21,8 @@ closed (``connect_grace`` if the page closed within one tick of opening).
 
 A kernel that no page ever connected to (a ``GET`` whose client never opened the kernel's
 websocket, such as ``curl``) is shut down once ``connect_grace`` seconds have passed since
-the first tick that found it without a page, whatever its activity.
+the first tick that found it without a page and not busy (a kernel still running the
+notebook for its page is busy), whatever its last activity.
 
 **A cap on kernels**: ``max_kernels`` (0: no cap) bounds the kernels running or starting,
 warm pool included. A page asking for a kernel past the cap gets HTTP 503 (the class
@@ -138,12 +139,18 @@ class ClassKernelManager(AsyncMappingKernelManager):
         if kernel_id not in self:
             self._forget(kernel_id)
             return
-        if self.kernel_model(kernel_id).get("connections", 0):
+        model = self.kernel_model(kernel_id)
+        if model.get("connections", 0):
             self.unconnected_since.pop(kernel_id, None)
             self.ever_connected.add(kernel_id)
         else:
             since = self.unconnected_since.setdefault(kernel_id, time.monotonic())
             if kernel_id not in self.ever_connected:
+                if model.get("execution_state") in ("busy", "starting"):
+                    # still running the notebook for its page (a lesson without a warm
+                    # kernel): the page cannot connect before it is served
+                    self.unconnected_since[kernel_id] = time.monotonic()
+                    return
                 if time.monotonic() - since < self.connect_grace:
                     return
                 self.log.info("graspviz class: culling kernel %s: no page connected to it "

@@ -360,13 +360,21 @@ def test_culler_spares_a_handed_out_kernel_until_its_page_had_time_to_connect(mo
     tick(1040)  # a kernel already gone is left alone
     assert len(asked) == 2
     # a page that never connects: its kernel is shut down after connect_grace, not before,
-    # whatever Jupyter's idle rule says (a longer cull_idle_timeout does not keep it)
+    # whatever Jupyter's idle rule says (a longer cull_idle_timeout does not keep it); the
+    # grace starts once the kernel is no longer busy running the notebook for the page
     km.cull_idle_timeout = 600
+    states = {"b": "busy"}
+    monkeypatch.setattr(km, "kernel_model", lambda k: {"connections": connections[k],
+                                                       "execution_state": states.get(k)})
+    tick(1950, "b")
+    tick(1990, "b")  # busy for 40 s, longer than connect_grace: spared
+    assert "b" in alive and shut == []
+    states["b"] = "idle"  # served: the grace runs from the last busy tick
     tick(2000, "b")
-    tick(2029, "b")
+    tick(2019, "b")
     assert "b" in alive and len(asked) == 2 and shut == []
-    tick(2030, "b")
-    assert "b" not in alive and shut == [(2030, "b")] and len(asked) == 2
+    tick(2020, "b")
+    assert "b" not in alive and shut == [(2020, "b")] and len(asked) == 2
     assert km.unconnected_since == {} and km.ever_connected == set()
 
 

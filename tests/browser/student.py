@@ -17,6 +17,7 @@ import json
 import re
 import time
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any
 
 from harness import VIEWER
@@ -223,13 +224,18 @@ class Student:
             assert max(moves) >= min_changed, (
                 f"{label}: the scene changed but the canvas did not, on any move: {moves} px")
 
-    def save_html(self, name: str) -> None:
-        """Type ``name`` into the toolbar's file box, tick "overwrite" (a rerun finds the
-        file of the last run), press Save HTML and wait for its "saved" message."""
+    def save_html(self, name: str) -> str:
+        """Type ``name`` into the toolbar's file box and press Save HTML: under Voila the
+        browser receives the page as a download named ``name`` (nothing is written on the
+        server); wait for it and its "sent ... to your browser" message, and return the
+        downloaded page's text."""
         self.page.fill(".graspviz-save-name input", name)
-        self.page.check(".graspviz-save-overwrite input")
-        self.button("Save HTML").click()
-        self.page.wait_for_selector("text=saved", timeout=20_000)
+        with self.page.expect_download(timeout=30_000) as info:
+            self.button("Save HTML").click()
+        download = info.value
+        assert download.suggested_filename == name, download.suggested_filename
+        self.page.wait_for_selector("text=to your browser", timeout=20_000)
+        return Path(download.path()).read_text(encoding="utf-8")
 
     def wait_for_items(self, items: list[str], timeout_s: float = 60.0,
                        stable_s: float = 0.0) -> dict:

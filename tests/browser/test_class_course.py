@@ -7,9 +7,10 @@ One ``graspviz class`` server serving the whole course (a warm tour kernel, a ca
   exactly :data:`SERVED`; everything else (template files, ``/voila/files/``, Jupyter's
   own pages, path traversal, a symbolic link, a notebook outside the course) is 403 or 404
   from our template, with no outside link; the kernel REST endpoints refuse writes;
-* a websocket client that drives Save HTML as the page would (the widgets' comm messages):
-  the kernel sends the page back as a download and no file appears on the server; code
-  sent in an ``execute_request`` is dropped;
+* a websocket client that drives Save HTML as the page would (the widgets' comm messages,
+  in the page's websocket protocol; a client offering no subprotocol is refused): the
+  kernel sends the page back as a download and no file appears on the server; code sent
+  in an ``execute_request`` is dropped;
 * a student in Chromium who opens the course index, the tour, follows every lesson link
   and comes back by the lesson's link to the tour: every page draws, no request leaves the
   machine and no request fails;
@@ -24,7 +25,6 @@ import json
 import os
 import queue
 import re
-import struct
 import threading
 import time
 import urllib.error
@@ -43,7 +43,7 @@ from graspviz import classroom
 pytestmark = pytest.mark.browser
 
 CAP = 6  # kernels
-GRACE = 10  # s: a kernel no page connected to
+GRACE = 30  # s: a kernel no page connected to (a loaded 2-core machine needs it)
 CULL_IDLE = 5  # s: a closed page's kernel
 LESSONS = classroom.lessons()
 TOUR = "voila/render/00_tour.ipynb"
@@ -168,14 +168,18 @@ def test_kernel_rest_endpoints_refuse_writes(course):
 
 # -- the websocket: Save HTML as a hostile client sends it -----------------------------------
 class Channels:
-    """A raw Jupyter kernel websocket (the page's protocol): JSON frames out, JSON or
-    binary (with buffers) frames in."""
+    """A raw Jupyter kernel websocket, spoken as the page speaks it (Jupyter's
+    ``v1.kernel.websocket.jupyter.org`` protocol: binary frames, little-endian offsets)."""
 
-    def __init__(self, url: str, kernel: str) -> None:
+    PROTOCOL = "v1.kernel.websocket.jupyter.org"
+
+    def __init__(self, url: str, kernel: str, protocol: str | None = PROTOCOL) -> None:
         import websocket
 
         ws_url = url.replace("http://", "ws://") + f"api/kernels/{kernel}/channels"
-        self.ws = websocket.create_connection(ws_url, timeout=None)
+        self.ws = websocket.create_connection(
+            ws_url, timeout=None, subprotocols=[protocol] if protocol else None)
+        self.v1 = protocol is not None
         self.session = uuid.uuid4().hex
         # one reader thread with blocking reads: a read timeout inside a large frame (the
         # 0.9 MB download) would lose its bytes
@@ -190,21 +194,36 @@ class Channels:
                 opcode, data = self.ws.recv_data()
             except (websocket.WebSocketException, OSError):
                 return
-            if opcode == websocket.ABNF.OPCODE_BINARY:
-                n = struct.unpack("!I", data[:4])[0]
-                offsets = list(struct.unpack(f"!{n}I", data[4:4 + 4 * n])) + [len(data)]
-                msg = json.loads(data[offsets[0]:offsets[1]])
-                self.inbox.put((msg, [data[offsets[i]:offsets[i + 1]] for i in range(1, n)]))
+            if opcode == websocket.ABNF.OPCODE_BINARY and self.v1:
+                n = int.from_bytes(data[:8], "little")
+                offsets = [int.from_bytes(data[8 + 8 * i:16 + 8 * i], "little")
+                           for i in range(n)]
+                parts = [data[offsets[i]:offsets[i + 1]] for i in range(n - 1)]
+                header, parent, metadata, content = (json.loads(x) for x in parts[1:5])
+                self.inbox.put(({"channel": parts[0].decode(), "header": header,
+                                 "msg_type": header["msg_type"], "parent_header": parent,
+                                 "metadata": metadata, "content": content}, parts[5:]))
             elif opcode == websocket.ABNF.OPCODE_TEXT:
                 self.inbox.put((json.loads(data), []))
 
     def send(self, msg_type: str, content: dict, channel: str = "shell") -> str:
+        import websocket
+
         msg_id = uuid.uuid4().hex
-        self.ws.send(json.dumps({
-            "header": {"msg_id": msg_id, "msg_type": msg_type, "session": self.session,
-                       "username": "student", "version": "5.3", "date": ""},
-            "parent_header": {}, "metadata": {}, "content": content, "channel": channel,
-            "buffers": []}))
+        header = {"msg_id": msg_id, "msg_type": msg_type, "session": self.session,
+                  "username": "student", "version": "5.4", "date": ""}
+        if not self.v1:
+            self.ws.send(json.dumps({"header": header, "parent_header": {}, "metadata": {},
+                                     "content": content, "channel": channel}))
+            return msg_id
+        parts = [channel.encode()] + [json.dumps(x).encode()
+                                      for x in (header, {}, {}, content)]
+        offsets = [8 * (len(parts) + 2)]
+        for part in parts:
+            offsets.append(offsets[-1] + len(part))
+        frame = b"".join([(len(parts) + 1).to_bytes(8, "little"),
+                          *(o.to_bytes(8, "little") for o in offsets), *parts])
+        self.ws.send(frame, opcode=websocket.ABNF.OPCODE_BINARY)
         return msg_id
 
     def receive(self, timeout: float) -> tuple[dict, list[bytes]] | None:
@@ -227,7 +246,13 @@ def test_save_html_through_the_websocket_writes_no_file(course):
     watched = (REPO / "notebooks", REPO / "tests", Path.home())
     before = files_under(REPO / "notebooks", REPO / "tests")
     top = set(os.listdir(REPO)) | set(os.listdir(Path.home()))
-    ch = Channels(course.url, _kernel_of(page))
+    import websocket
+
+    kernel = _kernel_of(page)
+    with pytest.raises(websocket.WebSocketBadStatusException) as legacy:
+        Channels(course.url, kernel, protocol=None)  # Jupyter's legacy protocol: refused
+    assert legacy.value.status_code == 400
+    ch = Channels(course.url, kernel)
     try:
         ch.send("comm_info_request", {"target_name": "jupyter.widget"})
         comms = {}

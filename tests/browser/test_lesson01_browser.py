@@ -116,11 +116,12 @@ def test_lesson01_panel_every_control(lesson01_server, browser, tmp_path):
           + Math.abs(now[i + 1] - was[i + 1]) + Math.abs(now[i + 2] - was[i + 2]) > 30) n++;
         return n; }""")
     assert back < 0.002 * len_px(page), f"Reset view did not frame the scene again ({back} px)"
+    # Save HTML under Voila: a download in the browser, no file on the server
     saved = REPO / "notebooks" / "lesson01_browser_test.html"
-    st.save_html(saved.name)
+    downloaded = st.save_html(saved.name)
     st.check("Save HTML")
-    assert saved.is_file() and "<html" in saved.read_text()[:2000].lower(), saved
-    saved.unlink()
+    assert "<html" in downloaded[:2000].lower() and len(downloaded) > 10_000
+    assert not saved.exists(), saved
 
     # the exercise, answered in the boxes (z with the wrong sign), then right
     tip = (0.11843704, 0.025, -0.06956062)

@@ -258,16 +258,10 @@ def test_lesson02_every_control(lesson02_server, browser):
     press(st, "Run")
     assert "✓ preshape" in stage_text(st)
     press(st, "Reset view")
+    # Save HTML under Voila: the browser gets the page as a download, the server no file
     saved = LESSON02.parent / f"lesson02_browser_test_{os.getpid()}.html"
-    try:  # a name of its own, so that a file left from another run does not stop it
-        name = page.locator(".widget-text input").first  # the toolbar's file name
-        name.fill(saved.name)
-        name.press("Enter")
-        st.button("Save HTML").click()
-        page.wait_for_selector("text=saved", timeout=10_000)
-        assert saved.exists()
-    finally:
-        saved.unlink(missing_ok=True)
+    downloaded = st.save_html(saved.name)
+    assert "<html" in downloaded[:2000].lower() and not saved.exists()
     st.check("Save HTML")
 
     # the exercise: every choice, Check, the solution on request

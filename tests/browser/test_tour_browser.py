@@ -140,11 +140,12 @@ def test_tour_full_app_every_control(tour_server, browser, tmp_path):
         st.drive_slider(label)
     st.button("Reset view").click()
     st.check("Reset view")
+    # Save HTML under Voila: a download in the browser, no file on the server
     saved = REPO / "notebooks" / "tour_browser_test.html"
-    st.save_html(saved.name)
+    downloaded = st.save_html(saved.name)
     st.check("Save HTML")
-    assert saved.is_file() and "<html" in saved.read_text()[:2000].lower(), saved
-    saved.unlink()
+    assert "<html" in downloaded[:2000].lower() and len(downloaded) > 10_000
+    assert not saved.exists(), saved
     print(f"tour, App synergy slider -> redraw: {summary(synergy)}")
     print(f"tour, full App: {st.actions} actions checked in {time.monotonic() - t0:.1f} s")
     assert statistics.median(synergy) < 50, summary(synergy)
