@@ -36,20 +36,22 @@ from pathlib import Path
 import pytest
 from harness import REPO, VIEWER, _descendants
 from test_class_kernels import ClassServerProcess, wait_until
+from test_class_kernels import page_kernel_id as page_kernel
 from test_class_offline import guarded_page
 
 from graspviz import classroom
 
 pytestmark = pytest.mark.browser
 
-CAP = 6  # kernels
+CAP = 14  # kernels: the nine warm ones (one per notebook) and room for the walk
 GRACE = 30  # s: a kernel no page connected to (a loaded 2-core machine needs it)
 CULL_IDLE = 5  # s: a closed page's kernel
 LESSONS = classroom.lessons()
 TOUR = "voila/render/00_tour.ipynb"
-#: Every URL pattern the server answers with 200 (the report lists these).
+#: Every URL pattern the server answers with 200 (from Voila's handler table as
+#: ClassVoila changes it; the probes below check the ones marked in the tests).
 SERVED = [
-    "/ (the course index)",
+    "/ and /voila/tree[/<folder>] (the course index)",
     "/voila/render/<lesson>.ipynb (each lesson of notebooks/)",
     "/voila/static/<file> (Voila's scripts and styles)",
     "/voila/templates/<template>/static/<file> (template assets: our Font Awesome copy)",
@@ -63,7 +65,7 @@ SERVED = [
 @pytest.fixture(scope="module")
 def course():
     server = ClassServerProcess(None, pool=1, cull_idle=CULL_IDLE, refill_delay=0,
-                                max_kernels=CAP, connect_grace=GRACE, lesson_pool=0).start()
+                                max_kernels=CAP, connect_grace=GRACE, lesson_pool=1).start()
     try:
         server.wait_pool()
         yield server
@@ -328,13 +330,17 @@ def test_a_student_follows_the_whole_course(course, browser):
     drawn = {}
     for href in lessons:
         page.click(f"a[href='{href}'] >> nth=0")
-        page.wait_for_url(re.compile(rf"/voila/render/{re.escape(href)}$"), timeout=60_000)
+        page.wait_for_url(re.compile(rf"/voila/render/{re.escape(href)}$"), timeout=60_000,
+                          wait_until="commit")
         page.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=150_000)
+        # served from the lesson's own warm pool
+        assert f"Using pre-heated kernel: {page_kernel(page)} for {href}" in course.log_text()
         drawn[href] = round(time.monotonic() - t0, 1)
         back = page.locator("a[href='00_tour.ipynb']")
         assert back.count() >= 1, f"{href} has no link back to the tour"
         back.last.click()
-        page.wait_for_url(re.compile(r"/voila/render/00_tour\.ipynb$"), timeout=60_000)
+        page.wait_for_url(re.compile(r"/voila/render/00_tour\.ipynb$"), timeout=60_000,
+                          wait_until="commit")
         page.wait_for_selector("a[href='01_meet_the_hands.ipynb']", timeout=120_000)
     page.wait_for_timeout(1000)
     print(f"course walk: lessons drawn at {drawn} s; {time.monotonic() - t0:.0f} s in all")
