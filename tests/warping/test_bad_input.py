@@ -1,5 +1,6 @@
 """Bad input to contact warping (issue 23, item 1): no silent wrong result."""
 
+import re
 import warnings
 
 import numpy as np
@@ -74,9 +75,12 @@ def test_a_contact_far_from_the_source_surface_is_refused(request, which):
     assert good.points.shape == grasp.contacts.shape
     far = grasp.contacts.copy()
     far[2] += np.array([10.0, 0.0, 0.0])                  # 10 m away
-    with pytest.raises(WarpError, match=r"1 do not, contact 2 is (9\.9|10)\d* m from") as info:
+    with pytest.raises(WarpError, match=r"1 do not, contact 2 is [\d.]+ m from") as info:
         w.map_contacts(far, grasp.normals)
     assert info.value.name == "contacts" and info.value.allowed
+    # the stated distance: 10 m less at most the mug's size (about 0.15 m) on the way
+    stated = float(re.search(r"contact 2 is ([\d.]+) m", str(info.value)).group(1))
+    assert 9.8 < stated <= 10.0 + 1e-9
 
 
 def test_the_tolerance_is_the_stated_one_on_a_source_object(mug_warp):
