@@ -1,13 +1,14 @@
 """The default synthetic demonstrations, generated once and shipped as ``.npz`` files.
 
 Generating the default data (:func:`graspviz.demos.synthetic_demonstrations`, seed 0, every
-type) closes 432 synthetic hands on their objects and takes about 1.5 s of CPU, too long
-for the first Step of a lesson (issue 10: no Step over 1 s). ``tools/make_demo_data.py``
-therefore writes each type's default dataset to ``graspviz/data/demos/`` with
-:meth:`~graspviz.demos.Demonstrations.save_npz`; :func:`shipped_demonstrations` reads it back
-with the ordinary loader (:func:`graspviz.demos.load_npz`, every check applied) in about
-8 ms. The files are **synthetic**: every demonstration's ``source`` names the generator,
-its model and its seed, exactly as the generator's own output does.
+type) closes a synthetic hand on its object for every demonstration, too slow for the
+first Step of a lesson (``benchmarks/bench_synergies.py`` prints both times).
+``tools/make_demo_data.py`` therefore writes each type's default dataset to
+``graspviz/data/demos/`` with :meth:`~graspviz.demos.Demonstrations.save_npz`;
+:func:`shipped_demonstrations` reads it back with the ordinary loader
+(:func:`graspviz.demos.load_npz`, every check applied). The files are **synthetic**: every
+demonstration's ``source`` names the generator, its model and its seed, exactly as the
+generator's own output does.
 
 A file is used only when its name carries the generator's current
 :data:`~graspviz.demos.synthetic.MODEL_VERSION`; after a change of the model the

@@ -148,12 +148,10 @@ def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = D
     relative for ``n_starts >= 12``, measured, not proved: pass ``method="qhull"`` where
     an exact value is needed. ``backend``: ``"compiled"`` (default, numba) or ``"numpy"``
     (see the module docstring); they agree to 6e-12 relative on the benchmark's grasps.
-    **Speed** (the benchmark's 10,000 grasps, force closure included, on the project's
-    2-core machine, quiet): 0.36 to 0.40 s wall on two threads (0.62 s on one), within the
-    issue's target of 0.5 s; ``backend="numpy"`` 1.5 to 1.9 s. The first call in a fresh checkout
-    waits about 10 s for numba to compile the loops (``scripts/setup`` does that once with
-    ``python -m graspviz.warm_up``; numba caches them). Qhull takes about 8 ms CPU per
-    closing grasp, about 100 times longer than the compiled walks.
+    **Speed**: ``benchmarks/bench_hypotheses.py`` prints the time of 10,000 grasps per
+    backend and Qhull's beside them. The first call in a fresh checkout waits for numba to
+    compile the loops (``scripts/setup`` does that once with ``python -m
+    graspviz.warm_up``; numba caches them).
 
     Returns
     -------
