@@ -42,7 +42,6 @@ def main() -> None:
     from graspviz.medial import medial_spheres
     from graspviz.objects import pose_xyz_yaw
     from graspviz.quality import contact_wrenches, epsilon, force_closure
-    from graspviz.quality._backend import BACKENDS, resolve
     from graspviz.quality.polar import DEFAULT_STARTS, WORKERS, polar_epsilon
     from graspviz.quality.positive_span import origin_inside_hull
 
@@ -79,8 +78,7 @@ def main() -> None:
     rho = 0.5 * paper_object("box").size
     kw = dict(centre=np.zeros(3), torque_scale=rho)
     print(f"load average before (1, 5, 15 min): {', '.join(f'{x:.1f}' for x in os.getloadavg())}"
-          f" on {os.cpu_count()} cores; threads: {WORKERS} (workers=None); backends: "
-          f"{', '.join(BACKENDS)} (default {resolve(None)!r})")
+          f" on {os.cpu_count()} cores; threads: {WORKERS} (workers=None)")
     fc, t_fc, c_fc = _timed_cpu(force_closure, P, N, 0.5, **kw)
     print(f"force closure alone (exact: rank test + phase-1 simplex, compiled): {t_fc:.2f} s "
           f"wall, {c_fc:.2f} s CPU, {fc.mean() * 100:.0f} % in closure")
@@ -89,7 +87,7 @@ def main() -> None:
     assert np.array_equal(eps > 0, fc)
     walls = sorted(r[1] for r in runs)
     t_eps, c_eps = walls[1], sorted(r[2] for r in runs)[1]
-    print(f"epsilon (method='polar', backend='compiled', the defaults; its closure test "
+    print(f"epsilon (method='polar', the default; its closure test "
           f"included, eps > 0 exactly when in closure), three runs: "
           f"{', '.join(f'{t:.3f}' for t in walls)} s wall; median {t_eps:.3f} s wall, "
           f"{c_eps:.2f} s CPU = force closure + epsilon together: {t_eps / 0.5:.2f} x the "
@@ -102,11 +100,6 @@ def main() -> None:
     one, t_one, c_one = _timed_cpu(epsilon, P, N, 0.5, workers=1, **kw)
     print(f"  on one thread (workers=1): {t_one:.3f} s wall, {c_one:.2f} s CPU, same values: "
           f"{np.array_equal(one, eps)}")
-    slow, t_np, c_np = _timed_cpu(epsilon, P, N, 0.5, backend="numpy", **kw)
-    print(f"  backend='numpy' (the same algorithms in numpy lock step, no compiler): "
-          f"{t_np:.2f} s wall, {c_np:.2f} s CPU ({t_np / 0.5:.1f} x the target); largest "
-          f"relative difference to the compiled values {np.max(np.abs(slow[fc] / eps[fc] - 1)):.1e}"
-          f", closure identical: {np.array_equal(slow > 0, fc)}")
     exact, t_exact, c_exact = _timed_cpu(epsilon, P, N, 0.5, method="qhull", **kw)
     closing = int(fc.sum())
     per = c_exact / max(closing, 1)

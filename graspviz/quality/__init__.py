@@ -3,9 +3,9 @@
 * :mod:`.wrenches`: friction-cone edges and contact wrenches (the conventions: outward
   normals, edges with normal component 1, ``n_edges = 8``, torque scale ``rho``).
 * :mod:`.positive_span`: whether the origin is strictly inside a point set's hull, exact
-  and batched (rank by SVD, phase-1 simplex in lock step).
-* :mod:`.polar`: epsilon by walks on the vertices of the polar polytope, all grasps in
-  lock step (an upper bound, measured equal to Qhull's value to 1e-6 relative).
+  and batched (rank test, then a compiled phase-1 simplex per set).
+* :mod:`.polar`: epsilon by compiled walks on the vertices of the polar polytope (an upper
+  bound; the tests check it against Qhull's value to 1e-6 relative).
 * :mod:`.closure`: :func:`force_closure` (exact, vectorised) and :func:`epsilon`
   (``method="polar"``, the default, or ``"qhull"``: one ``ConvexHull`` per grasp, exact).
 """

@@ -22,14 +22,11 @@ closure (others are 0 without a hull); it is the reference. ``method="polar"`` (
 default, :mod:`graspviz.quality.polar`): walks on the vertices of the polar polytope
 (simplex tableaux updated by rank-one steps), whose answer is always an upper bound on
 epsilon and is exact when a walk ends on the nearest facet. Sampling directions alone is
-not enough: even 200,000 random directions miss the 6-D minimum by about 17 % (measured),
-so the walks refine them.
+not enough (a sampled support function only bounds epsilon from above, and in 6-D many
+directions are needed to come near the minimum), so the walks refine them.
 
-Neither has a Python loop per grasp. Two implementations of the simplex and the walks give
-the same answers (``backend``, :mod:`graspviz.quality._backend`): ``"compiled"``, the
-default, runs them one grasp after another as loops compiled by numba (their tableaux stay
-in the CPU's cache); ``"numpy"`` runs all grasps in lock step in numpy arrays (no
-compiler; about five times slower). Both split the grasps between up to two threads.
+The simplex and the walks run one grasp after another as compiled loops
+(:func:`graspviz._jit.njit`), the grasps split between up to two threads.
 """
 
 from __future__ import annotations
@@ -60,8 +57,8 @@ def _wrenches(points, normals, mu, n_edges, centre, torque_scale, torsion, valid
 def force_closure(points: np.ndarray, normals: np.ndarray, mu: float,
                   n_edges: int = DEFAULT_EDGES, centre: np.ndarray | None = None,
                   torque_scale: float | np.ndarray | None = None, torsion: float = 0.0,
-                  valid: np.ndarray | None = None, workers: int | None = None,
-                  backend: str | None = None) -> bool | np.ndarray:
+                  valid: np.ndarray | None = None,
+                  workers: int | None = None) -> bool | np.ndarray:
     """Whether each grasp is in force closure (exact, vectorised; see the module docstring).
 
     Parameters
@@ -80,16 +77,13 @@ def force_closure(points: np.ndarray, normals: np.ndarray, mu: float,
         Contacts that touch (others are ignored).
     workers : int, optional
         Threads for the simplex (default: up to 2; the answer does not depend on it).
-    backend : {"compiled", "numpy"}, optional
-        The simplex as compiled loops (numba; the default when it is installed) or in
-        numpy lock step; the same answers (:mod:`graspviz.quality._backend`).
 
     Returns
     -------
     bool, or ndarray of bool with shape (G,)
     """
     W, single = _wrenches(points, normals, mu, n_edges, centre, torque_scale, torsion, valid)
-    out = origin_inside_hull(W, workers=workers, backend=backend)
+    out = origin_inside_hull(W, workers=workers)
     return bool(out[0]) if single else out
 
 
@@ -121,8 +115,8 @@ def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = D
             centre: np.ndarray | None = None, torque_scale: float | np.ndarray | None = None,
             torsion: float = 0.0, valid: np.ndarray | None = None, joggle: bool = False,
             method: str = "polar", n_starts: int = DEFAULT_STARTS,
-            n_directions: int = DEFAULT_DIRECTIONS, workers: int | None = None,
-            backend: str | None = None) -> float | np.ndarray:
+            n_directions: int = DEFAULT_DIRECTIONS,
+            workers: int | None = None) -> float | np.ndarray:
     """Ferrari-Canny epsilon (L1) of each grasp: 0 exactly when not in force closure.
 
     Same parameters and conventions as :func:`force_closure`. The value is dimensionless
@@ -137,21 +131,14 @@ def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = D
     directions with the smallest support function
     (:func:`graspviz.quality.polar.polar_epsilon`); ``workers`` threads (default: up to 2)
     share the walks and the closure test, with the same result. It never returns less
-    than epsilon (up to round-off, 1e-11 relative) and equals it when a walk reaches the
-    nearest facet. **Measured agreement with Qhull** (relative error of the polar value;
-    ``benchmarks/bench_hypotheses.py`` and ``tests/quality/test_polar.py``): with the
-    default ``n_starts = 12``, at most 1e-11 on all 8,062 closing grasps of the benchmark
-    (the Alex hand's hypotheses, perturbed), and at most 3e-11 on the tests' seeded
-    random, paper-box and planar grasps (about 3,000 closing ones); with ``n_starts = 8``,
-    6 of the 8,062 came out too large, by up to 45 %, with 4, 128 of them, by up to a
-    factor 8 (the walks stop at local minima). The stated tolerance is therefore 1e-6
-    relative for ``n_starts >= 12``, measured, not proved: pass ``method="qhull"`` where
-    an exact value is needed. ``backend``: ``"compiled"`` (default, numba) or ``"numpy"``
-    (see the module docstring); they agree to 6e-12 relative on the benchmark's grasps.
-    **Speed**: ``benchmarks/bench_hypotheses.py`` prints the time of 10,000 grasps per
-    backend and Qhull's beside them. The first call in a fresh checkout waits for numba to
-    compile the loops (``scripts/setup`` does that once with ``python -m
-    graspviz.warm_up``; numba caches them).
+    than epsilon (up to round-off) and equals it when a walk reaches the nearest facet.
+    How often it does is measured, not proved: ``tests/quality/test_polar.py`` checks the
+    default ``n_starts = 12`` against Qhull to 1e-6 relative on seeded random, paper-box
+    and planar grasps, and ``benchmarks/bench_hypotheses.py`` reports the agreement on its
+    grasps and for fewer starts (fewer walks end on the nearest facet). Pass
+    ``method="qhull"`` where an exact value is needed. The first call in a fresh checkout
+    waits for numba to compile the loops (``python -m graspviz.warm_up`` does that once;
+    numba caches them).
 
     Returns
     -------
@@ -162,10 +149,10 @@ def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = D
     n_starts = check_int("n_starts", n_starts, 1, 1024)
     n_directions = check_int("n_directions", n_directions, 1, 100_000)
     W, single = _wrenches(points, normals, mu, n_edges, centre, torque_scale, torsion, valid)
-    closed = origin_inside_hull(W, workers=workers, backend=backend)
+    closed = origin_inside_hull(W, workers=workers)
     if method == "polar":
         out = polar_epsilon(W, closed, n_starts=n_starts, n_directions=n_directions,
-                            workers=workers, backend=backend)
+                            workers=workers)
     else:
         out = np.zeros(len(W))
         for g in np.flatnonzero(closed):

@@ -6,61 +6,46 @@ when the origin is strictly inside ``P``). A vertex ``y`` of ``Q`` (``d`` linear
 independent constraints tight: a *basis*) is a facet ``{x : y . x = 1}`` of ``P``, at
 distance ``1 / |y|`` from the origin; so epsilon, the smallest facet distance, is
 ``1 / max |y|`` over ``Q``: the maximum of a convex function over a polytope, which has
-local maxima. A vectorised exact method would have to enumerate facets (Qhull finds about
-1,600 on the benchmark's 5-contact, 40-wrench grasps); this module does a local search:
+local maxima. An exact method enumerates the facets (Qhull, :func:`graspviz.quality.
+hull_epsilon`); this module does a local search, per grasp:
 
 1. the support function ``h(u) = max_j w_j . u`` (an upper bound on epsilon for every unit
-   ``u``) on a fixed, seeded set of ``n_directions`` directions, by one matrix product;
+   ``u``) on a fixed, seeded set of ``n_directions`` directions;
 2. from each of the ``n_starts`` directions with the smallest ``h``: move from ``y = 0``
    along it, then along its projection onto the tight constraints' null space, until ``d``
    constraints are tight (a vertex);
 3. **climb**: follow all ``d`` edges of the vertex to their far ends (a ratio test each),
    move to the farthest neighbour while it is farther, stop at a vertex none of whose
    neighbours is (a locally nearest facet of ``P``). Each walk keeps the simplex method's
-   tableau (its edge directions, their products with every wrench, the vertex and its
-   slacks), so a pivot is a rank-one update, no matrix product; the tableau is computed
-   afresh every ``REFACTOR`` pivots.
+   tableau (its edge directions ``E (d, d)``, their products with every wrench
+   ``S (d, N)``, the vertex and its slacks), so a pivot is a rank-one update, no matrix
+   product; the tableau is computed afresh every ``REFACTOR`` pivots. A walk stops early
+   at a vertex an earlier walk of its grasp visited (the climb from a vertex is determined
+   by the vertex, so it would only repeat that walk).
 
-The walks run in lock step, ``(walks, d, N)`` arrays, no Python loop per grasp; a walk
-leaves the arrays when it ends, and also when it reaches a vertex that another walk of its
-grasp is at or has been at (the climb from a vertex is determined by the vertex, so it
-would only repeat that walk). Chunks of ``PROBLEMS_PER_CHUNK`` walks run on ``WORKERS``
-threads. Each vertex visited is a facet, so the answer (the smallest over the walks and
-the sampled ``h``) is an **upper bound** on epsilon, exact when one walk ends on the
-nearest facet. How often that happens is measured, not proved: see
-:func:`graspviz.quality.closure.epsilon` for the figures and ``tests/quality/test_polar.py``
-for the check against Qhull. Grasp polars are highly degenerate (on the benchmark's grasps
-most end vertices have 11 tight wrenches: a facet that holds one contact's whole friction
-cone and 3 more), so the walks run on wrenches scaled by ``1 + joggle * U(0, 1)``
-(seeded), and each end basis is solved again on the exact wrenches. The value reported is
-the support function ``h`` on the exact wrenches in the walks' end directions: a bound
-whatever round-off did to a walk.
+Each vertex visited is a facet, so the answer (the smallest over the walks and the sampled
+``h``) is an **upper bound** on epsilon, exact when one walk ends on the nearest facet.
+How often that happens is measured, not proved (``tests/quality/test_polar.py`` checks it
+against Qhull; ``benchmarks/bench_hypotheses.py`` on the benchmark's grasps). Grasp polars
+are highly degenerate (a facet often holds one contact's whole friction cone), so the walks
+run on wrenches scaled by ``1 + joggle * U(0, 1)`` (seeded), and each end basis is solved
+again on the exact wrenches. The value reported is the support function ``h`` on the exact
+wrenches in the walks' end directions: a bound whatever round-off did to a walk.
 
-Two implementations (``backend``): ``"compiled"`` (the default,
-:mod:`._polar_compiled`) runs the walks of one grasp after another as numba-compiled loops,
-so a walk's tableau stays in the CPU's cache; ``"numpy"`` runs them in lock step as
-described here. They agree to round-off (6e-12 relative on the benchmark's grasps). The
-compiled walks take 0.27 s wall on two threads for the benchmark's 10,000 grasps (0.52 s
-CPU; about three quarters of it reaching the start vertices, a quarter the climbs), the
-lock-step ones about 1.1 s on a quiet machine. In lock step (figures from
-``benchmarks/bench_hypotheses.py``, 10,000 grasps, 8,062 closing, 12
-starts, measured): 96,744 walks, 376,765 walk-pivot steps (ratio tests of a live walk) in
-19 lock-step pivots per chunk on average (24 at most); 73,284 walks stop at a vertex
-another walk of their grasp has visited (after 4 steps, median), the other 23,460 (2.9 per
-grasp) at a local maximum (after 3, median; 11 for 1 %). Every array operation of a step
-touches the ``d x N`` tableau of each live walk, so the climbs cost about three quarters
-of the time (one CPU, about 5 microseconds per walk-pivot step), reaching the start
-vertices about a sixth, the sampled support function 2 %.
+The kernels are loops over one grasp's ``(N, d)`` wrenches (a walk's tableau stays in the
+CPU's cache), compiled through :func:`graspviz._jit.njit` (``nogil``: chunks of grasps run
+on threads side by side). ``tests/quality/lockstep.py`` holds the same algorithm in numpy
+lock step as the tests' oracle.
 """
 
 from __future__ import annotations
 
 import os
-from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
-from ._backend import resolve, split_run
+from .._jit import njit
+from .positive_span import split_run
 
 __all__ = ["DEFAULT_DIRECTIONS", "DEFAULT_STARTS", "JOGGLE", "direction_set", "polar_epsilon"]
 
@@ -73,8 +58,6 @@ DEFAULT_DIRECTIONS = 64
 JOGGLE = 1e-7
 #: Pivots after which a walk stops (its vertex is still a facet: an upper bound).
 MAX_PIVOTS = 200
-#: Walks processed together (memory: about 20 kB each).
-PROBLEMS_PER_CHUNK = 4096
 #: Threads :func:`polar_epsilon` uses by default (two at most: the chunks share memory
 #: bandwidth, and a machine's other cores are often busy).
 WORKERS = min(2, os.cpu_count() or 1)
@@ -99,245 +82,369 @@ def _normalised(W: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return W / scale[:, None, None], scale
 
 
-def _inv(B: np.ndarray) -> np.ndarray:
-    """Batched inverse; an exactly singular basis gets its pseudo-inverse."""
-    try:
-        return np.linalg.inv(B)
-    except np.linalg.LinAlgError:
-        out = np.empty_like(B)
-        singular = np.linalg.det(B) == 0.0        # the same LU factorisation as inv's
-        out[~singular] = np.linalg.inv(B[~singular])
-        out[singular] = np.linalg.pinv(B[singular])
-        return out
+def _normalised(W: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    W = np.asarray(W, dtype=float)
+    scale = np.max(np.linalg.norm(W, axis=-1), axis=1)
+    scale = np.where(scale > 0.0, scale, 1.0)
+    return W / scale[:, None, None], scale
 
 
-def _grouped(W: np.ndarray, v: np.ndarray, M: int) -> np.ndarray:
-    """``w_j . v`` for ``W (g, N, d)`` and ``v (g * M, d)``, walk ``p`` on grasp ``p // M``:
-    ``(g * M, N)``, one matrix product per grasp."""
-    g, N, d = W.shape
-    return np.matmul(W, v.reshape(g, M, d).transpose(0, 2, 1)).transpose(0, 2, 1).reshape(-1, N)
+#: The end of a walk (:func:`_climb`): stopped at ``MAX_PIVOTS``, at a local maximum, on an
+#: unbounded edge, at a vertex an earlier walk visited, on a singular basis.
+_STOPPED, _LOCAL_MAX, _UNBOUNDED, _MERGED, _FAILED = 0, 1, 2, 3, 4
 
 
-def _to_vertex(W: np.ndarray, u: np.ndarray):
-    """From ``y = 0`` move along ``u (g * M, d)`` (``M`` directions per grasp of
-    ``W (g, N, d)``), then along its projection onto the tight constraints' null space,
-    until ``d`` constraints are tight: a vertex of ``Q``.
+@njit(cache=True, nogil=True)
+def _invert(B: np.ndarray, out: np.ndarray) -> bool:
+    """``out = B^-1`` by Gauss-Jordan elimination with partial pivoting; False if a pivot
+    is exactly 0 (a singular basis)."""
+    d = B.shape[0]
+    A = B.copy()
+    for i in range(d):
+        for j in range(d):
+            out[i, j] = 1.0 if i == j else 0.0
+    for c in range(d):
+        p, big = c, abs(A[c, c])
+        for r in range(c + 1, d):
+            if abs(A[r, c]) > big:
+                p, big = r, abs(A[r, c])
+        if big == 0.0:
+            return False
+        if p != c:
+            for j in range(d):
+                A[c, j], A[p, j] = A[p, j], A[c, j]
+                out[c, j], out[p, j] = out[p, j], out[c, j]
+        f = 1.0 / A[c, c]
+        for j in range(d):
+            A[c, j] *= f
+            out[c, j] *= f
+        for r in range(d):
+            if r != c and A[r, c] != 0.0:
+                m = A[r, c]
+                for j in range(d):
+                    A[r, j] -= m * A[c, j]
+                    out[r, j] -= m * out[c, j]
+    return True
 
-    Returns ``(y (P, d), basis (P, d) int, ray (P,) bool)``, ``P = g * M``; ``ray`` marks
-    problems where a direction met no constraint (``Q`` unbounded: not in force closure).
-    """
-    g, N, d = W.shape
-    P = len(u)
-    M = P // g
-    y = np.zeros((P, d))
-    basis = np.zeros((P, d), dtype=np.int64)
-    Qb = np.zeros((P, d, d))            # orthonormal basis of the tight rows' span
-    ray = np.zeros(P, dtype=bool)
-    slack = np.ones((P, N))
-    inv = np.ones((P, N))               # 1 / slack, 0 on the tight rows
-    rows = np.arange(P)
-    grp = rows // M
-    fallback = direction_set(2 * d + 1, d, seed=1)[-1:]  # one generic direction
-    v = u.copy()
+
+@njit(cache=True, nogil=True)
+def _norm(v: np.ndarray) -> float:
+    s = 0.0
+    for i in range(v.size):
+        s += v[i] * v[i]
+    return np.sqrt(s)
+
+
+@njit(cache=True, nogil=True)
+def _key(basis: np.ndarray, N: int, tmp: np.ndarray) -> int:
+    """One integer per vertex: the sorted basis in base ``N`` (insertion sort: d <= 6)."""
+    d = basis.size
+    for i in range(d):
+        tmp[i] = basis[i]
+    for i in range(1, d):
+        v, j = tmp[i], i - 1
+        while j >= 0 and tmp[j] > v:
+            tmp[j + 1] = tmp[j]
+            j -= 1
+        tmp[j + 1] = v
+    key, power = 0, 1
+    for i in range(d):
+        key += tmp[i] * power
+        power *= N
+    return key
+
+
+@njit(cache=True, nogil=True)
+def _seen(key: int, visited: np.ndarray, n: int) -> bool:
+    for i in range(n):
+        if visited[i] == key:
+            return True
+    return False
+
+
+@njit(cache=True, nogil=True)
+def _products(WT: np.ndarray, v: np.ndarray, out: np.ndarray) -> None:
+    """``out_j = w_j . v`` for ``WT (d, N)`` (the inner loop runs along the wrenches)."""
+    d, N = WT.shape
+    for j in range(N):
+        out[j] = 0.0
+    for i in range(d):
+        vi = v[i]
+        for j in range(N):
+            out[j] += WT[i, j] * vi
+
+
+@njit(cache=True, nogil=True)
+def _to_vertex(WT, u, fallback, tol, basis, ws_N, ws_N2, tight, Q, v, w) -> bool:
+    """From ``y = 0`` along ``u``, then along its projection onto the tight rows' null
+    space, until ``d`` wrenches (columns of ``WT (d, N)``) are tight; fills ``basis``.
+    False if a direction meets no constraint (the polar is unbounded: no force closure)."""
+    d, N = WT.shape
+    slack, s = ws_N, ws_N2
+    for j in range(N):
+        slack[j] = 1.0
+        tight[j] = False
     for k in range(d):
-        if k:
-            q = Qb[:, :k]                                           # (P, k, d)
-            v = u - np.einsum("pkd,pk->pd", q, np.einsum("pkd,pd->pk", q, u))
-            weak = np.linalg.norm(v, axis=1) < 1e-9
-            if weak.any():  # u in the tight rows' span (non-generic): another direction
-                alt = np.broadcast_to(fallback, (int(weak.sum()), d))
-                qw = q[weak]
-                v[weak] = alt - np.einsum("pkd,pk->pd", qw, np.einsum("pkd,pd->pk", qw, alt))
-        v /= np.maximum(np.linalg.norm(v, axis=1, keepdims=True), 1e-300)
-        s = _grouped(W, v, M)
+        for i in range(d):
+            v[i] = u[i]
+        for r in range(k):           # v = u minus its part in the tight rows' span
+            dot = 0.0
+            for i in range(d):
+                dot += Q[r, i] * u[i]
+            for i in range(d):
+                v[i] -= dot * Q[r, i]
+        nv = _norm(v)
+        if k and nv < 1e-9:          # u in that span (non-generic): another direction
+            for i in range(d):
+                v[i] = fallback[i]
+            for r in range(k):
+                dot = 0.0
+                for i in range(d):
+                    dot += Q[r, i] * fallback[i]
+                for i in range(d):
+                    v[i] -= dot * Q[r, i]
+            nv = _norm(v)
+        v /= max(nv, 1e-300)
+        _products(WT, v, s)
         # ratio test by the inverse ratios (s - tol) / slack: the largest blocks first
-        R = (s - TOL) * inv
-        j = R.argmax(axis=1)
-        blocked = R[rows, j] > 0.0
-        ray |= ~blocked
-        step = np.where(blocked, slack[rows, j] / np.where(blocked, s[rows, j], 1.0), 0.0)
-        y += step[:, None] * v
-        slack -= step[:, None] * s
-        np.maximum(slack, 0.0, out=slack)
-        inv = 1.0 / np.maximum(slack, 1e-200)
-        basis[:, k] = j
-        inv[rows[:, None], basis[:, :k + 1]] = 0.0
-        w = W[grp, j]
-        if k:
-            w = w - np.einsum("pkd,pk->pd", Qb[:, :k], np.einsum("pkd,pd->pk", Qb[:, :k], w))
-        Qb[:, k] = w / np.maximum(np.linalg.norm(w, axis=1, keepdims=True), 1e-300)
-    return y, basis, ray
+        best, jb = -np.inf, -1
+        for j in range(N):
+            r = 0.0 if tight[j] else (s[j] - tol) / max(slack[j], 1e-200)
+            if r > best:
+                best, jb = r, j
+        if not best > 0.0:
+            return False
+        step = slack[jb] / s[jb]
+        for j in range(N):
+            slack[j] = max(slack[j] - step * s[j], 0.0)
+        basis[k] = jb
+        tight[jb] = True
+        for i in range(d):
+            w[i] = WT[i, jb]
+        for r in range(k):
+            dot = 0.0
+            for i in range(d):
+                dot += Q[r, i] * w[i]
+            for i in range(d):
+                w[i] -= dot * Q[r, i]
+        nw = max(_norm(w), 1e-300)
+        for i in range(d):
+            Q[k, i] = w[i] / nw
+    return True
 
 
-def _keys(grp: np.ndarray, basis: np.ndarray, N: int) -> np.ndarray:
-    """One integer per (grasp, vertex): the grasp and the sorted basis in base ``N``."""
-    d = basis.shape[1]
-    return grp * N ** d + (np.sort(basis, axis=1) * N ** np.arange(d)).sum(axis=1)
+@njit(cache=True, nogil=True)
+def _factor(WT, basis, E, S, y, Wy, B, Binv) -> bool:
+    """The tableau of the vertex ``basis``: edges ``E (d, d)`` (rows), ``S = E W^T``,
+    ``y = B^-1 1`` and ``W y``."""
+    d, N = WT.shape
+    for k in range(d):
+        for i in range(d):
+            B[k, i] = WT[i, basis[k]]
+    if not _invert(B, Binv):
+        return False
+    for k in range(d):
+        for i in range(d):
+            E[k, i] = -Binv[i, k]
+    for i in range(d):
+        y[i] = np.sum(Binv[i])
+    for k in range(d):
+        _products(WT, E[k], S[k])
+    _products(WT, y, Wy)
+    return True
 
 
-def _seen(grp: np.ndarray, basis: np.ndarray, N: int, visited: np.ndarray) -> np.ndarray:
-    """Walks at a vertex in the sorted ``visited`` keys, or at the vertex of an earlier
-    walk of the same grasp in this batch: ``(p,)`` bool."""
-    key = _keys(grp, basis, N)
-    _, first = np.unique(key, return_index=True)
-    out = np.ones(key.size, dtype=bool)
-    out[first] = False
-    if visited.size:
-        at = np.minimum(np.searchsorted(visited, key), visited.size - 1)
-        out |= visited[at] == key
-    return out
-
-
-def _add(visited: np.ndarray, grp: np.ndarray, basis: np.ndarray, N: int,
-         which: np.ndarray) -> np.ndarray:
-    """``visited`` with the keys of the walks ``which`` inserted (it stays sorted)."""
-    new = np.sort(_keys(grp[which], basis[which], N))
-    return np.insert(visited, np.searchsorted(visited, new), new)
-
-
-def _climb(W: np.ndarray, basis: np.ndarray, group: np.ndarray
-           ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """From the vertices ``basis (P, d)`` of ``Q`` (walk ``p`` on the wrenches
-    ``W[group[p]]``, ``W (g, N, d)``), move to the adjacent vertex of largest
-    norm while it is larger (all ``d`` edges are followed to their far ends at each step).
-
-    Each walk keeps a tableau: the ``d`` edge directions ``E (d, d)`` (rows ``e_k``), their
-    products with every wrench ``S (d, N)``, ``S_kj = e_k . w_j``, the vertex ``y`` and
-    ``W y``; a pivot is one rank-one update of each (the simplex method's tableau update),
-    so no matrix product per pivot. Walks of the same ``group (P,)`` (the same grasp) that
-    meet at a vertex go on as one. Returns ``(y (P, d), status (P,), basis (P, d))``:
-    status 1 a vertex no neighbour of which is farther, 2 an unbounded edge (``Q``
-    unbounded), 3 merged into another walk (``y`` = 0), 0 stopped at ``MAX_PIVOTS``.
-    """
-    _, N, d = W.shape
-    P = len(basis)
-    status = np.zeros(P, dtype=np.int8)
-    y_out = np.zeros((P, d))
-    b_out = np.zeros((P, d), dtype=np.int64)
-    ids = np.arange(P)
-    WT = np.swapaxes(W, 1, 2)                                   # (g, d, N)
-    basis = basis.copy()
-    grp = np.asarray(group, dtype=np.int64)
-    R_buf = np.empty((P, d, N))                                 # scratch, sliced to [:p]
-    U_buf = np.empty((P, d, N))
-
-    def factor(grp, basis):
-        Binv = _inv(W[grp[:, None], basis])                     # B: the basis wrenches
-        E = -np.swapaxes(Binv, 1, 2)                            # rows: the edges e_k
-        y = Binv.sum(axis=2)                                    # y = B^-1 1
-        return (np.ascontiguousarray(E), np.matmul(E, WT[grp]), y,
-                np.matmul(W[grp], y[:, :, None])[:, :, 0])
-
-    E, S, y, Wy = factor(grp, basis)
-    visited = np.empty(0, dtype=np.int64)           # keys (grasp, basis) of vertices seen
-    # the keys are exact integers while (grasps) * N^d fits in int64 (5 contacts with up to
-    # 40 cone edges each); beyond, the walks run without meeting (slower, same bound)
-    track = (int(grp.max(initial=0)) + 1) * N ** d < 2 ** 62
-    drop = _seen(grp, basis, N, visited) if track else np.zeros(P, dtype=bool)
-    if track:
-        visited = _add(visited, grp, basis, N, ~drop)
-    for it in range(MAX_PIVOTS):
-        # walks at a vertex another walk of their grasp is at or has been at (the climb
-        # from a vertex is determined by it) were marked in ``drop``: one compaction
-        if drop.any():
-            status[ids[drop]] = np.where(status[ids[drop]] == 0, 3, status[ids[drop]])
-            keep = ~drop
-            ids, basis, E, S, y, Wy, grp = (ids[keep], basis[keep], E[keep], S[keep],
-                                            y[keep], Wy[keep], grp[keep])
-            if ids.size == 0:
-                return y_out, status, b_out
-        if it and it % REFACTOR == 0:
-            E, S, y, Wy = factor(grp, basis)
-        p = ids.size
-        rows = np.arange(p)
-        # ratio test by the inverse ratios (S - tol) / slack, the largest blocking first
-        # (constraints with S <= tol never block); the basis rows (slack 0, S = -1 or 0)
-        # are left out; the step is then slack / S of the blocking constraint
-        slack = np.maximum(1.0 - Wy, 0.0)
-        inv = 1.0 / np.maximum(slack, 1e-200)
-        inv[rows[:, None], basis] = 0.0
-        en2 = np.einsum("pkd,pkd->pk", E, E)
-        R = np.subtract(S, (TOL * np.sqrt(en2))[:, :, None], out=R_buf[:p])
-        R *= inv[:, None, :]
-        J = R.argmax(axis=2)                                    # (p, d)
-        blocked = np.take_along_axis(R, J[:, :, None], axis=2)[:, :, 0] > 0.0
-        unbounded = ~blocked.all(axis=1)
-        S_J = np.take_along_axis(S, J[:, :, None], axis=2)[:, :, 0]
-        T = np.where(blocked, slack[rows[:, None], J] / np.where(blocked, S_J, 1.0), 0.0)
-        cur = np.einsum("pi,pi->p", y, y)
-        norm2 = cur[:, None] + T * (2.0 * np.einsum("pki,pi->pk", E, y) + T * en2)
-        k = norm2.argmax(axis=1)
-        done = (norm2[rows, k] <= cur * (1.0 + 1e-12)) | unbounded
-        if done.any():
-            status[ids[done]] = np.where(unbounded[done], 2, 1)
-            y_out[ids[done]] = y[done]
-            b_out[ids[done]] = basis[done]
-        j = J[rows, k]
-        e = E[rows, k]                                           # (p, d)
-        s_k = S[rows, k]                                         # (p, N): e . w_j
-        col = S[rows, :, j]                                      # (p, d): e_m . w_j
-        col[rows, k] += 1.0
-        col /= np.where(done, 1.0, S[rows, k, j])[:, None]
-        col[done] = 0.0                                          # finished: unchanged
-        step = np.where(done, 0.0, T[rows, k])
-        y += step[:, None] * e
-        Wy += step[:, None] * s_k
-        E -= col[:, :, None] * e[:, None, :]
-        S -= np.multiply(col[:, :, None], s_k[:, None, :], out=U_buf[:p])
-        basis[rows, k] = np.where(done, basis[rows, k], j)
-        drop = done | _seen(grp, basis, N, visited) if track else done
+@njit(cache=True, nogil=True)
+def _climb(WT, basis, tol, max_pivots, refactor, visited, n_visited, track, ws):
+    """Climb from the vertex ``basis`` to farther adjacent vertices while there is one
+    (step 3 of the module notes); returns ``(status, n_visited)``, the end
+    vertex in ``ws.y`` and its basis in ``basis``."""
+    d, N = WT.shape
+    E, S, y, Wy, B, Binv, inv, J, T, norm2, in_basis, e, s_k, col, tmp = ws
+    if not _factor(WT, basis, E, S, y, Wy, B, Binv):
+        return _FAILED, n_visited
+    for it in range(max_pivots):
+        if it and it % refactor == 0:
+            if not _factor(WT, basis, E, S, y, Wy, B, Binv):
+                return _FAILED, n_visited
+        for j in range(N):
+            in_basis[j] = False
+        for k in range(d):
+            in_basis[basis[k]] = True
+        for j in range(N):
+            inv[j] = 0.0 if in_basis[j] else 1.0 / max(max(1.0 - Wy[j], 0.0), 1e-200)
+        cur = 0.0
+        for i in range(d):
+            cur += y[i] * y[i]
+        unbounded = False
+        for k in range(d):
+            en2, ey = 0.0, 0.0
+            for i in range(d):
+                en2 += E[k, i] * E[k, i]
+                ey += E[k, i] * y[i]
+            t = tol * np.sqrt(en2)
+            best, jb = -np.inf, 0
+            for j in range(N):
+                r = (S[k, j] - t) * inv[j]
+                if r > best:
+                    best, jb = r, j
+            J[k] = jb
+            if best > 0.0:
+                T[k] = max(1.0 - Wy[jb], 0.0) / S[k, jb]
+            else:
+                T[k] = 0.0
+                unbounded = True
+            norm2[k] = cur + T[k] * (2.0 * ey + T[k] * en2)
+        kb = 0
+        for k in range(1, d):
+            if norm2[k] > norm2[kb]:
+                kb = k
+        if unbounded:
+            return _UNBOUNDED, n_visited
+        if norm2[kb] <= cur * (1.0 + 1e-12):
+            return _LOCAL_MAX, n_visited
+        # pivot: the edge kb to its far end, the wrench jb joins the basis
+        jb, step = J[kb], T[kb]
+        for i in range(d):
+            e[i] = E[kb, i]
+            col[i] = S[i, jb]
+        for j in range(N):
+            s_k[j] = S[kb, j]
+        col[kb] += 1.0
+        pivot = S[kb, jb]
+        for i in range(d):
+            col[i] /= pivot
+            y[i] += step * e[i]
+        for j in range(N):
+            Wy[j] += step * s_k[j]
+        for m in range(d):
+            c = col[m]
+            for i in range(d):
+                E[m, i] -= c * e[i]
+            for j in range(N):
+                S[m, j] -= c * s_k[j]
+        basis[kb] = jb
         if track:
-            visited = _add(visited, grp, basis, N, ~drop)
-    y_out[ids] = y
-    b_out[ids] = basis
-    return y_out, status, b_out
+            key = _key(basis, N, tmp)
+            if _seen(key, visited, n_visited):
+                return _MERGED, n_visited
+            visited[n_visited] = key
+            n_visited += 1
+    return _STOPPED, n_visited
 
 
-def _chunk(W: np.ndarray, Wj: np.ndarray, D: np.ndarray, M: int) -> np.ndarray:
-    """Normalised epsilon bound of the closing grasps ``W (g, N, d)`` (``Wj`` joggled)."""
-    g, N, d = W.shape
-    # one small product per grasp: a single large one would start BLAS threads, whose
-    # spinning afterwards costs more CPU than the product
-    h = np.matmul(W, D.T).max(axis=1)                                   # (g, dirs)
-    starts = np.argsort(h, axis=1, kind="stable")[:, :M]
-    best = h.min(axis=1)
-    rep = np.repeat(np.arange(g), M)
-    y, basis, ray = _to_vertex(Wj, D[starts.reshape(-1)])
-    Y = np.zeros((2, rep.size, d))           # end vertices: joggled, and solved exactly
-    live = np.flatnonzero(~ray)
-    if live.size:
-        yv, status, bv = _climb(Wj, basis[live], rep[live])
-        ended = (status != 2) & (status != 3)
-        fine = live[ended]
-        Y[0, fine] = yv[ended]
-        Y[1, fine] = _inv(W[rep[fine][:, None], bv[ended]]).sum(axis=2)
-    # the support function on the exact wrenches in those directions: a bound
-    Y = Y.reshape(2, g, M, d).transpose(1, 0, 2, 3).reshape(g, 2 * M, d)
-    norm = np.linalg.norm(Y, axis=2)
-    good = np.isfinite(norm) & (norm > 0.0)
-    Y = np.where(good[:, :, None], Y, 0.0)
-    hw = np.matmul(W, Y.transpose(0, 2, 1)).max(axis=1)                 # (g, 2 M)
-    dist = np.where(good, hw / np.where(good, norm, 1.0), np.inf)
-    return np.maximum(np.minimum(best, dist.min(axis=1)), 0.0)
+@njit(cache=True, nogil=True)
+def _support_distance(WT: np.ndarray, Y: np.ndarray, h: np.ndarray) -> float:
+    """``max_j w_j . Y / |Y|`` (inf for a zero or non-finite ``Y``)."""
+    n = _norm(Y)
+    if not (np.isfinite(n) and n > 0.0):
+        return np.inf
+    _products(WT, Y, h)
+    return h.max() / n
 
 
-def _compiled(W: np.ndarray, jog: np.ndarray, ids: np.ndarray, D: np.ndarray,
-              M: int) -> np.ndarray:
-    """:func:`_chunk` of the grasps ``ids`` of ``W (G, N, d)`` by the compiled walks
-    (:mod:`._polar_compiled`)."""
-    from ._polar_compiled import polar_bounds
+@njit(cache=True, nogil=True)
+def _starts(WT: np.ndarray, DT: np.ndarray, M: int, acc: np.ndarray, h: np.ndarray,
+            starts: np.ndarray) -> float:
+    """The support function ``h_a = max_j w_j . u_a`` of ``WT (d, N)`` on the directions
+    ``DT (d, n)`` (into ``h``), the indices of its ``M`` smallest values, smallest first,
+    ties by index (numpy's stable argsort; into ``starts``); returns ``min h``."""
+    d, N = WT.shape
+    n = DT.shape[1]
+    for a in range(n):
+        h[a] = -np.inf
+    for j in range(N):
+        for a in range(n):
+            acc[a] = 0.0
+        for i in range(d):
+            w = WT[i, j]
+            for a in range(n):
+                acc[a] += w * DT[i, a]
+        for a in range(n):
+            h[a] = max(h[a], acc[a])
+    for m in range(M):
+        best, ab = np.inf, -1
+        for a in range(n):
+            if h[a] < best:
+                taken = False
+                for q in range(m):
+                    if starts[q] == a:
+                        taken = True
+                        break
+                if not taken:
+                    best, ab = h[a], a
+        starts[m] = ab
+    return h[starts[0]]
 
-    _, N, d = W.shape
-    fallback = direction_set(2 * d + 1, d, seed=1)[-1]
-    track = N ** d < 2 ** 62     # the vertex keys are exact integers
-    return polar_bounds(W, jog, ids, np.ascontiguousarray(D.T), M, TOL, MAX_PIVOTS,
-                        REFACTOR, track, fallback)
+
+@njit(cache=True, nogil=True)
+def polar_bounds(W: np.ndarray, jog: np.ndarray, ids: np.ndarray, DT: np.ndarray, M: int,
+                 tol: float, max_pivots: int, refactor: int, track: bool,
+                 fallback: np.ndarray) -> np.ndarray:
+    """Normalised epsilon bound of the closing grasps ``ids`` of ``W (G, N, d)``: ``(g,)``.
+
+    ``jog (G, N)``: the walks' scaling of each wrench; ``DT (d, n)``: unit directions (as
+    columns); ``M`` walks per grasp, from the ``M`` directions of smallest support
+    function.
+    """
+    G, N, d = W.shape
+    n_dirs = DT.shape[1]
+    out = np.zeros(ids.size)
+    visited = np.empty(M * (max_pivots + 1), dtype=np.int64)
+    basis = np.empty(d, dtype=np.int64)
+    Binv = np.empty((d, d))
+    B = np.empty((d, d))
+    Y = np.empty(d)
+    u = np.empty(d)
+    ws_N, ws_N2 = np.empty(N), np.empty(N)
+    tight = np.zeros(N, dtype=np.bool_)
+    Q, v, w = np.zeros((d, d)), np.empty(d), np.empty(d)
+    Wg, Wjg = np.empty((d, N)), np.empty((d, N))
+    acc, h = np.empty(n_dirs), np.empty(n_dirs)
+    starts = np.empty(M, dtype=np.int64)
+    ws = (np.empty((d, d)), np.empty((d, N)), np.empty(d), np.empty(N), np.empty((d, d)),
+          np.empty((d, d)), np.empty(N), np.empty(d, dtype=np.int64), np.empty(d),
+          np.empty(d), np.zeros(N, dtype=np.bool_), np.empty(d), np.empty(N), np.empty(d),
+          np.empty(d, dtype=np.int64))
+    y = ws[2]
+    for q in range(ids.size):
+        g = ids[q]
+        for j in range(N):                  # this grasp's wrenches as columns
+            for i in range(d):
+                Wg[i, j] = W[g, j, i]
+                Wjg[i, j] = W[g, j, i] * jog[g, j]
+        bound = _starts(Wg, DT, M, acc, h, starts)
+        n_visited = 0
+        for s_i in range(M):
+            for i in range(d):
+                u[i] = DT[i, starts[s_i]]
+            if not _to_vertex(Wjg, u, fallback, tol, basis, ws_N, ws_N2, tight, Q, v, w):
+                continue
+            if track:
+                key = _key(basis, N, ws[14])
+                if _seen(key, visited, n_visited):
+                    continue
+                visited[n_visited] = key
+                n_visited += 1
+            status, n_visited = _climb(Wjg, basis, tol, max_pivots, refactor, visited,
+                                       n_visited, track, ws)
+            if status != _LOCAL_MAX and status != _STOPPED:
+                continue
+            bound = min(bound, _support_distance(Wg, y, ws_N))
+            for k in range(d):              # the end basis solved on the exact wrenches
+                for i in range(d):
+                    B[k, i] = Wg[i, basis[k]]
+            if _invert(B, Binv):
+                for i in range(d):
+                    Y[i] = np.sum(Binv[i])
+                bound = min(bound, _support_distance(Wg, Y, ws_N))
+        out[q] = max(bound, 0.0)
+    return out
 
 
 def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STARTS,
                   n_directions: int = DEFAULT_DIRECTIONS, joggle: float = JOGGLE,
-                  seed: int = 0, workers: int | None = None,
-                  backend: str | None = None) -> np.ndarray:
+                  seed: int = 0, workers: int | None = None) -> np.ndarray:
     """Smallest facet distance found by ``n_starts`` norm-climbing walks per grasp.
 
     Parameters
@@ -354,15 +461,9 @@ def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STA
         makes the many degenerate vertices of grasp polars (a contact's cone edges share
         facets) simple; each end vertex's facet is then recomputed on the exact wrenches.
     workers : int, optional
-        Threads that process parts of the grasps side by side (the compiled loops and
-        numpy's array operations release the GIL); default :data:`WORKERS`. The result
+        Threads that process parts of the grasps side by side (the compiled loops release
+        the GIL); default :data:`WORKERS`. The result
         does not depend on it (the grasps are independent, the joggle is drawn first).
-    backend : {"compiled", "numpy"}, optional
-        ``"compiled"`` (default when numba is installed): the walks of one grasp after
-        another as compiled loops (:mod:`._polar_compiled`); ``"numpy"``: all walks in lock
-        step, in chunks of ``PROBLEMS_PER_CHUNK`` walks. The same algorithm: the two agree
-        to round-off.
-
     Returns
     -------
     ndarray, shape (G,)
@@ -372,7 +473,6 @@ def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STA
         and solved again on the exact wrenches. At a vertex of the exact ``Q``, ``h`` is
         its facet distance, so the value is epsilon when a walk ends on the nearest facet.
     """
-    backend = resolve(backend)
     W, scale = _normalised(W)
     G, N, d = W.shape
     out = np.zeros(G)
@@ -384,21 +484,11 @@ def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STA
     rng = np.random.default_rng(seed)
     jog = 1.0 + joggle * rng.uniform(size=(G, N))
     n = WORKERS if workers is None else max(1, int(workers))
-    if backend == "compiled":
-        W = np.ascontiguousarray(W)
-        out[go] = split_run(lambda k: _compiled(W, jog, go[k], D, M), go.size, n) * scale[go]
-        return out
-    per = max(1, PROBLEMS_PER_CHUNK // M)
-    chunks = [go[a:a + per] for a in range(0, go.size, per)]
-
-    def run(g: np.ndarray) -> np.ndarray:
-        return _chunk(W[g], W[g] * jog[g][:, :, None], D, M)
-
-    if n > 1 and len(chunks) > 1:
-        with ThreadPoolExecutor(max_workers=min(n, len(chunks))) as pool:
-            values = list(pool.map(run, chunks))
-    else:
-        values = [run(g) for g in chunks]
-    for g, v in zip(chunks, values, strict=True):
-        out[g] = v * scale[g]
+    W = np.ascontiguousarray(W)
+    DT = np.ascontiguousarray(D.T)
+    fallback = direction_set(2 * d + 1, d, seed=1)[-1]
+    track = N ** d < 2 ** 62     # the vertex keys are exact integers
+    out[go] = split_run(lambda k: polar_bounds(W, jog, go[k], DT, M, TOL, MAX_PIVOTS,
+                                               REFACTOR, track, fallback),
+                        go.size, n) * scale[go]
     return out

@@ -11,40 +11,40 @@ For points ``w_1 .. w_N`` in ``R^d`` (the wrenches of one grasp), the origin lie
 every point and ``< 0`` for one at least, by rank ``d``; then ``sum_j lambda_j w_j . u < 0``
 for every positive ``lambda``.) Condition 2 is a linear feasibility problem,
 ``A mu = b, mu >= 0`` with ``A = W^T``, ``b = -W^T 1``, ``lambda = 1 + mu``; it is solved by
-the phase-1 simplex method on a dense tableau, all problems in lock step (numpy arrays of
-shape ``(G, d + 1, N + d + 1)``, no Python loop per problem). Pivoting follows Dantzig's
+the phase-1 simplex method on a dense tableau. Pivoting follows Dantzig's
 rule (most negative reduced cost), switching to Bland's rule, which cannot cycle, after
 ``3 (N + d)`` pivots. The answer is exact up to the tolerance ``tol`` on the phase-1
 optimum, relative to the largest point norm.
 
-By default (``backend="compiled"``, when numba is installed) the same simplex runs one
-problem at a time as compiled loops (:mod:`._simplex_compiled`), and the rank test takes
-the eigenvalues of the ``d x d`` Gram matrices, falling back to the SVD for the rare sets
-whose Gram matrix cannot decide (``sigma_min / sigma_max`` below ``1e-6``, where its
-round-off could matter): the same decisions, about twice as fast (0.09 s instead of
-0.17 s for the benchmark's 10,000 grasps).
+The simplex runs one problem at a time as loops over its ``(d + 1) x (N + d + 1)`` tableau
+(about 2.6 kB for 40 points in ``R^6``: it stays in cache), compiled through
+:func:`graspviz._jit.njit` (``nogil``: chunks of problems run on threads side by side;
+``tests/quality/lockstep.py`` holds the same simplex in numpy lock step as the tests'
+oracle). The rank test takes the eigenvalues of the ``d x d`` Gram matrices, falling back
+to the SVD for the rare sets whose Gram matrix cannot decide (``sigma_min / sigma_max``
+below ``1e-6``, where its round-off could matter): the same decisions as the SVD alone.
 """
 
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
-from ._backend import resolve, split_run
+from .._jit import njit
 
-__all__ = ["origin_inside_hull", "rank_full"]
+__all__ = ["origin_inside_hull", "rank_full", "split_run"]
 
 #: Pivot, reduced-cost and optimum tolerance, relative to each set's largest point norm.
 TOL = 1e-9
-#: Problems pivoted together (a block's tableaux stay in cache: about 2.7 MB for 40 points
-#: in R^6) and the threads that take blocks side by side by default (numpy releases the GIL
-#: inside its array operations; the answer does not depend on either).
-BLOCK = 1024
+#: Threads that take chunks of problems side by side by default (the compiled loops release
+#: the GIL; the answer does not depend on it), and the fewest items a thread gets.
 WORKERS = min(2, os.cpu_count() or 1)
 #: ``lambda_min / lambda_max`` of the Gram matrix above which a set has full rank for sure.
 GRAM_DECIDES = 1e-12
+MIN_CHUNK = 256
 
 
 def rank_full(points: np.ndarray, tol: float = TOL, gram: bool = False) -> np.ndarray:
@@ -72,74 +72,97 @@ def rank_full(points: np.ndarray, tol: float = TOL, gram: bool = False) -> np.nd
     return out
 
 
-def _phase_one(A: np.ndarray, b: np.ndarray, tol: float) -> np.ndarray:
-    """Optimal phase-1 objective of ``A mu = b, mu >= 0`` per problem: ``(G,)``, 0 if feasible.
+def split_run(fn: Callable[[slice], np.ndarray], n_items: int, workers: int) -> np.ndarray:
+    """``fn`` on ``workers`` contiguous slices of ``range(n_items)`` side by side (threads:
+    the compiled functions release the GIL), concatenated. Each item's result depends only
+    on the item, so the answer does not depend on ``workers``."""
+    n = max(1, min(int(workers), n_items // MIN_CHUNK))
+    if n == 1:
+        return fn(slice(0, n_items))
+    edges = np.linspace(0, n_items, n + 1).astype(int)
+    pieces = [slice(int(a), int(b)) for a, b in zip(edges[:-1], edges[1:], strict=True)]
+    with ThreadPoolExecutor(max_workers=n) as pool:
+        return np.concatenate(list(pool.map(fn, pieces)))
 
-    ``A (G, d, N)``, ``b (G, d)``; minimises the sum of artificial variables.
-    """
-    G, d, N = A.shape
-    sign = np.where(b < 0.0, -1.0, 1.0)
-    A = A * sign[..., None]
-    b = b * sign
+
+@njit(cache=True, nogil=True)
+def _phase_one(A: np.ndarray, b: np.ndarray, tol: float, T: np.ndarray,
+               basis: np.ndarray) -> float:
+    """Optimal phase-1 objective of ``A mu = b, mu >= 0`` (``A (d, N)``): 0 if feasible."""
+    d, N = A.shape
     n_cols = N + d
-    T = np.zeros((G, d + 1, n_cols + 1))
-    T[:, :d, :N] = A
-    T[:, :d, N:n_cols] = np.eye(d)
-    T[:, :d, -1] = b
-    T[:, d, :N] = -A.sum(axis=1)          # reduced costs of the structural columns
-    T[:, d, -1] = -b.sum(axis=1)          # minus the objective value
-    basis = np.broadcast_to(N + np.arange(d), (G, d)).copy()
-    objective = np.full(G, np.inf)
-    ids = np.arange(G)   # the problems still pivoting; T and basis hold only those
+    for i in range(d + 1):
+        for j in range(n_cols + 1):
+            T[i, j] = 0.0
+    for i in range(d):
+        sign = -1.0 if b[i] < 0.0 else 1.0
+        for j in range(N):
+            T[i, j] = A[i, j] * sign
+            T[d, j] -= A[i, j] * sign      # reduced costs of the structural columns
+        T[i, N + i] = 1.0
+        T[i, n_cols] = b[i] * sign
+        T[d, n_cols] -= b[i] * sign        # minus the objective value
+        basis[i] = N + i
     bland_after = 3 * n_cols
     for it in range(50 * n_cols):
-        reduced = T[:, d, :n_cols]
-        negative = reduced < -tol
-        has = negative.any(axis=1)
-        if not has.all():  # optimal: record and drop
-            objective[ids[~has]] = -T[~has, d, -1]
-            ids, T, basis, reduced, negative = (ids[has], T[has], basis[has], reduced[has],
-                                                negative[has])
-        if ids.size == 0:
-            break
-        g = np.arange(ids.size)
-        enter = negative.argmax(axis=1) if it >= bland_after else reduced.argmin(axis=1)
-        col = T[g, :d, enter]                                  # (g, d)
-        ok = col > tol
-        stuck = ~ok.any(axis=1)  # no pivot row (round-off only: phase 1 is bounded)
-        if stuck.any():
-            objective[ids[stuck]] = -T[stuck, d, -1]
-            keep = ~stuck
-            ids, T, basis, enter, col, ok = (ids[keep], T[keep], basis[keep], enter[keep],
-                                             col[keep], ok[keep])
-            if ids.size == 0:
-                break
-            g = np.arange(ids.size)
-        rhs = T[:, :d, -1]
-        ratio = np.where(ok, rhs / np.where(ok, col, 1.0), np.inf)
-        best = ratio.min(axis=1, keepdims=True)
-        ties = ok & (ratio <= best + tol * (1.0 + np.abs(best)))
-        # Bland: among tied rows, the smallest basic variable leaves
-        leave = np.where(ties, basis, np.iinfo(np.int64).max).argmin(axis=1)
-        piv_row = T[g, leave] / col[g, leave][:, None]
-        T -= T[g, :, enter][:, :, None] * piv_row[:, None, :]
-        T[g, leave] = piv_row
-        basis[g, leave] = enter
-    # problems still pivoting after the limit keep their current (upper-bound) objective
-    objective[ids] = -T[:, d, -1]
-    return np.maximum(objective, 0.0)
+        enter = -1
+        if it >= bland_after:              # Bland: the first improving column
+            for j in range(n_cols):
+                if T[d, j] < -tol:
+                    enter = j
+                    break
+        else:                              # Dantzig: the most negative reduced cost
+            low = -tol
+            for j in range(n_cols):
+                if T[d, j] < low:
+                    low, enter = T[d, j], j
+        if enter < 0:                      # optimal
+            return -T[d, n_cols]
+        best = np.inf
+        for i in range(d):
+            if T[i, enter] > tol:
+                best = min(best, T[i, n_cols] / T[i, enter])
+        if best == np.inf:                 # no pivot row (round-off only)
+            return -T[d, n_cols]
+        leave, smallest = -1, 1 << 62
+        for i in range(d):                 # Bland among tied rows: the smallest basic
+            c = T[i, enter]
+            if c > tol and T[i, n_cols] / c <= best + tol * (1.0 + abs(best)):
+                if basis[i] < smallest:
+                    leave, smallest = i, basis[i]
+        pivot = T[leave, enter]
+        for j in range(n_cols + 1):
+            T[leave, j] /= pivot
+        for i in range(d + 1):
+            if i != leave:
+                f = T[i, enter]
+                if f != 0.0:
+                    for j in range(n_cols + 1):
+                        T[i, j] -= f * T[leave, j]
+        basis[leave] = enter
+    return -T[d, n_cols]
+
+
+@njit(cache=True, nogil=True)
+def phase_one_objectives(A: np.ndarray, b: np.ndarray, tol: float) -> np.ndarray:
+    """:func:`_phase_one` of each problem ``A (G, d, N)``, ``b (G, d)``: ``(G,)``."""
+    G, d, N = A.shape
+    T = np.empty((d + 1, N + d + 1))
+    basis = np.empty(d, dtype=np.int64)
+    out = np.empty(G)
+    for g in range(G):
+        out[g] = max(_phase_one(A[g], b[g], tol, T, basis), 0.0)
+    return out
 
 
 def origin_inside_hull(points: np.ndarray, tol: float = TOL,
-                       workers: int | None = None, backend: str | None = None) -> np.ndarray:
+                       workers: int | None = None) -> np.ndarray:
     """Whether the origin is strictly inside the convex hull of each set ``points (G, N, d)``.
 
     Returns ``(G,)`` bool; see the module docstring for the method. Zero rows are allowed
     (they change nothing). ``workers``: threads (default :data:`WORKERS`), each pivoting
-    its share of the problems. ``backend``: ``"compiled"`` (default with numba) or
-    ``"numpy"`` (lock step, blocks of :data:`BLOCK` problems); the same answers.
+    its share of the problems.
     """
-    backend = resolve(backend)
     W = np.asarray(points, dtype=float)
     if W.ndim != 3:
         raise ValueError(f"points must have shape (G, N, d), got {W.shape}")
@@ -148,27 +171,13 @@ def origin_inside_hull(points: np.ndarray, tol: float = TOL,
     scale = np.max(np.linalg.norm(W, axis=-1), axis=1)
     scale = np.where(scale > 0.0, scale, 1.0)
     W = W / scale[:, None, None]
-    full = rank_full(W, tol, gram=backend == "compiled")
+    full = rank_full(W, tol, gram=True)
     out = np.zeros(W.shape[0], dtype=bool)
     if not full.any():
         return out
     A = np.ascontiguousarray(np.swapaxes(W[full], 1, 2))   # (g, d, N)
     b = -A.sum(axis=2)
     n = WORKERS if workers is None else max(1, int(workers))
-    if backend == "compiled":
-        from ._simplex_compiled import phase_one_objectives
-
-        objective = split_run(lambda k: phase_one_objectives(A[k], b[k], tol), len(A), n)
-    else:
-        blocks = [slice(a, a + BLOCK) for a in range(0, len(A), BLOCK)]
-
-        def run(k: slice) -> np.ndarray:
-            return _phase_one(A[k], b[k], tol)
-
-        if n > 1 and len(blocks) > 1:
-            with ThreadPoolExecutor(max_workers=min(n, len(blocks))) as pool:
-                objective = np.concatenate(list(pool.map(run, blocks)))
-        else:
-            objective = np.concatenate([run(k) for k in blocks])
+    objective = split_run(lambda k: phase_one_objectives(A[k], b[k], tol), len(A), n)
     out[full] = objective <= tol * (1.0 + np.abs(b).sum(axis=1))
     return out

@@ -43,7 +43,7 @@ DEFAULT_EDGES = 8
 #: Largest friction coefficient accepted (graspviz's bound). Cone edges grow with ``mu``:
 #: at 1e160 a grasp in closure came out "not in closure" (overflow), and Qhull's epsilon
 #: was 0 at 1e100. 1e6 is orders of magnitude beyond the friction of real materials (of
-#: order 1); there both methods and both backends agree (tests/quality/test_bad_input.py).
+#: order 1); there both methods agree (tests/quality/test_bad_input.py).
 MAX_MU = 1e6
 
 

@@ -1,14 +1,27 @@
-"""The compiled loops (numba) against the numpy lock-step code: the same algorithms, so the
-same closure decisions and the same epsilon to round-off; the faster rank test and the
-cone wrenches against their plain definitions."""
+"""The compiled kernels against the numpy lock-step oracle (``lockstep.py``): the same
+algorithms, so the same closure decisions and the same epsilon to round-off; each kernel
+compiled against its own Python source (``.py_func``); the faster rank test and the cone
+wrenches against their plain definitions."""
 
 import numpy as np
 import pytest
 
-from graspviz.errors import InputError
-from graspviz.quality import _backend, contact_wrenches, epsilon, force_closure
-from graspviz.quality.positive_span import origin_inside_hull, rank_full
+from graspviz.quality import contact_wrenches, epsilon, force_closure, polar, positive_span
+from graspviz.quality.positive_span import rank_full
 from graspviz.quality.wrenches import friction_cone_edges
+
+from .lockstep import lockstep_origin_inside_hull, lockstep_polar_epsilon
+
+
+def both(p, n, mu, **kw):
+    """Closure and epsilon by the package, then by the lock-step oracle on its wrenches."""
+    W = contact_wrenches(p, n, mu, **kw)
+    W = W[None] if W.ndim == 2 else W
+    fc = {"compiled": np.atleast_1d(force_closure(p, n, mu, **kw)),
+          "numpy": lockstep_origin_inside_hull(W)}
+    eps = {"compiled": np.atleast_1d(epsilon(p, n, mu, **kw)),
+           "numpy": lockstep_polar_epsilon(W, fc["numpy"])}
+    return fc, eps
 
 
 def mixed_grasps(seed, G, K, spread=0.25):
@@ -25,10 +38,9 @@ def mixed_grasps(seed, G, K, spread=0.25):
     (0, 3, 0.5, {}), (1, 4, 0.3, {}), (2, 5, 0.6, {}), (3, 2, 0.8, {"torsion": 0.05}),
     (4, 4, 0.4, {"n_edges": 5}),
 ])
-def test_the_backends_agree_on_closure_and_epsilon(seed, K, mu, kw):
+def test_the_kernels_and_the_oracle_agree_on_closure_and_epsilon(seed, K, mu, kw):
     p, n = mixed_grasps(seed, 600, K)
-    fc = {b: force_closure(p, n, mu, backend=b, **kw) for b in _backend.BACKENDS}
-    eps = {b: epsilon(p, n, mu, backend=b, **kw) for b in _backend.BACKENDS}
+    fc, eps = both(p, n, mu, **kw)
     assert np.array_equal(fc["compiled"], fc["numpy"])
     assert 30 <= fc["compiled"].sum() <= 570          # both outcomes are tested
     closed = fc["compiled"]
@@ -38,28 +50,48 @@ def test_the_backends_agree_on_closure_and_epsilon(seed, K, mu, kw):
     assert rel.max(initial=0.0) < 1e-9
 
 
-def test_the_backends_agree_in_the_plane():
+def test_the_kernels_and_the_oracle_agree_in_the_plane():
     rng = np.random.default_rng(5)
     p = rng.normal(size=(800, 3, 2))
     p /= np.linalg.norm(p, axis=-1, keepdims=True)
     n = p + 0.5 * rng.normal(size=p.shape)
-    fc = [force_closure(p, n, 0.4, backend=b) for b in _backend.BACKENDS]
-    eps = [epsilon(p, n, 0.4, backend=b) for b in _backend.BACKENDS]
-    assert np.array_equal(*fc) and 50 < fc[0].sum() < 750
-    assert np.allclose(eps[0], eps[1], rtol=1e-9, atol=0.0)
+    fc, eps = both(p, n, 0.4)
+    assert np.array_equal(fc["compiled"], fc["numpy"]) and 50 < fc["numpy"].sum() < 750
+    assert np.allclose(eps["compiled"], eps["numpy"], rtol=1e-9, atol=0.0)
 
 
-def test_the_analytic_closure_cases_hold_on_both_backends():
+def test_the_analytic_closure_cases_hold_for_the_kernels_and_the_oracle():
     # three contacts 120 degrees apart on the equator: closure with friction, not without;
     # two antipodal hard contacts: never (no torque about the line through them)
     a = 2 * np.pi * np.arange(3) / 3
     p = np.stack([np.cos(a), np.sin(a), np.zeros(3)], axis=1)
-    for b in _backend.BACKENDS:
-        assert force_closure(p, p, 0.5, backend=b)
-        assert not force_closure(p, p, 0.0, backend=b)
-        two = np.array([[1.0, 0, 0], [-1.0, 0, 0]])
-        assert not force_closure(two, two, 2.0, backend=b)
-        assert epsilon(two, two, 2.0, backend=b) == 0.0
+    two = np.array([[1.0, 0, 0], [-1.0, 0, 0]])
+    for pts, mu, closes in ((p, 0.5, True), (p, 0.0, False), (two, 2.0, False)):
+        fc, eps = both(pts, pts, mu)
+        assert bool(fc["compiled"][0]) is closes and bool(fc["numpy"][0]) is closes
+        assert bool(eps["compiled"][0] > 0.0) is closes and bool(eps["numpy"][0] > 0.0) is closes
+
+
+def test_each_kernel_compiled_agrees_with_its_python_source():
+    # numba's .py_func is the very source the package compiles: the same numbers from both
+    rng = np.random.default_rng(21)
+    p, n = mixed_grasps(22, 40, 4)
+    W = contact_wrenches(p, n, 0.5)
+    W = W / np.max(np.linalg.norm(W, axis=-1), axis=1)[:, None, None]
+    A = np.ascontiguousarray(np.swapaxes(W, 1, 2))
+    b = -A.sum(axis=2)
+    kern = positive_span.phase_one_objectives
+    got, ref = kern(A, b, 1e-9), kern.py_func(A, b, 1e-9)
+    np.testing.assert_allclose(got, ref, rtol=0, atol=1e-12)
+    assert (got <= 1e-6).sum() > 5 and (got > 1e-6).sum() > 5      # both outcomes
+    ids = np.flatnonzero(force_closure(p, n, 0.5))
+    D = polar.direction_set(64, 6, 0)
+    jog = 1.0 + 1e-7 * rng.uniform(size=W.shape[:2])
+    args = (np.ascontiguousarray(W), jog, ids, np.ascontiguousarray(D.T), 12, polar.TOL,
+            polar.MAX_PIVOTS, polar.REFACTOR, True, polar.direction_set(13, 6, 1)[-1])
+    got, ref = polar.polar_bounds(*args), polar.polar_bounds.py_func(*args)
+    assert ids.size > 5 and np.all(got > 0.0)
+    np.testing.assert_allclose(got, ref, rtol=1e-12, atol=0.0)
 
 
 def with_singular_values(seed, G, N, s):
@@ -88,14 +120,3 @@ def test_cone_wrenches_are_the_edges_and_their_torques():
     expected = np.concatenate([f, tau], axis=-1).reshape(30, -1, 6)
     got = contact_wrenches(p, n, 0.45, n_edges=7, centre=c, torque_scale=rho)
     np.testing.assert_allclose(got, expected, rtol=0, atol=1e-15)
-
-
-def test_a_backend_is_named_and_checked(monkeypatch):
-    p, n = mixed_grasps(9, 5, 3)
-    with pytest.raises(InputError, match="backend must be one of .*compiled.*numpy"):
-        force_closure(p, n, 0.5, backend="fortran")
-    monkeypatch.setattr(_backend, "compiled_available", lambda: False)
-    assert _backend.resolve(None) == "numpy"        # without numba: the numpy code
-    with pytest.raises(InputError, match="needs numba"):
-        origin_inside_hull(contact_wrenches(p, n, 0.5), backend="compiled")
-    assert np.array_equal(force_closure(p, n, 0.5), force_closure(p, n, 0.5, backend="numpy"))

@@ -54,14 +54,12 @@ def test_mu_beyond_the_bound_is_refused_not_overflowed(mu):
 
 def test_at_the_bound_both_methods_agree_and_the_ring_closes():
     assert MAX_MU == 1e6
-    for backend in ("compiled", "numpy"):
-        assert force_closure(RING, RING, MAX_MU, backend=backend)
+    assert force_closure(RING, RING, MAX_MU)
     exact = epsilon(RING, RING, MAX_MU, method="qhull")
     # three coplanar contacts with huge friction: the ball is limited by torques about the
     # plane normal, which grow with mu, so epsilon grows about like mu
     assert exact > 0.1 * MAX_MU and np.isfinite(exact)
     assert epsilon(RING, RING, MAX_MU) == pytest.approx(exact, rel=1e-9)
-    assert epsilon(RING, RING, MAX_MU, backend="numpy") == pytest.approx(exact, rel=1e-9)
 
 
 def test_strings_and_complex_contacts_are_refused():

@@ -2,7 +2,7 @@
 
 Hypothesis draws grasps of 1 to 6 contacts (one grasp or a batch of up to 3), planar or
 3-D, with finite coordinates up to 100 m, normals of any non-trivial length, friction
-coefficients over the whole allowed range ``[0, MAX_MU]``, both methods and both backends.
+coefficients over the whole allowed range ``[0, MAX_MU]``, both methods.
 Every call returns finite values (epsilon >= 0, positive exactly where the grasp is in
 force closure) or raises a named :class:`graspviz.errors.GraspvizError`; traced memory
 stays under 50 MB. Derandomized (the same examples every run) and bounded.
@@ -41,15 +41,14 @@ def grasps(draw):
 
 
 @SETTINGS
-@given(grasp=grasps(), method=st.sampled_from(["polar", "qhull"]),
-       backend=st.sampled_from(["compiled", "numpy"]))
-def test_epsilon_is_finite_or_a_named_error(grasp, method, backend):
+@given(grasp=grasps(), method=st.sampled_from(["polar", "qhull"]))
+def test_epsilon_is_finite_or_a_named_error(grasp, method):
     points, normals, mu = grasp
     tracemalloc.start()
     try:
         try:
-            eps = np.atleast_1d(epsilon(points, normals, mu, method=method, backend=backend))
-            fc = np.atleast_1d(force_closure(points, normals, mu, backend=backend))
+            eps = np.atleast_1d(epsilon(points, normals, mu, method=method))
+            fc = np.atleast_1d(force_closure(points, normals, mu))
         except GraspvizError as exc:
             event(f"{type(exc).__name__}: {str(exc)[:40]}")
             assert str(exc)  # a message, naming the input

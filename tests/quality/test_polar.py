@@ -144,21 +144,18 @@ def test_an_unknown_method_names_the_allowed_ones():
         epsilon(p, p, 0.5, n_starts=0)
 
 
-@pytest.mark.parametrize("backend", ["compiled", "numpy"])
-def test_threads_do_not_change_the_values(backend):
-    # chunks of walks and blocks of simplex problems are independent: one thread or two
-    # give the same bits (several chunks and blocks are needed for the threads to matter)
-    from graspviz.quality import _backend, polar, positive_span
+def test_threads_do_not_change_the_values():
+    # chunks of walks and of simplex problems are independent: one thread or two give the
+    # same bits (several chunks are needed for the threads to matter)
+    from graspviz.quality import positive_span
     p, n = random_grasps(14, 400, 5)
-    old = polar.PROBLEMS_PER_CHUNK, positive_span.BLOCK, _backend.MIN_CHUNK
-    polar.PROBLEMS_PER_CHUNK, positive_span.BLOCK, _backend.MIN_CHUNK = 600, 100, 50
+    old = positive_span.MIN_CHUNK
+    positive_span.MIN_CHUNK = 50
     try:
-        one = (epsilon(p, n, 0.5, workers=1, backend=backend),
-               force_closure(p, n, 0.5, workers=1, backend=backend))
-        two = (epsilon(p, n, 0.5, workers=2, backend=backend),
-               force_closure(p, n, 0.5, workers=2, backend=backend))
+        one = (epsilon(p, n, 0.5, workers=1), force_closure(p, n, 0.5, workers=1))
+        two = (epsilon(p, n, 0.5, workers=2), force_closure(p, n, 0.5, workers=2))
     finally:
-        polar.PROBLEMS_PER_CHUNK, positive_span.BLOCK, _backend.MIN_CHUNK = old
+        positive_span.MIN_CHUNK = old
     assert one[1].sum() > 50
     assert np.array_equal(one[0], two[0]) and np.array_equal(one[1], two[1])
     assert np.array_equal(one[0] > 0.0, one[1])
