@@ -143,6 +143,6 @@ def test_engine_module_imports_no_view_and_no_lesson_code(module):
 
 def test_geometry_and_optimiser_layers_know_no_hand_and_no_optimiser():
     # seed 000's 2-D contact geometry and the Nelder-Mead loop are the bottom layers
-    allowed = {"graspviz._checks", "graspviz.errors", "graspviz.humanlike"}
+    allowed = {"graspviz._checks", "graspviz._jit", "graspviz.errors", "graspviz.humanlike"}
     for module in ("graspviz.preshape.contact", "graspviz.optim.nelder_mead"):
         assert set(GRAPH[module]) <= allowed, (module, GRAPH[module])

@@ -38,6 +38,9 @@ The wrap (our reading of Eqs. 2-4)
     Newton root of ``|P + a (c cos phi_o, sin phi_o)| = R_j``. If no contact occurs within
     the joint's range, the joint stops at its limit. Flexion is positive towards the object,
     the limits are 0 to 90 degrees.
+
+The kernels (the contacts, one joint's flexion, Eq. 1's sums) are written once and
+compiled through :func:`graspviz._jit.njit`; "no contact" is ``nan`` in them.
 """
 
 from __future__ import annotations
@@ -45,11 +48,16 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
+import numpy as np
+
+from .._jit import njit
+
 __all__ = [
     "CONTACT",
     "LIMIT",
     "PENETRATING",
     "chain_distance_sum",
+    "fingers_distance_sum",
     "project_link",
     "unproject_angle",
     "wrap_chain",
@@ -90,6 +98,7 @@ def project_link(length: float, phi_o: float, c: float) -> tuple[float, float]:
     return length * math.hypot(cx, sz), math.atan2(sz, cx)
 
 
+@njit(cache=True)
 def unproject_angle(phi: float, c: float) -> float:
     """Map a projected angle back to the finger's own plane (Eq. 7): ``tan phi_o = c tan phi``.
 
@@ -115,6 +124,7 @@ def unproject_angle(phi: float, c: float) -> float:
 _TWO_PI = 2.0 * math.pi
 
 
+@njit(cache=True)
 def _segment_distance(w: float, z: float, dw: float, dz: float) -> float:
     """Distance from the origin to the segment from (w, z) to (w + dw, z + dz)."""
     t = -(w * dw + z * dz) / (dw * dw + dz * dz)
@@ -122,6 +132,7 @@ def _segment_distance(w: float, z: float, dw: float, dz: float) -> float:
     return math.hypot(w + t * dw, z + t * dz)
 
 
+@njit(cache=True)
 def _bracket_root(w: float, z: float, length: float, c: float, rr: float, lo: float,
                   hi: float) -> float:
     """Root of g(p) = |(w + c L cos p, z + L sin p)|² - R² with g(lo) > 0 >= g(hi).
@@ -161,11 +172,12 @@ def _bracket_root(w: float, z: float, length: float, c: float, rr: float, lo: fl
     return lo
 
 
+@njit(cache=True)
 def _point_contact(w: float, z: float, rho: float, p: float, length: float, c: float,
-                   rad: float, p_max: float) -> float | None:
+                   rad: float, p_max: float) -> float:
     """First finger-plane angle in [p, p_max] at which the point ``length`` along the link
     (projected direction ``(c cos, sin)``) reaches the circle ``rad``: closed form (law of
-    cosines) for ``c = 1``, a bracketed Newton root otherwise.
+    cosines) for ``c = 1``, a bracketed Newton root otherwise; ``nan`` if none.
     """
     cl = c * length
     if (w + cl * math.cos(p)) ** 2 + (z + length * math.sin(p)) ** 2 <= rad * rad:
@@ -174,12 +186,12 @@ def _point_contact(w: float, z: float, rho: float, p: float, length: float, c: f
         # law of cosines: inside while the angle to -P is below beta
         cos_beta = (rho * rho + length * length - rad * rad) / (2.0 * length * rho)
         if cos_beta > 1.0 or cos_beta < -1.0:
-            return None
+            return math.nan
         beta = math.acos(cos_beta)
         lo_d = math.pi + beta - _TWO_PI
         d = (p - math.atan2(z, w) - lo_d) % _TWO_PI + lo_d
         p_e = p + max(0.0, math.pi - beta - d)
-        return p_e if p_e <= p_max else None
+        return p_e if p_e <= p_max else math.nan
     g_hi = (w + cl * math.cos(p_max)) ** 2 + (z + length * math.sin(p_max)) ** 2 - rad * rad
     if g_hi <= 0.0:
         return _bracket_root(w, z, length, c, rad * rad, p, p_max)
@@ -191,12 +203,13 @@ def _point_contact(w: float, z: float, rho: float, p: float, length: float, c: f
         if (w + cl * math.cos(q)) ** 2 + (z + length * math.sin(q)) ** 2 <= rad * rad:
             return _bracket_root(w, z, length, c, rad * rad, prev, q)
         prev = q
-    return None
+    return math.nan
 
 
+@njit(cache=True)
 def _piece_contact(w: float, z: float, rho: float, delta_base: float, p0: float, phi0: float,
                    c: float, near: float, far: float, rad: float, p_max: float,
-                   check_near: bool) -> float | None:
+                   check_near: bool) -> float:
     """First angle in [p0, p_max] at which the piece [near, far] of the straight probe
     (finger-plane distances from the pivot ``(w, z)``) comes within ``rad`` of the axis.
 
@@ -204,11 +217,12 @@ def _piece_contact(w: float, z: float, rho: float, delta_base: float, p0: float,
     circle when its angle to the pivot's position vector is ``pi - asin(rad / rho)``; the
     touch counts if the tangent point ``sqrt(rho² - rad²)`` lies on the piece. Otherwise the
     piece's far end touches later (:func:`_point_contact`). A near-end touch is only possible
-    first when the piece is thicker than the one before it (``check_near``).
+    first when the piece is thicker than the one before it (``check_near``). ``nan``: no
+    contact.
     """
     if rho <= rad:  # the pivot is inside this piece's circle: only its near end can touch
         if not check_near:
-            return None
+            return math.nan
         return _point_contact(w, z, rho, p0, near, c, rad, p_max)
     asr = math.asin(rad / rho)
     d_t = math.pi - asr
@@ -219,12 +233,12 @@ def _piece_contact(w: float, z: float, rho: float, delta_base: float, p0: float,
         turn = (unproject_angle(phi_t, c) - p0) % _TWO_PI  # Eq. 7 back to the finger
         p_t = p0 + (0.0 if turn > _TWO_PI - 1e-9 else turn)  # (rounding below 0)
         if p_t > p_max:
-            return None
+            return math.nan
         lam = math.hypot(c * math.cos(p_t), math.sin(p_t))  # projected / true length
         s2 = rho * rho - rad * rad
         if s2 < (lam * near) ** 2:
             if not check_near:
-                return None  # an earlier, thicker piece touches first
+                return math.nan  # an earlier, thicker piece touches first
             return _point_contact(w, z, rho, p0, near, c, rad, p_max)
         if s2 <= (lam * far) ** 2:
             return p_t
@@ -234,46 +248,47 @@ def _piece_contact(w: float, z: float, rho: float, delta_base: float, p0: float,
     p_far = _point_contact(w, z, rho, p0, far, c, rad, p_max)
     if check_near:
         p_near = _point_contact(w, z, rho, p0, near, c, rad, p_max)
-        if p_near is not None and (p_far is None or p_near < p_far):
+        if not math.isnan(p_near) and (math.isnan(p_far) or p_near < p_far):
             return p_near
     return p_far
 
 
-def _joint_flexion(w: float, z: float, phi_prev: float, c: float, lengths: Sequence[float],
-                   radii: Sequence[float], upper: float) -> tuple[float, int, int]:
-    """Flexion of one joint, the finger distal to it held straight (our reading of Eqs. 2-4).
+@njit(cache=True)
+def _joint_flexion(w: float, z: float, phi_prev: float, c: float, lengths: np.ndarray,
+                   radii: np.ndarray, j0: int, upper: float) -> tuple[float, int, int]:
+    """Flexion of joint ``j0``, the finger distal to it held straight (our reading of Eqs. 2-4).
 
     The joint at ``(w, z)`` (perpendicular plane, axis at the origin, m) turns the rest of
     the finger, straight, towards the object until a piece of it touches: the smallest
-    flexion in ``[0, upper]`` over the pieces ``k`` of lengths ``lengths[k]`` and bounds
-    ``radii[k]`` (its own link first). ``phi_prev``: absolute finger-plane angle of the link
-    before, rad. Returns the flexion, rad, LIMIT / CONTACT / PENETRATING, and the piece
-    that touches (-1 at the limit).
+    flexion in ``[0, upper]`` over the pieces ``k = j0 ..`` of lengths ``lengths[k]`` and
+    bounds ``radii[k]`` (its own link first; arrays of shape (n,), m). ``phi_prev``:
+    absolute finger-plane angle of the link before, rad. Returns the flexion, rad, LIMIT /
+    CONTACT / PENETRATING, and the piece that touches (-1 at the limit).
     """
+    n = lengths.size
     rho = math.hypot(w, z)
     p0 = phi_prev
     cp, sp = math.cos(p0), math.sin(p0)
     dw, dz = c * cp, sp
     # the straight finger must not touch already (then the joint is blocked)
     near = 0.0
-    for k in range(len(lengths)):
-        far = near + lengths[k]
+    for k in range(j0, n):
         d = _segment_distance(w + near * dw, z + near * dz, lengths[k] * dw, lengths[k] * dz)
         if d <= radii[k] + 1e-12:
-            return 0.0, (CONTACT if d >= radii[k] - 1e-9 else PENETRATING), k
-        near = far
+            return 0.0, (CONTACT if d >= radii[k] - 1e-9 else PENETRATING), k - j0
+        near += lengths[k]
     p_max = phi_prev + upper
     phi0 = math.atan2(sp, dw)  # Eq. 7, projected direction
     delta_base = phi0 - math.atan2(z, w)
     best, piece = p_max, -1
     near = 0.0
-    for k in range(len(lengths)):
+    for k in range(j0, n):
         far = near + lengths[k]
-        check_near = k > 0 and radii[k] > radii[k - 1]
+        check_near = k > j0 and radii[k] > radii[k - 1]
         p_k = _piece_contact(w, z, rho, delta_base, p0, phi0, c, near, far, radii[k], best,
                              check_near)
-        if p_k is not None and p_k <= best:
-            best, piece = p_k, k
+        if p_k <= best:  # False for nan: no contact
+            best, piece = p_k, k - j0
         near = far
     if piece < 0:
         return upper, LIMIT, -1
@@ -303,16 +318,18 @@ def wrap_chain(
     flexions, rad; their contact codes; and the distances of every joint and the tip to the
     axis, m (``len(lengths) + 1`` values).
     """
+    lengths = np.asarray(lengths, dtype=float)
+    radii = np.asarray(radii, dtype=float)
     xi = zeta = 0.0
     xis: list[float] = []
     zetas: list[float] = []
     angles: list[float] = []
     codes: list[int] = []
     dists = [math.hypot(w, z)]
-    for j in range(len(lengths)):
-        theta, code, _ = _joint_flexion(w, z, phi, c, lengths[j:], radii[j:], upper[j])
+    for j in range(lengths.size):
+        theta, code, _ = _joint_flexion(w, z, phi, c, lengths, radii, j, float(upper[j]))
         phi += theta
-        a = lengths[j]
+        a = float(lengths[j])
         dxi, dzeta = a * math.cos(phi), a * math.sin(phi)
         xi += dxi
         zeta += dzeta
@@ -326,31 +343,38 @@ def wrap_chain(
     return xis, zetas, angles, codes, dists
 
 
-def chain_distance_sum(
-    w: float,
-    z: float,
-    c: float,
-    lengths: Sequence[float],
-    radii: Sequence[float],
-    upper: Sequence[float],
-) -> float:
+@njit(cache=True)
+def chain_distance_sum(w: float, z: float, c: float, lengths: np.ndarray, radii: np.ndarray,
+                       upper: np.ndarray) -> float:
     """Sum of the axis distances of a straight chain's joints once wrapped, m: Eq. 1's terms
     of one finger (MCP, PIP, DIP), the number :func:`wrap_chain` gives as
-    ``sum(dists[:-1])``, bit for bit, without flexing the last joint (it moves only the tip).
+    ``sum(dists[:-1])``, without flexing the last joint (it moves only the tip).
 
-    The chain starts at ``(w, z)`` along the palm (``phi = 0``); other arguments as in
-    :func:`wrap_chain`.
+    The chain starts at ``(w, z)`` along the palm (``phi = 0``); ``lengths``, ``radii`` and
+    ``upper`` are arrays of shape (n,) (m, m, rad), other arguments as in :func:`wrap_chain`.
     """
     phi = 0.0
     total = math.hypot(w, z)
-    for j in range(len(lengths) - 1):
-        theta, _, _ = _joint_flexion(w, z, phi, c, lengths[j:], radii[j:], upper[j])
+    for j in range(lengths.size - 1):
+        theta = _joint_flexion(w, z, phi, c, lengths, radii, j, upper[j])[0]
         phi += theta
         a = lengths[j]
         dxi = a * math.cos(phi)
         w += c * dxi
         z += a * math.sin(phi)
         total += math.hypot(w, z)
+    return total
+
+
+@njit(cache=True)
+def fingers_distance_sum(w: np.ndarray, z: float, c: np.ndarray, lengths: np.ndarray,
+                         radii: np.ndarray, upper: np.ndarray) -> float:
+    """Seed 000's Eq. 1 for fingers whose MCPs are at ``w (F,)`` along the palm and ``z``
+    from the axis with projection factors ``c (F,)``, m: ``sum_i chain_distance_sum(w[i],
+    z, c[i], lengths, radii, upper)``."""
+    total = 0.0
+    for i in range(w.size):
+        total += chain_distance_sum(w[i], z, c[i], lengths, radii, upper)
     return total
 
 

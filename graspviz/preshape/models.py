@@ -70,6 +70,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from graspviz._jit import njit
 from graspviz.errors import InputError
 
 from .params import HandParams
@@ -79,6 +80,7 @@ __all__ = [
     "Placement",
     "check_model",
     "contact_radii",
+    "finger_offsets",
     "joint_bounds",
     "mcp_layout",
     "palm_height",
@@ -171,6 +173,29 @@ class Placement:
     directions: np.ndarray
 
 
+@njit(cache=True)
+def finger_offsets(x: float, alpha: float, exact: bool, xs: np.ndarray, ys: np.ndarray,
+                   ox: float, phis: np.ndarray, w: np.ndarray, c: np.ndarray) -> None:
+    """Each finger's MCP offset ``w_i`` (m) and projection factor ``c_i`` at ``(x [m],
+    alpha [rad])``, written into ``w`` and ``c`` (shape (F,) like ``xs``, ``ys`` (the MCPs
+    relative to the CMC, m) and ``phis`` (finger directions, rad)); ``ox``: the object's
+    ``x``, m. ``exact``: the geometry, ``w_i = (x + X_i - x_obj) cos(alpha) - Y_i
+    sin(alpha)``, ``c_i = cos(alpha - phi_i)``; else the paper's Eq. 5 relative to the last
+    finger, ``c_i = cos(phi_i)`` (see the module notes)."""
+    n = xs.size
+    if exact:
+        ca, sa = math.cos(alpha), math.sin(alpha)
+        for i in range(n):
+            w[i] = (x + xs[i] - ox) * ca - ys[i] * sa
+            c[i] = math.cos(alpha - phis[i])
+    else:
+        ta = math.tan(alpha)
+        u4 = x + xs[n - 1] - ox - ys[n - 1] * ta
+        for i in range(n):
+            w[i] = u4 + (xs[n - 1] - xs[i]) + (ys[n - 1] - ys[i]) * ta  # Eq. 5
+            c[i] = math.cos(phis[i])
+
+
 def placement(
     x: float, alpha: float, radius: float, params: HandParams, gammas: np.ndarray,
     betas: np.ndarray, object_position: Sequence[float], model: str,
@@ -184,14 +209,10 @@ def placement(
     ox = float(object_position[0])  # the CMC's y is the object's: only x matters
     h0 = palm_height(radius, params, model)
     radii = contact_radii(radius, params, model)
-    xs, ys = mcp[:, 0].tolist(), mcp[:, 1].tolist()
-    if model == "exact":
-        ca, sa = math.cos(alpha), math.sin(alpha)
-        w = [(x + xs[i] - ox) * ca - ys[i] * sa for i in range(4)]
-        c = [math.cos(alpha - p) for p in phis.tolist()]
-    else:
-        ta = math.tan(alpha)
-        u4 = x + xs[3] - ox - ys[3] * ta
-        w = [u4 + (xs[3] - xs[i]) + (ys[3] - ys[i]) * ta for i in range(4)]  # Eq. 5
-        c = [math.cos(p) for p in phis.tolist()]
-    return Placement(h0=h0, w=w, c=c, radii=radii, mcp=mcp, directions=phis)
+    w, c = np.empty(4), np.empty(4)
+    finger_offsets(float(x), float(alpha), model == "exact",
+                   np.ascontiguousarray(mcp[:, 0], dtype=float),
+                   np.ascontiguousarray(mcp[:, 1], dtype=float), ox,
+                   np.asarray(phis, dtype=float), w, c)
+    return Placement(h0=h0, w=w.tolist(), c=c.tolist(), radii=radii, mcp=mcp,
+                     directions=phis)

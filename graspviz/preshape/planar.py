@@ -27,8 +27,6 @@ The objective (seed 000, Eq. 1)
 
 from __future__ import annotations
 
-import functools
-import importlib.util
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -36,9 +34,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from graspviz._checks import check_real
+from graspviz._jit import njit
 
-from .contact import PENETRATING, chain_distance_sum, project_link, wrap_finger
-from .models import check_model, joint_bounds, mcp_layout, placement
+from .contact import PENETRATING, fingers_distance_sum, project_link, wrap_finger
+from .models import check_model, finger_offsets, joint_bounds, mcp_layout, placement
 from .params import (
     PAPER_OBJECT_POSITION,
     HandParams,
@@ -56,19 +55,23 @@ __all__ = [
 ]
 
 #: Smallest projection factor ``c_i`` at which a finger still wraps (below: along the axis).
-#: Whether :meth:`PlanarProblem.objective` runs compiled (:mod:`._contact_compiled`, numba)
-#: or in Python (:func:`.models.placement`, :func:`.contact.chain_distance_sum`).
-COMPILED = importlib.util.find_spec("numba") is not None
-
-
-@functools.cache
-def _compiled_objective():
-    """:func:`._contact_compiled.objective`, imported on first use (numba loads or compiles
-    it then)."""
-    from ._contact_compiled import objective
-
-    return objective
 _C_MIN = 1e-9
+
+
+@njit(cache=True)
+def _objective(x: float, alpha: float, exact: bool, xs: np.ndarray, ys: np.ndarray,
+               ox: float, phis: np.ndarray, h0: float, lengths: np.ndarray,
+               radii: np.ndarray, upper: np.ndarray, c_min: float) -> float:
+    """Eq. 1 at ``(x [m], alpha [rad])``, m: the fingers' offsets and projection factors
+    (:func:`~graspviz.preshape.models.finger_offsets`), then their wrapped distance sums
+    (:func:`~graspviz.preshape.contact.fingers_distance_sum`); ``inf`` where a finger lies
+    along the axis (``c_i <= c_min``)."""
+    w = np.empty(xs.size)
+    c = np.empty(xs.size)
+    finger_offsets(x, alpha, exact, xs, ys, ox, phis, w, c)
+    if c.min() <= c_min:
+        return math.inf
+    return fingers_distance_sum(w, -h0, c, lengths, radii, upper)
 
 
 @dataclass
@@ -209,33 +212,22 @@ class PlanarProblem:
 
     def objective(self, x: float, alpha: float) -> float:
         """Eq. 1 at ``(x, alpha)``, m (``inf`` where a finger lies along the axis)."""
-        cache = self._cache
-        if COMPILED:  # the same placement and sums compiled (numba): the explorer's time
-            return _compiled_objective()(float(x), float(alpha), *self._compiled_args())
-        pl = placement(x, alpha, self.radius, self.params, self.gammas, self.betas,
-                       self.object_position, self.model, cache["mcp"])
-        if min(pl.c) <= _C_MIN:
-            return math.inf
-        total = 0.0
-        for i in range(4):
-            total += chain_distance_sum(pl.w[i], -pl.h0, pl.c[i], cache["lengths"], pl.radii,
-                                        cache["upper"])
-        return total
+        return _objective(float(x), float(alpha), *self._objective_args())
 
-    def _compiled_args(self) -> tuple:
-        """The problem's constants for :func:`._contact_compiled.objective` (once)."""
+    def _objective_args(self) -> tuple:
+        """The problem's constants for :func:`_objective` (computed once)."""
         cache = self._cache
-        if "compiled" not in cache:
+        if "objective" not in cache:
             mcp = cache["mcp"]
             pl = placement(0.0, 0.0, self.radius, self.params, self.gammas, self.betas,
                            self.object_position, self.model, mcp)
-            cache["compiled"] = (
+            cache["objective"] = (
                 self.model == "exact", np.ascontiguousarray(mcp[:, 0], dtype=float),
                 np.ascontiguousarray(mcp[:, 1], dtype=float), float(self.object_position[0]),
                 np.asarray(pl.directions, dtype=float), float(pl.h0),
                 cache["lengths_array"], np.asarray(pl.radii, dtype=float),
                 cache["upper_array"], _C_MIN)
-        return cache["compiled"]
+        return cache["objective"]
 
     def wrap(self, x: float, alpha: float) -> Wrap:
         """The hand wrapped at ``(x, alpha)`` (:class:`Wrap`)."""
