@@ -20,11 +20,11 @@ from .chains import (
     finger_overlap,
     link_clearance,
 )
-from .closing import ClosedHand, close_hand, rodrigues
+from .closing import ClosedHand, close_hand
 from .coupled import BatchClosed, close_coupled
 from .reach import Reached, reach
 from .surface import project_to_surface, surface_normals
 
 __all__ = ["BatchClosed", "ClosedHand", "FingerChains", "Reached", "chain_points",
            "chain_state", "close_coupled", "close_hand", "finger_chains", "finger_overlap",
-           "link_clearance", "project_to_surface", "reach", "rodrigues", "surface_normals"]
+           "link_clearance", "project_to_surface", "reach", "surface_normals"]

@@ -15,7 +15,6 @@ Metres, radians, palm frame (or the world frame of ``T_hand_to_world``).
 
 from __future__ import annotations
 
-import functools
 import weakref
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -24,9 +23,10 @@ import numpy as np
 import pinocchio as pin
 
 from ..errors import InputError
+from ..geometry import rotation_matrix
 
-__all__ = ["FingerChains", "chain_points", "chain_state", "cross", "finger_chains",
-           "finger_overlap", "link_clearance", "rotate", "segment_clearance", "signed_distances"]
+__all__ = ["FingerChains", "chain_points", "chain_state", "finger_chains", "finger_overlap",
+           "link_clearance", "segment_clearance", "signed_distances"]
 
 
 @dataclass(frozen=True)
@@ -55,21 +55,6 @@ class FingerChains:
     axes: np.ndarray
     thickness: np.ndarray
     upper: np.ndarray
-
-    @property
-    def skew(self) -> np.ndarray:
-        """Cross-product matrices of the axes, ``(F, J, 3, 3)``."""
-        return self._skews[0]
-
-    @property
-    def skew2(self) -> np.ndarray:
-        """Their squares, ``(F, J, 3, 3)``."""
-        return self._skews[1]
-
-    @functools.cached_property
-    def _skews(self) -> tuple[np.ndarray, np.ndarray]:
-        K = _skew(self.axes)
-        return K, K @ K
 
     @property
     def n_closing(self) -> int:
@@ -135,22 +120,6 @@ def _read_chains(hand, names: tuple[str, ...]) -> FingerChains:
                         upper=model.upperPositionLimit[q_index_a])
 
 
-def cross(a: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """``a × v`` on the last axis, broadcast (cheaper than ``np.cross`` on small axes)."""
-    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
-    v0, v1, v2 = v[..., 0], v[..., 1], v[..., 2]
-    return np.stack([a1 * v2 - a2 * v1, a2 * v0 - a0 * v2, a0 * v1 - a1 * v0], axis=-1)
-
-
-def rotate(v: np.ndarray, axis: np.ndarray, c: np.ndarray, s: np.ndarray) -> np.ndarray:
-    """Rodrigues' formula, batched: vectors ``v (..., P, 3)`` about unit ``axis (..., 3)``
-    by angles with cosines ``c (...)`` and sines ``s (...)``."""
-    a = axis[..., None, :]
-    c = c[..., None, None]
-    s = s[..., None, None]
-    return v * c + cross(a, v) * s + a * np.sum(a * v, axis=-1, keepdims=True) * (1.0 - c)
-
-
 def _to_world(x: np.ndarray, T: np.ndarray | None, translate: bool) -> np.ndarray:
     """Palm-frame vectors ``x (..., P, 3)`` in the world of ``T (..., 4, 4)`` (broadcast on
     the leading axes, aligned to the right of ``x``'s)."""
@@ -163,28 +132,19 @@ def _to_world(x: np.ndarray, T: np.ndarray | None, translate: bool) -> np.ndarra
     return out + T[..., :3, 3].reshape(lead + (1, 3)) if translate else out
 
 
-def _skew(a: np.ndarray) -> np.ndarray:
-    """Cross-product matrices ``(..., 3, 3)`` of vectors ``(..., 3)``."""
-    K = np.zeros(a.shape[:-1] + (3, 3))
-    K[..., 0, 1], K[..., 0, 2], K[..., 1, 2] = -a[..., 2], a[..., 1], -a[..., 0]
-    return K - np.swapaxes(K, -1, -2)
-
-
 def chain_state(chains: FingerChains, q: np.ndarray, T: np.ndarray | None = None
                 ) -> tuple[np.ndarray, np.ndarray]:
     """Every joint centre then the tip ``(..., F, J + 1, 3)`` (m) and every unit joint axis
     ``(..., F, J, 3)`` at ``q (..., F, J)`` (rad), by the product of exponentials; world
     frame of ``T (..., 4, 4)`` (broadcast like :func:`chain_points`), else palm frame.
 
-    Joint ``j`` turns everything distal to it by ``R_j = I + sin(q_j) K_j + (1 -
-    cos(q_j)) K_j^2`` about its centre ``c_j`` (``K_j`` the cross-product matrix of its axis
-    at ``q = 0``); the rigid motions compose from the proximal joint outwards.
+    Joint ``j`` turns everything distal to it by ``R_j`` (Rodrigues' formula,
+    :func:`graspviz.geometry.rotation_matrix`, about its axis at ``q = 0``) about its centre
+    ``c_j``; the rigid motions compose from the proximal joint outwards.
     """
     q = np.asarray(q, dtype=float)
     J = chains.q_index.shape[1]
-    K, K2 = chains.skew, chains.skew2                        # (F, J, 3, 3)
-    s, c = np.sin(q)[..., None, None], np.cos(q)[..., None, None]
-    R = np.eye(3) + s * K + (1.0 - c) * K2                   # (..., F, J, 3, 3)
+    R = rotation_matrix(chains.axes, q)                      # (..., F, J, 3, 3)
     centres = chains.centres[..., None]                      # (F, J + 1, 3, 1)
     t = centres[:, :J] - R @ centres[:, :J]                  # (..., F, J, 3, 1)
     lead = q.shape[:-1]

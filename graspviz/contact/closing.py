@@ -29,9 +29,10 @@ import pinocchio as pin
 
 from .._checks import check_int, check_transform
 from ..errors import InputError
+from ..geometry import rotate_about
 from .surface import project_to_surface
 
-__all__ = ["ClosedHand", "close_hand", "rodrigues"]
+__all__ = ["ClosedHand", "close_hand"]
 
 
 @dataclass(frozen=True)
@@ -69,29 +70,6 @@ class ClosedHand:
     touching: np.ndarray
     contacts: np.ndarray
     normals: np.ndarray
-
-
-def _cross(k: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """``np.cross(k (3,), v (P, 3))`` by the same products and differences, without its
-    axis handling (most of its cost on a few points; this runs some 25,000 times per
-    object in :func:`graspviz.hypotheses.generate`)."""
-    out = np.empty_like(v)
-    out[:, 0] = k[1] * v[:, 2] - k[2] * v[:, 1]
-    out[:, 1] = k[2] * v[:, 0] - k[0] * v[:, 2]
-    out[:, 2] = k[0] * v[:, 1] - k[1] * v[:, 0]
-    return out
-
-
-def rodrigues(points: np.ndarray, pivot: np.ndarray, axis: np.ndarray,
-              theta: np.ndarray) -> np.ndarray:
-    """Rotate ``points (P, 3)`` about the line ``(pivot (3,), unit axis (3,))`` by each
-    angle of ``theta (S,)`` (radians): shape ``(S, P, 3)``."""
-    v = points - pivot
-    c = np.cos(theta)[:, None, None]
-    s = np.sin(theta)[:, None, None]
-    kxv = _cross(axis, v)[None]
-    kdv = (v @ axis)[None, :, None]
-    return pivot + v[None] * c + kxv * s + axis * kdv * (1.0 - c)
 
 
 @dataclass
@@ -209,7 +187,7 @@ class _Closing:
         half_t)``, ``(S, P, 3)``."""
         j, p = self.j, self.points
         self.ts = self.lo + (self.hi - self.lo) * self.grid
-        moved = rodrigues(p[j + 1:], p[j], self.axes[j], self.ts)  # (S, P, 3)
+        moved = rotate_about(p[j + 1:], p[j], self.axes[j], self.ts)  # (S, P, 3)
         starts = np.concatenate([np.broadcast_to(p[j], (len(self.ts), 1, 3)),
                                  moved[:, :-1]], axis=1)
         return starts, moved, self.f.half_t[j:]
@@ -232,9 +210,9 @@ class _Closing:
         if finished:
             j, lo = self.j, self.lo
             self.thetas[j] = lo
-            self.points[j + 1:] = rodrigues(self.points[j + 1:], self.points[j],
+            self.points[j + 1:] = rotate_about(self.points[j + 1:], self.points[j],
                                             self.axes[j], np.array([lo]))[0]
-            self.axes[j + 1:] = rodrigues(self.axes[j + 1:], np.zeros(3), self.axes[j],
+            self.axes[j + 1:] = rotate_about(self.axes[j + 1:], np.zeros(3), self.axes[j],
                                           np.array([lo]))[0]
             self._next_joint()
 

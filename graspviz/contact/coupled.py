@@ -30,10 +30,10 @@ import numpy as np
 
 from .._checks import check_int
 from ..errors import InputError
+from ..geometry import rodrigues
 from .chains import (
     chain_state,
     finger_chains,
-    rotate,
     segment_clearance,
     signed_distances,
 )
@@ -83,8 +83,9 @@ def _phase_clearance(objs, base: np.ndarray, axes: np.ndarray, rate: np.ndarray,
     pts = np.repeat(base, lam.shape[-1], axis=2)
     for k in range(K - 1, -1, -1):  # distal rotation first
         pivot = base[..., k:k + 1, :]
-        pts[..., k + 1:, :] = pivot + rotate(pts[..., k + 1:, :] - pivot,
-                                             axes[:, :, None, k + 1, :], c[..., k], sn[..., k])
+        pts[..., k + 1:, :] = pivot + rodrigues(pts[..., k + 1:, :] - pivot,
+                                                axes[:, :, None, k + 1, :], c[..., k],
+                                                sn[..., k])
     cl = segment_clearance(objs, pts, half_t[:, None, :], n_link)
     return np.where(watched[:, :, None, :], cl, np.inf)
 

@@ -26,7 +26,8 @@ import numpy as np
 
 from .._checks import check_int
 from ..errors import InputError
-from .chains import chain_state, cross, finger_chains
+from ..geometry import cross
+from .chains import chain_state, finger_chains
 
 __all__ = ["Reached", "reach"]
 

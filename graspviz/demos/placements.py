@@ -30,8 +30,9 @@ from collections.abc import Callable
 import numpy as np
 
 from ..contact.chains import chain_state, finger_chains
+from ..geometry import rotation_matrix
 from ..humanlike import FINGERS, load_params
-from .postures import OPPOSING, finger_links, object_pose, rotation, unit
+from .postures import OPPOSING, finger_links, object_pose, unit
 from .power import PowerSetup
 from .precision import PrecisionSetup
 from .props import PROPS
@@ -186,7 +187,7 @@ def _distal_pad(hand, q: np.ndarray, finger: str
 def _jitter_direction(n: np.ndarray, sigma_deg: float, rng: np.random.Generator
                       ) -> np.ndarray:
     axis = unit(rng.normal(size=n.shape))
-    return unit(np.einsum("nij,nj->ni", rotation(axis, np.radians(rng.normal(
+    return unit(np.einsum("nij,nj->ni", rotation_matrix(unit(axis), np.radians(rng.normal(
         0.0, sigma_deg, len(n)))), n))
 
 

@@ -38,7 +38,7 @@ from ..humanlike import FINGERS, load_params
 from .props import PROPS
 
 __all__ = ["CONTACT_FINGERS", "GRASP_CLASS", "OBJECTS", "OPPOSING", "SYNTHETIC_TYPES",
-           "TAXONOMY", "THUMB", "finger_links", "object_pose", "rotation", "unit"]
+           "TAXONOMY", "THUMB", "finger_links", "object_pose", "unit"]
 
 #: Grasp types the synthetic generator models (``"multi"`` pools them).
 SYNTHETIC_TYPES: tuple[str, ...] = ("tripod", "surrounding", "lateral", "pinch", "sphere",
@@ -117,16 +117,6 @@ def finger_links() -> tuple[tuple[float, ...], tuple[float, ...]]:
 def unit(v: np.ndarray) -> np.ndarray:
     """``v`` scaled to unit length along its last axis."""
     return v / np.linalg.norm(v, axis=-1, keepdims=True)
-
-
-def rotation(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
-    """Rotation matrices ``(N, 3, 3)`` about unit ``axis (N, 3)`` by ``angle (N,)`` rad."""
-    k = unit(axis)
-    K = np.zeros(k.shape[:-1] + (3, 3))
-    K[..., 0, 1], K[..., 0, 2], K[..., 1, 2] = -k[..., 2], k[..., 1], -k[..., 0]
-    K = K - np.swapaxes(K, -1, -2)
-    a = np.asarray(angle)[..., None, None]
-    return np.eye(3) + np.sin(a) * K + (1.0 - np.cos(a)) * K @ K
 
 
 def object_pose(name: str, centre: np.ndarray, n: np.ndarray, v: np.ndarray) -> np.ndarray:

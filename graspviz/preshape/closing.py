@@ -39,6 +39,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from ..geometry import rotate_about
 from .chains import Chains, PlanarFinger
 from .contact import PENETRATING, wrap_chain
 
@@ -47,21 +48,6 @@ __all__ = ["chain_sweeps", "close_fingers", "close_sampling", "close_thetas", "c
 
 _N_SAMPLES = 16
 _N_ROUNDS = 4
-
-
-def _rotate(points: np.ndarray, pivot: np.ndarray, axis: np.ndarray,
-            theta: np.ndarray) -> np.ndarray:
-    """Rodrigues: rotate points (F, P, 3) about (pivot (F, 3), axis (F, 3)) by theta (F, S).
-
-    Returns (F, S, P, 3).
-    """
-    v = points[:, None, :, :] - pivot[:, None, None, :]
-    k = axis[:, None, None, :]
-    c = np.cos(theta)[:, :, None, None]
-    s = np.sin(theta)[:, :, None, None]
-    kxv = np.cross(np.broadcast_to(k, v.shape), v)
-    kdv = np.sum(k * v, axis=-1, keepdims=True)
-    return pivot[:, None, None, :] + v * c + kxv * s + k * kdv * (1 - c)
 
 
 def _segment_axis_gap(a: np.ndarray, b: np.ndarray, c0: np.ndarray, e: np.ndarray,
@@ -102,7 +88,7 @@ def close_sampling(chains: Chains, rows: Sequence[int], c0: np.ndarray, e: np.nd
         moving = pts[:, j + 1:, :]  # points distal to joint j
         for _ in range(n_rounds):
             ts = lo[:, None] + (hi - lo)[:, None] * grid
-            rot = _rotate(moving, pts[:, j, :], axes_now[:, j, :], ts)  # (F, S, P, 3)
+            rot = rotate_about(moving, pts[:, j, :], axes_now[:, j, :], ts)  # (F, S, P, 3)
             start = np.concatenate(
                 [np.broadcast_to(pts[:, None, j:j + 1, :], rot[:, :, :1].shape), rot[:, :, :-1]],
                 axis=2,
@@ -121,8 +107,9 @@ def close_sampling(chains: Chains, rows: Sequence[int], c0: np.ndarray, e: np.nd
         contact[:, j] = found
         thetas[:, j] = theta
         # apply the rotation to the distal points and axes
-        pts[:, j + 1:, :] = _rotate(moving, pts[:, j, :], axes_now[:, j, :], theta[:, None])[:, 0]
-        axes_now[:, j + 1:, :] = _rotate(axes_now[:, j + 1:, :], np.zeros((F, 3)),
+        pts[:, j + 1:, :] = rotate_about(moving, pts[:, j, :], axes_now[:, j, :],
+                                         theta[:, None])[:, 0]
+        axes_now[:, j + 1:, :] = rotate_about(axes_now[:, j + 1:, :], np.zeros((F, 3)),
                                          axes_now[:, j, :], theta[:, None])[:, 0]
     return thetas, contact
 
@@ -196,8 +183,9 @@ def closed_points(chains: Chains, thetas: np.ndarray, rows: Sequence[int] | None
     F, K = axes_now.shape[:2]
     for j in range(K):
         th = thetas[:, j:j + 1]
-        pts[:, j + 1:, :] = _rotate(pts[:, j + 1:, :], pts[:, j, :], axes_now[:, j, :], th)[:, 0]
-        axes_now[:, j + 1:, :] = _rotate(axes_now[:, j + 1:, :], np.zeros((F, 3)),
+        pts[:, j + 1:, :] = rotate_about(pts[:, j + 1:, :], pts[:, j, :], axes_now[:, j, :],
+                                         th)[:, 0]
+        axes_now[:, j + 1:, :] = rotate_about(axes_now[:, j + 1:, :], np.zeros((F, 3)),
                                          axes_now[:, j, :], th)[:, 0]
     return pts
 

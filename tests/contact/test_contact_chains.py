@@ -12,7 +12,6 @@ from graspviz.contact import (
     finger_overlap,
     link_clearance,
 )
-from graspviz.contact.chains import rotate
 
 
 @pytest.fixture(scope="module", params=["humanlike", "allegro"])
@@ -45,16 +44,6 @@ def test_product_of_exponentials_is_pinocchios_forward_kinematics(hand):
                 assert np.allclose(axes[n, f, j], T[n, :3, :3] @ axis / np.linalg.norm(axis))
                 assert np.allclose(centres[n, f, j],
                                    T[n, :3, :3] @ data.oMi[jid].translation + T[n, :3, 3])
-
-
-def test_rotate_is_rodrigues_formula():
-    rng = np.random.default_rng(1)
-    axis = rng.normal(size=3)
-    axis /= np.linalg.norm(axis)
-    v = rng.normal(size=(4, 3))
-    t = 0.7
-    R = pin.exp3(axis * t)
-    assert np.allclose(rotate(v, axis, np.cos(t), np.sin(t)), v @ R.T)
 
 
 def test_link_clearance_is_the_capsules_distance_to_a_sphere():

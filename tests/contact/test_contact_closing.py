@@ -4,24 +4,13 @@ import numpy as np
 import pytest
 
 from graspviz import objects, robots
-from graspviz.contact import close_hand, project_to_surface, rodrigues, surface_normals
+from graspviz.contact import close_hand, project_to_surface, surface_normals
 from graspviz.preshape import optimize_power_grasp_3d
 
 
 @pytest.fixture(scope="module")
 def hand():
     return robots.load_hand("humanlike")
-
-
-def test_rodrigues_matches_a_rotation_matrix():
-    rng = np.random.default_rng(0)
-    axis = rng.normal(size=3)
-    axis /= np.linalg.norm(axis)
-    pivot, pts, theta = rng.normal(size=3), rng.normal(size=(5, 3)), np.array([0.3, -1.2])
-    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
-    for k, t in enumerate(theta):
-        R = np.eye(3) + np.sin(t) * K + (1 - np.cos(t)) * K @ K
-        assert np.allclose(rodrigues(pts, pivot, axis, theta)[k], (pts - pivot) @ R.T + pivot)
 
 
 def test_closing_on_a_cylinder_agrees_with_the_closed_form_wrap(hand):
