@@ -169,6 +169,3 @@ class Hand:
         pin.framesForwardKinematics(self.model, self.data, self.check_q(
             self.q_open if q is None else q))
         return self.data.oMf[self._palm_id].homogeneous.copy()
-
-    #: Old name of :meth:`T_palm_to_root`.
-    palm_pose = T_palm_to_root

@@ -95,9 +95,6 @@ class Robot:
         pin.framesForwardKinematics(self.model, self.data, self._check_q(q))
         return self.data.oMf[self._palm_id].homogeneous.copy()
 
-    #: Old name of :meth:`T_palm_to_root`.
-    palm_pose = T_palm_to_root
-
     def fingertips(self, q: np.ndarray) -> np.ndarray:
         """Fingertip positions ``(F, 3)`` metres in the world, ``hand.finger_names`` order."""
         pin.framesForwardKinematics(self.model, self.data, self._check_q(q))

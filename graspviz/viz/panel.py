@@ -67,10 +67,6 @@ from .sections import (
 )
 from .viewer import DEFAULT_CAMERA, Viewer
 
-#: Camera position (world, m) that frames an arm standing behind the object (kept for
-#: compatibility; the App frames what it shows, :meth:`Viewer.frame`).
-ROBOT_CAMERA = (0.65, -0.95, 0.65)
-
 #: Every section, in the order the panel shows them.
 SECTIONS: dict[str, type[Section]] = {
     "model": ModelSection, "object": ObjectSection, "pose": PoseSection,

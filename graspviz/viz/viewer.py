@@ -67,9 +67,6 @@ FLOOR_CENTRE = (-0.1, 0.0)
 FLOOR_COLOR = (0.92, 0.89, 0.80)
 FLOOR_GRID_COLOR = (0.70, 0.66, 0.56)
 
-#: Old name of :class:`graspviz.viz.robot_geometry.RobotState`.
-_RobotState = rg.RobotState
-
 
 # -- the viewer -----------------------------------------------------------------------------
 class Viewer(SceneDrawer):

@@ -1,8 +1,8 @@
 """Tests of the graspviz.preshape package as a whole: its public names and its import graph.
 
-The package was one module (and ``graspviz.preshape3d`` beside it); every name callers used
-must still resolve, the planar solver must not switch to the 3-D one, and the modules must
-import each other in one direction only, public names only.
+The package was one module; every name callers used must still resolve from it (the old
+module ``graspviz.preshape3d`` is gone), the planar solver must not switch to the 3-D one,
+and the modules must import each other in one direction only, public names only.
 """
 
 from __future__ import annotations
@@ -13,13 +13,12 @@ import pytest
 
 import graspviz
 from graspviz import preshape as ps
-from graspviz import preshape3d
 from graspviz.objects import Cylinder
 from graspviz.robots import load_hand
 
 PACKAGE_ROOT = Path(graspviz.__file__).resolve().parent
 
-#: ``graspviz.preshape.__all__`` before the split, plus the 3-D names of ``preshape3d``.
+#: ``graspviz.preshape.__all__`` before the split, plus the 3-D names.
 OLD_NAMES = [
     "ALPHA_MAX", "CannotWrapError", "FIGURE4_INCLINATION", "FINGER_NAMES", "HandParams",
     "NelderMeadHistory", "NelderMeadResult", "OptimumFields", "PAPER_OBJECT_POSITION",
@@ -29,7 +28,7 @@ OLD_NAMES = [
     # module attributes outside __all__ that tests and callers read
     "DEFAULT_ALPHA0", "DEFAULT_DISTAL_THICKNESS", "TABLE1_PRINTED_DISTAL_THICKNESS", "LIMIT",
     "CONTACT", "PENETRATING",
-    # graspviz.preshape3d
+    # the 3-D preshape
     "Hand3DWrap", "PreshapeResult3D", "optimize_power_grasp_3d", "wrap_hand_3d",
 ]
 
@@ -42,10 +41,9 @@ def test_every_old_public_name_resolves_from_the_package():
     assert ps.nelder_mead is graspviz.optim.nelder_mead
 
 
-def test_old_3d_module_path_is_an_alias_of_the_new_home():
-    for name in preshape3d.__all__:
-        assert getattr(preshape3d, name) is getattr(ps, name)
+def test_the_3d_preshape_has_one_home_and_no_alias_module():
     assert ps.optimize_power_grasp_3d.__module__ == "graspviz.preshape.hand3d"
+    assert not (PACKAGE_ROOT / "preshape3d.py").exists()
 
 
 def test_planar_solver_has_no_hidden_switch_to_the_3d_one():

@@ -186,3 +186,11 @@ def test_unknown_arm_and_model_names():
         robots.load("robotiq")
     with pytest.raises(ValueError, match="own Psyonic"):
         robots.load_robot("alex_psyonic", "allegro")
+
+
+def test_the_palm_pose_has_one_name(human):
+    # T_palm_to_root is the palm frame's pose; the old alias palm_pose is gone
+    robot = robots.load_robot("panda", "allegro")
+    assert not hasattr(type(human), "palm_pose") and not hasattr(type(robot), "palm_pose")
+    T = human.T_palm_to_root()
+    assert T.shape == (4, 4) and np.allclose(T[:3, :3] @ T[:3, :3].T, np.eye(3))
