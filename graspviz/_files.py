@@ -1,13 +1,17 @@
-"""One hardened reader of the files a user gives graspviz: text (CSV) and ``.npz`` archives.
+"""One hardened reader of the files graspviz reads: text (CSV), JSON and ``.npz`` archives.
 
-Every loader of user data (demonstrations, :mod:`graspviz.demos.io`; human recordings,
-:mod:`graspviz.human.io`) reads its files through these functions, so that every format has
-the same limits and every failure names the file:
+Every loader (demonstrations, :mod:`graspviz.demos.io`; human recordings,
+:mod:`graspviz.human.io`; the hand parameter file, :func:`graspviz.humanlike.load_params`;
+the shipped data tables of :mod:`graspviz.robots`, :mod:`graspviz.synergies` and
+:mod:`graspviz.experiments`) reads its files through these functions, so that every format
+has the same limits and every failure names the file:
 
 * a missing path or a directory is refused; a file is read only up to a byte limit
   (:data:`MAX_TEXT_BYTES` for text), checked on its size before it is read;
 * text must be UTF-8 (a byte-order mark is dropped); UTF-16 and NUL bytes (a binary file)
   are refused with the line, other bytes with their line and column;
+* JSON (:func:`read_json`, at most :data:`MAX_JSON_BYTES`) is that text parsed; a syntax
+  error is named with its line and column;
 * an ``.npz`` is opened as a zip archive only (a ``.npy`` renamed ``.npz`` is named as such);
   only the members asked for are read; each member's declared uncompressed size must be at
   most ``max_array_bytes`` (:data:`MAX_ARRAY_BYTES`) and all of them together at most
@@ -17,12 +21,14 @@ the same limits and every failure names the file:
   refused: nothing is ever unpickled.
 
 Errors are built by the caller's error class, called as ``error(path, message, line=...,
-column=...)`` (:class:`graspviz.errors.DemoFileError` and its subclass
-:class:`graspviz.errors.RecordingFileError` take exactly that).
+column=...)`` (:class:`graspviz.errors.DataFileError` and its subclasses
+:class:`graspviz.errors.DemoFileError` and :class:`graspviz.errors.RecordingFileError` take
+exactly that).
 """
 
 from __future__ import annotations
 
+import json
 import math
 import struct
 import zipfile
@@ -34,11 +40,13 @@ import numpy as np
 
 from ._checks import short_repr
 
-__all__ = ["MAX_ARRAY_BYTES", "MAX_NPZ_BYTES", "MAX_TEXT_BYTES", "check_file", "read_bytes",
-           "read_npz", "read_text"]
+__all__ = ["MAX_ARRAY_BYTES", "MAX_JSON_BYTES", "MAX_NPZ_BYTES", "MAX_TEXT_BYTES",
+           "check_file", "read_bytes", "read_json", "read_npz", "read_text"]
 
 #: Largest text file, bytes (read whole: the text takes about as much memory again).
 MAX_TEXT_BYTES = 2**30
+#: Largest JSON file, bytes (graspviz's own tables are a few kB).
+MAX_JSON_BYTES = 16 * 2**20
 #: Largest single ``.npz`` member (declared uncompressed size), bytes.
 MAX_ARRAY_BYTES = 256 * 2**20
 #: Largest sum of the declared uncompressed sizes of the members read, bytes.
@@ -92,6 +100,21 @@ def read_text(path: Path, limit: int, error: ErrorClass, limit_name: str = "") -
         col = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
         raise error(path, f"is not UTF-8 text (byte {data[exc.start]:#04x}; latin-1 or another "
                     "encoding? save it as UTF-8)", line=line, column=f"byte {col}") from None
+
+
+def read_json(path: Path, error: ErrorClass, limit: int = MAX_JSON_BYTES,
+              limit_name: str = "graspviz._files.MAX_JSON_BYTES") -> object:
+    """The JSON value in the file at ``path`` (UTF-8 text of at most ``limit`` bytes, as
+    :func:`read_text`); a syntax error is raised as ``error`` with its line and column."""
+    path = Path(path)
+    text = read_text(path, limit, error, limit_name)
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise error(path, f"is not valid JSON: {exc.msg}", line=exc.lineno,
+                    column=exc.colno) from None
+    except RecursionError:
+        raise error(path, "is not valid JSON: nested too deeply") from None
 
 
 def _member(path: Path, zf: zipfile.ZipFile, key: str, limit: int, error: ErrorClass,

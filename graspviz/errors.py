@@ -10,6 +10,8 @@ class                      raised when
 =========================  ===============================================================
 :class:`InputError`        a value is out of its range or of the wrong type (``ValueError``)
 :class:`CannotWrapError`   a cylinder is too large for the hand to wrap (seed 000)
+:class:`DataFileError`     a data file (JSON) is missing, too large or malformed (file, line,
+                           column)
 :class:`DemoFileError`     a demonstrations file is malformed (file, line, column)
 :class:`DemoDataError`     a demonstrations dataset holds a bad value (field, index)
 :class:`StageError`        a pipeline stage cannot run now (``RuntimeError``)
@@ -28,8 +30,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-__all__ = ["CannotWrapError", "DemoDataError", "DemoFileError", "GraspvizError", "InputError",
-           "RecordingFileError", "SegmentationError", "StageError", "WarpError"]
+__all__ = ["CannotWrapError", "DataFileError", "DemoDataError", "DemoFileError", "GraspvizError",
+           "InputError", "RecordingFileError", "SegmentationError", "StageError", "WarpError"]
 
 
 class GraspvizError(Exception):
@@ -85,8 +87,9 @@ def _mm(metres: float) -> str:
     return f"{metres:.3g} m"
 
 
-class DemoFileError(InputError):
-    """A malformed demonstrations file; the message names the file, line and column.
+class DataFileError(InputError):
+    """A file graspviz cannot read: missing, too large, not UTF-8, or malformed; the message
+    names the file, line and column.
 
     Attributes
     ----------
@@ -107,6 +110,11 @@ class DemoFileError(InputError):
         if column is not None:
             where += f", column {column}"
         super().__init__(f"{where}: {message}", name=str(path))
+
+
+class DemoFileError(DataFileError):
+    """A malformed demonstrations file; the message names the file, line and column (as
+    :class:`DataFileError`, whose attributes it has)."""
 
 
 class DemoDataError(InputError):

@@ -29,9 +29,11 @@ output, kept in the repository for users of other tools (a test checks they agre
 
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
+
+from ._files import read_json
+from .errors import DataFileError
 
 #: Directory of the robot descriptions the project owns.
 ROBOTS_DIR = Path(__file__).resolve().parent.parent / "robots"
@@ -44,14 +46,13 @@ PALM = "0.85 0.66 0.55 1"
 
 
 def load_params(path: Path | str = PARAMS_FILE) -> dict:
-    """Read the hand parameter file (JSON; lengths in metres, angles in degrees)."""
-    path = Path(path)
-    try:
-        return json.loads(path.read_text())
-    except FileNotFoundError as exc:
-        raise FileNotFoundError(f"human-like hand parameter file not found: {path}") from exc
-    except json.JSONDecodeError as exc:
-        raise ValueError(f"{path}: line {exc.lineno}, column {exc.colno}: {exc.msg}") from exc
+    """Read the hand parameter file (JSON; lengths in metres, angles in degrees) through the
+    hardened reader (:func:`graspviz._files.read_json`: a size cap, UTF-8, and a
+    :class:`~graspviz.errors.DataFileError` naming the file, line and column)."""
+    table = read_json(Path(path), DataFileError)
+    if not isinstance(table, dict):
+        raise DataFileError(path, f"must hold a JSON object, got {type(table).__name__}")
+    return table
 
 
 def _fmt(values) -> str:

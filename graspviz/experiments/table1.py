@@ -44,7 +44,8 @@ from typing import Any
 import numpy as np
 
 from .._checks import check_int, check_seed
-from ..errors import InputError
+from .._files import read_json
+from ..errors import DataFileError, InputError
 from .targets import TARGET_RANGES, random_target_mug
 from .variants import space_variant
 
@@ -61,7 +62,7 @@ def shipped_table1() -> dict:
     """The shipped ``graspviz table1 --n 50 --no-rollout --json`` output
     (:data:`SHIPPED_TABLE1`): what lesson 06 shows; a test checks it against a fresh run of
     its first trial."""
-    return json.loads(SHIPPED_TABLE1.read_text())
+    return read_json(SHIPPED_TABLE1, DataFileError)
 
 #: Seed 001's Table I: mean distance between warped contacts and fingertips, metres.
 PAPER_TABLE1 = {"multi": 0.007, "tripod": 0.013, "surrounding": 0.0157, "lateral": 0.014}

@@ -5,10 +5,10 @@ loader (imported lazily, cached)."""
 from __future__ import annotations
 
 import functools
-import json
 from pathlib import Path
 
-from ..errors import InputError
+from .._files import read_json
+from ..errors import DataFileError, InputError
 
 HAND_NAMES: tuple[str, ...] = ("humanlike", "allegro")
 ARM_NAMES: tuple[str, ...] = ("panda", "ur5", "alex_psyonic")
@@ -34,7 +34,7 @@ ARMS = {
 
 @functools.cache
 def hand_tables() -> dict:
-    return json.loads((DATA_DIR / "hands.json").read_text())
+    return read_json(DATA_DIR / "hands.json", DataFileError)
 
 
 def check_name(kind: str, name: str, valid: tuple[str, ...]) -> str:

@@ -12,14 +12,15 @@ mapped demonstrations (:func:`graspviz.synergies.fit_space`).
 from __future__ import annotations
 
 import functools
-import json
 import math
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
 
+from .._files import read_json
 from ..demos import HUMAN_HAND, Demonstrations, human_joints
+from ..errors import DataFileError
 
 if TYPE_CHECKING:  # for annotations only: graspviz.robots imports Pinocchio
     from ..robots import Hand
@@ -59,10 +60,7 @@ def _mapping(hand_name: str) -> tuple[np.ndarray, np.ndarray, tuple[str, ...]]:
     from ..robots import load_hand  # imported when first needed: it imports Pinocchio
 
     path = DATA_DIR / f"mapping_{hand_name}.json"
-    try:
-        table = json.loads(path.read_text())
-    except json.JSONDecodeError as exc:
-        raise ValueError(f"{path}: line {exc.lineno}, column {exc.colno}: {exc.msg}") from exc
+    table = read_json(path, DataFileError)
     robot_names = tuple(load_hand(hand_name).joint_names)
     joints = table["joints"]
     missing = [j for j in robot_names if j not in joints]
