@@ -27,9 +27,8 @@ Two ways to find the contact angle
     * sampling (general, :func:`close_sampling`): the contact angle is bracketed by four
       rounds of vectorised sampling, 16 angles each (resolution ``range / 15**4``, about
       3e-5 rad), the reported angle being the last one free of contact; it can miss a graze
-      narrower than ``range / 15``. About 2.2-2.6 ms per evaluation of a four-finger hand
-      whatever the number of sampled fingers (numpy overhead), against about 0.1 ms in
-      closed form.
+      narrower than ``range / 15``. It costs far more than the closed form
+      (``benchmarks/bench_preshape.py`` times both).
 """
 
 from __future__ import annotations

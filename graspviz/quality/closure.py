@@ -94,8 +94,7 @@ def hull_epsilon(W: np.ndarray, joggle: bool = False) -> float:
     errors on degenerate sets are caught and mean 0. Facet offsets come from
     ``ConvexHull(...).equations`` (``normal . x + offset <= 0`` inside). ``joggle`` passes
     Qhull's ``QJ`` (it perturbs the input by about 1e-11 instead of merging nearly
-    coplanar facets): about three times faster on grasp wrenches, and within 1e-10 of the
-    exact value there.
+    coplanar facets): faster on grasp wrenches, and within 1e-10 of the exact value there.
     """
     W = np.asarray(W, dtype=float)
     W = W[np.any(W != 0.0, axis=1)]

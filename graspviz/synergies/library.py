@@ -54,8 +54,8 @@ def _default_space(grasp_type: str, hand: str, n_components: int, on: str,
 def _default_demos(grasp_type: str, seed: int) -> Demonstrations:
     if grasp_type == "multi":
         return concatenate([_default_demos(g, seed) for g in SYNTHETIC_TYPES])
-    # the shipped copy of the generator's output (graspviz.demos.shipped: ~8 ms instead of
-    # ~0.25 s of CPU per type); the generator itself for any other seed or model
+    # the shipped copy of the generator's output (graspviz.demos.shipped: read, not
+    # generated); the generator itself for any other seed or model
     shipped = shipped_demonstrations(grasp_type, seed)
     return shipped if shipped is not None else synthetic_demonstrations(grasp_type, seed=seed)
 

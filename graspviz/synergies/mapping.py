@@ -29,7 +29,7 @@ if TYPE_CHECKING:  # for annotations only: graspviz.robots imports Pinocchio
 DATA_DIR = Path(__file__).resolve().parent.parent / "data"
 
 
-@functools.cache  # a directory listing per call cost 3-5 ms in every scene() of the App
+@functools.cache  # one directory listing per process, not one per scene() of the App
 def mapped_hands() -> tuple[str, ...]:
     """Hands with a human-to-robot mapping (``data/mapping_<hand>.json``) plus the source
     (the package's data directory, listed once per process)."""
