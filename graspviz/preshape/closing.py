@@ -1,6 +1,6 @@
 """Closing a Pinocchio hand's fingers on a cylinder, joint by joint (seed 000 in 3-D).
 
-Given the finger chains of a hand (:mod:`graspviz.preshape.chains`, palm frame, metres)
+Given the finger chains of a hand (:mod:`graspviz.contact.chains`, palm frame, metres)
 and the cylinder's axis (a point ``c0`` and a unit direction ``e``, palm frame), each
 finger keeps its first joint at ``q_open`` and closes the others in order, proximal to
 distal: each turns the rest of the finger, held at ``q_open``, towards its upper limit
@@ -14,7 +14,7 @@ Two ways to find the contact angle
     ``method="auto"`` (the default) uses the first wherever it applies and the second for
     the other fingers; ``method="sampling"`` uses the second everywhere, as the reference.
 
-    * closed form, for a planar finger (:class:`graspviz.preshape.chains.PlanarFinger`):
+    * closed form, for a planar finger (:class:`graspviz.contact.chains.PlanarFinger`):
       projected along the cylinder axis ``e`` (seed 000, Eqs. 6-7) its plane maps to the
       plane perpendicular to ``e`` with the factor ``c = |k · e|`` (``n_p · n_o``) along the
       finger-plane direction ``A`` and 1 along ``B = ±(k × e)/|k × e|`` (``A = B × k``, so a
@@ -38,8 +38,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from ..contact.chains import ClosingChains, PlanarFinger
 from ..geometry import rotate_about
-from .chains import Chains, PlanarFinger
 from .contact import PENETRATING, wrap_chain
 
 __all__ = ["chain_sweeps", "close_fingers", "close_sampling", "close_thetas", "closed_points",
@@ -63,7 +63,7 @@ def _segment_axis_gap(a: np.ndarray, b: np.ndarray, c0: np.ndarray, e: np.ndarra
     return np.linalg.norm(closest, axis=-1) - rad
 
 
-def close_sampling(chains: Chains, rows: Sequence[int], c0: np.ndarray, e: np.ndarray,
+def close_sampling(chains: ClosingChains, rows: Sequence[int], c0: np.ndarray, e: np.ndarray,
                    radius: float, n_samples: int = _N_SAMPLES, n_rounds: int = _N_ROUNDS
                    ) -> tuple[np.ndarray, np.ndarray]:
     """Close fingers ``rows`` joint by joint by sampling (any chain). Returns the closing
@@ -147,7 +147,7 @@ def _close_planar(pf: PlanarFinger, c0: Sequence[float], e: Sequence[float], rad
     return angles, codes, dists
 
 
-def close_thetas(chains: Chains, rows: Sequence[int], c0: np.ndarray, e: np.ndarray,
+def close_thetas(chains: ClosingChains, rows: Sequence[int], c0: np.ndarray, e: np.ndarray,
                  radius: float, method: str = "auto") -> tuple[np.ndarray, np.ndarray]:
     """Closing angles relative to q_open (R, K), rad, and contact flags (R, K) of the
     fingers ``rows``: closed form where the finger is planar (``method="auto"``), sampling
@@ -172,7 +172,7 @@ def close_thetas(chains: Chains, rows: Sequence[int], c0: np.ndarray, e: np.ndar
     return thetas, contact
 
 
-def closed_points(chains: Chains, thetas: np.ndarray, rows: Sequence[int] | None = None
+def closed_points(chains: ClosingChains, thetas: np.ndarray, rows: Sequence[int] | None = None
                   ) -> np.ndarray:
     """Joint centres and tips (R, K + 1, 3), palm frame, of the fingers ``rows`` (default
     all) closed by ``thetas`` (R, K) from q_open (Rodrigues, joint by joint)."""
@@ -189,7 +189,7 @@ def closed_points(chains: Chains, thetas: np.ndarray, rows: Sequence[int] | None
     return pts
 
 
-def penetrating_at_rest(chains: Chains, rows: Sequence[int], c0: np.ndarray, e: np.ndarray,
+def penetrating_at_rest(chains: ClosingChains, rows: Sequence[int], c0: np.ndarray, e: np.ndarray,
                         radius: float) -> np.ndarray:
     """Whether each finger of ``rows`` already cuts into the cylinder at ``q_open`` (a link's
     centre segment more than 1e-9 m inside ``r + t/2``), shape (R,), bool: the placement puts
@@ -200,7 +200,7 @@ def penetrating_at_rest(chains: Chains, rows: Sequence[int], c0: np.ndarray, e: 
     return np.any(gap < -1e-9, axis=1)
 
 
-def objective_3d(chains: Chains, rows: Sequence[int], c0: np.ndarray, e: np.ndarray,
+def objective_3d(chains: ClosingChains, rows: Sequence[int], c0: np.ndarray, e: np.ndarray,
                  radius: float, method: str = "auto") -> float:
     """Eq. 1: the sum of the distances of the closing joints of fingers ``rows`` to the axis,
     m (closed form where it applies, no 3-D points built); ``inf`` if the placement puts
@@ -227,7 +227,7 @@ def objective_3d(chains: Chains, rows: Sequence[int], c0: np.ndarray, e: np.ndar
     return total
 
 
-def close_fingers(chains: Chains, c0: np.ndarray, e: np.ndarray, radius: float,
+def close_fingers(chains: ClosingChains, c0: np.ndarray, e: np.ndarray, radius: float,
                   method: str = "auto") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Close every finger joint by joint. Returns the joint points (F, K + 1, 3), the
     closing angles relative to q_open (F, K), and contact flags (F, K)."""

@@ -58,7 +58,7 @@ import numpy as np
 from graspviz._checks import check_real
 from graspviz.errors import CannotWrapError, InputError
 
-from .chains import hand_chains
+from ..contact.chains import closing_chains
 from .optimize import check_alpha_max, check_bool, check_maxiter, check_start
 from .placement3d import (
     Hand3DWrap,
@@ -174,7 +174,7 @@ def optimize_power_grasp_3d(
         largest = largest_wrappable_radius_3d(hand)
         if radius > largest:
             raise CannotWrapError(radius, largest)
-    chains = hand_chains(hand)
+    chains = closing_chains(hand)
     rows = [k for k, f in enumerate(chains.names) if include_thumb or f != "thumb"]
     found, total = search_3d(hand, chains, rows, radius, method, start, alpha_max, fix_alpha,
                            maxiter)

@@ -19,7 +19,7 @@ import numpy as np
 from graspviz._checks import check_real, check_transform
 from graspviz.errors import InputError
 
-from .chains import Chains, hand_chains
+from ..contact.chains import ClosingChains, closing_chains
 from .closing import chain_sweeps, close_fingers, objective_3d, penetrating_at_rest
 from .minimize import alpha_range
 from .params import PAPER_OBJECT_POSITION, check_radius
@@ -110,7 +110,7 @@ class Hand3DWrap:
                         if f != "thumb"))
 
 
-def axis_in_palm(hand: Hand, chains: Chains, radius: float, x: float, alpha: float
+def axis_in_palm(hand: Hand, chains: ClosingChains, radius: float, x: float, alpha: float
                  ) -> tuple[np.ndarray, np.ndarray]:
     """The cylinder's axis at ``(x [m], alpha [rad])`` for radius ``radius`` (m), palm
     frame: a point ``c0`` (3,), m, and the unit direction ``e`` (3,) (see Placement)."""
@@ -124,7 +124,7 @@ def axis_in_palm(hand: Hand, chains: Chains, radius: float, x: float, alpha: flo
     return c0, e
 
 
-def placement_3d(hand: Hand, chains: Chains, radius: float, T_object_to_world: np.ndarray,
+def placement_3d(hand: Hand, chains: ClosingChains, radius: float, T_object_to_world: np.ndarray,
                x: float, alpha: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The axis ``c0`` (3,), m, ``e`` (3,) in the palm frame and ``T_hand_to_world`` (4, 4)."""
     n = np.asarray(hand.palm_normal, dtype=float)
@@ -166,8 +166,8 @@ def check_cylinder(obj: Cylinder) -> tuple[float, np.ndarray]:
     return radius, T
 
 
-def close_hand(hand: Hand, chains: Chains, radius: float, T: np.ndarray, x: float, alpha: float,
-          method: str) -> Hand3DWrap:
+def close_hand(hand: Hand, chains: ClosingChains, radius: float, T: np.ndarray, x: float,
+               alpha: float, method: str) -> Hand3DWrap:
     c0, e, T_hand = placement_3d(hand, chains, radius, T, x, alpha)
     pts, thetas, contact = close_fingers(chains, c0, e, radius, method)
     q = np.array(hand.q_open, dtype=float)
@@ -196,10 +196,11 @@ def wrap_hand_3d(hand: Hand, obj: Cylinder, x: float, alpha: float, method: str 
     radius, T = check_cylinder(obj)
     x = check_real("x", x, unit="m")
     alpha = check_real("alpha", alpha, low=-math.pi / 2, high=math.pi / 2, unit="rad")
-    return close_hand(check_hand(hand), hand_chains(hand), radius, T, x, alpha, method)
+    return close_hand(check_hand(hand), closing_chains(hand), radius, T, x, alpha, method)
 
 
-def objective_function(hand: Hand, chains: Chains, rows: list[int], radius: float, method: str):
+def objective_function(hand: Hand, chains: ClosingChains, rows: list[int], radius: float,
+                       method: str):
     """Eq. 1 over the fingers ``rows`` as a function ``f(x [m], alpha [rad]) -> m`` (``inf``
     where the object cuts through one of them), with contact search ``method``."""
 
@@ -210,7 +211,7 @@ def objective_function(hand: Hand, chains: Chains, rows: list[int], radius: floa
     return f
 
 
-def reference_point(hand: Hand, chains: Chains) -> tuple[float, float]:
+def reference_point(hand: Hand, chains: ClosingChains) -> tuple[float, float]:
     """``x`` (m) at which the middle finger's first closing joint is over the axis, and the
     mean lateral offset of the fingers' first closing joints from it (m, along ``n × d``)."""
     n = np.asarray(hand.palm_normal, dtype=float)
@@ -223,7 +224,7 @@ def reference_point(hand: Hand, chains: Chains) -> tuple[float, float]:
     return x_ref, y_mean
 
 
-def search_3d(hand: Hand, chains: Chains, rows: list[int], radius: float, method: str,
+def search_3d(hand: Hand, chains: ClosingChains, rows: list[int], radius: float, method: str,
             start: np.ndarray | None, alpha_max: float | None, fix_alpha: float | None,
             maxiter: int | None) -> tuple[list[FoundMinimum], int]:
     """The minima of Eq. 1 over the fingers ``rows`` (:mod:`graspviz.preshape.search`), or

@@ -4,7 +4,7 @@ As :mod:`graspviz.preshape.wrappable` for the planar model: :func:`can_wrap_3d` 
 radius (m) at ``alpha = 0`` and the ``x`` minimising Eq. 1 over the fingers but the thumb,
 which must all have their tips past the cylinder's side; :func:`largest_wrappable_radius_3d`
 finds the largest such radius by bisection, once per hand state (cached on the hand's
-:class:`~graspviz.preshape.chains.Chains`). :func:`graspviz.preshape.optimize_power_grasp_3d`
+:class:`~graspviz.contact.chains.ClosingChains`). :func:`graspviz.preshape.optimize_power_grasp_3d`
 refuses larger cylinders with a :class:`~graspviz.errors.CannotWrapError`.
 """
 
@@ -18,7 +18,7 @@ import numpy as np
 from graspviz._checks import check_real
 from graspviz.errors import InputError
 
-from .chains import hand_chains
+from ..contact.chains import closing_chains
 from .params import RADIUS_MAX, check_radius
 from .placement3d import check_hand, close_hand, search_3d
 
@@ -34,7 +34,7 @@ def can_wrap_3d(hand: Hand, radius: float) -> bool:
     (as :func:`graspviz.preshape.can_wrap` for the planar model)."""
     check_hand(hand)
     radius = check_radius(radius)
-    chains = hand_chains(hand)
+    chains = closing_chains(hand)
     rows = [k for k, f in enumerate(chains.names) if f != "thumb"]
     found, _ = search_3d(hand, chains, rows, radius, "auto", None, None, 0.0, None)
     wrap = close_hand(hand, chains, radius, np.eye(4), found[0].x, 0.0, "auto")
@@ -53,7 +53,7 @@ def largest_wrappable_radius_3d(hand: Hand, lo: float = 0.01, hi: float = 0.2,
         raise InputError(f"the bracket must have lo < hi, got lo = {lo} m, hi = {hi} m",
                          "hi", hi)
     tol = check_real("tol", tol, low=1e-9, high=hi - lo, unit="m")
-    memo = hand_chains(hand).memo
+    memo = closing_chains(hand).memo
     key = ("largest_wrappable_radius", lo, hi, tol)
     if key not in memo:
         if not can_wrap_3d(hand, lo):

@@ -94,3 +94,39 @@ def test_unknown_or_mixed_fingers_are_refused():
     with pytest.raises(ValueError, match="unknown fingers"):
         finger_chains(hand, ["pinky"])
     assert finger_chains(hand) is finger_chains(hand)  # built once per hand
+
+
+@pytest.mark.parametrize("name", ["humanlike", "allegro"])
+def test_the_closing_chains_are_pinocchios_kinematics_at_q_open(name):
+    # the preshape's closing chains (product of exponentials from q = 0) against Pinocchio's
+    # own forward kinematics and joint Jacobian at q_open, read directly
+    from graspviz.contact.chains import closing_chains
+    from graspviz.robots import load_hand
+
+    hand = load_hand(name)
+    chains = closing_chains(hand)
+    model, data = hand.model, hand.model.createData()
+    q = np.asarray(hand.q_open, dtype=float)
+    pin.computeJointJacobians(model, data, q)
+    pin.updateFramePlacements(model, data)
+    palm = data.oMf[model.getFrameId(hand.palm_frame)]
+    R_inv = palm.rotation.T
+    for f, finger in enumerate(chains.names):
+        K = chains.q_index.shape[1]
+        for k, joint in enumerate(hand.finger_joints[finger][-K:]):
+            jid = model.getJointId(joint)
+            assert chains.q_index[f, k] == model.idx_qs[jid]
+            np.testing.assert_allclose(chains.points[f, k],
+                                       R_inv @ (data.oMi[jid].translation - palm.translation),
+                                       atol=1e-12)
+            axis = R_inv @ data.J[3:, model.idx_vs[jid]]
+            np.testing.assert_allclose(chains.axes[f, k], axis / np.linalg.norm(axis),
+                                       atol=1e-12)
+        tip = data.oMf[model.getFrameId(hand.fingertip_frames[hand.finger_names.index(finger)])]
+        np.testing.assert_allclose(chains.points[f, -1],
+                                   R_inv @ (tip.translation - palm.translation), atol=1e-12)
+    planar = {n: p is not None for n, p in zip(chains.names, chains.planar, strict=True)}
+    if name == "humanlike":
+        assert all(planar.values())
+    else:   # the Allegro thumb is straight along joint 13's axis at q_open: not planar
+        assert not planar["thumb"] and sum(planar.values()) == len(planar) - 1

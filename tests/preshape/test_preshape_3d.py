@@ -7,9 +7,9 @@ import numpy as np
 import pytest
 
 from graspviz import preshape as ps
+from graspviz.contact import chains as chains_module
+from graspviz.contact.chains import closing_chains
 from graspviz.objects import Cylinder
-from graspviz.preshape import chains as chains_module
-from graspviz.preshape.chains import hand_chains
 from graspviz.preshape.closing import (
     close_sampling,
     close_thetas,
@@ -114,7 +114,7 @@ def test_bad_object_radius_is_a_clear_error(humanlike):
 @pytest.mark.parametrize("name", ["humanlike", "allegro"])
 def test_planar_fast_path_agrees_with_fine_sampling_on_random_placements(name):
     hand = load_hand(name)
-    chains = hand_chains(hand)
+    chains = closing_chains(hand)
     planar = [k for k, pf in enumerate(chains.planar) if pf is not None]
     # both hands' four fingers are planar chains; so is the human-like thumb
     assert [chains.names[k] for k in planar] == [
@@ -160,7 +160,7 @@ def test_planar_fast_path_agrees_with_fine_sampling_on_random_placements(name):
 
 def test_allegro_thumb_falls_back_to_sampling_and_optimum_matches_sampling():
     hand = load_hand("allegro")
-    chains = hand_chains(hand)
+    chains = closing_chains(hand)
     assert chains.planar[chains.names.index("thumb")] is None  # joint 13's axis differs
     obj = Cylinder(radius=0.0255)
     fast = ps.optimize_power_grasp_3d(hand, obj)
@@ -175,16 +175,16 @@ def test_allegro_thumb_falls_back_to_sampling_and_optimum_matches_sampling():
 
 def test_chain_cache_is_not_fooled_by_a_reused_id_or_a_changed_hand():
     humanlike, allegro = load_hand("humanlike"), load_hand("allegro")
-    stale = hand_chains(humanlike)
+    stale = closing_chains(humanlike)
     # what a garbage-collected hand whose id the Allegro now has would have left behind
-    chains_module._CACHE[id(allegro)] = chains_module._CACHE[id(humanlike)]
-    chains = hand_chains(allegro)
+    chains_module._CLOSING[id(allegro)] = chains_module._CLOSING[id(humanlike)]
+    chains = closing_chains(allegro)
     assert chains is not stale and chains.names == allegro.finger_names
     assert chains.points.shape[0] == 4
     # a changed q_open is a changed hand
     humanlike.q_open = humanlike.q_open.copy()
     humanlike.q_open[humanlike.q_index("index_pip")] = 0.3
-    again = hand_chains(humanlike)
+    again = closing_chains(humanlike)
     assert again is not stale
     assert again.planar[again.names.index("index")] is None  # bent at q_open: not straight
     # the entry goes away with its hand
@@ -193,4 +193,4 @@ def test_chain_cache_is_not_fooled_by_a_reused_id_or_a_changed_hand():
     import gc
 
     gc.collect()
-    assert key not in chains_module._CACHE or chains_module._CACHE[key][0]() is not None
+    assert key not in chains_module._CLOSING or chains_module._CLOSING[key][0]() is not None

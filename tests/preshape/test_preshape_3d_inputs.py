@@ -132,11 +132,11 @@ def test_a_bad_hand_or_object_is_a_clear_error(hand):
 
 def test_a_sampled_contact_is_not_mistaken_for_a_kink(hand, default):
     """Sampling makes Eq. 1 a staircase of about 1e-6 m; the kink test allows for it."""
-    from graspviz.preshape.chains import hand_chains
+    from graspviz.contact.chains import closing_chains
     from graspviz.preshape.placement3d import SAMPLING_NOISE, objective_function
     from graspviz.preshape.search import kink_reason
 
-    chains = hand_chains(hand)
+    chains = closing_chains(hand)
     rows = [k for k, f in enumerate(chains.names) if f != "thumb"]
     sampled = objective_function(hand, chains, rows, 0.0255, "sampling")
     exact = objective_function(hand, chains, rows, 0.0255, "auto")
