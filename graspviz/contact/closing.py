@@ -21,7 +21,7 @@ which is exact for a serial chain. Metres, radians, world frame.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -32,7 +32,10 @@ from ..errors import InputError
 from ..geometry import rotate_about
 from .surface import project_to_surface
 
-__all__ = ["ClosedHand", "close_hand"]
+__all__ = ["ClosedHand", "ClosingFinger", "close_hand", "close_joint_by_joint"]
+
+#: What fingers close on (see :func:`close_joint_by_joint`).
+Clearance = Callable[[list[tuple[np.ndarray, np.ndarray, np.ndarray]]], list[np.ndarray]]
 
 
 @dataclass(frozen=True)
@@ -73,8 +76,9 @@ class ClosedHand:
 
 
 @dataclass
-class _Finger:
-    """One finger's closing chain at ``q_start`` in the world frame."""
+class ClosingFinger:
+    """One finger's closing chain at its start configuration (any frame: the clearance
+    function of :func:`close_joint_by_joint` measures in the same one)."""
 
     name: str
     q_index: list[int]      # (K,) indices in q of the closing joints
@@ -85,7 +89,7 @@ class _Finger:
 
 
 def _fingers(hand, q: np.ndarray, T_hand_to_world: np.ndarray,
-             names: Sequence[str]) -> list[_Finger]:
+             names: Sequence[str]) -> list[ClosingFinger]:
     model = hand.model
     data = model.createData()
     pin.computeJointJacobians(model, data, q)  # also runs forward kinematics
@@ -102,7 +106,7 @@ def _fingers(hand, q: np.ndarray, T_hand_to_world: np.ndarray,
         tip = data.oMf[model.getFrameId(hand.fingertip_frames[hand.finger_names.index(name)])]
         axes = np.array([R @ data.J[3:, model.idx_vs[j]] for j in ids])
         q_index = [int(model.idx_qs[j]) for j in ids]
-        out.append(_Finger(
+        out.append(ClosingFinger(
             name=name, q_index=q_index,
             points=np.array([*centres, R @ tip.translation + p]),
             axes=axes / np.linalg.norm(axes, axis=1, keepdims=True),
@@ -165,10 +169,11 @@ def _clearances(obj, parts: Sequence[tuple[np.ndarray, np.ndarray, np.ndarray]],
 class _Closing:
     """One finger's closing, joint by joint (see :func:`_close_fingers`)."""
 
-    def __init__(self, f: _Finger, n_samples: int, n_rounds: int) -> None:
+    def __init__(self, f: ClosingFinger, n_samples: int, n_rounds: int) -> None:
         self.f, self.n_rounds = f, n_rounds
         self.points, self.axes = f.points.copy(), f.axes.copy()
         self.thetas = np.zeros(len(f.q_index))
+        self.contact = np.zeros(len(f.q_index), dtype=bool)
         self.grid = np.linspace(0.0, 1.0, n_samples)
         self.j = -1
         self._next_joint()
@@ -210,6 +215,7 @@ class _Closing:
         if finished:
             j, lo = self.j, self.lo
             self.thetas[j] = lo
+            self.contact[j] = self.found
             self.points[j + 1:] = rotate_about(self.points[j + 1:], self.points[j],
                                             self.axes[j], np.array([lo]))[0]
             self.axes[j + 1:] = rotate_about(self.axes[j + 1:], np.zeros(3), self.axes[j],
@@ -217,22 +223,41 @@ class _Closing:
             self._next_joint()
 
 
-def _close_fingers(obj, fingers: Sequence[_Finger], n_samples: int, n_rounds: int,
-                   n_link_samples: int) -> list[np.ndarray]:
-    """Closing angles ``(K,)`` rad relative to ``q_start`` of each finger (see the module
-    docstring). The fingers close independently; their rounds run side by side, with one
-    signed-distance call per step for all of them."""
+def close_joint_by_joint(fingers: Sequence[ClosingFinger], clearance: Clearance,
+                         n_samples: int = 16, n_rounds: int = 4
+                         ) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Close each finger's joints in order, proximal to distal, each until the rest of the
+    finger touches or the joint reaches its span (the module notes): per finger, the
+    closing angles ``(K,)`` rad relative to its start (the last sample free of contact)
+    and whether each joint touched ``(K,)`` bool.
+
+    ``clearance`` measures what the fingers close on: given one request per live finger,
+    ``(starts (S, P, 3), ends (S, P, 3), half_t (P,))`` (the ``P`` link segments distal to
+    the joint at each of ``S`` sampled angles, and their half thicknesses, m), it returns
+    for each the smallest clearance per sample ``(S,)``, m (``<= 0``: touching). The
+    fingers close independently; their rounds run side by side, one ``clearance`` call per
+    step for all of them.
+    """
     closing = [_Closing(f, n_samples, n_rounds) for f in fingers]
     while True:
         live = [c for c in closing if not c.done]
         if not live:
-            return [c.thetas for c in closing]
-        for c, clearance in zip(live, _clearances(obj, [c.request() for c in live],
-                                                  n_link_samples), strict=True):
-            c.answer(clearance)
+            return [(c.thetas, c.contact) for c in closing]
+        for c, gap in zip(live, clearance([c.request() for c in live]), strict=True):
+            c.answer(gap)
 
 
-def _close_finger(obj, f: _Finger, n_samples: int, n_rounds: int, n_link_samples: int
+def _close_fingers(obj, fingers: Sequence[ClosingFinger], n_samples: int, n_rounds: int,
+                   n_link_samples: int) -> list[np.ndarray]:
+    """Closing angles ``(K,)`` rad relative to ``q_start`` of each finger on the object's
+    signed distance (:func:`close_joint_by_joint`)."""
+    closed = close_joint_by_joint(
+        fingers, lambda requests: _clearances(obj, requests, n_link_samples), n_samples,
+        n_rounds)
+    return [thetas for thetas, _ in closed]
+
+
+def _close_finger(obj, f: ClosingFinger, n_samples: int, n_rounds: int, n_link_samples: int
                   ) -> np.ndarray:
     """Closing angles ``(K,)`` rad relative to ``q_start`` (see the module docstring)."""
     return _close_fingers(obj, [f], n_samples, n_rounds, n_link_samples)[0]

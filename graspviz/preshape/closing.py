@@ -39,6 +39,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from ..contact.chains import ClosingChains, PlanarFinger
+from ..contact.closing import ClosingFinger, close_joint_by_joint
 from ..geometry import rotate_about
 from .contact import PENETRATING, wrap_chain
 
@@ -66,51 +67,27 @@ def _segment_axis_gap(a: np.ndarray, b: np.ndarray, c0: np.ndarray, e: np.ndarra
 def close_sampling(chains: ClosingChains, rows: Sequence[int], c0: np.ndarray, e: np.ndarray,
                    radius: float, n_samples: int = _N_SAMPLES, n_rounds: int = _N_ROUNDS
                    ) -> tuple[np.ndarray, np.ndarray]:
-    """Close fingers ``rows`` joint by joint by sampling (any chain). Returns the closing
-    angles relative to q_open (R, K), rad (the last sample free of contact), and contact
-    flags (R, K)."""
+    """Close fingers ``rows`` joint by joint by sampling (any chain): the closing of
+    :func:`graspviz.contact.closing.close_joint_by_joint` with the links' distance to the
+    axis ``(c0, e)`` less ``radius`` as the clearance. Returns the closing angles relative
+    to q_open (R, K), rad (the last sample free of contact), and contact flags (R, K)."""
     rows = list(rows)
-    pts = chains.points[rows].copy()
-    axes_now = chains.axes[rows].copy()
-    F, K = axes_now.shape[:2]
-    rad = radius + 0.5 * chains.thickness[rows]  # (F, K)
-    spans = chains.q_upper[rows] - chains.q_open[rows]
-    thetas = np.zeros((F, K))
-    contact = np.zeros((F, K), dtype=bool)
-    grid = np.linspace(0.0, 1.0, n_samples)[None, :]
-    rows_f = np.arange(F)
-    for j in range(K):
-        span = spans[:, j]  # (F,)
-        lo = np.zeros(F)
-        hi = span.copy()
-        found = np.zeros(F, dtype=bool)
-        moving = pts[:, j + 1:, :]  # points distal to joint j
-        for _ in range(n_rounds):
-            ts = lo[:, None] + (hi - lo)[:, None] * grid
-            rot = rotate_about(moving, pts[:, j, :], axes_now[:, j, :], ts)  # (F, S, P, 3)
-            start = np.concatenate(
-                [np.broadcast_to(pts[:, None, j:j + 1, :], rot[:, :, :1].shape), rot[:, :, :-1]],
-                axis=2,
-            )
-            gap = _segment_axis_gap(start, rot, c0, e, rad[:, None, j:])  # (F, S, P)
-            touch = np.any(gap <= 0.0, axis=2)  # (F, S)
-            has = touch.any(axis=1)
-            first = touch.argmax(axis=1)
-            new_lo = np.where(first > 0, ts[rows_f, np.maximum(first - 1, 0)], ts[:, 0])
-            new_hi = ts[rows_f, first]
-            # no contact anywhere in the range: the joint goes to its limit
-            lo = np.where(has, new_lo, np.where(found, lo, span))
-            hi = np.where(has, new_hi, np.where(found, hi, span))
-            found |= has
-        theta = lo  # the last sample free of contact
-        contact[:, j] = found
-        thetas[:, j] = theta
-        # apply the rotation to the distal points and axes
-        pts[:, j + 1:, :] = rotate_about(moving, pts[:, j, :], axes_now[:, j, :],
-                                         theta[:, None])[:, 0]
-        axes_now[:, j + 1:, :] = rotate_about(axes_now[:, j + 1:, :], np.zeros((F, 3)),
-                                         axes_now[:, j, :], theta[:, None])[:, 0]
-    return thetas, contact
+    fingers = [ClosingFinger(name=chains.names[r], q_index=chains.q_index[r].tolist(),
+                             points=chains.points[r].copy(), axes=chains.axes[r].copy(),
+                             spans=chains.q_upper[r] - chains.q_open[r],
+                             half_t=0.5 * np.asarray(chains.thickness[r], dtype=float))
+               for r in rows]
+
+    def clearance(requests: list[tuple[np.ndarray, np.ndarray, np.ndarray]]
+                  ) -> list[np.ndarray]:
+        return [np.min(_segment_axis_gap(a, b, c0, e, radius + half_t), axis=1)
+                for a, b, half_t in requests]
+
+    closed = close_joint_by_joint(fingers, clearance, n_samples, n_rounds)
+    K = chains.axes.shape[1]
+    if not closed:
+        return np.zeros((0, K)), np.zeros((0, K), dtype=bool)
+    return np.array([t for t, _ in closed]), np.array([c for _, c in closed])
 
 
 def _close_planar(pf: PlanarFinger, c0: Sequence[float], e: Sequence[float], radius: float

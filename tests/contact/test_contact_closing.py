@@ -88,3 +88,28 @@ def test_bad_arguments_are_named(hand):
         close_hand(hand, cyl, np.zeros((3, 3)))
     with pytest.raises(ValueError, match="n_samples"):
         close_hand(hand, cyl, np.eye(4), n_samples=1)
+
+
+def test_closing_joint_by_joint_stops_just_before_an_analytic_contact():
+    # one joint at the origin turning a 5 cm link (along x, 4 mm thick) about z towards a
+    # wall y = h: its tip touches at sin(theta) = (h - t/2) / L
+    from graspviz.contact.closing import ClosingFinger, close_joint_by_joint
+
+    L, half_t, span = 0.05, 0.002, 1.5
+    finger = ClosingFinger(name="probe", q_index=[0], points=np.array([[0, 0, 0], [L, 0, 0]],
+                                                                         dtype=float),
+                           axes=np.array([[0.0, 0.0, 1.0]]), spans=np.array([span]),
+                           half_t=np.array([half_t]))
+
+    def wall(h):
+        def clearance(requests):
+            return [np.min(h - np.maximum(a[..., 1], b[..., 1]) - t, axis=1)
+                    for a, b, t in requests]
+        return clearance
+
+    for h in (0.01, 0.03, 0.045):
+        (theta, touched), = close_joint_by_joint([finger], wall(h))
+        expected = np.arcsin((h - half_t) / L)
+        assert touched[0] and expected - span / 15**4 <= theta[0] <= expected
+    (theta, touched), = close_joint_by_joint([finger], wall(1.0))     # out of reach
+    assert not touched[0] and theta[0] == span
