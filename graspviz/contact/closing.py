@@ -10,8 +10,9 @@ object (``signed_distance <= t / 2`` at any of ``n_link_samples`` points along a
 segment) or the joint reaches its limit. The first joint of each finger (an abduction,
 or the thumb's CMC rotation) keeps its value, as in seed 000's wrap.
 
-The contact angle is bracketed by rounds of vectorised sampling (the same scheme as
-:func:`graspviz.preshape.closing.close_sampling` for a cylinder's axis), and the reported
+The contact angle is bracketed by rounds of vectorised sampling
+(:func:`close_joint_by_joint`, which :func:`graspviz.preshape.closing.close_sampling` also
+runs, with a cylinder's axis as what the fingers close on), and the reported
 angle is the last sample free of contact, so a finger stops just outside the surface:
 with the defaults (16 samples, 4 rounds) within ``range / 15**4`` (about 3e-5 rad) of the
 contact. Joint centres and axes come from Pinocchio (its world-frame joint Jacobian gives

@@ -24,8 +24,9 @@ Two ways to find the contact angle
       bracketed Newton for ``c < 1``) then gives each flexion to about 1e-12 rad, just
       outside the contact. A finger whose plane (almost) contains the axis (``c < 1e-9``,
       where the projection degenerates) is sampled.
-    * sampling (general, :func:`close_sampling`): the contact angle is bracketed by four
-      rounds of vectorised sampling, 16 angles each (resolution ``range / 15**4``, about
+    * sampling (general, :func:`close_sampling`, the closing loop of
+      :func:`graspviz.contact.closing.close_joint_by_joint`): the contact angle is bracketed
+      by four rounds of vectorised sampling, 16 angles each (resolution ``range / 15**4``, about
       3e-5 rad), the reported angle being the last one free of contact; it can miss a graze
       narrower than ``range / 15``. It costs far more than the closed form
       (``benchmarks/bench_preshape.py`` times both).
