@@ -47,7 +47,8 @@ import numpy as np
 from .._jit import njit
 from .positive_span import split_run
 
-__all__ = ["DEFAULT_DIRECTIONS", "DEFAULT_STARTS", "JOGGLE", "direction_set", "polar_epsilon"]
+__all__ = ["DEFAULT_DIRECTIONS", "DEFAULT_STARTS", "JOGGLE", "direction_set", "polar_epsilon",
+           "walk_setup"]
 
 #: Tolerance on ratios, relative to the largest wrench norm (scaled to 1).
 TOL = 1e-9
@@ -175,6 +176,21 @@ def _products(WT: np.ndarray, v: np.ndarray, out: np.ndarray) -> None:
 
 
 @njit(cache=True, nogil=True)
+def _minus_span(Q: np.ndarray, k: int, x: np.ndarray, out: np.ndarray) -> None:
+    """``out = x`` minus its components along the orthonormal rows ``Q[:k]`` (Gram-Schmidt,
+    one row after another)."""
+    d = x.size
+    for i in range(d):
+        out[i] = x[i]
+    for r in range(k):
+        dot = 0.0
+        for i in range(d):
+            dot += Q[r, i] * out[i]
+        for i in range(d):
+            out[i] -= dot * Q[r, i]
+
+
+@njit(cache=True, nogil=True)
 def _to_vertex(WT, u, fallback, tol, basis, ws_N, ws_N2, tight, Q, v, w) -> bool:
     """From ``y = 0`` along ``u``, then along its projection onto the tight rows' null
     space, until ``d`` wrenches (columns of ``WT (d, N)``) are tight; fills ``basis``.
@@ -185,24 +201,10 @@ def _to_vertex(WT, u, fallback, tol, basis, ws_N, ws_N2, tight, Q, v, w) -> bool
         slack[j] = 1.0
         tight[j] = False
     for k in range(d):
-        for i in range(d):
-            v[i] = u[i]
-        for r in range(k):           # v = u minus its part in the tight rows' span
-            dot = 0.0
-            for i in range(d):
-                dot += Q[r, i] * u[i]
-            for i in range(d):
-                v[i] -= dot * Q[r, i]
+        _minus_span(Q, k, u, v)      # v = u minus its part in the tight rows' span
         nv = _norm(v)
         if k and nv < 1e-9:          # u in that span (non-generic): another direction
-            for i in range(d):
-                v[i] = fallback[i]
-            for r in range(k):
-                dot = 0.0
-                for i in range(d):
-                    dot += Q[r, i] * fallback[i]
-                for i in range(d):
-                    v[i] -= dot * Q[r, i]
+            _minus_span(Q, k, fallback, v)
             nv = _norm(v)
         v /= max(nv, 1e-300)
         _products(WT, v, s)
@@ -219,14 +221,7 @@ def _to_vertex(WT, u, fallback, tol, basis, ws_N, ws_N2, tight, Q, v, w) -> bool
             slack[j] = max(slack[j] - step * s[j], 0.0)
         basis[k] = jb
         tight[jb] = True
-        for i in range(d):
-            w[i] = WT[i, jb]
-        for r in range(k):
-            dot = 0.0
-            for i in range(d):
-                dot += Q[r, i] * w[i]
-            for i in range(d):
-                w[i] -= dot * Q[r, i]
+        _minus_span(Q, k, WT[:, jb], w)
         nw = max(_norm(w), 1e-300)
         for i in range(d):
             Q[k, i] = w[i] / nw
@@ -442,6 +437,22 @@ def polar_bounds(W: np.ndarray, jog: np.ndarray, ids: np.ndarray, DT: np.ndarray
     return out
 
 
+def walk_setup(W: np.ndarray, closed: np.ndarray, n_starts: int, n_directions: int,
+               joggle: float, seed: int) -> tuple:
+    """What the walks of :func:`polar_epsilon` start from: the wrenches ``W (G, N, d)``
+    scaled to a largest norm of 1 and the scales ``(G,)``, the grasps to walk on (closing,
+    and ``N > d``; else none), the directions ``D``, the walks per grasp ``M`` and the
+    seeded joggle factors ``(G, N)``."""
+    W, scale = _normalised(W)
+    G, N, d = W.shape
+    go = np.flatnonzero(closed) if N > d else np.zeros(0, dtype=np.int64)
+    D = direction_set(max(n_directions, n_starts), d, seed)
+    M = min(n_starts, len(D))
+    rng = np.random.default_rng(seed)
+    jog = 1.0 + joggle * rng.uniform(size=(G, N))
+    return W, scale, go, D, M, jog
+
+
 def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STARTS,
                   n_directions: int = DEFAULT_DIRECTIONS, joggle: float = JOGGLE,
                   seed: int = 0, workers: int | None = None) -> np.ndarray:
@@ -473,16 +484,11 @@ def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STA
         and solved again on the exact wrenches. At a vertex of the exact ``Q``, ``h`` is
         its facet distance, so the value is epsilon when a walk ends on the nearest facet.
     """
-    W, scale = _normalised(W)
-    G, N, d = W.shape
-    out = np.zeros(G)
-    go = np.flatnonzero(closed)
-    if go.size == 0 or N <= d:
+    W, scale, go, D, M, jog = walk_setup(W, closed, n_starts, n_directions, joggle, seed)
+    out = np.zeros(W.shape[0])
+    if go.size == 0:
         return out
-    D = direction_set(max(n_directions, n_starts), d, seed)
-    M = min(n_starts, len(D))
-    rng = np.random.default_rng(seed)
-    jog = 1.0 + joggle * rng.uniform(size=(G, N))
+    N, d = W.shape[1:]
     n = WORKERS if workers is None else max(1, int(workers))
     W = np.ascontiguousarray(W)
     DT = np.ascontiguousarray(D.T)

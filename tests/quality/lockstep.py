@@ -11,19 +11,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from graspviz.quality.polar import MAX_PIVOTS, REFACTOR, TOL, direction_set
+from graspviz.quality.polar import MAX_PIVOTS, REFACTOR, TOL, direction_set, walk_setup
 from graspviz.quality.positive_span import TOL as SIMPLEX_TOL
 from graspviz.quality.positive_span import rank_full
 
 #: Walks processed together in :func:`lockstep_epsilon` (memory: about 20 kB each).
 PROBLEMS_PER_CHUNK = 4096
-
-
-def _normalised(W: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    W = np.asarray(W, dtype=float)
-    scale = np.max(np.linalg.norm(W, axis=-1), axis=1)
-    scale = np.where(scale > 0.0, scale, 1.0)
-    return W / scale[:, None, None], scale
 
 
 def _inv(B: np.ndarray) -> np.ndarray:
@@ -328,16 +321,8 @@ def lockstep_polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = 12
                            n_directions: int = 64, joggle: float = 1e-7,
                            seed: int = 0) -> np.ndarray:
     """:func:`graspviz.quality.polar.polar_epsilon` with all walks in lock step."""
-    W, scale = _normalised(W)
-    G, N, d = W.shape
-    out = np.zeros(G)
-    go = np.flatnonzero(closed)
-    if go.size == 0 or N <= d:
-        return out
-    D = direction_set(max(n_directions, n_starts), d, seed)
-    M = min(n_starts, len(D))
-    rng = np.random.default_rng(seed)
-    jog = 1.0 + joggle * rng.uniform(size=(G, N))
+    W, scale, go, D, M, jog = walk_setup(W, closed, n_starts, n_directions, joggle, seed)
+    out = np.zeros(W.shape[0])
     per = max(1, PROBLEMS_PER_CHUNK // M)
     for a in range(0, go.size, per):
         g = go[a:a + per]
