@@ -58,7 +58,8 @@ def run(name: str, timeout: float) -> tuple[str, str]:
     shown = " ".join(["python", f"benchmarks/{name}.py", *ARGS.get(name, [])])
     t0 = time.perf_counter()
     try:
-        proc = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=timeout)
+        proc = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True, timeout=timeout,
+                              env=dict(os.environ, PYTHONUNBUFFERED="1"))
     except subprocess.TimeoutExpired as exc:
         out = exc.stdout.decode() if isinstance(exc.stdout, bytes) else (exc.stdout or "")
         return (f"`{shown}`: **not finished**: stopped after {timeout:.0f} s (the limit of "
