@@ -11,6 +11,7 @@ from graspviz.quality.positive_span import rank_full
 from graspviz.quality.wrenches import friction_cone_edges
 
 from .lockstep import lockstep_origin_inside_hull, lockstep_polar_epsilon
+from .test_polar import random_grasps
 
 
 def both(p, n, mu, **kw):
@@ -26,12 +27,7 @@ def both(p, n, mu, **kw):
 
 def mixed_grasps(seed, G, K, spread=0.25):
     """Contacts on a unit sphere, normals turned off the radius: about half in closure."""
-    rng = np.random.default_rng(seed)
-    p = rng.normal(size=(G, K, 3))
-    p /= np.linalg.norm(p, axis=-1, keepdims=True)
-    n = p + spread * rng.normal(size=p.shape)
-    n /= np.linalg.norm(n, axis=-1, keepdims=True)
-    return p, n
+    return random_grasps(seed, G, K, spread)
 
 
 @pytest.mark.parametrize(("seed", "K", "mu", "kw"), [
