@@ -28,14 +28,3 @@ def test_notebook_runs_without_error(path):
 def test_there_are_lessons():
     assert any(p.name == "01_meet_the_hands.ipynb" for p in NOTEBOOKS)
 
-
-@pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)
-def test_committed_notebook_is_what_its_generator_writes(path, tmp_path):
-    import subprocess
-    import sys
-
-    generator = path.parent.parent / "tools" / f"make_lesson{path.name[:2]}.py"
-    assert generator.exists(), f"{path.name} has no generator {generator.name}"
-    (tmp_path / "notebooks").mkdir()
-    subprocess.run([sys.executable, str(generator)], cwd=tmp_path, check=True)
-    assert (tmp_path / "notebooks" / path.name).read_text() == path.read_text()

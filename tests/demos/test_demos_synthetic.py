@@ -132,7 +132,7 @@ def test_lesson_03_describes_the_model_with_its_own_constants():
 
     from graspviz.demos import placements, synthetic
 
-    text = (Path(__file__).resolve().parents[2] / "tools" / "make_lesson03.py").read_text()
+    text = (Path(__file__).resolve().parents[2] / "lessons" / "03_synergies.md").read_text()
     text = " ".join(text.split())
     assert f"marker noise of {synthetic.MARKER_NOISE_DEG:g} degree" in text
     assert f"({placements.OPENING_DEG_PER_MM:g} degree per mm of its width)" in text
