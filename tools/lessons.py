@@ -1,7 +1,7 @@
 """The lessons' sources: MyST Markdown files in ``lessons/``, built into ``notebooks/``.
 
 Each lesson is written once, as a jupytext MyST Markdown file ``lessons/NN_name.md``
-(markdown cells separated by ``+++``, code cells as ```` ```{code-cell} ipython3 ````
+(markdown cells separated by ``+++``, code cells as ```` ```{code-cell} ````
 blocks) that a teacher edits in any editor, or opens as a notebook in Jupyter (with
 jupytext installed, *Open With > Notebook*). The notebook the class serves,
 ``notebooks/NN_name.ipynb``, is generated from it and committed with no outputs.

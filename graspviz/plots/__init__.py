@@ -1,1 +1,2 @@
-"""Matplotlib figures for the lessons (headless-safe; each function returns its Figure)."""
+"""Matplotlib figures and printed tables for the lessons (headless-safe; each figure function
+returns its Figure, each ``*_report`` function its text), so that lesson cells stay short."""

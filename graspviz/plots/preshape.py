@@ -9,7 +9,7 @@ does not wrap the object (dashed, its tip crossed, "does not wrap" in the legend
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 from matplotlib.figure import Figure
@@ -220,3 +220,24 @@ def _equal_3d(ax, points: np.ndarray) -> None:
     ax.set_xlim(centre[0] - half, centre[0] + half)
     ax.set_ylim(centre[1] - half, centre[1] + half)
     ax.set_zlim(centre[2] - half, centre[2] + half)
+
+
+def side_by_side(draw, items: Sequence, size: tuple[float, float] = (12.0, 4.5),
+                 projection: str | None = None) -> Figure:
+    """One row of panels, ``draw(item, ax=ax)`` for each of ``items`` (e.g.
+    :func:`alpha_profile` at two radii, :func:`landscape` of two readings); ``size`` in
+    inches, ``projection="3d"`` for 3-D axes."""
+    fig = Figure(figsize=size, layout="constrained")
+    for k, item in enumerate(items):
+        draw(item, ax=fig.add_subplot(1, len(items), k + 1, projection=projection))
+    return fig
+
+
+def figure4_grid(results: Mapping[str, PreshapeResult]) -> Figure:
+    """:func:`joint_positions` of each titled result, two per row (the Figure 3 and 4
+    cases of :func:`graspviz.plots.preshape_report.figure4_cases`)."""
+    rows = math.ceil(len(results) / 2)
+    fig = Figure(figsize=(13, 5 * rows), layout="constrained")
+    for k, (title, result) in enumerate(results.items()):
+        joint_positions(result, title, ax=fig.add_subplot(rows, 2, k + 1, projection="3d"))
+    return fig
