@@ -387,3 +387,14 @@ def grasp_on_object(demos: Demonstrations, i: int, hand=None, n_points: int = 40
                  + (" - synthetic" if demos.source[i].startswith("synthetic") else ""),
                  fontsize=9)
     return fig
+
+
+def first_grasps(demos: Demonstrations, grasp_types: Sequence[str] = ("surrounding", "pinch"),
+                 hand=None) -> Figure:
+    """:func:`grasp_on_object` of the first demonstration of each of ``grasp_types`` in
+    ``demos``, side by side."""
+    fig = Figure(figsize=(5.0 * len(grasp_types), 5.0), layout="constrained")
+    for k, g in enumerate(grasp_types):
+        grasp_on_object(demos, demos.grasp_type.index(g), hand=hand,
+                        ax=fig.add_subplot(1, len(grasp_types), k + 1, projection="3d"))
+    return fig
