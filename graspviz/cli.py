@@ -42,8 +42,7 @@ def info() -> dict:
     return {
         "version": __version__,
         "hands": list(robots.HAND_NAMES),
-        "robots": [f"{arm}+{hand}" for arm in ("panda", "ur5") for hand in robots.HAND_NAMES]
-        + ["alex_psyonic"],
+        "robots": list(robots.ROBOT_NAMES),
         "objects": list(objects.OBJECT_TYPES),
         "grasp_types": _grasp_types(),
     }

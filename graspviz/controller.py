@@ -32,11 +32,14 @@ choices, flags ``True`` or ``False``. Numpy scalars count as the values they hol
 values. A bad value raises :class:`~graspviz.errors.InputError` (a ``ValueError``) whose
 message names the input, and leaves the state exactly as it was.
 
-Changing an input invalidates the results of the stages that read it, and of the stages
-after those; nothing else is recomputed. The controller knows no stage by name: what a
-stage's result does to the state (where the hand goes, which inputs follow), what it
-publishes (``controller.grasp_space``) and its actions (``controller.record(...)``) are
-the stage's hooks (:class:`graspviz.pipeline.Stage`).
+Changing an input invalidates the results of the stages that declare it, and of the
+stages after those; nothing else is recomputed. A stage reads the state through a
+:class:`~graspviz.pipeline.StageContext` that serves only what it declares, so what
+invalidates a result is exactly what its computation read. The controller knows no stage
+by name: what a stage's result does to the state (where the hand goes, which inputs
+follow), what it publishes (``controller.grasp_space``) and its actions
+(``controller.record(...)``) are the stage's declarations and hooks
+(:class:`graspviz.pipeline.Stage`).
 """
 
 from __future__ import annotations
@@ -53,11 +56,12 @@ from . import objects, robots
 from ._checks import check_real, short_repr
 from .errors import InputError, StageError
 from .inputs import InputSpec, check_options, check_q, check_size_dict, check_sizes
-from .pipeline import Progress, Stage
+from .pipeline import PHASES, Progress, Stage, StageContext
 from .scene import Scene
 
-ROBOT_CHOICES = (None, "panda+allegro", "ur5+allegro", "panda+humanlike", "ur5+humanlike",
-                 "alex_psyonic")
+#: The ``robot`` input's choices: ``None`` (the hand alone) and the catalogue's robots
+#: (:data:`graspviz.robots.catalog.MODELS`).
+ROBOT_CHOICES = (None, *robots.ROBOT_NAMES)
 
 INPUTS: dict[str, InputSpec] = {
     spec.name: spec
@@ -135,6 +139,8 @@ class Controller:
         self._cache: dict[str, Any] = {}
         self._stage_caches: dict[str, dict[str, Any]] = {}
         self._hand_q: np.ndarray | None = None
+        #: per stage, the followed inputs the user set while it had no result (a request)
+        self._requests: dict[str, set[str]] = {}
         self.input_specs: dict[str, InputSpec] = dict(INPUTS)
         self._input_owner: dict[str, Stage] = {}
         for stage in self._all_stages:
@@ -144,6 +150,7 @@ class Controller:
                                      f"which exists already", "stages", spec.name)
                 self.input_specs[spec.name] = spec
                 self._input_owner[spec.name] = stage
+        self._check_declarations()
         self._published = {a: s for s in self._all_stages for a in (*s.attributes, *s.actions)}
         self._inputs: dict[str, Any] = {k: spec.default for k, spec in self.input_specs.items()}
         self._inputs["object_size"] = {}
@@ -167,6 +174,40 @@ class Controller:
             raise InputError(f"progress must be a callable progress(stage, fraction, message) "
                              f"or None, got {short_repr(value)}", "progress", value)
         self._progress = value
+
+    def _check_declarations(self) -> None:
+        """Each stage's ``inputs`` and ``follows`` are inputs; each of its ``after`` stages
+        comes earlier in the pipeline (else :class:`StageError` naming the stage)."""
+        earlier: list[str] = []
+        for stage in self._all_stages:
+            for kind, names in (("inputs", stage.inputs), ("follows", stage.follows)):
+                unknown = [n for n in names if n not in self.input_specs]
+                if unknown:
+                    raise StageError(
+                        f"stage {stage.name!r} declares {kind} {unknown}, which are not "
+                        f"inputs; inputs are {sorted(self.input_specs)} (a change that is "
+                        f"not an input goes in the stage's events)", stage=stage.name)
+            for up in stage.upstream:
+                if up not in earlier:
+                    where = ("a later stage" if up in [s.name for s in self._all_stages]
+                             else "not in the pipeline")
+                    raise StageError(
+                        f"stage {stage.name!r} reads the result of {up!r}, which is {where}; "
+                        f"stages are {[s.name for s in self._all_stages]}", stage=stage.name)
+            earlier.append(stage.name)
+
+    def context(self, stage_name: str, phase: str = "run", *, strict: bool = True
+                ) -> StageContext:
+        """The :class:`~graspviz.pipeline.StageContext` stage ``stage_name`` gets in
+        ``phase`` (one of :data:`graspviz.pipeline.PHASES`): what it may read of this
+        controller (see :mod:`graspviz.pipeline`)."""
+        if phase not in PHASES:
+            raise InputError(f"phase must be one of {list(PHASES)}, got {short_repr(phase)}",
+                             "phase", phase)
+        return self._context(self.stage(stage_name), phase, strict=strict)
+
+    def _context(self, stage: Stage, phase: str, **kwargs: Any) -> StageContext:
+        return StageContext(self, stage, phase, **kwargs)
 
     # ------------------------------------------------------------------ inputs
     def __getattr__(self, name: str) -> Any:
@@ -227,7 +268,7 @@ class Controller:
 
         All values are validated before any is applied, so a bad value changes nothing.
         Then the stages whose results stay current may derive further inputs from the
-        change (:meth:`graspviz.pipeline.Stage.follow_inputs`: a synergy moves the hand).
+        change (:meth:`graspviz.pipeline.Stage.follow`: a synergy moves the hand).
         """
         if "q" in inputs and {"hand", "robot"} & set(inputs):
             # q is checked against the current hand's joints: it cannot come with a new hand
@@ -263,11 +304,15 @@ class Controller:
         invalidated = self._invalidate(set(changed), changed_options)
         followed: dict[str, Any] = {}
         for stage in self._pipeline():
-            if stage.name in self.results:
-                followed.update(stage.follow_inputs(self, self.results[stage.name], changed))
+            mine = {n: v for n, v in changed.items() if n in stage.follows}
+            if mine and stage.name in self.results:
+                followed.update(stage.follow(self._context(stage, "follow"),
+                                             self.results[stage.name], mine))
         self._apply_derived(followed)
-        for stage in self._all_stages:
-            stage.inputs_set(self, checked)
+        for stage in self._all_stages:  # a request for a result to come (Stage.follow)
+            named = {n for n in stage.follows if n in checked}
+            if named and stage.name not in self.results:
+                self._requests[stage.name] = named
         return invalidated + self._invalidate(set(followed) - set(changed), set())
 
     def _apply_derived(self, values: dict[str, Any]) -> None:
@@ -295,8 +340,8 @@ class Controller:
         return self.set(q=q)
 
     def invalidate(self, *names: str) -> list[str]:
-        """Drop the results of stages reading any of ``names`` (inputs, or pseudo-inputs a
-        stage declares, such as the grasp space's ``"library"``); return their names."""
+        """Drop the results of stages reading any of ``names`` (inputs, or events a stage
+        declares, such as the grasp space's ``"library"``); return their names."""
         return self._invalidate(set(names), set())
 
     # ------------------------------------------------------------------ models
@@ -347,7 +392,7 @@ class Controller:
         placed = None
         for s in self._pipeline():
             if s.name in self.results:
-                state = s.hand_state(self, self.results[s.name])
+                state = s.hand_state(self._context(s, "hand_state"), self.results[s.name])
                 if state is not None:
                     placed = state
         return placed
@@ -371,16 +416,21 @@ class Controller:
         return objects.make_object(kind, **sizes)
 
     @property
-    def object(self) -> objects.Shape:
-        """The current object as a :class:`graspviz.objects.Shape` at its pose."""
+    def object_shape(self) -> objects.Shape:
+        """The current object in its own frame (identity pose): its type and sizes only."""
         key = ("object", self._inputs["object"], tuple(sorted(self._inputs["object_size"].items())))
         cached = self._cache.get("object_shape")
         if cached is None or cached[0] != key:
             cached = (key, self._make_object(self._inputs["object"], self._inputs["object_size"]))
             self._cache["object_shape"] = cached
+        return cached[1]
+
+    @property
+    def object(self) -> objects.Shape:
+        """The current object as a :class:`graspviz.objects.Shape` at its pose."""
         i = self._inputs
-        return cached[1].with_pose(objects.pose_xyz_yaw(i["object_x"], i["object_y"],
-                                                        i["object_z"], i["object_yaw"]))
+        return self.object_shape.with_pose(objects.pose_xyz_yaw(
+            i["object_x"], i["object_y"], i["object_z"], i["object_yaw"]))
 
     # ------------------------------------------------------------------ stages
     @property
@@ -389,7 +439,10 @@ class Controller:
         return [s.name for s in self._pipeline()]
 
     def _pipeline(self) -> list[Stage]:
-        return [s for s in self._all_stages if s.applies(self)]
+        return [s for s in self._all_stages if self._applies(s)]
+
+    def _applies(self, stage: Stage) -> bool:
+        return bool(stage.applies(self._context(stage, "applies")))
 
     def stage(self, name: str) -> Stage:
         """The stage object called ``name``."""
@@ -412,18 +465,32 @@ class Controller:
         """Stages whose results are current."""
         return [s for s in self.stages if s in self.results]
 
-    def _invalidate(self, changed_inputs: set[str], changed_options: set[str]) -> list[str]:
+    def _invalidate(self, changed_inputs: set[str], changed_options: set[str],
+                    spare: frozenset[str] = frozenset()) -> list[str]:
+        """Drop the results that depend, by their stages' declarations (``inputs``,
+        ``events``, ``after``), on ``changed_inputs`` or on their own ``changed_options``;
+        the stages in ``spare`` keep theirs."""
         dropped: set[str] = set()
         for s in self._all_stages:  # in pipeline order, so "after" chains propagate
-            hit = (set(s.inputs) & changed_inputs or s.name in changed_options
-                   or set(s.after) & dropped)
-            if hit:
+            hit = ({*s.inputs, *s.events} & changed_inputs or s.name in changed_options
+                   or set(s.upstream) & dropped)
+            if hit and s.name not in spare:
                 dropped.add(s.name)
         invalidated = [n for n in self.results if n in dropped]
         for name in invalidated:
             del self.results[name]
             self.timings.pop(name, None)
         return invalidated
+
+    def _needs(self, stage: Stage) -> frozenset[str]:
+        """``stage`` and every stage its result depends on through ``after``."""
+        out, todo = {stage.name}, list(stage.upstream)
+        while todo:
+            name = todo.pop()
+            if name not in out:
+                out.add(name)
+                todo.extend(self.stage(name).upstream)
+        return frozenset(out)
 
     def options_for(self, stage_name: str) -> dict[str, Any]:
         """The options a stage runs with (its defaults updated by ``options``)."""
@@ -440,11 +507,11 @@ class Controller:
     def run_stage(self, name: str) -> Any:
         """Run stage ``name`` (and, first, any earlier stage it needs that has not run)."""
         stage = self.stage(name)
-        if not stage.applies(self):
+        if not self._applies(stage):
             raise StageError(f"stage {name!r} does not apply to the current inputs "
                              f"(pipeline: {self.stages})", stage=name)
-        for needed in stage.after:
-            if needed not in self.results and self.stage(needed).applies(self):
+        for needed in stage.upstream:
+            if needed not in self.results and self._applies(self.stage(needed)):
                 self.run_stage(needed)
 
         def report(fraction: float, message: str = "") -> None:
@@ -452,14 +519,25 @@ class Controller:
                 self.progress(name, float(min(max(fraction, 0.0), 1.0)), message)
 
         report(0.0, f"{stage.title}...")
+        ctx = self._context(stage, "run", options=self.options_for(name), progress=report)
         start = time.perf_counter()
-        result = stage.run(self, self.options_for(name), report)
-        self.timings[name] = time.perf_counter() - start
+        result = (stage.run(ctx, ctx.options, ctx.progress) if stage.legacy_run
+                  else stage.run(ctx))
+        elapsed = time.perf_counter() - start
+        if stage.result_type is not None and not isinstance(result, stage.result_type):
+            raise StageError(f"stage {name!r} returned a {type(result).__name__}; it declares "
+                             f"results of type {stage.result_type.__name__}", stage=name)
+        self.timings[name] = elapsed
         self.results[name] = result
-        placed = stage.hand_state(self, result)
+        placed = stage.hand_state(self._context(stage, "hand_state"), result)
         if placed is not None and self.robot_model is None:
             self._hand_q = np.asarray(placed[0], dtype=float).copy()  # show the result
-        self._apply_derived(stage.inputs_after_run(self, result))
+        if stage.follows:  # a request kept while it had no result, or none
+            requested = self._requests.pop(name, set())
+            derived = stage.follow(self._context(stage, "follow"), result,
+                                   {n: getattr(self, n) for n in sorted(requested)})
+            self._apply_derived(derived)
+            self._invalidate(set(derived), set(), spare=self._needs(stage))
         report(1.0, f"{stage.title}: done in {self.timings[name]:.2f} s")
         return result
 
@@ -495,7 +573,7 @@ class Controller:
             scene.add_robot("hand", self._inputs["hand"], self.hand_q, self.T_hand_to_world)
         for stage in self._pipeline():
             if stage.name in self.results:
-                stage.draw(self, self.results[stage.name], scene)
+                stage.draw(self._context(stage, "draw"), self.results[stage.name], scene)
         return scene
 
     def fingertips(self) -> np.ndarray:
@@ -520,4 +598,5 @@ def _same(a: Any, b: Any) -> bool:
         return False
 
 
-__all__ = ["Controller", "INPUTS", "InputSpec", "Progress", "StageError"]
+__all__ = ["Controller", "INPUTS", "InputSpec", "Progress", "ROBOT_CHOICES", "StageContext",
+           "StageError"]

@@ -20,19 +20,19 @@ hand's palm frame (``palm_frame``) and mapped to the world by ``T_hand_to_world`
 
 The package: :mod:`.hand` (:class:`Hand`), :mod:`.hands` (:func:`load_hand`),
 :mod:`.robot` (:class:`Robot`), :mod:`.arms` (:func:`load_robot`), :mod:`.catalog`
-(model names, tables, example-robot-data).
+(the one model catalogue, tables, example-robot-data).
 """
 
 from __future__ import annotations
 
 from .arms import load_robot
-from .catalog import ARM_NAMES, HAND_NAMES, MODEL_NAMES, check_name
+from .catalog import ARM_NAMES, HAND_NAMES, MODEL_NAMES, MODELS, ROBOT_NAMES, check_name
 from .hand import Hand
 from .hands import load_hand
 from .robot import Robot
 
-__all__ = ["ARM_NAMES", "HAND_NAMES", "MODEL_NAMES", "Hand", "Robot", "load", "load_hand",
-           "load_robot"]
+__all__ = ["ARM_NAMES", "HAND_NAMES", "MODELS", "MODEL_NAMES", "ROBOT_NAMES", "Hand", "Robot",
+           "load", "load_hand", "load_robot"]
 
 
 def load(name: str) -> Hand | Robot:

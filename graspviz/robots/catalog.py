@@ -1,20 +1,76 @@
-"""What models exist and where they come from: model names, the per-hand tables of
-``graspviz/data/hands.json``, the arms' flanges and home poses, and example-robot-data's
-loader (imported lazily, cached)."""
+"""What models exist and where they come from: the one model catalogue (:data:`MODELS`:
+every hand and robot, its menu label and the controller inputs that choose it), the
+per-hand tables of ``graspviz/data/hands.json``, the arms' flanges and home poses, and
+example-robot-data's loader (imported lazily, cached).
+
+Every other list of models is derived from :data:`MODELS`: the names :func:`load`
+accepts (:data:`MODEL_NAMES`), the hands (:data:`HAND_NAMES`), the controller's ``robot``
+choices (:data:`ROBOT_NAMES`, ``graspviz.controller.ROBOT_CHOICES``) and the panel's model
+menu (``graspviz.viz.sections.MODELS`` and ``MORE_MODELS``). A new model is one line here
+(and its loader).
+"""
 
 from __future__ import annotations
 
 import functools
 import json
+from dataclasses import dataclass
 from pathlib import Path
 
 from ..errors import InputError
 
-HAND_NAMES: tuple[str, ...] = ("humanlike", "allegro")
+
+@dataclass(frozen=True)
+class Model:
+    """One entry of the model catalogue.
+
+    Attributes
+    ----------
+    name : str
+        The model name (:func:`graspviz.robots.load`, ``graspviz.scene.RobotItem.model``).
+    label : str
+        What the panel's model menu shows.
+    hand : str
+        The controller's ``hand`` input that selects it (a robot's hand, for a robot).
+    robot : str or None
+        The controller's ``robot`` input (``None``: the hand on its own).
+    in_menu : bool
+        Whether the panel's model menu lists it (the others are shown only when a cell
+        selects them).
+    """
+
+    name: str
+    label: str
+    hand: str
+    robot: str | None
+    in_menu: bool = True
+
+
+#: The model catalogue, in the order menus and error messages list them.
+MODELS: tuple[Model, ...] = (
+    Model("humanlike", "human-like hand", "humanlike", None),
+    Model("allegro", "Allegro hand", "allegro", None),
+    Model("panda+allegro", "Panda + Allegro", "allegro", "panda+allegro"),
+    Model("ur5+allegro", "UR5 + Allegro", "allegro", "ur5+allegro"),
+    Model("panda+humanlike", "Panda + human-like hand", "humanlike", "panda+humanlike",
+          in_menu=False),
+    Model("ur5+humanlike", "UR5 + human-like hand", "humanlike", "ur5+humanlike",
+          in_menu=False),
+    Model("alex_psyonic", "Alex (Psyonic hands)", "humanlike", "alex_psyonic"),
+)
+
+#: Hands on their own (``load_hand``), robots (an arm with a hand, or a humanoid).
+HAND_NAMES: tuple[str, ...] = tuple(m.name for m in MODELS if m.robot is None)
+ROBOT_NAMES: tuple[str, ...] = tuple(m.robot for m in MODELS if m.robot is not None)
 ARM_NAMES: tuple[str, ...] = ("panda", "ur5", "alex_psyonic")
 #: Model names accepted by :func:`load`.
-MODEL_NAMES: tuple[str, ...] = ("humanlike", "allegro", "panda+allegro", "ur5+allegro",
-                                "panda+humanlike", "ur5+humanlike", "alex_psyonic")
+MODEL_NAMES: tuple[str, ...] = tuple(m.name for m in MODELS)
+
+
+def menu(in_menu: bool = True) -> dict[str, tuple[str, str | None]]:
+    """The model menu: ``{label: (hand, robot)}`` of the models listed (``in_menu=True``)
+    or of the others (``False``), in catalogue order."""
+    return {m.label: (m.hand, m.robot) for m in MODELS if m.in_menu == in_menu}
 
 DATA_DIR = Path(__file__).resolve().parent.parent / "data"
 

@@ -10,13 +10,12 @@ nothing selected it says so.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
 from ..hypotheses import ExecutionPlan, plan_execution
 from ..inputs import InputSpec
-from ..pipeline import Stage
+from ..pipeline import Stage, StageContext
 from ..scene import Animation, AnimationFrame
 from .select import SelectStage
 
@@ -32,31 +31,32 @@ class ExecuteStageResult:
     palm_path: np.ndarray
 
 
-class ExecuteStage(Stage):
+class ExecuteStage(Stage[ExecuteStageResult]):
     """Pre-pose, grasp pose, close, lift: the selected grasp, animated."""
 
     name = "execute"
     title = "Execute the selected grasp (seed 002)"
     inputs = SelectStage.inputs
-    after = ("select",)
+    after = (SelectStage,)
     option_specs = (
         InputSpec("pre_distance", 0.08, 0.0, 0.5, unit="m",
                   doc="the pre-pose: this far back along the approach"),
         InputSpec("lift_height", 0.10, 0.0, 0.5, unit="m", doc="how high the object is lifted"),
     )
 
-    def applies(self, controller) -> bool:
-        return SelectStage.applies(self, controller)
+    def applies(self, ctx: StageContext) -> bool:
+        return SelectStage.applies(self, ctx)
 
-    def run(self, controller, options: dict[str, Any], progress) -> ExecuteStageResult:
-        selection = controller.results["select"].selection
+    def run(self, ctx: StageContext) -> ExecuteStageResult:
+        options = ctx.options
+        selection = ctx.result(SelectStage).selection
         if not selection.found:
             return ExecuteStageResult(None, None, np.zeros((0, 3)))
-        robot = controller.robot_model
-        T_base = controller.T_robot_base_to_world
-        progress(0.2, "inverse kinematics of the pre-pose and the lift")
+        robot = ctx.robot_model
+        T_base = ctx.T_robot_base_to_world
+        ctx.progress(0.2, "inverse kinematics of the pre-pose and the lift")
         plan = plan_execution(robot, selection.selected, selection.q,
-                              controller.object.T_object_to_world, T_base,
+                              ctx.object.T_object_to_world, T_base,
                               pre_distance=float(options["pre_distance"]),
                               lift_height=float(options["lift_height"]))
         frames = [AnimationFrame(time=float(t), robots={"robot": q},
@@ -67,9 +67,9 @@ class ExecuteStage(Stage):
         return ExecuteStageResult(plan, Animation(frames, title="pre-pose, grasp, close, lift"),
                                   palm)
 
-    def draw(self, controller, result: ExecuteStageResult, scene) -> None:
+    def draw(self, ctx: StageContext, result: ExecuteStageResult, scene) -> None:
         if result.plan is None:
-            T = controller.object.T_object_to_world
+            T = ctx.object.T_object_to_world
             scene.add_label("execute/label", "nothing to execute: no hypothesis is reachable",
                             T[:3, 3] + np.array([0.0, 0.0, 0.25]))
             return

@@ -9,14 +9,14 @@ matched to them by name (a contact of a finger the hand does not have is dropped
 grasp's type (``warp_grasp``) for that hand. The rollout stage reads
 ``T_hand_to_world`` and ``g`` from the result.
 
-The scene shows the contacts (large spheres in the fingers' colours), the hand at the
-goal (a hand of its own when a robot is selected; otherwise the hand itself moves there),
-its fingertips as small spheres, the path of each fingertip over the iterations as a line
-in its finger's colour and the distance of each to its contact as a red line; the
-animation moves the hand (and with it the fingertips) through the iterations, from the
-downward start to the goal. Options: ``precision`` (1/m², all task variables, or a dict
-``{finger: precision}``; fingers left out keep the default), ``damping`` (W, all
-unknowns), ``max_iter``, ``adaptive``, ``restarts``, ``animate``.
+The scene shows (beside the warp stage's contacts, large spheres in the fingers' colours)
+the hand at the goal (a hand of its own when a robot is selected; otherwise the hand
+itself moves there), its fingertips as small spheres, the path of each fingertip over
+the iterations as a line in its finger's colour and the distance of each to its contact
+as a red line; the animation moves the hand (and with it the fingertips) through the
+iterations, from the downward start to the goal. Options: ``precision`` (1/m², all task
+variables, or a dict ``{finger: precision}``; fingers left out keep the default),
+``damping`` (W, all unknowns), ``max_iter``, ``adaptive``, ``restarts``, ``animate``.
 """
 
 from __future__ import annotations
@@ -31,8 +31,9 @@ from .._checks import short_repr
 from ..errors import InputError, StageError
 from ..goal import GoalResult, contacts_for_hand, estimate_goal, vector_to_pose
 from ..inputs import InputSpec
-from ..pipeline import Stage
+from ..pipeline import HAND_INPUTS, Stage, StageContext
 from ..scene import COLORS, FINGER_COLORS, Animation, AnimationFrame
+from .warp import WarpStage
 
 __all__ = ["DAMPING_RANGE", "FRAME_TIME", "GoalStage", "GoalStageResult", "PRECISION_RANGE"]
 
@@ -79,13 +80,13 @@ class GoalStageResult:
         return self.goal.q
 
 
-class GoalStage(Stage):
+class GoalStage(Stage[GoalStageResult]):
     """Wrist pose and grasp-space posture that put the fingertips on the warped contacts."""
 
     name = "goal"
     title = "Goal estimation (seed 001 D)"
-    inputs = ("hand", "robot", "estimate_goal")
-    after = ("warp",)
+    inputs = (*HAND_INPUTS, "estimate_goal")
+    after = (WarpStage,)
     option_specs = (
         InputSpec("precision", 1e4, *PRECISION_RANGE, unit="1/m²",
                   doc="precision C of every task variable, or a dict {finger: precision}"),
@@ -102,8 +103,8 @@ class GoalStage(Stage):
     )
     attributes = ("goal",)
 
-    def applies(self, controller) -> bool:
-        return bool(controller.estimate_goal) and controller.inputs["object"] == "mug"
+    def applies(self, ctx: StageContext) -> bool:
+        return bool(ctx.estimate_goal) and ctx.inputs["object"] == "mug"
 
     def check_option(self, key: str, value: Any) -> Any:
         if key == "precision" and isinstance(value, dict):  # per finger: {finger: 1/m²}
@@ -121,14 +122,15 @@ class GoalStage(Stage):
         result = controller.results.get(self.name)
         return None if result is None else result.goal
 
-    def run(self, controller, options: dict[str, Any], progress) -> GoalStageResult:
-        warped = controller.results.get("warp")
+    def run(self, ctx: StageContext) -> GoalStageResult:
+        options, progress = ctx.options, ctx.progress
+        warped = ctx.result(WarpStage, None)
         if warped is None:
             raise StageError("goal estimation needs the warped contacts: run the warp stage "
                              "first", stage=self.name)
         from ..synergies import grasp_space
 
-        hand = controller.hand
+        hand = ctx.hand
         contacts, fingers = contacts_for_hand(hand, warped.contacts.points, warped.fingers)
         space = grasp_space(warped.grasp_type, hand.name)
         progress(0.1, f"Eq. 8 in the {warped.grasp_type} space of the {hand.name} hand")
@@ -147,7 +149,7 @@ class GoalStage(Stage):
                              restarts=int(options["restarts"]))
         animation = None
         if options["animate"]:
-            robot = "hand" if controller.robot is None else "goal/hand"
+            robot = "hand" if ctx.robot is None else "goal/hand"
             frames = []
             for k, y in enumerate(goal.history):
                 q, _ = space.to_joints_clipped(y[6:])
@@ -159,19 +161,17 @@ class GoalStage(Stage):
                                                 f"mean error {1000 * goal.mean_error:.1f} mm")
         return GoalStageResult(goal, warped.grasp_type, animation)
 
-    def hand_state(self, controller, result: GoalStageResult):
-        if controller.robot is not None:
+    def hand_state(self, ctx: StageContext, result: GoalStageResult):
+        if ctx.robot is not None:
             return None
         return result.goal.q, result.goal.T_hand_to_world
 
-    def draw(self, controller, result: GoalStageResult, scene) -> None:
+    def draw(self, ctx: StageContext, result: GoalStageResult, scene) -> None:
         goal = result.goal
-        if controller.robot is not None:
-            scene.add_robot("goal/hand", controller.hand.name, goal.q, goal.T_hand_to_world,
+        if ctx.robot is not None:
+            scene.add_robot("goal/hand", ctx.hand.name, goal.q, goal.T_hand_to_world,
                             opacity=0.8)
         colors = np.array([FINGER_COLORS.get(f, COLORS["orange"]) for f in goal.fingers])
-        if "warp/contacts" not in scene.names():
-            scene.add_points("goal/contacts", goal.contacts, colors, size=CONTACT_SIZE)
         scene.add_points("goal/fingertips", goal.fingertips, colors, size=TIP_SIZE)
         for k, finger in enumerate(goal.fingers):  # each fingertip's path over the iterations
             scene.add_trajectory(f"goal/paths/{finger}", goal.history_fingertips[:, k],

@@ -20,15 +20,18 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from .._checks import check_array, short_repr
 from ..errors import InputError
 from ..inputs import InputSpec
-from ..pipeline import Stage
+from ..pipeline import HAND_INPUTS, Stage, StageContext
 from ..synergies import FITTED_ON, GRASP_TYPES, GraspLibrary, GraspSpace, mapped_hands
+
+if TYPE_CHECKING:  # pragma: no cover
+    from ..controller import Controller
 
 #: Number of synergy coordinates the ``synergy`` input holds (seed 001: five).
 N_SYNERGIES = 5
@@ -59,13 +62,16 @@ def _latent(space: GraspSpace, q: np.ndarray) -> np.ndarray:
     return g
 
 
-class GraspSpaceStage(Stage):
+class GraspSpaceStage(Stage[GraspSpaceResult]):
     """PCA grasp space (5 synergies) of the current grasp type for the current hand."""
 
     name = "grasp_space"
     title = "Grasp space (seed 001 A)"
+    inputs = (*HAND_INPUTS, "grasp_type")
     # "library" changes when the student records a demonstration (the record action)
-    inputs = ("hand", "robot", "grasp_type", "library")
+    events = ("library",)
+    # a synergy moves the hand, a moved hand gets new synergy coordinates (follow)
+    follows = ("synergy", "q")
     option_specs = (
         InputSpec("fitted_on", "trajectory", choices=tuple(FITTED_ON),
                   doc="which demonstration samples the PCA is fitted on"),
@@ -79,8 +85,8 @@ class GraspSpaceStage(Stage):
     attributes = ("grasp_space", "grasp_library")
     actions = ("record",)
 
-    def applies(self, controller) -> bool:
-        return controller.hand.name in mapped_hands()
+    def applies(self, ctx: StageContext) -> bool:
+        return ctx.hand.name in mapped_hands()
 
     def check_input(self, controller, name: str, value: Any) -> Any:
         if name == "grasp_type":
@@ -105,17 +111,8 @@ class GraspSpaceStage(Stage):
         g.flags.writeable = False
         return g
 
-    def inputs_set(self, controller, values: Mapping[str, Any]) -> None:
-        if self.name in controller.results:
-            return  # with a current space, follow_inputs moves hand and synergy together
-        cache = controller.stage_cache(self.name)
-        if "synergy" in values:
-            cache["pending_synergy"] = True  # a request for the space to come
-        elif "q" in values:
-            cache["pending_synergy"] = False  # the hand was posed after it
-
     # ---------------------------------------------------------------- published state
-    def library(self, controller) -> GraspLibrary:
+    def library(self, controller: Controller | StageContext) -> GraspLibrary:
         """The controller's grasp library (built-in types, and what the student recorded)."""
         cache = controller.stage_cache(self.name)
         if "library" not in cache:
@@ -129,29 +126,21 @@ class GraspSpaceStage(Stage):
         return None if result is None else result.space
 
     # ---------------------------------------------------------------- running
-    def run(self, controller, options: dict[str, Any], progress) -> GraspSpaceResult:
-        grasp_type = controller.grasp_type
-        progress(0.2, f"fitting the {grasp_type} grasp space (synthetic demonstrations)")
-        space = self.library(controller).space(grasp_type, controller.hand.name,
-                                               on=options["fitted_on"])
-        return GraspSpaceResult(space, grasp_type, controller.hand.name)
+    def run(self, ctx: StageContext) -> GraspSpaceResult:
+        grasp_type = ctx.grasp_type
+        ctx.progress(0.2, f"fitting the {grasp_type} grasp space (synthetic demonstrations)")
+        space = self.library(ctx).space(grasp_type, ctx.hand.name, on=ctx.options["fitted_on"])
+        return GraspSpaceResult(space, grasp_type, ctx.hand.name)
 
-    def inputs_after_run(self, controller, result: GraspSpaceResult) -> dict[str, Any]:
-        if controller.stage_cache(self.name).pop("pending_synergy", False):
-            # a synergy set before the space existed: the hand takes that posture
-            q, _clipped = controller.hand.clip(result.space.to_joints(controller.synergy))
-            return {"q": q}
-        # else the sliders start where the hand is: its posture's latent coordinates
-        return {"synergy": _latent(result.space, controller.hand_q)}
-
-    def follow_inputs(self, controller, result: GraspSpaceResult,
-                      changed: Mapping[str, Any]) -> dict[str, Any]:
+    def follow(self, ctx: StageContext, result: GraspSpaceResult,
+               changed: Mapping[str, Any]) -> dict[str, Any]:
         if "synergy" in changed:
-            q, _clipped = controller.hand.clip(result.space.to_joints(changed["synergy"]))
+            # a new synergy, or one set before the space existed: the hand takes that posture
+            q, _clipped = ctx.hand.clip(result.space.to_joints(changed["synergy"]))
             return {"q": q}
-        if "q" in changed:
-            return {"synergy": _latent(result.space, changed["q"])}
-        return {}
+        # a posed hand, or after a run with no request: the sliders start where the hand is
+        q = changed["q"] if "q" in changed else ctx.hand_q
+        return {"synergy": _latent(result.space, q)}
 
     def record(self, controller, grasp_type: str) -> list[str]:
         """Record the human-like hand's current posture as a demonstration of ``grasp_type``.
@@ -169,16 +158,16 @@ class GraspSpaceStage(Stage):
                              f"{grasp_type!r}", "grasp_type", grasp_type)
         name = grasp_type.strip()
         self.library(controller).record(name, controller.hand_q.copy())
-        controller.stage_cache(self.name).pop("pending_synergy", None)  # the posture stays
-        invalidated = controller.invalidate("library")
+        invalidated = controller.set(q=controller.hand_q.copy())  # the posture stays
+        invalidated += controller.invalidate("library")
         invalidated += controller.set(grasp_type=name)
         if self.applies(controller):
             controller.run_stage(self.name)
         return invalidated
 
-    def draw(self, controller, result: GraspSpaceResult, scene) -> None:
+    def draw(self, ctx: StageContext, result: GraspSpaceResult, scene) -> None:
         ratio = result.explained_variance_ratio
-        T = controller.T_hand_to_world
+        T = ctx.T_hand_to_world
         scene.add_label("grasp_space/label",
                         f"{result.grasp_type}: PC1 {100 * ratio[0]:.0f} %, "
                         f"PC1+2 {100 * ratio[:2].sum():.0f} % (synthetic data)",

@@ -8,14 +8,14 @@ pipelines stay as they are) and the object is a cylinder, box or sphere. Results
 per hand, object and options in the stage's cache.
 
 It draws the paper's Figure 3 rays (green: index finger above the little finger, orange:
-the other way round), the magenta hand orientations and, until the ``rate`` stage has run,
-the wrist positions as small purple spheres (:mod:`graspviz.hypotheses.figure3`).
+the other way round), the magenta hand orientations and the wrist positions as small
+purple spheres (:data:`WRISTS`; the ``rate`` stage, once it has run, draws the wrists
+sized by their rating instead) (:mod:`graspviz.hypotheses.figure3`).
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
@@ -28,10 +28,10 @@ from ..hypotheses import (
     label_position,
 )
 from ..inputs import InputSpec
-from ..pipeline import Stage
+from ..pipeline import HAND_INPUTS, Stage, StageContext
 
 __all__ = ["MAX_DIRECTIONS", "MU_RANGE", "PLANNED_OBJECTS", "RESOLUTION_RANGE", "SPACING_RANGE",
-           "HypothesesStage", "HypothesesStageResult"]
+           "WRISTS", "HypothesesStage", "HypothesesStageResult"]
 
 #: Object types the planner runs on.
 PLANNED_OBJECTS = ("cylinder", "box", "sphere")
@@ -46,6 +46,8 @@ RESOLUTION_RANGE = (0.002, 0.01)
 SPACING_RANGE = (MIN_SPACING, 0.1)  # the planner's own floor
 MAX_DIRECTIONS = 16
 MU_RANGE = (0.0, 2.0)
+#: The scene item of the hypotheses' wrists (small purple spheres).
+WRISTS = "hypotheses/wrists"
 
 
 @dataclass
@@ -60,12 +62,12 @@ class HypothesesStageResult:
         return len(self.hypotheses)
 
 
-class HypothesesStage(Stage):
+class HypothesesStage(Stage[HypothesesStageResult]):
     """Grasp hypotheses from medial spheres, in force closure (seed 002 Sec. III-A)."""
 
     name = "hypotheses"
     title = "Grasp hypotheses (seed 002)"
-    inputs = ("hand", "robot", "object", "object_size", "plan_grasps")
+    inputs = (*HAND_INPUTS, "object", "object_size", "plan_grasps")
     option_specs = (
         InputSpec("resolution", 0.004, *RESOLUTION_RANGE, unit="m",
                   doc="grid of the medial spheres"),
@@ -83,16 +85,16 @@ class HypothesesStage(Stage):
                       "execute)"),
     )
 
-    def applies(self, controller) -> bool:
-        return bool(controller.plan_grasps) and controller.inputs["object"] in PLANNED_OBJECTS
+    def applies(self, ctx: StageContext) -> bool:
+        return bool(ctx.plan_grasps) and ctx.inputs["object"] in PLANNED_OBJECTS
 
-    def run(self, controller, options: dict[str, Any], progress) -> HypothesesStageResult:
-        obj = controller.object
-        hand = controller.hand
-        key = (hand.name, controller.inputs["object"],
-               tuple(sorted(controller.inputs["object_size"].items())),
+    def run(self, ctx: StageContext) -> HypothesesStageResult:
+        options, progress = ctx.options, ctx.progress
+        obj = ctx.object_shape  # in its own frame: the hypotheses do not depend on its pose
+        hand = ctx.hand
+        key = (hand.name, ctx.inputs["object"], tuple(sorted(ctx.inputs["object_size"].items())),
                tuple(sorted(options.items())))
-        cache = controller.stage_cache(self.name)
+        cache = ctx.cache
         if key not in cache:
             cache[key] = generate(obj, hand, resolution=float(options["resolution"]),
                                   spacing=float(options["spacing"]),
@@ -102,9 +104,9 @@ class HypothesesStage(Stage):
                                   progress=lambda f, m: progress(0.05 + 0.9 * f, m))
         return HypothesesStageResult(cache[key], hand.name, obj.kind)
 
-    def draw(self, controller, result: HypothesesStageResult, scene) -> None:
+    def draw(self, ctx: StageContext, result: HypothesesStageResult, scene) -> None:
         hyps = result.hypotheses.hypotheses
-        obj = controller.object
+        obj = ctx.object
         T = obj.T_object_to_world
         if not hyps:
             scene.add_label("hypotheses/label", "no grasp hypothesis in force closure",
@@ -118,9 +120,7 @@ class HypothesesStage(Stage):
                                 FIGURE3_COLORS[tag])
         scene.add_lines("hypotheses/orientations", fig.segment_starts, fig.segment_ends,
                         FIGURE3_COLORS["orientation"])
-        if "rate" not in controller.results:
-            scene.add_points("hypotheses/wrists", fig.wrists, FIGURE3_COLORS["wrist"],
-                             size=0.005)
+        scene.add_points(WRISTS, fig.wrists, FIGURE3_COLORS["wrist"], size=0.005)
         scene.add_label("hypotheses/label", f"{len(hyps)} hypotheses in force closure "
                         f"({result.hypotheses.tried} approaches)",
                         label_position(obj, 0))

@@ -11,13 +11,12 @@ with a :class:`graspviz.errors.CannotWrapError`.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
 from ..errors import InputError, StageError
 from ..inputs import InputSpec
-from ..pipeline import Stage
+from ..pipeline import HAND_INPUTS, OBJECT_INPUTS, Stage, StageContext
 from ..preshape import (
     ALPHA_DOMAIN,
     PreshapeResult3D,
@@ -30,20 +29,14 @@ from ..scene import COLORS, FINGER_COLORS, Animation, AnimationFrame
 #: Seconds per Nelder-Mead iteration in the animation.
 FRAME_TIME = 0.08
 
-_WRAPS: dict[tuple[str, int], bool] = {}  # (name, id) of a hand -> wraps a cylinder?
-
-
 def wraps_a_cylinder(hand) -> bool:
     """Whether ``hand`` wraps some cylinder at all (:func:`largest_wrappable_radius_3d`
     finds one); the Psyonic hand's fingers, for one, wrap none of 10 mm or more."""
-    key = (hand.name, id(hand))
-    if key not in _WRAPS:
-        try:
-            largest_wrappable_radius_3d(hand)
-            _WRAPS[key] = True
-        except InputError:
-            _WRAPS[key] = False
-    return _WRAPS[key]
+    try:
+        largest_wrappable_radius_3d(hand)
+    except InputError:
+        return False
+    return True
 
 
 def _of_optimum(name: str, doc: str) -> property:
@@ -74,13 +67,12 @@ class PreshapeStageResult:
     bound_reason = _of_optimum("bound_reason", "Why it is on a bound, in words.")
 
 
-class PreshapeStage(Stage):
+class PreshapeStage(Stage[PreshapeStageResult]):
     """Minimise Eq. 1 (sum of finger-joint distances to the axis) over ``(x, alpha)``."""
 
     name = "preshape"
     title = "Preshape optimisation (seed 000)"
-    inputs = ("hand", "robot", "object", "object_size", "object_x", "object_y", "object_z",
-              "object_yaw")
+    inputs = (*HAND_INPUTS, *OBJECT_INPUTS)
     option_specs = (
         InputSpec("include_thumb", False, choices=(False, True),
                   doc="the thumb's joints count in Eq. 1 too"),
@@ -88,17 +80,24 @@ class PreshapeStage(Stage):
                   doc="animate the best vertex of every Nelder-Mead iteration"),
     )
 
-    def applies(self, controller) -> bool:
+    def applies(self, ctx: StageContext) -> bool:
         # a hand that wraps no cylinder (the Psyonic hand) has no power-grasp preshape
-        return controller.inputs["object"] == "cylinder" and wraps_a_cylinder(controller.hand)
+        if ctx.inputs["object"] != "cylinder":
+            return False
+        hand = ctx.hand
+        wraps = ctx.cache.setdefault("wraps_a_cylinder", {})  # per controller, by hand
+        if hand.name not in wraps:
+            wraps[hand.name] = wraps_a_cylinder(hand)
+        return wraps[hand.name]
 
-    def run(self, controller, options: dict[str, Any], progress) -> PreshapeStageResult:
-        obj = controller.object
+    def run(self, ctx: StageContext) -> PreshapeStageResult:
+        options, progress = ctx.options, ctx.progress
+        obj = ctx.object
         if obj.kind != "cylinder":
             raise StageError(f"the power-grasp preshape needs a cylinder, not a {obj.kind}",
                              stage=self.name)
         progress(0.1, "Nelder-Mead over (x, alpha)...")
-        optimum = optimize_power_grasp_3d(controller.hand, obj,
+        optimum = optimize_power_grasp_3d(ctx.hand, obj,
                                           include_thumb=bool(options["include_thumb"]))
         animation = None
         if options["animate"]:
@@ -106,7 +105,7 @@ class PreshapeStage(Stage):
             frames = []
             for k, (x, alpha) in enumerate(best):
                 alpha = float(np.clip(alpha, -ALPHA_DOMAIN, ALPHA_DOMAIN))  # penalty region
-                wrap = wrap_hand_3d(controller.hand, obj, float(x), alpha)
+                wrap = wrap_hand_3d(ctx.hand, obj, float(x), alpha)
                 frames.append(AnimationFrame(time=k * FRAME_TIME, robots={"hand": wrap.q},
                                              transforms={"hand": wrap.T_hand_to_world}))
                 if k % 10 == 0:
@@ -114,17 +113,17 @@ class PreshapeStage(Stage):
             animation = Animation(frames, title="Nelder-Mead: best vertex per iteration")
         return PreshapeStageResult(optimum, animation)
 
-    def hand_state(self, controller, result: PreshapeStageResult):
+    def hand_state(self, ctx: StageContext, result: PreshapeStageResult):
         # the hand alone moves to the optimum (an arm would need inverse kinematics)
-        if controller.robot is not None:
+        if ctx.robot is not None:
             return None
         return result.wrap.q, result.wrap.T_hand_to_world
 
-    def draw(self, controller, result: PreshapeStageResult, scene) -> None:
+    def draw(self, ctx: StageContext, result: PreshapeStageResult, scene) -> None:
         wrap = result.wrap
-        if controller.robot is not None and controller.hand.name in ("humanlike", "allegro"):
+        if ctx.robot is not None and ctx.hand.name in ("humanlike", "allegro"):
             # a robot's arm stays put: show the optimum as a hand of its own
-            scene.add_robot("preshape/hand", controller.hand.name, wrap.q, wrap.T_hand_to_world)
+            scene.add_robot("preshape/hand", ctx.hand.name, wrap.q, wrap.T_hand_to_world)
         points, colors = [], []
         cmc = wrap.T_hand_to_world[:3, 3]
         points.append(cmc)
@@ -154,5 +153,5 @@ class PreshapeStage(Stage):
         if result.on_bound:
             text += " — on a bound or kink (see bound_reason)"
         scene.add_label("preshape/label", text, cmc + np.array([0.0, 0.0, 0.08]))
-        if result.animation is not None and controller.robot is None:
+        if result.animation is not None and ctx.robot is None:
             scene.animation = result.animation

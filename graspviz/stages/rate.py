@@ -9,8 +9,9 @@ It owns those two inputs and applies with ``plan_grasps`` on a cylinder or a box
 paper's two objects, the only ones with human data).
 
 It draws the human fingertips as black spheres and the wrists as purple spheres whose size
-grows as the rating falls (the paper's Figure 3), labels the most human-like grasp, and,
-with no robot, puts the hand there.
+grows as the rating falls (the paper's Figure 3), in place of the ``hypotheses`` stage's
+equal-sized wrists, labels the most human-like grasp, and, with no robot, puts the hand
+there.
 """
 
 from __future__ import annotations
@@ -32,7 +33,8 @@ from ..human import (
 )
 from ..hypotheses import FIGURE3_COLORS, figure3, label_position
 from ..inputs import InputSpec
-from ..pipeline import Stage
+from ..pipeline import Stage, StageContext
+from .hypotheses import WRISTS, HypothesesStage
 
 __all__ = ["RATED_OBJECTS", "RateStage", "RateStageResult", "WRIST_SIZE_CLASSES"]
 
@@ -58,13 +60,13 @@ class RateStageResult:
         return self.ranking.hypotheses[0] if len(self.ranking) else None
 
 
-class RateStage(Stage):
+class RateStage(Stage[RateStageResult]):
     """Rate and rank the hypotheses by their likeness to one participant's grasps."""
 
     name = "rate"
     title = "Human-likeness rating (seed 002, Eq. 3)"
     inputs = ("object", "object_size", "plan_grasps", "criterion", "participant")
-    after = ("hypotheses",)
+    after = (HypothesesStage,)
     option_specs = (
         InputSpec("seed", 0, 0, 2**32 - 1, integer=True,
                   doc="seed of graspviz.human.synthetic_recordings"),
@@ -79,42 +81,45 @@ class RateStage(Stage):
     )
     attributes = ("ranking",)
 
-    def applies(self, controller) -> bool:
-        return bool(controller.plan_grasps) and controller.inputs["object"] in RATED_OBJECTS
+    def applies(self, ctx: StageContext) -> bool:
+        return bool(ctx.plan_grasps) and ctx.inputs["object"] in RATED_OBJECTS
 
     def attribute(self, controller, name: str) -> Any:
         result = controller.results.get(self.name)
         return None if result is None else result.ranking
 
-    def grasps(self, controller, kind: str, seed: int) -> list:
+    def grasps(self, ctx: StageContext, kind: str, seed: int) -> list:
         """The processed synthetic grasps of the paper's ``kind`` (cached)."""
-        cache = controller.stage_cache(self.name)
+        cache = ctx.stage_cache(self.name)
         key = ("grasps", kind, seed)
         if key not in cache:
             cache[key] = [process(r) for r in synthetic_recordings(kind, seed=seed)]
         return cache[key]
 
-    def run(self, controller, options: dict[str, Any], progress) -> RateStageResult:
-        kind = controller.inputs["object"]
+    def run(self, ctx: StageContext) -> RateStageResult:
+        options, progress = ctx.options, ctx.progress
+        kind = ctx.inputs["object"]
         progress(0.1, "processing the synthetic human recordings")
-        grasps = self.grasps(controller, kind, int(options["seed"]))
-        participant = int(controller.participant)
+        grasps = self.grasps(ctx, kind, int(options["seed"]))
+        participant = int(ctx.participant)
         human = human_reference(grasps, paper_object(kind), participant=participant)
-        human = human.scaled_to(controller.object, uniform=bool(options["uniform_scaling"]))
-        hyps = controller.results["hypotheses"].hypotheses.hypotheses
-        progress(0.8, f"rating {len(hyps)} hypotheses by {controller.criterion}")
-        ranking = rank(hyps, human, controller.criterion)
+        human = human.scaled_to(ctx.object_shape, uniform=bool(options["uniform_scaling"]))
+        hyps = ctx.result(HypothesesStage).hypotheses.hypotheses
+        progress(0.8, f"rating {len(hyps)} hypotheses by {ctx.criterion}")
+        ranking = rank(hyps, human, ctx.criterion)
         mine = [g for g in grasps if g.participant == participant]
-        return RateStageResult(ranking, human, mine, controller.criterion, participant)
+        return RateStageResult(ranking, human, mine, ctx.criterion, participant)
 
-    def hand_state(self, controller, result: RateStageResult):
+    def hand_state(self, ctx: StageContext, result: RateStageResult):
         best = result.best
-        if controller.robot is not None or best is None:
+        if ctx.robot is not None or best is None:
             return None
-        return best.q, best.T_hand_to_world(controller.object.T_object_to_world)
+        return best.q, best.T_hand_to_world(ctx.object.T_object_to_world)
 
-    def draw(self, controller, result: RateStageResult, scene) -> None:
-        obj = controller.object
+    def draw(self, ctx: StageContext, result: RateStageResult, scene) -> None:
+        # the hypotheses' equal wrists give way to these, sized by their rating
+        scene.points = [item for item in scene.points if item.name != WRISTS]
+        obj = ctx.object
         T = obj.T_object_to_world
         ranking = result.ranking
         fig = figure3(ranking.hypotheses, obj, T, ratings=ranking.ratings,
@@ -132,8 +137,8 @@ class RateStage(Stage):
             if sel.any():
                 scene.add_points(f"rate/wrists/{c}", fig.wrists[sel], FIGURE3_COLORS["wrist"],
                                  size=float(fig.wrist_sizes[sel].mean()))
-        seed = controller.options_for(self.name)["seed"]
+        seed = ctx.options_for(self.name)["seed"]
         scene.add_label("rate/label", f"most human-like: {result.criterion} = "
                         f"{1000 * ranking.ratings[0]:.1f} mm (synthetic human data: "
                         f"synthetic_recordings seed {seed}, participant {result.participant})",
-                        label_position(controller.object, 1))
+                        label_position(ctx.object, 1))

@@ -30,9 +30,11 @@ import numpy as np
 
 from ..dmp import LatentDMP, ReachAndGrasp, reach_and_grasp, reach_demonstrations
 from ..inputs import InputSpec
-from ..pipeline import Stage
+from ..pipeline import HAND_INPUTS, OBJECT_INPUTS, Stage, StageContext
 from ..scene import COLORS, Animation, AnimationFrame
 from ..synergies import GRASP_TYPES, mapped_hands
+from .goal import GoalStage
+from .grasp_space import GraspSpaceStage
 
 __all__ = ["DEFAULT_BACK", "DEFAULT_CLEARANCE", "MAX_BASIS", "PHASE_BINS", "RolloutStage",
            "RolloutStageResult", "STEPS_RANGE", "default_goal", "phase_color"]
@@ -56,9 +58,10 @@ def phase_color(x: float) -> tuple[float, float, float]:
     return tuple(float(c) for c in x * b + (1.0 - x) * r)
 
 
-def default_goal(controller, hand) -> np.ndarray:
-    """graspviz's default wrist goal ``(4, 4)`` for the controller's object (see the module
-    docstring): palm down, fingers along world ``+x``, above and behind the object."""
+def default_goal(controller: StageContext, hand) -> np.ndarray:
+    """graspviz's default wrist goal ``(4, 4)`` for the object of ``controller`` (a stage
+    context or a controller; see the module docstring): palm down, fingers along world
+    ``+x``, above and behind the object."""
     z_palm = -np.asarray(hand.palm_normal, dtype=float)
     x_palm = np.asarray(hand.distal, dtype=float)
     R_world_to_palm = np.column_stack([x_palm, np.cross(z_palm, x_palm), z_palm])
@@ -82,13 +85,13 @@ class RolloutStageResult:
     animation: Animation | None
 
 
-class RolloutStage(Stage):
+class RolloutStage(Stage[RolloutStageResult]):
     """Reach and grasp with latent-space DMPs on an arm (seed 001 Sec. II-C)."""
 
     name = "rollout"
     title = "Reach and grasp with latent DMPs (seed 001)"
-    inputs = ("hand", "robot", "grasp_type", "object", "object_size", "object_x", "object_y",
-              "object_z", "object_yaw")
+    # q: the reach starts from the hand's current posture (its latent coordinates)
+    inputs = (*HAND_INPUTS, "q", "grasp_type", *OBJECT_INPUTS)
     option_specs = (
         InputSpec("n_basis", 30, 1, MAX_BASIS, integer=True,
                   doc="basis functions of each latent DMP"),
@@ -98,12 +101,12 @@ class RolloutStage(Stage):
     )
     attributes = ("latent_dmp",)
 
-    after = ("grasp_space", "goal")
+    after = (GraspSpaceStage, GoalStage)
 
-    def applies(self, controller) -> bool:
-        if controller.inputs.get("robot") is None or controller.inputs.get("plan_grasps"):
+    def applies(self, ctx: StageContext) -> bool:
+        if ctx.inputs.get("robot") is None or ctx.inputs.get("plan_grasps"):
             return False
-        robot = controller.robot_model
+        robot = ctx.robot_model
         return (robot is not None and len(robot.arm_joint_names) > 0
                 and robot.hand.name in mapped_hands() and robot.hand.name != "humanlike")
 
@@ -111,32 +114,33 @@ class RolloutStage(Stage):
         result = controller.results.get(self.name)
         return None if result is None else result.latent_dmp
 
-    def fitted_latent_dmp(self, controller, space, n_basis: int) -> LatentDMP:
+    def fitted_latent_dmp(self, ctx: StageContext, space, n_basis: int) -> LatentDMP:
         """The cached latent DMP of ``space`` (fitted on its type's synthetic trajectories)."""
         key = (space.grasp_type, space.hand, n_basis, space.mean.tobytes(),
                space.basis.tobytes())
-        cache = controller.stage_cache(self.name)
+        cache = ctx.stage_cache(self.name)
         if key not in cache:
             demos = reach_demonstrations(space.grasp_type if space.grasp_type in GRASP_TYPES
                                          else "multi", space.hand)
             cache[key] = LatentDMP(space, n_basis=n_basis).fit(demos)
         return cache[key]
 
-    def run(self, controller, options: dict[str, Any], progress) -> RolloutStageResult:
-        robot = controller.robot_model
-        space = controller.grasp_space
+    def run(self, ctx: StageContext) -> RolloutStageResult:
+        options, progress = ctx.options, ctx.progress
+        robot = ctx.robot_model
+        space = ctx.result(GraspSpaceStage).space
         progress(0.1, "fitting the latent DMPs")
-        ldmp = self.fitted_latent_dmp(controller, space, int(options["n_basis"]))
-        goal = controller.results.get("goal")
+        ldmp = self.fitted_latent_dmp(ctx, space, int(options["n_basis"]))
+        goal = ctx.result(GoalStage, None)  # goal estimation, if it applies and has run
         if goal is not None and getattr(goal, "T_hand_to_world", None) is not None:
             T_goal, g_goal = np.asarray(goal.T_hand_to_world), np.asarray(goal.g)
             source = "goal estimation (stage goal)"
         else:
-            T_goal, g_goal = default_goal(controller, robot.hand), np.zeros(space.n_components)
+            T_goal, g_goal = default_goal(ctx, robot.hand), np.zeros(space.n_components)
             source = "default: palm down above the object, latent goal at the space's mean"
         progress(0.3, "rollout and differential inverse kinematics")
-        reach = reach_and_grasp(robot, ldmp, T_goal, g_goal, q_start=controller.robot_q,
-                                T_base_to_world=controller.T_robot_base_to_world,
+        reach = reach_and_grasp(robot, ldmp, T_goal, g_goal, q_start=ctx.robot_q,
+                                T_base_to_world=ctx.T_robot_base_to_world,
                                 n_steps=int(options["n_steps"]),
                                 lift_height=float(options["lift_height"]))
         animation = None
@@ -146,7 +150,7 @@ class RolloutStage(Stage):
             animation = Animation(frames, title="latent-DMP reach, grasp and lift")
         return RolloutStageResult(reach, ldmp, source, animation)
 
-    def draw(self, controller, result: RolloutStageResult, scene) -> None:
+    def draw(self, ctx: StageContext, result: RolloutStageResult, scene) -> None:
         reach = result.reach
         path = reach.wrist_path
         edges = np.linspace(0, len(path) - 1, PHASE_BINS + 1).round().astype(int)

@@ -21,8 +21,8 @@ import numpy as np
 
 from ..hypotheses import FIGURE3_COLORS, Selection, figure3, label_position, select
 from ..inputs import InputSpec
-from ..pipeline import Stage
-from .rate import RATED_OBJECTS
+from ..pipeline import OBJECT_INPUTS, Stage, StageContext
+from .rate import RATED_OBJECTS, RateStage
 
 __all__ = ["MAX_TRIES", "SelectStage", "SelectStageResult"]
 
@@ -43,43 +43,42 @@ class SelectStageResult:
         return self.selection.found
 
 
-class SelectStage(Stage):
+class SelectStage(Stage[SelectStageResult]):
     """The most human-like hypothesis the robot can reach."""
 
     name = "select"
     title = "Select the first reachable grasp (seed 002)"
-    inputs = ("robot", "object", "object_size", "object_x", "object_y", "object_z",
-              "object_yaw", "plan_grasps")
-    after = ("rate",)
+    inputs = ("robot", *OBJECT_INPUTS, "plan_grasps")
+    after = (RateStage,)
     option_specs = (
         InputSpec("max_tries", 0, 0, MAX_TRIES, integer=True,
                   doc="examine at most this many hypotheses (0: all of them)"),
     )
     attributes = ("selection",)
 
-    def applies(self, controller) -> bool:
-        return (bool(controller.plan_grasps) and controller.robot is not None
-                and controller.inputs["object"] in RATED_OBJECTS)
+    def applies(self, ctx: StageContext) -> bool:
+        return (bool(ctx.plan_grasps) and ctx.robot is not None
+                and ctx.inputs["object"] in RATED_OBJECTS)
 
     def attribute(self, controller, name: str) -> Any:
         result = controller.results.get(self.name)
         return None if result is None else result.selection
 
-    def run(self, controller, options: dict[str, Any], progress) -> SelectStageResult:
-        ranking = controller.results["rate"].ranking
-        obj = controller.object
-        progress(0.1, f"inverse kinematics for up to {len(ranking)} hypotheses")
-        tries = int(options["max_tries"]) or None
-        selection = select(ranking, controller.robot_model, obj.T_object_to_world,
-                           controller.T_robot_base_to_world, obj=obj, max_tries=tries,
-                           plan=False)
+    def run(self, ctx: StageContext) -> SelectStageResult:
+        ranking = ctx.result(RateStage).ranking
+        obj = ctx.object
+        ctx.progress(0.1, f"inverse kinematics for up to {len(ranking)} hypotheses")
+        tries = int(ctx.options["max_tries"]) or None
+        selection = select(ranking, ctx.robot_model, obj.T_object_to_world,
+                           ctx.T_robot_base_to_world, obj=obj, max_tries=tries, plan=False)
         return SelectStageResult(selection, obj.T_object_to_world.copy())
 
-    def draw(self, controller, result: SelectStageResult, scene) -> None:
+    def draw(self, ctx: StageContext, result: SelectStageResult, scene) -> None:
         s = result.selection
-        obj = controller.object
+        obj = ctx.object
         T = obj.T_object_to_world
-        skipped = [controller.results["rate"].ranking.hypotheses[k] for k, _ in s.skipped]
+        ranking = ctx.results[RateStage.name].ranking
+        skipped = [ranking.hypotheses[k] for k, _ in s.skipped]
         if skipped:
             fig = figure3(skipped, obj, T)
             scene.add_points("select/skipped", fig.wrists, FIGURE3_COLORS["selected"],
@@ -87,7 +86,7 @@ class SelectStage(Stage):
         if not s.found:
             scene.add_label("select/label", s.summary, label_position(obj, 2))
             return
-        robot = controller.robot_model
+        robot = ctx.robot_model
         item = scene.get("robot")
         item.q = robot.with_hand_q(s.q, s.selected.q)   # the arm at the grasp, hand closed
         fig = figure3([s.selected], obj, T)

@@ -28,7 +28,7 @@ import numpy as np
 from ..errors import StageError
 from ..inputs import InputSpec
 from ..objects import Mug, pose_xyz_yaw
-from ..pipeline import Stage
+from ..pipeline import OBJECT_INPUTS, Stage, StageContext
 from ..scene import COLORS, FINGER_COLORS
 from ..synergies import GRASP_TYPES
 from ..warping import (
@@ -106,13 +106,12 @@ def _transform(T: np.ndarray, points: np.ndarray, normals: np.ndarray | None = N
     return p if normals is None else (p, np.asarray(normals) @ T[:3, :3].T)
 
 
-class WarpStage(Stage):
+class WarpStage(Stage[WarpStageResult]):
     """Warp a reference grasp's contacts from a source mug onto the controller's mug."""
 
     name = "warp"
     title = "Contact warping (seed 001 B)"
-    inputs = ("object", "object_size", "object_x", "object_y", "object_z", "object_yaw",
-              "warp_source", "warp_grasp")
+    inputs = (*OBJECT_INPUTS, "warp_source", "warp_grasp")
     option_specs = (
         InputSpec("n_points", 500, MIN_SURFLETS, MAX_POINTS, integer=True,
                   doc="surflets sampled per shape"),
@@ -133,34 +132,35 @@ class WarpStage(Stage):
     )
     attributes = ("warp",)
 
-    def applies(self, controller) -> bool:
-        return controller.inputs["object"] == "mug"
+    def applies(self, ctx: StageContext) -> bool:
+        return ctx.inputs["object"] == "mug"
 
     def attribute(self, controller, name: str) -> Any:
         result = controller.results.get(self.name)
         return None if result is None else result.warp
 
     # ------------------------------------------------------------------ running
-    def _source(self, controller) -> tuple[Mug, np.ndarray]:
-        target = controller.object
+    def _source(self, ctx: StageContext) -> tuple[Mug, np.ndarray]:
+        target = ctx.object
         x, y, z = target.centre_of_mass
         T = pose_xyz_yaw(x - SOURCE_OFFSET, y, z, 0.0)
-        return mug_family()[controller.warp_source].with_pose(T), T
+        return mug_family()[ctx.warp_source].with_pose(T), T
 
-    def run(self, controller, options: dict[str, Any], progress) -> WarpStageResult:
-        target = controller.object
+    def run(self, ctx: StageContext) -> WarpStageResult:
+        options, progress = ctx.options, ctx.progress
+        target = ctx.object
         if target.kind != "mug":
             raise StageError(f"contact warping needs a mug as the target, not a {target.kind}",
                              stage=self.name)
-        grasp = reference_grasps(controller.warp_grasp)
-        source, T = self._source(controller)
+        grasp = reference_grasps(ctx.warp_grasp)
+        source, T = self._source(ctx)
         contacts, normals = _transform(T, grasp.contacts, grasp.normals)
         hand_q = T_hand = None
-        if controller.warp_source == "source":
+        if ctx.warp_source == "source":
             hand_q, T_hand = grasp.q, T @ grasp.T_hand_to_world
         else:  # the grasp is known on the reference mug: warp it onto this source first
             progress(0.1, f"moving the {grasp.grasp_type} grasp onto the "
-                          f"{controller.warp_source!r} mug")
+                          f"{ctx.warp_source!r} mug")
             first = warp(grasp.object, source, n_points=options["n_points"],
                          seed=options["seed"], normal_constraint=options["normal_constraint"],
                          assignment=options["assignment"])
@@ -171,14 +171,14 @@ class WarpStage(Stage):
                       normal_constraint=options["normal_constraint"],
                       assignment=options["assignment"])
         warped = result.map_contacts(contacts, normals)
-        return WarpStageResult(result, grasp.grasp_type, controller.warp_source, source, T,
+        return WarpStageResult(result, grasp.grasp_type, ctx.warp_source, source, T,
                                grasp.fingers, contacts, normals,
                                WarpedContacts(warped.source, warped.mapped, warped.points,
                                               warped.normals, grasp.fingers),
                                hand_q, T_hand)
 
     # ------------------------------------------------------------------ drawing
-    def draw(self, controller, result: WarpStageResult, scene) -> None:
+    def draw(self, ctx: StageContext, result: WarpStageResult, scene) -> None:
         w = result.warp
         grey = np.array(COLORS["grey"])
         vertices, faces = result.source.mesh()
@@ -192,9 +192,9 @@ class WarpStage(Stage):
         scene.add_points("warp/source_points", w.source_points, source_colors, size=0.003)
         scene.add_points("warp/target_points", w.target_points, w.target_colors(grey),
                          size=0.003)
-        max_lines = int(controller.options_for(self.name)["max_lines"])
+        max_lines = int(ctx.options_for(self.name)["max_lines"])
         if max_lines > 0 and len(w.pairs):
-            rng = np.random.default_rng(int(controller.options_for(self.name)["seed"]))
+            rng = np.random.default_rng(int(ctx.options_for(self.name)["seed"]))
             shown = w.pairs if len(w.pairs) <= max_lines else w.pairs[
                 np.sort(rng.choice(len(w.pairs), max_lines, replace=False))]
             scene.add_lines("warp/correspondences", w.source_points[shown[:, 0]],
@@ -206,4 +206,4 @@ class WarpStage(Stage):
         scene.add_label("warp/label",
                         f"{result.grasp_type}: {len(w.pairs)} pairs, "
                         f"{len(w.unassigned_source)} + {len(w.unassigned_target)} unassigned",
-                        controller.object.centre_of_mass + np.array([0.0, 0.0, 0.1]))
+                        ctx.object.centre_of_mass + np.array([0.0, 0.0, 0.1]))

@@ -24,23 +24,16 @@ import numpy as np
 
 from graspviz import objects
 from graspviz.controller import INPUTS
+from graspviz.robots import catalog
 
 if TYPE_CHECKING:  # pragma: no cover
     from .panel import App
 
-#: The model menu: label -> (hand, robot) controller inputs.
-MODELS: dict[str, tuple[str, str | None]] = {
-    "human-like hand": ("humanlike", None),
-    "Allegro hand": ("allegro", None),
-    "Panda + Allegro": ("allegro", "panda+allegro"),
-    "UR5 + Allegro": ("allegro", "ur5+allegro"),
-    "Alex (Psyonic hands)": ("humanlike", "alex_psyonic"),
-}
+#: The model menu: label -> (hand, robot) controller inputs (from the one model catalogue,
+#: :data:`graspviz.robots.catalog.MODELS`).
+MODELS: dict[str, tuple[str, str | None]] = catalog.menu()
 #: Models the controller knows but the menu leaves out; shown when a cell picks them.
-MORE_MODELS: dict[str, tuple[str, str | None]] = {
-    "Panda + human-like hand": ("humanlike", "panda+humanlike"),
-    "UR5 + human-like hand": ("humanlike", "ur5+humanlike"),
-}
+MORE_MODELS: dict[str, tuple[str, str | None]] = catalog.menu(in_menu=False)
 
 #: Slider ranges of object sizes (metres) and their labels.
 SIZE_RANGES = {"radius": (0.005, 0.08), "height": (0.02, 0.3), "size_x": (0.01, 0.3),

@@ -27,7 +27,8 @@ class Recorder(Stage):
     def run(self, controller, options, progress):
         self.runs += 1
         progress(0.5, "halfway")
-        return {"object_x": controller.object_x, "options": dict(options)}
+        return {**{name: controller.inputs[name] for name in self.inputs},
+                "options": dict(options)}
 
     def draw(self, controller, result, scene):
         scene.add_points(f"{self.name}/marker", controller.object.centre_of_mass, "green")
@@ -36,7 +37,7 @@ class Recorder(Stage):
 def make():
     a = Recorder("a", inputs=("object_x",))
     b = Recorder("b", inputs=("object_y",), after=("a",), options={"gain": 1.0})
-    c = Recorder("c", inputs=("grasp_type",), applies=lambda c: c.object == "cylinder"
+    c = Recorder("c", inputs=("object_z",), applies=lambda c: c.object == "cylinder"
                  if isinstance(c.object, str) else c.object.kind == "cylinder")
     return Controller(stages=[a, b, c]), (a, b, c)
 

@@ -2,7 +2,6 @@
 option, result dataclass, published attribute, action and drawing, runs through an
 unmodified :class:`graspviz.Controller` (``controller.py`` knows no stage by name)."""
 
-from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -36,7 +35,7 @@ class RingStage(Stage):
     def run(self, controller, options, progress):
         progress(0.5, "placing points")
         angles = np.linspace(0, 2 * np.pi, options["n_points"], endpoint=False)
-        centre = controller.object.centre_of_mass
+        centre = np.array([controller.object_x, controller.object_y, controller.object_z])
         r = controller.ring_radius
         points = centre + r * np.column_stack([np.cos(angles), np.sin(angles),
                                                np.zeros_like(angles)])
@@ -48,12 +47,6 @@ class RingStage(Stage):
     def attribute(self, controller, name):
         result = controller.results.get(self.name)
         return None if result is None else result.points
-
-    def inputs_after_run(self, controller, result):
-        return {}
-
-    def follow_inputs(self, controller, result, changed: Mapping):
-        return {}
 
     def widen(self, controller, factor: float) -> list[str]:
         return controller.set(ring_radius=controller.ring_radius * factor)
