@@ -139,8 +139,7 @@ def test_rollout_stage_uses_a_goal_stage_result_when_there_is_one(ran):
     g = np.array([0.5, 0.0, 0.1, 0.0, 0.0])
     ctrl.results["goal"] = SimpleNamespace(T_hand_to_world=T, g=g)
     try:
-        result = ctrl.stage("rollout").run(ctrl, ctrl.options_for("rollout"),
-                                           lambda f, m="": None)
+        result = ctrl.stage("rollout").run(ctrl.context("rollout"))
     finally:
         del ctrl.results["goal"]
     assert result.goal_source.startswith("goal estimation")
