@@ -15,8 +15,10 @@ itself moves there), its fingertips as small spheres, the path of each fingertip
 the iterations as a line in its finger's colour and the distance of each to its contact
 as a red line; the animation moves the hand (and with it the fingertips) through the
 iterations, from the downward start to the goal. Options: ``precision`` (1/m², all task
-variables, or a dict ``{finger: precision}``; fingers left out keep the default),
-``damping`` (W, all unknowns), ``max_iter``, ``adaptive``, ``restarts``, ``animate``.
+variables, or a dict ``{finger: precision}``, checked at ``set()``: fingers left out keep
+the default, a finger the current hand lacks has no contact and its precision is not
+used), ``damping`` (W, all unknowns), ``max_iter``, ``adaptive``, ``restarts``,
+``animate``.
 """
 
 from __future__ import annotations
@@ -80,6 +82,14 @@ class GoalStageResult:
         return self.goal.q
 
 
+def contact_fingers() -> tuple[str, ...]:
+    """The fingers a warped contact can belong to: the human-like hand's, whose reference
+    grasps are warped (:func:`graspviz.warping.reference_grasps`)."""
+    from ..robots import load_hand
+
+    return tuple(load_hand("humanlike").finger_names)
+
+
 class GoalStage(Stage[GoalStageResult]):
     """Wrist pose and grasp-space posture that put the fingertips on the warped contacts."""
 
@@ -109,11 +119,15 @@ class GoalStage(Stage[GoalStageResult]):
     def check_option(self, key: str, value: Any) -> Any:
         if key == "precision" and isinstance(value, dict):  # per finger: {finger: 1/m²}
             spec = self.option_spec(key)
+            fingers = contact_fingers()
             out = {}
             for finger, v in value.items():
                 if not isinstance(finger, str):
                     raise InputError(f"goal.precision's keys must be finger names, got "
                                      f"{short_repr(finger)}", spec.name, value)
+                if finger not in fingers:
+                    raise InputError(f"goal.precision names finger {finger!r}; the warped "
+                                     f"contacts' fingers are {list(fingers)}", spec.name, value)
                 out[finger] = dataclasses.replace(spec, name=f"{spec.name}[{finger!r}]").check(v)
             return out
         return super().check_option(key, value)
@@ -135,12 +149,7 @@ class GoalStage(Stage[GoalStageResult]):
         space = grasp_space(warped.grasp_type, hand.name)
         progress(0.1, f"Eq. 8 in the {warped.grasp_type} space of the {hand.name} hand")
         precision = options["precision"]
-        if isinstance(precision, dict):
-            unknown = sorted(set(precision) - set(hand.finger_names))
-            if unknown:
-                raise InputError(f"option goal.precision names fingers {unknown} the "
-                                 f"{hand.name} hand does not have ({list(hand.finger_names)})",
-                                 "goal.precision", precision)
+        if isinstance(precision, dict):  # a finger this hand lacks has no contact: dropped
             precision = np.array([precision.get(f, self.options["precision"]) for f in fingers])
         goal = estimate_goal(hand, space, contacts, fingers=fingers,
                              weights=float(options["damping"]), precisions=precision,

@@ -56,6 +56,9 @@ def _assert_unchanged(ctrl, before):
     ("goal", "precision", {"index": -1.0},
      r"goal.precision\['index'\] must be in \[1, 1e\+08\] 1/m², got -1.0"),
     ("goal", "precision", {3: 1e4}, r"goal.precision's keys must be finger names, got 3"),
+    # a finger no warped contact belongs to: refused at set(), no longer at step()
+    ("goal", "precision", {"pinky": 1e4}, r"goal.precision names finger 'pinky'; the warped "
+                                          r"contacts' fingers are \['thumb', 'index', "),
     ("goal", "adaptive", "no", r"goal.adaptive must be True or False, got 'no'"),
     ("hypotheses", "n_directions", 0, r"hypotheses.n_directions must be an integer in \[1, 16\]"),
     ("hypotheses", "resolution", 1e-6, r"hypotheses.resolution must be in \[0.002, 0.01\] m"),
