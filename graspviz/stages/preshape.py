@@ -24,6 +24,7 @@ from ..preshape import (
     optimize_power_grasp_3d,
     wrap_hand_3d,
 )
+from ..robots import HAND_NAMES
 from ..scene import COLORS, FINGER_COLORS, Animation, AnimationFrame
 
 #: Seconds per Nelder-Mead iteration in the animation.
@@ -121,7 +122,7 @@ class PreshapeStage(Stage[PreshapeStageResult]):
 
     def draw(self, ctx: StageContext, result: PreshapeStageResult, scene) -> None:
         wrap = result.wrap
-        if ctx.robot is not None and ctx.hand.name in ("humanlike", "allegro"):
+        if ctx.robot is not None and ctx.hand.name in HAND_NAMES:
             # a robot's arm stays put: show the optimum as a hand of its own
             scene.add_robot("preshape/hand", ctx.hand.name, wrap.q, wrap.T_hand_to_world)
         points, colors = [], []
