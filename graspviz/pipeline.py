@@ -79,15 +79,19 @@ OBJECT_INPUTS: tuple[str, ...] = ("object", "object_size", *OBJECT_POSE)
 #: The inputs that choose the hand (a robot carries its own hand).
 HAND_INPUTS: tuple[str, ...] = ("hand", "robot")
 
-#: What a context derives from the inputs, and the inputs each value depends on. ``None``:
-#: the state as shown, which also depends on other stages' results (the hand's pose is the
-#: latest placing result's), so only ``applies``, ``draw`` and ``hand_state`` read it.
+#: What a context derives from the inputs, and the inputs each value depends on (of those
+#: the controller has: ``arm_q`` counts where it is an input). ``None``: the state as shown,
+#: which also depends on other stages' results (the hand's pose is the latest placing
+#: result's), so only ``applies``, ``draw`` and ``hand_state`` read it. ``object`` is the
+#: object at its pose, except for a stage that declares none of :data:`OBJECT_POSE`: in its
+#: ``run`` and ``follow`` it is the object in its own frame (``object_shape``), since the
+#: result of such a stage does not depend on where the object stands.
 DERIVED: dict[str, tuple[str, ...] | None] = {
     "hand": HAND_INPUTS,
     "robot_model": ("robot",),
     "T_robot_base_to_world": ("robot",),
     "hand_q": (*HAND_INPUTS, "q"),
-    "robot_q": (*HAND_INPUTS, "q"),
+    "robot_q": (*HAND_INPUTS, "q", "arm_q"),
     "object": OBJECT_INPUTS,
     "object_shape": ("object", "object_size"),
     "object_mesh": ("object", "object_size"),
@@ -311,6 +315,7 @@ class StageContext:
                 self._refuse(f"reads {what}, the state as shown (it depends on other stages' "
                              f"results), which only applies(), draw() and hand_state() read")
             return
+        deps = tuple(d for d in deps if d in self._controller.input_specs)
         self.reads.update(deps)
         if self._allowed is not None:
             missing = [d for d in deps if d not in self._allowed]
@@ -384,7 +389,10 @@ class StageContext:
 
     @property
     def object(self) -> Shape:
-        """The current object at its pose."""
+        """The current object at its pose (in run and follow of a stage that declares none of
+        the pose inputs: in its own frame, see :data:`DERIVED`)."""
+        if self._allowed is not None and self._allowed.isdisjoint(OBJECT_POSE):
+            return self._derived("object_shape")
         return self._derived("object")
 
     @property

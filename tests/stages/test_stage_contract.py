@@ -26,7 +26,7 @@ import pytest
 import graspviz.controller as controller_module
 from graspviz import Controller
 from graspviz.errors import StageError
-from graspviz.pipeline import DERIVED, Stage, StageContext
+from graspviz.pipeline import DERIVED, OBJECT_POSE, Stage, StageContext
 from graspviz.stages import default_stages
 
 STAGES_DIR = Path(__file__).resolve().parents[2] / "graspviz" / "stages"
@@ -93,9 +93,26 @@ def test_a_derived_value_needs_every_input_it_depends_on():
     for missing in ("'object'", "'object_size'", "'object_y'", "'object_z'", "'object_yaw'"):
         assert missing in message
     assert "'object_x'" not in message.split("depends on")[1].split("]")[0]  # declared
+    _refused(lambda c: c.object_shape.radius, r"ctx.object_shape, which depends on inputs "
+                                               r"\['object', 'object_size'\]")
     _refused(lambda c: c.hand.nq, r"ctx.hand, which depends on inputs \['hand', 'robot'\]")
     # the hand's pose as shown depends on other stages' results: not in run()
     _refused(lambda c: c.T_hand_to_world[0, 3], "the state as shown")
+
+
+def test_a_stage_declaring_no_pose_sees_the_object_in_its_own_frame():
+    class Shape(Stage[Mark]):
+        name = "shape"
+        inputs = ("object", "object_size")
+
+        def run(self, ctx):
+            return Mark(float(ctx.object.centre_of_mass[0]) + ctx.object.radius)
+
+    ctrl = Controller(stages=[Shape()], object_x=0.3, object_size={"radius": 0.02})
+    assert ctrl.step() == Mark(pytest.approx(0.02))  # centred at its own origin
+    assert ctrl.set(object_x=0.1) == [] and ctrl.set(object_size={"radius": 0.03}) == ["shape"]
+    ctx = ctrl.context("shape", "draw")  # the view sees it where it stands
+    assert ctx.object.centre_of_mass[0] == pytest.approx(0.1)
 
 
 def test_controller_methods_and_other_stages_options_are_not_served():
@@ -361,9 +378,11 @@ def undeclared_reads(source: str, stages: dict[str, Stage], input_names: set[str
             if name in CONTEXT_API:
                 continue
             if name in DERIVED:
+                if name == "object" and declared.isdisjoint(OBJECT_POSE):
+                    name = "object_shape"  # such a stage sees the object in its own frame
                 deps = DERIVED[name]
                 missing = ["(the state as shown)"] if deps is None else sorted(
-                    set(deps) - declared)
+                    (set(deps) & input_names) - declared)
                 if missing:
                     problems.append(f"{where} reads ctx.{name}: undeclared {missing}")
             elif name in input_names:
@@ -456,3 +475,19 @@ def test_no_stage_module_reads_what_its_stage_does_not_declare():
     assert set(stages) <= found
     for stage in stages.values():
         assert "ctx" in inspect.signature(type(stage).run).parameters  # the new signature
+
+
+def test_moving_the_hand_drops_the_reach_that_started_from_its_old_posture():
+    """The rollout starts from the hand's posture (its latent coordinates); it now declares
+    ``q``, so a moved hand drops the reach (before, the old reach stayed current)."""
+    ctrl = Controller(robot="panda+allegro", options={"preshape": {"animate": False},
+                                                     "rollout": {"n_steps": 20}})
+    first = ctrl.run_stage("rollout")
+    hand = ctrl.hand
+    i = hand.q_index(hand.joint_names[1])
+    value = float(hand.lower[i] + 0.7 * (hand.upper[i] - hand.lower[i]))
+    assert "rollout" in ctrl.set_joint(hand.joint_names[1], value)
+    again = ctrl.run_stage("rollout")
+    start = np.ravel(ctrl.grasp_space.to_latent(ctrl.hand_q))  # where the hand is now
+    assert np.allclose(again.reach.g[0], start, atol=1e-9)
+    assert not np.allclose(first.reach.g[0], start, atol=1e-3)
