@@ -491,3 +491,15 @@ def test_moving_the_hand_drops_the_reach_that_started_from_its_old_posture():
     start = np.ravel(ctrl.grasp_space.to_latent(ctrl.hand_q))  # where the hand is now
     assert np.allclose(again.reach.g[0], start, atol=1e-9)
     assert not np.allclose(first.reach.g[0], start, atol=1e-3)
+
+
+def test_whether_a_hand_wraps_a_cylinder_is_kept_per_controller():
+    """The preshape stage's applicability cache lives in its controller's stage cache (it
+    was a module global keyed by ``id(hand)``)."""
+    a, b = Controller(), Controller()
+    assert a.stage_cache("preshape")["wraps_a_cylinder"] == {"humanlike": True}
+    a.stage_cache("preshape")["wraps_a_cylinder"]["humanlike"] = False  # a's alone
+    assert "preshape" not in a.stages and "preshape" in b.stages
+    c = Controller(robot="alex_psyonic")
+    assert c.stage_cache("preshape")["wraps_a_cylinder"] == {c.hand.name: False}
+    assert "preshape" not in c.stages
