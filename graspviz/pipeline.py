@@ -333,7 +333,7 @@ class StageContext:
             raise InputError(f"unknown input {short_repr(name)}; inputs are "
                              f"{sorted(c.input_specs)}", str(name), name)
         self._need(name, (name,))
-        return c.hand_q if name == "q" else c.inputs[name]
+        return c.input(name)
 
     @property
     def inputs(self) -> Mapping[str, Any]:

@@ -234,3 +234,11 @@ def test_controller_is_public_at_package_level_and_engine_imports_no_viewer():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True).stdout.strip()
     assert out == "[]"
+
+
+def test_input_reads_one_input_uncopied_and_names_an_unknown_one():
+    ctrl = Controller(stages=[], object_x=0.2, hand="allegro")
+    assert ctrl.input("object_x") == pytest.approx(0.2) and ctrl.input("hand") == "allegro"
+    assert ctrl.input("q") is ctrl.hand_q  # the hand's configuration, not a copy
+    with pytest.raises(ValueError, match="unknown input 'colour'; inputs are"):
+        ctrl.input("colour")
