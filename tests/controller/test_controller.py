@@ -27,7 +27,8 @@ class Recorder(Stage):
     def run(self, controller, options, progress):
         self.runs += 1
         progress(0.5, "halfway")
-        return {"object_x": controller.object_x, "options": dict(options)}
+        return {**{name: controller.inputs[name] for name in self.inputs},
+                "options": dict(options)}
 
     def draw(self, controller, result, scene):
         scene.add_points(f"{self.name}/marker", controller.object.centre_of_mass, "green")
@@ -36,7 +37,7 @@ class Recorder(Stage):
 def make():
     a = Recorder("a", inputs=("object_x",))
     b = Recorder("b", inputs=("object_y",), after=("a",), options={"gain": 1.0})
-    c = Recorder("c", inputs=("grasp_type",), applies=lambda c: c.object == "cylinder"
+    c = Recorder("c", inputs=("object_z",), applies=lambda c: c.object == "cylinder"
                  if isinstance(c.object, str) else c.object.kind == "cylinder")
     return Controller(stages=[a, b, c]), (a, b, c)
 
@@ -233,3 +234,11 @@ def test_controller_is_public_at_package_level_and_engine_imports_no_viewer():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True).stdout.strip()
     assert out == "[]"
+
+
+def test_input_reads_one_input_uncopied_and_names_an_unknown_one():
+    ctrl = Controller(stages=[], object_x=0.2, hand="allegro")
+    assert ctrl.input("object_x") == pytest.approx(0.2) and ctrl.input("hand") == "allegro"
+    assert ctrl.input("q") is ctrl.hand_q  # the hand's configuration, not a copy
+    with pytest.raises(ValueError, match="unknown input 'colour'; inputs are"):
+        ctrl.input("colour")
