@@ -12,6 +12,9 @@
 * ``graspviz class [NOTEBOOK] [--root DIR] [--port 8866] [--ip 127.0.0.1] [--pool N]
   [--max-kernels N] [--cull-idle S] ...``: serve the whole course (or one lesson) to a
   class as a Voila app (``graspviz.classroom``).
+* ``graspviz hub [--ip 127.0.0.1] [--port 8000] [--password P] [--cull-servers S]
+  [--cull-idle S] [--auth shared-password|dummy] [--root DIR]``: a JupyterHub, one server
+  per student landing on the tour (``graspviz.hub``, ``deploy/jupyterhub/``).
 
 Bad input ends with a one-line message on stderr and exit status 2; output that cannot
 be written (a full disk, ``/dev/full``, a closed pipe) with a one-line message and exit
@@ -178,7 +181,52 @@ def build_parser() -> argparse.ArgumentParser:
                       "postures, without the arm's reach and grasp (much faster)")
     p_t1.add_argument("--json", action="store_true", help="print JSON for machines")
     _add_class_parser(sub)
+    _add_hub_parser(sub)
     return parser
+
+
+def _add_hub_parser(sub) -> None:
+    from . import hub as h
+
+    p = sub.add_parser("hub", help="a JupyterHub for a class: one server per student",
+                       description="Start JupyterHub (deploy/jupyterhub/jupyterhub_config.py): "
+                       "one single-user server per student with Voila, landing on the tour; "
+                       "idle servers stopped by jupyterhub-idle-culler; a class password.")
+    p.add_argument("--ip", default="127.0.0.1", help="address to bind (default 127.0.0.1, "
+                   "this machine only)")
+    p.add_argument("--port", type=int, default=h.PORT,
+                   help=f"port, {h.PORT_RANGE[0]}-{h.PORT_RANGE[1]} (default {h.PORT}; the "
+                   f"hub's API takes port+81, the proxy's API port+1, both on 127.0.0.1)")
+    p.add_argument("--auth", choices=h.AUTHENTICATORS, default="shared-password",
+                   help="shared-password (default: any name, the class password) or dummy "
+                   "(any name, any password; loopback only, for tests)")
+    p.add_argument("--password", default=None, help="the class password, 8 characters or "
+                   "more (default: generated and printed; better: GRASPVIZ_HUB_PASSWORD in "
+                   "the environment, which other users cannot read in the process list)")
+    p.add_argument("--cull-servers", type=int, default=h.CULL_SERVERS,
+                   help=f"seconds, {h.CULL_SERVERS_RANGE[0]}-{h.CULL_SERVERS_RANGE[1]}, after "
+                   f"which an idle student's server is stopped (default {h.CULL_SERVERS})")
+    p.add_argument("--cull-idle", type=int, default=h.CULL_IDLE,
+                   help=f"seconds, 1-86400, after which a closed page's kernel is shut down "
+                   f"(default {h.CULL_IDLE}, as graspviz class)")
+    p.add_argument("--root", default=None, help="the course folder (default: graspviz's own "
+                   "lessons)")
+
+
+def _serve_hub(parser: argparse.ArgumentParser, args: argparse.Namespace) -> int:
+    """``graspviz hub``: bad input exits 2, a missing package 1; else becomes JupyterHub."""
+    from . import hub
+    from .errors import GraspvizError
+
+    password = args.password or os.environ.get("GRASPVIZ_HUB_PASSWORD") or None
+    try:
+        hub.serve(args.ip, args.port, args.auth, password, args.cull_servers,
+                  args.cull_idle, root=args.root)
+    except ValueError as exc:
+        parser.exit(2, f"graspviz hub: error: {exc}\n")
+    except GraspvizError as exc:  # JupyterHub, the culler or the proxy missing
+        parser.exit(1, f"graspviz hub: error: {exc}\n")
+    return 0  # reached only when os.execve is replaced (tests)
 
 
 def _add_class_parser(sub) -> None:
@@ -261,6 +309,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     if args.command == "class":
         return _serve_class(parser, args)
+    if args.command == "hub":
+        return _serve_hub(parser, args)
     if sys.stdout is None:  # started with stdout closed (`>&-`): nowhere to write the output
         _error(f"graspviz {args.command}: error: cannot write the output (stdout is closed)\n")
         return 1

@@ -34,6 +34,7 @@ JupyterHub's, Jupyter Server's or Voila's own:
 from __future__ import annotations
 
 import importlib.util
+import ipaddress
 import json
 import os
 import secrets
@@ -50,7 +51,6 @@ from .classroom import (
     LESSONS_DIR,
     TEMPLATE_NAME,
     MissingDependencyError,
-    _check_ip,
     cull_interval,
     is_loopback,
     prepare_template,
@@ -89,6 +89,17 @@ GB_SERVER = 0.15
 MEM_GUARANTEE_GB = round(GB_SERVER + GB_PER_KERNEL + 0.049, 1)
 #: Memory limit per student (GB): the server and :data:`KERNELS_PER_STUDENT` kernels.
 MEM_LIMIT_GB = round(GB_SERVER + KERNELS_PER_STUDENT * GB_PER_KERNEL + 0.049, 1)
+
+
+def _check_ip(ip: str) -> str:
+    if ip != "localhost":
+        try:
+            ipaddress.ip_address(ip)
+        except ValueError:
+            raise InputError(f"ip must be an IP address (127.0.0.1 serves this machine "
+                             f"only, 0.0.0.0 every network) or localhost, got {ip!r}", "ip",
+                             ip) from None
+    return ip
 
 
 def mem_text(gb: float) -> str:
