@@ -8,7 +8,7 @@ each student's headless Chromium (Debian ``/usr/bin/chromium``, one browser cont
 student) opens the landing page, the tour as a Voila app. Printed per N:
 
 * login -> tour drawn, median / max (s): from the login request to the tour's 3-D view
-  reporting its first scene, per student (server start, Voila's render of the tour, the
+  drawing its first frame, per student (server start, Voila's render of the tour, the
   page's first frame);
 * memory per student (GB, resident, /proc): the single-user server alone, and the server
   with its kernel (the tour's), mean over the N students;
@@ -37,7 +37,7 @@ sys.path[:0] = [str(HERE.parent / "tests" / "deploy"), str(HERE.parent / "tests"
 from harness import launch_chromium  # noqa: E402
 from hubharness import HubProcess, descendants, rss_bytes  # noqa: E402
 
-VIEW = ".graspviz-viewer[data-graspviz-scene]"
+VIEW = ".graspviz-viewer[data-graspviz-first-render]"  # its first frame drawn
 
 
 def one_class(n: int, notebook: str | None = None, timeout_s: float = 600.0) -> dict:

@@ -36,6 +36,7 @@ from __future__ import annotations
 import importlib.util
 import ipaddress
 import json
+import math
 import os
 import secrets
 import sys
@@ -81,14 +82,22 @@ ALLOWED_MESSAGES = ("comm_open", "comm_close", "comm_msg", "comm_info_request",
                     "kernel_info_request", "shutdown_request")
 #: Lessons a student may keep open at once (one kernel each); a further page gets HTTP 503.
 KERNELS_PER_STUDENT = 3
-#: Memory of a student's single-user server without kernels (GB, resident; measured by
-#: ``benchmarks/bench_hub.py``: the ``jupyterhub-singleuser`` process with Voila loaded).
-GB_SERVER = 0.15
+#: Memory of a student's single-user server without kernels (GB, resident: the
+#: ``jupyterhub-singleuser`` process with Voila loaded, after serving a lesson; measured by
+#: ``benchmarks/bench_hub.py``, /proc's VmRSS, shared libraries counted in full).
+GB_SERVER = 0.22
+
+
+def _up(gb: float) -> float:
+    return math.ceil(round(gb * 10, 6)) / 10
+
+
 #: Memory guaranteed per student (GB): the server and one lesson kernel
 #: (:data:`graspviz.classroom.GB_PER_KERNEL`), rounded up to 0.1 GB.
-MEM_GUARANTEE_GB = round(GB_SERVER + GB_PER_KERNEL + 0.049, 1)
-#: Memory limit per student (GB): the server and :data:`KERNELS_PER_STUDENT` kernels.
-MEM_LIMIT_GB = round(GB_SERVER + KERNELS_PER_STUDENT * GB_PER_KERNEL + 0.049, 1)
+MEM_GUARANTEE_GB = _up(GB_SERVER + GB_PER_KERNEL)
+#: Memory limit per student (GB): the server and :data:`KERNELS_PER_STUDENT` kernels,
+#: rounded up to 0.1 GB.
+MEM_LIMIT_GB = _up(GB_SERVER + KERNELS_PER_STUDENT * GB_PER_KERNEL)
 
 
 def _check_ip(ip: str) -> str:

@@ -19,7 +19,7 @@
 # class use Zero to JupyterHub (deploy/z2jh/config.yaml: one container per student).
 #
 # Memory per student: c.Spawner.mem_guarantee / mem_limit below come from measured sizes
-# (graspviz.hub.MEM_GUARANTEE_GB, MEM_LIMIT_GB: one server of about 0.15 GB and kernels of
+# (graspviz.hub.MEM_GUARANTEE_GB, MEM_LIMIT_GB: one server of about 0.22 GB and kernels of
 # 0.35 GB each). KubeSpawner (Zero to JupyterHub) and DockerSpawner enforce them;
 # the local spawners (LocalProcessSpawner, SimpleLocalProcessSpawner) do NOT: here they
 # are recorded, and the cap on kernels per student is what bounds a student's memory.

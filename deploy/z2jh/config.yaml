@@ -21,7 +21,7 @@
 # non-admin name, another student's included. It keeps passers-by out, not students apart.
 #
 # Memory per student (graspviz.hub.MEM_GUARANTEE_GB, MEM_LIMIT_GB): a single-user server
-# of about 0.15 GB and lesson kernels of 0.35 GB each; guaranteed: the server and one
+# of about 0.22 GB and lesson kernels of 0.35 GB each; guaranteed: the server and one
 # kernel; limit: the server and 3 kernels (a student's server starts at most 3). Here
 # KubeSpawner enforces both (a Kubernetes request and limit); DockerSpawner would too; the
 # local spawners of deploy/jupyterhub do not.
@@ -64,8 +64,8 @@ singleuser:
   # repo2docker puts the repository in the home folder: the lessons are in notebooks/
   defaultUrl: /voila/render/notebooks/00_tour.ipynb
   memory:
-    guarantee: 500M
-    limit: 1200M
+    guarantee: 600M
+    limit: 1300M
   extraEnv:
     GRASPVIZ_CLASS: "1"  # Save HTML downloads to the student's browser, never a file
   storage:

@@ -76,6 +76,36 @@ def rss_bytes(pid: int) -> int:
     return 0
 
 
+def listening(pids: list[int]) -> list[tuple[str, int]]:
+    """``(address, port)`` of every TCP socket in LISTEN state that processes ``pids`` hold
+    (/proc/net/tcp and tcp6, sockets matched to the processes by inode)."""
+    inodes: set[str] = set()
+    for pid in pids:
+        try:
+            for fd in os.listdir(f"/proc/{pid}/fd"):
+                target = os.readlink(f"/proc/{pid}/fd/{fd}")
+                if target.startswith("socket:["):
+                    inodes.add(target[8:-1])
+        except OSError:
+            continue
+    out = []
+    for table in ("/proc/net/tcp", "/proc/net/tcp6"):
+        with open(table) as f:
+            for line in list(f)[1:]:
+                fields = line.split()
+                if fields[3] != "0A" or fields[9] not in inodes:  # 0A: LISTEN
+                    continue
+                hex_ip, hex_port = fields[1].split(":")
+                raw = bytes.fromhex(hex_ip)
+                if len(raw) == 4:
+                    ip = socket.inet_ntop(socket.AF_INET, raw[::-1])
+                else:  # four little-endian 32-bit words
+                    words = b"".join(raw[i:i + 4][::-1] for i in range(0, 16, 4))
+                    ip = socket.inet_ntop(socket.AF_INET6, words)
+                out.append((ip, int(hex_port, 16)))
+    return out
+
+
 class HubProcess:
     """``graspviz hub`` with the dummy authenticator on 127.0.0.1 and free ports."""
 

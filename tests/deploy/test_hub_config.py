@@ -109,7 +109,7 @@ def test_config_file_settings(tmp_path, monkeypatch):
         c.Spawner.args
     assert "--MappingKernelManager.cull_connected=False" in c.Spawner.args
     # memory recorded for spawners that enforce it
-    assert c.Spawner.mem_guarantee == "500M" and c.Spawner.mem_limit == "1200M"
+    assert c.Spawner.mem_guarantee == "600M" and c.Spawner.mem_limit == "1300M"
     # the class template (no CDN) on the servers' Jupyter path
     template = Path(c.Spawner.environment["JUPYTER_PATH"]) / "voila" / "templates" / \
         classroom.TEMPLATE_NAME
