@@ -107,12 +107,14 @@ def listening(pids: list[int]) -> list[tuple[str, int]]:
 
 
 class HubProcess:
-    """``graspviz hub`` with the dummy authenticator on 127.0.0.1 and free ports."""
+    """``graspviz hub`` on 127.0.0.1 and free ports (the dummy authenticator by default)."""
 
     def __init__(self, state_parent: Path, cull_servers: int = hub.CULL_SERVERS,
-                 cull_idle: int = 600) -> None:
+                 cull_idle: int = 600, auth: str = "dummy",
+                 password: str | None = None) -> None:
         port = free_port()
-        self.built = hub.build(port=port, auth="dummy", cull_servers=cull_servers,
+        self.built = hub.build(port=port, auth=auth, password=password,
+                               cull_servers=cull_servers,
                                cull_idle=cull_idle, state_parent=state_parent,
                                api_port=free_port(), proxy_api_port=free_port())
         self.url = self.built.url.rstrip("/")
@@ -155,7 +157,7 @@ class HubProcess:
                    data={"username": name, "password": password,
                          "_xsrf": s.cookies.get("_xsrf", path="/hub/")})
         if r.status_code != 302 or "jupyterhub-hub-login" not in s.cookies:
-            raise AssertionError(f"login of {name!r}: HTTP {r.status_code}")
+            raise PermissionError(f"login of {name!r}: HTTP {r.status_code}")
         self.sessions[name] = s
         return s
 

@@ -78,11 +78,13 @@ def test_hub_three_students_then_culled_then_stopped(tmp_path):
             h.spawn_all(USERS)  # three students log in over HTTP at once, servers start
             h.wait_ready(USERS, timeout=90)
             phases = {"servers ready": time.monotonic() - t0}
-            # the hub, its API, the proxy and its API, the servers: loopback only
+            # the proxy (the hub's address) and its API, the hub's API, the servers: all on
+            # loopback only
             sockets = listening([h.proc.pid, *descendants(h.proc.pid)])
-            assert len(sockets) >= 4 + len(USERS), sockets
+            assert len(sockets) >= 3 + len(USERS), sockets
             assert {ip for ip, _ in sockets} == {"127.0.0.1"}, sockets
-            assert int(h.built.env["GRASPVIZ_HUB_PORT"]) in {port for _, port in sockets}
+            assert {int(h.built.env[f"GRASPVIZ_HUB_{k}PORT"]) for k in ("", "API_",
+                    "PROXY_API_")} <= {port for _, port in sockets}
             contexts = {}
             for name in USERS:  # each student's browser holds that student's login only
                 ctx = browser.new_context(viewport={"width": 1150, "height": 900})
