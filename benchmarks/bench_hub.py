@@ -5,7 +5,8 @@ Run ``python benchmarks/bench_hub.py`` (``--sizes 1 3 5``). For each N, a fresh 
 exactly the command line ``graspviz hub`` runs, SimpleLocalProcessSpawner) starts; N
 students log in over HTTP at the same moment and their servers start (one thread each);
 each student's headless Chromium (Debian ``/usr/bin/chromium``, one browser context per
-student) opens the landing page, the tour as a Voila app. Printed per N:
+student, ``--browsers B`` Chromium processes) opens the landing page, the tour as a Voila
+app. Printed per N:
 
 * login -> tour drawn, median / max (s): from the login request to the tour's 3-D view
   drawing its first frame, per student (server start, Voila's render of the tour, the
@@ -40,8 +41,10 @@ from hubharness import HubProcess, descendants, rss_bytes  # noqa: E402
 VIEW = ".graspviz-viewer[data-graspviz-first-render]"  # its first frame drawn
 
 
-def one_class(n: int, notebook: str | None = None, timeout_s: float = 600.0) -> dict:
-    """N students at once; each opens the landing page (the tour) or ``notebook``."""
+def one_class(n: int, notebook: str | None = None, timeout_s: float = 600.0,
+              browsers: int = 1) -> dict:
+    """N students at once; each opens the landing page (the tour) or ``notebook``; the
+    students' contexts spread over ``browsers`` Chromium processes."""
     from playwright.sync_api import sync_playwright
 
     names = [f"student{i:02d}" for i in range(n)]
@@ -49,7 +52,7 @@ def one_class(n: int, notebook: str | None = None, timeout_s: float = 600.0) -> 
         h = HubProcess(Path(tmp)).start()
         try:
             with sync_playwright() as p:
-                browser = launch_chromium(p)
+                pool = [launch_chromium(p) for _ in range(browsers)]
                 started: dict[str, float] = {}
                 lock = threading.Lock()
 
@@ -66,8 +69,8 @@ def one_class(n: int, notebook: str | None = None, timeout_s: float = 600.0) -> 
                     t.join()
                 h.wait_ready(names, timeout=timeout_s)
                 pages = {}
-                for name in names:
-                    ctx = browser.new_context(viewport={"width": 1150, "height": 900})
+                for i, name in enumerate(names):
+                    ctx = pool[i % browsers].new_context(viewport={"width": 1150, "height": 900})
                     ctx.add_cookies([{"name": c.name, "value": c.value,
                                       "domain": "127.0.0.1", "path": c.path or "/"}
                                      for c in h.sessions[name].cookies])
@@ -90,7 +93,8 @@ def one_class(n: int, notebook: str | None = None, timeout_s: float = 600.0) -> 
                           if "configurable-http-proxy" in cmd or "idle_culler" in cmd]
                 hub_rss = rss_bytes(hub_pid)
                 hub_all = hub_rss + sum(rss_bytes(q) for q in others)
-                browser.close()
+                for browser in pool:
+                    browser.close()
         finally:
             h.stop()
     times = sorted(drawn.values())
@@ -103,6 +107,8 @@ def one_class(n: int, notebook: str | None = None, timeout_s: float = 600.0) -> 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--sizes", type=int, nargs="+", default=[1, 3, 5])
+    parser.add_argument("--browsers", type=int, default=1, help="Chromium processes the "
+                        "students' contexts are spread over (default 1)")
     parser.add_argument("--notebook", default=None, help="open this lesson (a file name of "
                         "notebooks/) instead of the landing page, the tour")
     args = parser.parse_args(argv)
@@ -111,7 +117,7 @@ def main(argv: list[str] | None = None) -> int:
           "server + kernel per student (GB) | hub (GB) | hub + proxy + culler (GB) |")
     print("|---|---|---|---|---|---|")
     for n in args.sizes:
-        r = one_class(n, args.notebook)
+        r = one_class(n, args.notebook, browsers=args.browsers)
         print(f"| {r['n']} | {r['median_s']:.1f} / {r['max_s']:.1f} | {r['server_gb']:.2f} | "
               f"{r['student_gb']:.2f} | {r['hub_gb']:.2f} | {r['hub_all_gb']:.2f} |",
               flush=True)
