@@ -81,8 +81,10 @@ CONTROLS = {
     "no warp": "the fit to the source mug's own reference contacts (no warp, one fit per "
                "grasp space): what the grasp space and the hand cost without any transfer",
     "all joints": "the same warped contacts with every joint free within its limits "
-                  "(graspviz.experiments.space_variant 'joints'): what the hand's own reach "
-                  "costs, without a grasp space",
+                  "(graspviz.experiments.space_variant 'joints'), the same collision "
+                  "penalty, started from the grasp space's goal (so its objective ends at "
+                  "or below the grasp space's): what the hand's own reach costs, without a "
+                  "grasp space",
 }
 
 
@@ -153,6 +155,9 @@ class Table1Row:
         Per trial, the deepest point of the robot hand's link capsules inside the target
         mug or inside another finger at the goal posture, metres
         (:func:`graspviz.goal.collisions.penetration`).
+    objective : ndarray, shape (n,), optional
+        Per trial, the objective the goal estimation minimised
+        (:attr:`graspviz.goal.GoalResult.objective`).
     """
 
     grasp_type: str
@@ -165,6 +170,7 @@ class Table1Row:
     converged: np.ndarray
     fingers: tuple[str, ...]
     penetration: np.ndarray | None = None
+    objective: np.ndarray | None = None
 
     @property
     def mean(self) -> float:
@@ -195,7 +201,9 @@ class Table1Row:
                 else float(np.mean(self.penetration)),
                 "errors_m": [float(e) for e in self.errors],
                 "penetration_m": None if self.penetration is None
-                else [float(e) for e in self.penetration]}
+                else [float(e) for e in self.penetration],
+                "objective": None if self.objective is None
+                else [float(e) for e in self.objective]}
 
 
 @dataclass(frozen=True)
@@ -345,15 +353,16 @@ def fingertip_error_table(n: int = 50, seed: int = 0,
     missed = 0
     estimate = dict(estimate or {})
     rng = np.random.default_rng(seed)
-    keys = ("err", "fing", "sec", "cpu", "it", "conv", "pen")
+    keys = ("err", "fing", "sec", "cpu", "it", "conv", "pen", "obj")
     data = {t: {k: [] for k in keys} for t in types}
     joints = {t: {k: [] for k in keys} for t in types}
     joint_spaces = {t: space_variant(spaces[t], "joints") for t in types} if controls else {}
 
-    def fit(space, contacts, names, obstacle, rec, robot_=None, dmp=None):
+    def fit(space, contacts, names, obstacle, rec, robot_=None, dmp=None, y0=None):
         t0, c0 = time.perf_counter(), time.process_time()
+        kw = estimate if y0 is None else {**estimate, "y0": y0}
         goal = estimate_goal(robot_hand, space, contacts, fingers=names,
-                             obstacle=obstacle if collisions else None, **estimate)
+                             obstacle=obstacle if collisions else None, **kw)
         sec, cpu = time.perf_counter() - t0, time.process_time() - c0
         tips, arm_reached = after_grasp_fingertips(robot_hand, goal, robot_, dmp)
         aim = pad_targets(robot_hand, obstacle, contacts, names) if collisions else contacts
@@ -366,7 +375,18 @@ def fingertip_error_table(n: int = 50, seed: int = 0,
         rec["it"].append(goal.iterations)
         rec["conv"].append(goal.converged)
         rec["pen"].append(max(pen.values()))
+        rec["obj"].append(goal.objective)
+        rec.setdefault("goal", []).append(goal)
         return arm_reached
+
+    def joints_start(joint_space, goal):
+        # the grasp space's goal as a start of the all-joints fit: the same palm pose and
+        # the same joint angles (K = I, latent = q - m); the damped least squares only
+        # takes steps that lower the objective, so it ends at or below the grasp's
+        y = np.asarray(goal.history[-1], dtype=float)
+        g = np.clip(np.asarray(goal.q) - joint_space.mean, joint_space.latent_lower,
+                    joint_space.latent_upper)
+        return np.concatenate([y[:6], g])
 
     fingers = {}
     start, cpu_start = time.perf_counter(), time.process_time()
@@ -380,7 +400,8 @@ def fingertip_error_table(n: int = 50, seed: int = 0,
             contacts, names = contacts_for_hand(robot_hand, w.map_contacts(refs[t]))
             missed += not fit(spaces[t], contacts, names, target, data[t], robot, dmps.get(t))
             if controls:
-                fit(joint_spaces[t], contacts, names, target, joints[t])
+                fit(joint_spaces[t], contacts, names, target, joints[t],
+                    y0=joints_start(joint_spaces[t], data[t]["goal"][-1]))
             fingers[t] = names
         if progress is not None:
             progress((i + 1) / n, f"trial {i + 1}/{n}")
@@ -392,7 +413,8 @@ def fingertip_error_table(n: int = 50, seed: int = 0,
         return {t: Table1Row(t, PAPER_TABLE1.get(t), np.array(d["err"]),
                              np.array(d["fing"]), np.array(d["sec"]), np.array(d["cpu"]),
                              np.array(d["it"]), np.array(d["conv"]), names_of[t],
-                             np.array(d["pen"])) for t, d in records.items()}
+                             np.array(d["pen"]), np.array(d["obj"]))
+                for t, d in records.items()}
 
     control_rows = {}
     if controls:

@@ -134,6 +134,10 @@ class GoalResult:
     grasp_type, hand : str
     starts : int
         Starts tried (1 plus the restarts used).
+    objective : float
+        The minimised sum ``sum C r^2`` at the goal: the weighted squared fingertip
+        residuals (m, times 1/m²) plus, with an obstacle, the collision penalty's weighted
+        squared depths (dimensionless).
     """
 
     T_hand_to_world: np.ndarray
@@ -155,6 +159,7 @@ class GoalResult:
     starts: int = 1
     reached: bool = False
     reach_tol: float = DEFAULT_REACH_TOL
+    objective: float = float("nan")
 
     @property
     def mean_error(self) -> float:
@@ -416,4 +421,5 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
                       clipped=names, at_latent_bound=bound,
                       grasp_type=getattr(space, "grasp_type", ""), hand=hand.name,
                       starts=tried, reached=bool(err_hist[-1].max() <= reach_tol),
-                      reach_tol=reach_tol)
+                      reach_tol=reach_tol,
+                      objective=float(np.sum(c * np.asarray(res.residual) ** 2)))

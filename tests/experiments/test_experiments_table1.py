@@ -52,8 +52,40 @@ def test_all_four_grasp_spaces_of_the_paper_and_both_controls_are_there(table):
 
 
 def test_the_all_joints_control_is_a_lower_bound_of_its_row(table):
+    """The all-joints fit starts at the grasp space's goal and only descends the same
+    objective (fingertip residuals plus the collision penalty), trial by trial; its
+    fingertip error stays at most a millimetre above (the penalty may trade a little)."""
     for t, row in table.rows.items():
-        assert table.controls["all joints"][t].mean <= row.mean + 1e-3, t
+        joints = table.controls["all joints"][t]
+        assert np.all(joints.objective <= row.objective * (1 + 1e-9) + 1e-12), t
+        assert joints.mean <= row.mean + 1e-3, t
+        assert np.max(joints.penetration) < 2e-3, (t, joints.penetration)
+
+
+def test_the_objective_is_the_weighted_sum_of_squares_of_the_fit():
+    """GoalResult.objective, recomputed from the fingertips and the penalty's depths."""
+    from graspviz.goal import estimate_goal
+    from graspviz.goal.collisions import HandCollisions
+    from graspviz.goal.estimate import DEFAULT_PRECISION
+    from graspviz.goal.kinematics import LatentHand
+    from graspviz.robots import load_hand
+
+    hand = load_hand("allegro")
+    mug = random_target_mugs(1, seed=3)[0]
+    p, _ = mug.sample_surface(400, seed=0)
+    contacts = p[[0, 100, 200]]
+    space = grasp_space("tripod", "allegro")
+    names = ("thumb", "index", "middle")
+    free = estimate_goal(hand, space, contacts, fingers=names, max_iter=20)
+    assert free.objective == pytest.approx(DEFAULT_PRECISION * np.sum(free.errors ** 2),
+                                           rel=1e-9)
+    goal = estimate_goal(hand, space, contacts, fingers=names, obstacle=mug, max_iter=20)
+    tips = tuple(list(hand.finger_names).index(f) for f in names)
+    depths = HandCollisions(LatentHand(hand, space, tips), mug).depths(goal.history[-1])
+    from graspviz.goal.collisions import DEFAULT_COLLISION_PRECISION
+    expected = DEFAULT_PRECISION * np.sum(goal.errors ** 2) \
+        + DEFAULT_COLLISION_PRECISION * np.sum(depths ** 2)
+    assert goal.objective == pytest.approx(expected, rel=1e-9)
 
 
 def test_the_grasps_are_valid_less_than_2_mm_of_penetration(table):
