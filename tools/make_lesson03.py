@@ -40,7 +40,7 @@ and `multi`, which pools them."""),
     md("""> **Synthetic data.** No human recordings can be downloaded here, so every grasp space in
 > this lesson is fitted on **synthetic** demonstrations from
 > `graspviz.demos.synthetic_demonstrations(grasp_type, n_subjects=9, n_per_subject=8,
-> seed=0)` (model 4; every demonstration's `source` says so). They are not human data:
+> seed=0)` (model 5; every demonstration's `source` says so). They are not human data:
 > they are grasps graspviz's human-like hand can perform on real objects, among them the
 > parts of a mug (its body, its handle) at the sizes of the mugs lesson 06 grasps. **Power** grasps
 > (surrounding, sphere, hook) place the object against the palm or under the fingers and

@@ -316,10 +316,12 @@ def _lateral(hand, sizes, names, objs, P, rng) -> PrecisionSetup:
     c, a = chain_state(ch, q[:, ch.q_index])
     c, a = c[:, 0], a[:, 0]                       # joint centres (abd, MCP, PIP, DIP, tip)
     side = unit(a[:, 1])                         # the flexion axis points radially
-    frac = np.clip(0.55 + rng.normal(0.0, 0.08, N), 0.3, 0.8)[:, None]
-    # the object's face rests on the side of the index (its thickest link, the proximal
-    # phalanx, touches; the middle phalanx, 1.25 mm thinner, lies along it)
-    surface = c[:, 2] + frac * (c[:, 3] - c[:, 2]) + 0.5 * max(finger_links()[1]) * side
+    frac = np.clip(0.80 + rng.normal(0.0, 0.05, N), 0.65, 0.92)[:, None]
+    # the object's face rests on the side of the index's proximal phalanx near the PIP
+    # (its thickest link: a face along the finger touches it first; the middle phalanx,
+    # 1.25 mm thinner, lies along it) and the thumb's pad presses it straight against
+    # that point: an opposing pair across the object
+    surface = c[:, 1] + frac * (c[:, 2] - c[:, 1]) + 0.5 * max(finger_links()[1]) * side
     t_t = _thumb_half_thickness(hand)
     T = _sticking_out(names, objs, surface + sizes[:, None] * side, side)
     targets = {"thumb": surface + (2.0 * sizes + t_t)[:, None] * side}

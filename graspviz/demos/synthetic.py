@@ -6,19 +6,20 @@ grasp each trial ends in (made with graspviz's own kinematics on a real object, 
 :mod:`graspviz.demos.postures`), the time course of the reach (:func:`minimum_jerk`,
 :func:`reach_trajectory`) and the wrist's transport onto the grasp
 (:func:`wrist_transport`). Every demonstration's ``source`` says ``"synthetic
-(graspviz.demos.synthetic_demonstrations, model 4, seed <seed>; not human recordings)"``,
+(graspviz.demos.synthetic_demonstrations, model <MODEL_VERSION>, seed <seed>; not human
+recordings)"`` (the model's number is :data:`MODEL_VERSION`),
 and :meth:`graspviz.demos.Demonstrations.object` gives the object it grasps.
 
-The synthetic model (:func:`synthetic_demonstrations`, model 4)
---------------------------------------------------------------
+The synthetic model (:func:`synthetic_demonstrations`, :data:`MODEL_VERSION`)
+----------------------------------------------------------------------------
 Grasp types follow the GRASP taxonomy of Feix et al. (2016, IEEE Trans. Human-Machine
 Systems), with seed 001's names where it has them (:data:`~graspviz.demos.TAXONOMY`;
 power, intermediate and precision types in :data:`~graspviz.demos.GRASP_CLASS`). Angles
 in degrees below; every value ends up in radians in the data.
 
 1. **Objects.** Each type has four to nine objects (:data:`~graspviz.demos.OBJECTS`,
-   shapes in :mod:`graspviz.demos.props`), among them parts of a mug (model 4: the body
-   for surrounding, the handle for tripod, lateral and pinch). Subject ``s``'s trial
+   shapes in :mod:`graspviz.demos.props`), among them parts of a mug (the body for
+   surrounding, the handle for tripod, lateral and pinch). Subject ``s``'s trial
    ``k`` grasps object ``(k + s) mod n_objects``, so every subject grasps every object when
    ``n_per_subject`` is at least the number of objects (as in Santello et al. 1998,
    where each subject grasped every object).
@@ -86,7 +87,7 @@ PRESHAPE_FRACTION = 0.75                # seed 001, Sec. III-A
 #: Standard deviation of the marker noise added to every final joint angle, degrees.
 MARKER_NOISE_DEG = 0.3
 #: The model's number in every synthetic ``source`` string.
-MODEL_VERSION = 4
+MODEL_VERSION = 5
 REST_DEG: dict[str, float] = {          # relaxed hand at the start of a reach
     **{f"{f}_mcp": 20.0 for f in FINGERS}, **{f"{f}_pip": 25.0 for f in FINGERS},
     **{f"{f}_dip": 15.0 for f in FINGERS}, **{f"{f}_mcp_abd": 0.0 for f in FINGERS},

@@ -15,11 +15,13 @@ subject.
 The contacts (``contacts``, one per finger) are what warping transfers: per finger of
 the type (:data:`graspviz.demos.CONTACT_FINGERS`) its fingertip frame projected onto the
 mug's surface (lateral: the thumb's pad and the index finger's side, the point of its
-links that touch nearest the thumb's tip). The grasp also holds the mug with the other links and
-the palm that touch it: ``hold_points`` are all of them (every link and the palm's
-face within :data:`TOUCH` of the surface), and ``epsilon`` is the Ferrari-Canny epsilon
-of those contacts at mu = :data:`MU` (hard fingers, :func:`graspviz.quality.epsilon`);
-``tip_epsilon`` that of the fingertip contacts alone.
+links that touch nearest the thumb's tip). The grasp also holds the mug with the other
+links and the palm that touch it: ``hold_points`` are all of them (every sample of a
+link's centre line, 25 per link, whose capsule is within :data:`TOUCH` of the surface,
+and every point of a 16 x 16 grid on the palm's face within :data:`TOUCH`: a link that
+lies along the surface touches it along a segment, not at one point), and ``epsilon``
+is the Ferrari-Canny epsilon of those contacts at mu = :data:`MU` (hard fingers,
+:func:`graspviz.quality.epsilon`); ``tip_epsilon`` that of the fingertip contacts alone.
 
 ===============  ====================================================================
 grasp type       the grasp (generator type on a mug part, :data:`REFERENCE_DEMOS`)
@@ -27,23 +29,34 @@ grasp type       the grasp (generator type on a mug part, :data:`REFERENCE_DEMOS
 ``multi``        a surrounding grasp of the body (subject 1)
 ``tripod``       thumb against index and middle across the handle's tube
 ``surrounding``  the body across the palm, the fingers around it (subject 0)
-``lateral``      the handle between the thumb's pad and the index finger's side
+``lateral``      the handle's tube between the thumb's pad and the side of the index's
+                 proximal phalanx, straight across it; the index lies along the tube
 ``pinch``        thumb against index across the handle's tube
-``sphere``       the mug from above, five fingers down its sides (subject 4)
+``sphere``       the body in the sphere's spherical closing (subject 3; the body's radius,
+                 40 mm, is among the sphere's object radii, 36-52 mm)
 ``hook``         index to little curled on the handle, the thumb free (:data:`HOOK_POSE`)
 ===============  ====================================================================
 
-The hook is not a demonstration: the generator's hooks of the mug's handle end with the
-fingertips on the body beside it (its checks, pads on the mug and nothing inside it, pass
-them), so the mug handle is not among the hook's objects and the hook's reference is made
-as graspviz's reference grasps were before, by closing the hand from :data:`HOOK_POSE`.
-The sphere is a trial of the generator on the mug held from
-above, but the sphere's demonstrations do not include it (the mug from above made size
-explain less of the sphere's variance than of a power grasp's and its first synergy not
-a plain closing), and its posture lies outside the sphere space's latent range, as the
-hook's does. The lateral (two contacts),
-the sphere and the hook are not in force closure at mu = 0.5 with hard contacts
-(``epsilon`` 0); multi, tripod, surrounding and pinch are.
+Every reference but the hook is in force closure at mu = 0.5 (``epsilon`` > 0), and every
+reference but the hook's posture lies inside its grasp space's latent range.
+
+The hook is not a demonstration of the generator, and it is not in force closure:
+
+* the generator's hooks of the mug's handle (four fingers side by side, closed until they
+  touch) wrap the fingers round the handle and end with the pads on the body beside it,
+  no link touching the handle: the four fingers' knuckles span 63 mm (index to little),
+  the handle's centre line is a 60 mm ring, its tube 21.5 mm from the body at its
+  middle, on the source mug. So the mug handle is not among the hook's objects, and the
+  hook's reference is the human-like hand closed on the handle from :data:`HOOK_POSE`
+  (:func:`graspviz.contact.close_hand`), a pose of graspviz's choice, whose posture lies
+  outside the hook space's latent range;
+* a hook has no thumb and no palm against the object: nothing presses the handle into the
+  fingers, so a pull towards the hand's open side is not resisted (``epsilon`` 0 at
+  mu = 0.5 and at mu = 1). What it holds is a load pulling the handle out along the
+  fingers and away from the palm: its contacts can apply, through their centroid, a
+  force along the palm's ``-x`` (towards the wrist) or ``+z`` (towards the back of the
+  hand), the directions in which a hooked handle is carried (``tests/warping`` checks it
+  by a linear program on the contact wrenches).
 """
 
 from __future__ import annotations
@@ -67,7 +80,7 @@ REFERENCE_DEMOS: dict[str, tuple[str, str, int]] = {
     "surrounding": ("surrounding", "mug", 0),
     "lateral": ("lateral", "mug handle", 0),
     "pinch": ("pinch", "mug handle", 0),
-    "sphere": ("sphere", "mug top", 4),
+    "sphere": ("sphere", "mug", 3),
     "hook": ("hook", "mug handle", -1),
 }
 #: The hook: the generator makes no hook of a mug's handle (its fingers end up on the body
@@ -245,14 +258,9 @@ def _grasp(hand, grasp_type: str) -> ReferenceGrasp:
     for f in hand.finger_names:
         pts, half = link_samples(hand, q, T, f)
         clear = mug.signed_distance(pts.reshape(-1, 3)).reshape(pts.shape[:2]) - half[:, None]
-        for k in range(len(pts)):
-            j = int(np.argmin(clear[k]))
-            if clear[k, j] < TOUCH:
-                hold.append(pts[k, j])
+        hold.extend(pts[clear < TOUCH])     # a link along the surface touches along it
     palm = palm_face(hand, T)
-    d = mug.signed_distance(palm)
-    if d.min() < TOUCH:
-        hold.append(palm[int(np.argmin(d))])
+    hold.extend(palm[mug.signed_distance(palm) < TOUCH])
     hold_points, hold_normals = project(mug, np.array(hold))
     arrays = [q, T, contacts, normals, tips, hold_points, hold_normals]
     for a in arrays:

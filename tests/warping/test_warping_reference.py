@@ -133,10 +133,13 @@ def test_no_finger_inside_another_using_the_links_thickness(grasps, hand):
                 assert gap > -5e-4, (name, f, other, gap)
 
 
-#: The reference grasps in force closure at mu = 0.5 with hard contacts. The lateral
-#: (two contacts: the thumb's pad and the index's side), the sphere (from above) and the
-#: hook (no opposing thumb) are not.
-FORCE_CLOSURE_TYPES = ("multi", "tripod", "surrounding", "pinch")
+#: The reference grasps in force closure at mu = 0.5 with hard contacts: all but the hook
+#: (no thumb and no palm against the handle: see graspviz.warping.reference).
+FORCE_CLOSURE_TYPES = ("multi", "tripod", "surrounding", "lateral", "pinch", "sphere")
+
+
+def test_every_type_but_the_hook_is_in_force_closure():
+    assert set(FORCE_CLOSURE_TYPES) | {"hook"} == set(GRASP_TYPES)
 
 
 @pytest.mark.parametrize("grasp_type", FORCE_CLOSURE_TYPES)
@@ -149,6 +152,45 @@ def test_force_closure_at_mu_one_half_from_the_touching_hand(grasps, hand, grasp
     eps = quality.epsilon(p, n, 0.5)
     assert eps > 0.01
     assert g.epsilon > 0.01 and quality.epsilon(g.hold_points, g.hold_normals, 0.5) > 0
+
+
+def holds_pull(points, normals, direction, mu=0.5):
+    """Whether hard contacts with friction ``mu`` can apply a pure force along
+    ``direction`` through the contacts' centroid (no torque about it): a linear program
+    over the friction cones' edge wrenches (scipy's HiGHS)."""
+    from scipy.optimize import linprog
+
+    from graspviz.quality import contact_wrenches
+
+    W = contact_wrenches(points, normals, mu, centre=points.mean(axis=0), torque_scale=1.0)
+    target = np.concatenate([direction / np.linalg.norm(direction), np.zeros(3)])
+    res = linprog(np.zeros(len(W)), A_eq=W.T, b_eq=target, bounds=(0, None),
+                  method="highs")
+    return res.status == 0
+
+
+def test_the_hook_holds_a_pull_out_along_the_fingers_but_is_not_force_closed(grasps, hand):
+    """A hook is not in force closure (nothing opposes the fingers); what it does hold is
+    the handle pulled away from the palm and out along the fingers: its contacts push
+    the handle towards the wrist (palm -x) and towards the back of the hand (palm +z),
+    not the other way round."""
+    from graspviz import quality
+
+    g = grasps["hook"]
+    p, n = touching(hand, g)
+    assert len(p) >= 4 and quality.epsilon(p, n, 0.5) == 0.0
+    assert g.epsilon == 0.0 and not quality.force_closure(p, n, 1.0)
+    R = g.T_hand_to_world[:3, :3]
+    for d in (-R[:, 0], R[:, 2]):
+        assert holds_pull(p, n, d), d
+    for d in (R[:, 0], -R[:, 2]):
+        assert not holds_pull(p, n, d), d
+    # the linear program itself: two opposed pads hold a squeeze-free pull along neither
+    # normal alone, four around a box hold every direction
+    pads = np.array([[0.0, 0.01, 0.0], [0.0, -0.01, 0.0]])
+    normals = np.array([[0.0, 1.0, 0.0], [0.0, -1.0, 0.0]])
+    assert holds_pull(pads, normals, np.array([0.0, 0.0, 1.0]))   # friction lifts it
+    assert not holds_pull(pads[:1], normals[:1], np.array([0.0, 1.0, 0.0]))
 
 
 @pytest.mark.parametrize("grasp_type", ["tripod", "pinch"])
@@ -170,11 +212,32 @@ def test_precision_aperture_equals_the_local_width_within_3_mm(grasps, hand, gra
     assert abs(aperture - width) <= 3e-3, (aperture, width)
 
 
+def test_the_lateral_aperture_equals_the_handles_width_straight_across(grasps, hand):
+    """The thumb's pad presses the handle straight against the side of the index: the gap
+    between the pad and the nearest point of the index's capsules is the mug's width
+    along that line (within 3 mm), and the line crosses the tube (12 mm)."""
+    g = grasps["lateral"]
+    names = list(hand.finger_names)
+    thumb = hand.fingertips(g.q, g.T_hand_to_world)[names.index("thumb")]
+    c = hand.joint_centres(g.q, g.T_hand_to_world)["index"]
+    th = hand.link_thickness["index"][-(len(c) - 1):]
+    u = np.linspace(0.0, 1.0, 200)[:, None]
+    best = min(((np.linalg.norm(a + (b - a) * u - thumb, axis=1).min() - t / 2,
+                 (a + (b - a) * u)[np.argmin(np.linalg.norm(a + (b - a) * u - thumb, axis=1))])
+                for a, b, t in zip(c[:-1], c[1:], th, strict=True)), key=lambda x: x[0])
+    aperture = best[0] - hand.link_thickness["thumb"][-1] / 2
+    s = np.linspace(0.0, 1.0, 20001)[:, None]
+    line = thumb + (best[1] - thumb) * s
+    width = (SOURCE_MUG.signed_distance(line) < 0).mean() * np.linalg.norm(best[1] - thumb)
+    assert width == pytest.approx(SOURCE_MUG.handle_thickness, abs=1e-3)
+    assert abs(aperture - width) <= 3e-3, (aperture, width)
+
+
 def test_each_reference_posture_projects_inside_its_grasp_space_latent_range(grasps, hand):
     from graspviz.synergies import grasp_space
 
     for name, g in grasps.items():
-        if name in ("hook", "sphere"):   # not among their spaces' data (module docstring)
+        if name == "hook":   # not a demonstration (graspviz.warping.reference)
             continue
         space = grasp_space(name, "humanlike")
         z = space.to_latent(np.asarray(g.q)[[hand.q_index(j) for j in space.joint_names]])
@@ -195,7 +258,8 @@ def test_no_link_and_no_palm_inside_the_mug(grasps, hand):
 def test_handle_grasps_touch_the_handle(grasps):
     for name in ("tripod", "lateral", "pinch", "hook"):
         assert grasps[name].on_handle.all(), name
-    assert not grasps["surrounding"].on_handle.any()
+    for name in ("multi", "surrounding", "sphere"):
+        assert not grasps[name].on_handle.any(), name
 
 
 def test_one_grasp_by_name_and_a_bad_name(grasps):
