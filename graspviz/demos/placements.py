@@ -316,7 +316,7 @@ def _lateral(hand, sizes, names, objs, P, rng) -> PrecisionSetup:
     c, a = chain_state(ch, q[:, ch.q_index])
     c, a = c[:, 0], a[:, 0]                       # joint centres (abd, MCP, PIP, DIP, tip)
     side = unit(a[:, 1])                         # the flexion axis points radially
-    frac = np.clip(0.80 + rng.normal(0.0, 0.05, N), 0.65, 0.92)[:, None]
+    frac = np.clip(0.92 + rng.normal(0.0, 0.03, N), 0.85, 0.98)[:, None]
     # the object's face rests on the side of the index's proximal phalanx near the PIP
     # (its thickest link: a face along the finger touches it first; the middle phalanx,
     # 1.25 mm thinner, lies along it) and the thumb's pad presses it straight against

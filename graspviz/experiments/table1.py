@@ -360,7 +360,9 @@ def fingertip_error_table(n: int = 50, seed: int = 0,
 
     def fit(space, contacts, names, obstacle, rec, robot_=None, dmp=None, y0=None):
         t0, c0 = time.perf_counter(), time.process_time()
-        kw = estimate if y0 is None else {**estimate, "y0": y0}
+        # the all-joints fit from the grasp space's goal: no escalation of the penalty
+        # (it would change the objective it descends), so it ends at or below it
+        kw = estimate if y0 is None else {**estimate, "y0": y0, "penetration_limit": 1.0}
         goal = estimate_goal(robot_hand, space, contacts, fingers=names,
                              obstacle=obstacle if collisions else None, **kw)
         sec, cpu = time.perf_counter() - t0, time.process_time() - c0

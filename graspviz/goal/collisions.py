@@ -32,13 +32,24 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["DEFAULT_COLLISION_PRECISION", "LINK_SAMPLES", "HandCollisions", "pad_targets",
+__all__ = ["DEFAULT_COLLISION_PRECISION", "DEFAULT_PENETRATION_LIMIT", "ESCALATION",
+           "FINE_SAMPLES", "LINK_SAMPLES", "MAX_ESCALATIONS", "HandCollisions", "pad_targets",
            "penetration"]
 
 #: Points per link capsule.
 LINK_SAMPLES = 5
 #: Precision of a penetration depth, 1/m^2: (1 mm)^-2, 100 times a fingertip's default.
 DEFAULT_COLLISION_PRECISION = 1e6
+#: A goal estimation whose every start ends with a link deeper than this (m) inside the
+#: object or another finger (:func:`penetration`) is run again from all its starts with
+#: the penalty's precision :data:`ESCALATION` times higher, at most
+#: :data:`MAX_ESCALATIONS` times (graspviz's choice: a penalty is not a constraint, and
+#: some fits settle in a minimum with a link several millimetres deep).
+DEFAULT_PENETRATION_LIMIT = 1e-3
+ESCALATION = 10.0
+MAX_ESCALATIONS = 2
+#: Points per link of :func:`penetration`.
+FINE_SAMPLES = 25
 
 
 def _normals(obj: Any, p: np.ndarray, h: float = 1e-6) -> np.ndarray:
@@ -74,7 +85,7 @@ def _capsules(hand: Any, q: np.ndarray, T: np.ndarray, n: int
 
 
 def penetration(hand: Any, q: np.ndarray, T_hand_to_world: np.ndarray, obstacle: Any = None,
-                n: int = 25) -> dict[str, float]:
+                n: int = FINE_SAMPLES) -> dict[str, float]:
     """The deepest penetration (m, 0 if none) of the hand's link capsules into
     ``obstacle`` (``"object"``) and into each other (``"fingers"``), capsules sampled at
     ``n`` points per link."""

@@ -241,7 +241,8 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
                   y0: np.ndarray | None = None, adaptive: bool = True, restarts: int = 3,
                   restart_error: float = DEFAULT_RESTART_ERROR,
                   reach_tol: float = DEFAULT_REACH_TOL, obstacle: Any = None,
-                  collision_precision: float | None = None) -> GoalResult:
+                  collision_precision: float | None = None,
+                  penetration_limit: float | None = None) -> GoalResult:
     """Estimate the wrist pose and latent posture that put the fingertips on ``contacts``.
 
     Parameters
@@ -285,6 +286,15 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
     collision_precision : float, optional
         The penalty's precision, 1/m² (default
         :data:`graspviz.goal.collisions.DEFAULT_COLLISION_PRECISION`); with ``obstacle``.
+    penetration_limit : float, optional
+        m, ``> 0``; with ``obstacle``: if every start ends with a link capsule deeper than
+        this inside the object or another finger (:func:`graspviz.goal.collisions.penetration`),
+        every start is run again with the penalty's precision
+        :data:`~graspviz.goal.collisions.ESCALATION` times higher, at most
+        :data:`~graspviz.goal.collisions.MAX_ESCALATIONS` times; the first fit within the
+        limit is kept, else the shallowest (default
+        :data:`graspviz.goal.collisions.DEFAULT_PENETRATION_LIMIT`; ``GoalResult.starts``
+        counts every run). ``GoalResult.objective`` is at the precisions of the kept fit.
 
     Raises
     ------
@@ -362,8 +372,20 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
         starts = [start]
     aim = x_c
     penalty = None
+    limit = np.inf
     if obstacle is not None:
-        from .collisions import DEFAULT_COLLISION_PRECISION, HandCollisions, pad_targets
+        from .collisions import (
+            DEFAULT_COLLISION_PRECISION,
+            DEFAULT_PENETRATION_LIMIT,
+            ESCALATION,
+            MAX_ESCALATIONS,
+            HandCollisions,
+            pad_targets,
+        )
+
+        limit = check_real("penetration_limit", DEFAULT_PENETRATION_LIMIT
+                           if penetration_limit is None else penetration_limit, 0.0,
+                           unit="m", low_open=True)
 
         aim = pad_targets(hand, obstacle, x_c, fingers)
         penalty = HandCollisions(lh, obstacle)
@@ -384,23 +406,35 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
         d, Jd = penalty.residual_and_jacobian(y)
         return np.concatenate([r, d]), np.vstack([J, Jd])
 
-    res, tried = None, 0
-    for start in starts:
-        if y0 is None:
-            start = downward_start(lh, x_c, thumb, yaw=0.0 if start is None else start)
-        run = damped_least_squares(residual if penalty is None else penalised, start,
-                                   lower=lo, upper=hi, tol=0.0,
-                                   max_iterations=max_iter, integrate=lh.integrate,
-                                   precisions=c, damping_weights=w, step_tol=tol,
-                                   record=True, adaptive=adaptive)
-        tried += 1
-        if res is None or run.residual_norm < res.residual_norm:
-            res = run
-        if np.mean(np.linalg.norm(res.residual[:3 * F].reshape(-1, 3), axis=1)) \
-                <= restart_error:
+    res, tried, best, c_kept = None, 0, None, c
+    # with an obstacle: if every start ends with a link deeper than the limit, all starts
+    # again with the penalty ESCALATION times more precise (at most twice); kept: the
+    # first fit within the limit, else the shallowest
+    for level in range(1 if penalty is None else 1 + MAX_ESCALATIONS):
+        c_run = c.copy()
+        if level:
+            c_run[3 * F:] *= ESCALATION ** level
+        for start in starts:
+            if y0 is None:
+                start = downward_start(lh, x_c, thumb, yaw=0.0 if start is None else start)
+            run = damped_least_squares(residual if penalty is None else penalised, start,
+                                       lower=lo, upper=hi, tol=0.0,
+                                       max_iterations=max_iter, integrate=lh.integrate,
+                                       precisions=c_run, damping_weights=w, step_tol=tol,
+                                       record=True, adaptive=adaptive)
+            tried += 1
+            deep = 0.0 if penalty is None else _deepest(hand, lh, obstacle, run.x)
+            key = (deep > limit, level if deep > limit else 0,
+                   deep if deep > limit else 0.0, run.residual_norm)
+            if res is None or key < best:
+                res, best, c_kept = run, key, c_run
+            if not best[0] and np.mean(np.linalg.norm(
+                    res.residual[:3 * F].reshape(-1, 3), axis=1)) <= restart_error:
+                break
+        if not best[0]:
             break
-    y = res.x
     path = res.path
+    y = res.x
     tips_hist = np.array([seen[p.tobytes()] if p.tobytes() in seen else lh.fingertips(p)
                           for p in path])
     err_hist = np.linalg.norm(tips_hist - aim, axis=2)
@@ -422,4 +456,21 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
                       grasp_type=getattr(space, "grasp_type", ""), hand=hand.name,
                       starts=tried, reached=bool(err_hist[-1].max() <= reach_tol),
                       reach_tol=reach_tol,
-                      objective=float(np.sum(c * np.asarray(res.residual) ** 2)))
+                      objective=_objective(residual, penalty, y, c_kept, F))
+
+
+def _objective(residual, penalty, y: np.ndarray, c: np.ndarray, F: int) -> float:
+    """``sum C r^2`` at ``y`` with the fit's own precisions and penalty rows."""
+    r = residual(y)[0]
+    total = float(np.sum(c[:3 * F] * r ** 2))
+    if penalty is not None:
+        total += float(np.sum(c[3 * F:] * penalty.depths(y) ** 2))
+    return total
+
+
+def _deepest(hand, lh, obstacle, y: np.ndarray) -> float:
+    """The deepest penetration (m) at ``y``: :func:`graspviz.goal.collisions.penetration`."""
+    from .collisions import FINE_SAMPLES, penetration
+
+    return max(penetration(hand, lh.posture(y[6:])[0], vector_to_pose(y), obstacle,
+                           n=FINE_SAMPLES).values())
