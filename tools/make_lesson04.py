@@ -32,8 +32,10 @@ says what graspviz chose where the paper gives no detail."""),
 > be fetched here. graspviz's **reference grasps** are **synthetic** demonstrations: one
 > trial per grasp type of the same generator the grasp spaces are fitted on
 > (`graspviz.demos.synthetic_demonstrations`, seed 0), made on a part of the source mug
-> (its body, its handle, or the mug from above; which part and which synthetic subject is
-> graspviz's choice, stored in `graspviz.warping.REFERENCE_DEMOS`). The mugs are
+> (its body or its handle; which part and which synthetic subject is graspviz's choice,
+> stored in `graspviz.warping.REFERENCE_DEMOS`); the hook's is not a trial but the hand
+> closed on the handle from a pose of graspviz's choice (`graspviz.warping.reference.HOOK_POSE`: the
+> generator's hooks do not touch the handle). The mugs are
 > graspviz's parametric family (`graspviz.warping.mug_family()`); every point set is
 > sampled with a seed."""),
     code("""%matplotlib inline

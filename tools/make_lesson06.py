@@ -260,6 +260,10 @@ inside each other. graspviz therefore gives the estimation the target mug
   inside the mug (signed distance) or inside another finger's capsule, weighted by a
   precision of $(1\\,\\text{mm})^{-2}$, 100 times a fingertip's; the same damped least squares
   (Eq. 8) then trades a fingertip's distance against penetration;
+* a penalty can settle in a minimum with a link deep in the mug: when every start ends with a
+  link more than 1 mm inside (`penetration`, 25 points per link), graspviz runs the starts
+  again with the penalty 10, then 100 times more precise, and keeps the first fit within
+  1 mm (graspviz's choice, `graspviz.goal.collisions.DEFAULT_PENETRATION_LIMIT`);
 * each fingertip is aimed **half a link out** along the mug's normal at its contact, where its
   pad touches the contact; Table I's distance is measured to that point.
 
@@ -289,8 +293,10 @@ as well, which takes over an hour for 50 targets. Beside each row, two **control
 goal postures: **no warp**, the fit to the source mug's own
 reference contacts (what the grasp space and the hand cost without any transfer), and **all
 joints**, the same warped contacts with every joint free within its limits (what the hand's
-reach costs without a grasp space). And the deepest **penetration** of any link into the mug
-or another finger."""),
+reach costs without a grasp space), with the same collision penalty and started from the
+grasp space's goal: it can only lower the objective it shares with that fit, so in every
+trial it ends at or below it (a test checks it). And the deepest **penetration** of any link
+into the mug or another finger."""),
     code("""from graspviz.experiments import shipped_table1, PAPER_TABLE1
 
 data = shipped_table1()

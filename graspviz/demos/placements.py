@@ -15,8 +15,9 @@ how the hand gets onto it (:data:`SETUPS`):
   distal links (tip to tip); the object's centre lies on it and moves towards the thumb
   by :data:`SHARE` of its size as it grows; the pads' targets lie ``size`` either side of
   it (tripod: the index and middle pads side by side, the subject's gap apart);
-* lateral: the object's face against the radial side of the index finger, the thumb's pad
-  on its other face.
+* lateral: the object's face against the radial side of the index finger's proximal
+  phalanx near the PIP, the thumb's pad on its other face straight across (an opposing
+  pair).
 
 Objects that stick out of the hand (pencils, keys, cards) point away from the palm and are
 held :data:`HOLD_MARGIN` inside their near end. Metres, radians (angles in the tables in

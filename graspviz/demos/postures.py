@@ -63,7 +63,7 @@ GRASP_CLASS: dict[str, str] = {
 }
 
 #: The fingers whose tips rest on the object, per type (lateral: the thumb; the index
-#: holds the object with the side of its middle phalanx).
+#: holds the object with the side of its proximal phalanx, near the PIP).
 CONTACT_FINGERS: dict[str, tuple[str, ...]] = {
     "tripod": ("thumb", "index", "middle"), "surrounding": ("thumb", *FINGERS),
     "lateral": ("thumb",), "pinch": ("thumb", "index"), "sphere": ("thumb", *FINGERS),

@@ -26,10 +26,15 @@ graspviz's additions (``collisions=True``, ``controls=True``, the defaults): the
 estimated with the target mug as an obstacle (:mod:`graspviz.goal.collisions`: the
 Allegro links' capsules, 19.6 mm thick, kept out of the mug and out of each other by a
 penalty; each fingertip aimed half a link out along the mug's normal, where its pad
-touches the contact, and the distance measured to that point), every row reports the
+touches the contact, and the distance measured to that point; a fit whose every start
+ends with a link more than 1 mm inside is run again with a stiffer penalty,
+:data:`graspviz.goal.collisions.DEFAULT_PENETRATION_LIMIT`), every row reports the
 deepest penetration, and two control rows of goal postures (:data:`CONTROLS`) tell what
 the grasp space costs without a warp and what the hand's reach costs without a grasp
-space.
+space. The all-joints control starts from the grasp space's goal (its palm pose and its
+joint angles) and descends the same objective (fingertips and collision penalty, without
+the stiffer rerun), so its objective ends at or below the grasp space's in every trial
+(``Table1Row.objective``).
 """
 
 from __future__ import annotations
