@@ -15,8 +15,9 @@ how the hand gets onto it (:data:`SETUPS`):
   distal links (tip to tip); the object's centre lies on it and moves towards the thumb
   by :data:`SHARE` of its size as it grows; the pads' targets lie ``size`` either side of
   it (tripod: the index and middle pads side by side, the subject's gap apart);
-* lateral: the object's face against the radial side of the index finger, the thumb's pad
-  on its other face.
+* lateral: the object's face against the radial side of the index finger's proximal
+  phalanx near the PIP, the thumb's pad on its other face straight across (an opposing
+  pair).
 
 Objects that stick out of the hand (pencils, keys, cards) point away from the palm and are
 held :data:`HOLD_MARGIN` inside their near end. Metres, radians (angles in the tables in
@@ -317,10 +318,12 @@ def _lateral(hand, sizes, names, objs, P, rng) -> PrecisionSetup:
     c, a = chain_state(ch, q[:, ch.q_index])
     c, a = c[:, 0], a[:, 0]                       # joint centres (abd, MCP, PIP, DIP, tip)
     side = unit(a[:, 1])                         # the flexion axis points radially
-    frac = np.clip(0.55 + rng.normal(0.0, 0.08, N), 0.3, 0.8)[:, None]
-    # the object's face rests on the side of the index (its thickest link, the proximal
-    # phalanx, touches; the middle phalanx, 1.25 mm thinner, lies along it)
-    surface = c[:, 2] + frac * (c[:, 3] - c[:, 2]) + 0.5 * max(finger_links()[1]) * side
+    frac = np.clip(0.92 + rng.normal(0.0, 0.03, N), 0.85, 0.98)[:, None]
+    # the object's face rests on the side of the index's proximal phalanx near the PIP
+    # (its thickest link: a face along the finger touches it first; the middle phalanx,
+    # 1.25 mm thinner, lies along it) and the thumb's pad presses it straight against
+    # that point: an opposing pair across the object
+    surface = c[:, 1] + frac * (c[:, 2] - c[:, 1]) + 0.5 * max(finger_links()[1]) * side
     t_t = _thumb_half_thickness(hand)
     T = _sticking_out(names, objs, surface + sizes[:, None] * side, side)
     targets = {"thumb": surface + (2.0 * sizes + t_t)[:, None] * side}

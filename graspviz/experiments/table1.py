@@ -26,10 +26,15 @@ graspviz's additions (``collisions=True``, ``controls=True``, the defaults): the
 estimated with the target mug as an obstacle (:mod:`graspviz.goal.collisions`: the
 Allegro links' capsules, 19.6 mm thick, kept out of the mug and out of each other by a
 penalty; each fingertip aimed half a link out along the mug's normal, where its pad
-touches the contact, and the distance measured to that point), every row reports the
+touches the contact, and the distance measured to that point; a fit whose every start
+ends with a link more than 1 mm inside is run again with a stiffer penalty,
+:data:`graspviz.goal.collisions.DEFAULT_PENETRATION_LIMIT`), every row reports the
 deepest penetration, and two control rows of goal postures (:data:`CONTROLS`) tell what
 the grasp space costs without a warp and what the hand's reach costs without a grasp
-space.
+space. The all-joints control starts from the grasp space's goal (its palm pose and its
+joint angles) and descends the same objective (fingertips and collision penalty, without
+the stiffer rerun), so its objective ends at or below the grasp space's in every trial
+(``Table1Row.objective``).
 """
 
 from __future__ import annotations
@@ -82,8 +87,10 @@ CONTROLS = {
     "no warp": "the fit to the source mug's own reference contacts (no warp, one fit per "
                "grasp space): what the grasp space and the hand cost without any transfer",
     "all joints": "the same warped contacts with every joint free within its limits "
-                  "(graspviz.experiments.space_variant 'joints'): what the hand's own reach "
-                  "costs, without a grasp space",
+                  "(graspviz.experiments.space_variant 'joints'), the same collision "
+                  "penalty, started from the grasp space's goal (so its objective ends at "
+                  "or below the grasp space's): what the hand's own reach costs, without a "
+                  "grasp space",
 }
 
 
@@ -154,6 +161,9 @@ class Table1Row:
         Per trial, the deepest point of the robot hand's link capsules inside the target
         mug or inside another finger at the goal posture, metres
         (:func:`graspviz.goal.collisions.penetration`).
+    objective : ndarray, shape (n,), optional
+        Per trial, the objective the goal estimation minimised
+        (:attr:`graspviz.goal.GoalResult.objective`).
     """
 
     grasp_type: str
@@ -166,6 +176,7 @@ class Table1Row:
     converged: np.ndarray
     fingers: tuple[str, ...]
     penetration: np.ndarray | None = None
+    objective: np.ndarray | None = None
 
     @property
     def mean(self) -> float:
@@ -196,7 +207,9 @@ class Table1Row:
                 else float(np.mean(self.penetration)),
                 "errors_m": [float(e) for e in self.errors],
                 "penetration_m": None if self.penetration is None
-                else [float(e) for e in self.penetration]}
+                else [float(e) for e in self.penetration],
+                "objective": None if self.objective is None
+                else [float(e) for e in self.objective]}
 
 
 @dataclass(frozen=True)
@@ -346,15 +359,18 @@ def fingertip_error_table(n: int = 50, seed: int = 0,
     missed = 0
     estimate = dict(estimate or {})
     rng = np.random.default_rng(seed)
-    keys = ("err", "fing", "sec", "cpu", "it", "conv", "pen")
+    keys = ("err", "fing", "sec", "cpu", "it", "conv", "pen", "obj")
     data = {t: {k: [] for k in keys} for t in types}
     joints = {t: {k: [] for k in keys} for t in types}
     joint_spaces = {t: space_variant(spaces[t], "joints") for t in types} if controls else {}
 
-    def fit(space, contacts, names, obstacle, rec, robot_=None, dmp=None):
+    def fit(space, contacts, names, obstacle, rec, robot_=None, dmp=None, y0=None):
         t0, c0 = time.perf_counter(), time.process_time()
+        # the all-joints fit from the grasp space's goal: no escalation of the penalty
+        # (it would change the objective it descends), so it ends at or below it
+        kw = estimate if y0 is None else {**estimate, "y0": y0, "penetration_limit": 1.0}
         goal = estimate_goal(robot_hand, space, contacts, fingers=names,
-                             obstacle=obstacle if collisions else None, **estimate)
+                             obstacle=obstacle if collisions else None, **kw)
         sec, cpu = time.perf_counter() - t0, time.process_time() - c0
         tips, arm_reached = after_grasp_fingertips(robot_hand, goal, robot_, dmp)
         aim = pad_targets(robot_hand, obstacle, contacts, names) if collisions else contacts
@@ -367,7 +383,18 @@ def fingertip_error_table(n: int = 50, seed: int = 0,
         rec["it"].append(goal.iterations)
         rec["conv"].append(goal.converged)
         rec["pen"].append(max(pen.values()))
+        rec["obj"].append(goal.objective)
+        rec.setdefault("goal", []).append(goal)
         return arm_reached
+
+    def joints_start(joint_space, goal):
+        # the grasp space's goal as a start of the all-joints fit: the same palm pose and
+        # the same joint angles (K = I, latent = q - m); the damped least squares only
+        # takes steps that lower the objective, so it ends at or below the grasp's
+        y = np.asarray(goal.history[-1], dtype=float)
+        g = np.clip(np.asarray(goal.q) - joint_space.mean, joint_space.latent_lower,
+                    joint_space.latent_upper)
+        return np.concatenate([y[:6], g])
 
     fingers = {}
     start, cpu_start = time.perf_counter(), time.process_time()
@@ -381,7 +408,8 @@ def fingertip_error_table(n: int = 50, seed: int = 0,
             contacts, names = contacts_for_hand(robot_hand, w.map_contacts(refs[t]))
             missed += not fit(spaces[t], contacts, names, target, data[t], robot, dmps.get(t))
             if controls:
-                fit(joint_spaces[t], contacts, names, target, joints[t])
+                fit(joint_spaces[t], contacts, names, target, joints[t],
+                    y0=joints_start(joint_spaces[t], data[t]["goal"][-1]))
             fingers[t] = names
         if progress is not None:
             progress((i + 1) / n, f"trial {i + 1}/{n}")
@@ -393,7 +421,8 @@ def fingertip_error_table(n: int = 50, seed: int = 0,
         return {t: Table1Row(t, PAPER_TABLE1.get(t), np.array(d["err"]),
                              np.array(d["fing"]), np.array(d["sec"]), np.array(d["cpu"]),
                              np.array(d["it"]), np.array(d["conv"]), names_of[t],
-                             np.array(d["pen"])) for t, d in records.items()}
+                             np.array(d["pen"]), np.array(d["obj"]))
+                for t, d in records.items()}
 
     control_rows = {}
     if controls:
