@@ -18,6 +18,9 @@ Inputs (``Controller.INPUTS`` lists them with ranges and defaults):
   mass) and ``object_yaw`` (radians, about the world ``z``);
 * ``q``: the hand's joint configuration ``(nq,)`` (radians, each joint inside its limits),
   set directly or through a stage (the grasp space's synergy);
+* ``arm_q``: a robot's arm joints ``(n_arm,)`` (radians, ``robot.arm_joint_names`` order,
+  each inside its limits), or ``None`` for the arm at its home pose; a new hand or robot
+  puts the arm home again (``set_arm_joint`` sets one joint);
 * ``options``: per-stage settings, ``{"preshape": {"include_thumb": True}}``, each checked
   here, at ``set()``, by its stage's :attr:`~graspviz.pipeline.Stage.option_specs` (a range
   or choices), not when the stage runs;
@@ -52,7 +55,14 @@ import numpy as np
 from . import objects, robots
 from ._checks import check_real, short_repr
 from .errors import InputError, StageError
-from .inputs import InputSpec, check_options, check_q, check_size_dict, check_sizes
+from .inputs import (
+    InputSpec,
+    check_arm_q,
+    check_options,
+    check_q,
+    check_size_dict,
+    check_sizes,
+)
 from .pipeline import Progress, Stage
 from .scene import Scene
 
@@ -71,6 +81,8 @@ INPUTS: dict[str, InputSpec] = {
         InputSpec("object_z", 0.06, 0.0, 0.8, unit="m", doc="object centre of mass, world z"),
         InputSpec("object_yaw", 0.0, -math.pi, math.pi, unit="rad", doc="rotation about z"),
         InputSpec("q", None, unit="rad", doc="hand joint configuration (nq,)"),
+        InputSpec("arm_q", None, unit="rad",
+                  doc="arm joints (n_arm,) in robot.arm_joint_names order, or None: home"),
         InputSpec("options", {}, doc="per-stage options {stage: {option: value}}"),
     )
 }
@@ -220,6 +232,8 @@ class Controller:
             return check_options(value, self._all_stages)
         if name == "q":
             return check_q(self.hand, value)
+        if name == "arm_q":
+            return None if value is None else check_arm_q(self.robot_model, value)
         return self.input_specs[name].check(value)
 
     def set(self, **inputs: Any) -> list[str]:
@@ -229,10 +243,11 @@ class Controller:
         Then the stages whose results stay current may derive further inputs from the
         change (:meth:`graspviz.pipeline.Stage.follow_inputs`: a synergy moves the hand).
         """
-        if "q" in inputs and {"hand", "robot"} & set(inputs):
-            # q is checked against the current hand's joints: it cannot come with a new hand
-            raise InputError("set hand/robot and q in separate calls (q has the new hand's "
-                             "nq only once the hand is chosen)", "q")
+        for joints in ("q", "arm_q"):
+            if joints in inputs and {"hand", "robot"} & set(inputs):
+                # checked against the current model's joints: not with a new model
+                raise InputError(f"set hand/robot and {joints} in separate calls ({joints} "
+                                 f"has the new model's joints only once it is chosen)", joints)
         checked = {name: self._check(name, value) for name, value in inputs.items()}
         if "object_size" in checked or "object" in checked:
             kind = checked.get("object", self._inputs["object"])
@@ -255,6 +270,9 @@ class Controller:
             self._cache.pop("hand", None)
             self._cache.pop("robot", None)
             self._hand_q = None
+            if self._inputs["arm_q"] is not None:  # a new model's arm starts at home
+                self._inputs["arm_q"] = None
+                changed["arm_q"] = None
         if checked.get("q") is not None:
             self._hand_q = checked["q"].copy()
             changed["q"] = self._hand_q
@@ -293,6 +311,43 @@ class Controller:
         q = self.hand_q.copy()
         q[i] = v
         return self.set(q=q)
+
+    def set_arm_joint(self, joint_name: str, value: float) -> list[str]:
+        """Set one arm joint of the robot (radians; ``InputError`` outside its limits or
+        without a robot); the other arm joints stay where they are."""
+        robot = self.robot_model
+        if robot is None:
+            raise InputError("no robot is selected (robot=None): there is no arm joint to "
+                             "set", "arm_q", joint_name)
+        if not isinstance(joint_name, str) or joint_name not in robot.arm_joint_names:
+            raise InputError(f"robot {self._inputs['robot']!r} has no arm joint "
+                             f"{short_repr(joint_name)}; arm joints are "
+                             f"{list(robot.arm_joint_names)}", "arm_q", joint_name)
+        q = self.arm_q.copy()
+        q[robot.arm_joint_names.index(joint_name)] = check_real(joint_name, value, unit="rad")
+        return self.set(arm_q=q)
+
+    @property
+    def arm_q(self) -> np.ndarray:
+        """The arm's joints ``(n_arm,)`` radians, ``robot.arm_joint_names`` order (its home
+        pose until set; ``StageError`` without a robot)."""
+        robot = self.robot_model
+        if robot is None:
+            raise StageError("no robot is selected (robot=None)")
+        q = self._inputs["arm_q"]
+        return (robot.q_home[robot.arm_q_indices] if q is None else q).copy()
+
+    def stale(self) -> list[str]:
+        """Stages whose result is current but put the hand in a posture it has left since
+        (:meth:`graspviz.pipeline.Stage.hand_state`): the view hides what they draw
+        (``scene(include_stale=False)``)."""
+        out = []
+        for name in self.done:
+            state = self.stage(name).hand_state(self, self.results[name])
+            if state is not None and not np.allclose(np.asarray(state[0], dtype=float),
+                                                     self.hand_q, atol=1e-9):
+                out.append(name)
+        return out
 
     def invalidate(self, *names: str) -> list[str]:
         """Drop the results of stages reading any of ``names`` (inputs, or pseudo-inputs a
@@ -361,11 +416,14 @@ class Controller:
 
     @property
     def robot_q(self) -> np.ndarray:
-        """The whole robot's configuration with the current hand joints."""
+        """The whole robot's configuration: the arm at ``arm_q``, the current hand joints."""
         robot = self.robot_model
         if robot is None:
             raise StageError("no robot is selected (robot=None)")
-        return robot.with_hand_q(robot.q_home, self.hand_q)
+        q = robot.q_home.copy()
+        if self._inputs["arm_q"] is not None:
+            q[robot.arm_q_indices] = self._inputs["arm_q"]
+        return robot.with_hand_q(q, self.hand_q)
 
     def _make_object(self, kind: str, sizes: dict) -> objects.Shape:
         return objects.make_object(kind, **sizes)
@@ -481,8 +539,9 @@ class Controller:
             self._cache["object_mesh"] = self.object.mesh()
         return self._cache["object_mesh"]
 
-    def scene(self) -> Scene:
-        """Everything to draw now: the object, the hand (or robot) and each stage's result."""
+    def scene(self, include_stale: bool = True) -> Scene:
+        """Everything to draw now: the object, the hand (or robot) and each stage's result
+        (without the results of :meth:`stale` when ``include_stale`` is false)."""
         scene = Scene()
         vertices, faces = self.object_mesh()
         obj = self.object
@@ -493,8 +552,9 @@ class Controller:
                             self.T_robot_base_to_world)
         else:
             scene.add_robot("hand", self._inputs["hand"], self.hand_q, self.T_hand_to_world)
+        hidden = set() if include_stale else set(self.stale())
         for stage in self._pipeline():
-            if stage.name in self.results:
+            if stage.name in self.results and stage.name not in hidden:
                 stage.draw(self, self.results[stage.name], scene)
         return scene
 

@@ -30,9 +30,10 @@ from .errors import InputError
 
 if TYPE_CHECKING:  # pragma: no cover
     from .pipeline import Stage
-    from .robots import Hand
+    from .robots import Hand, Robot
 
-__all__ = ["InputSpec", "check_options", "check_q", "check_size_dict", "check_sizes"]
+__all__ = ["InputSpec", "check_arm_q", "check_options", "check_q", "check_size_dict",
+           "check_sizes"]
 
 #: How far (radians) ``q`` may pass a joint limit (rounding).
 LIMIT_TOLERANCE = 1e-9
@@ -102,6 +103,24 @@ def _is_choice(value: Any, choice: Any) -> bool:
     if isinstance(choice, str):
         return isinstance(value, str) and str(value) == choice
     return value is choice or (type(value) is type(choice) and value == choice)
+
+
+def check_arm_q(robot: Robot | None, value: Any) -> np.ndarray:
+    """``value`` as the arm joints ``(n_arm,)`` of ``robot`` (``robot.arm_joint_names``
+    order): real numbers (radians), each inside its joint's limits (``InputError`` naming
+    ``arm_q``, the joint and its range; also without a robot)."""
+    if robot is None:
+        raise InputError("arm_q needs a robot (robot=None has no arm)", "arm_q", value)
+    idx = robot.arm_q_indices
+    q = check_array("arm_q", value, (len(idx),), unit="rad")
+    lower = np.asarray(robot.model.lowerPositionLimit)[idx]
+    upper = np.asarray(robot.model.upperPositionLimit)[idx]
+    outside = np.flatnonzero((q < lower - LIMIT_TOLERANCE) | (q > upper + LIMIT_TOLERANCE))
+    if outside.size:
+        i = int(outside[0])
+        raise InputError(f"arm_q[{i}] ({robot.arm_joint_names[i]}) must be in "
+                         f"[{lower[i]:.4g}, {upper[i]:.4g}] rad, got {q[i]:.6g}", "arm_q", value)
+    return q
 
 
 def check_q(hand: Hand, value: Any) -> np.ndarray:

@@ -87,8 +87,8 @@ class RolloutStage(Stage):
 
     name = "rollout"
     title = "Reach and grasp with latent DMPs (seed 001)"
-    inputs = ("hand", "robot", "grasp_type", "object", "object_size", "object_x", "object_y",
-              "object_z", "object_yaw")
+    inputs = ("hand", "robot", "arm_q", "grasp_type", "object", "object_size", "object_x",
+              "object_y", "object_z", "object_yaw")
     option_specs = (
         InputSpec("n_basis", 30, 1, MAX_BASIS, integer=True,
                   doc="basis functions of each latent DMP"),
