@@ -449,6 +449,15 @@ class Controller:
     def _pipeline(self) -> list[Stage]:
         return [s for s in self._all_stages if s.applies(self)]
 
+    def input_owner(self, name: str) -> str | None:
+        """The name of the stage that declares input ``name`` (``None`` for the
+        controller's own inputs; ``InputError`` for an unknown input)."""
+        if not isinstance(name, str) or name not in self.input_specs:
+            raise InputError(f"unknown input {short_repr(name)}; inputs are "
+                             f"{sorted(self.input_specs)}", "input", name)
+        owner = self._input_owner.get(name)
+        return None if owner is None else owner.name
+
     def stage(self, name: str) -> Stage:
         """The stage object called ``name``."""
         for s in self._all_stages:

@@ -222,11 +222,11 @@ app"""),
 from graspviz.exercises.synergies import RECORD_SOLUTION
 from graspviz.viz.lessons import CheckButton
 
-CheckButton(lambda: check_record_exercise(app, app.record_name.value, hand="allegro"),
+CheckButton(lambda: check_record_exercise(app, app.sections["record"].name_box.value, hand="allegro"),
             solution=RECORD_SOLUTION,
             explanation="What the joint sliders and the Record button call, from Python:")"""),
     code("""# in JupyterLab: run this cell after recording (the app brings its Record errors)
-print(check_record_exercise(app, app.record_name.value, hand="allegro"))"""),
+print(check_record_exercise(app, app.sections["record"].name_box.value, hand="allegro"))"""),
     md("""## What to notice
 
 * On whole trajectories (seed 001's fit, the default) the first synergy's loadings have one

@@ -154,13 +154,13 @@ class JointsSection(Section):
 
     def build(self) -> None:
         """Make the sliders for the current hand (and arm)."""
-        c, app = self.c, self.app
+        c = self.c
         hand = c.hand
         self.hand_rows, self.arm_rows = {}, {}
         children: list[W.Widget] = []
         robot = c.robot_model
         if robot is not None:
-            q = app.robot_q()
+            q = c.robot_q
             lo, hi = robot.model.lowerPositionLimit, robot.model.upperPositionLimit
             children.append(W.HTML("<i>arm: moves the palm and every finger</i>"))
             for k, (name, i) in enumerate(zip(robot.arm_joint_names, robot.arm_q_indices,
@@ -201,10 +201,10 @@ class JointsSection(Section):
 
     def _on_arm(self, name: str, change: dict) -> None:
         row, robot = self.arm_rows[name], self.c.robot_model
-        i = robot.arm_q_indices[robot.arm_joint_names.index(name)]
-        if is_echo(row.slider, change["new"], self.app.robot_q()[i]):
+        if is_echo(row.slider, change["new"],
+                   self.c.arm_q[robot.arm_joint_names.index(name)]):
             return
-        self.app.arm_q[name] = float(change["new"])
+        self.c.set_arm_joint(name, change["new"])
         self.app.redraw()
         row.update_degrees(change["new"])
         self.app.frame_if_needed()
@@ -220,7 +220,7 @@ class JointsSection(Section):
             for name, row in self.hand_rows.items():
                 row.show(q[c.hand.q_index(name)])
             if self.arm_rows:
-                robot, rq = c.robot_model, self.app.robot_q()
+                robot, rq = c.robot_model, c.robot_q
                 for name, i in zip(robot.arm_joint_names, robot.arm_q_indices, strict=True):
                     if name in self.arm_rows:
                         self.arm_rows[name].show(rq[i])

@@ -14,32 +14,16 @@ own callbacks, and after every notebook cell (IPython's ``post_run_cell``), so h
 calls such as ``app.controller.run()`` show too. The view frames the hand, robot and
 object whenever the model or the object changes, or something leaves the view.
 
-"Save HTML" has two modes (:data:`SAVE_MODES`):
-
-* ``"download"`` (under Voila, hence under ``graspviz class``): the kernel sends the page
-  to the student's browser over the widget's comm, and the browser saves it as a download
-  on the student's own machine. Nothing is written on the server's disk, whatever a client
-  sends to the widgets.
-* ``"file"`` (JupyterLab on one's own machine): the page is written inside the app's
-  ``html_dir``. The name typed is a bare file name ending in ``.html`` (no path separator,
-  no ``..``, no control character), and an existing file is replaced only when the
-  "overwrite" box is ticked, by renaming a fresh file over it (a symbolic link there is
-  replaced, never followed).
-
-The mode is ``"download"`` when the kernel runs under Voila (Voila puts ``VOILA_BASE_URL``
-in every kernel's environment) or ``graspviz class`` (``GRASPVIZ_CLASS``), else
-``"file"``; ``App(save_mode=...)`` chooses it explicitly.
+The toolbar, the error area, the layout, "Save HTML" and its two modes are those of every
+lesson panel (:class:`graspviz.viz.lesson_panel.LessonPanel`). The panel draws what the
+controller says: ``controller.scene(include_stale=False)`` (the arm at the controller's
+``arm_q``, without the markers of a result the hand has moved away from,
+:meth:`graspviz.controller.Controller.stale`).
 """
 
 from __future__ import annotations
 
 import functools
-import html
-import os
-import tempfile
-import traceback
-import unicodedata
-import uuid
 import weakref
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
@@ -50,10 +34,16 @@ import ipywidgets as W
 import numpy as np
 
 from graspviz.controller import Controller
-from graspviz.errors import InputError
 from graspviz.scene import Scene
 
 from .joints import JointsSection
+from .lesson_panel import (
+    MAX_NAME_BYTES,
+    SAVE_MODES,
+    SERVED_ENV,
+    LessonPanel,
+    default_save_mode,
+)
 from .pipeline_sections import GraspSection, RecordSection, StagesSection
 from .sections import (
     MODELS,
@@ -63,7 +53,6 @@ from .sections import (
     ObjectSection,
     PoseSection,
     Section,
-    error_box,
 )
 from .viewer import DEFAULT_CAMERA, Viewer
 
@@ -89,22 +78,8 @@ LESSON_03 = ("grasp", "record", "stages", "joints")
 #: other joints, the synergy sliders): Jupyter drops messages above ~1000/s.
 SYNC_INTERVAL = 0.12
 
-#: Longest file name (UTF-8 bytes) "Save HTML" accepts.
-MAX_NAME_BYTES = 200
-#: What "Save HTML" does: send the page to the browser as a download, or write a file.
-SAVE_MODES = ("download", "file")
-#: Environment variables whose presence means a served app (Voila, ``graspviz class``).
-SERVED_ENV = ("VOILA_BASE_URL", "VOILA_KERNEL_ID", "GRASPVIZ_CLASS")
-
-
-def default_save_mode(environ: Any = None) -> str:
-    """``"download"`` if the kernel is served (any of :data:`SERVED_ENV` is set in
-    ``environ``, ``os.environ`` by default), else ``"file"``."""
-    env = os.environ if environ is None else environ
-    return "download" if any(env.get(k) for k in SERVED_ENV) else "file"
-
-__all__ = ["App", "LESSON_01", "LESSON_02", "LESSON_03", "MODELS", "SAVE_MODES", "SECTIONS",
-           "SIZE_RANGES", "default_save_mode"]
+__all__ = ["App", "LESSON_01", "LESSON_02", "LESSON_03", "MAX_NAME_BYTES", "MODELS",
+           "SAVE_MODES", "SECTIONS", "SERVED_ENV", "SIZE_RANGES", "default_save_mode"]
 
 _LIVE: weakref.WeakSet = weakref.WeakSet()
 _HOOKED = False
@@ -130,7 +105,7 @@ def _hook_cells() -> None:
         _HOOKED = True
 
 
-class App:
+class App(LessonPanel):
     """The notebook app: a 3-D view plus sections of widgets, bound to one controller.
 
     Parameters
@@ -153,24 +128,20 @@ class App:
         are the lessons' panels.
     """
 
+    #: CSS class of the App's error boxes (the browser tours look for it).
+    error_class = "graspviz-error"
+
     def __init__(self, controller: Controller | None = None, viewer: Viewer | None = None,
                  joints: bool = True, html_dir: str | Path = ".",
                  sections: Any = None, save_mode: str | None = None) -> None:
-        self.controller = controller or Controller()
-        self.viewer = viewer or Viewer(camera_position=DEFAULT_CAMERA)
-        self.viewer.scene_source = self.current_scene
-        self.html_dir = Path(html_dir)
-        self.save_mode = default_save_mode() if save_mode is None else save_mode
-        if self.save_mode not in SAVE_MODES:
-            raise InputError(f"save_mode must be one of {list(SAVE_MODES)}, got "
-                             f"{save_mode!r}", "save_mode", save_mode)
-        self.downloads_sent = 0  # pages sent to the browser by "Save HTML" (download mode)
-        self.errors: list[str] = []  # every message shown, for tests and the curious
-        self.record_errors: list[str] = []  # what the Record button raised
-        self.arm_q: dict[str, float] = {}  # arm joints the student moved (radians)
-        self.controller.progress = self._on_progress
         self._quiet = 0  # > 0 while the app itself moves widgets
         self._quiet_generation = 0  # numbers the outermost quiet() blocks
+        super().__init__(controller or Controller(),
+                         viewer or Viewer(camera_position=DEFAULT_CAMERA),
+                         html_dir=html_dir, save_mode=save_mode)
+        self.viewer.scene_source = self.current_scene
+        self.record_errors: list[str] = []  # what the Record button raised
+        self.controller.progress = self._on_progress
         self._later_handle: Any = None
         self._later_sections: set[str] = set()
         names = list(SECTIONS) if sections is None else list(sections)
@@ -180,74 +151,15 @@ class App:
         if not joints and "joints" in names:
             names.remove("joints")
         self.show_joints = "joints" in names
-        self.error_area = W.HTML(layout=W.Layout(min_height="0px", width="100%"))
-
-        # the shared view toolbar
-        self.reset_view_button = W.Button(description="Reset view", icon="crosshairs",
-                                          tooltip="frame the hand, robot and object again",
-                                          layout=W.Layout(width="110px"))
-        self.save_button = W.Button(description="Save HTML", icon="download",
-                                    tooltip="save the current scene as a standalone page",
-                                    layout=W.Layout(width="110px"))
-        self.save_name = W.Text(value="graspviz_scene.html", layout=W.Layout(width="200px"))
-        self.save_overwrite = W.Checkbox(value=False, description="overwrite", indent=False,
-                                         layout=W.Layout(width="100px"))
-        self.save_result = W.HTML()
-        if self.save_mode == "download":  # the browser saves it: nothing to overwrite here
-            self.save_overwrite.layout.display = "none"
-            self.save_button.tooltip = ("download the current scene as a standalone page "
-                                        "(your browser saves it)")
-        # classes for scripts and browser tests (the text box has no label of its own)
-        self.save_name.add_class("graspviz-save-name")
-        self.save_overwrite.add_class("graspviz-save-overwrite")
-        self.reset_view_button.on_click(self.guard(lambda _: self.frame()))
-        self.save_button.on_click(self.guard(self._on_save))
-        self.toolbar = W.HBox([self.reset_view_button, self.save_button, self.save_name,
-                               self.save_overwrite, self.save_result],
-                              layout=W.Layout(align_items="center"))
-
         self.sections: dict[str, Section] = {}
         for name in SECTIONS:
             if name in names:
                 self.sections[name] = SECTIONS[name](self)
-        self._alias_widgets()
-        controls = W.VBox([s.widget for s in self.sections.values()],
-                          layout=W.Layout(width="440px", min_width="440px"))
-        view = self.viewer.widget if self.viewer.widget is not None else W.HTML(
-            self.viewer._iframe_html())
-        view.layout = W.Layout(flex="1 1 auto", min_width="320px")
-        self.widget = W.VBox([self.toolbar, self.error_area,
-                              W.HBox([view, controls], layout=W.Layout(width="100%"))])
+        self.build([s.widget for s in self.sections.values()])
         self.guard(self.refresh)()
         self.guard(self.frame)()
         _LIVE.add(self)
         _hook_cells()
-
-    def _alias_widgets(self) -> None:
-        """The widgets under their historic names (``app.model``, ``app.step_button``...)."""
-        s = self.sections
-        if "model" in s:
-            self.model = s["model"].dropdown
-        if "object" in s:
-            self.object_kind, self.size_box = s["object"].kind, s["object"].size_box
-        if "pose" in s:
-            self.pose = s["pose"].sliders
-        if "grasp" in s:
-            g = s["grasp"]
-            self.grasp_type, self.synergy, self.synergy_note = g.grasp_type, g.synergy, g.note
-        if "record" in s:
-            r = s["record"]
-            self.record_name, self.record_button, self.record_result = (r.name_box, r.button,
-                                                                        r.result)
-        if "stages" in s:
-            st = s["stages"]
-            self.step_button, self.run_button, self.reset_button = st.buttons
-            self.stage_view, self.progress = st.stage_view, st.progress
-            self.progress_text, self.stage_status = st.progress_text, st.status
-        if "joints" in s:
-            self.joint_box = s["joints"].box_widget
-        if "fingertips" in s:
-            self.fingertip_view = s["fingertips"].view
 
     @property
     def joint_sliders(self) -> dict[str, W.FloatSlider]:
@@ -260,10 +172,6 @@ class App:
         """The arm's joint sliders by joint name (empty for a hand alone)."""
         joints = self.sections.get("joints")
         return {n: r.slider for n, r in joints.arm_rows.items()} if joints is not None else {}
-
-    # -- display --------------------------------------------------------------------------
-    def _repr_mimebundle_(self, **kwargs: Any) -> Any:
-        return self.widget._repr_mimebundle_(**kwargs)
 
     # -- error handling -------------------------------------------------------------------
     @contextmanager
@@ -281,7 +189,9 @@ class App:
         """Wrap a callback so that any exception is shown next to its control.
 
         The message goes to ``section.message`` (or the panel's error area) and to
-        :attr:`errors`; a successful call clears that area.
+        :attr:`errors`; a successful call clears that area. While the app itself moves
+        widgets (:meth:`quiet`) the callback is not called; after an error, the widgets
+        show what the controller kept.
         """
         area = section.message if section is not None else self.error_area
 
@@ -305,73 +215,21 @@ class App:
 
         return wrapped
 
-    #: Old name of :meth:`guard`.
-    _guard = guard
-
-    def show_error(self, exc: BaseException, area: W.HTML | None = None) -> None:
-        """Show ``exc`` as a readable message (details folded) in ``area``."""
-        self.errors.append(f"{type(exc).__name__}: {exc}")
-        details = "".join(traceback.format_exception(exc))[-3000:]
-        (area or self.error_area).value = error_box(exc, details)
-
     # -- state ----------------------------------------------------------------------------
-    def robot_q(self) -> np.ndarray:
-        """The robot's configuration as shown: the controller's, with the arm joints the
-        student moved (the controller keeps the arm at its home pose)."""
-        c = self.controller
-        q = c.robot_q.copy()
-        robot = c.robot_model
-        for name, i in zip(robot.arm_joint_names, robot.arm_q_indices, strict=True):
-            if name in self.arm_q:
-                q[i] = self.arm_q[name]
-        return q
-
-    def moved_away(self) -> list[str]:
-        """Stages whose result put the hand in a posture it has left since."""
-        c = self.controller
-        out = []
-        for name in c.done:
-            state = c.stage(name).hand_state(c, c.results[name])
-            if state is not None and not np.allclose(np.asarray(state[0], dtype=float),
-                                                     c.hand_q, atol=1e-9):
-                out.append(name)
-        return out
-
     def current_scene(self) -> Scene:
-        """What the view shows: the controller's scene, with the arm where the student
-        put it, and without the markers of a result the hand has moved away from."""
-        c = self.controller
-        scene = c.scene()
-        if c.robot_model is not None and self.arm_q:
-            for item in scene.robots:
-                if item.name == "robot":
-                    item.q = self.robot_q()
-        for name in self.moved_away():
-            scene.meshes, scene.points, scene.lines, scene.trajectories, scene.labels = (
-                [i for i in group if not i.name.startswith(name + "/")]
-                for group in (scene.meshes, scene.points, scene.lines, scene.trajectories,
-                              scene.labels))
-            scene.robots = [r for r in scene.robots if not r.name.startswith(name + "/")]
-            probe = Scene()
-            c.stage(name).draw(c, c.results[name], probe)
-            if probe.animation is not None:
-                scene.animation = None
-        return scene
+        """What the view shows: the controller's scene without the results it says are
+        stale (:meth:`graspviz.controller.Controller.stale`)."""
+        return self.controller.scene(include_stale=False)
 
     def fingertips(self) -> np.ndarray:
-        """Fingertip positions ``(F, 3)`` metres in the world, as shown."""
-        c = self.controller
-        robot = c.robot_model
-        if robot is None or not self.arm_q:
-            return c.fingertips()
-        T = c.T_robot_base_to_world
-        return robot.fingertips(self.robot_q()) @ T[:3, :3].T + T[:3, 3]
+        """Fingertip positions ``(F, 3)`` metres in the world
+        (:meth:`graspviz.controller.Controller.fingertips`)."""
+        return self.controller.fingertips()
 
     # -- callbacks shared by the sections ---------------------------------------------------
     def set_model(self, hand: str, robot: str | None) -> None:
         """Switch to another hand or robot (its arm at home), rebuild, redraw and frame."""
         self.controller.set(hand=hand, robot=robot)
-        self.arm_q = {}
         self.refresh()
         self.frame()
 
@@ -430,118 +288,7 @@ class App:
             self._later_handle = None
         self._later_sections = set()
 
-    def frame(self) -> None:
-        """Aim the view at the hand, robot and object (the reset-view button)."""
-        self.viewer.frame(self.viewer.last_scene)
-
     def frame_if_needed(self) -> None:
         """Frame again only if something left the framed sphere."""
         if not self.viewer.frames():
             self.frame()
-
-    def _on_save(self, _button: Any) -> None:
-        self.save_result.value = ""
-        if self.save_mode == "download":
-            name, size = self.send_download(self.save_name.value)
-            self.save_result.value = (f"sent <code>{html.escape(name)}</code> "
-                                      f"({size / 1e3:.0f} kB) to your browser, which saves "
-                                      f"it")
-            return
-        path = self.save_named(self.save_name.value, overwrite=self.save_overwrite.value)
-        self.save_overwrite.value = False  # every overwrite is asked for again
-        self.save_result.value = f"saved <code>{html.escape(str(path))}</code>"
-
-    def send_download(self, name: str) -> tuple[str, int]:
-        """What "Save HTML" does in ``"download"`` mode: send the scene's standalone page
-        to the browser, which saves it as the download ``name``. Nothing is written on
-        this machine's disk.
-
-        ``name`` follows :meth:`check_name`'s rules. Returns ``(name, bytes sent)``.
-        Raises :class:`~graspviz.errors.InputError` if the view has no widget (a meshcat
-        server view cannot carry a download).
-        """
-        name = self.check_name(name)
-        widget = self.viewer.widget
-        if widget is None:
-            raise InputError("this view is a meshcat server, not a widget: it cannot send a "
-                             "download; use save_html(path) from code", "viewer", None)
-        self.viewer.flush()
-        data = self.viewer.static_html().encode("utf-8")
-        self.downloads_sent += 1
-        widget.send({"type": "download", "name": name, "mime": "text/html",
-                     "id": uuid.uuid4().hex}, [data])
-        return name, len(data)
-
-    def check_name(self, name: str) -> str:
-        """``name`` if it is a bare file name ending in ``.html``, at most
-        :data:`MAX_NAME_BYTES` bytes, with no path separator, no ``..``, no control
-        character and no leading dot; else :class:`~graspviz.errors.InputError`."""
-        if not isinstance(name, str) or not name.strip():
-            raise InputError("give a file name ending in .html", "file name", name)
-        seps = {"/", "\\", os.sep, os.altsep} - {None}
-        if any(sep in name for sep in seps):
-            where = self.html_dir if self.save_mode == "file" else "your downloads"
-            raise InputError(f"the file name must be a bare name (it is saved in "
-                             f"{where}), with no path separator, got {name!r}",
-                             "file name", name)
-        if ".." in name or name.startswith("."):
-            raise InputError(f"the file name must not contain '..' nor start with '.', got "
-                             f"{name!r}", "file name", name)
-        if any(unicodedata.category(ch) in ("Cc", "Cf") for ch in name):
-            raise InputError(f"the file name must not contain control characters (nor format "
-                             f"characters such as a right-to-left override), got {name!r}",
-                             "file name", name)
-        if len(name.encode("utf-8", "surrogatepass")) > MAX_NAME_BYTES:
-            raise InputError(f"the file name must be at most {MAX_NAME_BYTES} bytes long",
-                             "file name", name)
-        if not name.lower().endswith(".html"):
-            raise InputError(f"the file name must end in .html, got {name!r}",
-                             "file name", name)
-        return name
-
-    def save_named(self, name: str, overwrite: bool = False) -> Path:
-        """What "Save HTML" does in ``"file"`` mode: save the scene as the file ``name``
-        inside ``html_dir``.
-
-        ``name`` follows :meth:`check_name`'s rules. An existing file is replaced only with
-        ``overwrite=True`` (``FileExistsError`` otherwise). Returns the path written.
-        """
-        if self.save_mode != "file":
-            raise InputError(f"Save HTML writes no file in {self.save_mode!r} mode (the "
-                             f"browser saves the download)", "save_mode", self.save_mode)
-        name = self.check_name(name)
-        return self.save_html(self.html_dir / name, overwrite=overwrite)
-
-    def save_html(self, path: str | Path, overwrite: bool = False) -> Path:
-        """Save the current scene (and animation) as a standalone HTML page at ``path``.
-
-        The Python API (any directory: code can write anywhere anyway); the button goes
-        through :meth:`save_named`. An existing file is replaced only with
-        ``overwrite=True``, by renaming a freshly written file over it (a symbolic link is
-        replaced, never followed); else ``FileExistsError``.
-        """
-        path = Path(path)
-        if path.suffix.lower() != ".html":
-            raise InputError(f"the file name must end in .html, got {path.name!r}",
-                             "file name", path.name)
-        self.viewer.flush()
-        page = self.viewer.static_html()
-        if not overwrite:
-            try:
-                with open(path, "x", encoding="utf-8") as fh:  # O_EXCL: never follows a link
-                    fh.write(page)
-            except FileExistsError:
-                raise FileExistsError(f"{path.name} exists in {path.parent}; tick "
-                                      f"'overwrite' (overwrite=True) to replace it, or choose "
-                                      f"another name") from None
-            return path
-        fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".graspviz-", suffix=".html.tmp")
-        try:
-            with os.fdopen(fd, "w", encoding="utf-8") as fh:
-                fh.write(page)
-            os.chmod(tmp, 0o644)
-            os.replace(tmp, path)
-        except BaseException:
-            Path(tmp).unlink(missing_ok=True)
-            raise
-        return path

@@ -49,10 +49,11 @@ class GraspSection(Section):
 
     def _on_grasp_type(self, change: dict) -> None:
         c = self.c
-        had_space = getattr(c, "grasp_space", None) is not None
+        owner = c.input_owner("grasp_type")  # the stage whose inputs this section sets
+        had_space = owner is not None and owner in c.results
         c.set(grasp_type=change["new"])
-        if had_space and "grasp_space" in c.stages:
-            c.run_stage("grasp_space")  # cheap (a cached PCA): keep the sliders alive
+        if had_space and owner in c.stages:
+            c.run_stage(owner)  # its result came from these sliders: keep them alive
         self.app.refresh()
 
     def _on_synergy(self, k: int, change: dict) -> None:
@@ -221,9 +222,10 @@ class StagesSection(Section):
     def sync(self) -> None:
         c = self.c
         marks = []
+        stale = c.stale()
         for name in c.stages:
             done = name in c.results
-            moved = name in self.app.moved_away()
+            moved = name in stale
             t = c.timings.get(name)
             mark = ("&#10003; " if done else "&#9675; ") + html.escape(name)
             if done and t is not None:

@@ -16,7 +16,6 @@ from __future__ import annotations
 import functools
 import html
 import math
-import time
 from typing import TYPE_CHECKING, Any
 
 import ipywidgets as W
@@ -81,19 +80,42 @@ class RangeFirstSlider(W.FloatSlider):
 
 
 def slider(description: str, value: float, low: float, high: float, step: float,
-           fmt: str = ".3f", disabled: bool = False) -> W.FloatSlider:
+           fmt: str = ".3f", disabled: bool = False, continuous: bool = True) -> W.FloatSlider:
     """A float slider of the panel's style (``value`` clipped into ``[low, high]``); its
-    range reaches the front end before its value (:class:`RangeFirstSlider`)."""
+    range reaches the front end before its value (:class:`RangeFirstSlider`);
+    ``continuous`` reports while dragging, else on release."""
     return RangeFirstSlider(value=float(np.clip(value, low, high)), min=low, max=high, step=step,
-                         description=description, readout_format=fmt, continuous_update=True,
-                         layout=W.Layout(width="100%"), style=STYLE, disabled=disabled)
+                         description=description, readout_format=fmt,
+                         continuous_update=continuous, layout=W.Layout(width="100%"),
+                         style=STYLE, disabled=disabled)
 
 
-#: Seconds after the app itself set a slider during which the front end may still send
-#: the values it had before, or its echo of the value written (see :func:`is_echo`).
-STALE_WINDOW = 1.0
+#: After the app wrote a slider, at most this many values the front end sends are taken
+#: for values it had queued before it saw the write (one in flight, one queued: ipywidgets
+#: sends one message per widget at a time and keeps only the latest waiting).
+STALE_MESSAGES = 2
 #: At most this many values of one slider are remembered as possible echoes.
 _MAX_PENDING = 8
+
+
+class _Sent:
+    """What the app wrote on one slider that the front end has not answered yet."""
+
+    def __init__(self) -> None:
+        self.values: list[tuple[float, float]] = []  # (value, step); first: before the writes
+        self.stale_left = 0
+        self.generation: int | None = None
+        self.answering = False
+
+    def clear(self) -> None:
+        self.values, self.stale_left = [], 0
+
+
+def _sent(widget: W.Widget) -> _Sent:
+    state = widget.__dict__.get("_graspviz_sent")
+    if state is None:
+        state = widget.__dict__["_graspviz_sent"] = _Sent()
+    return state
 
 
 def _tolerance(widget: W.FloatSlider, step: float = 0.0) -> float:
@@ -110,67 +132,55 @@ def is_echo(widget: W.FloatSlider, new: float, current: float) -> bool:
     made the synergy sliders snap back, and a late echo of joint values the app had
     written pulled the hand back while a synergy slider moved it on.
 
-    What the front end may still send is what :func:`mark_set` remembered: the value the
-    slider had before the app's first unanswered write, and each value written since
-    (each within half a step, for ``STALE_WINDOW`` seconds). The echo of the latest write
-    shows the front end has caught up, and a value none of them explains is a student's
-    move after it: either forgets them all, so that the student's next move, even back
-    onto one of them, is a move. A stale value is answered by showing ``current`` again.
+    The slider keeps what the app sent it (:func:`mark_set`): the value it had before
+    the app's first unanswered write and each value written since. A value within half a
+    step of ``current`` is an echo. The echo of the latest write shows the front end has
+    caught up, and a value none of the remembered ones explains is a student's move: either
+    forgets them all. A value near an earlier one is stale, at most
+    :data:`STALE_MESSAGES` times after a write (what the front end can have had on its way):
+    it is answered by showing ``current`` again. No clock and no ipywidgets internals are
+    read: only the values compared.
     """
-    # ipywidgets holds _property_lock while it applies a state update from the front end
-    # (and while the app answers a stale value below: that write is the app's own)
-    from_front_end = ("value" in getattr(widget, "_property_lock", {})
-                      and not getattr(widget, "_graspviz_answering", False))
-    if abs(float(new) - float(current)) <= _tolerance(widget):
-        if from_front_end:
-            _forget_if_caught_up(widget, float(new))
+    sent = _sent(widget)
+    if sent.answering:  # the app's own answer to a stale value, below
         return True
-    if not from_front_end:
+    if abs(float(new) - float(current)) <= _tolerance(widget):
+        if sent.values and abs(float(new) - sent.values[-1][0]) <= _tolerance(
+                widget, sent.values[-1][1]):
+            sent.clear()
+        return True
+    if not sent.values:
         return False
-    at, pending = getattr(widget, "_graspviz_pending", (-1e9, []))
-    if time.monotonic() - at >= STALE_WINDOW or not pending:
-        widget._graspviz_pending = (-1e9, [])
-        return False
-    near = [abs(float(new) - value) <= _tolerance(widget, step) for value, step in pending]
+    near = [abs(float(new) - value) <= _tolerance(widget, step) for value, step in sent.values]
     if near[-1]:  # the echo of the latest write: the front end has caught up
-        widget._graspviz_pending = (-1e9, [])
-    elif not any(near):  # a student's move, made after the front end saw every write
-        widget._graspviz_pending = (-1e9, [])
+        sent.clear()
+        return True
+    if not any(near) or sent.stale_left <= 0:  # a student's move
+        sent.clear()
         return False
-    else:  # a value from before the latest write: show the controller's again
-        shown = float(np.clip(current, widget.min, widget.max))
-        _remember(widget, float(widget.value), shown, generation=None)
-        widget._graspviz_answering = True
-        try:
-            widget.value = shown
-        finally:
-            widget._graspviz_answering = False
+    sent.stale_left -= 1  # a value from before the latest write: show the controller's
+    shown = float(np.clip(current, widget.min, widget.max))
+    _remember(widget, float(widget.value), shown, generation=None)
+    sent.answering = True
+    try:
+        widget.value = shown
+    finally:
+        sent.answering = False
     return True
-
-
-def _forget_if_caught_up(widget: W.Widget, new: float) -> None:
-    at, pending = getattr(widget, "_graspviz_pending", (-1e9, []))
-    if pending and abs(new - pending[-1][0]) <= _tolerance(widget, pending[-1][1]):
-        widget._graspviz_pending = (-1e9, [])
 
 
 def _remember(widget: W.Widget, old: float, new: float, generation: int | None) -> None:
     """Add a write of the app (``old`` -> ``new``) to what the front end may send back."""
-    at, pending = getattr(widget, "_graspviz_pending", (-1e9, []))
-    now = time.monotonic()
-    if now - at >= STALE_WINDOW:
-        pending = []
+    sent = _sent(widget)
     step = float(widget.step)
-    same_block = generation is not None and getattr(
-        widget, "_graspviz_generation", None) == generation
-    if same_block and pending:  # one quiet() block: only its last value reaches the front end
-        pending = [*pending[:-1], (new, step)]
+    same_block = generation is not None and sent.generation == generation
+    if same_block and sent.values:  # one quiet() block: only its last value reaches the front end
+        sent.values = [*sent.values[:-1], (new, step)]
     else:
-        if not pending:
-            pending = [(old, step)]
-        pending = [*pending, (new, step)][-_MAX_PENDING:]
-    widget._graspviz_generation = generation
-    widget._graspviz_pending = (now, pending)
+        values = sent.values or [(old, step)]
+        sent.values = [*values, (new, step)][-_MAX_PENDING:]
+        sent.stale_left = STALE_MESSAGES
+    sent.generation = generation
 
 
 def mark_set(widget: W.Widget, change: dict, generation: int) -> None:
@@ -192,14 +202,18 @@ def show_value(widget: W.FloatSlider, value: float) -> None:
         widget.value = v
 
 
-def error_box(exc: BaseException, details: str = "") -> str:
-    """HTML of a readable error message (the traceback folded, if given)."""
-    message = html.escape(f"{type(exc).__name__}: {exc}")
+def error_box(exc: BaseException, details: str = "", css_class: str = "graspviz-error",
+              note: str = "") -> str:
+    """HTML of a readable error message: a red box (``color:#a00``) of class ``css_class``
+    with the exception's type and message, ``note`` (HTML) under it and the traceback
+    ``details`` folded, if given."""
+    message = html.escape(str(exc))
     folded = (f"<details><summary>details</summary><pre>{html.escape(details)}</pre>"
               "</details>") if details else ""
-    return ('<div class="graspviz-error" style="color:#a00;background:#fee;border:1px solid '
-            f'#d99;padding:4px 6px;border-radius:4px;margin:2px 0"><b>{message}</b>{folded}'
-            "</div>")
+    below = f"<br><i>{note}</i>" if note else ""
+    return (f'<div class="{html.escape(css_class)}" style="color:#a00;background:#fee;'
+            'border:1px solid #d99;padding:4px 6px;border-radius:4px;margin:2px 0">'
+            f"<b>{html.escape(type(exc).__name__)}:</b> {message}{below}{folded}</div>")
 
 
 def model_label(controller: Any) -> str:

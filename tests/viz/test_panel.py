@@ -24,44 +24,45 @@ def app(tmp_path):
 
 
 def test_pose_slider_moves_object_in_controller_and_scene(app):
-    app.pose["object_x"].value = 0.2
+    app.sections["pose"].sliders["object_x"].value = 0.2
     assert app.controller.object_x == pytest.approx(0.2)
     assert app.controller.scene().get("object").T_mesh_to_world[0, 3] == pytest.approx(0.2)
     assert app.error_area.value == ""
 
 
 def test_joint_slider_moves_hand_and_fingertip_table(app):
-    before = app.fingertip_view.value
+    before = app.sections["fingertips"].view.value
     app.joint_sliders["index_mcp"].value = 1.2
     k = app.controller.hand.q_index("index_mcp")
     assert app.controller.hand_q[k] == pytest.approx(1.2)
-    assert app.fingertip_view.value != before
+    assert app.sections["fingertips"].view.value != before
 
 
 def test_model_dropdown_switches_hand_and_rebuilds_joint_sliders(app):
-    app.model.value = "Allegro hand"
+    app.sections["model"].dropdown.value = "Allegro hand"
     assert app.controller.hand.name == "allegro"
     assert set(app.joint_sliders) == set(app.controller.hand.joint_names)
-    app.model.value = "Panda + Allegro"
+    app.sections["model"].dropdown.value = "Panda + Allegro"
     assert app.controller.robot == "panda+allegro"
     assert app.controller.scene().robots[0].model == "panda+allegro"
 
 
 def test_engine_error_is_shown_next_to_step_not_raised(tmp_path):
     app = App(Controller(stages=[Boom()]), Viewer(), html_dir=tmp_path)
-    app.step_button.click()  # must not raise
+    app.sections["stages"].step_button.click()  # must not raise
     stages = app.sections["stages"]
     assert "the engine failed on purpose" in stages.message.value  # under the buttons
     assert "graspviz-error" in stages.message.value and app.error_area.value == ""
     assert app.errors[-1] == "RuntimeError: the engine failed on purpose"
-    assert app.progress.value == pytest.approx(0.5)
-    assert "failed after" in app.stage_status.value
-    assert not app.step_button.disabled  # the stage did not run: Step stays available
+    assert app.sections["stages"].progress.value == pytest.approx(0.5)
+    assert "failed after" in app.sections["stages"].status.value
+    # the stage did not run: Step stays available
+    assert not app.sections["stages"].step_button.disabled
 
 
 def test_synergy_sliders_disabled_until_grasp_space(app):
-    assert all(s.disabled for s in app.synergy)
-    assert "grasp space" in app.synergy_note.value
+    assert all(s.disabled for s in app.sections["grasp"].synergy)
+    assert "grasp space" in app.sections["grasp"].note.value
 
 
 def test_save_html_writes_standalone_page(app, tmp_path):
@@ -162,7 +163,7 @@ def test_save_html_python_api_refuses_to_overwrite_unless_asked(app, tmp_path):
 
 
 def test_bad_object_size_error_names_value(app):
-    app._guard(lambda: app.controller.set(object_size={"radius": -0.01}))()
+    app.guard(lambda: app.controller.set(object_size={"radius": -0.01}))()
     assert "radius must be a positive" in app.error_area.value and "-0.01" in app.error_area.value
     assert app.controller.object.radius > 0
     assert np.isfinite(app.controller.fingertips()).all()
@@ -170,16 +171,16 @@ def test_bad_object_size_error_names_value(app):
 
 def test_step_syncs_joint_sliders_to_the_stage_result(tmp_path):
     app = App(Controller(), Viewer(), html_dir=tmp_path)
-    app.step_button.click()  # preshape: the hand closes on the cylinder
+    app.sections["stages"].step_button.click()  # preshape: the hand closes on the cylinder
     assert app.controller.done == ["preshape"]
     for name, value in zip(app.controller.hand.joint_names, app.controller.hand_q, strict=True):
         assert app.joint_sliders[name].value == pytest.approx(value, abs=1e-9)
-    assert "&#10003; preshape" in app.stage_view.value
+    assert "&#10003; preshape" in app.sections["stages"].stage_view.value
 
 
 def test_model_label_follows_a_robot_controller(tmp_path):
     app = App(Controller(robot="alex_psyonic", stages=[]), Viewer(), html_dir=tmp_path)
-    assert app.model.value == "Alex (Psyonic hands)"
+    assert app.sections["model"].dropdown.value == "Alex (Psyonic hands)"
 
 
 # -- issue 20, item 1: on a served app Save HTML is a download, never a file ---------------

@@ -49,7 +49,7 @@ def test_joint_sliders_are_anatomical_and_readable():
 
 
 def test_arm_sliders_move_the_palm_and_every_finger(full):
-    full.model.value = "Panda + Allegro"
+    full.sections["model"].dropdown.value = "Panda + Allegro"
     assert list(full.arm_sliders) == full.controller.robot_model.arm_joint_names
     before = full.fingertips().copy()
     row = full.sections["joints"].arm_rows["panda_joint1"]
@@ -64,8 +64,8 @@ def test_arm_sliders_move_the_palm_and_every_finger(full):
     T = full.controller.T_robot_base_to_world
     np.testing.assert_allclose(after, robot.fingertips(q) @ T[:3, :3].T + T[:3, 3])
     # a new model brings the arm home again
-    full.model.value = "UR5 + Allegro"
-    full.model.value = "Panda + Allegro"
+    full.sections["model"].dropdown.value = "UR5 + Allegro"
+    full.sections["model"].dropdown.value = "Panda + Allegro"
     assert full.arm_sliders["panda_joint1"].value == pytest.approx(0.0)
 
 
@@ -99,13 +99,14 @@ def test_front_end_echo_and_stale_values_do_not_move_the_controller(full):
 
 def test_synergy_sliders_span_the_space_move_the_hand_and_stay(full):
     c = full.controller
-    full.step_button.click()
-    full.step_button.click()
+    full.sections["stages"].step_button.click()
+    full.sections["stages"].step_button.click()
     space = c.grasp_space
-    assert space is not None and not any(s.disabled for s in full.synergy)
-    assert [s.min for s in full.synergy] == pytest.approx(list(space.latent_lower))
+    assert space is not None and not any(s.disabled for s in full.sections["grasp"].synergy)
+    assert [s.min for s in full.sections["grasp"].synergy] == pytest.approx(
+        list(space.latent_lower))
     q0 = c.hand_q.copy()
-    s1 = full.synergy[0]
+    s1 = full.sections["grasp"].synergy[0]
     s1.value = s1.min  # the left end
     assert c.synergy[0] == pytest.approx(space.latent_lower[0])
     assert np.abs(c.hand_q - q0).max() > 0.05  # the hand moved
@@ -114,41 +115,46 @@ def test_synergy_sliders_span_the_space_move_the_hand_and_stay(full):
     expected, _ = c.hand.clip(space.to_joints(np.asarray(c.synergy)))
     np.testing.assert_allclose(c.hand_q, expected)
     # Reset: no result, sliders locked at the space's mean, progress cleared
-    full.reset_button.click()
-    assert c.done == [] and all(s.disabled for s in full.synergy)
-    assert all(s.value == pytest.approx(np.clip(0.0, s.min, s.max)) for s in full.synergy)
-    assert full.progress.value == 0.0 and full.progress_text.value == ""
-    assert "&#10003;" not in full.stage_view.value
+    full.sections["stages"].reset_button.click()
+    assert c.done == [] and all(s.disabled for s in full.sections["grasp"].synergy)
+    assert all(s.value == pytest.approx(np.clip(0.0, s.min, s.max))
+               for s in full.sections["grasp"].synergy)
+    stages = full.sections["stages"]
+    assert stages.progress.value == 0.0 and stages.progress_text.value == ""
+    assert "&#10003;" not in full.sections["stages"].stage_view.value
 
 
 def test_step_shows_busy_then_the_time_it_really_took(full):
     seen = []
-    full.stage_status.observe(lambda ch: seen.append(ch["new"]), names="value")
-    full.step_button.click()
+    full.sections["stages"].status.observe(lambda ch: seen.append(ch["new"]), names="value")
+    full.sections["stages"].step_button.click()
     assert "graspviz-busy" in seen[0] and "preshape" in seen[0]
     reported = float(seen[-1].split("done in ")[1].split(" s")[0])
     assert reported >= full.controller.timings["preshape"] - 0.005
-    full.step_button.click()
-    assert full.step_button.disabled and full.run_button.disabled  # nothing left to run
+    full.sections["stages"].step_button.click()
+    stages = full.sections["stages"]
+    assert stages.step_button.disabled and stages.run_button.disabled  # nothing left to run
 
 
 def test_record_feedback_at_the_button_new_type_in_menu_checker_sees_failures(tmp_path):
     app = App(Controller(hand="humanlike", object="box"), Viewer(), html_dir=tmp_path)
     hand = app.controller.hand
-    app.record_name.value = "my_hook"
+    app.sections["record"].name_box.value = "my_hook"
     for n in range(1, 5):
         for finger in ("index", "middle", "ring", "little"):
             app.joint_sliders[f"{finger}_pip"].value = 1.2 + 0.05 * n
             app.joint_sliders[f"{finger}_dip"].value = 0.8 + 0.03 * n
-        app.record_button.click()
-        assert f"{n} of 3 recorded" in app.record_result.value or (
-            n >= 3 and f"{n} recorded" in app.record_result.value), app.record_result.value
-        assert "my_hook" in app.grasp_type.options and app.grasp_type.value == "my_hook"
+        app.sections["record"].button.click()
+        assert f"{n} of 3 recorded" in app.sections["record"].result.value or (
+            n >= 3 and f"{n} recorded" in app.sections["record"].result.value), (
+            app.sections["record"].result.value)
+        menu = app.sections["grasp"].grasp_type
+        assert "my_hook" in menu.options and menu.value == "my_hook"
     assert app.errors == [] and app.record_errors == []
     assert check_record_exercise(app, "my_hook").passed
     # a failed recording is shown at the button and fails the exercise
-    app.record_name.value = "   "
-    app.record_button.click()
+    app.sections["record"].name_box.value = "   "
+    app.sections["record"].button.click()
     assert "graspviz-error" in app.sections["record"].message.value
     assert app.record_errors and not check_record_exercise(app, "my_hook").passed
     # the library alone (as before) still grades the postures
@@ -159,23 +165,24 @@ def test_record_feedback_at_the_button_new_type_in_menu_checker_sees_failures(tm
 def test_a_cell_that_runs_the_pipeline_shows_in_the_panel(full):
     c = full.controller
     c.run()  # headless: no widget touched
-    assert "&#9675; preshape" in full.stage_view.value  # not yet refreshed...
+    assert "&#9675; preshape" in full.sections["stages"].stage_view.value  # not yet refreshed...
     panel_module._refresh_live_apps()  # ...until the cell ends (IPython's post_run_cell)
-    assert "&#10003; preshape" in full.stage_view.value and "next" not in full.stage_view.value
+    view = full.sections["stages"].stage_view.value
+    assert "&#10003; preshape" in view and "next" not in view
     k = c.hand.q_index("index_mcp")
     assert full.joint_sliders["index_mcp"].value == pytest.approx(c.hand_q[k], abs=0.005)
-    assert not full.synergy[0].disabled
+    assert not full.sections["grasp"].synergy[0].disabled
     assert {"preshape/joints", "grasp_space/label"} <= set(full.viewer.last_scene.names())
 
 
 def test_markers_go_when_the_hand_leaves_the_result(full):
-    full.step_button.click()
+    full.sections["stages"].step_button.click()
     assert "preshape/joints" in full.current_scene().names()
     full.joint_sliders["index_mcp"].value = 0.1
     scene = full.current_scene()
     assert not [n for n in scene.names() if n.startswith("preshape/")]
     assert scene.animation is None
-    assert "the hand has moved since" in full.stage_view.value
+    assert "the hand has moved since" in full.sections["stages"].stage_view.value
 
 
 @pytest.mark.parametrize("kind", objects.OBJECT_TYPES)
@@ -194,18 +201,18 @@ def test_every_size_slider_end_is_a_valid_object(tmp_path, kind):
 
 def test_view_frames_what_is_drawn_on_model_and_object_changes(full):
     seq = full.viewer.camera["seq"]
-    full.model.value = "Alex (Psyonic hands)"
+    full.sections["model"].dropdown.value = "Alex (Psyonic hands)"
     cam = full.viewer.camera
     assert cam["seq"] > seq and full.viewer.frames()
     centre, r = np.asarray(cam["center"]), cam["radius"]
     pts = full.viewer.scene_points()
     assert np.all(np.linalg.norm(pts - centre, axis=1) <= r + 1e-9)
-    full.model.value = "human-like hand"
+    full.sections["model"].dropdown.value = "human-like hand"
     small = full.viewer.camera["radius"]
     assert small < r  # a hand alone is framed closer than a humanoid
     seq = full.viewer.camera["seq"]
-    full.pose["object_x"].value = 0.36
-    full.pose["object_z"].value = 0.475  # issue 10: this object left the view
+    full.sections["pose"].sliders["object_x"].value = 0.36
+    full.sections["pose"].sliders["object_z"].value = 0.475  # issue 10: this object left the view
     assert full.viewer.frames() and full.viewer.camera["seq"] > seq
     seq = full.viewer.camera["seq"]
     full.reset_view_button.click()

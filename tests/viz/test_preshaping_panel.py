@@ -23,19 +23,20 @@ def test_lesson_panels_hold_their_sections_only():
 
 def test_a_headless_run_shows_in_the_panel_after_the_cell():
     app = _app()
-    assert "next" in app.stage_view.value
-    tips_before = app.fingertip_view.value
+    assert "next" in app.sections["stages"].stage_view.value
+    tips_before = app.sections["fingertips"].view.value
     app.controller.run_stage("preshape")  # what lesson 02's headless cell does
     _refresh_live_apps()  # IPython's post_run_cell
-    assert "&#10003; preshape" in app.stage_view.value and "next" not in app.stage_view.value
-    assert app.fingertip_view.value != tips_before
+    view = app.sections["stages"].stage_view.value
+    assert "&#10003; preshape" in view and "next" not in view
+    assert app.sections["fingertips"].view.value != tips_before
     assert any(i.name.startswith("preshape/") for i in app.viewer.last_scene.points)
 
 
 def test_step_runs_and_a_hand_that_wraps_nothing_has_no_step():
     app = _app()
-    app.step_button.click()
-    assert "done in" in app.stage_status.value and not app.errors
-    app.model.value = "Alex (Psyonic hands)"
-    assert not app.errors and app.step_button.disabled
-    assert "no stage applies" in app.stage_view.value
+    app.sections["stages"].step_button.click()
+    assert "done in" in app.sections["stages"].status.value and not app.errors
+    app.sections["model"].dropdown.value = "Alex (Psyonic hands)"
+    assert not app.errors and app.sections["stages"].step_button.disabled
+    assert "no stage applies" in app.sections["stages"].stage_view.value

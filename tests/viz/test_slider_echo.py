@@ -43,14 +43,15 @@ def fire(app: App) -> None:
 def app(tmp_path):
     app = App(Controller(), Viewer(), html_dir=tmp_path)
     defer_syncs(app)
-    app.step_button.click()
-    app.step_button.click()  # preshape, then the grasp space: the synergy sliders live
+    app.sections["stages"].step_button.click()
+    # preshape, then the grasp space: the synergy sliders live
+    app.sections["stages"].step_button.click()
     assert app.controller.grasp_space is not None
     return app
 
 
 def test_a_late_echo_of_a_joint_the_app_wrote_does_not_pull_the_hand_back(app):
-    c, s1 = app.controller, app.synergy[0]
+    c, s1 = app.controller, app.sections["grasp"].synergy[0]
     joint = app.joint_sliders["index_pip"]
     i = c.hand.q_index("index_pip")
     # the student moves synergy 1 by one step; the app shows the new posture on the joints
@@ -76,7 +77,7 @@ def test_a_students_move_back_to_the_value_before_the_apps_write_is_a_move(app):
     synergy; in the tour a late joint echo taken for a move did), the browser echoes the
     written value on its grid, then the student presses ArrowLeft, back onto the value the
     slider had before the write, within the stale window: that press must move the hand."""
-    c, s1 = app.controller, app.synergy[0]
+    c, s1 = app.controller, app.sections["grasp"].synergy[0]
     a = grid(s1, s1.min + (s1.max - s1.min) / 3)
     s1.set_state({"value": a})  # the student's value, on the grid
     assert c.synergy[0] == a

@@ -8,7 +8,8 @@ changed it; a range change re-snaps the value; ArrowRight moves the handle one s
 widget has one message in flight (the next waits for the kernel to have handled it). The
 kernel handles one message at a time and ``refresh_later`` fires after
 :data:`graspviz.viz.panel.SYNC_INTERVAL`. Delays are seeded random numbers (a few ms,
-sometimes a few hundred), all well inside :data:`graspviz.viz.sections.STALE_WINDOW`.
+sometimes a few hundred). The app reads no clock to tell echoes from moves (no timing
+window), so the kernel's clock here only orders the events.
 """
 
 from __future__ import annotations
@@ -154,8 +155,7 @@ def _sliders(widget):
 def test_every_synergy_key_press_moves_the_hand_and_no_echo_moves_a_joint(seed, monkeypatch,
                                                                            tmp_path):
     clock = Clock()
-    monkeypatch.setattr(sections_module, "time", types.SimpleNamespace(
-        monotonic=clock.monotonic))
+    assert not hasattr(sections_module, "time")  # no timing window: values compared only
     events = Events(clock, seed)
     c = Controller()
     c.run()
@@ -177,7 +177,7 @@ def test_every_synergy_key_press_moves_the_hand_and_no_echo_moves_a_joint(seed, 
     set_joint = c.set_joint
     monkeypatch.setattr(c, "set_joint", lambda *a: joint_moves.append(a) or set_joint(*a))
 
-    s1 = browsers[id(app.synergy[0])]
+    s1 = browsers[id(app.sections["grasp"].synergy[0])]
     s1.type(s1.min + (s1.max - s1.min) / 3)
     events.settle()
     for press in range(15):  # as the tour: a press, its frame, 0.35 s, the next press

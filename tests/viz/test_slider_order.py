@@ -96,8 +96,8 @@ class SliderView:
 
 def test_a_change_of_grasp_type_draws_once_and_keeps_the_synergy(value_first, tmp_path):
     app = App(Controller(), Viewer(), html_dir=tmp_path)
-    app.step_button.click()
-    app.step_button.click()           # preshape, then the grasp space: sliders live
+    app.sections["stages"].step_button.click()
+    app.sections["stages"].step_button.click()  # preshape, then the grasp space: sliders live
     c, grasp = app.controller, app.sections["grasp"]
     views = {id(s): SliderView(s) for s in grasp.synergy}
     draws = []
