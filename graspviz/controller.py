@@ -548,15 +548,18 @@ class Controller:
             self._cache["object_mesh"] = self.object.mesh()
         return self._cache["object_mesh"]
 
-    def scene(self, include_stale: bool = True) -> Scene:
-        """Everything to draw now: the object, the hand (or robot) and each stage's result
-        (without the results of :meth:`stale` when ``include_stale`` is false)."""
+    def scene(self, include_stale: bool = True, include_hand: bool = True) -> Scene:
+        """Everything to draw now: the object, the hand (or robot; not with
+        ``include_hand=False``) and each stage's result (without the results of
+        :meth:`stale` when ``include_stale`` is false)."""
         scene = Scene()
         vertices, faces = self.object_mesh()
         obj = self.object
         scene.add_mesh("object", vertices, faces, obj.T_object_to_world, color="object")
         robot = self.robot_model
-        if robot is not None:
+        if not include_hand:
+            pass
+        elif robot is not None:
             scene.add_robot("robot", self._inputs["robot"], self.robot_q,
                             self.T_robot_base_to_world)
         else:

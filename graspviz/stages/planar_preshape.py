@@ -24,6 +24,7 @@ from typing import Any
 from ..inputs import InputSpec
 from ..pipeline import Stage
 from ..preshape import (
+    FINGER_NAMES,
     HandParams,
     PreshapeResult,
     can_wrap,
@@ -31,7 +32,10 @@ from ..preshape import (
     optimize_power_grasp,
 )
 
-__all__ = ["PlanarPreshapeStage"]
+__all__ = ["FINGER_NAMES", "RADIUS_RANGE", "PlanarPreshapeStage"]
+
+#: The radius range lesson 02 offers, metres (the engine checks what the hand wraps).
+RADIUS_RANGE = (0.010, 0.060)
 
 
 class PlanarPreshapeStage(Stage):

@@ -15,6 +15,7 @@ the stage, world ``(4, 4)`` per hand) and a label above each.
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -33,6 +34,11 @@ __all__ = ["HANDS", "LABEL_HEIGHT", "SynergyPairResult", "SynergyPairStage", "la
 HANDS = {"humanlike": "human-like hand", "allegro": "Allegro hand"}
 #: Height of a label above its hand's palm origin, metres.
 LABEL_HEIGHT = 0.09
+
+
+@functools.lru_cache(maxsize=len(HANDS))
+def _hand(name: str) -> Any:
+    return load_hand(name)
 
 
 def latent_at(space: Any, fraction: np.ndarray) -> np.ndarray:
@@ -80,13 +86,18 @@ class SynergyPairStage(Stage):
                              f"{missing}", "poses", poses)
         self.poses = {h: check_array(f"poses[{h!r}]", poses[h], (4, 4), unit="m")
                       for h in HANDS}
-        self._hands: dict[str, Any] = {}
+
+    @staticmethod
+    def hand_model(name: str) -> Any:
+        """The :class:`graspviz.robots.Hand` called ``name`` of :data:`HANDS` (loaded once)."""
+        if name not in HANDS:
+            raise InputError(f"the hands compared are {list(HANDS)}, got {name!r}", "hand",
+                             name)
+        return _hand(name)
 
     def hand(self, name: str) -> Any:
-        """The :class:`graspviz.robots.Hand` called ``name`` (loaded once per stage)."""
-        if name not in self._hands:
-            self._hands[name] = load_hand(name)
-        return self._hands[name]
+        """The :class:`graspviz.robots.Hand` called ``name`` (:meth:`hand_model`)."""
+        return self.hand_model(name)
 
     def check_input(self, controller, name: str, value: Any) -> Any:
         if name != "synergy_fraction":

@@ -28,6 +28,7 @@ import numpy as np
 from ..errors import StageError
 from ..inputs import InputSpec
 from ..objects import Mug, pose_xyz_yaw
+from ..objects.mug import HANDLE_SHAPES as HANDLE_SHAPES  # the target's, for lesson 04
 from ..pipeline import Stage
 from ..scene import COLORS, FINGER_COLORS
 from ..synergies import GRASP_TYPES

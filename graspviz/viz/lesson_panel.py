@@ -198,7 +198,7 @@ class LessonPanel:
 
     @staticmethod
     def slider(description: str, value: float, low: float, high: float, step: float,
-               fmt: str = ".3f", kind: str = "float", continuous: bool = False,
+               fmt: str = ".2f", kind: str = "float", continuous: bool = False,
                width: str = "100%") -> W.Widget:
         """A slider of the panels' style: ``kind`` ``"float"`` (the range reaches the
         front end before the value, :class:`~graspviz.viz.sections.RangeFirstSlider`),

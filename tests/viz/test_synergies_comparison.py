@@ -48,7 +48,7 @@ def test_reset_view_frames_again_and_notes_do_not_narrow_the_view(view):
     view.viewer.camera = {}
     view.reset_view_button.click()
     assert view.viewer.camera["radius"] > 0
-    controls = view.widget.children[1]
+    controls = view.controls
     assert controls.layout.width == controls.layout.min_width  # a fixed column
     assert view.viewer.widget.layout.min_width == "560px"
     view.sliders[0].value = 1.0

@@ -4,15 +4,18 @@ Sliders for the damping ``W`` (one value for every unknown, log scale), the prec
 each finger's contact (``C``, 1/m², log scale), a switch between the paper's fixed ``W``
 and graspviz's adaptive damping, and a menu of the warped grasp type. Each change is one
 ``controller.set(...)`` of the ``goal`` stage's options (the warp stays current), then
-the stage runs again, the 3-D view redraws (contacts, the hand at the goal, the
-fingertips' paths over the iterations, the animation from the downward start) and the
-convergence plot is redrawn with the last few runs beside each other, so a student sees
-what a larger ``W`` or a lower precision does. Engine errors are shown in the panel.
+the stage runs again, the 3-D view redraws the controller's scene (contacts, the hand at
+the goal, the fingertips' paths over the iterations, the animation from the downward
+start) and the convergence plot is redrawn with the last few runs beside each other, so a
+student sees what a larger ``W`` or a lower precision does. The view gets the panel's
+width (at least 560 px); the controls and the plot are the column beside it. Engine
+errors are shown in the panel's error area.
 """
 
 from __future__ import annotations
 
 import io
+from typing import Any
 
 import ipywidgets as W
 import numpy as np
@@ -21,8 +24,10 @@ from matplotlib.figure import Figure
 from graspviz.controller import Controller
 from graspviz.plots import goal as plots
 
+from ..lesson_panel import LessonPanel
 from ..viewer import Viewer
-from ._guard import guarded
+
+__all__ = ["CAMERA", "KEEP_RUNS", "LOG_DAMPING", "LOG_PRECISION", "TYPES", "GoalExplorer"]
 
 #: Slider ranges: log10 of the damping W and of the precisions (1/m²).
 LOG_DAMPING, LOG_PRECISION = (-3.0, 3.0), (2.0, 6.0)
@@ -33,7 +38,7 @@ TYPES = ("multi", "tripod", "surrounding", "lateral")
 CAMERA = (0.25, -0.45, 0.35)
 
 
-class GoalExplorer:
+class GoalExplorer(LessonPanel):
     """Damping and precision sliders bound to the controller's ``goal`` stage.
 
     Parameters
@@ -44,60 +49,52 @@ class GoalExplorer:
         Default: a new in-notebook viewer.
     grasp_type : str
         The warped reference grasp (one of :data:`TYPES`).
+    n_points : int
+        Points per shape of the warp (default controller only).
     """
 
     def __init__(self, controller: Controller | None = None, viewer: Viewer | None = None,
                  grasp_type: str = "multi", n_points: int = 400) -> None:
-        self.controller = controller or Controller(
+        super().__init__(controller or Controller(
             object="mug", hand="allegro", estimate_goal=True,
-            options={"warp": {"n_points": n_points}})
+            options={"warp": {"n_points": n_points}}), viewer or Viewer(camera_position=CAMERA))
         c = self.controller
         if c.inputs["object"] != "mug" or not c.estimate_goal:
             c.set(object="mug", estimate_goal=True)
-        self.viewer = viewer or Viewer(camera_position=CAMERA)
-        style = {"description_width": "150px"}
-        layout = W.Layout(width="440px")
-        self.damping = W.FloatLogSlider(value=1.0, base=10, min=LOG_DAMPING[0],
-                                        max=LOG_DAMPING[1], step=0.25,
-                                        description="damping W", style=style, layout=layout,
-                                        continuous_update=False)
-        self.precisions = [
-            W.FloatLogSlider(value=1e4, base=10, min=LOG_PRECISION[0], max=LOG_PRECISION[1],
-                             step=0.25, description=f"C {f} (1/m²)", style=style,
-                             layout=layout, continuous_update=False)
-            for f in c.hand.finger_names]
-        self.adaptive = W.Checkbox(value=True, description="adaptive damping (graspviz); off: "
-                                   "the paper's fixed W")
+        defaults = c.stage("goal").options
+        self.damping = self.slider("damping W", defaults["damping"], *LOG_DAMPING, 0.25,
+                                   fmt=".3g", kind="log")
+        self.precisions = [self.slider(f"C {f} (1/m²)", 1e4, *LOG_PRECISION, 0.25,
+                                       fmt=".3g", kind="log")
+                           for f in c.hand.finger_names]
+        self.adaptive = W.Checkbox(value=bool(defaults["adaptive"]),
+                                   description="adaptive damping (graspviz); off: the "
+                                   "paper's fixed W")
         self.grasp_type = W.Dropdown(options=list(TYPES), value=grasp_type,
-                                     description="grasp type", style=style)
+                                     description="grasp type",
+                                     style={"description_width": "150px"})
         self.summary = W.HTML()
-        self.error_area = W.HTML()
         self.figure = W.Image(format="png", layout=W.Layout(max_width="100%"))
         self.runs: dict[str, object] = {}
-        self.result = None
+        self.result: Any = None
         for w in (self.damping, *self.precisions, self.adaptive, self.grasp_type):
             w.observe(lambda _change: self.update(), names="value")
-        controls = W.VBox([self.damping, *self.precisions, self.adaptive, self.grasp_type,
-                           self.summary, self.error_area, self.figure])
-        self.viewer.widget.layout = W.Layout(flex="1 1 auto", min_width="300px")
-        self.widget = W.HBox([self.viewer.widget, controls])
+        self.build([self.damping, *self.precisions, self.adaptive, self.grasp_type,
+                    self.summary, self.figure])
         self.update()
-
-    def _repr_mimebundle_(self, **kwargs):
-        return self.widget._repr_mimebundle_(**kwargs)
 
     def precision_vector(self) -> np.ndarray:
         """The precisions per contact ``(F,)`` of the sliders, 1/m², in the hand's finger
         order."""
         return np.array([s.value for s in self.precisions])
 
-    def update(self):
+    def update(self) -> Any:
         """Apply the widgets, rerun the ``goal`` stage, redraw the view and the plot.
 
         Returns the stage's result (``None`` after an error, which the panel shows)."""
         c = self.controller
 
-        def run():
+        def run() -> Any:
             options = dict(c.inputs["options"])
             options["goal"] = {**options.get("goal", {}), "damping": float(self.damping.value),
                                "adaptive": bool(self.adaptive.value),
@@ -107,7 +104,7 @@ class GoalExplorer:
             c.set(options=options, warp_grasp=self.grasp_type.value)
             return c.run_stage("goal")
 
-        ok, result = guarded(self.error_area, run)
+        ok, result = self.attempt(run)
         if not ok:
             return None
         self.result = result
@@ -129,7 +126,7 @@ class GoalExplorer:
             f"{1000 * goal.reach_tol:g} mm), {goal.starts} start(s)"
             + (f"; latent coordinates at the range bound: {list(goal.at_latent_bound)}"
                if goal.at_latent_bound else ""))
-        fig = Figure(figsize=(6.0, 3.4))
+        fig = Figure(figsize=(5.4, 3.4))
         plots.convergence(self.runs, ax=fig.add_subplot(1, 1, 1))
         fig.tight_layout()
         buffer = io.BytesIO()

@@ -1,16 +1,19 @@
 """Lesson 02's live explorer of the paper's planar preshape model (seed 000).
 
-Sliders for the cylinder radius, the index finger's inclination and the palm thickness
-rerun :func:`graspviz.preshape.optimize_power_grasp` on every change and redraw the
-paper's Figure 3/4 and the wrap seen along the axis; both minima of Eq. 1 are printed
-below (the lower one drawn), with any finger that does not wrap and any minimum that lies
-on a kink or a bound flagged. A radius the hand cannot wrap, or any other engine error, is
-shown in the panel.
+Sliders for the cylinder radius, the index finger's inclination and the palm thickness,
+and Table 1's printed ``t3``, are the inputs and options of the ``planar_preshape``
+stage (:class:`graspviz.stages.planar_preshape.PlanarPreshapeStage`: the radius is the
+controller's ``object_size``, the others the stage's options); every change reruns the
+stage and redraws the paper's Figure 3/4 and the wrap seen along the axis from its
+result; both minima of Eq. 1 are printed below (the lower one drawn), with any finger
+that does not wrap and any minimum that lies on a kink or a bound flagged. A radius the
+hand cannot wrap, or any other engine error, is shown in the panel's error area.
 
 The live drawing is a :class:`graspviz.viz.preshape_view.PreshapeView`: the browser draws
 both panels as SVG from the result's numbers (a few kB), so a slider move costs the
-optimisation and one small message, not a matplotlib figure (about 190 ms of CPU per PNG).
-:func:`figure_png` still gives the same two panels as a static matplotlib figure.
+optimisation and one small message, not a matplotlib figure. :func:`figure_png` still
+gives the same two panels as a static matplotlib figure. The panel has no 3-D view, hence
+no view toolbar.
 """
 
 from __future__ import annotations
@@ -19,21 +22,27 @@ import html
 import io
 import math
 import time
-from dataclasses import replace
+from typing import Any
 
 import ipywidgets as W
 from matplotlib.figure import Figure
 
-from graspviz import preshape
+from graspviz.controller import Controller
 from graspviz.plots import preshape as plots
+from graspviz.stages.planar_preshape import FINGER_NAMES, RADIUS_RANGE, PlanarPreshapeStage
+from graspviz.viz.lesson_panel import LessonPanel
 from graspviz.viz.preshape_view import PreshapeView
 
-#: Radius slider range of the lesson, metres (validated by the engine as well).
-RADIUS_RANGE = (0.010, 0.060)
+__all__ = ["RADIUS_RANGE", "PreshapeExplorer", "figure_png", "summary_html"]
+
+#: The stage the explorer runs.
+STAGE = PlanarPreshapeStage.name
+#: Under the error: nothing of the previous radius stays drawn.
+ERROR_NOTE = "nothing is drawn for this radius; move the slider back into range"
 
 
-class PreshapeExplorer:
-    """Radius / inclination / palm-thickness sliders bound to the planar optimiser.
+class PreshapeExplorer(LessonPanel):
+    """Radius / inclination / palm-thickness sliders bound to the ``planar_preshape`` stage.
 
     Parameters
     ----------
@@ -42,37 +51,39 @@ class PreshapeExplorer:
     """
 
     def __init__(self, radius: float = 0.0255) -> None:
-        style = {"description_width": "150px"}
-        layout = W.Layout(width="480px")
-        self.radius = W.FloatSlider(value=1000 * radius, min=1000 * RADIUS_RANGE[0],
-                                    max=1000 * RADIUS_RANGE[1], step=0.5,
-                                    description="radius (mm)", style=style, layout=layout,
-                                    continuous_update=False)
-        self.inclination = W.FloatSlider(value=0.0, min=-30.0, max=30.0, step=1.0,
-                                         description="index inclination (°)", style=style,
-                                         layout=layout, continuous_update=False)
-        self.palm = W.FloatSlider(value=25.0, min=10.0, max=40.0, step=0.5,
-                                  description="palm thickness (mm)", style=style,
-                                  layout=layout, continuous_update=False)
-        self.printed = W.Checkbox(value=False, description="Table 1's printed t3 = 25 mm")
+        super().__init__(Controller(stages=[PlanarPreshapeStage()], object="cylinder",
+                                    object_size={"radius": radius}))
+        defaults = PlanarPreshapeStage.options
+        self.radius = self.slider("radius (mm)", 1000 * radius, 1000 * RADIUS_RANGE[0],
+                                  1000 * RADIUS_RANGE[1], 0.5)
+        self.inclination = self.slider("index inclination (°)",
+                                       math.degrees(defaults["inclination"]), -30.0, 30.0,
+                                       1.0)
+        self.palm = self.slider("palm thickness (mm)", 1000 * defaults["palm_thickness"],
+                                10.0, 40.0, 0.5)
+        self.printed = W.Checkbox(value=bool(defaults["printed"]),
+                                  description="Table 1's printed t3 = 25 mm")
         self.summary = W.HTML()
-        self.error_area = W.HTML()
         # drawn in the browser from the result's numbers (no Output widget, no PNG)
         self.view = PreshapeView()
-        self.result: preshape.PreshapeResult | None = None
-        self._largest: dict[tuple[bool, float], float] = {}  # (printed, palm mm) -> m
-        self._wraps: dict[tuple[bool, float], float] = {}  # largest radius seen to wrap, m
+        self.result: Any = None
         for w in (self.radius, self.inclination, self.palm, self.printed):
             w.observe(lambda _change: self.update(), names="value")
-        self.widget = W.VBox([self.radius, self.inclination, self.palm, self.printed,
-                              self.summary, self.error_area, self.view])
+        self.build([self.radius, self.inclination, self.palm, self.printed, self.summary],
+                   view=self.view)
         self.update()
 
-    def _repr_mimebundle_(self, **kwargs):
-        return self.widget._repr_mimebundle_(**kwargs)
+    def apply(self) -> None:
+        """Set the controller's cylinder and the stage's options from the sliders."""
+        c = self.controller
+        options = dict(c.inputs["options"])
+        options[STAGE] = {"inclination": math.radians(self.inclination.value),
+                          "palm_thickness": self.palm.value / 1000,
+                          "printed": bool(self.printed.value)}
+        c.set(object_size={"radius": self.radius.value / 1000}, options=options)
 
-    def update(self) -> preshape.PreshapeResult | None:
-        """Rerun the optimisation for the sliders' values and redraw (errors to the panel).
+    def update(self) -> Any:
+        """Rerun the stage for the sliders' values and redraw (errors to the panel).
 
         On an error the summary, the drawing (:meth:`PreshapeView.clear`) and :attr:`result`
         are cleared, so that nothing of the previous radius stays on show beside the message.
@@ -80,50 +91,30 @@ class PreshapeExplorer:
         the summary beside it is that result's.
         """
         t0 = time.perf_counter()
-        try:
-            params = replace(preshape.HandParams.table1(printed=self.printed.value),
-                             palm_thickness=self.palm.value / 1000)
-            radius = self.radius.value / 1000
-            # the largest wrappable radius is a bisection (about 25 ms) per hand, so a new
-            # palm thickness asks can_wrap (one fixed-alpha search, about 2 ms) whether this
-            # radius wraps, and a smaller radius of the same hand then wraps too (the
-            # bisection's own assumption); the bisection runs only where it does not, and
-            # the engine's check (cached) raises its CannotWrapError with the allowed range
-            key = (bool(self.printed.value), float(self.palm.value))
-            if key in self._largest:
-                check = radius > self._largest[key]
-            elif radius <= self._wraps.get(key, 0.0):
-                check = False
-            else:
-                check = not preshape.can_wrap(radius, params)
-                if check:
-                    self._largest[key] = preshape.largest_wrappable_radius(params)
-                else:
-                    self._wraps[key] = radius
-            result = preshape.optimize_power_grasp(
-                radius, params, inclination=math.radians(self.inclination.value),
-                check_wrap=check)
-            summary = summary_html(result)  # before any widget changes: they change together
-        except Exception as exc:  # noqa: BLE001 - every engine error reaches the panel
+
+        def run() -> tuple[Any, str]:
+            self.apply()
+            result = self.controller.run_stage(STAGE)
+            return result, summary_html(result)  # before any widget changes
+
+        ok, out = self.attempt(run, note=ERROR_NOTE)
+        if not ok:
             self.result = None
             self.summary.value = ""
             self.view.clear()  # the old drawing leaves the page
-            self.error_area.value = (
-                '<div class="graspviz-explorer-error" style="color:#a00"><b>'
-                f"{type(exc).__name__}:</b> {html.escape(str(exc))}<br><i>nothing is drawn "
-                "for this radius; move the slider back into range</i></div>")
             return None
-        self.result = result
+        self.result, summary = out
         self.summary.value = summary
-        self.error_area.value = ""
-        self.view.show(result, compute_ms=1000 * (time.perf_counter() - t0))
-        return result
+        self.view.show(self.result, compute_ms=1000 * (time.perf_counter() - t0))
+        return self.result
 
 
-def figure_png(result: preshape.PreshapeResult) -> bytes:
-    """The explorer's two panels of ``result`` as a static matplotlib figure, PNG bytes: the
-    paper's Figure 3/4 (3-D) and the wrap seen along the axis, each titled with the radius it
-    shows (the live explorer draws the same in the browser, :mod:`graspviz.viz.preshape_view`)."""
+def figure_png(result: Any) -> bytes:
+    """The explorer's two panels of ``result`` (a planar
+    :class:`~graspviz.preshape.PreshapeResult`) as a static matplotlib figure, PNG bytes:
+    the paper's Figure 3/4 (3-D) and the wrap seen along the axis, each titled with the
+    radius it shows (the live explorer draws the same in the browser,
+    :mod:`graspviz.viz.preshape_view`)."""
     fig = Figure(figsize=(11, 4.5))
     r = 1000 * result.radius
     plots.joint_positions(result, f"r = {r:.1f} mm: x = {1000 * result.x:.1f} mm, "
@@ -135,7 +126,7 @@ def figure_png(result: preshape.PreshapeResult) -> bytes:
     return buffer.getvalue()
 
 
-def summary_html(result: preshape.PreshapeResult) -> str:
+def summary_html(result: Any) -> str:
     """Both minima of ``result`` as HTML lines: ``x`` (mm), ``alpha`` (deg), Eq. 1 (mm), which
     grasp, and the flags (did not converge, on a bound or kink, fingers that do not wrap)."""
     lines = []
@@ -145,7 +136,7 @@ def summary_html(result: preshape.PreshapeResult) -> str:
             flags.append("did not converge")
         if m.on_bound:
             flags.append(f"on a bound or kink: {html.escape(m.bound_reason)}")
-        loose = [f for f, ok in zip(preshape.FINGER_NAMES, m.wrapped, strict=True) if not ok]
+        loose = [f for f, ok in zip(FINGER_NAMES, m.wrapped, strict=True) if not ok]
         if loose:
             flags.append(f"does not wrap: {', '.join(loose)}")
         flag = "".join(f" <b style='color:#a00'>({f})</b>" for f in flags)

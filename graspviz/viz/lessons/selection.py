@@ -6,23 +6,25 @@ A :class:`graspviz.controller.Controller` with the Alex humanoid, the object and
 object's ``x``, ``y`` and yaw and a criterion dropdown (``d_z``, ``euclidean``, ``nearest``)
 rerun only the selection (``controller.run_stage("select")``) and redraw the scene (the
 paper's Figure 3, the robot at the selected grasp). The **Execute** button runs the
-``execute`` stage and plays the animation. The summary says which hypothesis was selected,
-its rank and rating, and how many more human-like ones were skipped and why. Every call is
-a plain controller call, so a test drives the same sliders headless.
+``execute`` stage and plays the animation; *Reset view* frames the object and its
+hypotheses again, and *Save HTML* saves the scene with its animation. The summary says
+which hypothesis was selected, its rank and rating, and how many more human-like ones were
+skipped and why. Every call is a plain controller call, so a test drives the same sliders
+headless.
 """
 
 from __future__ import annotations
 
 import html
+from typing import Any
 
 import ipywidgets as W
 
 from graspviz.controller import Controller
-from graspviz.human import CRITERIA
 from graspviz.scene import Scene
 
+from ..lesson_panel import LessonPanel
 from ..viewer import Viewer
-from ._guard import guarded
 
 #: Where the view looks from (world, m) before the first framing.
 CAMERA = (0.7, -0.8, 0.75)
@@ -39,51 +41,38 @@ def figure3_part(scene: Scene) -> Scene:
                  lines=list(scene.lines))
 
 
-class SelectionExplorer:
+class SelectionExplorer(LessonPanel):
     """Object-pose sliders and a criterion dropdown bound to the selection stage."""
 
     def __init__(self, obj: str = "box", controller: Controller | None = None,
                  viewer: Viewer | None = None, object_z: float = 0.2) -> None:
-        self.controller = controller or Controller(robot="alex_psyonic", object=obj,
-                                                   object_z=object_z, plan_grasps=True)
+        super().__init__(controller or Controller(robot="alex_psyonic", object=obj,
+                                                  object_z=object_z, plan_grasps=True),
+                         viewer or Viewer(camera_position=CAMERA))
         c = self.controller
-        self.viewer = viewer or Viewer(camera_position=CAMERA)
-        style = {"description_width": "110px"}
-        layout = W.Layout(width="420px")
+        style = {"description_width": "150px"}
 
-        def slider(name, label, lo, hi, step):
-            return W.FloatSlider(value=float(c.inputs[name]), min=lo, max=hi, step=step,
-                                 description=label, style=style, layout=layout,
-                                 continuous_update=False)
+        def slider(name: str, label: str, lo: float, hi: float, step: float) -> Any:
+            return self.slider(label, float(c.inputs[name]), lo, hi, step)
 
         self.x = slider("object_x", "object x (m)", -0.3, 0.6, 0.01)
         self.y = slider("object_y", "object y (m)", -0.5, 0.5, 0.01)
         self.yaw = slider("object_yaw", "object yaw (rad)", -3.14, 3.14, 0.05)
-        self.criterion = W.Dropdown(options=list(CRITERIA), value=c.inputs["criterion"],
+        self.criterion = W.Dropdown(options=list(c.input_specs["criterion"].choices),
+                                    value=c.inputs["criterion"],
                                     description="criterion", style=style)
         self.execute_button = W.Button(description="Execute", tooltip="pre-pose, grasp, "
                                        "close, lift")
         self.summary = W.HTML()
-        self.error_area = W.HTML()
         self.history: list[tuple[float, float, float, int]] = []  # (x, y, yaw, rank)
         for w in (self.x, self.y, self.yaw):
             w.observe(lambda _change: self.update(), names="value")
         self.criterion.observe(lambda _change: self.update(), names="value")
         self.execute_button.on_click(lambda _b: self.execute())
-        controls = W.VBox([self.x, self.y, self.yaw, self.criterion, self.execute_button,
-                           self.summary, self.error_area],
-                          layout=W.Layout(flex="0 0 440px", width="440px"))
-        # the summary wraps inside the controls' column: the view keeps the rest
-        self.viewer.widget.layout = W.Layout(flex="1 1 auto", min_width="420px")
         self._framed = False
-        self.widget = W.HBox([self.viewer.widget, controls])
+        self.build([self.x, self.y, self.yaw, self.criterion, self.execute_button,
+                    self.summary])
         self.update()
-
-    def _repr_mimebundle_(self, **kwargs):
-        return self.widget._repr_mimebundle_(**kwargs)
-
-    def _guard(self, fn) -> None:
-        guarded(self.error_area, fn)
 
     @property
     def selection(self):
@@ -92,11 +81,16 @@ class SelectionExplorer:
 
     def update(self) -> None:
         """Apply the controls, rerun the selection and redraw."""
-        self._guard(self._update)
+        self.attempt(self._update)
 
     def execute(self) -> None:
         """Run the execution stage and draw its animation."""
-        self._guard(self._execute)
+        self.attempt(self._execute)
+
+    def frame(self) -> None:
+        """Frame the object and its hypotheses (the Reset view button)."""
+        self.viewer.frame(figure3_part(self.viewer.last_scene), direction=VIEW)
+        self._framed = True
 
     def _update(self) -> None:
         c = self.controller
@@ -127,8 +121,7 @@ class SelectionExplorer:
         leave the view (a student's own turn of the camera stays otherwise)."""
         part = figure3_part(scene)
         if not self._framed or not self.viewer.frames(part):
-            self.viewer.frame(part, direction=VIEW)
-            self._framed = True
+            self.frame()
 
     def _execute(self) -> None:
         c = self.controller
