@@ -146,3 +146,38 @@ def test_geometry_and_optimiser_layers_know_no_hand_and_no_optimiser():
     allowed = {"graspviz._checks", "graspviz.errors", "graspviz.humanlike"}
     for module in ("graspviz.preshape.contact", "graspviz.optim.nelder_mead"):
         assert set(GRAPH[module]) <= allowed, (module, GRAPH[module])
+
+
+#: What a lesson panel module (``graspviz.viz.lessons.*``) may import from graspviz: the
+#: controller, the view layer, the stages its controller runs (their classes and the
+#: constants that go with them), the lesson plots, and two type modules (``errors`` for
+#: the error types, ``scene`` for the Scene a panel draws).
+LESSON_PANEL_IMPORTS = ("graspviz.controller", "graspviz.viz", "graspviz.stages",
+                        "graspviz.plots", "graspviz.errors", "graspviz.scene")
+LESSON_PANELS = [m for m in MODULES if m.startswith("graspviz.viz.lessons")]
+
+
+def test_the_lesson_panels_are_found():
+    assert {"graspviz.viz.lessons.preshaping", "graspviz.viz.lessons.medial",
+            "graspviz.viz.lessons.goal"} <= set(LESSON_PANELS)
+
+
+def _engine_imports(imports: list[tuple[str, str | None, int]]) -> list[str]:
+    """The graspviz modules among ``imports`` that a lesson panel may not import."""
+    return sorted({f"{t} (line {line})" for t, _, line in imports
+                   if (t == "graspviz" or t.startswith("graspviz."))
+                   and not any(t == a or t.startswith(a + ".") for a in LESSON_PANEL_IMPORTS)})
+
+
+@pytest.mark.parametrize("module", LESSON_PANELS)
+def test_no_lesson_panel_imports_an_engine_package_directly(module):
+    bad = _engine_imports(_imports(module))
+    assert bad == [], f"{module} imports engine packages directly: {bad}"
+
+
+def test_the_lesson_panel_rule_catches_an_engine_import():
+    imports = [("graspviz.preshape", "optimize_power_grasp", 1),
+               ("graspviz.controller", "Controller", 2), ("graspviz.stages.medial", None, 3),
+               ("graspviz.scenery", None, 4), ("numpy", None, 5), ("graspviz", "robots", 6)]
+    assert _engine_imports(imports) == ["graspviz (line 6)", "graspviz.preshape (line 1)",
+                                        "graspviz.scenery (line 4)"]

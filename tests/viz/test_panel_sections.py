@@ -60,6 +60,10 @@ def test_arm_sliders_move_the_palm_and_every_finger(full):
     q = full.current_scene().get("robot").q
     assert q[robot.arm_q_indices[0]] == pytest.approx(0.4)
     assert row.degrees.value == f"{math.degrees(0.4):.1f}°"
+    # the slider set the controller's input: the engine sees the arm where it is shown
+    assert full.controller.arm_q[0] == pytest.approx(0.4)
+    np.testing.assert_allclose(full.controller.robot_q, q)
+    np.testing.assert_allclose(full.controller.fingertips(), after)
     # the same tips as Pinocchio's forward kinematics of the shown configuration
     T = full.controller.T_robot_base_to_world
     np.testing.assert_allclose(after, robot.fingertips(q) @ T[:3, :3].T + T[:3, 3])
@@ -67,6 +71,7 @@ def test_arm_sliders_move_the_palm_and_every_finger(full):
     full.sections["model"].dropdown.value = "UR5 + Allegro"
     full.sections["model"].dropdown.value = "Panda + Allegro"
     assert full.arm_sliders["panda_joint1"].value == pytest.approx(0.0)
+    assert full.controller.inputs["arm_q"] is None
 
 
 def test_degrees_beside_radians(full):

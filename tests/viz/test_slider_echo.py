@@ -118,3 +118,29 @@ def test_a_stale_value_queued_before_two_writes_is_still_ignored(app):
     # now the browser has caught up: the student's next value is a move
     joint.set_state({"value": grid(joint, 0.9003) - joint.step})
     assert c.hand_q[i] == pytest.approx(grid(joint, 0.9003) - joint.step)
+
+
+def test_echo_handling_reads_no_ipywidgets_internals_and_no_clock(app):
+    """A stale value is told from a move by the values the app sent alone: delivered by a
+    plain assignment (no ipywidgets property lock held), it still does not move the hand."""
+    import inspect
+
+    from graspviz.viz import sections
+
+    source = inspect.getsource(sections)
+    assert "_property_lock" not in source and "monotonic" not in source
+    c = app.controller
+    joint = app.joint_sliders["index_pip"]
+    i = c.hand.q_index("index_pip")
+    c.set_joint("index_pip", 0.5)
+    app.refresh()
+    joint.value = grid(joint, 0.5)  # the browser's echo of 0.5
+    before = joint.value
+    c.set_joint("index_pip", 0.9003)
+    app.refresh()  # the app writes 0.9003
+    joint.value = before  # a value the browser had queued before the write, late
+    assert c.hand_q[i] == pytest.approx(0.9003)  # the hand stays
+    assert joint.value == pytest.approx(0.9003)  # and the slider shows the controller's
+    joint.value = grid(joint, 0.9003)  # the echo of the write: caught up
+    joint.value = grid(joint, 0.9003) - 3 * joint.step  # the student's move
+    assert c.hand_q[i] == pytest.approx(grid(joint, 0.9003) - 3 * joint.step)
