@@ -90,7 +90,8 @@ def test_medial_explorer_sliders_to_both_ends_and_back_and_every_object(lesson07
     st = open_student(browser, lesson07_server.url)
     report = st.check("page opened")
     assert report["source"] == str(REPO / "graspviz"), report["source"]
-    assert {"object", "medial/all", "medial/kept", "medial/symmetry"} <= set(report["items"])
+    assert {"medial/object", "medial/all", "medial/kept", "medial/symmetry"} <= set(
+        report["items"])
     assert st.options("object") == ["cylinder", "box", "sphere"]
     check_counts(st, "cylinder", "opening")
     st.view.scroll_into_view_if_needed()
