@@ -557,12 +557,10 @@ class Controller:
         obj = self.object
         scene.add_mesh("object", vertices, faces, obj.T_object_to_world, color="object")
         robot = self.robot_model
-        if not include_hand:
-            pass
-        elif robot is not None:
+        if include_hand and robot is not None:
             scene.add_robot("robot", self._inputs["robot"], self.robot_q,
                             self.T_robot_base_to_world)
-        else:
+        elif include_hand:
             scene.add_robot("hand", self._inputs["hand"], self.hand_q, self.T_hand_to_world)
         hidden = set() if include_stale else set(self.stale())
         for stage in self._pipeline():
