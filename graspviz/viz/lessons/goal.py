@@ -69,7 +69,8 @@ class GoalExplorer(LessonPanel):
                            for f in c.hand.finger_names]
         self.adaptive = W.Checkbox(value=bool(defaults["adaptive"]),
                                    description="adaptive damping (graspviz); off: the "
-                                   "paper's fixed W")
+                                   "paper's fixed W", indent=False,
+                                   layout=W.Layout(width="100%"))
         self.grasp_type = W.Dropdown(options=list(TYPES), value=grasp_type,
                                      description="grasp type",
                                      style={"description_width": "150px"})
