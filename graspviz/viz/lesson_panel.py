@@ -220,6 +220,13 @@ class LessonPanel:
         s.layout = W.Layout(width=width)
         return s
 
+    @staticmethod
+    def checkbox(description: str, value: bool) -> W.Checkbox:
+        """A switch of the panels' style: its label beside the box, as wide as the column
+        (never cut short)."""
+        return W.Checkbox(value=bool(value), description=description, indent=False,
+                          layout=W.Layout(width="100%"))
+
     # -- errors --------------------------------------------------------------------------
     def guard(self, fn: Callable, section: Any = None) -> Callable:
         """Wrap a callback so that any exception is shown in the error area (or

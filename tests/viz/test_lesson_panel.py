@@ -209,3 +209,8 @@ def test_dmp_explorer_numbers_are_the_stage_result(dmp):
     np.testing.assert_allclose(dmp.trajectory.y, expected.trajectory.y)
     assert f"{100 * expected.rms:.3f} %" in dmp.summary.value
     assert f"<b>{expected.final_error:.1e}</b>" in dmp.summary.value
+
+
+def test_the_checkbox_helper_keeps_its_label_whole():
+    box = LessonPanel.checkbox("normal constraint (pairs at most 90° apart)", 1)
+    assert box.value is True and box.indent is False and box.layout.width == "100%"

@@ -67,10 +67,8 @@ class GoalExplorer(LessonPanel):
         self.precisions = [self.slider(f"C {f} (1/m²)", 1e4, *LOG_PRECISION, 0.25,
                                        fmt=".3g", kind="log")
                            for f in c.hand.finger_names]
-        self.adaptive = W.Checkbox(value=bool(defaults["adaptive"]),
-                                   description="adaptive damping (graspviz); off: the "
-                                   "paper's fixed W", indent=False,
-                                   layout=W.Layout(width="100%"))
+        self.adaptive = self.checkbox("adaptive damping (graspviz); off: the paper's "
+                                      "fixed W", defaults["adaptive"])
         self.grasp_type = W.Dropdown(options=list(TYPES), value=grasp_type,
                                      description="grasp type",
                                      style={"description_width": "150px"})

@@ -61,8 +61,7 @@ class PreshapeExplorer(LessonPanel):
                                        1.0)
         self.palm = self.slider("palm thickness (mm)", 1000 * defaults["palm_thickness"],
                                 10.0, 40.0, 0.5)
-        self.printed = W.Checkbox(value=bool(defaults["printed"]),
-                                  description="Table 1's printed t3 = 25 mm")
+        self.printed = self.checkbox("Table 1's printed t3 = 25 mm", defaults["printed"])
         self.summary = W.HTML()
         # drawn in the browser from the result's numbers (no Output widget, no PNG)
         self.view = PreshapeView()

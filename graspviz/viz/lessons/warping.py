@@ -70,8 +70,8 @@ class WarpExplorer(LessonPanel):
                                             style=style)
         self.grasp_type = W.Dropdown(options=list(c.input_specs["warp_grasp"].choices),
                                      value=grasp_type, description="grasp type", style=style)
-        self.normal_constraint = W.Checkbox(value=True, description="normal constraint "
-                                            "(pairs at most 90° apart)")
+        self.normal_constraint = self.checkbox("normal constraint (pairs at most 90° apart)",
+                                               True)
         self.summary = W.HTML()
         self.result: Any = None
         for w in (self.radius, self.height, self.handle, self.handle_shape, self.n_points,
