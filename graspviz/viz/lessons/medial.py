@@ -52,6 +52,7 @@ class MedialExplorer(LessonPanel):
             w.observe(lambda _change: self.update(), names="value")
         self.build([self.kind, self.resolution, self.min_radius, self.min_angle, self.info])
         self.update()
+        self.attempt(self.frame)  # the object fills the view (Reset view does it again)
 
     @property
     def result(self) -> Any:
