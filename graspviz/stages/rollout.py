@@ -90,8 +90,9 @@ class RolloutStage(Stage[RolloutStageResult]):
 
     name = "rollout"
     title = "Reach and grasp with latent DMPs (seed 001)"
-    # q: the reach starts from the hand's current posture (its latent coordinates)
-    inputs = (*HAND_INPUTS, "q", "grasp_type", *OBJECT_INPUTS)
+    # q: the reach starts from the hand's current posture (its latent coordinates); arm_q:
+    # the arm's joints where the reach starts
+    inputs = (*HAND_INPUTS, "q", "arm_q", "grasp_type", *OBJECT_INPUTS)
     option_specs = (
         InputSpec("n_basis", 30, 1, MAX_BASIS, integer=True,
                   doc="basis functions of each latent DMP"),
