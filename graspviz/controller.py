@@ -239,12 +239,17 @@ class Controller:
         return sorted({*super().__dir__(), *self._inputs, *self._published})
 
     def input(self, name: str) -> Any:
-        """The current value of input ``name`` (``q``: :attr:`hand_q`), uncopied: treat it
-        as read-only (``InputError`` for an unknown input)."""
+        """The current value of input ``name`` (``q``: :attr:`hand_q`; ``arm_q``:
+        :attr:`arm_q`, the home pose until set, ``None`` without a robot), uncopied: treat
+        it as read-only (``InputError`` for an unknown input)."""
         if not isinstance(name, str) or name not in self._inputs:
             raise InputError(f"unknown input {short_repr(name)}; inputs are "
                              f"{sorted(self.input_specs)}", str(name), name)
-        return self.hand_q if name == "q" else self._inputs[name]
+        if name == "q":
+            return self.hand_q
+        if name == "arm_q":
+            return None if self.robot_model is None else self.arm_q
+        return self._inputs[name]
 
     @property
     def inputs(self) -> dict[str, Any]:

@@ -84,7 +84,7 @@ class _Reads(Stage):
 class _Places(Stage):
     """Puts the hand at a fixed posture (as the preshape optimum does)."""
 
-    name = "places"
+    name, inputs = "places", ("hand", "robot")
 
     def run(self, controller, options, progress):
         return controller.hand.q_open + 0.05
