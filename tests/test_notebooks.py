@@ -1,4 +1,8 @@
-"""Every lesson notebook runs top to bottom in a fresh kernel, with no error."""
+"""Every lesson notebook runs top to bottom in a fresh kernel, with no error.
+
+A notebook that a browser test of the same run serves is executed there instead
+(``tests/conftest.py`` deselects its execution here): each notebook runs once per run.
+"""
 
 from pathlib import Path
 
@@ -27,6 +31,26 @@ def test_notebook_runs_without_error(path):
 
 def test_there_are_lessons():
     assert any(p.name == "01_meet_the_hands.ipynb" for p in NOTEBOOKS)
+
+
+def test_every_served_lesson_is_a_notebook_with_a_browser_fixture():
+    """The notebooks whose execution is left to the browser tests exist, and each has its
+    fixture declared in ``tests/browser/conftest.py``, used by a browser test."""
+    import re
+    import sys
+
+    browser = Path(__file__).resolve().parent / "browser"
+    sys.path.insert(0, str(browser))
+    try:
+        from harness import SERVED_LESSONS
+    finally:
+        sys.path.remove(str(browser))
+    conftest = (browser / "conftest.py").read_text()
+    tests = "".join(p.read_text() for p in browser.glob("test_*.py"))
+    assert {p.name for p in SERVED_LESSONS.values()} <= {p.name for p in NOTEBOOKS}
+    for name in SERVED_LESSONS:
+        assert f"{name} = voila_fixture(" in conftest, name
+        assert re.search(rf"def test_\w+\([^)]*\b{name}\b", tests), f"no test uses {name}"
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=lambda p: p.name)

@@ -1,7 +1,9 @@
-"""Fixtures for real-browser tests: Voila serving the demo notebook, headless Chromium.
+"""Fixtures for real-browser tests: Voila serving a notebook, headless Chromium.
 
 Tests here are marked ``browser`` and skip only when ``/usr/bin/chromium`` is missing
-(CI installs it with ``apt-get install -y chromium``).
+(CI installs it with ``apt-get install -y chromium``). Every server fixture is declared
+with :func:`harness.voila_fixture`: the lessons' here (names in
+:data:`harness.SERVED_LESSONS`), a test module's own in that module.
 """
 
 from __future__ import annotations
@@ -13,11 +15,15 @@ from harness import (
     CHROMIUM,
     DEMO_NOTEBOOK,
     LESSON01,
+    LESSON02,
     LESSON03,
     LESSON04,
+    LESSON05,
+    LESSON07,
+    LESSON08,
     TOUR,
-    VoilaServer,
     launch_chromium,
+    voila_fixture,
 )
 
 NO_CHROMIUM = not os.path.exists(CHROMIUM)
@@ -36,43 +42,17 @@ def pytest_collection_modifyitems(config, items):
                 item.add_marker(skip)
 
 
-def _serve(notebook):
-    """Voila on 127.0.0.1:<free port> serving ``notebook``; stopped (with its kernels) by PID."""
-    server = VoilaServer(notebook).start()
-    try:
-        yield server
-    finally:
-        server.stop()
-
-
-@pytest.fixture(scope="module")
-def voila_server():
-    """``viewer_demo.ipynb`` (the viewer alone, one slider)."""
-    yield from _serve(DEMO_NOTEBOOK)
-
-
-@pytest.fixture(scope="module")
-def tour_server():
-    """The course overview, ``notebooks/00_tour.ipynb`` (the full App)."""
-    yield from _serve(TOUR)
-
-
-@pytest.fixture(scope="module")
-def lesson01_server():
-    """Lesson 01, ``notebooks/01_meet_the_hands.ipynb``."""
-    yield from _serve(LESSON01)
-
-
-@pytest.fixture(scope="module")
-def lesson03_server():
-    """Lesson 03, ``notebooks/03_synergies.ipynb``."""
-    yield from _serve(LESSON03)
-
-
-@pytest.fixture(scope="module")
-def lesson04_server():
-    """Lesson 04, ``notebooks/04_contact_warping.ipynb``."""
-    yield from _serve(LESSON04)
+#: ``viewer_demo.ipynb`` (the viewer alone, one slider).
+voila_server = voila_fixture(DEMO_NOTEBOOK)
+#: The course overview and the lessons, as :data:`harness.SERVED_LESSONS` lists them.
+tour_server = voila_fixture(TOUR)
+lesson01_server = voila_fixture(LESSON01)
+lesson02_server = voila_fixture(LESSON02)
+lesson03_server = voila_fixture(LESSON03)
+lesson04_server = voila_fixture(LESSON04)
+lesson05_server = voila_fixture(LESSON05)
+lesson07_server = voila_fixture(LESSON07)
+lesson08_server = voila_fixture(LESSON08)
 
 
 @pytest.fixture(scope="module")

@@ -1,7 +1,10 @@
 """Browser harness shared by the browser tests and ``benchmarks/bench_viewer.py``.
 
 * :class:`VoilaServer` serves one notebook with Voila on ``127.0.0.1`` and a free port,
-  and stops it *and its kernels* by PID.
+  and stops it *and its kernels* by PID; :class:`ClassServerProcess` starts
+  ``graspviz class`` the same way.
+* :func:`voila_fixture` (and :func:`class_fixture`) is the one way a test declares a
+  server fixture; :func:`wait_until` and :func:`holds_for` poll with a deadline.
 * :func:`launch_chromium` starts Debian's Chromium through Playwright (SwiftShader GL).
 * :func:`open_demo`, :func:`viewer_pixels`, :func:`measure_slider_latency` do the
   measuring on the ``viewer_demo.ipynb`` page.
@@ -10,24 +13,44 @@
 from __future__ import annotations
 
 import io
+import json
 import os
+import re
 import signal
 import socket
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
+import urllib.error
+import urllib.request
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from graspviz import classroom
+
 HERE = Path(__file__).parent
 DEMO_NOTEBOOK = HERE / "viewer_demo.ipynb"
 REPO = HERE.parent.parent
-TOUR = REPO / "notebooks" / "00_tour.ipynb"
-LESSON01 = HERE.parent.parent / "notebooks" / "01_meet_the_hands.ipynb"
-LESSON03 = HERE.parent.parent / "notebooks" / "03_synergies.ipynb"
-LESSON04 = HERE.parent.parent / "notebooks" / "04_contact_warping.ipynb"
+NOTEBOOKS = REPO / "notebooks"
+TOUR = NOTEBOOKS / "00_tour.ipynb"
+LESSON01 = NOTEBOOKS / "01_meet_the_hands.ipynb"
+LESSON02 = NOTEBOOKS / "02_preshaping.ipynb"
+LESSON03 = NOTEBOOKS / "03_synergies.ipynb"
+LESSON04 = NOTEBOOKS / "04_contact_warping.ipynb"
+LESSON05 = NOTEBOOKS / "05_dmps.ipynb"
+LESSON07 = NOTEBOOKS / "07_medial_spheres.ipynb"
+LESSON08 = NOTEBOOKS / "08_human_like_selection.ipynb"
+#: Lesson notebooks a browser test serves (fixture name -> notebook). These are executed
+#: by their browser tests (Voila runs every cell of the page it serves and the fixture
+#: fails on a cell's error), so ``tests/test_notebooks.py`` does not run them a second time.
+SERVED_LESSONS = {
+    "tour_server": TOUR, "lesson01_server": LESSON01, "lesson02_server": LESSON02,
+    "lesson03_server": LESSON03, "lesson04_server": LESSON04, "lesson05_server": LESSON05,
+    "lesson07_server": LESSON07, "lesson08_server": LESSON08,
+}
 CHROMIUM = "/usr/bin/chromium"
 CHROMIUM_ARGS = [
     "--no-sandbox",
@@ -90,7 +113,9 @@ class VoilaServer:
         self.port = port or free_port()
         self.url = f"http://127.0.0.1:{self.port}/"
         self.proc: subprocess.Popen | None = None
-        self.log = self.notebook.parent / f".voila-{self.port}.log"
+        # outside the served folder: parallel tests compare that folder's files
+        self.log = Path(tempfile.gettempdir()) / f"graspviz-voila-{self.port}.log"
+        self.cell_errors: list[str] = []  # filled by stop(): cells Voila failed to run
 
     def start(self, timeout: float = 60.0) -> VoilaServer:
         """Start Voila and wait until it accepts connections (seconds)."""
@@ -118,8 +143,12 @@ class VoilaServer:
         self.stop()
         raise TimeoutError(f"voila did not start in {timeout} s")
 
+    def log_text(self) -> str:
+        return self.log.read_text(errors="replace") if self.log.exists() else ""
+
     def stop(self) -> None:
-        """Stop Voila and every process it started (kernels), by PID."""
+        """Stop Voila and every process it started (kernels), by PID; keep in
+        :attr:`cell_errors` the log's reports of a notebook cell that failed or timed out."""
         if self.proc is None:
             return
         pids = _descendants(self.proc.pid)
@@ -145,6 +174,7 @@ class VoilaServer:
                 except OSError:
                     pass
         self.proc = None
+        self.cell_errors = cell_errors(self.log_text())
         self.log.unlink(missing_ok=True)
 
     def __enter__(self) -> VoilaServer:
@@ -154,20 +184,209 @@ class VoilaServer:
         self.stop()
 
 
-def voila_fixture(notebook: Path) -> Any:
-    """A module-scoped pytest fixture: Voila serving ``notebook``, stopped with its kernels
-    (``lesson05_server = voila_fixture(LESSON05)`` in a test module)."""
+_CELL_ERROR = re.compile(r"Error at server while executing cell|Cell execution timed out|"
+                         r"An error occurred while executing the following cell")
+
+
+def cell_errors(log: str) -> list[str]:
+    """Lines of a Voila log that report a notebook cell which raised or timed out."""
+    return [line for line in log.splitlines() if _CELL_ERROR.search(line)]
+
+
+def voila_fixture(notebook: Path, start: Any = None, **kwargs: Any) -> Any:
+    """The one way to declare a server fixture: module-scoped, Voila serving ``notebook``
+    (``start(notebook, **kwargs)`` builds the server, :class:`VoilaServer` by default),
+    stopped with its kernels. Its log is printed at teardown (pytest shows it if a test
+    failed), and the teardown fails if a notebook cell raised in any page it served
+    (``lesson05_server = voila_fixture(LESSON05)``)."""
     import pytest
 
     @pytest.fixture(scope="module")
     def server():
-        running = VoilaServer(notebook).start()
+        running = (start or VoilaServer)(notebook, **kwargs).start()
         try:
+            if isinstance(running, ClassServerProcess):
+                running.wait_pool()
             yield running
         finally:
+            log = running.log_text()
+            print(log[-6000:])
             running.stop()
+        assert not running.cell_errors, (
+            f"{Path(notebook).name}: a cell failed in a served page:\n" + log[-6000:])
 
     return server
+
+
+#: What a page's HTML holds when a cell raised, or left a figure as its value undrawn.
+_TRACEBACK = "Traceback (most recent call last)"
+_UNDRAWN = "&lt;Figure size"
+
+
+def assert_page_cells_ran(page: Any) -> None:
+    """After ``page.goto`` (its load event: Voila has sent every cell's output), the page's
+    HTML holds no traceback and no figure printed as ``<Figure size ...>`` text rather than
+    drawn: the checks ``tests/test_notebooks.py`` makes on the notebooks it executes."""
+    html = page.content()
+    at = html.find(_TRACEBACK)
+    assert at < 0, f"a cell raised: ...{html[max(0, at - 300):at + 1200]}"
+    assert _UNDRAWN not in html, "a figure is shown as text only"
+
+
+def class_fixture(notebook: Path | None, **kwargs: Any) -> Any:
+    """A module-scoped fixture: ``graspviz class`` (:class:`ClassServerProcess`) serving
+    ``notebook`` (``None``: the whole course), its warm pool filled before the tests."""
+    return voila_fixture(notebook, ClassServerProcess, **kwargs)
+
+
+def wait_until(condition: Any, timeout: float, what: str, step: float = 0.5) -> float:
+    """Poll ``condition`` until true; return the seconds it took (fail after ``timeout``)."""
+    t0 = time.monotonic()
+    while not condition():
+        if time.monotonic() - t0 > timeout:
+            raise AssertionError(f"{what}: not after {timeout} s")
+        time.sleep(step)
+    return time.monotonic() - t0
+
+
+def holds_for(condition: Any, seconds: float, what: str, step: float = 0.5) -> None:
+    """Check ``condition`` every ``step`` s for ``seconds`` s; fail the first time it is
+    false (a property that must hold over a window: no fixed sleep, an early failure)."""
+    end = time.monotonic() + seconds
+    while True:
+        if not condition():
+            raise AssertionError(f"{what}: stopped holding "
+                                 f"{seconds - (end - time.monotonic()):.1f} s into {seconds} s")
+        if time.monotonic() >= end:
+            return
+        time.sleep(step)
+
+
+class ClassServerProcess(VoilaServer):
+    """``graspviz class [NOTEBOOK] --pool POOL --cull-idle CULL ...`` on 127.0.0.1, a free
+    port; ``notebook=None`` serves the whole course (the lessons' folder).
+
+    The command and environment are :func:`graspviz.classroom.build`'s, run as a child
+    (instead of ``exec``) so that the test can stop it and its kernels by PID. A notebook
+    outside the lessons is served with its folder as ``--root``. The log is kept outside
+    the served folder.
+    """
+
+    def __init__(self, notebook: Path | None, pool: int, cull_idle: int = classroom.CULL_IDLE,
+                 port: int | None = None, extra: tuple[str, ...] = (),
+                 refill_delay: float = classroom.REFILL_DELAY, *,
+                 max_kernels: int | None = None,
+                 connect_grace: int = classroom.CONNECT_GRACE,
+                 lesson_pool: int = 0) -> None:
+        super().__init__(notebook or classroom.LESSONS_DIR / "00_tour.ipynb", port or free_port())
+        self.course = notebook is None
+        lessons = classroom.LESSONS_DIR.resolve()
+        self.root = None if self.notebook.parent.resolve() == lessons else self.notebook.parent
+        self.pool, self.cull_idle, self.refill_delay = pool, cull_idle, refill_delay
+        self.max_kernels, self.connect_grace = max_kernels, connect_grace
+        self.lesson_pool = lesson_pool
+        self.extra = list(extra)  # more Voila options (benchmark experiments)
+        self.log = Path(tempfile.gettempdir()) / f"graspviz-class-{self.port}.log"
+        self.server: classroom.ClassServer | None = None
+
+    def start(self, timeout: float = 60.0) -> ClassServerProcess:
+        # kernels import graspviz from this checkout, as in harness.VoilaServer
+        path = os.pathsep.join(p for p in (str(REPO), os.environ.get("PYTHONPATH", "")) if p)
+        env = dict(os.environ, PYTHONUNBUFFERED="1", PYTHONPATH=path)
+        server = classroom.build(None if self.course else str(self.notebook), self.port,
+                                 "127.0.0.1", self.pool, self.cull_idle,
+                                 python=sys.executable, env=env,
+                                 refill_delay=self.refill_delay, root=self.root,
+                                 max_kernels=self.max_kernels,
+                                 connect_grace=self.connect_grace,
+                                 lesson_pool=self.lesson_pool)
+        self.server = server
+        self.warm = sum(server.pools.values())  # warm kernels of every pool
+        with open(self.log, "wb") as log:
+            self.proc = subprocess.Popen(server.argv + self.extra, env=server.env, stdout=log,
+                                         stderr=subprocess.STDOUT, cwd=self.notebook.parent)
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if self.proc.poll() is not None:
+                raise RuntimeError(f"graspviz class exited early:\n{self.log_text()[-3000:]}")
+            if "Voil" in self.log_text() and self.reachable():
+                return self
+            time.sleep(0.2)
+        self.stop()
+        raise TimeoutError(f"graspviz class did not start in {timeout} s")
+
+    def reachable(self) -> bool:
+        try:
+            urllib.request.urlopen(self.url + "voila/static/voila.js", timeout=2).close()
+        except (OSError, urllib.error.HTTPError):
+            return False
+        return True
+
+    def kernel_pids(self) -> dict[str, int]:
+        """Kernel id -> PID of every kernel process the server runs (from /proc)."""
+        out = {}
+        for pid in _descendants(self.proc.pid):
+            try:
+                with open(f"/proc/{pid}/cmdline", "rb") as f:
+                    cmd = f.read().decode(errors="replace")
+            except OSError:
+                continue
+            m = re.search(r"kernel-([0-9a-f-]{36})\.json", cmd)
+            if m:
+                out[m.group(1)] = pid
+        return out
+
+    def kernel_exists(self, kernel_id: str) -> bool:
+        """Jupyter Server's REST answer for one kernel (200: running, 404: gone)."""
+        try:
+            with urllib.request.urlopen(f"{self.url}api/kernels/{kernel_id}", timeout=5) as r:
+                return json.load(r)["id"] == kernel_id
+        except urllib.error.HTTPError as exc:
+            if exc.code == 404:
+                return False
+            raise
+
+    def wait_pool(self, timeout: float = 180.0) -> None:
+        """Wait until the warm pool holds ``pool`` kernels that have run the notebook.
+
+        Voila logs "is filled" once the kernels are *started*; the notebook then runs in
+        them. So wait for ``pool`` kernel processes whose CPU time, and the server's, has
+        stopped growing (under 0.05 s in each of 3 consecutive seconds).
+        """
+        deadline = time.monotonic() + timeout
+        steady, last = 0, None
+        while time.monotonic() < deadline:
+            pids = self.kernel_pids()
+            if not self.warm or (len(pids) >= self.warm and "is filled with" in self.log_text()):
+                now = {k: _cpu_seconds(pid) for k, pid in pids.items()}
+                now["server"] = _cpu_seconds(self.proc.pid)
+                if last is not None and now.keys() == last.keys() and all(
+                        now[k] - last[k] < 0.05 for k in now):
+                    steady += 1
+                    if steady >= 3:
+                        return
+                else:
+                    steady = 0
+                last = now
+            time.sleep(1.0)
+        raise TimeoutError(f"the warm pool did not fill in {timeout} s:\n"
+                           f"{self.log_text()[-2000:]}")
+
+
+def _cpu_seconds(pid: int) -> float:
+    """User + system CPU time of a process (s), from /proc."""
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            fields = f.read().rsplit(")", 1)[1].split()
+    except OSError:
+        return float("nan")
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def page_kernel_id(page: Any) -> str:
+    """The kernel a Voila page runs on (its page config)."""
+    return json.loads(page.locator("#jupyter-config-data").text_content())["kernelId"]
+
 
 
 def launch_chromium(playwright: Any, headless: bool = True) -> Any:

@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from harness import VIEWER
+from harness import VIEWER, assert_page_cells_ran
 
 SLIDER = ".widget-slider"
 
@@ -77,6 +77,7 @@ class Student:
                 and print("[browser]", m.text[:300]))
         t0 = time.monotonic()
         page.goto(url + "?graspviz-test=1", timeout=load_timeout_ms)
+        assert_page_cells_ran(page)
         page.wait_for_selector(f"{VIEWER}[data-graspviz-scene]", timeout=load_timeout_ms)
         me = cls(page)
         me.page_errors = errors

@@ -34,14 +34,14 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
-from harness import REPO, VIEWER, _descendants
-from test_class_kernels import ClassServerProcess, wait_until
-from test_class_kernels import page_kernel_id as page_kernel
+from harness import REPO, VIEWER, _descendants, class_fixture, wait_until
+from harness import page_kernel_id as page_kernel
 from test_class_offline import guarded_page
 
 from graspviz import classroom
 
-pytestmark = pytest.mark.browser
+# serial: a memory cap under a storm, and no file changing in the served folder
+pytestmark = [pytest.mark.browser, pytest.mark.serial]
 
 CAP = 14  # kernels: the nine warm ones (one per notebook) and room for the walk
 GRACE = 30  # s: a kernel no page connected to (a loaded 2-core machine needs it)
@@ -62,16 +62,8 @@ SERVED = [
 ]
 
 
-@pytest.fixture(scope="module")
-def course():
-    server = ClassServerProcess(None, pool=1, cull_idle=CULL_IDLE, refill_delay=0,
-                                max_kernels=CAP, connect_grace=GRACE, lesson_pool=1).start()
-    try:
-        server.wait_pool()
-        yield server
-    finally:
-        print(server.log_text()[-6000:])  # shown by pytest if a test failed
-        server.stop()
+course = class_fixture(None, pool=1, cull_idle=CULL_IDLE, refill_delay=0, max_kernels=CAP,
+                       connect_grace=GRACE, lesson_pool=1)
 
 
 def get(url: str, timeout: float = 120.0, method: str = "GET",

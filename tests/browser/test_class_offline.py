@@ -13,8 +13,7 @@ import re
 from urllib.parse import urlsplit
 
 import pytest
-from harness import DEMO_NOTEBOOK, TOUR, VIEWER, VoilaServer
-from test_class_kernels import ClassServerProcess
+from harness import DEMO_NOTEBOOK, TOUR, VIEWER, VoilaServer, class_fixture
 
 from graspviz import classroom
 
@@ -45,16 +44,8 @@ def button(page, text: str):
                         has_text=re.compile(rf"^\s*{re.escape(text)}\s*$")).first
 
 
-@pytest.fixture(scope="module")
-def class_tour():
-    """The tour, served as ``bash scripts/class`` serves it (one warm kernel)."""
-    server = ClassServerProcess(TOUR, pool=1).start()
-    try:
-        server.wait_pool()
-        yield server
-    finally:
-        print(server.log_text()[-4000:])  # shown by pytest if a test failed
-        server.stop()
+#: The tour, served as ``bash scripts/class`` serves it (one warm kernel).
+class_tour = class_fixture(TOUR, pool=1)
 
 
 ICONS = """async () => {
@@ -89,7 +80,7 @@ def test_the_class_page_makes_no_request_off_the_machine(class_tour, browser):
     button(page, "Reset").click()
     button(page, "Step").click()
     page.wait_for_selector("text=/step: .*: done in/", timeout=60_000)
-    page.wait_for_timeout(2000)  # whatever the press triggers has time to load
+    page.wait_for_load_state("networkidle")  # whatever the press triggers has loaded
     assert outside == [], outside
     assert len(requests) > 20  # the page did load its scripts (through the route)
     page.close()

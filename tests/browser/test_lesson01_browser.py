@@ -158,6 +158,7 @@ def text_box(page, label: str):
         has=page.locator(".widget-label", has_text=exact)).locator("input").first
 
 
+@pytest.mark.serial  # median slider latency under 50 ms
 @pytest.mark.parametrize("model", MODELS)
 def test_lesson01_joints_of_each_model(lesson01_server, browser, tmp_path, model):
     """One model of the menu: every joint slider (arm and hand) to both ends and back; the

@@ -20,18 +20,14 @@ import statistics
 import time
 
 import pytest
-from harness import REPO, summary, voila_fixture
+from harness import LESSON02, REPO, summary
 from student import Student
 
 pytestmark = pytest.mark.browser
 
-LESSON02 = REPO / "notebooks" / "02_preshaping.ipynb"
 MODELS = ["human-like hand", "Allegro hand", "Panda + Allegro", "UR5 + Allegro",
           "Alex (Psyonic hands)"]
 EXPLORER_SLIDERS = ("radius (mm)", "index inclination (°)", "palm thickness (mm)")
-
-
-lesson02_server = voila_fixture(LESSON02)
 
 
 # -- the explorer (an SVG drawing in the browser, not the 3-D view) ------------------------
@@ -187,6 +183,7 @@ def seconds(status: str) -> float:
     return float(m.group(1))
 
 
+@pytest.mark.serial  # median slider latency under 50 ms
 def test_lesson02_every_control(lesson02_server, browser):
     t0 = time.monotonic()
     st = Student.open(browser, lesson02_server.url)

@@ -181,6 +181,7 @@ HOOK = {"index · MCP flexion": 0.3, "index · PIP flexion": 1.3, "index · DIP 
         "little · MCP flexion": 0.3, "little · PIP flexion": 1.3, "little · DIP flexion": 0.9}
 
 
+@pytest.mark.serial  # median slider latency under 50 ms
 def test_lesson03_every_control(lesson03_server, browser):
     t0 = time.monotonic()
     pair, app = open_students(browser, lesson03_server.url)

@@ -8,7 +8,7 @@ import statistics
 
 import numpy as np
 import pytest
-from harness import VIEWER, changed_pixels, non_background_pixels
+from harness import VIEWER, assert_page_cells_ran, changed_pixels, non_background_pixels
 
 pytestmark = pytest.mark.browser
 
@@ -18,6 +18,7 @@ def test_target_mug_slider_redraws_the_correspondences(lesson04_server, browser)
 
     page = browser.new_page(viewport={"width": 1300, "height": 1000})
     page.goto(lesson04_server.url, timeout=180_000)
+    assert_page_cells_ran(page)
     page.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=180_000)
     slider = page.locator(".widget-slider", has_text="radius (mm)").first
     slider.scroll_into_view_if_needed()

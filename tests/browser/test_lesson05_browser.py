@@ -7,14 +7,9 @@ import io
 
 import numpy as np
 import pytest
-from harness import REPO, VIEWER, changed_pixels, non_background_pixels, voila_fixture
+from harness import VIEWER, assert_page_cells_ran, changed_pixels, non_background_pixels
 
 pytestmark = pytest.mark.browser
-
-LESSON05 = REPO / "notebooks" / "05_dmps.ipynb"
-
-
-lesson05_server = voila_fixture(LESSON05)
 
 
 def arm_left_home(before: np.ndarray, after: np.ndarray) -> int:
@@ -31,6 +26,7 @@ def test_run_button_moves_the_arm_in_the_3d_view(lesson05_server, browser):
 
     page = browser.new_page(viewport={"width": 1300, "height": 1000})
     page.goto(lesson05_server.url, timeout=300_000)
+    assert_page_cells_ran(page)
     page.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=300_000)
     button = page.locator("button", has_text="Run reach and grasp")
     button.scroll_into_view_if_needed()

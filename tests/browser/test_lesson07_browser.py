@@ -14,17 +14,13 @@ import re
 
 import numpy as np
 import pytest
-from harness import REPO, voila_fixture
+from harness import REPO
 from student import Student
 
 pytestmark = pytest.mark.browser
 
-LESSON07 = REPO / "notebooks" / "07_medial_spheres.ipynb"
 SLIDERS = ["grid (mm)", "min radius (mm)", "min object angle (deg)"]
 LOAD_TIMEOUT_MS = 600_000
-
-
-lesson07_server = voila_fixture(LESSON07)
 
 
 def open_student(browser, url: str) -> Student:

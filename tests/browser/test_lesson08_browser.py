@@ -16,21 +16,17 @@ import re
 from concurrent.futures import ThreadPoolExecutor
 
 import pytest
-from harness import REPO, voila_fixture
+from harness import REPO
 from student import Student
 
 pytestmark = pytest.mark.browser
 
-LESSON08 = REPO / "notebooks" / "08_human_like_selection.ipynb"
 X = "object x (m)"
 #: The x values tried, m (the slider's step is 0.01 m).
 STEPS = [round(0.10 + 0.02 * k, 2) for k in range(11)]
 #: The page runs every cell of the lesson (hypotheses for two objects) before the explorer
 #: shows; on a shared two-core machine that took minutes.
 LOAD_TIMEOUT_MS = 900_000
-
-
-lesson08_server = voila_fixture(LESSON08)
 
 
 def headless_ranks(xs: list[float]) -> dict[float, int]:

@@ -74,6 +74,7 @@ def test_tour_links_every_lesson_and_shows_the_whole_pipeline(tour_server, brows
     st.page.close()
 
 
+@pytest.mark.serial  # median slider latency under 50 ms
 def test_tour_full_app_every_control(tour_server, browser, tmp_path):
     t0 = time.monotonic()
     st = Student.open(browser, tour_server.url)

@@ -177,6 +177,7 @@ def test_replay_on_view_ready_reproduces_final_state(viewer, allegro):
     assert viewer.widget.js_requests == 1
 
 
+@pytest.mark.serial  # a timed burst of draws
 def test_burst_of_draws_coalesces_to_final_state(viewer, allegro):
     fe = FakeFrontEnd(viewer.widget)
     nq = allegro.model.nq
