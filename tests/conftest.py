@@ -1,4 +1,7 @@
-"""Suite-wide collection rule: each lesson notebook is executed once per run.
+"""Suite-wide helpers, and one collection rule: each lesson notebook is executed once.
+
+:func:`recording_viewer` gives the stand-in for the 3-D viewer that headless panel tests
+draw into.
 
 A notebook that a collected browser test serves (its fixture in
 ``harness.SERVED_LESSONS``) is executed there: Voila runs every cell of each page it
@@ -36,3 +39,22 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
     if drop:
         config.hook.pytest_deselected(items=drop)
         items[:] = [i for i in items if i not in drop]
+
+
+class RecordingViewer:
+    """Stands in for the 3-D viewer: keeps every scene it is asked to draw."""
+
+    def __init__(self) -> None:
+        import ipywidgets as W
+
+        self.widget = W.HTML()
+        self.scenes: list = []
+
+    def draw(self, scene) -> None:
+        self.scenes.append(scene)
+
+
+@pytest.fixture(scope="session")
+def recording_viewer() -> type[RecordingViewer]:
+    """The :class:`RecordingViewer` class (``recording_viewer()`` makes a fresh one)."""
+    return RecordingViewer

@@ -274,3 +274,36 @@ class Student:
     def button(self, text: str) -> Any:
         return self.page.locator("button.jupyter-button", has_text=re.compile(
             rf"^\s*{re.escape(text)}\s*$")).first
+
+    def press(self, button: str, what: str | None = None) -> str:
+        """Press an App button, wait until it is no longer busy, check; the status text."""
+        self.button(button).scroll_into_view_if_needed()
+        before = self.update_id()
+        self.button(button).click()
+        self.page.wait_for_function("() => !document.querySelector('.graspviz-busy')",
+                                    timeout=60_000)
+        self.page.wait_for_timeout(300)
+        self.check(what or button, scene_changes=self.update_id() != before)
+        done = self.page.locator(".graspviz-done")
+        return done.last.inner_text() if done.count() else ""
+
+    def stage_text(self) -> str:
+        """The App's "Stages" list as shown."""
+        return self.page.locator(".widget-html", has_text="Stages").last.inner_text()
+
+
+#: The first render's wait on a shared machine, for the lessons that run heavy cells
+#: before their explorer (07, 08).
+PATIENT_LOAD_MS = 600_000
+
+
+def open_patient(browser: Any, url: str, load_timeout_ms: float = PATIENT_LOAD_MS) -> Student:
+    """:meth:`Student.open` with a longer wait for the first render (a shared machine)."""
+    return Student.open(browser, url, load_timeout_ms=load_timeout_ms, settle_s=120)
+
+
+def done_seconds(status: str) -> float:
+    """The seconds a "done in X s" status reports."""
+    m = re.search(r"done in ([0-9.]+) s", status)
+    assert m, status
+    return float(m.group(1))

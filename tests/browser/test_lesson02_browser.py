@@ -21,7 +21,7 @@ import time
 
 import pytest
 from harness import LESSON02, REPO, summary
-from student import Student
+from student import Student, done_seconds
 
 pytestmark = pytest.mark.browser
 
@@ -160,29 +160,6 @@ def shoot(st: Student, name: str) -> None:
 
 
 # -- the App -------------------------------------------------------------------------------
-def stage_text(st: Student) -> str:
-    return st.page.locator(".widget-html", has_text="Stages").last.inner_text()
-
-
-def press(st: Student, button: str, what: str | None = None) -> str:
-    """Press an App button, wait for its "done" status, check; returns the status text."""
-    st.button(button).scroll_into_view_if_needed()
-    before = st.update_id()
-    st.button(button).click()
-    st.page.wait_for_function(
-        "() => !document.querySelector('.graspviz-busy')", timeout=60_000)
-    st.page.wait_for_timeout(300)
-    st.check(what or button, scene_changes=st.update_id() != before)
-    done = st.page.locator(".graspviz-done")
-    return done.last.inner_text() if done.count() else ""
-
-
-def seconds(status: str) -> float:
-    m = re.search(r"done in ([0-9.]+) s", status)
-    assert m, status
-    return float(m.group(1))
-
-
 @pytest.mark.serial  # median slider latency under 50 ms
 def test_lesson02_every_control(lesson02_server, browser):
     t0 = time.monotonic()
@@ -197,7 +174,7 @@ def test_lesson02_every_control(lesson02_server, browser):
     assert "where code cannot be typed" in body and "Correct" not in body
     assert "lesson 05" not in body and "Lesson 03" in body  # the link to the next lesson
     # the headless cell ran the stage: the panel says so and shows the hand at the optimum
-    stages = stage_text(st)
+    stages = st.stage_text()
     assert "✓ preshape" in stages and "next" not in stages, stages
     assert any(i.startswith("preshape") for i in report["items"]), report["items"]
 
@@ -229,14 +206,14 @@ def test_lesson02_every_control(lesson02_server, browser):
     latency = {label: explorer_latency(st, label, parts=parts) for label in EXPLORER_SLIDERS}
 
     # the App: Reset, then every object and its sizes (no result to invalidate)
-    press(st, "Reset")
-    assert "○ preshape" in stage_text(st)
+    st.press("Reset")
+    assert "○ preshape" in st.stage_text()
     assert st.options("object") == ["cylinder", "box", "sphere", "mug"]
     for kind in ["box", "sphere", "mug", "cylinder"]:
         st.select("object", kind)
         st.check(f"object {kind}", scene_changes=True)
         if kind != "cylinder":
-            assert "no stage applies" in stage_text(st), kind
+            assert "no stage applies" in st.stage_text(), kind
         for label in [s for s in st.slider_labels() if s.endswith("(m)")]:
             st.drive_slider(label)
     # every model, each with Step (the hand jumps to the optimum) and Reset
@@ -246,15 +223,15 @@ def test_lesson02_every_control(lesson02_server, browser):
         st.select("model", model)
         st.check(f"model {model}", scene_changes=True)
         if model.startswith("Alex"):  # the Psyonic hand wraps no cylinder: no Step
-            assert "no stage applies" in stage_text(st) and st.button("Step").is_disabled()
+            assert "no stage applies" in st.stage_text() and st.button("Step").is_disabled()
             continue
-        status = press(st, "Step", f"Step ({model})")
-        step_times[model] = seconds(status)
-        assert "✓ preshape" in stage_text(st), model
-        press(st, "Reset", f"Reset ({model})")
-    press(st, "Run")
-    assert "✓ preshape" in stage_text(st)
-    press(st, "Reset view")
+        status = st.press("Step", f"Step ({model})")
+        step_times[model] = done_seconds(status)
+        assert "✓ preshape" in st.stage_text(), model
+        st.press("Reset", f"Reset ({model})")
+    st.press("Run")
+    assert "✓ preshape" in st.stage_text()
+    st.press("Reset view")
     # Save HTML under Voila: the browser gets the page as a download, the server no file
     saved = LESSON02.parent / f"lesson02_browser_test_{os.getpid()}.html"
     downloaded = st.save_html(saved.name)

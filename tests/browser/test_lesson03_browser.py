@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import pytest
 from harness import REPO, VIEWER, summary
-from student import SLIDER, Student
+from student import SLIDER, Student, done_seconds
 
 pytestmark = pytest.mark.browser
 
@@ -156,25 +156,6 @@ def latency(st: ViewStudent, label: str, moves: int = 12) -> list[float]:
     return out
 
 
-def press(st: ViewStudent, button: str, what: str | None = None) -> str:
-    """Press an App button, wait until it is no longer busy, check; the status text."""
-    st.button(button).scroll_into_view_if_needed()
-    before = st.update_id()
-    st.button(button).click()
-    st.page.wait_for_function("() => !document.querySelector('.graspviz-busy')",
-                              timeout=60_000)
-    st.page.wait_for_timeout(300)
-    st.check(what or button, scene_changes=st.update_id() != before)
-    done = st.page.locator(".graspviz-done")
-    return done.last.inner_text() if done.count() else ""
-
-
-def seconds(status: str) -> float:
-    m = re.search(r"done in ([0-9.]+) s", status)
-    assert m, status
-    return float(m.group(1))
-
-
 HOOK = {"index · MCP flexion": 0.3, "index · PIP flexion": 1.3, "index · DIP flexion": 0.9,
         "middle · MCP flexion": 0.3, "middle · PIP flexion": 1.3, "middle · DIP flexion": 0.9,
         "ring · MCP flexion": 0.3, "ring · PIP flexion": 1.3, "ring · DIP flexion": 0.9,
@@ -223,7 +204,7 @@ def test_lesson03_every_control(lesson03_server, browser):
 
     # the App: Step fits the grasp space, the synergy sliders unlock
     assert "○ grasp_space" in page.locator(".widget-html", has_text="Stages").last.inner_text()
-    steps = {"Step (grasp_space multi)": seconds(press(app, "Step"))}
+    steps = {"Step (grasp_space multi)": done_seconds(app.press("Step"))}
     for k in range(1, 6):
         app.drive_slider(f"synergy {k}", min_changed=0 if k > 2 else 1)
     lat["App, synergy 1"] = latency(app, "synergy 1")
@@ -249,7 +230,7 @@ def test_lesson03_every_control(lesson03_server, browser):
         for label, value in HOOK.items():
             app.type_value(label, f"{value + 0.04 * (n - 2) * (1 if 'PIP' in label else -1):.2f}")
         app.check(f"hook pose {n}", scene_changes=True)
-        press(app, "Record", f"Record {n}")
+        app.press("Record", f"Record {n}")
         note = page.locator(".graspviz-recorded").first.inner_text()
         expect = f"{n} of 3 recorded" if n < 3 else f"{n} recorded"
         assert expect in note, note
@@ -260,8 +241,8 @@ def test_lesson03_every_control(lesson03_server, browser):
         assert "my_hook" in app.options("grasp type")
     assert app.dropdown("grasp type").evaluate("s => s.value") == "my_hook"
     app.drive_slider("synergy 1")
-    press(app, "Reset")
-    steps["Run (grasp_space my_hook)"] = seconds(press(app, "Run"))
+    app.press("Reset")
+    steps["Run (grasp_space my_hook)"] = done_seconds(app.press("Run"))
     app.button("Reset view").click()
     app.check("App Reset view")
 

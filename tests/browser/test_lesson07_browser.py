@@ -15,17 +15,11 @@ import re
 import numpy as np
 import pytest
 from harness import REPO
-from student import Student
+from student import Student, open_patient
 
 pytestmark = pytest.mark.browser
 
 SLIDERS = ["grid (mm)", "min radius (mm)", "min object angle (deg)"]
-LOAD_TIMEOUT_MS = 600_000
-
-
-def open_student(browser, url: str) -> Student:
-    """:meth:`Student.open` with a longer wait for the first render (a shared machine)."""
-    return Student.open(browser, url, load_timeout_ms=LOAD_TIMEOUT_MS, settle_s=120)
 
 
 def shown_counts(st: Student) -> tuple[int, int]:
@@ -83,7 +77,7 @@ def drive(st: Student, label: str, kind: str) -> None:
 
 def test_medial_explorer_sliders_to_both_ends_and_back_and_every_object(lesson07_server,
                                                                         browser):
-    st = open_student(browser, lesson07_server.url)
+    st = open_patient(browser, lesson07_server.url)
     report = st.check("page opened")
     assert report["source"] == str(REPO / "graspviz"), report["source"]
     assert {"object", "medial/all", "medial/kept", "medial/symmetry"} <= set(report["items"])

@@ -17,7 +17,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 import pytest
 from harness import REPO
-from student import Student
+from student import Student, open_patient
 
 pytestmark = pytest.mark.browser
 
@@ -42,11 +42,6 @@ def headless_ranks(xs: list[float]) -> dict[float, int]:
     return out
 
 
-def open_student(browser, url: str) -> Student:
-    """:meth:`Student.open` with a longer wait for the first render (a shared machine)."""
-    return Student.open(browser, url, load_timeout_ms=LOAD_TIMEOUT_MS, settle_s=120)
-
-
 def shown_rank(st: Student) -> int:
     """The rank (1-based) the explorer's summary names, or -1 when nothing was selected."""
     text = st.page.locator(".widget-html", has_text="selected: the hypothesis ranked")
@@ -67,7 +62,7 @@ def test_moving_the_box_changes_the_selected_grasp_and_the_view_follows(lesson08
                                                                          browser):
     with ThreadPoolExecutor(1) as pool:
         truth_job = pool.submit(headless_ranks, [0.0, *STEPS])
-        st = open_student(browser, lesson08_server.url)
+        st = open_patient(browser, lesson08_server.url, LOAD_TIMEOUT_MS)
         truth = truth_job.result(timeout=900)
     report = st.check("page opened")
     assert report["source"] == str(REPO / "graspviz"), report["source"]  # this tree's code

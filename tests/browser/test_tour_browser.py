@@ -35,10 +35,6 @@ def headless_server():
         server.stop()
 
 
-def stage_text(st: Student) -> str:
-    return st.page.locator(".widget-html", has_text="Stages").last.inner_text()
-
-
 def step(st: Student, name: str) -> float:
     """Press Step; return the time the App reports (s), checking it is the real one."""
     t0 = time.monotonic()
@@ -59,7 +55,7 @@ def test_tour_links_every_lesson_and_shows_the_whole_pipeline(tour_server, brows
     page = st.page
     for lesson in ("01_meet_the_hands.ipynb", "02_preshaping.ipynb", "03_synergies.ipynb"):
         assert page.locator(f"a[href$='{lesson}']").count() >= 1, lesson
-    stages = stage_text(st)
+    stages = st.stage_text()
     assert "✓ preshape" in stages and "✓ grasp_space" in stages and "next" not in stages
     st.screenshot(str(shots_dir(tmp_path) / "tour_start.png"))
     # the labels are readable: at least 12 px of text, drawn as sprites of their own
@@ -82,7 +78,7 @@ def test_tour_full_app_every_control(tour_server, browser, tmp_path):
     # Stages: Reset, then Step by Step (each well under a second), Run, Reset
     st.button("Reset").click()
     st.check("Reset", scene_changes=True)
-    text = stage_text(st)
+    text = st.stage_text()
     assert "○ preshape" in text and "✓" not in text, text
     st.page.wait_for_selector(".widget-slider:has-text('synergy 1') .noUi-target[disabled]",
                               state="attached", timeout=5_000)  # Reset locks them again
@@ -228,7 +224,7 @@ def test_headless_cell_shows_in_the_panel(headless_server, browser):
     report = st.report()
     assert report["matches"]
     assert {"preshape/joints", "grasp_space/label"} <= set(report["items"]), report["items"]
-    text = stage_text(st)
+    text = st.stage_text()
     assert "✓ preshape" in text and "✓ grasp_space" in text and "next" not in text, text
     assert st.button("Step").is_disabled(), "Step enabled with every stage run"
     synergy = st.page.locator(".widget-slider", has_text="synergy 1")

@@ -4,22 +4,11 @@ import numpy as np
 import pytest
 
 
-class RecordingViewer:
-    def __init__(self):
-        import ipywidgets as W
-
-        self.widget = W.HTML()
-        self.scenes = []
-
-    def draw(self, scene):
-        self.scenes.append(scene)
-
-
 @pytest.fixture(scope="module")
-def panel():
+def panel(recording_viewer):
     from graspviz.viz.lessons import GoalExplorer
 
-    return GoalExplorer(viewer=RecordingViewer(), n_points=200)
+    return GoalExplorer(viewer=recording_viewer(), n_points=200)
 
 
 def test_the_panel_runs_the_goal_stage_and_draws(panel):

@@ -55,23 +55,10 @@ def test_the_normal_constraint_checker_grades_and_names_mistakes():
     assert not check_normal_constraint_exercise("many").passed  # never raises
 
 
-class RecordingViewer:
-    """Stands in for the 3-D viewer: keeps every scene it is asked to draw."""
-
-    def __init__(self):
-        import ipywidgets as W
-
-        self.widget = W.HTML()
-        self.scenes = []
-
-    def draw(self, scene):
-        self.scenes.append(scene)
-
-
-def test_the_explorer_sliders_redraw_the_warp():
+def test_the_explorer_sliders_redraw_the_warp(recording_viewer):
     from graspviz.viz.lessons import WarpExplorer
 
-    viewer = RecordingViewer()
+    viewer = recording_viewer()
     panel = WarpExplorer(viewer=viewer, n_points=200)
     first = panel.result
     assert first is not None and "pairs" in panel.summary.value
