@@ -75,15 +75,17 @@ def test_polar_epsilon_matches_qhull_in_the_plane():
     ("5 contacts on a sphere", lambda: random_grasps(12, 1500, 5) + (None,), 0.5),
     ("4 contacts on a sphere", lambda: random_grasps(13, 1500, 4) + (None,), 0.8),
 ])
-def test_polar_epsilon_matches_qhull_on_a_thousand_grasps(name, make, mu):
-    # about 1,000 closing grasps per case, about 3,000 in all; measured worst relative
-    # error of the default (12 starts): 2.0e-11 (box), 3e-13 (5 contacts), 5e-13 (4)
+def test_polar_epsilon_matches_qhull_on_hundreds_of_grasps(name, make, mu):
+    # the first 500 of each seeded set of 1,500 (about 300 closing grasps per case, about
+    # 1,000 in all; the Qhull reference costs about 20 ms a grasp, and all 1,500 made this
+    # the suite's slowest test)
     p, n, rho = make()
+    p, n = p[:500], n[:500]
     kw = {} if rho is None else dict(centre=np.zeros(3), torque_scale=rho)
     exact = epsilon(p, n, mu, method="qhull", **kw)
     fast = epsilon(p, n, mu, **kw)
     closed = exact > 0.0
-    assert closed.sum() > 900
+    assert closed.sum() > 300
     assert np.array_equal(fast > 0.0, closed)
     rel = fast[closed] / exact[closed] - 1.0
     assert rel.min() >= -1e-10                     # an upper bound, up to round-off
