@@ -146,3 +146,47 @@ def test_geometry_and_optimiser_layers_know_no_hand_and_no_optimiser():
     allowed = {"graspviz._checks", "graspviz.errors", "graspviz.humanlike"}
     for module in ("graspviz.preshape.contact", "graspviz.optim.nelder_mead"):
         assert set(GRAPH[module]) <= allowed, (module, GRAPH[module])
+
+
+TESTS = Path(__file__).resolve().parent
+#: Test folders that name no part of graspviz: the real-browser tests.
+OTHER_TEST_DIRS = {"browser"}
+
+
+def _test_dirs(tests: Path) -> set[str]:
+    return {d.name for d in tests.iterdir()
+            if d.is_dir() and not d.name.startswith((".", "_"))}
+
+
+def _packages(root: Path) -> tuple[set[str], set[str]]:
+    """(top-level packages, top-level modules) of the package at ``root``."""
+    packages = {d.name for d in root.iterdir() if (d / "__init__.py").is_file()}
+    modules = {p.stem for p in root.glob("*.py") if p.stem != "__init__"}
+    return packages, modules
+
+
+def _layout_problems(tests: Path, root: Path) -> list[str]:
+    packages, modules = _packages(root)
+    dirs = _test_dirs(tests)
+    return ([f"tests/{d}/ names no package or module of graspviz"
+             for d in sorted(dirs - packages - modules - OTHER_TEST_DIRS)]
+            + [f"graspviz/{p}/ has no tests/{p}/" for p in sorted(packages - dirs)])
+
+
+def test_tests_mirror_the_package():
+    """Every ``tests/<dir>/`` names a package or module of graspviz (or is ``browser``),
+    and every package of graspviz has its ``tests/<package>/``."""
+    assert _layout_problems(TESTS, ROOT) == []
+
+
+def test_the_layout_check_finds_a_stray_dir_and_a_missing_one(tmp_path):
+    root, tests = tmp_path / "pkg", tmp_path / "tests"
+    for d in (root / "alpha", root / "beta", tests / "alpha", tests / "topics", tests / "browser",
+              tests / "__pycache__"):
+        d.mkdir(parents=True)
+    for d in ("alpha", "beta"):
+        (root / d / "__init__.py").write_text("")
+    (root / "cli.py").write_text("")
+    (tests / "cli").mkdir()
+    assert _layout_problems(tests, root) == ["tests/topics/ names no package or module of "
+                                             "graspviz", "graspviz/beta/ has no tests/beta/"]
