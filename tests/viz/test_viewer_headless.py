@@ -272,6 +272,7 @@ def test_static_html_contains_viewer_and_geometry(viewer, allegro, tmp_path):
     assert path.stat().st_size > 1_000_000
 
 
+@pytest.mark.serial  # two draws must fall inside one ~50 ms streaming window
 def test_kernel_event_loop_batches_one_callback_into_one_message(allegro):
     """In a kernel (asyncio loop running) the flush runs from the loop: every draw made
     by one callback ends up in one message, even several draws."""
@@ -293,6 +294,7 @@ def test_kernel_event_loop_batches_one_callback_into_one_message(allegro):
     v.close()
 
 
+@pytest.mark.serial  # frames every ~50 ms of a blocking loop
 def test_long_cell_still_streams(allegro):
     """A long cell that never yields to the loop still gets frames out (every ~50 ms)."""
     import asyncio
