@@ -1,7 +1,7 @@
 """A class on graspviz's JupyterHub: N students log in at once (issue 27).
 
 Run ``python benchmarks/bench_hub.py`` (``--sizes 1 3 5``). For each N, a fresh hub
-(``graspviz hub`` with the dummy authenticator on 127.0.0.1: ``tests/deploy/hubharness``,
+(``graspviz hub`` with the dummy authenticator on 127.0.0.1: ``tests/hub/hubharness``,
 exactly the command line ``graspviz hub`` runs, SimpleLocalProcessSpawner) starts; N
 students log in over HTTP at the same moment and their servers start (one thread each);
 each student's headless Chromium (Debian ``/usr/bin/chromium``, one browser context per
@@ -33,7 +33,7 @@ import time
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
-sys.path[:0] = [str(HERE.parent / "tests" / "deploy"), str(HERE.parent / "tests" / "browser")]
+sys.path[:0] = [str(HERE.parent / "tests" / "hub"), str(HERE.parent / "tests" / "browser")]
 
 from harness import launch_chromium  # noqa: E402
 from hubharness import HubProcess, descendants, rss_bytes  # noqa: E402

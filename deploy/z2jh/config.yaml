@@ -12,7 +12,7 @@
 #            --namespace graspviz --create-namespace -f deploy/z2jh/config.yaml \
 #            --set-string hub.config.SharedPasswordAuthenticator.user_password="$PASSWORD"
 #
-# tests/deploy/test_z2jh.py validates this file (merged with the chart's defaults, as Helm
+# tests/hub/test_z2jh.py validates this file (merged with the chart's defaults, as Helm
 # does) against the chart's schema, deploy/z2jh/values.schema.json, and checks that the
 # numbers below are graspviz.hub's.
 #

@@ -11,16 +11,12 @@ current Scene's paths).
 from __future__ import annotations
 
 import pytest
-from harness import REPO, VIEWER, voila_fixture
+from harness import REPO, VIEWER
 from student import Student
 
 pytestmark = pytest.mark.browser
 
-LESSON06 = REPO / "notebooks" / "06_goal_estimation.ipynb"
 LOAD_TIMEOUT_MS = 600_000
-
-lesson06_server = voila_fixture(LESSON06)
-
 
 def figure_src(st: Student) -> str:
     """The convergence plot's image data (it is redrawn after every run)."""

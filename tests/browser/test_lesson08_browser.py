@@ -16,21 +16,17 @@ import re
 from concurrent.futures import ThreadPoolExecutor
 
 import pytest
-from harness import REPO, voila_fixture
-from student import Student
+from harness import REPO
+from student import Student, open_patient
 
 pytestmark = pytest.mark.browser
 
-LESSON08 = REPO / "notebooks" / "08_human_like_selection.ipynb"
 X = "object x (m)"
 #: The x values tried, m (the slider's step is 0.01 m).
 STEPS = [round(0.10 + 0.02 * k, 2) for k in range(11)]
 #: The page runs every cell of the lesson (hypotheses for two objects) before the explorer
 #: shows; on a shared two-core machine that took minutes.
 LOAD_TIMEOUT_MS = 900_000
-
-
-lesson08_server = voila_fixture(LESSON08)
 
 
 def headless_ranks(xs: list[float]) -> dict[float, int]:
@@ -44,11 +40,6 @@ def headless_ranks(xs: list[float]) -> dict[float, int]:
         c.run_stage("select")
         out[x] = c.selection.rank if c.selection.found else -1
     return out
-
-
-def open_student(browser, url: str) -> Student:
-    """:meth:`Student.open` with a longer wait for the first render (a shared machine)."""
-    return Student.open(browser, url, load_timeout_ms=LOAD_TIMEOUT_MS, settle_s=120)
 
 
 def shown_rank(st: Student) -> int:
@@ -71,7 +62,7 @@ def test_moving_the_box_changes_the_selected_grasp_and_the_view_follows(lesson08
                                                                          browser):
     with ThreadPoolExecutor(1) as pool:
         truth_job = pool.submit(headless_ranks, [0.0, *STEPS])
-        st = open_student(browser, lesson08_server.url)
+        st = open_patient(browser, lesson08_server.url, LOAD_TIMEOUT_MS)
         truth = truth_job.result(timeout=900)
     report = st.check("page opened")
     assert report["source"] == str(REPO / "graspviz"), report["source"]  # this tree's code

@@ -1,4 +1,4 @@
-"""tests/deploy: the hub's helpers (``hubharness``) and the browser tests' (``harness``,
+"""tests/hub: the hub's helpers (``hubharness``) and the browser tests' (``harness``,
 ``student``) importable by name."""
 
 import sys
