@@ -3,7 +3,7 @@
 Lesson 05's explorer. The demonstration is :func:`minimum_jerk_demo` (``DEMO_SAMPLES``
 samples over 1 s from 0 to 1: ``y = 10 s^3 - 15 s^4 + 6 s^5``, ``s = t / T``). A
 :class:`graspviz.dmp.DMP` with ``n_basis`` basis functions is fitted on it (kept per
-``n_basis`` in ``controller.stage_cache``, so a new goal only rolls out again), reproduced
+``n_basis`` in the stage cache, ``ctx.cache``, so a new goal only rolls out again), reproduced
 (its own start, goal and duration) and rolled out to the ``goal`` from the ``start`` over
 ``tau`` seconds. The result gives the reproduction's RMS error and the rollout's final
 distance to the goal and final speed. It draws nothing in 3-D (lesson 05 plots it,
@@ -19,7 +19,7 @@ import numpy as np
 
 from ..dmp import DMP
 from ..inputs import InputSpec
-from ..pipeline import Stage
+from ..pipeline import Stage, StageContext
 
 __all__ = ["DEMO_SAMPLES", "DMPDemoResult", "DMPDemoStage", "minimum_jerk_demo"]
 
@@ -63,7 +63,7 @@ class DMPDemoResult:
         return abs(float(self.trajectory.yd[-1, 0]))
 
 
-class DMPDemoStage(Stage):
+class DMPDemoStage(Stage[DMPDemoResult]):
     """One DMP on the minimum-jerk demonstration (module docstring)."""
 
     name = "dmp_demo"
@@ -75,10 +75,11 @@ class DMPDemoStage(Stage):
         InputSpec("n_basis", 30, 1, 60, integer=True, doc="basis functions"),
     )
 
-    def run(self, controller, options: dict[str, Any], progress) -> DMPDemoResult:
+    def run(self, ctx: StageContext) -> DMPDemoResult:
+        options = ctx.options
         t, y = minimum_jerk_demo()
         n = int(options["n_basis"])
-        fitted = controller.stage_cache(self.name).setdefault("fitted", {})
+        fitted = ctx.cache.setdefault("fitted", {})
         if n not in fitted:
             fitted[n] = DMP(1, n_basis=n).fit(t, y)
         dmp = fitted[n]

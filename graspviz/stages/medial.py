@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
@@ -26,7 +25,7 @@ from ..human import paper_object
 from ..inputs import InputSpec
 from ..medial import LocalSymmetry, MedialSpheres, local_symmetry, medial_spheres
 from ..objects import Shape, Sphere
-from ..pipeline import Stage
+from ..pipeline import Stage, StageContext
 
 __all__ = ["MEDIAL_OBJECTS", "MedialResult", "MedialStage", "N_BALLS", "SPHERE_RADIUS",
            "angle_colors", "medial_object"]
@@ -60,7 +59,7 @@ class MedialResult:
     symmetry: LocalSymmetry
 
 
-class MedialStage(Stage):
+class MedialStage(Stage[MedialResult]):
     """The medial spheres of ``medial_object`` (module docstring)."""
 
     name = "medial"
@@ -75,14 +74,15 @@ class MedialStage(Stage):
                   doc="filter: least object angle"),
     )
 
-    def run(self, controller, options: dict[str, Any], progress) -> MedialResult:
-        kind = controller.inputs["medial_object"]
+    def run(self, ctx: StageContext) -> MedialResult:
+        options = ctx.options
+        kind = ctx.inputs["medial_object"]
         spheres = medial_spheres(medial_object(kind), float(options["resolution"]))
         kept = spheres.filter(min_radius=float(options["min_radius"]),
                               min_angle=float(options["min_angle"]))
         return MedialResult(kind, spheres, kept, local_symmetry(kept))
 
-    def draw(self, controller, result: MedialResult, scene) -> None:
+    def draw(self, ctx: StageContext, result: MedialResult, scene) -> None:
         vertices, faces = medial_object(result.kind).mesh()
         scene.add_mesh("medial/object", vertices, faces, color="object", opacity=0.25)
         m, f, sym = result.spheres, result.kept, result.symmetry

@@ -9,7 +9,7 @@ the index finger's ``inclination`` (rad), the ``palm_thickness`` (m) and ``print
 A radius the hand cannot wrap raises :class:`graspviz.errors.CannotWrapError` naming the
 largest radius it wraps. The largest wrappable radius is a bisection per hand, so the
 stage keeps, per (printed, palm thickness), that radius and the largest radius already
-seen to wrap (``controller.stage_cache``): a radius at most the latter wraps without a
+seen to wrap (the stage cache, ``ctx.cache``): a radius at most the latter wraps without a
 new check, since a smaller cylinder of the same hand wraps too (the bisection's own
 assumption). The result is the :class:`graspviz.preshape.PreshapeResult`; the stage
 draws nothing in 3-D (lesson 02 draws it as SVG, :mod:`graspviz.viz.preshape_view`).
@@ -22,7 +22,7 @@ from dataclasses import replace
 from typing import Any
 
 from ..inputs import InputSpec
-from ..pipeline import Stage
+from ..pipeline import Stage, StageContext
 from ..preshape import (
     FINGER_NAMES,
     HandParams,
@@ -38,7 +38,7 @@ __all__ = ["FINGER_NAMES", "RADIUS_RANGE", "PlanarPreshapeStage"]
 RADIUS_RANGE = (0.010, 0.060)
 
 
-class PlanarPreshapeStage(Stage):
+class PlanarPreshapeStage(Stage[PreshapeResult]):
     """The planar model's optimum for the controller's cylinder (module docstring)."""
 
     name = "planar_preshape"
@@ -53,18 +53,19 @@ class PlanarPreshapeStage(Stage):
                   doc="Table 1's printed t3 = 25 mm instead of graspviz's reading"),
     )
 
-    def applies(self, controller) -> bool:
-        return controller.inputs["object"] == "cylinder"
+    def applies(self, ctx: StageContext) -> bool:
+        return ctx.inputs["object"] == "cylinder"
 
     def params(self, options: dict[str, Any]) -> HandParams:
         """The hand of ``options``: Table 1 with the option's palm thickness (m)."""
         return replace(HandParams.table1(printed=bool(options["printed"])),
                        palm_thickness=float(options["palm_thickness"]))
 
-    def run(self, controller, options: dict[str, Any], progress) -> PreshapeResult:
-        radius = float(controller.object.radius)
+    def run(self, ctx: StageContext) -> PreshapeResult:
+        options = ctx.options
+        radius = float(ctx.object.radius)
         params = self.params(options)
-        cache = controller.stage_cache(self.name)
+        cache = ctx.cache
         key = (bool(options["printed"]), float(options["palm_thickness"]))
         largest, wraps = cache.setdefault("largest", {}), cache.setdefault("wraps", {})
         if key in largest:

@@ -24,7 +24,7 @@ import numpy as np
 from .._checks import check_array
 from ..errors import InputError
 from ..inputs import InputSpec
-from ..pipeline import Stage
+from ..pipeline import Stage, StageContext
 from ..robots import load_hand
 from ..synergies import GRASP_TYPES, grasp_space
 
@@ -61,7 +61,7 @@ class SynergyPairResult:
     ends: dict[float, dict[str, np.ndarray]] = field(default_factory=dict)
 
 
-class SynergyPairStage(Stage):
+class SynergyPairStage(Stage[SynergyPairResult]):
     """Both hands at the same synergy fractions (module docstring).
 
     Parameters
@@ -108,9 +108,9 @@ class SynergyPairStage(Stage):
                              name, value)
         return s
 
-    def run(self, controller, options: dict[str, Any], progress) -> SynergyPairResult:
-        grasp = controller.inputs["grasp_type"]
-        s = np.asarray(controller.inputs["synergy_fraction"], dtype=float)
+    def run(self, ctx: StageContext) -> SynergyPairResult:
+        grasp = ctx.inputs["grasp_type"]
+        s = np.asarray(ctx.inputs["synergy_fraction"], dtype=float)
         out = SynergyPairResult(grasp)
         ends_s = {end: np.concatenate([[end], s[1:]]) for end in (-1.0, 1.0)}
         for name in HANDS:
@@ -127,7 +127,7 @@ class SynergyPairStage(Stage):
         """Where hand ``name``'s label stands (world, m)."""
         return self.poses[name][:3, 3] + np.array([0.0, 0.0, LABEL_HEIGHT])
 
-    def draw(self, controller, result: SynergyPairResult, scene) -> None:
+    def draw(self, ctx: StageContext, result: SynergyPairResult, scene) -> None:
         for name, (q, _clipped) in result.postures.items():
             scene.add_robot(name, name, q, self.poses[name])
             scene.add_label(f"label/{name}", HANDS[name], self.label_position(name))
