@@ -17,41 +17,23 @@ from pathlib import Path
 from urllib.parse import urljoin
 
 import requests
+from harness import _descendants, free_port  # tests/browser is on sys.path (conftest)
 
 from graspviz import hub
 
 REPO = Path(__file__).resolve().parent.parent.parent
 
 
-def free_port() -> int:
-    """A TCP port free on 127.0.0.1 right now."""
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
 def descendants(pid: int) -> dict[int, str]:
-    """PID -> command line of every descendant of ``pid``, via /proc."""
-    children: dict[int, list[int]] = {}
-    for entry in os.listdir("/proc"):
-        if not entry.isdigit():
-            continue
-        try:
-            with open(f"/proc/{entry}/stat") as f:
-                ppid = int(f.read().rsplit(")", 1)[1].split()[1])
-        except (OSError, IndexError, ValueError):
-            continue
-        children.setdefault(ppid, []).append(int(entry))
+    """PID -> command line of every descendant of ``pid`` (the browser harness's /proc
+    walk)."""
     out: dict[int, str] = {}
-    stack = [pid]
-    while stack:
-        for child in children.get(stack.pop(), []):
-            try:
-                with open(f"/proc/{child}/cmdline", "rb") as f:
-                    out[child] = f.read().replace(b"\0", b" ").decode(errors="replace")
-            except OSError:
-                out[child] = "?"
-            stack.append(child)
+    for child in _descendants(pid):
+        try:
+            with open(f"/proc/{child}/cmdline", "rb") as f:
+                out[child] = f.read().replace(b"\0", b" ").decode(errors="replace")
+        except OSError:
+            out[child] = "?"
     return out
 
 
