@@ -19,8 +19,9 @@ handlers tightened): every behaviour comes from Voila's and Jupyter Server's own
   ``lesson_pool`` of every other lesson run the notebook before anyone asks; a page takes
   one instead of waiting. Voila refills a pool ``refill_delay`` seconds after a page takes
   a kernel (``VoilaKernelManager.fill_delay``; Voila's default is 1 s, ours
-  :data:`REFILL_DELAY`): a refill costs about 4 s of CPU, so refills that start while a
-  class is still arriving slow down the pages that are loading.
+  :data:`REFILL_DELAY`): a refill runs a whole notebook, so refills that start while a
+  class is still arriving slow down the pages that are loading (``bench_class.py``
+  measures it).
 * **A cap on kernels**: at most ``max_kernels`` kernels run (pools included; default
   :func:`default_max_kernels`, from the machine's memory); past it a page gets HTTP 503,
   "the class is full" (:mod:`graspviz.classroom_kernels`).

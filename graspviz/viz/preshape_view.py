@@ -5,8 +5,8 @@
 draws the same two panels as :func:`graspviz.viz.lessons.preshaping.figure_png` (the
 paper's Figure 3/4 in 3-D and the wrap seen along the axis) as SVG. Python sends only the
 data of one result (:func:`view_data`: joint and fingertip positions in mm, the cylinder,
-``x``, ``alpha``, the other minimum, the flags), under 4 kB, instead of a rendered PNG (about
-190 ms of matplotlib per redraw): a slider move costs the optimisation and one small
+``x``, ``alpha``, the other minimum, the flags), under 4 kB, instead of a PNG that
+matplotlib renders on every redraw: a slider move costs the optimisation and one small
 message.
 
 The 3-D panel is a fixed parallel (orthographic) projection, from azimuth -60 degrees and

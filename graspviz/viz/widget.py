@@ -304,7 +304,7 @@ class MeshcatWidget(anywidget.AnyWidget):
         """Keep ``report`` (Python's comparison of a view's tree with the Scene) as
         :attr:`scene_report` and send it to the views, which write it into their
         ``data-graspviz-scene`` attribute (a custom message: trait updates were seen to
-        arrive ~150 ms later than custom messages)."""
+        arrive later than custom messages)."""
         self.scene_report = dict(report)
         super().send({"type": "scene_report", "report": self.scene_report})
 
