@@ -32,8 +32,8 @@ ARGS: dict[str, list[str]] = {
     "bench_warping": ["--quick"],
     "bench_limits": ["--quick"],
     "bench_viewer": ["--no-browser"],
-    # five students in one Chromium stalled here (README's hub section): one and three
-    "bench_hub": ["--sizes", "1", "3"],
+    # a Chromium per student: five pages in one Chromium stalled here (README's hub section)
+    "bench_hub": ["--sizes", "1", "3", "5", "--browsers", "5"],
 }
 #: Benchmarks not run by default, and why (the section says so).
 SKIP: dict[str, str] = {
