@@ -208,7 +208,8 @@ def is_loopback(ip: str) -> bool:
     return ipaddress.ip_address(ip).is_loopback
 
 
-def _check_ip(ip: str) -> str:
+def check_ip(ip: str) -> str:
+    """``ip`` if it is an IP address or ``localhost`` (``InputError`` naming it otherwise)."""
     if ip == "localhost":
         return ip
     try:
@@ -361,7 +362,7 @@ def build(notebook: str | None = None, port: int = PORT, ip: str = "127.0.0.1",
     cull_idle = check_int("cull_idle", cull_idle, *CULL_RANGE)
     connect_grace = check_int("connect_grace", connect_grace, *GRACE_RANGE)
     refill_delay = check_real("refill_delay", refill_delay, *REFILL_RANGE, unit="s")
-    ip = _check_ip(ip)
+    ip = check_ip(ip)
     if notebook is None:
         found = lessons(served)
         if not found:

@@ -34,7 +34,6 @@ JupyterHub's, Jupyter Server's or Voila's own:
 from __future__ import annotations
 
 import importlib.util
-import ipaddress
 import json
 import math
 import os
@@ -52,6 +51,7 @@ from .classroom import (
     LESSONS_DIR,
     TEMPLATE_NAME,
     MissingDependencyError,
+    check_ip,
     cull_interval,
     is_loopback,
     prepare_template,
@@ -98,17 +98,6 @@ MEM_GUARANTEE_GB = _up(GB_SERVER + GB_PER_KERNEL)
 #: Memory limit per student (GB): the server and :data:`KERNELS_PER_STUDENT` kernels,
 #: rounded up to 0.1 GB.
 MEM_LIMIT_GB = _up(GB_SERVER + KERNELS_PER_STUDENT * GB_PER_KERNEL)
-
-
-def _check_ip(ip: str) -> str:
-    if ip != "localhost":
-        try:
-            ipaddress.ip_address(ip)
-        except ValueError:
-            raise InputError(f"ip must be an IP address (127.0.0.1 serves this machine "
-                             f"only, 0.0.0.0 every network) or localhost, got {ip!r}", "ip",
-                             ip) from None
-    return ip
 
 
 def mem_text(gb: float) -> str:
@@ -226,7 +215,7 @@ def build(ip: str = "127.0.0.1", port: int = PORT, auth: str = "shared-password"
     :class:`InputError` for a bad value and :class:`MissingDependencyError` if
     JupyterHub, the idle culler, Voila or the proxy is missing.
     """
-    ip = _check_ip(ip)
+    ip = check_ip(ip)
     port = check_int("port", port, *PORT_RANGE)
     api_port = check_int("api_port", port + 81 if api_port is None else api_port, *PORT_RANGE)
     proxy_api_port = check_int("proxy_api_port", port + 1 if proxy_api_port is None
