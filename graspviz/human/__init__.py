@@ -17,7 +17,7 @@ robot's inverse kinematics), also importable from here as ``graspviz.human.selec
 """
 
 from ..hypotheses.selection import Selection, select
-from .filtering import CUTOFF, butterworth, lowpass, speeds, winter_cutoff
+from .filtering import CUTOFF, butterworth, group_delay, lowpass, speeds, winter_cutoff
 from .io import load_recording, save_recording
 from .processing import CONTACT_DISTANCE, SPEED_THRESHOLD, WINDOW, HumanGrasp, process
 from .rating import (
@@ -37,7 +37,7 @@ from .synthetic import PAPER_OBJECTS, SHORT_SIDE_PARTICIPANTS, paper_object, syn
 __all__ = ["CONTACT_DISTANCE", "CRITERIA", "CUTOFF", "FINGERS", "PAPER_OBJECTS", "RATE",
            "SHORT_SIDE_PARTICIPANTS", "SPEED_THRESHOLD", "WINDOW", "ContactTruth",
            "HumanGrasp", "HumanReference", "Ranking", "Recording", "butterworth", "d_z",
-           "euclidean_distance", "human_reference", "load_recording", "lowpass",
+           "euclidean_distance", "group_delay", "human_reference", "load_recording", "lowpass",
            "nearest_distance", "paper_object", "process", "rank", "rank_order", "rate",
            "save_recording", "speeds", "synthetic_recordings", "winter_cutoff"]
 __all__ += ["Selection", "select"]

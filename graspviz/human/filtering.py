@@ -17,7 +17,9 @@ from the data stream."
   The paper does not say which it did; the lesson shows both. ``zero_phase=False`` runs
   the filter once, causally, started in the first sample's steady state
   (``scipy.signal.lfilter_zi``); it lags slow movements by its low-frequency group delay,
-  3.6 frames (15 ms) at 240 Hz.
+  3.6 frames (15 ms) at 240 Hz (:func:`group_delay`).
+* :func:`group_delay`: that delay, frames, exactly at zero frequency,
+  ``sum(n b_n) / sum(b_n) - sum(n a_n) / sum(a_n)``.
 * :func:`speeds`: the magnitude of the velocity, by central differences
   (``numpy.gradient``) of the filtered positions.
 """
@@ -30,7 +32,8 @@ from scipy import signal
 from .._checks import check_int, check_real
 from ..errors import InputError
 
-__all__ = ["CUTOFF", "ORDER", "butterworth", "lowpass", "speeds", "winter_cutoff"]
+__all__ = ["CUTOFF", "ORDER", "butterworth", "group_delay", "lowpass", "speeds",
+           "winter_cutoff"]
 
 #: The paper's cut-off frequency, Hz, and filter order.
 CUTOFF = 15.0
@@ -67,6 +70,20 @@ def butterworth(rate: float, cutoff: float = CUTOFF, order: int = ORDER,
                          f"frequency {design:g} Hz), got {cutoff!r}", "cutoff", cutoff)
     b, a = signal.butter(order, design, fs=rate)
     return np.asarray(b), np.asarray(a)
+
+
+def group_delay(rate: float, cutoff: float = CUTOFF, order: int = ORDER,
+                winter: bool = False) -> float:
+    """Group delay, frames, of one pass of :func:`butterworth` at zero frequency.
+
+    For ``H(z) = B(z) / A(z)`` the group delay ``-d arg H / d omega`` at ``omega = 0`` is
+    ``sum(n b_n) / sum(b_n) - sum(n a_n) / sum(a_n)`` (a movement much slower than the
+    cut-off is delayed by this many samples; 3.55 for the paper's filter at 240 Hz). ``k``
+    passes in series delay ``k`` times as much.
+    """
+    b, a = butterworth(rate, cutoff, order, winter)
+    n_b, n_a = np.arange(len(b)), np.arange(len(a))
+    return float(n_b @ b / b.sum() - n_a @ a / a.sum())
 
 
 def lowpass(x: np.ndarray, rate: float, cutoff: float = CUTOFF, order: int = ORDER,

@@ -1,7 +1,9 @@
 """From a recording to a human grasp, as seed 002 Sec. III-B describes: :func:`process`.
 
 1. Low-pass every marker coordinate (second-order Butterworth, 15 Hz; zero phase by
-   default, :mod:`graspviz.human.filtering`) and take speeds.
+   default, :mod:`graspviz.human.filtering`) and take speeds. With ``zero_phase=False``
+   the filter runs once, causally, and graspviz compensates its delay (its own choice; the
+   paper says neither): see :func:`process`.
 2. **Movement start** and **end**: the wrist speed crosses the threshold (0.1 m/s) up and
    down again. graspviz reads this as the run of samples at or above the threshold that
    holds the peak wrist speed: the start is its first sample, the end the first sample
@@ -29,7 +31,7 @@ import numpy as np
 from .._checks import check_int, check_real
 from ..contact import project_to_surface
 from ..errors import SegmentationError
-from .filtering import CUTOFF, lowpass, speeds
+from .filtering import CUTOFF, group_delay, lowpass, speeds
 from .recording import FINGERS, Recording
 
 __all__ = ["CONTACT_DISTANCE", "SPEED_THRESHOLD", "WINDOW", "HumanGrasp", "process"]
@@ -60,7 +62,8 @@ class HumanGrasp:
     movement_start, movement_end, transport_end : int
         Frames of the threshold crossings and of the end of transport.
     wrist_speed : ndarray, shape (T,)
-        Filtered wrist speed, m/s.
+        Filtered wrist speed, m/s (with ``zero_phase=False`` the speed it was segmented on,
+        see :func:`process`).
     finger_speeds : ndarray, shape (T, 5)
         Filtered fingertip speeds, m/s.
     rate : float
@@ -104,6 +107,18 @@ class HumanGrasp:
         return self.source.startswith("synthetic")
 
 
+def _advance(x: np.ndarray, frames: int) -> np.ndarray:
+    """``x`` moved ``frames`` earlier along its first axis; the last ``frames`` samples
+    hold ``x[-1]``."""
+    if frames <= 0 or len(x) == 0:
+        return x
+    out = np.empty_like(x)
+    k = min(frames, len(x))
+    out[:len(x) - k] = x[k:]
+    out[len(x) - k:] = x[-1]
+    return out
+
+
 def process(recording: Recording, threshold: float = SPEED_THRESHOLD, window: int = WINDOW,
             contact_distance: float = CONTACT_DISTANCE, cutoff: float = CUTOFF,
             zero_phase: bool = True, winter: bool = False) -> HumanGrasp:
@@ -121,6 +136,26 @@ def process(recording: Recording, threshold: float = SPEED_THRESHOLD, window: in
     cutoff, zero_phase, winter
         The low-pass filter (:func:`graspviz.human.filtering.lowpass`).
 
+    Notes
+    -----
+    With ``zero_phase=False`` every signal is filtered once, causally, and so lags the
+    recording by the filter's zero-frequency group delay ``g``
+    (:func:`graspviz.human.filtering.group_delay`, 3.55 frames for 15 Hz at 240 Hz). One
+    pass also leaves the speed noisier than the default's two: its gain is ``|H|`` rather
+    than ``|H|^2``, so near 0.1 m/s the speed dips back under the threshold for a few frames
+    and the run that holds the peak begins (or ends) several frames off. graspviz therefore
+
+    * segments (movement start and end, end of transport) on the wrist speed passed once
+      more through the same filter, causally: its noise is attenuated by ``|H|^2`` like the
+      default's, and it lags by ``2 g`` (two passes in series), so it is advanced by
+      ``round(2 g)`` frames (7 at 240 Hz);
+    * advances the filtered fingertip positions by ``round(g)`` frames (4), so contact frames
+      and contact positions are in the recording's time as well.
+
+    The last samples, which an advance leaves without a value, hold the last filtered value
+    (as the filter's start assumes the markers rested before the first sample).
+    ``wrist_speed`` is then the advanced segmenting speed.
+
     Raises
     ------
     SegmentationError
@@ -133,6 +168,11 @@ def process(recording: Recording, threshold: float = SPEED_THRESHOLD, window: in
     wrist = lowpass(recording.wrist, rate, cutoff, zero_phase=zero_phase, winter=winter)
     tips = lowpass(recording.fingertips, rate, cutoff, zero_phase=zero_phase, winter=winter)
     v_wrist = speeds(wrist, rate)
+    if not zero_phase:
+        lag = group_delay(rate, cutoff, winter=winter)
+        again = lowpass(v_wrist, rate, cutoff, zero_phase=False, winter=winter)
+        v_wrist = _advance(again, round(2.0 * lag))
+        tips = _advance(tips, round(lag))
     v_tips = speeds(tips, rate)
     T = recording.n_frames
     fast = np.flatnonzero(v_wrist >= threshold)

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy import signal
 
-from graspviz.human import butterworth, lowpass, speeds, winter_cutoff
+from graspviz.human import butterworth, group_delay, lowpass, speeds, winter_cutoff
 
 
 def test_coefficients_match_the_published_butter_2_15_240():
@@ -90,3 +90,21 @@ def test_the_one_pass_filter_starts_in_the_first_samples_steady_state():
     ref = np.column_stack([signal.lfilter(b, a, y[:, k], zi=signal.lfilter_zi(b, a) * y[0, k])[0]
                            for k in range(3)])
     assert np.allclose(lowpass(y, 240.0, zero_phase=False), ref)
+
+
+@pytest.mark.parametrize("rate, cutoff, winter", [(240.0, 15.0, False), (240.0, 15.0, True),
+                                                  (100.0, 10.0, False)])
+def test_group_delay_is_scipys_at_low_frequency_and_the_lag_of_a_ramp(rate, cutoff, winter):
+    b, a = butterworth(rate, cutoff, winter=winter)
+    g = group_delay(rate, cutoff, winter=winter)
+    assert g == pytest.approx(signal.group_delay((b, a), w=[1e-4], fs=rate)[1][0], rel=1e-6)
+    # a ramp through the one-pass filter comes out the same ramp, g samples later
+    x = 0.01 * np.arange(2000.0)
+    y = lowpass(x, rate, cutoff, zero_phase=False, winter=winter)
+    assert np.allclose(y[1000:], 0.01 * (np.arange(1000.0, 2000.0) - g), atol=1e-9)
+
+
+def test_the_papers_filter_delays_by_3_55_frames():
+    # sum(n b_n) / sum(b_n) - sum(n a_n) / sum(a_n), by hand from the published coefficients
+    a1, a2 = -1.45424359, 0.57406192
+    assert group_delay(240.0) == pytest.approx(1.0 - (a1 + 2 * a2) / (1 + a1 + a2), abs=1e-6)

@@ -78,24 +78,63 @@ def test_a_recording_without_movement_is_a_clear_error():
 
 def test_the_one_pass_filter_segments_like_the_zero_phase_default():
     # 100 synthetic recordings (both objects, 5 participants x 10 trials). The causal filter
-    # delays slow movements by its group delay at low frequencies (scipy: 3.6 frames at
-    # 240 Hz), so its crossings come that much later; it also smooths less than the pair of
-    # passes, so noise sometimes dips the speed back under 0.1 m/s just after the crossing
-    # and the start moves to the next crossing. Started from a zero state it reported a
-    # movement of a few frames at the recording's start.
+    # delays slow movements by its zero-frequency group delay (3.55 frames at 240 Hz) and,
+    # run once, leaves the speed noisy enough to dip back under 0.1 m/s just after the
+    # crossing. Uncompensated, the start came 1-8 frames late (4 of 100 beyond 5 frames);
+    # started from a zero state it reported a movement of a few frames at the start.
     b, a = signal.butter(2, 15, fs=240)
-    delay = float(signal.group_delay((b, a), w=[1.0], fs=240)[1][0])
-    assert delay == pytest.approx(3.6, abs=0.1)
+    delay = float(signal.group_delay((b, a), w=[0.01], fs=240)[1][0])
+    assert delay == pytest.approx(3.55, abs=0.01)
     recs = synthetic_recordings("cylinder", seed=0) + synthetic_recordings("box", seed=0)
     assert len(recs) == 100
-    d_start, d_end = [], []
+    d_start, d_end, d_contact = [], [], []
     for r in recs:
         g0, g1 = process(r), process(r, zero_phase=False)
-        assert g1.movement_start > 30 and g1.movement_end - g1.movement_start > 100, r.source
         d_start.append(g1.movement_start - g0.movement_start)
         d_end.append(g1.movement_end - g0.movement_end)
+        # the segmentation's own invariants hold on the speed it reports
+        assert g1.wrist_speed[g1.movement_start] >= 0.1 > g1.wrist_speed[g1.movement_end]
+        assert np.all(g1.wrist_speed[g1.movement_start:g1.movement_end] >= 0.1), r.source
+        # contacts are found in the recording's time too, and at the right places
+        truth = r.truth
+        d_contact.append(np.abs(g1.contact_frames - truth.contact_frames).max())
+        assert np.array_equal(g1.touching, truth.touching), r.source
+        err = np.linalg.norm(g1.contacts - truth.contacts, axis=1)
+        assert np.all(err[truth.touching] < 1e-3), (r.source, err)
     d_start, d_end = np.array(d_start), np.array(d_end)
-    assert abs(np.median(d_start) - delay) <= 1 and abs(np.median(d_end) - delay) <= 1
-    assert np.sum(np.abs(d_end) <= 5) >= 99
-    assert np.sum(np.abs(d_start) <= 5) >= 95
-    assert np.abs(d_start).max() <= 12 and np.abs(d_end).max() <= 12
+    assert np.all(np.abs(d_start) <= 5), d_start
+    assert np.all(np.abs(d_end) <= 5), d_end
+    assert abs(np.median(d_start)) <= 1 and abs(np.median(d_end)) <= 1  # no lag left
+    assert max(d_contact) <= 3
+
+
+def test_the_advance_keeps_a_recording_that_ends_moving_an_error():
+    # the advanced samples hold the last value; a wrist still moving at the recording's
+    # end must still be refused, not given an end in the held samples
+    rate = 240.0
+    t = np.arange(0, 1.0, 1 / rate)
+    y = 0.5 * np.clip(t - 0.3, 0, None)  # 0.5 m/s from 0.3 s to the end
+    wrist = np.column_stack([0 * t, y, 0 * t])
+    tips = np.repeat(wrist[:, None, :], 5, axis=1) + 0.05
+    rec = Recording(wrist, tips, objects.Sphere(radius=0.01),
+                    objects.pose_xyz_yaw(0, 1.0, 0, 0), rate=rate, source="recorded: test")
+    for zero_phase in (True, False):
+        with pytest.raises(SegmentationError, match="does not slow below"):
+            process(rec, zero_phase=zero_phase)
+
+
+def test_the_one_pass_thresholds_on_a_noiseless_minimum_jerk_reach():
+    # as the zero-phase test above: crossings at 0.3 + 0.11975 s and 0.3 + 0.88025 s; the
+    # advance by round(2 x 3.55) = 7 frames leaves 0.11 frame of lag and the second pass's
+    # phase at the reach's frequencies, so within 1.5 frames
+    rate = 240.0
+    t = np.arange(0, 1.6, 1 / rate)
+    s = np.clip((t - 0.3) / 1.0, 0, 1)
+    y = 0.3 * s ** 3 * (10 - 15 * s + 6 * s ** 2)
+    wrist = np.column_stack([0 * t, y, 0 * t])
+    tips = np.repeat(wrist[:, None, :], 5, axis=1) + 0.05
+    rec = Recording(wrist, tips, objects.Sphere(radius=0.01),
+                    objects.pose_xyz_yaw(0, 1.0, 0, 0), rate=rate, source="recorded: test")
+    g = process(rec, zero_phase=False)
+    assert abs(g.movement_start / rate - (0.3 + 0.11975)) <= 1.5 / rate
+    assert abs(g.movement_end / rate - (0.3 + 0.88025)) <= 1.5 / rate
