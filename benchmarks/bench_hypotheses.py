@@ -41,8 +41,9 @@ def main() -> None:
     from graspviz.hypotheses import generate, select
     from graspviz.medial import medial_spheres
     from graspviz.objects import pose_xyz_yaw
-    from graspviz.quality import contact_wrenches, epsilon, force_closure
-    from graspviz.quality.polar import DEFAULT_STARTS, WORKERS, polar_epsilon
+    from graspviz.quality import contact_wrenches, epsilon, force_closure, hull_epsilon
+    from graspviz.quality.certificate import BEYOND, CERTIFIED, DELTA, MAX_CONES, UNDECIDED, certify
+    from graspviz.quality.polar import DEFAULT_STARTS, WORKERS, polar_epsilon, polar_walks
     from graspviz.quality.positive_span import origin_inside_hull
 
     alex = robots.load_robot("alex_psyonic")
@@ -94,9 +95,19 @@ def main() -> None:
           f"0.5 s target: {'met' if t_eps < 0.5 else 'missed'}")
     W, t_w, c_w = _timed_cpu(contact_wrenches, P, N, 0.5, **kw)
     closed, t_c, c_c = _timed_cpu(origin_inside_hull, W)
-    _, t_p, c_p = _timed_cpu(polar_epsilon, W, closed)
+    walked, t_p, c_p = _timed_cpu(polar_walks, W, closed)
+    Wn, scale, go, bounds, bases = walked
+    status, t_v, c_v = _timed_cpu(certify, Wn, go, bases, bounds)
+    rest = go[status != CERTIFIED]
+    _, t_q, c_q = _timed_cpu(lambda: [hull_epsilon(W[g]) for g in rest])
     print(f"  its parts: wrenches {t_w:.3f} s wall / {c_w:.3f} s CPU, closure test {t_c:.3f} /"
-          f" {c_c:.3f}, polar walks ({DEFAULT_STARTS} per closing grasp) {t_p:.3f} / {c_p:.3f}")
+          f" {c_c:.3f}, polar walks ({DEFAULT_STARTS} per closing grasp) {t_p:.3f} / {c_p:.3f},"
+          f" proofs (up to {MAX_CONES} cones each) {t_v:.3f} / {c_v:.3f}, Qhull for the "
+          f"{rest.size} not proved {t_q:.3f} / {c_q:.3f}")
+    print(f"  proofs: {int(np.sum(status == CERTIFIED))} of {go.size} closing grasps certified "
+          f"(walks' value within {DELTA:g} of epsilon), {int(np.sum(status == BEYOND))} shown "
+          f"overestimated by the walks, {int(np.sum(status == UNDECIDED))} undecided within "
+          f"{MAX_CONES} cones")
     one, t_one, c_one = _timed_cpu(epsilon, P, N, 0.5, workers=1, **kw)
     print(f"  on one thread (workers=1): {t_one:.3f} s wall, {c_one:.2f} s CPU, same values: "
           f"{np.array_equal(one, eps)}")
@@ -107,17 +118,20 @@ def main() -> None:
     print(f"epsilon, exact Qhull facets (method='qhull', the reference), all {G} grasps: "
           f"{t_exact:.2f} s wall, {c_exact:.2f} s CPU ({1e3 * per:.2f} ms CPU per closing "
           f"grasp: polar is {c_exact / c_eps:.0f} x faster in CPU)")
-    print(f"polar vs Qhull on those {closing} closing grasps: largest relative difference "
-          f"{rel.max():.1e} (stated tolerance 1e-6), zero pattern identical: "
-          f"{np.array_equal(eps > 0, exact > 0)}")
+    print(f"polar (walks, proofs, Qhull for the rest) vs Qhull on those {closing} closing "
+          f"grasps: largest relative difference {rel.max():.1e} (stated: {DELTA:g}), zero "
+          f"pattern identical: {np.array_equal(eps > 0, exact > 0)}")
+    walks_only = polar_epsilon(W, closed)
+    rel_w = walks_only[fc] / exact[fc] - 1.0
+    print(f"the walks alone ({DEFAULT_STARTS} per grasp, no proof): "
+          f"{int(np.sum(rel_w > DELTA))} of {closing} above epsilon by more than {DELTA:g} "
+          f"(by up to {rel_w.max() * 100:.2g} %)")
     for label, opts in (("n_starts=4", dict(n_starts=4)), ("n_starts=8", dict(n_starts=8)),
                         ("n_starts=24", dict(n_starts=24))):
         other, t_o, c_o = _timed_cpu(epsilon, P, N, 0.5, **opts, **kw)
-        rel_o = other[fc] / exact[fc] - 1.0
-        bad = int(np.sum(rel_o > 1e-6))
-        worst = f"by up to {rel_o.max() * 100:.2g} %" if bad else f"worst {rel_o.max():.1e}"
-        print(f"with {label}: {t_o:.2f} s wall, {c_o:.2f} s CPU; {bad} of {closing} too large "
-              f"({worst})")
+        rel_o = np.abs(other[fc] / exact[fc] - 1.0)
+        print(f"with {label}: {t_o:.2f} s wall, {c_o:.2f} s CPU; largest relative difference "
+              f"to Qhull {rel_o.max():.1e}")
 
     print("\n-- rating and ranking 10,000 hypotheses (target < 50 ms) --")
     obj, H = made["box"]

@@ -4,10 +4,13 @@
   normals, edges with normal component 1, ``n_edges = 8``, torque scale ``rho``).
 * :mod:`.positive_span`: whether the origin is strictly inside a point set's hull, exact
   and batched (rank test, then a compiled phase-1 simplex per set).
-* :mod:`.polar`: epsilon by compiled walks on the vertices of the polar polytope (an upper
-  bound; the tests check it against Qhull's value to 1e-6 relative).
+* :mod:`.polar`: compiled walks on the vertices of the polar polytope (an upper bound on
+  epsilon, a local search).
+* :mod:`.certificate`: the proof that no facet is nearer than the walks' (Tuy's conical
+  cuts), or that the walks overestimated.
 * :mod:`.closure`: :func:`force_closure` (exact, vectorised) and :func:`epsilon`
-  (``method="polar"``, the default, or ``"qhull"``: one ``ConvexHull`` per grasp, exact).
+  (``method="polar"``, the default: walks, proof, Qhull where the proof fails; or
+  ``"qhull"``: one ``ConvexHull`` per grasp). Both exact.
 """
 
 from .closure import METHODS, epsilon, force_closure, hull_epsilon

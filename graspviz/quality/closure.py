@@ -16,14 +16,17 @@ on the edge count, the torque scale and the cone's orientation: quote all three.
 Both functions take one grasp (``points (K, D)``) or many (``(G, K, D)``), ``D = 3``, or
 ``D = 2`` for planar grasps (wrench ``[fx, fy, tau / rho]``). :func:`force_closure` is
 exact (:mod:`graspviz.quality.positive_span`: a rank test and a phase-1 simplex).
-:func:`epsilon` has two methods. ``method="qhull"`` is exact: the facets of each closing
-grasp's hull from ``scipy.spatial.ConvexHull`` (Qhull), one call per grasp in force
-closure (others are 0 without a hull); it is the reference. ``method="polar"`` (the
-default, :mod:`graspviz.quality.polar`): walks on the vertices of the polar polytope
-(simplex tableaux updated by rank-one steps), whose answer is always an upper bound on
-epsilon and is exact when a walk ends on the nearest facet. Sampling directions alone is
-not enough (a sampled support function only bounds epsilon from above, and in 6-D many
-directions are needed to come near the minimum), so the walks refine them.
+:func:`epsilon` has two methods, both exact. ``method="qhull"``: the facets of each closing
+grasp's hull from ``scipy.spatial.ConvexHull`` (Qhull), one call per grasp in force closure
+(others are 0 without a hull); it is the reference. ``method="polar"`` (the default):
+walks on the vertices of the polar polytope (:mod:`graspviz.quality.polar`; simplex
+tableaux updated by rank-one steps) give an upper bound, a local search that can stop on a
+facet that is not the nearest; :mod:`graspviz.quality.certificate` then proves that no
+facet is nearer (Tuy's conical cuts: linear programmes over cones of the polar), and a
+grasp whose proof fails, or which the proof shows the walks overestimated, gets Qhull's
+value. Sampling directions alone is not enough (a sampled support function only bounds
+epsilon from above, and in 6-D many directions are needed to come near the minimum), so
+the walks refine them.
 
 The simplex and the walks run one grasp after another as compiled loops
 (:func:`graspviz._jit.njit`), the grasps split between up to two threads.
@@ -36,14 +39,16 @@ from scipy.spatial import ConvexHull, QhullError
 
 from .._checks import check_int
 from ..errors import InputError
-from .polar import DEFAULT_DIRECTIONS, DEFAULT_STARTS, polar_epsilon
+from .certificate import CERTIFIED, certify
+from .polar import DEFAULT_DIRECTIONS, DEFAULT_STARTS, polar_walks
 from .positive_span import origin_inside_hull, rank_full
 from .wrenches import DEFAULT_EDGES, contact_wrenches
 
 __all__ = ["METHODS", "epsilon", "force_closure", "hull_epsilon"]
 
-#: Ways :func:`epsilon` computes the value: ``"polar"`` (vectorised walks, the default) and
-#: ``"qhull"`` (one ``scipy.spatial.ConvexHull`` per closing grasp, the exact reference).
+#: Ways :func:`epsilon` computes the value: ``"polar"`` (vectorised walks and a proof, Qhull
+#: where the proof fails; the default) and ``"qhull"`` (one ``scipy.spatial.ConvexHull``
+#: per closing grasp, the reference). Both are exact.
 METHODS = ("polar", "qhull")
 
 
@@ -128,16 +133,17 @@ def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = D
     :func:`hull_epsilon`). ``method="polar"`` (default): vectorised walks on the polar
     polytope, ``n_starts`` per grasp from the ``n_starts`` of ``n_directions`` sampled
     directions with the smallest support function
-    (:func:`graspviz.quality.polar.polar_epsilon`); ``workers`` threads (default: up to 2)
-    share the walks and the closure test, with the same result. It never returns less
-    than epsilon (up to round-off) and equals it when a walk reaches the nearest facet.
-    How often it does is measured, not proved: ``tests/quality/test_polar.py`` checks the
-    default ``n_starts = 12`` against Qhull to 1e-6 relative on seeded random, paper-box
-    and planar grasps, and ``benchmarks/bench_hypotheses.py`` reports the agreement on its
-    grasps and for fewer starts (fewer walks end on the nearest facet). Pass
-    ``method="qhull"`` where an exact value is needed. The first call in a fresh checkout
-    waits for numba to compile the loops (``python -m graspviz.warm_up`` does that once;
-    numba caches them).
+    (:func:`graspviz.quality.polar.polar_walks`), an upper bound ``eps*``; then a proof
+    (:func:`graspviz.quality.certificate.certify`) that ``epsilon >= eps* / (1 + 1e-9)``,
+    and Qhull's value (:func:`hull_epsilon`, with ``joggle``) for every grasp whose proof
+    fails or finds the polar reaching beyond ``1 / eps*`` (the walks stopped on a facet
+    that is not the nearest). So both methods give epsilon to a relative ``1e-9``;
+    ``n_starts`` only changes how often the proof succeeds at once. ``workers`` threads
+    (default: up to 2) share the walks, the proofs and the closure test, with the same
+    result. ``tests/quality/test_certificate.py`` checks it against Qhull on seeded random,
+    paper-box and planar grasps; ``benchmarks/bench_hypotheses.py`` reports how many proofs
+    succeed and what the rest cost. The first call in a fresh checkout waits for numba to
+    compile the loops (``python -m graspviz.warm_up`` does that once; numba caches them).
 
     Returns
     -------
@@ -150,8 +156,14 @@ def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = D
     W, single = _wrenches(points, normals, mu, n_edges, centre, torque_scale, torsion, valid)
     closed = origin_inside_hull(W, workers=workers)
     if method == "polar":
-        out = polar_epsilon(W, closed, n_starts=n_starts, n_directions=n_directions,
-                            workers=workers)
+        Wn, scale, go, bounds, bases = polar_walks(W, closed, n_starts=n_starts,
+                                                   n_directions=n_directions,
+                                                   workers=workers)
+        status = certify(Wn, go, bases, bounds, workers=workers)
+        out = np.zeros(len(W))
+        out[go] = bounds * scale[go]
+        for g in go[status != CERTIFIED]:
+            out[g] = hull_epsilon(W[g], joggle)
     else:
         out = np.zeros(len(W))
         for g in np.flatnonzero(closed):

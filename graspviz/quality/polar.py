@@ -24,9 +24,12 @@ hull_epsilon`); this module does a local search, per grasp:
    by the vertex, so it would only repeat that walk).
 
 Each vertex visited is a facet, so the answer (the smallest over the walks and the sampled
-``h``) is an **upper bound** on epsilon, exact when one walk ends on the nearest facet.
-How often that happens is measured, not proved (``tests/quality/test_polar.py`` checks it
-against Qhull; ``benchmarks/bench_hypotheses.py`` on the benchmark's grasps). Grasp polars
+``h``) is an **upper bound** on epsilon, exact when one walk ends on the nearest facet; a
+walk can stop on a local maximum of ``|y|`` instead (``random_grasps(12, 500, 5)`` grasp
+340 at mu = 0.5 in ``tests/quality``: 0.176643 against Qhull's 0.175985).
+:func:`graspviz.quality.epsilon` therefore proves each bound
+(:mod:`graspviz.quality.certificate`, from the best end vertex that :func:`polar_walks`
+returns) or takes Qhull's value. Grasp polars
 are highly degenerate (a facet often holds one contact's whole friction cone), so the walks
 run on wrenches scaled by ``1 + joggle * U(0, 1)`` (seeded), and each end basis is solved
 again on the exact wrenches. The value reported is the support function ``h`` on the exact
@@ -48,7 +51,7 @@ from .._jit import njit
 from .positive_span import split_run
 
 __all__ = ["DEFAULT_DIRECTIONS", "DEFAULT_STARTS", "JOGGLE", "direction_set", "polar_epsilon",
-           "walk_setup"]
+           "polar_walks", "walk_setup"]
 
 #: Tolerance on ratios, relative to the largest wrench norm (scaled to 1).
 TOL = 1e-9
@@ -375,12 +378,14 @@ def _starts(WT: np.ndarray, DT: np.ndarray, M: int, acc: np.ndarray, h: np.ndarr
 @njit(cache=True, nogil=True)
 def polar_bounds(W: np.ndarray, jog: np.ndarray, ids: np.ndarray, DT: np.ndarray, M: int,
                  tol: float, max_pivots: int, refactor: int, track: bool,
-                 fallback: np.ndarray) -> np.ndarray:
+                 fallback: np.ndarray, best: np.ndarray) -> np.ndarray:
     """Normalised epsilon bound of the closing grasps ``ids`` of ``W (G, N, d)``: ``(g,)``.
 
     ``jog (G, N)``: the walks' scaling of each wrench; ``DT (d, n)``: unit directions (as
     columns); ``M`` walks per grasp, from the ``M`` directions of smallest support
-    function.
+    function. ``best (g, d)`` receives, per grasp, the end basis whose vertex (solved on
+    the exact wrenches) has the smallest support distance (-1 where no walk ended): the
+    apex :func:`graspviz.quality.certificate.certify` starts from.
     """
     G, N, d = W.shape
     n_dirs = DT.shape[1]
@@ -410,6 +415,9 @@ def polar_bounds(W: np.ndarray, jog: np.ndarray, ids: np.ndarray, DT: np.ndarray
                 Wjg[i, j] = W[g, j, i] * jog[g, j]
         bound = _starts(Wg, DT, M, acc, h, starts)
         n_visited = 0
+        apex = np.inf
+        for k in range(d):
+            best[q, k] = -1
         for s_i in range(M):
             for i in range(d):
                 u[i] = DT[i, starts[s_i]]
@@ -432,7 +440,12 @@ def polar_bounds(W: np.ndarray, jog: np.ndarray, ids: np.ndarray, DT: np.ndarray
             if _invert(B, Binv):
                 for i in range(d):
                     Y[i] = np.sum(Binv[i])
-                bound = min(bound, _support_distance(Wg, Y, ws_N))
+                at = _support_distance(Wg, Y, ws_N)
+                bound = min(bound, at)
+                if at < apex:
+                    apex = at
+                    for k in range(d):
+                        best[q, k] = basis[k]
         out[q] = max(bound, 0.0)
     return out
 
@@ -451,6 +464,32 @@ def walk_setup(W: np.ndarray, closed: np.ndarray, n_starts: int, n_directions: i
     rng = np.random.default_rng(seed)
     jog = 1.0 + joggle * rng.uniform(size=(G, N))
     return W, scale, go, D, M, jog
+
+
+def polar_walks(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STARTS,
+                n_directions: int = DEFAULT_DIRECTIONS, joggle: float = JOGGLE,
+                seed: int = 0, workers: int | None = None) -> tuple:
+    """The walks of :func:`polar_epsilon`, with what a proof needs.
+
+    Returns ``(Wn, scale, go, bounds, bases)``: the wrenches scaled to a largest norm of 1
+    ``(G, N, d)`` and the scales ``(G,)``, the grasps walked on ``go (g,)``, their
+    normalised bounds ``(g,)`` (epsilon is at most ``bounds * scale[go]``) and the basis of
+    each one's best end vertex ``(g, d)`` (``polar_bounds``'s ``best``).
+    """
+    Wn, scale, go, D, M, jog = walk_setup(W, closed, n_starts, n_directions, joggle, seed)
+    N, d = Wn.shape[1:]
+    bases = np.full((go.size, d), -1, dtype=np.int64)
+    if go.size == 0:
+        return Wn, scale, go, np.zeros(0), bases
+    n = WORKERS if workers is None else max(1, int(workers))
+    Wn = np.ascontiguousarray(Wn)
+    DT = np.ascontiguousarray(D.T)
+    fallback = direction_set(2 * d + 1, d, seed=1)[-1]
+    track = N ** d < 2 ** 62     # the vertex keys are exact integers
+    bounds = split_run(lambda k: polar_bounds(Wn, jog, go[k], DT, M, TOL, MAX_PIVOTS,
+                                              REFACTOR, track, fallback, bases[k]),
+                       go.size, n)
+    return Wn, scale, go, bounds, bases
 
 
 def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STARTS,
@@ -484,17 +523,8 @@ def polar_epsilon(W: np.ndarray, closed: np.ndarray, n_starts: int = DEFAULT_STA
         and solved again on the exact wrenches. At a vertex of the exact ``Q``, ``h`` is
         its facet distance, so the value is epsilon when a walk ends on the nearest facet.
     """
-    W, scale, go, D, M, jog = walk_setup(W, closed, n_starts, n_directions, joggle, seed)
-    out = np.zeros(W.shape[0])
-    if go.size == 0:
-        return out
-    N, d = W.shape[1:]
-    n = WORKERS if workers is None else max(1, int(workers))
-    W = np.ascontiguousarray(W)
-    DT = np.ascontiguousarray(D.T)
-    fallback = direction_set(2 * d + 1, d, seed=1)[-1]
-    track = N ** d < 2 ** 62     # the vertex keys are exact integers
-    out[go] = split_run(lambda k: polar_bounds(W, jog, go[k], DT, M, TOL, MAX_PIVOTS,
-                                               REFACTOR, track, fallback),
-                        go.size, n) * scale[go]
+    _Wn, scale, go, bounds, _bases = polar_walks(W, closed, n_starts, n_directions, joggle,
+                                                 seed, workers)
+    out = np.zeros(len(scale))
+    out[go] = bounds * scale[go]
     return out

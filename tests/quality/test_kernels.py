@@ -6,7 +6,13 @@ wrenches against their plain definitions."""
 import numpy as np
 import pytest
 
-from graspviz.quality import contact_wrenches, epsilon, force_closure, polar, positive_span
+from graspviz.quality import (
+    certificate,
+    contact_wrenches,
+    force_closure,
+    polar,
+    positive_span,
+)
 from graspviz.quality.positive_span import rank_full
 from graspviz.quality.wrenches import friction_cone_edges
 
@@ -15,12 +21,13 @@ from .test_polar import random_grasps
 
 
 def both(p, n, mu, **kw):
-    """Closure and epsilon by the package, then by the lock-step oracle on its wrenches."""
+    """Closure and the walks' epsilon bound by the package, then by the lock-step oracle on
+    its wrenches."""
     W = contact_wrenches(p, n, mu, **kw)
     W = W[None] if W.ndim == 2 else W
     fc = {"compiled": np.atleast_1d(force_closure(p, n, mu, **kw)),
           "numpy": lockstep_origin_inside_hull(W)}
-    eps = {"compiled": np.atleast_1d(epsilon(p, n, mu, **kw)),
+    eps = {"compiled": polar.polar_epsilon(W, fc["compiled"]),
            "numpy": lockstep_polar_epsilon(W, fc["numpy"])}
     return fc, eps
 
@@ -85,9 +92,19 @@ def test_each_kernel_compiled_agrees_with_its_python_source():
     jog = 1.0 + 1e-7 * rng.uniform(size=W.shape[:2])
     args = (np.ascontiguousarray(W), jog, ids, np.ascontiguousarray(D.T), 12, polar.TOL,
             polar.MAX_PIVOTS, polar.REFACTOR, True, polar.direction_set(13, 6, 1)[-1])
-    got, ref = polar.polar_bounds(*args), polar.polar_bounds.py_func(*args)
+    best, best_ref = (np.zeros((ids.size, 6), dtype=np.int64) for _ in range(2))
+    got = polar.polar_bounds(*args, best)
+    ref = polar.polar_bounds.py_func(*args, best_ref)
     assert ids.size > 5 and np.all(got > 0.0)
     np.testing.assert_allclose(got, ref, rtol=1e-12, atol=0.0)
+    assert np.array_equal(best, best_ref) and np.all(best >= 0)
+    # the proof, on a few grasps and few cones (the Python source is slow)
+    few = slice(0, 6)
+    cargs = (np.ascontiguousarray(W), ids[few], best[few], got[few], certificate.DELTA,
+             certificate.TOL, 20)
+    status = certificate.certify_bounds(*cargs)
+    assert np.array_equal(status, certificate.certify_bounds.py_func(*cargs))
+    assert np.any(status == certificate.CERTIFIED)
 
 
 def with_singular_values(seed, G, N, s):

@@ -1,4 +1,5 @@
-"""The vectorised epsilon (walks on the polar polytope) against Qhull's exact facets."""
+"""The walks on the polar polytope (graspviz.quality.polar: an upper bound on epsilon, the
+start of graspviz.quality.epsilon's proof) against Qhull's exact facets."""
 
 import numpy as np
 import pytest
@@ -6,8 +7,14 @@ import pytest
 from graspviz.quality import contact_wrenches, epsilon, force_closure
 from graspviz.quality.polar import direction_set, polar_epsilon
 
-#: The tolerance the docstring of graspviz.quality.epsilon states for n_starts >= 12.
+#: How close the walks alone come to Qhull on these seeded sets with n_starts = 12.
 TOLERANCE = 1e-6
+
+
+def walks(p, n, mu, n_starts=12, **kw):
+    """The walks' bound alone (``polar_epsilon``), 0 without force closure."""
+    return polar_epsilon(contact_wrenches(p, n, mu, **kw), force_closure(p, n, mu, **kw),
+                         n_starts=n_starts)
 
 
 def random_grasps(seed, G, K, spread=0.4):
@@ -40,7 +47,7 @@ def box_grasps(seed, G):
 def test_polar_epsilon_matches_qhull_on_seeded_random_grasps(seed, K, mu):
     p, n = random_grasps(seed, 120, K)
     exact = epsilon(p, n, mu, method="qhull")
-    fast = epsilon(p, n, mu)
+    fast = walks(p, n, mu)
     assert np.array_equal(fast > 0.0, exact > 0.0)       # decided by the same closure test
     closed = exact > 0.0
     assert 10 < closed.sum() < len(exact)                # both cases occur
@@ -51,7 +58,7 @@ def test_polar_epsilon_matches_qhull_on_side_grasps_of_the_paper_box():
     p, n, rho = box_grasps(4, 150)
     kw = dict(centre=np.zeros(3), torque_scale=rho)
     exact = epsilon(p, n, 0.5, method="qhull", **kw)
-    fast = epsilon(p, n, 0.5, **kw)
+    fast = walks(p, n, 0.5, **kw)
     closed = exact > 0.0
     assert closed.sum() > 50
     assert np.array_equal(fast > 0.0, closed)
@@ -64,7 +71,7 @@ def test_polar_epsilon_matches_qhull_in_the_plane():
     p = np.stack([np.cos(a), np.sin(a)], axis=-1)
     n = p + 0.3 * rng.normal(size=p.shape)
     exact = epsilon(p, n, 0.4, method="qhull")
-    fast = epsilon(p, n, 0.4)
+    fast = walks(p, n, 0.4)
     closed = exact > 0.0
     assert closed.sum() > 20 and np.array_equal(fast > 0.0, closed)
     assert np.all(np.abs(fast[closed] / exact[closed] - 1.0) <= TOLERANCE)
@@ -83,7 +90,7 @@ def test_polar_epsilon_matches_qhull_on_hundreds_of_grasps(name, make, mu):
     p, n = p[:500], n[:500]
     kw = {} if rho is None else dict(centre=np.zeros(3), torque_scale=rho)
     exact = epsilon(p, n, mu, method="qhull", **kw)
-    fast = epsilon(p, n, mu, **kw)
+    fast = walks(p, n, mu, **kw)
     closed = exact > 0.0
     assert closed.sum() > 300
     assert np.array_equal(fast > 0.0, closed)
@@ -99,18 +106,20 @@ def test_polar_epsilon_is_an_upper_bound_that_falls_with_more_walks():
     exact = epsilon(p, n, 0.5, method="qhull")
     previous = None
     for starts in (1, 2, 4, 12):
-        fast = epsilon(p, n, 0.5, n_starts=starts)
+        fast = walks(p, n, 0.5, n_starts=starts)
         assert np.all(fast >= exact * (1.0 - 1e-9))
         if previous is not None:
             assert np.all(fast <= previous * (1.0 + 1e-12))
         previous = fast
-    one = epsilon(p, n, 0.5, n_starts=1)
+    one = walks(p, n, 0.5, n_starts=1)
     assert np.mean(one > exact * (1.0 + 1e-6)) > 0.05  # one walk alone often stops short
+    # epsilon itself proves its walks' value or takes Qhull's: exact even from one walk
+    np.testing.assert_allclose(epsilon(p, n, 0.5, n_starts=1), exact, rtol=2e-9, atol=0.0)
 
 
 def test_sampled_directions_alone_overestimate_what_the_walks_find():
     # the starting bound (support function on 64 directions) is far from the minimum;
-    # the walks are what makes the value exact
+    # the walks are what brings the value near the minimum
     p, n = random_grasps(9, 60, 5)
     W = contact_wrenches(p, n, 0.5)
     closed = force_closure(p, n, 0.5)
