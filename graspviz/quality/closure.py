@@ -115,6 +115,15 @@ def hull_epsilon(W: np.ndarray, joggle: bool = False) -> float:
     return radius if radius > 1e-12 * float(np.max(np.abs(W))) else 0.0
 
 
+def _closing_hull_epsilon(W: np.ndarray, joggle: bool) -> float:
+    """:func:`hull_epsilon` of a grasp known to be in force closure. Qhull can stop with a
+    topology error (``QH6271``, a "dupridge") on large, nearly degenerate sets, such as
+    the 1,664 wrenches of a whole hand's touching points; that is not a hull without
+    interior, so it is tried again with ``QJ``."""
+    value = hull_epsilon(W, joggle)
+    return value if value > 0.0 or joggle else hull_epsilon(W, True)
+
+
 def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = DEFAULT_EDGES,
             centre: np.ndarray | None = None, torque_scale: float | np.ndarray | None = None,
             torsion: float = 0.0, valid: np.ndarray | None = None, joggle: bool = False,
@@ -137,7 +146,9 @@ def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = D
     (:func:`graspviz.quality.certificate.certify`) that ``epsilon >= eps* / (1 + 1e-9)``,
     and Qhull's value (:func:`hull_epsilon`, with ``joggle``) for every grasp whose proof
     fails or finds the polar reaching beyond ``1 / eps*`` (the walks stopped on a facet
-    that is not the nearest). So both methods give epsilon to a relative ``1e-9``;
+    that is not the nearest). Where Qhull stops with a topology error on a closing grasp
+    (large, nearly degenerate sets), both methods retry with ``QJ`` (about 1e-10 off).
+    So both methods give epsilon to a relative ``1e-9``;
     ``n_starts`` only changes how often the proof succeeds at once. ``workers`` threads
     (default: up to 2) share the walks, the proofs and the closure test, with the same
     result. ``tests/quality/test_certificate.py`` checks it against Qhull on seeded random,
@@ -163,9 +174,9 @@ def epsilon(points: np.ndarray, normals: np.ndarray, mu: float, n_edges: int = D
         out = np.zeros(len(W))
         out[go] = bounds * scale[go]
         for g in go[status != CERTIFIED]:
-            out[g] = hull_epsilon(W[g], joggle)
+            out[g] = _closing_hull_epsilon(W[g], joggle)
     else:
         out = np.zeros(len(W))
         for g in np.flatnonzero(closed):
-            out[g] = hull_epsilon(W[g], joggle)
+            out[g] = _closing_hull_epsilon(W[g], joggle)
     return float(out[0]) if single else out

@@ -108,3 +108,27 @@ def test_epsilon_is_qhulls_on_hundreds_of_random_grasps(name, make, mu):
     assert np.all(np.abs(walked[ok]) <= 2 * DELTA)
     assert np.all(walked[status == BEYOND] > DELTA)          # BEYOND: truly an overestimate
     assert set(np.unique(status)) <= {CERTIFIED, BEYOND, UNDECIDED}
+
+
+def test_a_grasp_qhull_cannot_hull_without_joggle_gets_the_joggled_value(monkeypatch):
+    # Qhull stops with a topology error (QH6271) on some large, nearly degenerate wrench
+    # sets (a whole hand's touching points: 1,664 wrenches); a grasp in force closure whose
+    # proof failed must then get the joggled hull's value, not 0
+    from scipy.spatial import ConvexHull, QhullError
+
+    from graspviz.quality import closure
+
+    def fussy(points, qhull_options=None):
+        if qhull_options is None:
+            raise QhullError("QH6271 qhull topology error (qh_check_dupridge)")
+        return ConvexHull(points, qhull_options=qhull_options)
+
+    p, n = random_grasps(13, 40, 4)
+    want = epsilon(p, n, 0.8, method="qhull")
+    assert (want > 0).sum() > 10
+    monkeypatch.setattr(closure, "ConvexHull", fussy)
+    monkeypatch.setattr(closure, "certify",
+                        lambda W, ids, *a, **k: np.full(len(ids), UNDECIDED))
+    for method in ("polar", "qhull"):
+        got = epsilon(p, n, 0.8, method=method)
+        np.testing.assert_allclose(got, want, rtol=1e-8, atol=0.0)   # QJ: about 1e-10
