@@ -33,7 +33,7 @@ from __future__ import annotations
 import numpy as np
 
 from .._jit import njit
-from .polar import WORKERS, _invert
+from .polar import WORKERS, invert
 from .positive_span import split_run
 
 __all__ = ["BEYOND", "CERTIFIED", "DELTA", "MAX_CONES", "UNDECIDED", "certify"]
@@ -158,7 +158,7 @@ def _inwardness(WT: np.ndarray, basis: np.ndarray, y: np.ndarray, B: np.ndarray,
     for k in range(d):
         for i in range(d):
             B[k, i] = WT[i, basis[k]]
-    if not _invert(B, Binv):
+    if not invert(B, Binv):
         return -np.inf
     worst = np.inf
     for k in range(d):
@@ -182,7 +182,7 @@ def _certify_one(WT: np.ndarray, basis: np.ndarray, radius: float, tol: float,
     for k in range(d):
         for i in range(d):
             B[k, i] = WT[i, basis[k]]
-    if not _invert(B, Binv):
+    if not invert(B, Binv):
         return UNDECIDED
     y = np.empty(d)
     for i in range(d):

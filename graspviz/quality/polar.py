@@ -50,8 +50,8 @@ import numpy as np
 from .._jit import njit
 from .positive_span import split_run
 
-__all__ = ["DEFAULT_DIRECTIONS", "DEFAULT_STARTS", "JOGGLE", "direction_set", "polar_epsilon",
-           "polar_walks", "walk_setup"]
+__all__ = ["DEFAULT_DIRECTIONS", "DEFAULT_STARTS", "JOGGLE", "direction_set", "invert",
+           "polar_epsilon", "polar_walks", "walk_setup"]
 
 #: Tolerance on ratios, relative to the largest wrench norm (scaled to 1).
 TOL = 1e-9
@@ -99,7 +99,7 @@ _STOPPED, _LOCAL_MAX, _UNBOUNDED, _MERGED, _FAILED = 0, 1, 2, 3, 4
 
 
 @njit(cache=True, nogil=True)
-def _invert(B: np.ndarray, out: np.ndarray) -> bool:
+def invert(B: np.ndarray, out: np.ndarray) -> bool:
     """``out = B^-1`` by Gauss-Jordan elimination with partial pivoting; False if a pivot
     is exactly 0 (a singular basis)."""
     d = B.shape[0]
@@ -239,7 +239,7 @@ def _factor(WT, basis, E, S, y, Wy, B, Binv) -> bool:
     for k in range(d):
         for i in range(d):
             B[k, i] = WT[i, basis[k]]
-    if not _invert(B, Binv):
+    if not invert(B, Binv):
         return False
     for k in range(d):
         for i in range(d):
@@ -437,7 +437,7 @@ def polar_bounds(W: np.ndarray, jog: np.ndarray, ids: np.ndarray, DT: np.ndarray
             for k in range(d):              # the end basis solved on the exact wrenches
                 for i in range(d):
                     B[k, i] = Wg[i, basis[k]]
-            if _invert(B, Binv):
+            if invert(B, Binv):
                 for i in range(d):
                     Y[i] = np.sum(Binv[i])
                 at = _support_distance(Wg, Y, ws_N)
