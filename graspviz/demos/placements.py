@@ -30,15 +30,17 @@ from collections.abc import Callable
 
 import numpy as np
 
-from ..contact.chains import chain_state, finger_chains
+from ..contact.chains import chain_state, finger_chains, signed_distances
 from ..geometry import rotation_matrix
 from ..humanlike import FINGERS, load_params
-from .postures import OPPOSING, finger_links, object_pose, unit
+from .feasible import palm_points
+from .postures import CONTACT_FINGERS_ON, OPPOSING, finger_links, object_pose, unit
 from .power import PowerSetup
 from .precision import PrecisionSetup
 from .props import PROPS
 
-__all__ = ["HOLD_MARGIN", "OPENING_DEG_PER_MM", "PALM_CENTRE", "REFERENCE", "SETUPS",
+__all__ = ["HOLD_MARGIN", "LOOP_ABD_DEG", "LOOP_ALONG", "LOOP_FINGERS", "LOOP_GAP",
+           "OPENING_DEG_PER_MM", "PALM_CENTRE", "REFERENCE", "SETUPS",
            "SHARE", "THUMB_REFERENCE"]
 
 
@@ -134,7 +136,100 @@ def _hook(hand, sizes, names, objs, P, rng) -> PowerSetup:
                                                     + rng.normal(0, 1.0, N), -4.0, 4.0))
     q[:, ix("thumb_mcp")] = np.radians(5.0 + rng.normal(0.0, 1.5, N))
     q[:, ix("thumb_ip")] = np.radians(8.0 + rng.normal(0.0, 1.5, N))
-    return PowerSetup(objs, T, q, _finger_rates(P, rng, mcp=0.35))
+    rates = _finger_rates(P, rng, mcp=0.35)
+    loop = np.array([nm == "mug handle" for nm in names])
+    if loop.any():
+        T[loop], q[loop], rates[loop] = _through_handle(
+            hand, [o for o, lp in zip(objs, loop, strict=True) if lp], q[loop], rates[loop],
+            {k: v[loop] for k, v in P.items()}, rng)
+    return PowerSetup(objs, T, q, rates, whole=loop)
+
+
+#: The hook through a mug's handle: the fingers that pass through the handle's opening
+#: (the opening's height at the proximal phalanges, 2 x 15-19 mm on the source mug, fits
+#: the index and middle fingers, 25 mm apart and 10 mm thick, not the ring's 20 mm
+#: further), the gap (m, mean and standard deviation) between their backs and the inner
+#: side of the handle's tube, where along their proximal phalanges the tube lies (share of
+#: the phalanx from the MCP) and the abductions (degrees) of index to little (the index
+#: and middle drawn together, the ring and little spread away from the handle).
+LOOP_FINGERS: tuple[str, ...] = CONTACT_FINGERS_ON[("hook", "mug handle")]
+LOOP_GAP = (0.3e-3, 0.1e-3)
+LOOP_ALONG = (0.15, 0.85)
+LOOP_ABD_DEG = (-6.0, 4.0, -13.0, -16.0)
+LOOP_MCP_DEG = (5.0, 5.0, 2.5, 5.0)
+LOOP_ROLL_DEG = 25.0
+
+
+def _through_handle(hand, mugs: list, q: np.ndarray, rates: np.ndarray,
+                    P: dict[str, np.ndarray], rng: np.random.Generator
+                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A hook through the handle of each of ``mugs`` (``N``, :class:`graspviz.objects.Mug`
+    in their own frames), as people carry a mug by its handle: the index and middle
+    (:data:`LOOP_FINGERS`) pass through the handle's opening, the inner side of its tube
+    against the back of their proximal phalanges (:data:`LOOP_GAP` away, at
+    :data:`LOOP_ALONG` of the phalanx), and curl (PIP and DIP; their MCP keeps its
+    preshape) until their middle and distal phalanges rest on the mug's body: the tube is
+    pushed out, the body in, an opposing pair on one rigid object. The ring and little
+    fingers, which do not fit, spread away from the handle and close (all their joints)
+    onto what they meet beside and below it. The palm faces the body, the thumb (out of
+    the grasp) on the handle's top side.
+
+    Returns the whole mugs' poses in the palm frame ``(N, 4, 4)``, the preshapes
+    ``q (N, nq)`` and the closing rates ``(N, 4, 3)`` (index, middle, ring, little)."""
+    N = len(mugs)
+    q, rates = q.copy(), rates.copy()
+    ix = hand.q_index
+    margin = np.radians(1.2)            # clear of the limits (LIMIT_MARGIN is 1 degree)
+    for f, abd in zip(FINGERS, LOOP_ABD_DEG, strict=True):
+        j = ix(f"{f}_mcp_abd")
+        q[:, j] = np.clip(np.radians(abd + rng.normal(0.0, 1.0, N)), hand.lower[j] + margin,
+                          hand.upper[j] - margin)
+    for f, mcp in zip(FINGERS, LOOP_MCP_DEG, strict=True):
+        q[:, ix(f"{f}_mcp")] = np.radians(np.clip(mcp + rng.normal(0.0, 1.0, N), 2.0, 9.0))
+    rates[:, :3, 0] = 0.0       # index, middle and ring keep their MCP, close PIP and DIP
+    rates[:, 3] = 0.0           # the little finger, below the mug, keeps its preshape
+    ch = finger_chains(hand, list(LOOP_FINGERS))
+    c, _ = chain_state(ch, q[:, ch.q_index])         # (N, 2, J + 1, 3): abd, MCP, PIP ...
+    mcp, pip = c[:, :, 1], c[:, :, 2]
+    t_p = 0.5 * finger_links()[1][0]
+    gap = np.clip(rng.normal(*LOOP_GAP, N), 0.05e-3, 0.6e-3)
+    palm_gap = np.clip(rng.normal(*LOOP_GAP, N), 0.05e-3, 0.6e-3)
+    tilt = np.radians(0.5 * P["tilt"] + rng.normal(0.0, 1.5, N))
+    roll = np.radians(LOOP_ROLL_DEG + rng.normal(0.0, 2.0, N))
+
+    def pose(along: np.ndarray) -> np.ndarray:
+        pts = mcp + along[:, None, None] * (pip - mcp)                     # (N, 2, 3)
+        e = unit(pts[:, 0] - pts[:, 1])              # across the fingers, towards the index
+        d = unit(np.mean(pip - mcp, axis=1))
+        d = unit(d - np.sum(d * e, -1, keepdims=True) * e)
+        n = np.cross(d, e)                           # the back of the fingers
+        half = 0.5 * np.linalg.norm(pts[:, 0] - pts[:, 1], axis=-1)
+        T = np.zeros((N, 4, 4))
+        for i, mug in enumerate(mugs):
+            R = rotation_matrix(n[i], tilt[i]) @ np.column_stack([n[i], d[i], e[i]])
+            rho = mug.handle_radius - 0.5 * mug.handle_thickness - t_p - gap[i]
+            centre = mug.body_centre + np.array([mug.radius - 0.5 * mug.wall, 0.0, 0.0])
+            M = centre + np.array([np.sqrt(max(rho**2 - half[i] ** 2, 0.0)), 0.0, 0.0])
+            # turned about the handle's axis through its centre: the fingers' backs stay on
+            # the tube, the ring finger moves out under the handle's lower bend
+            Ry = rotation_matrix(np.array([0.0, 1.0, 0.0]), roll[i])
+            R = R @ Ry
+            T[i, :3, :3], T[i, :3, 3], T[i, 3, 3] = R, np.mean(pts[i], 0) - R @ (
+                centre + Ry.T @ (M - centre)), 1.0
+        return T
+
+    def palm_clearance(along: np.ndarray) -> np.ndarray:
+        Tw = np.linalg.inv(pose(along))
+        return signed_distances(mugs, palm_points(hand, Tw)).min(-1) - palm_gap
+
+    # where along the phalanges the tube lies: the palm's face then rests on the body
+    # (bisection: the farther out the tube, the farther the palm from the body)
+    lo, hi = np.full(N, LOOP_ALONG[0]), np.full(N, LOOP_ALONG[1])
+    for _ in range(24):
+        mid = 0.5 * (lo + hi)
+        inside = palm_clearance(mid) < 0.0
+        lo, hi = np.where(inside, mid, lo), np.where(inside, hi, mid)
+    return pose(hi), q, rates
 
 
 # -- precision and lateral types -------------------------------------------------------------

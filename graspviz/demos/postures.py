@@ -70,6 +70,21 @@ CONTACT_FINGERS: dict[str, tuple[str, ...]] = {
     "hook": FINGERS,
 }
 
+#: Where a type grips an object with fewer fingers, (type, object): the fingers whose pads
+#: rest on it. A hook through a mug's handle: the index and middle pass through the
+#: handle's opening (:func:`graspviz.demos.placements._through_handle`), the ring and
+#: little do not fit and rest beside or below it.
+CONTACT_FINGERS_ON: dict[tuple[str, str], tuple[str, ...]] = {
+    ("hook", "mug handle"): ("index", "middle"),
+}
+
+
+def contact_fingers(grasp_type: str, name: str | None = None) -> tuple[str, ...]:
+    """The fingers whose pads rest on object ``name`` in a grasp of ``grasp_type``
+    (:data:`CONTACT_FINGERS_ON`, else :data:`CONTACT_FINGERS`)."""
+    return CONTACT_FINGERS_ON.get((grasp_type, name), CONTACT_FINGERS[grasp_type])
+
+
 #: Precision types: the fingers opposing the thumb (Feix's second virtual finger).
 OPPOSING: dict[str, tuple[str, ...]] = {"tripod": ("index", "middle"), "pinch": ("index",)}
 
@@ -94,7 +109,7 @@ OBJECTS: dict[str, tuple[tuple[str, float], ...]] = {
     "sphere": (("orange", 0.036), ("apple", 0.040), ("grapefruit", 0.044),
                ("softball", 0.048), ("pomelo", 0.052)),
     "hook": (("bag handle", 0.009), ("drawer handle", 0.012), ("suitcase handle", 0.015),
-             ("kettlebell handle", 0.0175)),
+             ("kettlebell handle", 0.0175), ("mug handle", 0.005), ("mug handle", 0.006)),
 }
 
 #: Thumb joints, proximal to distal.

@@ -64,6 +64,10 @@ class PowerSetup:
         Closing rates of the thumb's CMC flexion, MCP and IP for each candidate.
     thumb_start : ndarray, shape (N, C, 3) or None
         The thumb's CMC flexion, MCP and IP to close from, per candidate (rad).
+    whole : ndarray of bool, shape (N,) or None
+        Trials whose ``T_object_in_palm`` already poses the whole object, not the frame
+        of the part it grips (:func:`graspviz.demos.synthetic.on_parts` leaves them):
+        the hook through a mug's handle.
     """
 
     objects: list
@@ -73,6 +77,7 @@ class PowerSetup:
     thumb_abd: np.ndarray | None = None
     thumb_rates: np.ndarray | None = None
     thumb_start: np.ndarray | None = None
+    whole: np.ndarray | None = None
 
 
 def close_power(hand, setup: PowerSetup) -> np.ndarray:

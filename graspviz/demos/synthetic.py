@@ -87,7 +87,7 @@ PRESHAPE_FRACTION = 0.75                # seed 001, Sec. III-A
 #: Standard deviation of the marker noise added to every final joint angle, degrees.
 MARKER_NOISE_DEG = 0.3
 #: The model's number in every synthetic ``source`` string.
-MODEL_VERSION = 5
+MODEL_VERSION = 6
 REST_DEG: dict[str, float] = {          # relaxed hand at the start of a reach
     **{f"{f}_mcp": 20.0 for f in FINGERS}, **{f"{f}_pip": 25.0 for f in FINGERS},
     **{f"{f}_dip": 15.0 for f in FINGERS}, **{f"{f}_mcp_abd": 0.0 for f in FINGERS},
@@ -244,11 +244,15 @@ REDRAW_BATCH = 4
 def on_parts(setup, names: list[str], candidate: np.ndarray):
     """``setup`` with each mug part's object posed so that the part's frame
     (:func:`graspviz.demos.props.part_frames`, candidate ``candidate[i]`` modulo their
-    number) sits where the setup placed the gripped cylinder."""
+    number) sits where the setup placed the gripped cylinder; trials the setup placed
+    whole (``setup.whole``) stay as they are."""
     if all(PROPS[n].parts is None for n in names):
         return setup
     T = setup.T_object_in_palm.copy()
+    whole = getattr(setup, "whole", None)
     for i, (name, obj) in enumerate(zip(names, setup.objects, strict=True)):
+        if whole is not None and whole[i]:
+            continue
         frames = part_frames(name, obj)
         T[i] = T[i] @ np.linalg.inv(frames[candidate[i] % len(frames)])
     return dataclasses.replace(setup, T_object_in_palm=T)
@@ -294,7 +298,8 @@ def final_postures(grasp_type: str, names: list[str], sizes: np.ndarray,
             q_r, T_r = close_power(hand, setup), setup.T_object_in_palm
         else:
             q_r, T_r, _ = place_pads(hand, setup)
-        bad = (grasp_faults(hand, grasp_type, q_r, T_r, sub_objs) > 0).reshape(-1, copies)
+        bad = (grasp_faults(hand, grasp_type, q_r, T_r, sub_objs, object_names=sub_names)
+               > 0).reshape(-1, copies)
         first = np.where(bad.all(axis=1), copies - 1, bad.argmin(axis=1))
         pick = np.arange(len(rows)) * copies + first
         q[rows], T[rows] = q_r[pick], T_r[pick]

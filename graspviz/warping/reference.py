@@ -70,7 +70,7 @@ from ..errors import InputError
 from ..objects import Mug
 from .category import SOURCE_MUG
 
-__all__ = ["HOOK_POSE", "MU", "REFERENCE_DEMOS", "TOUCH", "ReferenceGrasp", "reference_grasps"]
+__all__ = ["MU", "REFERENCE_DEMOS", "TOUCH", "ReferenceGrasp", "reference_grasps"]
 
 #: Per grasp type: the generator's type, the mug part it grasps (a prop of
 #: :data:`graspviz.demos.PROPS`) and the synthetic subject whose trial it is.
@@ -81,15 +81,8 @@ REFERENCE_DEMOS: dict[str, tuple[str, str, int]] = {
     "lateral": ("lateral", "mug handle", 0),
     "pinch": ("pinch", "mug handle", 0),
     "sphere": ("sphere", "mug", 3),
-    "hook": ("hook", "mug handle", -1),
+    "hook": ("hook", "mug handle", 0),
 }
-#: The hook: the generator makes no hook of a mug's handle (its fingers end up on the body
-#: beside it), so the hook's reference is the human-like hand closed on the handle from a
-#: palm pose (origin m, rotation vector rad) and preshape of graspviz's choice
-#: (:func:`graspviz.contact.close_hand`, index to little).
-HOOK_POSE = ((0.0976, 0.0460, 0.0106), (-1.2106, 0.8655, -0.9264),
-             {"thumb_cmc_abd": 0.016, "thumb_cmc_flex": -0.119, "index_mcp": 0.567,
-              "middle_mcp": 0.289, "ring_mcp": 0.287, "little_mcp": 0.769})
 #: Friction coefficient of ``epsilon``.
 MU = 0.5
 #: A link or the palm closer than this to the surface (m) touches it.
@@ -180,42 +173,12 @@ def link_samples(hand, q: np.ndarray, T: np.ndarray, finger: str, n: int = 25
     return c[:-1, None] + (c[1:] - c[:-1])[:, None] * u, half
 
 
-def palm_face(hand, T: np.ndarray, n: int = 16) -> np.ndarray:
-    """Points ``(n * n, 3)`` (world, m) on the palm's face (``z = -palm_thickness / 2``
-    of the palm frame, ``x`` 0 to 75 mm, ``y`` -49 to 35.5 mm)."""
-    gx, gy = np.meshgrid(np.linspace(0.0, 0.075, n), np.linspace(-0.049, 0.0355, n))
-    p = np.column_stack([gx.ravel(), gy.ravel(),
-                         np.full(gx.size, -0.5 * hand.palm_thickness)])
-    return p @ T[:3, :3].T + T[:3, 3]
-
-
-def _pose(origin, rotvec) -> np.ndarray:
-    from scipy.spatial.transform import Rotation
-
-    T = np.eye(4)
-    T[:3, :3] = Rotation.from_rotvec(rotvec).as_matrix()
-    T[:3, 3] = origin
-    return T
-
-
 def _demo(grasp_type: str):
     from ..demos.postures import SYNTHETIC_TYPES
     from ..demos.props import demo_object
     from ..demos.synthetic import draw_subject, final_postures, trial_parameters
 
     gen, part, subject = REFERENCE_DEMOS[grasp_type]
-    if subject < 0:
-        from ..contact import close_hand
-        from ..robots import load_hand
-
-        hand = load_hand("humanlike")
-        origin, rotvec, preshape = HOOK_POSE
-        q = hand.q_open.copy()
-        for joint, value in preshape.items():
-            q[hand.q_index(joint)] = value
-        closed = close_hand(hand, SOURCE_MUG, _pose(origin, rotvec), q_start=q,
-                            fingers=("index", "middle", "ring", "little"), n_link_samples=12)
-        return gen, part, subject, closed.q.copy(), closed.T_hand_to_world.copy()
     size = {"mug": SOURCE_MUG.radius, "mug top": SOURCE_MUG.radius,
             "mug handle": SOURCE_MUG.handle_thickness / 2}[part]
     obj = demo_object(part, size)
@@ -230,11 +193,12 @@ def _demo(grasp_type: str):
 
 def _grasp(hand, grasp_type: str) -> ReferenceGrasp:
     from .. import quality
-    from ..demos.postures import CONTACT_FINGERS
+    from ..demos.feasible import palm_points
+    from ..demos.postures import contact_fingers
 
     gen, part, subject, q, T = _demo(grasp_type)
     mug = SOURCE_MUG
-    fingers = ("thumb", "index") if gen == "lateral" else CONTACT_FINGERS[gen]
+    fingers = ("thumb", "index") if gen == "lateral" else contact_fingers(gen, part)
     tips = hand.fingertips(q, T)
     names = list(hand.finger_names)
     near, gap = [], []
@@ -259,7 +223,7 @@ def _grasp(hand, grasp_type: str) -> ReferenceGrasp:
         pts, half = link_samples(hand, q, T, f)
         clear = mug.signed_distance(pts.reshape(-1, 3)).reshape(pts.shape[:2]) - half[:, None]
         hold.extend(pts[clear < TOUCH])     # a link along the surface touches along it
-    palm = palm_face(hand, T)
+    palm = palm_points(hand, T)
     hold.extend(palm[mug.signed_distance(palm) < TOUCH])
     hold_points, hold_normals = project(mug, np.array(hold))
     arrays = [q, T, contacts, normals, tips, hold_points, hold_normals]
