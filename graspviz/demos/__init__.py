@@ -30,12 +30,14 @@ from .dataset import HUMAN_HAND, Demonstrations, concatenate, human_joints, load
 from .io import CSV_COLUMNS, CSV_MAGIC, NPZ_KEYS
 from .postures import (
     CONTACT_FINGERS,
+    CONTACT_FINGERS_ON,
     GRASP_CLASS,
     OBJECTS,
     OPPOSING,
     SYNTHETIC_TYPES,
     TAXONOMY,
     THUMB,
+    contact_fingers,
 )
 from .props import PROPS, demo_object
 from .recording import record_posture, structured_jitter
@@ -50,10 +52,11 @@ from .synthetic import (
 )
 
 __all__ = [
-    "CONTACT_FINGERS", "CSV_COLUMNS", "CSV_MAGIC", "FINGERS", "GRASP_CLASS", "HUMAN_HAND",
+    "CONTACT_FINGERS", "CONTACT_FINGERS_ON", "CSV_COLUMNS", "CSV_MAGIC", "FINGERS", "GRASP_CLASS",
+    "HUMAN_HAND",
     "MARKER_NOISE_DEG", "NPZ_KEYS", "OBJECTS", "OPPOSING", "PRESHAPE_FRACTION", "PROPS",
     "REST_DEG", "SYNTHETIC_TYPES", "TAXONOMY", "THUMB", "DemoFileError", "Demonstrations",
-    "concatenate", "demo_object", "human_joints", "load", "load_csv", "load_npz",
+    "concatenate", "contact_fingers", "demo_object", "human_joints", "load", "load_csv", "load_npz",
     "minimum_jerk", "preshape_of", "record_posture", "rest_posture", "structured_jitter",
     "synthetic_demonstrations",
 ]

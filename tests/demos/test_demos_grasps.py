@@ -73,9 +73,12 @@ def test_the_taxonomy_decides_power_and_precision_per_type():
 @pytest.mark.parametrize("grasp_type", ["surrounding", "sphere", "hook"])
 def test_every_fingertip_of_a_power_grasp_rests_on_the_object(hand, multi, grasp_type):
     d = multi.select(grasp_type=grasp_type)
-    rows = [hand.finger_names.index(f) for f in demos.CONTACT_FINGERS[grasp_type]]
     worst_pad, worst_link = 0.0, 0.0
     for i in range(d.n_demos):
+        # a hook through a mug's handle: the index and middle pass through it and rest on
+        # the body, the ring and little do not fit (demos.CONTACT_FINGERS_ON)
+        fingers = demos.contact_fingers(grasp_type, d.object_name[i])
+        rows = [hand.finger_names.index(f) for f in fingers]
         pads, _ = _pads(hand, d, i)
         worst_pad = max(worst_pad, float(np.abs(pads[rows]).max()))
         worst_link = min(worst_link, min(_links(hand, d, i).values()))

@@ -53,7 +53,18 @@ def test_smaller_objects_are_grasped_with_more_flexion(grasp_type):
     d = demos.synthetic_demonstrations(grasp_type)
     flex = [_col(d, f"{f}_{j}") for f in demos.FINGERS for j in ("mcp", "pip")]
     total = d.final_postures()[:, flex].sum(axis=1)
-    assert np.corrcoef(d.object_size, total)[0, 1] < -0.6
+    if grasp_type != "hook":
+        assert np.corrcoef(d.object_size, total)[0, 1] < -0.6
+        return
+    # the hook through a mug's handle is another placement (the fingers through the handle,
+    # their MCPs straight: tests/demos/test_demos_hook.py); the bars' hooks (4 bars, 12-13
+    # trials each) wrap more the thinner the bar, in the mean of every bar
+    keep = np.array([n != "mug handle" for n in d.object_name])
+    assert 0 < keep.sum() < len(keep)
+    assert np.corrcoef(d.object_size[keep], total[keep])[0, 1] < -0.5
+    sizes = np.unique(d.object_size[keep])
+    means = [total[keep][d.object_size[keep] == s].mean() for s in sizes]
+    assert len(sizes) == 4 and np.all(np.diff(means) < 0), means
 
 
 def test_dip_follows_pip_and_neighbouring_fingers_move_together():
