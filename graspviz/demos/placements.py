@@ -7,8 +7,9 @@ how the hand gets onto it (:data:`SETUPS`):
 
 * power types (:class:`~graspviz.demos.power.PowerSetup`): the object against the palm
   (surrounding: a cylinder across it, tilted towards the index's base; sphere: a ball
-  under the middle of the palm) or below the fingers (hook), the preshape, the fingers'
-  closing rates and the thumb's candidate ways of closing;
+  under the middle of the palm) or below the fingers (hook; a mug's handle: the index and
+  middle through it, the palm on the body, :func:`_through_handle`), the preshape, the
+  fingers' closing rates and the thumb's candidate ways of closing;
 * precision types (:class:`~graspviz.demos.precision.PrecisionSetup`): the subject's
   preferred posture (:data:`REFERENCE`, :data:`THUMB_REFERENCE`), whose opposing tips
   meet the thumb's; the grip axis ``n`` bisects the thumb's and the opposing fingers'
@@ -145,13 +146,17 @@ def _hook(hand, sizes, names, objs, P, rng) -> PowerSetup:
     return PowerSetup(objs, T, q, rates, whole=loop)
 
 
-#: The hook through a mug's handle: the fingers that pass through the handle's opening
-#: (the opening's height at the proximal phalanges, 2 x 15-19 mm on the source mug, fits
-#: the index and middle fingers, 25 mm apart and 10 mm thick, not the ring's 20 mm
-#: further), the gap (m, mean and standard deviation) between their backs and the inner
-#: side of the handle's tube, where along their proximal phalanges the tube lies (share of
-#: the phalanx from the MCP) and the abductions (degrees) of index to little (the index
-#: and middle drawn together, the ring and little spread away from the handle).
+#: The hook through a mug's handle (:func:`_through_handle`). The fingers that pass
+#: through the handle's opening: its height at the fingers' backs (the tube's inner side,
+#: 24 mm from its centre line's centre, less a finger's 5 mm half thickness, about 15 mm
+#: from the body) is 2 x 14-19 mm on the source mug, which holds the index and middle
+#: (25 mm apart at the MCPs, drawn together by :data:`LOOP_ABD_DEG`), not the ring as
+#: well (20 mm further). The gap (m, mean and standard deviation, clipped to 0.05-0.6 mm)
+#: between their backs and the tube, and between the palm's face and the body; the range
+#: of the share of the proximal phalanx (from the MCP) searched for where the tube lies;
+#: abductions and MCP flexions (degrees) of index to little; the turn (degrees) of the
+#: hand about the handle's axis that moves the ring finger out from under the handle's
+#: lower bend. Choices of this synthetic model.
 LOOP_FINGERS: tuple[str, ...] = CONTACT_FINGERS_ON[("hook", "mug handle")]
 LOOP_GAP = (0.3e-3, 0.1e-3)
 LOOP_ALONG = (0.15, 0.85)
@@ -164,15 +169,19 @@ def _through_handle(hand, mugs: list, q: np.ndarray, rates: np.ndarray,
                     P: dict[str, np.ndarray], rng: np.random.Generator
                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """A hook through the handle of each of ``mugs`` (``N``, :class:`graspviz.objects.Mug`
-    in their own frames), as people carry a mug by its handle: the index and middle
-    (:data:`LOOP_FINGERS`) pass through the handle's opening, the inner side of its tube
-    against the back of their proximal phalanges (:data:`LOOP_GAP` away, at
-    :data:`LOOP_ALONG` of the phalanx), and curl (PIP and DIP; their MCP keeps its
-    preshape) until their middle and distal phalanges rest on the mug's body: the tube is
-    pushed out, the body in, an opposing pair on one rigid object. The ring and little
-    fingers, which do not fit, spread away from the handle and close (all their joints)
-    onto what they meet beside and below it. The palm faces the body, the thumb (out of
-    the grasp) on the handle's top side.
+    in their own frames), as people carry a mug by its handle.
+
+    The index and middle (:data:`LOOP_FINGERS`) pass through the handle's opening, the
+    inner side of its tube :data:`LOOP_GAP` from the backs of their proximal phalanges
+    (the fingers' midpoint on a circle about the tube's centre line's centre, turned by
+    :data:`LOOP_ROLL_DEG` about the handle's axis). Where along the phalanges the tube
+    lies is found by bisection so that the palm's face rests on the body
+    (:data:`LOOP_GAP` from it, beside the handle). They keep their MCP and close PIP and
+    DIP until their middle and distal phalanges rest on the body: the tube pushed out, the
+    body in, an opposing pair on one rigid object, and the palm pushing the mug away from
+    the wrist. The ring, which does not fit, keeps its MCP nearly straight under the
+    handle and curls onto the body below it; the little finger, below the mug, keeps its
+    preshape; the thumb (out of the grasp) lies along the palm.
 
     Returns the whole mugs' poses in the palm frame ``(N, 4, 4)``, the preshapes
     ``q (N, nq)`` and the closing rates ``(N, 4, 3)`` (index, middle, ring, little)."""

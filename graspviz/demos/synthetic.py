@@ -19,7 +19,8 @@ in degrees below; every value ends up in radians in the data.
 
 1. **Objects.** Each type has four to nine objects (:data:`~graspviz.demos.OBJECTS`,
    shapes in :mod:`graspviz.demos.props`), among them parts of a mug (the body for
-   surrounding, the handle for tripod, lateral and pinch). Subject ``s``'s trial
+   surrounding, the handle for tripod, lateral, pinch and hook: the hook's index and
+   middle through it, :func:`graspviz.demos.placements._through_handle`). Subject ``s``'s trial
    ``k`` grasps object ``(k + s) mod n_objects``, so every subject grasps every object when
    ``n_per_subject`` is at least the number of objects (as in Santello et al. 1998,
    where each subject grasped every object).
@@ -42,7 +43,9 @@ in degrees below; every value ends up in radians in the data.
    (:func:`graspviz.demos.precision.place_pads`); the fingers off the object of precision
    and lateral grasps open with the grip (:data:`graspviz.demos.placements.OPENING_DEG_PER_MM`,
    a choice of this model). A trial whose grasp fails the feasibility checks
-   (:func:`graspviz.demos.feasible.grasp_faults`) is drawn again (:func:`final_postures`).
+   (:func:`graspviz.demos.feasible.grasp_faults`: a pad off the object, a link or the
+   palm inside it, fingers inside each other, a joint at a limit) is drawn again
+   (:func:`final_postures`).
    Then **marker noise** ``N(0, 0.3)`` on every joint (:data:`MARKER_NOISE_DEG`),
    clipped into the joint limits.
 5. **Time course** (minimum jerk, Flash and Hogan 1985, ``s(u) = 10u^3 - 15u^4 + 6u^5``):
@@ -266,8 +269,8 @@ def final_postures(grasp_type: str, names: list[str], sizes: np.ndarray,
     each trial was drawn again ``(N,)``.
 
     A trial whose grasp has a fault (:func:`graspviz.demos.feasible.grasp_faults`: a pad
-    off the object, a link inside it, two fingers overlapping, a joint at a limit) is
-    drawn again with new trial noise (:data:`REDRAW_BATCH` draws at a time, the first
+    off the object, a link or the palm inside it, two fingers overlapping, a joint at a
+    limit) is drawn again with new trial noise (:data:`REDRAW_BATCH` draws at a time, the first
     without a fault kept); :class:`~graspviz.errors.GraspvizError` if one still fails after
     :data:`MAX_REDRAWS` rounds. The third value counts the draws after the first.
     """

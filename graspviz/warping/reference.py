@@ -8,12 +8,13 @@ posture (before the marker noise) of one synthetic subject's trial on a part of
 :data:`graspviz.warping.category.SOURCE_MUG` (:data:`REFERENCE_DEMOS`), made by
 :func:`graspviz.demos.synthetic.final_postures` exactly as the generator makes every
 trial, so it passes the generator's checks (:func:`graspviz.demos.feasible.grasp_faults`:
-pads on the surface, no link inside the mug, no finger inside another, no joint at a
-limit). ``"multi"`` pools every type; its reference is a surrounding grasp of another
+pads on the surface, no link and no palm inside the mug, no finger inside another, no joint
+at a limit). ``"multi"`` pools every type; its reference is a surrounding grasp of another
 subject.
 
 The contacts (``contacts``, one per finger) are what warping transfers: per finger of
-the type (:data:`graspviz.demos.CONTACT_FINGERS`) its fingertip frame projected onto the
+the type on its part (:func:`graspviz.demos.contact_fingers`; the hook's: the index and
+middle) its fingertip frame projected onto the
 mug's surface (lateral: the thumb's pad and the index finger's side, the point of its
 links that touch nearest the thumb's tip). The grasp also holds the mug with the other
 links and the palm that touch it: ``hold_points`` are all of them (every sample of a
@@ -34,29 +35,23 @@ grasp type       the grasp (generator type on a mug part, :data:`REFERENCE_DEMOS
 ``pinch``        thumb against index across the handle's tube
 ``sphere``       the body in the sphere's spherical closing (subject 3; the body's radius,
                  40 mm, is among the sphere's object radii, 36-52 mm)
-``hook``         index to little curled on the handle, the thumb free (:data:`HOOK_POSE`)
+``hook``         the index and middle through the handle, the backs of their proximal
+                 phalanges on the inner side of its tube, their pads and the palm on the
+                 body (subject 0; :func:`graspviz.demos.placements._through_handle`)
 ===============  ====================================================================
 
-Every reference but the hook is in force closure at mu = 0.5 (``epsilon`` > 0), and every
-reference but the hook's posture lies inside its grasp space's latent range.
+Every reference is in force closure at mu = 0.5 (``epsilon`` > 0), and every reference's
+posture lies inside its grasp space's latent range (``tests/warping``).
 
-The hook is not a demonstration of the generator, and it is not in force closure:
-
-* the generator's hooks of the mug's handle (four fingers side by side, closed until they
-  touch) wrap the fingers round the handle and end with the pads on the body beside it,
-  no link touching the handle: the four fingers' knuckles span 63 mm (index to little),
-  the handle's centre line is a 60 mm ring, its tube 21.5 mm from the body at its
-  middle, on the source mug. So the mug handle is not among the hook's objects, and the
-  hook's reference is the human-like hand closed on the handle from :data:`HOOK_POSE`
-  (:func:`graspviz.contact.close_hand`), a pose of graspviz's choice, whose posture lies
-  outside the hook space's latent range;
-* a hook has no thumb and no palm against the object: nothing presses the handle into the
-  fingers, so a pull towards the hand's open side is not resisted (``epsilon`` 0 at
-  mu = 0.5 and at mu = 1). What it holds is a load pulling the handle out along the
-  fingers and away from the palm: its contacts can apply, through their centroid, a
-  force along the palm's ``-x`` (towards the wrist) or ``+z`` (towards the back of the
-  hand), the directions in which a hooked handle is carried (``tests/warping`` checks it
-  by a linear program on the contact wrenches).
+The hook holds the mug as people carry one by its handle: the two fingers that fit in the
+handle's opening pass through it (the ring and little fingers, 20 and 38 mm from the
+middle, do not: the ring curls onto the body below the handle, the little stays open
+under the mug), the backs of their proximal
+phalanges push the tube outwards and their pads push the body inwards, an opposing pair
+on one rigid object. The four fingers alone are not in force closure: nothing of them
+pushes the mug away from the wrist (along the palm's ``+x``; a linear program on their
+contact wrenches finds that direction unresisted, ``tests/warping``). The palm's face,
+resting on the body beside the handle, does: with it the hold is in force closure.
 """
 
 from __future__ import annotations

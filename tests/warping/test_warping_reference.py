@@ -61,12 +61,13 @@ def outward(p, h=1e-6):
     return g / np.linalg.norm(g, axis=1, keepdims=True)
 
 
-def touching(hand, g, n=40, tol=1e-3):
+def touching(hand, g, n=40, tol=1e-3, palm=True, fingers=None):
     """Every point of the hand (link capsules sampled at ``n`` points, a 24 x 24 grid on
-    the palm's face) within ``tol`` of the mug, projected onto the surface, and the normals."""
+    the palm's face) within ``tol`` of the mug, projected onto the surface, and the normals
+    (``palm=False``: the links alone; ``fingers``: those fingers' links, default all)."""
     T = g.T_hand_to_world
     pts = []
-    for finger in hand.finger_names:
+    for finger in fingers or hand.finger_names:
         c = hand.joint_centres(g.q, T)[finger]
         th = hand.link_thickness[finger][-(len(c) - 1):]
         u = np.linspace(0.0, 1.0, n)[:, None]
@@ -77,7 +78,8 @@ def touching(hand, g, n=40, tol=1e-3):
     gx, gy = np.meshgrid(np.linspace(0, 0.075, 24), np.linspace(-0.049, 0.0355, 24))
     face = np.column_stack([gx.ravel(), gy.ravel(), np.full(gx.size, -hand.palm_thickness / 2)])
     face = face @ T[:3, :3].T + T[:3, 3]
-    pts.append(face[SOURCE_MUG.signed_distance(face) < tol])
+    if palm:
+        pts.append(face[SOURCE_MUG.signed_distance(face) < tol])
     p = np.vstack(pts)
     for _ in range(4):
         p = p - SOURCE_MUG.signed_distance(p)[:, None] * outward(p)
@@ -92,15 +94,15 @@ def test_one_grasp_per_type_each_a_generator_demonstration_on_the_source_mug(gra
         assert g.grasp_type == name and g.hand == "humanlike" and g.object is SOURCE_MUG
         generator_type, part, subject = g.demo
         assert generator_type == (name if name != "multi" else "surrounding")
-        if name == "hook":  # closed from HOOK_POSE: the generator has no hook of a handle
-            assert subject == -1
-            continue
-        assert part in ("mug", "mug handle", "mug top")
+        assert part in ("mug", "mug handle", "mug top") and subject >= 0
         assert g.contacts.shape == g.normals.shape == (len(g.fingers), 3)
         # the generator's own feasibility checks pass on the source mug
         T_object_in_palm = np.linalg.inv(g.T_hand_to_world)[None]
         assert grasp_faults(hand, generator_type, g.q[None], T_object_in_palm,
-                            [SOURCE_MUG])[0] == 0, name
+                            [SOURCE_MUG], object_names=[part])[0] == 0, name
+    # the hook's: the index and middle through the handle (graspviz.demos.CONTACT_FINGERS_ON)
+    assert grasps["hook"].demo[:2] == ("hook", "mug handle")
+    assert grasps["hook"].fingers == ("index", "middle")
 
 
 def test_fingertips_on_the_surface_within_1_mm_by_forward_kinematics(grasps, hand):
@@ -133,16 +135,7 @@ def test_no_finger_inside_another_using_the_links_thickness(grasps, hand):
                 assert gap > -5e-4, (name, f, other, gap)
 
 
-#: The reference grasps in force closure at mu = 0.5 with hard contacts: all but the hook
-#: (no thumb and no palm against the handle: see graspviz.warping.reference).
-FORCE_CLOSURE_TYPES = ("multi", "tripod", "surrounding", "lateral", "pinch", "sphere")
-
-
-def test_every_type_but_the_hook_is_in_force_closure():
-    assert set(FORCE_CLOSURE_TYPES) | {"hook"} == set(GRASP_TYPES)
-
-
-@pytest.mark.parametrize("grasp_type", FORCE_CLOSURE_TYPES)
+@pytest.mark.parametrize("grasp_type", GRASP_TYPES)
 def test_force_closure_at_mu_one_half_from_the_touching_hand(grasps, hand, grasp_type):
     from graspviz import quality
 
@@ -169,22 +162,26 @@ def holds_pull(points, normals, direction, mu=0.5):
     return res.status == 0
 
 
-def test_the_hook_holds_a_pull_out_along_the_fingers_but_is_not_force_closed(grasps, hand):
-    """A hook is not in force closure (nothing opposes the fingers); what it does hold is
-    the handle pulled away from the palm and out along the fingers: its contacts push
-    the handle towards the wrist (palm -x) and towards the back of the hand (palm +z),
-    not the other way round."""
+def test_the_hook_hangs_the_mug_from_fingers_through_its_handle(grasps, hand):
+    """The hook's index and middle pass through the handle: the backs of their proximal
+    phalanges press the tube's inner side outwards, their pads press the body inwards
+    and the palm rests on the body beside the handle. The four fingers alone hold no push
+    of the mug away from the wrist (palm +x); with the palm they hold every pull."""
     from graspviz import quality
 
     g = grasps["hook"]
     p, n = touching(hand, g)
-    assert len(p) >= 4 and quality.epsilon(p, n, 0.5) == 0.0
-    assert g.epsilon == 0.0 and not quality.force_closure(p, n, 1.0)
+    assert quality.epsilon(p, n, 0.5) > 0.05
+    on = SOURCE_MUG.on_handle(p)
+    assert on.any() and (~on).any()
+    assert not SOURCE_MUG.on_handle(g.contacts).any()        # the pads on the body
     R = g.T_hand_to_world[:3, :3]
-    for d in (-R[:, 0], R[:, 2]):
+    pf, nf = touching(hand, g, palm=False, fingers=("index", "middle", "ring", "little"))
+    assert len(pf) < len(p)                       # the palm touches
+    assert quality.epsilon(pf, nf, 0.5) == 0.0
+    assert not holds_pull(pf, nf, R[:, 0])        # nothing pushes the mug out along +x
+    for d in np.vstack([np.eye(3), -np.eye(3)]):
         assert holds_pull(p, n, d), d
-    for d in (R[:, 0], -R[:, 2]):
-        assert not holds_pull(p, n, d), d
     # the linear program itself: two opposed pads hold a squeeze-free pull along neither
     # normal alone, four around a box hold every direction
     pads = np.array([[0.0, 0.01, 0.0], [0.0, -0.01, 0.0]])
@@ -237,8 +234,6 @@ def test_each_reference_posture_projects_inside_its_grasp_space_latent_range(gra
     from graspviz.synergies import grasp_space
 
     for name, g in grasps.items():
-        if name == "hook":   # not a demonstration (graspviz.warping.reference)
-            continue
         space = grasp_space(name, "humanlike")
         z = space.to_latent(np.asarray(g.q)[[hand.q_index(j) for j in space.joint_names]])
         assert np.all(z >= space.latent_lower) and np.all(z <= space.latent_upper), name
@@ -256,10 +251,14 @@ def test_no_link_and_no_palm_inside_the_mug(grasps, hand):
 
 
 def test_handle_grasps_touch_the_handle(grasps):
-    for name in ("tripod", "lateral", "pinch", "hook"):
+    for name in ("tripod", "lateral", "pinch"):
         assert grasps[name].on_handle.all(), name
     for name in ("multi", "surrounding", "sphere"):
         assert not grasps[name].on_handle.any(), name
+    # the hook holds the handle with the backs of its fingers, the body with its pads
+    hook = grasps["hook"]
+    assert not hook.on_handle.any()
+    assert SOURCE_MUG.on_handle(hook.hold_points).any()
 
 
 def test_one_grasp_by_name_and_a_bad_name(grasps):
