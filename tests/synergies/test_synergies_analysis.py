@@ -80,8 +80,11 @@ def test_size_shares_per_type_and_what_lesson_03_says_about_them():
     multi = synergies.default_demonstrations("multi")
     shares = synergies.size_variance_shares(multi)
     assert list(shares) == list(demos.SYNTHETIC_TYPES)
-    power = [shares[g] for g, c in demos.GRASP_CLASS.items() if c == "power"]
+    # the hook's demonstrations hold bars and a mug's handle, two placements (the fingers
+    # through the handle keep their MCPs straight whatever its size): lesson 03 says so
+    power = [shares[g] for g, c in demos.GRASP_CLASS.items() if c == "power" and g != "hook"]
     precision = [shares[g] for g, c in demos.GRASP_CLASS.items() if c == "precision"]
     assert min(power) > max(precision)              # lesson 03: size explains less there
     assert min(shares, key=shares.get) == "tripod"  # ... and least for the tripod
     assert min(power) > 0.5                          # size is a main source in power grasps
+    assert shares["hook"] < 0.5
