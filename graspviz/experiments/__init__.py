@@ -8,6 +8,7 @@
   explain where our Table I differs from the paper's.
 """
 
+from .findings import table1_findings
 from .table1 import (
     CONTROLS,
     END_POSTURE,
@@ -28,4 +29,5 @@ __all__ = ["CONTROLS", "END_POSTURE", "GOAL_POSTURE", "PAPER_SECONDS", "PAPER_TA
            "TABLE1_TYPES", "TARGET_RANGES",
            "Table1", "Table1Row", "after_grasp_fingertips", "fingertip_error_table",
            "random_target_mug", "random_target_mugs", "SPACE_VARIANTS", "shipped_table1",
+           "table1_findings",
            "space_variant"]
