@@ -40,8 +40,8 @@ def test_the_result_and_its_scene(warped):
                        target.centre_of_mass - [SOURCE_OFFSET, 0.0, 0.0])
     assert np.allclose(result.source.signed_distance(result.source_contacts), 0.0, atol=1e-6)
     assert np.all(np.abs(target.signed_distance(result.contacts.points)) < 0.002)
-    _body, handle = target.part_distances(result.contacts.points)
-    assert np.all(np.abs(handle) < 0.002)  # the hook stays on the handle
+    body, _handle = target.part_distances(result.contacts.points)
+    assert np.all(np.abs(body) < 0.002)  # the hook's pads (through the handle) stay on the body
     scene = ctrl.scene()
     names = scene.names()
     for name in ("warp/source", "warp/source_hand", "warp/source_points", "warp/target_points",
