@@ -4,7 +4,7 @@ Seed 001 uses "one contact-point per finger, where the contact point is always l
 the finger tip"; its hand and its human demonstrators both had the fingers the contacts
 came from. graspviz warps the contacts of the *human-like* hand's reference grasps
 (:func:`graspviz.warping.reference_grasps`: five fingers for multi, surrounding and
-sphere, four for the hook, three for the tripod, two for the pinch and the lateral) and
+sphere, three for the tripod, two for the hook, the pinch and the lateral) and
 estimates the goal of a *robot* hand (the Allegro hand: thumb, index, middle, ring).
 
 graspviz's choice, by finger name: the contact of the human finger called ``"thumb"``
