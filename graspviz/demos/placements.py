@@ -7,8 +7,9 @@ how the hand gets onto it (:data:`SETUPS`):
 
 * power types (:class:`~graspviz.demos.power.PowerSetup`): the object against the palm
   (surrounding: a cylinder across it, tilted towards the index's base; sphere: a ball
-  under the middle of the palm) or below the fingers (hook), the preshape, the fingers'
-  closing rates and the thumb's candidate ways of closing;
+  under the middle of the palm) or below the fingers (hook; a mug's handle: the index and
+  middle through it, the palm on the body, :func:`_through_handle`), the preshape, the
+  fingers' closing rates and the thumb's candidate ways of closing;
 * precision types (:class:`~graspviz.demos.precision.PrecisionSetup`): the subject's
   preferred posture (:data:`REFERENCE`, :data:`THUMB_REFERENCE`), whose opposing tips
   meet the thumb's; the grip axis ``n`` bisects the thumb's and the opposing fingers'
@@ -30,15 +31,17 @@ from collections.abc import Callable
 
 import numpy as np
 
-from ..contact.chains import chain_state, finger_chains
+from ..contact.chains import chain_state, finger_chains, signed_distances
 from ..geometry import rotation_matrix
 from ..humanlike import FINGERS, load_params
-from .postures import OPPOSING, finger_links, object_pose, unit
+from .feasible import palm_points
+from .postures import CONTACT_FINGERS_ON, OPPOSING, finger_links, object_pose, unit
 from .power import PowerSetup
 from .precision import PrecisionSetup
 from .props import PROPS
 
-__all__ = ["HOLD_MARGIN", "OPENING_DEG_PER_MM", "PALM_CENTRE", "REFERENCE", "SETUPS",
+__all__ = ["HOLD_MARGIN", "LOOP_ABD_DEG", "LOOP_ALONG", "LOOP_FINGERS", "LOOP_GAP",
+           "OPENING_DEG_PER_MM", "PALM_CENTRE", "REFERENCE", "SETUPS",
            "SHARE", "THUMB_REFERENCE"]
 
 
@@ -134,7 +137,108 @@ def _hook(hand, sizes, names, objs, P, rng) -> PowerSetup:
                                                     + rng.normal(0, 1.0, N), -4.0, 4.0))
     q[:, ix("thumb_mcp")] = np.radians(5.0 + rng.normal(0.0, 1.5, N))
     q[:, ix("thumb_ip")] = np.radians(8.0 + rng.normal(0.0, 1.5, N))
-    return PowerSetup(objs, T, q, _finger_rates(P, rng, mcp=0.35))
+    rates = _finger_rates(P, rng, mcp=0.35)
+    loop = np.array([nm == "mug handle" for nm in names])
+    if loop.any():
+        T[loop], q[loop], rates[loop] = _through_handle(
+            hand, [o for o, lp in zip(objs, loop, strict=True) if lp], q[loop], rates[loop],
+            {k: v[loop] for k, v in P.items()}, rng)
+    return PowerSetup(objs, T, q, rates, whole=loop)
+
+
+#: The hook through a mug's handle (:func:`_through_handle`). The fingers that pass
+#: through the handle's opening: its height at the fingers' backs (the tube's inner side,
+#: 24 mm from its centre line's centre, less a finger's 5 mm half thickness, about 15 mm
+#: from the body) is 2 x 14-19 mm on the source mug, which holds the index and middle
+#: (25 mm apart at the MCPs, drawn together by :data:`LOOP_ABD_DEG`), not the ring as
+#: well (20 mm further). The gap (m, mean and standard deviation, clipped to 0.05-0.6 mm)
+#: between their backs and the tube, and between the palm's face and the body; the range
+#: of the share of the proximal phalanx (from the MCP) searched for where the tube lies;
+#: abductions and MCP flexions (degrees) of index to little; the turn (degrees) of the
+#: hand about the handle's axis that moves the ring finger out from under the handle's
+#: lower bend. Choices of this synthetic model.
+LOOP_FINGERS: tuple[str, ...] = CONTACT_FINGERS_ON[("hook", "mug handle")]
+LOOP_GAP = (0.3e-3, 0.1e-3)
+LOOP_ALONG = (0.15, 0.85)
+LOOP_ABD_DEG = (-6.0, 4.0, -13.0, -16.0)
+LOOP_MCP_DEG = (5.0, 5.0, 2.5, 5.0)
+LOOP_ROLL_DEG = 25.0
+
+
+def _through_handle(hand, mugs: list, q: np.ndarray, rates: np.ndarray,
+                    P: dict[str, np.ndarray], rng: np.random.Generator
+                    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A hook through the handle of each of ``mugs`` (``N``, :class:`graspviz.objects.Mug`
+    in their own frames), as people carry a mug by its handle.
+
+    The index and middle (:data:`LOOP_FINGERS`) pass through the handle's opening, the
+    inner side of its tube :data:`LOOP_GAP` from the backs of their proximal phalanges
+    (the fingers' midpoint on a circle about the tube's centre line's centre, turned by
+    :data:`LOOP_ROLL_DEG` about the handle's axis). Where along the phalanges the tube
+    lies is found by bisection so that the palm's face rests on the body
+    (:data:`LOOP_GAP` from it, beside the handle). They keep their MCP and close PIP and
+    DIP until their middle and distal phalanges rest on the body: the tube pushed out, the
+    body in, an opposing pair on one rigid object, and the palm pushing the mug away from
+    the wrist. The ring, which does not fit, keeps its MCP nearly straight under the
+    handle and curls onto the body below it; the little finger, below the mug, keeps its
+    preshape; the thumb (out of the grasp) lies along the palm.
+
+    Returns the whole mugs' poses in the palm frame ``(N, 4, 4)``, the preshapes
+    ``q (N, nq)`` and the closing rates ``(N, 4, 3)`` (index, middle, ring, little)."""
+    N = len(mugs)
+    q, rates = q.copy(), rates.copy()
+    ix = hand.q_index
+    margin = np.radians(1.2)            # clear of the limits (LIMIT_MARGIN is 1 degree)
+    for f, abd in zip(FINGERS, LOOP_ABD_DEG, strict=True):
+        j = ix(f"{f}_mcp_abd")
+        q[:, j] = np.clip(np.radians(abd + rng.normal(0.0, 1.0, N)), hand.lower[j] + margin,
+                          hand.upper[j] - margin)
+    for f, mcp in zip(FINGERS, LOOP_MCP_DEG, strict=True):
+        q[:, ix(f"{f}_mcp")] = np.radians(np.clip(mcp + rng.normal(0.0, 1.0, N), 2.0, 9.0))
+    rates[:, :3, 0] = 0.0       # index, middle and ring keep their MCP, close PIP and DIP
+    rates[:, 3] = 0.0           # the little finger, below the mug, keeps its preshape
+    ch = finger_chains(hand, list(LOOP_FINGERS))
+    c, _ = chain_state(ch, q[:, ch.q_index])         # (N, 2, J + 1, 3): abd, MCP, PIP ...
+    mcp, pip = c[:, :, 1], c[:, :, 2]
+    t_p = 0.5 * finger_links()[1][0]
+    gap = np.clip(rng.normal(*LOOP_GAP, N), 0.05e-3, 0.6e-3)
+    palm_gap = np.clip(rng.normal(*LOOP_GAP, N), 0.05e-3, 0.6e-3)
+    tilt = np.radians(0.5 * P["tilt"] + rng.normal(0.0, 1.5, N))
+    roll = np.radians(LOOP_ROLL_DEG + rng.normal(0.0, 2.0, N))
+
+    def pose(along: np.ndarray) -> np.ndarray:
+        pts = mcp + along[:, None, None] * (pip - mcp)                     # (N, 2, 3)
+        e = unit(pts[:, 0] - pts[:, 1])              # across the fingers, towards the index
+        d = unit(np.mean(pip - mcp, axis=1))
+        d = unit(d - np.sum(d * e, -1, keepdims=True) * e)
+        n = np.cross(d, e)                           # the back of the fingers
+        half = 0.5 * np.linalg.norm(pts[:, 0] - pts[:, 1], axis=-1)
+        T = np.zeros((N, 4, 4))
+        for i, mug in enumerate(mugs):
+            R = rotation_matrix(n[i], tilt[i]) @ np.column_stack([n[i], d[i], e[i]])
+            rho = mug.handle_radius - 0.5 * mug.handle_thickness - t_p - gap[i]
+            centre = mug.body_centre + np.array([mug.radius - 0.5 * mug.wall, 0.0, 0.0])
+            M = centre + np.array([np.sqrt(max(rho**2 - half[i] ** 2, 0.0)), 0.0, 0.0])
+            # turned about the handle's axis through its centre: the fingers' backs stay on
+            # the tube, the ring finger moves out under the handle's lower bend
+            Ry = rotation_matrix(np.array([0.0, 1.0, 0.0]), roll[i])
+            R = R @ Ry
+            T[i, :3, :3], T[i, :3, 3], T[i, 3, 3] = R, np.mean(pts[i], 0) - R @ (
+                centre + Ry.T @ (M - centre)), 1.0
+        return T
+
+    def palm_clearance(along: np.ndarray) -> np.ndarray:
+        Tw = np.linalg.inv(pose(along))
+        return signed_distances(mugs, palm_points(hand, Tw)).min(-1) - palm_gap
+
+    # where along the phalanges the tube lies: the palm's face then rests on the body
+    # (bisection: the farther out the tube, the farther the palm from the body)
+    lo, hi = np.full(N, LOOP_ALONG[0]), np.full(N, LOOP_ALONG[1])
+    for _ in range(24):
+        mid = 0.5 * (lo + hi)
+        inside = palm_clearance(mid) < 0.0
+        lo, hi = np.where(inside, mid, lo), np.where(inside, hi, mid)
+    return pose(hi), q, rates
 
 
 # -- precision and lateral types -------------------------------------------------------------

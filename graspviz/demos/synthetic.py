@@ -19,7 +19,8 @@ in degrees below; every value ends up in radians in the data.
 
 1. **Objects.** Each type has four to nine objects (:data:`~graspviz.demos.OBJECTS`,
    shapes in :mod:`graspviz.demos.props`), among them parts of a mug (the body for
-   surrounding, the handle for tripod, lateral and pinch). Subject ``s``'s trial
+   surrounding, the handle for tripod, lateral, pinch and hook: the hook's index and
+   middle through it, :func:`graspviz.demos.placements._through_handle`). Subject ``s``'s trial
    ``k`` grasps object ``(k + s) mod n_objects``, so every subject grasps every object when
    ``n_per_subject`` is at least the number of objects (as in Santello et al. 1998,
    where each subject grasped every object).
@@ -42,7 +43,9 @@ in degrees below; every value ends up in radians in the data.
    (:func:`graspviz.demos.precision.place_pads`); the fingers off the object of precision
    and lateral grasps open with the grip (:data:`graspviz.demos.placements.OPENING_DEG_PER_MM`,
    a choice of this model). A trial whose grasp fails the feasibility checks
-   (:func:`graspviz.demos.feasible.grasp_faults`) is drawn again (:func:`final_postures`).
+   (:func:`graspviz.demos.feasible.grasp_faults`: a pad off the object, a link or the
+   palm inside it, fingers inside each other, a joint at a limit) is drawn again
+   (:func:`final_postures`).
    Then **marker noise** ``N(0, 0.3)`` on every joint (:data:`MARKER_NOISE_DEG`),
    clipped into the joint limits.
 5. **Time course** (minimum jerk, Flash and Hogan 1985, ``s(u) = 10u^3 - 15u^4 + 6u^5``):
@@ -87,7 +90,7 @@ PRESHAPE_FRACTION = 0.75                # seed 001, Sec. III-A
 #: Standard deviation of the marker noise added to every final joint angle, degrees.
 MARKER_NOISE_DEG = 0.3
 #: The model's number in every synthetic ``source`` string.
-MODEL_VERSION = 5
+MODEL_VERSION = 6
 REST_DEG: dict[str, float] = {          # relaxed hand at the start of a reach
     **{f"{f}_mcp": 20.0 for f in FINGERS}, **{f"{f}_pip": 25.0 for f in FINGERS},
     **{f"{f}_dip": 15.0 for f in FINGERS}, **{f"{f}_mcp_abd": 0.0 for f in FINGERS},
@@ -244,11 +247,15 @@ REDRAW_BATCH = 4
 def on_parts(setup, names: list[str], candidate: np.ndarray):
     """``setup`` with each mug part's object posed so that the part's frame
     (:func:`graspviz.demos.props.part_frames`, candidate ``candidate[i]`` modulo their
-    number) sits where the setup placed the gripped cylinder."""
+    number) sits where the setup placed the gripped cylinder; trials the setup placed
+    whole (``setup.whole``) stay as they are."""
     if all(PROPS[n].parts is None for n in names):
         return setup
     T = setup.T_object_in_palm.copy()
+    whole = getattr(setup, "whole", None)
     for i, (name, obj) in enumerate(zip(names, setup.objects, strict=True)):
+        if whole is not None and whole[i]:
+            continue
         frames = part_frames(name, obj)
         T[i] = T[i] @ np.linalg.inv(frames[candidate[i] % len(frames)])
     return dataclasses.replace(setup, T_object_in_palm=T)
@@ -262,8 +269,8 @@ def final_postures(grasp_type: str, names: list[str], sizes: np.ndarray,
     each trial was drawn again ``(N,)``.
 
     A trial whose grasp has a fault (:func:`graspviz.demos.feasible.grasp_faults`: a pad
-    off the object, a link inside it, two fingers overlapping, a joint at a limit) is
-    drawn again with new trial noise (:data:`REDRAW_BATCH` draws at a time, the first
+    off the object, a link or the palm inside it, two fingers overlapping, a joint at a
+    limit) is drawn again with new trial noise (:data:`REDRAW_BATCH` draws at a time, the first
     without a fault kept); :class:`~graspviz.errors.GraspvizError` if one still fails after
     :data:`MAX_REDRAWS` rounds. The third value counts the draws after the first.
     """
@@ -294,7 +301,8 @@ def final_postures(grasp_type: str, names: list[str], sizes: np.ndarray,
             q_r, T_r = close_power(hand, setup), setup.T_object_in_palm
         else:
             q_r, T_r, _ = place_pads(hand, setup)
-        bad = (grasp_faults(hand, grasp_type, q_r, T_r, sub_objs) > 0).reshape(-1, copies)
+        bad = (grasp_faults(hand, grasp_type, q_r, T_r, sub_objs, object_names=sub_names)
+               > 0).reshape(-1, copies)
         first = np.where(bad.all(axis=1), copies - 1, bad.argmin(axis=1))
         pick = np.arange(len(rows)) * copies + first
         q[rows], T[rows] = q_r[pick], T_r[pick]

@@ -8,12 +8,13 @@ posture (before the marker noise) of one synthetic subject's trial on a part of
 :data:`graspviz.warping.category.SOURCE_MUG` (:data:`REFERENCE_DEMOS`), made by
 :func:`graspviz.demos.synthetic.final_postures` exactly as the generator makes every
 trial, so it passes the generator's checks (:func:`graspviz.demos.feasible.grasp_faults`:
-pads on the surface, no link inside the mug, no finger inside another, no joint at a
-limit). ``"multi"`` pools every type; its reference is a surrounding grasp of another
+pads on the surface, no link and no palm inside the mug, no finger inside another, no joint
+at a limit). ``"multi"`` pools every type; its reference is a surrounding grasp of another
 subject.
 
 The contacts (``contacts``, one per finger) are what warping transfers: per finger of
-the type (:data:`graspviz.demos.CONTACT_FINGERS`) its fingertip frame projected onto the
+the type on its part (:func:`graspviz.demos.contact_fingers`; the hook's: the index and
+middle) its fingertip frame projected onto the
 mug's surface (lateral: the thumb's pad and the index finger's side, the point of its
 links that touch nearest the thumb's tip). The grasp also holds the mug with the other
 links and the palm that touch it: ``hold_points`` are all of them (every sample of a
@@ -34,29 +35,23 @@ grasp type       the grasp (generator type on a mug part, :data:`REFERENCE_DEMOS
 ``pinch``        thumb against index across the handle's tube
 ``sphere``       the body in the sphere's spherical closing (subject 3; the body's radius,
                  40 mm, is among the sphere's object radii, 36-52 mm)
-``hook``         index to little curled on the handle, the thumb free (:data:`HOOK_POSE`)
+``hook``         the index and middle through the handle, the backs of their proximal
+                 phalanges on the inner side of its tube, their pads and the palm on the
+                 body (subject 0; :func:`graspviz.demos.placements._through_handle`)
 ===============  ====================================================================
 
-Every reference but the hook is in force closure at mu = 0.5 (``epsilon`` > 0), and every
-reference but the hook's posture lies inside its grasp space's latent range.
+Every reference is in force closure at mu = 0.5 (``epsilon`` > 0), and every reference's
+posture lies inside its grasp space's latent range (``tests/warping``).
 
-The hook is not a demonstration of the generator, and it is not in force closure:
-
-* the generator's hooks of the mug's handle (four fingers side by side, closed until they
-  touch) wrap the fingers round the handle and end with the pads on the body beside it,
-  no link touching the handle: the four fingers' knuckles span 63 mm (index to little),
-  the handle's centre line is a 60 mm ring, its tube 21.5 mm from the body at its
-  middle, on the source mug. So the mug handle is not among the hook's objects, and the
-  hook's reference is the human-like hand closed on the handle from :data:`HOOK_POSE`
-  (:func:`graspviz.contact.close_hand`), a pose of graspviz's choice, whose posture lies
-  outside the hook space's latent range;
-* a hook has no thumb and no palm against the object: nothing presses the handle into the
-  fingers, so a pull towards the hand's open side is not resisted (``epsilon`` 0 at
-  mu = 0.5 and at mu = 1). What it holds is a load pulling the handle out along the
-  fingers and away from the palm: its contacts can apply, through their centroid, a
-  force along the palm's ``-x`` (towards the wrist) or ``+z`` (towards the back of the
-  hand), the directions in which a hooked handle is carried (``tests/warping`` checks it
-  by a linear program on the contact wrenches).
+The hook holds the mug as people carry one by its handle: the two fingers that fit in the
+handle's opening pass through it (the ring and little fingers, 20 and 38 mm from the
+middle, do not: the ring curls onto the body below the handle, the little stays open
+under the mug), the backs of their proximal
+phalanges push the tube outwards and their pads push the body inwards, an opposing pair
+on one rigid object. The four fingers alone are not in force closure: nothing of them
+pushes the mug away from the wrist (along the palm's ``+x``; a linear program on their
+contact wrenches finds that direction unresisted, ``tests/warping``). The palm's face,
+resting on the body beside the handle, does: with it the hold is in force closure.
 """
 
 from __future__ import annotations
@@ -70,7 +65,7 @@ from ..errors import InputError
 from ..objects import Mug
 from .category import SOURCE_MUG
 
-__all__ = ["HOOK_POSE", "MU", "REFERENCE_DEMOS", "TOUCH", "ReferenceGrasp", "reference_grasps"]
+__all__ = ["MU", "REFERENCE_DEMOS", "TOUCH", "ReferenceGrasp", "reference_grasps"]
 
 #: Per grasp type: the generator's type, the mug part it grasps (a prop of
 #: :data:`graspviz.demos.PROPS`) and the synthetic subject whose trial it is.
@@ -81,15 +76,8 @@ REFERENCE_DEMOS: dict[str, tuple[str, str, int]] = {
     "lateral": ("lateral", "mug handle", 0),
     "pinch": ("pinch", "mug handle", 0),
     "sphere": ("sphere", "mug", 3),
-    "hook": ("hook", "mug handle", -1),
+    "hook": ("hook", "mug handle", 0),
 }
-#: The hook: the generator makes no hook of a mug's handle (its fingers end up on the body
-#: beside it), so the hook's reference is the human-like hand closed on the handle from a
-#: palm pose (origin m, rotation vector rad) and preshape of graspviz's choice
-#: (:func:`graspviz.contact.close_hand`, index to little).
-HOOK_POSE = ((0.0976, 0.0460, 0.0106), (-1.2106, 0.8655, -0.9264),
-             {"thumb_cmc_abd": 0.016, "thumb_cmc_flex": -0.119, "index_mcp": 0.567,
-              "middle_mcp": 0.289, "ring_mcp": 0.287, "little_mcp": 0.769})
 #: Friction coefficient of ``epsilon``.
 MU = 0.5
 #: A link or the palm closer than this to the surface (m) touches it.
@@ -180,42 +168,12 @@ def link_samples(hand, q: np.ndarray, T: np.ndarray, finger: str, n: int = 25
     return c[:-1, None] + (c[1:] - c[:-1])[:, None] * u, half
 
 
-def palm_face(hand, T: np.ndarray, n: int = 16) -> np.ndarray:
-    """Points ``(n * n, 3)`` (world, m) on the palm's face (``z = -palm_thickness / 2``
-    of the palm frame, ``x`` 0 to 75 mm, ``y`` -49 to 35.5 mm)."""
-    gx, gy = np.meshgrid(np.linspace(0.0, 0.075, n), np.linspace(-0.049, 0.0355, n))
-    p = np.column_stack([gx.ravel(), gy.ravel(),
-                         np.full(gx.size, -0.5 * hand.palm_thickness)])
-    return p @ T[:3, :3].T + T[:3, 3]
-
-
-def _pose(origin, rotvec) -> np.ndarray:
-    from scipy.spatial.transform import Rotation
-
-    T = np.eye(4)
-    T[:3, :3] = Rotation.from_rotvec(rotvec).as_matrix()
-    T[:3, 3] = origin
-    return T
-
-
 def _demo(grasp_type: str):
     from ..demos.postures import SYNTHETIC_TYPES
     from ..demos.props import demo_object
     from ..demos.synthetic import draw_subject, final_postures, trial_parameters
 
     gen, part, subject = REFERENCE_DEMOS[grasp_type]
-    if subject < 0:
-        from ..contact import close_hand
-        from ..robots import load_hand
-
-        hand = load_hand("humanlike")
-        origin, rotvec, preshape = HOOK_POSE
-        q = hand.q_open.copy()
-        for joint, value in preshape.items():
-            q[hand.q_index(joint)] = value
-        closed = close_hand(hand, SOURCE_MUG, _pose(origin, rotvec), q_start=q,
-                            fingers=("index", "middle", "ring", "little"), n_link_samples=12)
-        return gen, part, subject, closed.q.copy(), closed.T_hand_to_world.copy()
     size = {"mug": SOURCE_MUG.radius, "mug top": SOURCE_MUG.radius,
             "mug handle": SOURCE_MUG.handle_thickness / 2}[part]
     obj = demo_object(part, size)
@@ -230,11 +188,12 @@ def _demo(grasp_type: str):
 
 def _grasp(hand, grasp_type: str) -> ReferenceGrasp:
     from .. import quality
-    from ..demos.postures import CONTACT_FINGERS
+    from ..demos.feasible import palm_points
+    from ..demos.postures import contact_fingers
 
     gen, part, subject, q, T = _demo(grasp_type)
     mug = SOURCE_MUG
-    fingers = ("thumb", "index") if gen == "lateral" else CONTACT_FINGERS[gen]
+    fingers = ("thumb", "index") if gen == "lateral" else contact_fingers(gen, part)
     tips = hand.fingertips(q, T)
     names = list(hand.finger_names)
     near, gap = [], []
@@ -259,7 +218,7 @@ def _grasp(hand, grasp_type: str) -> ReferenceGrasp:
         pts, half = link_samples(hand, q, T, f)
         clear = mug.signed_distance(pts.reshape(-1, 3)).reshape(pts.shape[:2]) - half[:, None]
         hold.extend(pts[clear < TOUCH])     # a link along the surface touches along it
-    palm = palm_face(hand, T)
+    palm = palm_points(hand, T)
     hold.extend(palm[mug.signed_distance(palm) < TOUCH])
     hold_points, hold_normals = project(mug, np.array(hold))
     arrays = [q, T, contacts, normals, tips, hold_points, hold_normals]
