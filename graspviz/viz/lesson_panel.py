@@ -7,9 +7,13 @@ its 3-D drawing is the stages' ``draw`` (:meth:`LessonPanel.stage_scene` or the
 controller's :meth:`~graspviz.controller.Controller.scene`), and its numbers come from the
 stages' results. The base gives each of them the same
 
-* **view toolbar** above the 3-D view: *Reset view* (frame what is drawn) and *Save HTML*
-  (the scene as a standalone page; see "Save HTML" below), for every panel with a 3-D
-  view;
+* **view toolbar** above the view, one per panel: *Reset view* and *Save HTML* (the view
+  as a standalone page; see "Save HTML" below). On a 3-D view, Reset view frames what is
+  drawn and the page is the meshcat scene. A panel with a 2-D view (lesson 02's SVG
+  explorer, lesson 05's DMP plots) gives the page of its figure (:meth:`LessonPanel.view_page`)
+  and its own :meth:`LessonPanel.frame`: those figures have no zoom or pan (their axes are
+  fitted to each result), so Reset view redraws the current figure and leaves every
+  slider where it is;
 * **error area** (:attr:`LessonPanel.error_area`): what a callback raises is shown there
   as a red box (:func:`graspviz.viz.sections.error_box`, ``color:#a00``; the browser tests
   find it by that colour) instead of escaping into the notebook's log; a callback that
@@ -18,16 +22,19 @@ stages' results. The base gives each of them the same
   gets at least :data:`MIN_VIEW_WIDTH` and grows; the controls are a fixed-width column
   beside it (:data:`CONTROLS_WIDTH`), which wraps below the view when the page is too
   narrow for both; nothing the controls show can squeeze the view;
-* **exercise slot** (:meth:`LessonPanel.add_exercise`) under both, for the
-  :class:`~graspviz.viz.lessons.answers.AnswerBox`, ``ChoiceBox`` and ``CheckButton``;
+* **exercise slot** (:meth:`LessonPanel.set_exercise`) under both: one framed box, titled
+  (:data:`EXERCISE_CLASS`), hidden while empty, holding the lesson's
+  :class:`~graspviz.viz.lessons.answers.AnswerBox`, ``ChoiceBox`` or ``CheckButton``
+  (:mod:`graspviz.viz.lessons.exercises` builds each lesson's);
 * **slider helper** (:meth:`LessonPanel.slider`), style and ``_repr_mimebundle_``.
 
 "Save HTML" has two modes (:data:`SAVE_MODES`):
 
 * ``"download"`` (under Voila, hence under ``graspviz class``): the kernel sends the page
-  to the student's browser over the widget's comm, and the browser saves it as a download
-  on the student's own machine. Nothing is written on the server's disk, whatever a client
-  sends to the widgets.
+  to the student's browser over a widget's comm (the meshcat widget's, or the toolbar's
+  :class:`~graspviz.viz.download.DownloadSender` for a 2-D view), and the browser saves it
+  as a download on the student's own machine. Nothing is written on the server's disk,
+  whatever a client sends to the widgets.
 * ``"file"`` (JupyterLab on one's own machine): the page is written inside the panel's
   ``html_dir``. The name typed is a bare file name ending in ``.html`` (no path separator,
   no ``..``, no control character), and an existing file is replaced only when the
@@ -57,10 +64,12 @@ from graspviz.controller import Controller
 from graspviz.errors import InputError
 from graspviz.scene import Scene
 
+from .download import DownloadSender
 from .sections import STYLE, error_box, slider
 from .viewer import Viewer
 
-__all__ = ["CONTROLS_WIDTH", "EXPLORER_ERROR", "LessonPanel", "MAX_NAME_BYTES",
+__all__ = ["CONTROLS_WIDTH", "EXERCISE_CLASS", "EXPLORER_ERROR", "LessonPanel",
+           "MAX_NAME_BYTES",
            "MIN_VIEW_WIDTH", "SAVE_MODES", "SERVED_ENV", "default_save_mode", "guarded"]
 
 T = TypeVar("T")
@@ -71,6 +80,10 @@ MIN_VIEW_WIDTH = "560px"
 CONTROLS_WIDTH = "440px"
 #: CSS class of an explorer's error box (the App's own is ``graspviz-error``).
 EXPLORER_ERROR = "graspviz-explorer-error"
+#: CSS class of the exercise slot (the browser tests find the exercise by it).
+EXERCISE_CLASS = "graspviz-exercise"
+#: CSS class of the view toolbar.
+TOOLBAR_CLASS = "graspviz-toolbar"
 #: Longest file name (UTF-8 bytes) "Save HTML" accepts.
 MAX_NAME_BYTES = 200
 #: What "Save HTML" does: send the page to the browser as a download, or write a file.
@@ -113,7 +126,8 @@ class LessonPanel:
         The engine state the panel is bound to.
     viewer : Viewer, optional
         The 3-D view; ``None`` for a panel without one (lesson 02's planar explorer and
-        lesson 05's DMP plots draw 2-D figures instead, and have no view toolbar).
+        lesson 05's DMP plots draw 2-D figures instead: they override :meth:`view_page`
+        and :meth:`frame`, and share the same toolbar).
     html_dir : str or Path
         The one directory "Save HTML" writes into in ``"file"`` mode.
     save_mode : {"download", "file"}, optional
@@ -122,6 +136,10 @@ class LessonPanel:
 
     #: CSS class of this panel's error box.
     error_class = EXPLORER_ERROR
+    #: The file name Save HTML offers first (each panel of a page offers its own).
+    save_default = "graspviz_scene.html"
+    #: What Save HTML saves, in its tooltip.
+    view_kind = "the current scene"
 
     def __init__(self, controller: Controller, viewer: Viewer | None = None, *,
                  html_dir: str | Path = ".", save_mode: str | None = None) -> None:
@@ -135,8 +153,15 @@ class LessonPanel:
         self.downloads_sent = 0  # pages sent to the browser by "Save HTML" (download mode)
         self.errors: list[str] = []  # every message shown, for tests and the curious
         self.error_area = W.HTML(layout=W.Layout(min_height="0px", width="100%"))
-        self.exercise_area = W.VBox(layout=W.Layout(width="100%"))
-        self.toolbar = self._make_toolbar() if viewer is not None else W.HBox()
+        self.exercise_title = W.HTML()
+        self.exercise_area = W.VBox(layout=W.Layout(
+            width="100%", display="none", border="1px solid #9db3cc", padding="4px 10px",
+            margin="10px 0 0 0"))
+        self.exercise_area.add_class(EXERCISE_CLASS)
+        self.exercise: tuple[Any, ...] = ()  # the boxes in the exercise slot
+        # a 2-D view's downloads go through this widget (a 3-D view's through meshcat's)
+        self.sender = DownloadSender() if viewer is None else None
+        self.toolbar = self._make_toolbar()
         self.widget: W.Widget = W.VBox()
 
     # -- the view toolbar ----------------------------------------------------------------
@@ -145,24 +170,28 @@ class LessonPanel:
                                           tooltip="frame what the view shows again",
                                           layout=W.Layout(width="110px"))
         self.save_button = W.Button(description="Save HTML", icon="download",
-                                    tooltip="save the current scene as a standalone page",
+                                    tooltip=f"save {self.view_kind} as a standalone page",
                                     layout=W.Layout(width="110px"))
-        self.save_name = W.Text(value="graspviz_scene.html", layout=W.Layout(width="200px"))
+        self.save_name = W.Text(value=self.save_default, layout=W.Layout(width="220px"))
         self.save_overwrite = W.Checkbox(value=False, description="overwrite", indent=False,
                                          layout=W.Layout(width="100px"))
         self.save_result = W.HTML()
         if self.save_mode == "download":  # the browser saves it: nothing to overwrite here
             self.save_overwrite.layout.display = "none"
-            self.save_button.tooltip = ("download the current scene as a standalone page "
+            self.save_button.tooltip = (f"download {self.view_kind} as a standalone page "
                                         "(your browser saves it)")
         # classes for scripts and browser tests (the text box has no label of its own)
         self.save_name.add_class("graspviz-save-name")
         self.save_overwrite.add_class("graspviz-save-overwrite")
         self.reset_view_button.on_click(self.guard(lambda _: self.frame()))
         self.save_button.on_click(self.guard(self._on_save))
-        return W.HBox([self.reset_view_button, self.save_button, self.save_name,
-                       self.save_overwrite, self.save_result],
-                      layout=W.Layout(align_items="center"))
+        parts = [self.reset_view_button, self.save_button, self.save_name,
+                 self.save_overwrite, self.save_result]
+        if self.sender is not None:
+            parts.append(self.sender)
+        bar = W.HBox(parts, layout=W.Layout(align_items="center"))
+        bar.add_class(TOOLBAR_CLASS)
+        return bar
 
     # -- layout --------------------------------------------------------------------------
     def build(self, controls: Sequence[W.Widget], view: W.Widget | None = None,
@@ -190,11 +219,30 @@ class LessonPanel:
         self.widget.add_class("graspviz-lesson-panel")
         return self.widget
 
-    def add_exercise(self, *boxes: Any) -> None:
-        """Show exercise boxes (``AnswerBox``, ``ChoiceBox``, ``CheckButton`` or any widget)
-        in the panel's exercise slot, under the view and the controls."""
-        self.exercise_area.children = [*self.exercise_area.children,
-                                       *(getattr(b, "widget", b) for b in boxes)]
+    def set_exercise(self, *boxes: Any, title: str = "") -> None:
+        """Put the lesson's exercise in the panel's exercise slot, under the view and the
+        controls, in place of any exercise there (running a cell again does not add a
+        second one). ``boxes``: ``AnswerBox``, ``ChoiceBox``, ``CheckButton`` or any
+        widget; ``title``: HTML after "Exercise" (what to answer)."""
+        self.exercise = ()
+        self.exercise_area.children = []
+        self.add_exercise(*boxes, title=title)
+
+    def add_exercise(self, *boxes: Any, title: str | None = None) -> None:
+        """Add exercise boxes to the slot (after those there); ``title`` as in
+        :meth:`set_exercise` (``None`` keeps the one shown). The slot shows once it holds a
+        box."""
+        if title is not None:
+            self.exercise_title.value = (
+                "<div style='font-weight:600;color:#1f4e79;margin:2px 0 4px'>Exercise"
+                + (f" · {title}" if title else "") + "</div>")
+        if not self.exercise_title.value:
+            self.exercise_title.value = ("<div style='font-weight:600;color:#1f4e79;"
+                                         "margin:2px 0 4px'>Exercise</div>")
+        self.exercise = (*self.exercise, *boxes)
+        self.exercise_area.children = [self.exercise_title,
+                                       *(getattr(b, "widget", b) for b in self.exercise)]
+        self.exercise_area.layout.display = "flex" if self.exercise else "none"
 
     @staticmethod
     def slider(description: str, value: float, low: float, high: float, step: float,
@@ -272,9 +320,18 @@ class LessonPanel:
         return scene
 
     def frame(self) -> None:
-        """Aim the view at what it shows (the Reset view button)."""
+        """Aim the view at what it shows (the Reset view button); a 2-D panel redraws its
+        figure instead (see the module docstring)."""
         if self.viewer is not None:
             self.viewer.frame(self.viewer.last_scene)
+
+    def view_page(self) -> str:
+        """What Save HTML saves: the view as a standalone HTML page that opens from
+        ``file://`` without a kernel. The 3-D view's meshcat scene (and animation) by
+        default; a panel with a 2-D view overrides it with its figure."""
+        viewer = self._require_viewer()
+        viewer.flush()
+        return viewer.static_html()
 
     # -- Save HTML -----------------------------------------------------------------------
     def _on_save(self, _button: Any) -> None:
@@ -291,7 +348,7 @@ class LessonPanel:
 
     def _require_viewer(self) -> Viewer:
         if self.viewer is None:
-            raise InputError("this panel has no 3-D view to save", "viewer", None)
+            raise InputError("this panel has no view to save", "viewer", None)
         return self.viewer
 
     def send_download(self, name: str) -> tuple[str, int]:
@@ -304,13 +361,16 @@ class LessonPanel:
         server view cannot carry a download).
         """
         name = self.check_name(name)
+        if self.sender is not None:  # a 2-D view: the toolbar's own sender carries it
+            size = self.sender.send_page(name, self.view_page())
+            self.downloads_sent += 1
+            return name, size
         viewer = self._require_viewer()
         widget = viewer.widget
         if widget is None:
             raise InputError("this view is a meshcat server, not a widget: it cannot send a "
                              "download; use save_html(path) from code", "viewer", None)
-        viewer.flush()
-        data = viewer.static_html().encode("utf-8")
+        data = self.view_page().encode("utf-8")
         self.downloads_sent += 1
         widget.send({"type": "download", "name": name, "mime": "text/html",
                      "id": uuid.uuid4().hex}, [data])
@@ -357,7 +417,8 @@ class LessonPanel:
         return self.save_html(self.html_dir / name, overwrite=overwrite)
 
     def save_html(self, path: str | Path, overwrite: bool = False) -> Path:
-        """Save the current scene (and animation) as a standalone HTML page at ``path``.
+        """Save the view (:meth:`view_page`: the 3-D scene and animation, or a 2-D
+        panel's figure) as a standalone HTML page at ``path``.
 
         The Python API (any directory: code can write anywhere anyway); the button goes
         through :meth:`save_named`. An existing file is replaced only with
@@ -368,9 +429,7 @@ class LessonPanel:
         if path.suffix.lower() != ".html":
             raise InputError(f"the file name must end in .html, got {path.name!r}",
                              "file name", path.name)
-        viewer = self._require_viewer()
-        viewer.flush()
-        page = viewer.static_html()
+        page = self.view_page()
         if not overwrite:
             try:
                 with open(path, "x", encoding="utf-8") as fh:  # O_EXCL: never follows a link

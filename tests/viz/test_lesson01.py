@@ -107,7 +107,9 @@ def test_run_all_does_not_run_the_solution_and_the_lesson_links_the_next():
     nb = json.loads((NOTEBOOKS / "01_meet_the_hands.ipynb").read_text())
     code = ["".join(c["source"]) for c in nb["cells"] if c["cell_type"] == "code"]
     assert not any("np.cumsum" in c for c in code), "a code cell runs the solution"
-    assert any("AnswerBox(" in c for c in code) and any("LESSON_01" in c for c in code)
+    # the answer boxes go into the panel's exercise slot
+    assert any("exercises.meet_the_hands(app)" in c for c in code)
+    assert any("LESSON_01" in c for c in code)
     last = "".join(nb["cells"][-1]["source"])
     assert "(02_preshaping.ipynb)" in last and "Next" in last
 

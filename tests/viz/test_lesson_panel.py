@@ -114,11 +114,13 @@ def test_save_html_in_download_mode_sends_the_page_and_writes_nothing(medial, tm
     assert list(tmp_path.iterdir()) == []
 
 
-def test_panels_without_a_3d_view_have_no_view_toolbar(planar, dmp):
+def test_panels_with_a_2d_view_share_the_same_toolbar(planar, dmp):
     for panel in (planar, dmp):
-        assert panel.viewer is None and panel.toolbar.children == ()
-        with pytest.raises(Exception, match="no 3-D view"):
-            panel.save_html("x.html")
+        assert panel.viewer is None
+        bar = panel.toolbar.children
+        assert bar[0] is panel.reset_view_button and bar[1] is panel.save_button
+        assert [b.description for b in bar[:2]] == ["Reset view", "Save HTML"]
+        assert panel.sender in bar  # carries the download of the figure
 
 
 def test_the_error_area_is_the_red_box_and_clears_on_success(medial):

@@ -6,8 +6,10 @@
   and the number of basis functions are its options: every change reruns it (a refit only
   for a new number of basis functions) and redraws the forcing term with the basis
   functions and the rollout against the demonstration; the summary gives the stage's
-  reproduction error and final error to the goal. It draws 2-D plots, so it has no 3-D
-  view and no view toolbar.
+  reproduction error and final error to the goal. It draws 2-D plots with the toolbar of
+  every panel: *Save HTML* saves both plots and the summary as a standalone page
+  (:meth:`DMPExplorer.view_page`), *Reset view* redraws them (the plots have no zoom or
+  pan; no slider moves).
 * :class:`ReachExplorer`: a :class:`graspviz.controller.Controller` with Panda + Allegro and
   a 3-D :class:`graspviz.viz.Viewer`; a grasp-type dropdown and the **Run reach and grasp**
   button run the ``rollout`` stage (latent DMPs, differential IK, lift) and play it as an
@@ -19,6 +21,7 @@ tests drive the panels headless.
 
 from __future__ import annotations
 
+import base64
 import html
 import io
 from typing import Any
@@ -50,6 +53,9 @@ def _png(fig) -> bytes:
 class DMPExplorer(LessonPanel):
     """Goal, start, ``tau`` and number-of-basis sliders on the ``dmp_demo`` stage (see the
     module docstring)."""
+
+    save_default = "dmp_explorer.html"
+    view_kind = "the two plots"
 
     def __init__(self, n_basis: int = 30) -> None:
         super().__init__(Controller(stages=[DMPDemoStage()],
@@ -95,6 +101,24 @@ class DMPExplorer(LessonPanel):
         """Rerun the stage for the sliders and redraw (errors to the panel)."""
         self.attempt(self._update)
 
+    def frame(self) -> None:
+        """Reset view: draw the plots again for the sliders (they have no zoom or pan)."""
+        self._update()
+
+    def view_page(self) -> str:
+        """Save HTML: both plots (PNG, embedded) and the summary as a standalone page."""
+        if self.result is None or not self.forcing_image.value:
+            raise ValueError("nothing is drawn yet (see the error above)")
+        images = "".join(
+            f"<img alt='{alt}' style='max-width:100%' src='data:image/png;base64,"
+            f"{base64.b64encode(image.value).decode('ascii')}'><br>"
+            for alt, image in (("forcing term and basis functions", self.forcing_image),
+                               ("rollouts", self.rollout_image)))
+        return ("<!DOCTYPE html>\n<html><head><meta charset='utf-8'>"
+                "<title>graspviz · one DMP</title></head><body style='font-family:sans-serif'>"
+                f"<h3>graspviz · one DMP</h3>{images}"
+                f"<p class='graspviz-summary'>{self.summary.value}</p></body></html>\n")
+
     def _update(self) -> None:
         c = self.controller
         options = dict(c.inputs["options"])
@@ -118,6 +142,9 @@ class DMPExplorer(LessonPanel):
 
 class ReachExplorer(LessonPanel):
     """The reach and grasp of Panda + Allegro with latent DMPs, in the 3-D view."""
+
+    save_default = "reach_and_grasp.html"
+    view_kind = "the reach and grasp (with its animation)"
 
     def __init__(self, controller: Controller | None = None, viewer: Viewer | None = None,
                  grasp_type: str = "tripod") -> None:

@@ -53,6 +53,8 @@ class GoalExplorer(LessonPanel):
         Points per shape of the warp (default controller only).
     """
 
+    save_default = "goal_explorer.html"
+
     def __init__(self, controller: Controller | None = None, viewer: Viewer | None = None,
                  grasp_type: str = "multi", n_points: int = 400) -> None:
         super().__init__(controller or Controller(

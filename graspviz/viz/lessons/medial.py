@@ -35,6 +35,8 @@ STAGE = MedialStage.name
 class MedialExplorer(LessonPanel):
     """Sliders bound to the ``medial`` stage (see the module docstring)."""
 
+    save_default = "medial_spheres.html"
+
     def __init__(self, kind: str = "cylinder", viewer: Viewer | None = None) -> None:
         super().__init__(Controller(stages=[MedialStage()], medial_object=kind),
                          viewer or Viewer(camera_position=(0.25, -0.3, 0.2)))

@@ -12,14 +12,20 @@ hand cannot wrap, or any other engine error, is shown in the panel's error area.
 The live drawing is a :class:`graspviz.viz.preshape_view.PreshapeView`: the browser draws
 both panels as SVG from the result's numbers (a few kB), so a slider move costs the
 optimisation and one small message, not a matplotlib figure. :func:`figure_png` still
-gives the same two panels as a static matplotlib figure. The panel has no 3-D view, hence
-no view toolbar.
+gives the same two panels as a static matplotlib figure.
+
+The panel has the toolbar of every panel: *Save HTML* saves the two panels as a standalone
+page (:meth:`PreshapeExplorer.view_page`: the same SVG drawing code and the result's
+numbers, with the summary; it opens without a kernel), and *Reset view* redraws them (the
+figure has no zoom or pan: its axes are fitted to each result and the 3-D panel's
+projection is fixed; no slider moves).
 """
 
 from __future__ import annotations
 
 import html
 import io
+import json
 import math
 import time
 from typing import Any
@@ -31,9 +37,9 @@ from graspviz.controller import Controller
 from graspviz.plots import preshape as plots
 from graspviz.stages.planar_preshape import FINGER_NAMES, RADIUS_RANGE, PlanarPreshapeStage
 from graspviz.viz.lesson_panel import LessonPanel
-from graspviz.viz.preshape_view import PreshapeView
+from graspviz.viz.preshape_view import PreshapeView, view_data
 
-__all__ = ["RADIUS_RANGE", "PreshapeExplorer", "figure_png", "summary_html"]
+__all__ = ["RADIUS_RANGE", "PreshapeExplorer", "figure_page", "figure_png", "summary_html"]
 
 #: The stage the explorer runs.
 STAGE = PlanarPreshapeStage.name
@@ -49,6 +55,9 @@ class PreshapeExplorer(LessonPanel):
     radius : float
         Initial cylinder radius, m (Table 1: 0.0255).
     """
+
+    save_default = "preshape_explorer.html"
+    view_kind = "the two panels"
 
     def __init__(self, radius: float = 0.0255) -> None:
         super().__init__(Controller(stages=[PlanarPreshapeStage()], object="cylinder",
@@ -106,6 +115,39 @@ class PreshapeExplorer(LessonPanel):
         self.summary.value = summary
         self.view.show(self.result, compute_ms=1000 * (time.perf_counter() - t0))
         return self.result
+
+    def frame(self) -> None:
+        """Reset view: draw the current result again (the figure has no zoom or pan to
+        reset); nothing to draw after an error."""
+        if self.result is not None:
+            self.view.show(self.result)
+
+    def view_page(self) -> str:
+        """Save HTML: the two panels of the current result as a standalone page
+        (:func:`figure_page`)."""
+        if self.result is None:
+            raise ValueError("nothing is drawn (see the error above): move the slider back "
+                             "into range, then save")
+        return figure_page(self.result, self.summary.value)
+
+
+def figure_page(result: Any, summary: str = "") -> str:
+    """A standalone HTML page (opens from ``file://``, no kernel, no network) drawing
+    ``result``'s two panels with the explorer's own SVG code (:class:`PreshapeView`'s
+    front end) from :func:`~graspviz.viz.preshape_view.view_data`, ``summary`` (HTML)
+    under them."""
+    data = json.dumps({"id": 1, **view_data(result)}).replace("</", "<\\/")
+    title = html.escape(f"graspviz · planar preshape, r = {1000 * result.radius:.1f} mm")
+    return (
+        "<!DOCTYPE html>\n<html><head><meta charset='utf-8'>"
+        f"<title>{title}</title></head><body style='font-family:sans-serif'>"
+        f"<h3>{title}</h3><div id='graspviz-figure'></div>"
+        f"<p class='graspviz-summary'>{summary}</p>"
+        "<script type='module'>\n" + PreshapeView._esm.replace("</script", "<\\/script")
+        + f"\nconst DATA = {data};\n"
+        "render({model: {get: () => DATA, on() {}, off() {}}, "
+        "el: document.getElementById('graspviz-figure')});\n"
+        "</script></body></html>\n")
 
 
 def figure_png(result: Any) -> bytes:

@@ -44,6 +44,8 @@ def figure3_part(scene: Scene) -> Scene:
 class SelectionExplorer(LessonPanel):
     """Object-pose sliders and a criterion dropdown bound to the selection stage."""
 
+    save_default = "grasp_selection.html"
+
     def __init__(self, obj: str = "box", controller: Controller | None = None,
                  viewer: Viewer | None = None, object_z: float = 0.2) -> None:
         super().__init__(controller or Controller(robot="alex_psyonic", object=obj,

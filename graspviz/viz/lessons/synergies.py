@@ -46,6 +46,9 @@ STAGE = SynergyPairStage.name
 class SynergyComparison(LessonPanel):
     """Both hands driven by the same five synergy sliders (see the module docstring)."""
 
+    save_default = "synergies_two_hands.html"
+    view_kind = "the two hands"
+
     def __init__(self, grasp_type: str = "surrounding", viewer: Viewer | None = None) -> None:
         stage = SynergyPairStage(poses=self._poses())
         super().__init__(Controller(stages=[stage], grasp_type=grasp_type),

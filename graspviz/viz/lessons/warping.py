@@ -48,6 +48,8 @@ class WarpExplorer(LessonPanel):
         Points per shape at the start.
     """
 
+    save_default = "warp_explorer.html"
+
     def __init__(self, controller: Controller | None = None, viewer: Viewer | None = None,
                  grasp_type: str = "surrounding", n_points: int = 500) -> None:
         super().__init__(controller or Controller(object="mug"),
