@@ -222,3 +222,32 @@ def test_model_switching_leaves_no_stale_geometry(lesson01_server, browser):
         .replace("\xa0", " ") == "human-like hand"
     print(f"\nmodel switching: {st.actions} checks, {report['n_objects']} objects at the end")
     st.page.close()
+
+
+def test_lesson01_exercise_is_answered_in_the_panels_slot(lesson01_server, browser, tmp_path):
+    """The answer boxes are in the panel's exercise slot (one on the page, inside the
+    panel, under its view), and answering there gets the checker's message."""
+    page = browser.new_page(viewport={"width": 1150, "height": 900})
+    page.goto(lesson01_server.url, timeout=180_000)
+    slot = page.locator(".graspviz-lesson-panel .graspviz-exercise")
+    slot.wait_for(timeout=180_000)
+    assert page.locator(".graspviz-exercise").count() == 1
+    assert slot.locator("input").count() == 3  # x, y, z
+    view = page.locator(".graspviz-lesson-panel .graspviz-viewer").first.bounding_box()
+    assert slot.bounding_box()["y"] >= view["y"] + view["height"] - 1  # under the view
+    tip = (0.11843704, 0.025, 0.06956062)  # z with the wrong sign
+    for field, value in zip(slot.locator("input").all(), tip, strict=True):
+        field.fill(f"{value}")
+        field.press("Enter")
+    slot.locator("button", has_text="Check").click()
+    slot.locator("text=Not yet").first.wait_for(timeout=20_000)
+    assert "sign of z" in slot.inner_text()
+    last = slot.locator("input").nth(2)
+    last.fill(f"{-tip[2]}")
+    last.press("Enter")
+    slot.locator("button", has_text="Check").click()
+    slot.locator("text=Correct").first.wait_for(timeout=20_000)
+    assert "np.cumsum" not in slot.inner_text()  # the solution waits to be asked for
+    slot.scroll_into_view_if_needed()
+    slot.screenshot(path=str(shots_dir(tmp_path) / "lesson01_exercise_slot.png"))
+    page.close()
