@@ -266,3 +266,44 @@ def test_lesson02_every_control(lesson02_server, browser):
     for label, ms in latency.items():  # issue 10: slider -> redrawn, median under 50 ms
         assert statistics.median(ms) < 50, (label, summary(ms))
     page.close()
+
+
+def test_lesson02_explorer_toolbar_and_exercise_slot(lesson02_server, browser, tmp_path):
+    """The 2-D explorer has the panels' toolbar: Save HTML downloads the drawn figure as a
+    page that draws it again without a kernel, Reset view redraws it; its exercise slot
+    takes the answer."""
+    page = browser.new_page(viewport={"width": 1250, "height": 900})
+    page.goto(lesson02_server.url, timeout=240_000)
+    panel = page.locator(".graspviz-lesson-panel", has=page.locator(DRAWING))
+    drawing = panel.locator(DRAWING)
+    page.wait_for_selector(f"{DRAWING}[data-graspviz-radius]", timeout=240_000)
+    drawn = int(drawing.get_attribute("data-graspviz-drawn"))
+    toolbar = panel.locator(".graspviz-toolbar")
+    assert toolbar.count() == 1 and panel.locator(".graspviz-exercise").count() == 1
+    toolbar.scroll_into_view_if_needed()
+    toolbar.locator("button", has_text="Reset view").click()
+    page.wait_for_function(f"Number(document.querySelector('{DRAWING}')"
+                           f".getAttribute('data-graspviz-drawn')) > {drawn}", timeout=30_000)
+    assert drawing.get_attribute("data-graspviz-radius") == "25.5"  # no slider moved
+    toolbar.locator(".graspviz-save-name input").fill("preshape_figure.html")
+    with page.expect_download(timeout=30_000) as info:
+        toolbar.locator("button", has_text="Save HTML").click()
+    assert info.value.suggested_filename == "preshape_figure.html"
+    saved = tmp_path / "preshape_figure.html"
+    info.value.save_as(saved)
+    assert not (LESSON02.parent / "preshape_figure.html").exists()  # nothing on the server
+    figure = browser.new_page(viewport={"width": 1100, "height": 650})
+    figure.goto(saved.as_uri())
+    figure.wait_for_selector("#graspviz-figure[data-graspviz-radius='25.5']", timeout=10_000)
+    assert figure.locator("#graspviz-figure svg").count() == 2
+    figure.screenshot(path=str(tmp_path / "lesson02_saved_figure.png"))
+    figure.close()
+    # the exercise, answered in the explorer's slot
+    slot = panel.locator(".graspviz-exercise")
+    slot.scroll_into_view_if_needed()
+    slot.locator("select").select_option("shrinks")
+    slot.locator("button", has_text="Check").click()
+    slot.locator("text=Correct").first.wait_for(timeout=30_000)
+    assert "optimize_power_grasp(r)" not in slot.inner_text()  # solution hidden
+    slot.screenshot(path=str(tmp_path / "lesson02_exercise_slot.png"))
+    page.close()
