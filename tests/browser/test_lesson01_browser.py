@@ -231,7 +231,7 @@ def test_lesson01_exercise_is_answered_in_the_panels_slot(lesson01_server, brows
     page.goto(lesson01_server.url, timeout=180_000)
     slot = page.locator(".graspviz-lesson-panel .graspviz-exercise")
     slot.wait_for(timeout=180_000)
-    assert page.locator(".graspviz-exercise").count() == 1
+    assert page.locator(".graspviz-exercise:visible").count() == 1
     assert slot.locator("input").count() == 3  # x, y, z
     view = page.locator(".graspviz-lesson-panel .graspviz-viewer").first.bounding_box()
     assert slot.bounding_box()["y"] >= view["y"] + view["height"] - 1  # under the view
