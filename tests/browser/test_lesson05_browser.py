@@ -59,3 +59,33 @@ def test_run_button_moves_the_arm_in_the_3d_view(lesson05_server, browser):
     assert page.locator("text=Traceback").count() == 0
     assert page.locator("div[style*='color:#a00']").count() == 0  # the panels' error box
     page.close()
+
+
+def test_lesson05_dmp_plots_have_the_panels_toolbar(lesson05_server, browser, tmp_path):
+    """The DMP explorer's 2-D plots have the toolbar of every panel: Save HTML downloads
+    both plots and the summary as a page, Reset view redraws them with no error."""
+    page = browser.new_page(viewport={"width": 1300, "height": 1000})
+    page.goto(lesson05_server.url, timeout=300_000)
+    panel = page.locator(".graspviz-lesson-panel", has=page.locator(
+        ".widget-label", has_text="basis functions N"))
+    panel.locator("img").first.wait_for(timeout=300_000)
+    toolbar = panel.locator(".graspviz-toolbar")
+    assert toolbar.count() == 1
+    toolbar.scroll_into_view_if_needed()
+    toolbar.locator("button", has_text="Reset view").click()
+    toolbar.locator(".graspviz-save-name input").fill("dmp_plots.html")
+    with page.expect_download(timeout=30_000) as info:
+        toolbar.locator("button", has_text="Save HTML").click()
+    assert info.value.suggested_filename == "dmp_plots.html"
+    saved = tmp_path / "dmp_plots.html"
+    info.value.save_as(saved)
+    page.wait_for_selector("text=to your browser", timeout=20_000)
+    assert page.locator("div[style*='color:#a00']").count() == 0  # no error box
+    figure = browser.new_page(viewport={"width": 1000, "height": 900})
+    figure.goto(saved.as_uri())
+    sizes = figure.evaluate("() => Array.from(document.images).map(i => i.naturalWidth)")
+    assert len(sizes) == 2 and min(sizes) > 300, sizes  # both plots decode
+    assert "RMS error" in figure.locator("body").inner_text()
+    figure.screenshot(path=str(tmp_path / "lesson05_saved_plots.png"), full_page=True)
+    figure.close()
+    page.close()
