@@ -80,7 +80,16 @@ def check_normal_constraint_exercise(count, target: str = NORMAL_EXERCISE["targe
         hint = "that is every pair; keep only those whose normals differ by more than 90°"
     elif n == beyond60:
         hint = "that counts pairs beyond 60 degrees; the paper's limit is 90 (cos < 0)"
+    elif not 0 <= n <= pairs:
+        hint = (f"a count of pairs lies between 0 and {pairs} (the warp has {pairs} pairs), "
+                f"got {n}")
+    elif abs(n - free) <= max(2, pairs // 100):
+        hint = ("close, but not the count: keep the pairs whose angle is strictly above "
+                "np.pi / 2 (pair_angles is in radians), on the warp with "
+                f"n_points={n_points}, seed={seed} and the {target!r} mug")
     else:
-        hint = (f"expected a count between {kept} and {pairs}; use the warp's pair_angles "
-                f"(radians) with n_points={n_points}, seed={seed} and the {target!r} mug")
+        side = "too few" if n < free else "too many"
+        hint = (f"{side} pairs: count np.sum(w.pair_angles > np.pi / 2) on the warp "
+                f"*without* the constraint (normal_constraint=False), n_points={n_points}, "
+                f"seed={seed}, the {target!r} mug")
     return ExerciseResult(False, f"Not yet: {hint}", value=value)

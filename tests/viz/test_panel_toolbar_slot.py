@@ -273,3 +273,39 @@ def test_save_html_of_the_dmp_plots_saves_both_pngs_and_the_summary(tmp_path):
     goal = dmp.goal.value
     dmp.reset_view_button.click()
     assert dmp.error_area.value == "" and dmp.goal.value == goal
+
+
+def _bare_panel() -> LessonPanel:
+    panel = LessonPanel(Controller(stages=[]))
+    panel.build([], view=W.HTML("a view"))
+    return panel
+
+
+def test_lesson04_exercise_is_answered_in_the_slot_with_what_is_wrong(monkeypatch):
+    from graspviz.exercises import warping as ex
+
+    # the reference counts stubbed (200 of 500 above 90°); the real ones: tests/warping
+    monkeypatch.setattr(ex, "_counts", lambda target, n_points, seed: (200, 0, 500, 260))
+    panel = _bare_panel()
+    box = exercises.normal_constraint_count(panel)
+    assert panel.exercise == (box,) and len(box.boxes) == 1
+    for count, words in ((50, "too few"), (199, "close"), (0, "with* the constraint"),
+                         (200, "Correct")):
+        box.boxes[0].value = float(count)
+        box.check_button.click()
+        assert words in box.result.value, (count, box.result.value)
+    assert box.solution.layout.display == "none" and "pair_angles" in box.solution.value
+
+
+def test_lesson07_exercise_takes_millimetres_and_degrees_in_the_slot():
+    panel = _bare_panel()
+    box = exercises.medial_filter(panel)
+    assert panel.exercise == (box,) and [b.description for b in box.boxes] == [
+        "min radius (mm)", "min angle (°)"]
+    box.boxes[0].value, box.boxes[1].value = 12.0, 60.0  # too small an angle
+    box.check_button.click()
+    assert "raise min_angle" in box.result.value and "Correct" not in box.result.value
+    box.boxes[1].value = 120.0
+    box.check_button.click()
+    assert "Correct" in box.result.value
+    assert box.solution.layout.display == "none"

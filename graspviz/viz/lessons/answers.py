@@ -74,9 +74,10 @@ class AnswerBox(_SolutionToggle):
     def __init__(self, checker: Callable[[Any], Any], fields: Sequence[str],
                  solution: str = "", explanation: str = "", step: float = 0.001) -> None:
         self.checker = checker
+        label = max(60, 8 * max((len(f) for f in fields), default=0))  # never cut a label
         self.boxes = [W.FloatText(value=0.0, description=f, step=step,
-                                  style={"description_width": "60px"},
-                                  layout=W.Layout(width="190px")) for f in fields]
+                                  style={"description_width": f"{label}px"},
+                                  layout=W.Layout(width=f"{label + 130}px")) for f in fields]
         self._build_solution(solution, explanation,
                              check_tooltip="check the numbers in the boxes")
         self.widget = W.VBox([W.HBox(self.boxes), W.HBox([self.check_button,

@@ -13,15 +13,24 @@ JupyterLab, without typing code.
 * lesson 02, :func:`preshape_trend`: does the optimal ``|alpha|`` grow, shrink or stay as
   the cylinder thickens (a menu), in the preshape explorer's slot;
 * lesson 03, :func:`record_grasp_type`: Check reads the grasp type the student recorded
-  in the lesson's App (the name in its Record box).
+  in the lesson's App (the name in its Record box);
+* lesson 04, :func:`normal_constraint_count`: the number of pairs more than 90° apart in
+  the warp without the normal constraint, in the warp explorer's slot;
+* lesson 07, :func:`medial_filter`: the filter's ``min_radius`` (mm) and ``min_angle``
+  (degrees), in the medial explorer's slot (the checker takes metres and radians).
+
+Lessons 05, 06 and 08 ask for an array or a function: they are answered in code.
 """
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 from graspviz.exercises import (
+    check_medial_filter,
     check_meet_the_hands,
+    check_normal_constraint_exercise,
     check_preshape_trend,
     check_record_exercise,
 )
@@ -31,7 +40,26 @@ from graspviz.exercises.synergies import RECORD_SOLUTION
 
 from .answers import AnswerBox, CheckButton, ChoiceBox
 
-__all__ = ["meet_the_hands", "preshape_trend", "record_grasp_type"]
+__all__ = ["MEDIAL_FILTER_SOLUTION", "NORMAL_COUNT_SOLUTION", "medial_filter",
+           "meet_the_hands", "normal_constraint_count", "preshape_trend",
+           "record_grasp_type"]
+
+#: Lesson 04's worked solution (shown only on request).
+NORMAL_COUNT_SOLUTION = """\
+import numpy as np
+from graspviz.warping import SOURCE_MUG, mug_family, warp
+
+free = warp(SOURCE_MUG, mug_family()["wide"], n_points=500, seed=0, normal_constraint=False)
+my_count = int(np.sum(free.pair_angles > np.pi / 2))   # normals more than 90 degrees apart
+print(check_normal_constraint_exercise(my_count))"""
+
+#: Lesson 07's worked solution (shown only on request).
+MEDIAL_FILTER_SOLUTION = """\
+import numpy as np
+# the axis and mid-plane spheres are the largest, with an object angle near 180 degrees;
+# the sheets towards edges and corners have an angle near 90 degrees
+print(check_medial_filter(0.012, np.radians(120)))   # passes
+print(check_medial_filter(0.012, np.radians(60)))    # too small an angle: edges remain"""
 
 
 def meet_the_hands(panel: Any) -> AnswerBox:
@@ -68,3 +96,31 @@ def record_grasp_type(app: Any, hand: str = "allegro") -> CheckButton:
     app.set_exercise(box, title="record a grasp type of your own (three postures or more), "
                                 "then press Check")
     return box
+
+
+def normal_constraint_count(panel: Any) -> AnswerBox:
+    """Lesson 04: put the normal-constraint count in ``panel``'s slot (the warp
+    explorer's); returns its box."""
+    box = AnswerBox(lambda a: check_normal_constraint_exercise(_whole(a[0])),
+                    ["pairs > 90°"], solution=NORMAL_COUNT_SOLUTION, step=1.0,
+                    explanation="Warp without the constraint and count the pairs whose "
+                                "angle exceeds π/2:")
+    panel.set_exercise(box, title="without the normal constraint (the wide mug, 500 points, "
+                                  "seed 0), how many pairs join normals more than 90° apart?")
+    return box
+
+
+def medial_filter(panel: Any) -> AnswerBox:
+    """Lesson 07: put the filter thresholds in ``panel``'s slot (the medial explorer's);
+    the boxes take millimetres and degrees. Returns its box."""
+    box = AnswerBox(lambda a: check_medial_filter(a[0] / 1000, math.radians(a[1])),
+                    ["min radius (mm)", "min angle (°)"], solution=MEDIAL_FILTER_SOLUTION,
+                    step=0.5, explanation="Try thresholds in the explorer first; in code:")
+    panel.set_exercise(box, title="thresholds that keep only the cylinder's axis and the "
+                                  "box's mid-plane (five spheres or more each)")
+    return box
+
+
+def _whole(x: float) -> float | int:
+    """A box's number as an ``int`` when it is whole (a count), else as it is."""
+    return int(x) if float(x).is_integer() else float(x)
