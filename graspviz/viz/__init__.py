@@ -7,7 +7,8 @@
   (:mod:`.sections`, :mod:`.joints`); ``App(controller, sections=LESSON_01)`` is lesson
   01's panel, the full App is for free play.
 * :class:`MeshcatWidget` is meshcat's viewer as a notebook widget (used by ``Viewer``).
-* :mod:`.lessons` holds the panels of one lesson each.
+* :mod:`.lessons` holds the panels of one lesson each; :mod:`.exercises` puts each
+  lesson's exercise (answer widgets on its checker) in its panel's exercise slot.
 """
 
 from .lesson_panel import LessonPanel

@@ -25,7 +25,7 @@ stages' results. The base gives each of them the same
 * **exercise slot** (:meth:`LessonPanel.set_exercise`) under both: one framed box, titled
   (:data:`EXERCISE_CLASS`), hidden while empty, holding the lesson's
   :class:`~graspviz.viz.lessons.answers.AnswerBox`, ``ChoiceBox`` or ``CheckButton``
-  (:mod:`graspviz.viz.lessons.exercises` builds each lesson's);
+  (:mod:`graspviz.viz.exercises` builds each lesson's);
 * **slider helper** (:meth:`LessonPanel.slider`), style and ``_repr_mimebundle_``.
 
 "Save HTML" has two modes (:data:`SAVE_MODES`):

@@ -3,7 +3,7 @@
 * every :class:`LessonPanel` subclass (found by walking ``__subclasses__``, so a new panel
   cannot escape the check) shows exactly one Reset view and one Save HTML, in its toolbar,
   and an exercise slot that is hidden while empty and shows what is put in it;
-* lessons 01-03's exercises (:mod:`graspviz.viz.lessons.exercises`) land in their panel's
+* lessons 01-03's exercises (:mod:`graspviz.viz.exercises`) land in their panel's
   slot with their behaviour: the checker's message on Check, the solution hidden until
   asked for, and a second run of the lesson's cell replaces the box instead of adding one;
 * the 2-D views (lesson 02's SVG explorer, lesson 05's DMP plots): Save HTML saves the
@@ -28,7 +28,7 @@ import graspviz.viz.lessons  # noqa: F401 - registers every lesson panel
 from graspviz.controller import Controller
 from graspviz.exercises.meet_the_hands import index_fingertip
 from graspviz.stages.grasp_space import GraspSpaceStage
-from graspviz.viz import LESSON_01, LESSON_03, App, LessonPanel, Viewer
+from graspviz.viz import LESSON_01, LESSON_03, App, LessonPanel, Viewer, exercises
 from graspviz.viz.lesson_panel import EXERCISE_CLASS
 from graspviz.viz.lessons import (
     CheckButton,
@@ -40,7 +40,6 @@ from graspviz.viz.lessons import (
     SelectionExplorer,
     SynergyComparison,
     WarpExplorer,
-    exercises,
 )
 from graspviz.viz.preshape_view import view_data
 

@@ -3,6 +3,8 @@
 * :mod:`.answers`: :class:`AnswerBox`, number boxes, Check and a solution on request, so
   an exercise can be answered where no code can be typed (Voila); :class:`ChoiceBox` (a
   menu of answers) and :class:`CheckButton` (an exercise done in a panel) likewise.
+  :mod:`graspviz.viz.exercises` builds each lesson's and puts it in the exercise slot of
+  the lesson's panel (:meth:`graspviz.viz.LessonPanel.set_exercise`).
 * :mod:`.preshaping` (lesson 02, seed 000): :class:`PreshapeExplorer`, the radius /
   inclination explorer of the planar model.
 * :mod:`.synergies` (lesson 03, seed 001 A): :class:`SynergyComparison`, five synergy

@@ -1,8 +1,9 @@
 """Each lesson's exercise as answer widgets, for the exercise slot of the lesson's panel.
 
-A lesson's exercise cell is one line, ``panel.set_exercise(*lesson_exercise(panel))``
-style: the functions here build the lesson's :class:`~.answers.AnswerBox`,
-:class:`~.answers.ChoiceBox` or :class:`~.answers.CheckButton` on the lesson's checker
+A lesson's exercise cell is one line, ``exercises.meet_the_hands(app)``: the functions
+here build the lesson's :class:`~graspviz.viz.lessons.AnswerBox`,
+:class:`~graspviz.viz.lessons.ChoiceBox` or :class:`~graspviz.viz.lessons.CheckButton` on
+the lesson's checker
 (:mod:`graspviz.exercises`), with its worked solution hidden until asked for, and put it in
 the panel's slot (:meth:`graspviz.viz.LessonPanel.set_exercise`): the same framed box,
 under the view and the controls, in every panel. A student answers there, in Voila as in
@@ -38,7 +39,7 @@ from graspviz.exercises.meet_the_hands import MEET_THE_HANDS_SOLUTION
 from graspviz.exercises.preshaping import CHOICES, PRESHAPE_TREND_SOLUTION
 from graspviz.exercises.synergies import RECORD_SOLUTION
 
-from .answers import AnswerBox, CheckButton, ChoiceBox
+from .lessons.answers import AnswerBox, CheckButton, ChoiceBox
 
 __all__ = ["MEDIAL_FILTER_SOLUTION", "NORMAL_COUNT_SOLUTION", "medial_filter",
            "meet_the_hands", "normal_constraint_count", "preshape_trend",
