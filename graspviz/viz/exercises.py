@@ -115,7 +115,7 @@ def medial_filter(panel: Any) -> AnswerBox:
     """Lesson 07: put the filter thresholds in ``panel``'s slot (the medial explorer's);
     the boxes take millimetres and degrees. Returns its box."""
     box = AnswerBox(lambda a: check_medial_filter(a[0] / 1000, math.radians(a[1])),
-                    ["min radius (mm)", "min angle (°)"], solution=MEDIAL_FILTER_SOLUTION,
+                    ["min radius (mm)", "min object angle (deg)"], solution=MEDIAL_FILTER_SOLUTION,
                     step=0.5, explanation="Try thresholds in the explorer first; in code:")
     panel.set_exercise(box, title="thresholds that keep only the cylinder's axis and the "
                                   "box's mid-plane (five spheres or more each)")

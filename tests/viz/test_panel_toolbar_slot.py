@@ -300,7 +300,7 @@ def test_lesson07_exercise_takes_millimetres_and_degrees_in_the_slot():
     panel = _bare_panel()
     box = exercises.medial_filter(panel)
     assert panel.exercise == (box,) and [b.description for b in box.boxes] == [
-        "min radius (mm)", "min angle (°)"]
+        "min radius (mm)", "min object angle (deg)"]
     box.boxes[0].value, box.boxes[1].value = 12.0, 60.0  # too small an angle
     box.check_button.click()
     assert "raise min_angle" in box.result.value and "Correct" not in box.result.value
