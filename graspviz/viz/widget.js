@@ -136,7 +136,11 @@ function render({ model, el }) {
   }
 
   // test mode: wrapper.graspvizCapture() renders now and keeps a copy of the frame's pixels
-  // in wrapper.graspvizThumb (reading pixels back is slow: only on request)
+  // in wrapper.graspvizThumb (reading pixels back waits for the frame: only on request).
+  // With wrapper.graspvizKeepFrames set, every frame the loop renders keeps its copy, and
+  // graspvizCapture() renders again only if the view changed since (a browser test's
+  // checks then cost no second render of each frame; latency figures leave it unset).
+  let thumbFresh = false;
   const thumb = testMode() ? document.createElement("canvas") : null;
   function keepThumbnail() {
     const src = viewer.renderer.domElement;
@@ -147,11 +151,14 @@ function render({ model, el }) {
     ctx.drawImage(src, 0, 0, thumb.width, thumb.height);
     wrapper.graspvizThumb = ctx.getImageData(0, 0, thumb.width, thumb.height).data;
     wrapper.graspvizFrames = (wrapper.graspvizFrames || 0) + 1;
+    thumbFresh = true;
   }
 
   function renderNow() {
     graspvizExtras.scaleLabels(viewer);
     viewer.render();
+    thumbFresh = false;
+    if (thumb && wrapper.graspvizKeepFrames) keepThumbnail();
     if (pendingUpdate !== null) {
       const id = pendingUpdate;
       pendingUpdate = null;
@@ -211,8 +218,11 @@ function render({ model, el }) {
       };
       wrapper.graspvizViewer = viewer;
       wrapper.graspvizCapture = () => {
-        renderNow();
-        keepThumbnail();
+        if (!(thumbFresh && wrapper.graspvizKeepFrames && !viewer.needs_render
+              && pendingUpdate === null)) {
+          renderNow();
+          if (!thumbFresh) keepThumbnail();
+        }
         return wrapper.graspvizFrames;
       };
     }

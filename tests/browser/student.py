@@ -37,6 +37,7 @@ _PROBES = """([sel]) => {
 # changed pixels between the view's frame now and the one kept at the last call
 _DIFF = """([sel, reset]) => {
   const el = document.querySelector(sel);
+  el.graspvizKeepFrames = true;  // each frame keeps its pixels: no second render here
   el.graspvizCapture();
   const now = el.graspvizThumb;
   const before = window.__gvThumb;
@@ -63,6 +64,8 @@ class Student:
     update: int = -1
     last_changed: int = 0
     timings: dict[str, float] = field(default_factory=dict)
+    #: seconds spent in each phase of :meth:`check`, summed over its calls
+    phases: dict[str, float] = field(default_factory=dict)
 
     # -- opening and waiting -----------------------------------------------------------
     @classmethod
@@ -141,7 +144,9 @@ class Student:
         ``min_changed`` pixels.
         """
         self.actions += 1
+        t0 = time.monotonic()
         report = self.settle(after=self.update if scene_changes else -1)
+        t1 = time.monotonic()
         problems = self.page.evaluate("""() => {
           const box = document.querySelector('.graspviz-error');
           const text = document.body.innerText;
@@ -154,7 +159,11 @@ class Student:
             f"{report.get('stale')[:8]}, missing {report.get('missing')[:8]}, "
             f"error {report.get('error')!r}")
         update = self.update_id()
+        t2 = time.monotonic()
         changed = self.changed_pixels()
+        t3 = time.monotonic()
+        for name, dt in (("settle", t1 - t0), ("page checks", t2 - t1), ("pixel diff", t3 - t2)):
+            self.phases[name] = self.phases.get(name, 0.0) + dt
         self.last_changed = changed if update != self.update else 0
         if update != self.update:
             assert changed >= min_changed, (
@@ -165,6 +174,10 @@ class Student:
                         f"{report.get('n_objects')} objects")
         self.update = update
         return report
+
+    def phase_summary(self) -> str:
+        """Where the checks' time went: seconds per phase of :meth:`check`, summed."""
+        return ", ".join(f"{k} {v:.1f} s" for k, v in self.phases.items())
 
     def screenshot(self, path: str) -> None:
         """The view as a PNG (to look at)."""
@@ -290,6 +303,56 @@ class Student:
     def stage_text(self) -> str:
         """The App's "Stages" list as shown."""
         return self.page.locator(".widget-html", has_text="Stages").last.inner_text()
+
+
+_LATENCY_PROBES = """el => {
+  el.graspvizKeepFrames = false;  // no pixel read-back in the timed frames
+  if (!window.__gvKeys) {
+    window.__gvKeys = [];
+    document.addEventListener('keydown', () => window.__gvKeys.push(performance.now()), true);
+  }
+  if (!el.__gvFrames) {
+    el.__gvFrames = [];
+    new MutationObserver(() => el.__gvFrames.push(performance.now()))
+      .observe(el, {attributes: true, attributeFilter: ['data-graspviz-update']});
+  }
+}"""
+
+
+def slider_latency(st: Student, label: str, moves: int = 15, pause_s: float = 0.35,
+                   timeout_ms: float = 10_000) -> list[float]:
+    """Arrow key on slider ``label`` -> the frame of ``st.view`` with the resulting batch,
+    ``moves`` times, Right and Left alternately from a third of the range (ms, both ends
+    timed in the page with ``performance.now()``). Every press must bring a frame within
+    ``timeout_ms`` (a press taken for a stale echo brings none). ``pause_s`` between moves:
+    software rendering (SwiftShader) holds the page's main thread for a while after a frame
+    of a whole hand, and the next key must not wait for that. The timed frames keep no
+    copy of their pixels (``graspvizKeepFrames``); the checks' baseline (batch, pixels) is
+    left at the end state."""
+    handle = st.slider(label).locator(".noUi-handle")
+    handle.scroll_into_view_if_needed()
+    low = float(handle.get_attribute("aria-valuemin"))
+    high = float(handle.get_attribute("aria-valuemax"))
+    # from a third of the range: at an end a synergy may clip every joint (nothing moves)
+    st.type_value(label, f"{low + (high - low) / 3:.3f}")
+    st.settle()
+    view = st.view.element_handle()
+    view.evaluate(_LATENCY_PROBES)
+    handle.focus()
+    out = []
+    for k in range(moves):
+        n = view.evaluate("el => el.__gvFrames.length")
+        st.page.keyboard.press("ArrowRight" if k % 2 == 0 else "ArrowLeft")
+        st.page.wait_for_function("([el, n]) => el.__gvFrames.length > n", arg=[view, n],
+                                  timeout=timeout_ms)
+        pressed, shown = view.evaluate(
+            f"el => [window.__gvKeys[window.__gvKeys.length - 1], el.__gvFrames[{n}]]")
+        out.append(float(shown - pressed))
+        st.page.wait_for_timeout(pause_s * 1000)
+    st.settle()
+    st.changed_pixels()
+    st.update = st.update_id()
+    return out
 
 
 #: The first render's wait on a shared machine, for the lessons that run heavy cells

@@ -1,21 +1,21 @@
 """Lesson 01 in a real page (Voila + headless Chromium), driven the way a student does.
 
 Every control of the lesson's panel is used: every choice of every menu, every button, each
-slider to both ends and back. After each action the student checks the page (no error, no
-traceback), the canvas (it changed if the scene did) and the viewer's scene tree as the
-widget reports it back to Python (exactly the current Scene's paths); see ``student.py``.
+slider to both ends and back (every model's joints, switching models in one page). After
+each action the student checks the page (no error, no traceback), the canvas (it changed
+if the scene did) and the viewer's scene tree as the widget reports it back to Python
+(exactly the current Scene's paths); see ``student.py``.
 """
 
 from __future__ import annotations
 
 import os
 import re
-import statistics
 import time
 from pathlib import Path
 
 import pytest
-from harness import REPO, measure_slider_latency, summary
+from harness import REPO
 from student import Student
 
 pytestmark = pytest.mark.browser
@@ -31,31 +31,20 @@ def shots_dir(tmp_path: Path) -> Path:
     return out
 
 
-def latency(st: Student, label: str, moves: int = 15, allowed_misses: int = 0,
-            misses: list[int] | None = None) -> list[float]:
-    """Key press on slider ``label`` -> frame rendered with the resulting batch (ms)
-    (``allowed_misses``, ``misses``: see :func:`harness.measure_slider_latency`)."""
-    handle = st.slider(label).locator(".noUi-handle")
-    handle.scroll_into_view_if_needed()
-    low = float(handle.get_attribute("aria-valuemin"))
-    high = float(handle.get_attribute("aria-valuemax"))
-    # from a third of the range: at an end a synergy may clip every joint (nothing moves)
-    st.type_value(label, f"{low + (high - low) / 3:.3f}")
-    st.settle()
-    handle.focus()
-    # 0.35 s between moves: software rendering (SwiftShader) holds the page's main thread
-    # for 0.1-0.2 s after a frame of a whole hand; the next key must not wait for that
-    out = measure_slider_latency(st.page, moves=moves, handle=handle, settle_s=0.35,
-                                 allowed_misses=allowed_misses, misses=misses)
-    st.settle()
-    st.changed_pixels()
-    st.update = st.update_id()
-    return out
-
-
-def test_lesson01_panel_every_control(lesson01_server, browser, tmp_path):
-    t0 = time.monotonic()
+@pytest.fixture(scope="module")
+def lesson01_page(lesson01_server, browser):
+    """One page of lesson 01 for this module's tests, which run in file order: a page load
+    starts a kernel and runs the whole notebook, so the tests share one (the panel's test
+    first, on the fresh page; then every model's joints; then the model switching). A test
+    run alone gets a fresh page."""
     st = Student.open(browser, lesson01_server.url)
+    yield st
+    st.page.close()
+
+
+def test_lesson01_panel_every_control(lesson01_page, tmp_path):
+    t0 = time.monotonic()
+    st = lesson01_page
     report = st.report()
     # the served notebook runs this checkout's graspviz
     assert report["source"] == str(REPO / "graspviz"), report["source"]
@@ -142,8 +131,7 @@ def test_lesson01_panel_every_control(lesson01_server, browser, tmp_path):
     st.button("Hide solution").click()
     st.check("the exercise")
     print(f"\nlesson 01 panel: {st.actions} actions checked in {time.monotonic() - t0:.1f} s "
-          f"(page ready {st.timings['page ready (s)']:.1f} s)")
-    page.close()
+          f"(page ready {st.timings['page ready (s)']:.1f} s; checks: {st.phase_summary()})")
 
 
 def len_px(page) -> int:
@@ -158,51 +146,48 @@ def text_box(page, label: str):
         has=page.locator(".widget-label", has_text=exact)).locator("input").first
 
 
-@pytest.mark.serial  # median slider latency under 50 ms
-@pytest.mark.parametrize("model", MODELS)
-def test_lesson01_joints_of_each_model(lesson01_server, browser, tmp_path, model):
-    """One model of the menu: every joint slider (arm and hand) to both ends and back; the
-    joints in anatomical order, named by finger and role, degrees beside radians; slider ->
-    redraw latency of a hand joint, an arm joint and the object pose."""
+def test_lesson01_joints_of_every_model(lesson01_page, tmp_path):
+    """Every model of the menu, switched to in one page: every joint slider (arm and hand)
+    to both ends and back; the joints in anatomical order, named by finger and role,
+    degrees beside radians. (Slider -> redraw latency: ``benchmarks/bench_latency.py``.)"""
     t0 = time.monotonic()
-    st = Student.open(browser, lesson01_server.url)
+    st = lesson01_page
     assert st.options("model") == MODELS
-    if model != MODELS[0]:
-        st.select("model", model)
-        st.check(f"model {model}", scene_changes=True)
-    st.screenshot(str(shots_dir(tmp_path) / f"lesson01_{model.split()[0]}.png"))
-    joints = [s for s in st.slider_labels() if " · " in s]
-    arm = [j for j in joints if j.startswith("arm ")]
-    hand = [j for j in joints if not j.startswith("arm ")]
-    assert hand and hand[0].startswith("thumb"), f"{model}: joints start with {hand[:1]}"
-    fingers = [j.split(" · ")[0] for j in hand]
-    order = [f for f in ("thumb", "index", "middle", "ring", "little") if f in fingers]
-    assert sorted(set(fingers), key=fingers.index) == order, f"{model}: {fingers}"
-    assert not any(re.search(r"joint_\d", j) for j in joints), "raw Allegro names shown"
-    assert bool(arm) == ("+" in model or "Alex" in model), (model, arm)
-    for label in arm + hand:
-        st.drive_slider(label)
-    row = st.slider(hand[1]).locator("xpath=..").inner_text()
-    assert "°" in row, f"no degrees beside {hand[1]}: {row!r}"
-    latencies: dict[str, list[float]] = {}
-    latencies[f"hand joint ({model}, {hand[1]})"] = latency(st, hand[1])
-    if arm:
-        latencies[f"arm joint ({model}, {arm[1]})"] = latency(st, arm[1])
-    if model == MODELS[0]:
-        latencies["object pose (object x)"] = latency(st, "object x (m)")
-    for kind, values in latencies.items():
-        print(f"\nlesson 01, {kind} slider -> redraw: {summary(values)}")
-    print(f"lesson 01 joints of {model}: {st.actions} actions checked in "
-          f"{time.monotonic() - t0:.1f} s")
-    for kind, values in latencies.items():
-        assert statistics.median(values) < 50, f"{kind}: {summary(values)}"
-    st.page.close()
+    for model in MODELS:
+        if selected(st, "model") != model:
+            st.select("model", model)
+            st.check(f"model {model}", scene_changes=True)
+        st.screenshot(str(shots_dir(tmp_path) / f"lesson01_{model.split()[0]}.png"))
+        joints = [s for s in st.slider_labels() if " · " in s]
+        arm = [j for j in joints if j.startswith("arm ")]
+        hand = [j for j in joints if not j.startswith("arm ")]
+        assert hand and hand[0].startswith("thumb"), f"{model}: joints start with {hand[:1]}"
+        fingers = [j.split(" · ")[0] for j in hand]
+        order = [f for f in ("thumb", "index", "middle", "ring", "little") if f in fingers]
+        assert sorted(set(fingers), key=fingers.index) == order, f"{model}: {fingers}"
+        assert not any(re.search(r"joint_\d", j) for j in joints), "raw Allegro names shown"
+        assert bool(arm) == ("+" in model or "Alex" in model), (model, arm)
+        for label in arm + hand:
+            st.drive_slider(label)
+        row = st.slider(hand[1]).locator("xpath=..").inner_text()
+        assert "°" in row, f"no degrees beside {hand[1]}: {row!r}"
+    print(f"\nlesson 01 joints of every model: {st.actions} actions checked in "
+          f"{time.monotonic() - t0:.1f} s (checks: {st.phase_summary()})")
 
 
-def test_model_switching_leaves_no_stale_geometry(lesson01_server, browser):
+def selected(st: Student, menu: str) -> str:
+    """The choice dropdown ``menu`` shows."""
+    return st.dropdown(menu).evaluate("s => s.selectedOptions[0].textContent").replace(
+        "\xa0", " ")
+
+
+def test_model_switching_leaves_no_stale_geometry(lesson01_page):
     """Issue 10's sequence, at a student's pace and then as fast as the menu goes: the
     viewer's tree holds exactly the current Scene's paths after every switch."""
-    st = Student.open(browser, lesson01_server.url)
+    st = lesson01_page
+    if selected(st, "model") == "Allegro hand":  # the sequence must start with a switch
+        st.select("model", "human-like hand")
+        st.check("model human-like hand", scene_changes=True)
     sequence = ["Allegro hand", "UR5 + Allegro", "Alex (Psyonic hands)", "human-like hand",
                 "Panda + Allegro", "Alex (Psyonic hands)", "Allegro hand"]
     for model in sequence:
@@ -218,7 +203,5 @@ def test_model_switching_leaves_no_stale_geometry(lesson01_server, browser):
     st.wait_for_items(["hand", "object"], stable_s=3.0)
     report = st.check("fast switching", scene_changes=True)
     assert report["items"] == ["hand", "object"]
-    assert st.dropdown("model").evaluate("s => s.selectedOptions[0].textContent") \
-        .replace("\xa0", " ") == "human-like hand"
+    assert selected(st, "model") == "human-like hand"
     print(f"\nmodel switching: {st.actions} checks, {report['n_objects']} objects at the end")
-    st.page.close()

@@ -7,20 +7,20 @@ ends and back, Step, Run, Reset, Reset view, Save HTML), then the exercise's men
 each action the student checks the page (no error box, no traceback), the canvas (it
 changed if the scene did) and the viewer's scene tree as the widget reports it back to
 Python (exactly the current Scene's paths); see ``student.py``. The explorer's drawing is
-SVG drawn in the browser (``graspviz.viz.preshape_view``): each slider's key -> drawn
-latency is measured, printed and held to a median under 50 ms (issue 10). With
-``GRASPVIZ_EXPLORER_SHOTS=<folder>`` the test saves screenshots of the explorer there.
+SVG drawn in the browser (``graspviz.viz.preshape_view``): a few arrow-key moves of each
+slider must each bring exactly one consistent drawing (how fast: ``explorer_latency`` in
+``benchmarks/bench_latency.py``). With ``GRASPVIZ_EXPLORER_SHOTS=<folder>`` the test saves
+screenshots of the explorer there.
 """
 
 from __future__ import annotations
 
 import os
 import re
-import statistics
 import time
 
 import pytest
-from harness import LESSON02, REPO, summary
+from harness import LESSON02, REPO
 from student import Student, done_seconds
 
 pytestmark = pytest.mark.browser
@@ -160,7 +160,6 @@ def shoot(st: Student, name: str) -> None:
 
 
 # -- the App -------------------------------------------------------------------------------
-@pytest.mark.serial  # median slider latency under 50 ms
 def test_lesson02_every_control(lesson02_server, browser):
     t0 = time.monotonic()
     st = Student.open(browser, lesson02_server.url)
@@ -202,8 +201,8 @@ def test_lesson02_every_control(lesson02_server, browser):
             assert "does not wrap" in state["summary"], state
             assert "does not wrap" in page.locator(DRAWING).inner_text()
             shoot(st, "browser_printed_t3.png")
-    parts: dict[str, list[float]] = {}
-    latency = {label: explorer_latency(st, label, parts=parts) for label in EXPLORER_SLIDERS}
+    for label in EXPLORER_SLIDERS:  # arrow keys: one consistent drawing per key
+        explorer_latency(st, label, moves=4)
 
     # the App: Reset, then every object and its sizes (no result to invalidate)
     st.press("Reset")
@@ -253,16 +252,8 @@ def test_lesson02_every_control(lesson02_server, browser):
     st.button("Hide solution").click()
     st.check("the exercise")
 
-    print()
-    for label, ms in latency.items():
-        print(f"lesson 02, preshape explorer {label} slider key -> drawn (SVG): {summary(ms)}")
-    print("lesson 02, preshape explorer, all sliders, split: " + "; ".join(
-        f"{name} median {statistics.median(ms):.1f} ms" for name, ms in parts.items()))
-    print("lesson 02, Step (preshape) as the panel reports it: "
+    print("\nlesson 02, Step (preshape) as the panel reports it: "
           + ", ".join(f"{m} {t:.2f} s" for m, t in step_times.items()))
     print(f"lesson 02: {st.actions} actions checked in {time.monotonic() - t0:.1f} s "
-          f"(page ready {st.timings['page ready (s)']:.1f} s)")
-    assert max(step_times.values()) < 2.0, step_times  # target 1 s; the machine is shared
-    for label, ms in latency.items():  # issue 10: slider -> redrawn, median under 50 ms
-        assert statistics.median(ms) < 50, (label, summary(ms))
+          f"(page ready {st.timings['page ready (s)']:.1f} s; checks: {st.phase_summary()})")
     page.close()

@@ -6,19 +6,18 @@ type, each synergy and joint slider to both ends and back, the Record exercise, 
 Reset, Reset view), then the exercise's Check. After each action the student checks the
 page (no error box, no traceback), the canvas of the view the action concerns (it changed
 if the scene did) and that view's scene tree as the widget reports it back to Python
-(exactly the current Scene's paths); see ``student.py``. Slider -> redrawn canvas latency
-of a synergy slider in each panel and of a joint slider is measured and printed.
+(exactly the current Scene's paths); see ``student.py``. (Slider -> redrawn canvas latency
+of a synergy slider in each panel and of a joint slider: ``benchmarks/bench_latency.py``.)
 """
 
 from __future__ import annotations
 
 import re
-import statistics
 import time
 from dataclasses import dataclass
 
 import pytest
-from harness import REPO, VIEWER, summary
+from harness import REPO, VIEWER
 from student import SLIDER, Student, done_seconds
 
 pytestmark = pytest.mark.browser
@@ -35,6 +34,7 @@ _PROBES = """([sel, key]) => {
 
 _DIFF = """([sel, key, reset]) => {
   const el = document.querySelector(sel);
+  el.graspvizKeepFrames = true;  // each frame keeps its pixels: no second render here
   el.graspvizCapture();
   const now = el.graspvizThumb;
   const before = window[key];
@@ -124,45 +124,12 @@ def open_students(browser, url: str) -> tuple[ViewStudent, ViewStudent]:
     return students[0], students[1]
 
 
-def latency(st: ViewStudent, label: str, moves: int = 12) -> list[float]:
-    """Key press on slider ``label`` -> the frame of ``st``'s view with the new batch (ms)."""
-    handle = st.slider(label).locator(".noUi-handle")
-    handle.scroll_into_view_if_needed()
-    low = float(handle.get_attribute("aria-valuemin"))
-    high = float(handle.get_attribute("aria-valuemax"))
-    st.type_value(label, f"{low + (high - low) / 3:.3f}")
-    st.settle()
-    key = st._key("lat")
-    st.page.evaluate("""([sel, key]) => {
-      const el = document.querySelector(sel);
-      window[key] = {keys: [], updates: []};
-      document.addEventListener('keydown', () => window[key].keys.push(performance.now()), true);
-      new MutationObserver(() => window[key].updates.push(performance.now()))
-        .observe(el, {attributes: true, attributeFilter: ['data-graspviz-update']}); }""",
-                     [st.sel, key])
-    handle.focus()
-    out = []
-    for k in range(moves):
-        n = st.page.evaluate(f"window['{key}'].updates.length")
-        st.page.keyboard.press("ArrowRight" if k % 2 == 0 else "ArrowLeft")
-        st.page.wait_for_function(f"window['{key}'].updates.length > {n}", timeout=10_000)
-        pressed = st.page.evaluate(f"window['{key}'].keys[window['{key}'].keys.length - 1]")
-        shown = st.page.evaluate(f"window['{key}'].updates[{n}]")
-        out.append(float(shown - pressed))
-        st.page.wait_for_timeout(350)  # SwiftShader holds the main thread after a frame
-    st.settle()
-    st.changed_pixels()
-    st.update = st.update_id()
-    return out
-
-
 HOOK = {"index · MCP flexion": 0.3, "index · PIP flexion": 1.3, "index · DIP flexion": 0.9,
         "middle · MCP flexion": 0.3, "middle · PIP flexion": 1.3, "middle · DIP flexion": 0.9,
         "ring · MCP flexion": 0.3, "ring · PIP flexion": 1.3, "ring · DIP flexion": 0.9,
         "little · MCP flexion": 0.3, "little · PIP flexion": 1.3, "little · DIP flexion": 0.9}
 
 
-@pytest.mark.serial  # median slider latency under 50 ms
 def test_lesson03_every_control(lesson03_server, browser):
     t0 = time.monotonic()
     pair, app = open_students(browser, lesson03_server.url)
@@ -200,14 +167,12 @@ def test_lesson03_every_control(lesson03_server, browser):
     pair.check("two-hand Reset view")
     pair.type_value("synergy 1", "0")
     pair.check("synergy 1 = 0", scene_changes=True)
-    lat = {"two-hand view, synergy 1": latency(pair, "synergy 1")}
 
     # the App: Step fits the grasp space, the synergy sliders unlock
     assert "○ grasp_space" in page.locator(".widget-html", has_text="Stages").last.inner_text()
     steps = {"Step (grasp_space multi)": done_seconds(app.press("Step"))}
     for k in range(1, 6):
         app.drive_slider(f"synergy {k}", min_changed=0 if k > 2 else 1)
-    lat["App, synergy 1"] = latency(app, "synergy 1")
     app_types = app.options("grasp type")
     assert app_types == types, app_types
     for grasp_type in app_types[1:] + app_types[:1]:
@@ -220,7 +185,6 @@ def test_lesson03_every_control(lesson03_server, browser):
     assert len(joints) == 20 and joints[0].startswith("thumb"), joints
     for label in joints:
         app.drive_slider(label, min_changed=0)
-    lat["App, joint (index · PIP flexion)"] = latency(app, "index · PIP flexion")
 
     # the Record exercise: a hook, four times a little different
     name = page.locator(".widget-text", has_text="new type").locator("input").first
@@ -255,12 +219,9 @@ def test_lesson03_every_control(lesson03_server, browser):
     app.button("Hide solution").click()
     app.check("the exercise")
 
-    for kind, values in lat.items():
-        print(f"\nlesson 03, {kind} slider -> redraw: {summary(values)}")
-    print("lesson 03, as the panel reports it: "
+    print("\nlesson 03, as the panel reports it: "
           + ", ".join(f"{k} {v:.2f} s" for k, v in steps.items()))
     print(f"lesson 03: {pair.actions + app.actions} actions checked in "
-          f"{time.monotonic() - t0:.1f} s (page ready {pair.timings['page ready (s)']:.1f} s)")
-    for kind, values in lat.items():
-        assert statistics.median(values) < 50, f"{kind}: {summary(values)}"
+          f"{time.monotonic() - t0:.1f} s (page ready {pair.timings['page ready (s)']:.1f} s; "
+          f"checks: two-hand view {pair.phase_summary()}; App {app.phase_summary()})")
     page.close()

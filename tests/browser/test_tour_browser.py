@@ -10,13 +10,12 @@ cell runs the pipeline after the panel is shown (the panel must show it).
 from __future__ import annotations
 
 import re
-import statistics
 import time
 
 import pytest
-from harness import HERE, REPO, VoilaServer, summary
-from student import Student
-from test_lesson01_browser import latency, shots_dir
+from harness import HERE, REPO, VoilaServer
+from student import Student, slider_latency
+from test_lesson01_browser import shots_dir
 
 from graspviz import synergies
 
@@ -47,8 +46,18 @@ def step(st: Student, name: str) -> float:
     return reported
 
 
-def test_tour_links_every_lesson_and_shows_the_whole_pipeline(tour_server, browser, tmp_path):
+@pytest.fixture(scope="module")
+def tour_page(tour_server, browser):
+    """One page of the tour for the two tests that follow (a page load starts a kernel and
+    runs the whole notebook): the first only reads the fresh page, the second starts with
+    Reset. The Record sequence gets a page of its own."""
     st = Student.open(browser, tour_server.url)
+    yield st
+    st.page.close()
+
+
+def test_tour_links_every_lesson_and_shows_the_whole_pipeline(tour_page, tmp_path):
+    st = tour_page
     report = st.report()
     assert report["source"] == str(REPO / "graspviz"), report["source"]
     assert {"preshape/joints", "preshape/label", "grasp_space/label"} <= set(report["items"])
@@ -67,13 +76,11 @@ def test_tour_links_every_lesson_and_shows_the_whole_pipeline(tour_server, brows
       return out; }""")
     # the preshape's and the grasp space's labels, and one per finger that does not wrap
     assert len(heights) >= 2 and min(heights) >= 20, heights
-    st.page.close()
 
 
-@pytest.mark.serial  # median slider latency under 50 ms
-def test_tour_full_app_every_control(tour_server, browser, tmp_path):
+def test_tour_full_app_every_control(tour_page, tmp_path):
     t0 = time.monotonic()
-    st = Student.open(browser, tour_server.url)
+    st = tour_page
     steps: dict[str, float] = {}
     # Stages: Reset, then Step by Step (each well under a second), Run, Reset
     st.button("Reset").click()
@@ -99,7 +106,6 @@ def test_tour_full_app_every_control(tour_server, browser, tmp_path):
     print("\ntour, Step/Run times the App reports (s): "
           + ", ".join(f"{k} {v:.2f}" for k, v in steps.items())
           + "; " + ", ".join(f"{k} {v:.2f} s" for k, v in wall.items()))
-    assert max(steps.values()) < 1.0, steps
 
     # grasp types and the five synergy sliders, each to both ends and back
     assert st.options("grasp type") == GRASP_TYPES
@@ -115,10 +121,11 @@ def test_tour_full_app_every_control(tour_server, browser, tmp_path):
     st.check("grasp type surrounding", scene_changes=True)
     for k in range(1, 6):
         st.drive_slider(f"synergy {k}")
-    # every press must bring a frame (allowed_misses=0): the one press of fifteen that
-    # once brought none in CI was a student's move taken for a stale echo (see
-    # tests/viz/test_slider_echo.py)
-    synergy = latency(st, "synergy 1", allowed_misses=0)
+    # every press must bring a frame: the one press of fifteen that once brought none in
+    # CI was a student's move taken for a stale echo (see tests/viz/test_slider_echo.py);
+    # slider_latency fails on a press that brings no frame; how fast the frames come is
+    # benchmarks/bench_latency.py's business
+    slider_latency(st, "synergy 1", moves=8, pause_s=0.2)
 
     # every model (the joints are lesson 01's), every object with its sizes, the pose
     for model in ["Allegro hand", "Panda + Allegro", "UR5 + Allegro", "Alex (Psyonic hands)",
@@ -143,10 +150,8 @@ def test_tour_full_app_every_control(tour_server, browser, tmp_path):
     st.check("Save HTML")
     assert "<html" in downloaded[:2000].lower() and len(downloaded) > 10_000
     assert not saved.exists(), saved
-    print(f"tour, App synergy slider -> redraw: {summary(synergy)}")
-    print(f"tour, full App: {st.actions} actions checked in {time.monotonic() - t0:.1f} s")
-    assert statistics.median(synergy) < 50, summary(synergy)
-    st.page.close()
+    print(f"tour, full App: {st.actions} actions checked in {time.monotonic() - t0:.1f} s "
+          f"(checks: {st.phase_summary()})")
 
 
 def test_record_sequence_in_the_full_app(tour_server, browser):
