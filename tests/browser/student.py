@@ -218,6 +218,7 @@ class Student:
         Each move that changes the readout must bring a new batch (and pass the checks);
         the canvas must change on at least one of the three moves (``min_changed`` pixels:
         a single move may be hidden, e.g. a thumb tip behind the palm)."""
+        t0 = time.monotonic()
         start = self.readout(label)
         handle = self.slider(label).locator(".noUi-handle")
         moves = []
@@ -231,7 +232,10 @@ class Student:
             self.page.wait_for_timeout(30)
             what = f"{label} -> {dict(End='right end', Home='left end').get(key, 'back')}"
             moved = self.readout(label) != before
+            self.phases["slider moves"] = self.phases.get("slider moves", 0.0) + (
+                time.monotonic() - t0)
             self.check(what, moved, min_changed=0)
+            t0 = time.monotonic()
             if moved:
                 moves.append(self.last_changed)
         if moves:
