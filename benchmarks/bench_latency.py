@@ -9,8 +9,8 @@ drawn (``explorer_latency`` of ``tests/browser/test_lesson02_browser.py``, with 
 split: key -> data, of which kernel compute, data -> SVG, SVG -> frame).
 
 Prints, per slider: median / p90 / max (ms) and the median's ratio to the 50 ms target
-(issue 10: a slider's redraw within 50 ms). These were the browser tests' latency
-assertions; a figure like this depends on the machine's load, so it is measured here.
+(a slider's redraw within 50 ms). These were the browser tests' latency assertions; a
+figure like this depends on the machine's load, so it is measured here, not asserted.
 """
 
 from __future__ import annotations

@@ -160,9 +160,18 @@ def shoot(st: Student, name: str) -> None:
 
 
 # -- the App -------------------------------------------------------------------------------
-def test_lesson02_every_control(lesson02_server, browser):
-    t0 = time.monotonic()
+@pytest.fixture(scope="module")
+def lesson02_student(lesson02_server, browser):
+    """One page of lesson 02 for this module's tests, in file order (a page load starts a
+    kernel and runs the whole notebook); a test run alone gets a fresh page."""
     st = Student.open(browser, lesson02_server.url)
+    yield st
+    st.page.close()
+
+
+def test_lesson02_every_control(lesson02_student):
+    t0 = time.monotonic()
+    st = lesson02_student
     page = st.page
     report = st.report()
     assert report["source"] == str(REPO / "graspviz"), report["source"]
@@ -256,26 +265,25 @@ def test_lesson02_every_control(lesson02_server, browser):
           + ", ".join(f"{m} {t:.2f} s" for m, t in step_times.items()))
     print(f"lesson 02: {st.actions} actions checked in {time.monotonic() - t0:.1f} s "
           f"(page ready {st.timings['page ready (s)']:.1f} s; checks: {st.phase_summary()})")
-    page.close()
 
 
-def test_lesson02_explorer_toolbar_and_exercise_slot(lesson02_server, browser, tmp_path):
+def test_lesson02_explorer_toolbar_and_exercise_slot(lesson02_student, browser, tmp_path):
     """The 2-D explorer has the panels' toolbar: Save HTML downloads the drawn figure as a
     page that draws it again without a kernel, Reset view redraws it; its exercise slot
     takes the answer."""
-    page = browser.new_page(viewport={"width": 1250, "height": 900})
-    page.goto(lesson02_server.url, timeout=240_000)
+    page = lesson02_student.page
     panel = page.locator(".graspviz-lesson-panel", has=page.locator(DRAWING))
     drawing = panel.locator(DRAWING)
     page.wait_for_selector(f"{DRAWING}[data-graspviz-radius]", timeout=240_000)
     drawn = int(drawing.get_attribute("data-graspviz-drawn"))
+    radius = drawing.get_attribute("data-graspviz-radius")
     toolbar = panel.locator(".graspviz-toolbar")
     assert toolbar.count() == 1 and panel.locator(".graspviz-exercise").count() == 1
     toolbar.scroll_into_view_if_needed()
     toolbar.locator("button", has_text="Reset view").click()
     page.wait_for_function(f"Number(document.querySelector('{DRAWING}')"
                            f".getAttribute('data-graspviz-drawn')) > {drawn}", timeout=30_000)
-    assert drawing.get_attribute("data-graspviz-radius") == "25.5"  # no slider moved
+    assert drawing.get_attribute("data-graspviz-radius") == radius  # no slider moved
     toolbar.locator(".graspviz-save-name input").fill("preshape_figure.html")
     with page.expect_download(timeout=30_000) as info:
         toolbar.locator("button", has_text="Save HTML").click()
@@ -285,16 +293,17 @@ def test_lesson02_explorer_toolbar_and_exercise_slot(lesson02_server, browser, t
     assert not (LESSON02.parent / "preshape_figure.html").exists()  # nothing on the server
     figure = browser.new_page(viewport={"width": 1100, "height": 650})
     figure.goto(saved.as_uri())
-    figure.wait_for_selector("#graspviz-figure[data-graspviz-radius='25.5']", timeout=10_000)
+    figure.wait_for_selector(f"#graspviz-figure[data-graspviz-radius='{radius}']",
+                             timeout=10_000)
     assert figure.locator("#graspviz-figure svg").count() == 2
     figure.screenshot(path=str(tmp_path / "lesson02_saved_figure.png"))
     figure.close()
     # the exercise, answered in the explorer's slot
     slot = panel.locator(".graspviz-exercise")
     slot.scroll_into_view_if_needed()
-    slot.locator("select").select_option("shrinks")
-    slot.locator("button", has_text="Check").click()
-    slot.locator("text=Correct").first.wait_for(timeout=30_000)
+    for choice, expect in (("grows", "backwards"), ("shrinks", "Correct")):
+        slot.locator("select").select_option(choice)
+        slot.locator("button", has_text="Check").click()
+        slot.locator(f"text={expect}").first.wait_for(timeout=30_000)
     assert "optimize_power_grasp(r)" not in slot.inner_text()  # solution hidden
     slot.screenshot(path=str(tmp_path / "lesson02_exercise_slot.png"))
-    page.close()

@@ -130,9 +130,43 @@ HOOK = {"index · MCP flexion": 0.3, "index · PIP flexion": 1.3, "index · DIP 
         "little · MCP flexion": 0.3, "little · PIP flexion": 1.3, "little · DIP flexion": 0.9}
 
 
-def test_lesson03_every_control(lesson03_server, browser):
-    t0 = time.monotonic()
+@pytest.fixture(scope="module")
+def lesson03_students(lesson03_server, browser):
+    """One page of lesson 03 for this module's tests, in file order (a page load starts a
+    kernel and runs the whole notebook): the two-panel test first, on the fresh page, then
+    every control. A test run alone gets a fresh page."""
     pair, app = open_students(browser, lesson03_server.url)
+    yield pair, app
+    pair.page.close()
+
+
+def test_lesson03_two_panels_two_toolbars_and_the_exercise_in_the_apps_slot(
+        lesson03_students, tmp_path):
+    """The page holds two panels (the two-hand view and the App): each has one toolbar,
+    and their Save HTML boxes offer different file names; the Record exercise's Check is
+    in the App's exercise slot and answers there."""
+    page = lesson03_students[0].page
+    page.locator(".graspviz-exercise:visible").first.wait_for(timeout=240_000)
+    panels = page.locator(".graspviz-lesson-panel")
+    assert panels.count() == 2
+    names = [panels.nth(i).locator(".graspviz-toolbar .graspviz-save-name input").input_value()
+             for i in range(2)]
+    assert all(panels.nth(i).locator(".graspviz-toolbar").count() == 1 for i in range(2))
+    assert len(set(names)) == 2 and all(n.endswith(".html") for n in names), names
+    app = page.locator(".graspviz-lesson-panel", has=page.locator("button", has_text="Record"))
+    slot = app.locator(".graspviz-exercise")
+    # the two-hand view has no exercise: its slot stays hidden
+    assert page.locator(".graspviz-exercise:visible").count() == 1 and slot.count() == 1
+    slot.scroll_into_view_if_needed()
+    slot.locator("button", has_text="Check").click()
+    slot.locator("text=Not answered yet").first.wait_for(timeout=30_000)
+    assert "ctrl.record" not in slot.inner_text()  # the solution waits to be asked for
+    slot.screenshot(path=str(tmp_path / "lesson03_exercise_slot.png"))
+
+
+def test_lesson03_every_control(lesson03_students):
+    t0 = time.monotonic()
+    pair, app = lesson03_students
     page = pair.page
     body = page.locator("body").inner_text()
     # every lesson the page names exists (it once named a lesson 05 that did not), and it
@@ -224,30 +258,4 @@ def test_lesson03_every_control(lesson03_server, browser):
     print(f"lesson 03: {pair.actions + app.actions} actions checked in "
           f"{time.monotonic() - t0:.1f} s (page ready {pair.timings['page ready (s)']:.1f} s; "
           f"checks: two-hand view {pair.phase_summary()}; App {app.phase_summary()})")
-    page.close()
 
-
-def test_lesson03_two_panels_two_toolbars_and_the_exercise_in_the_apps_slot(lesson03_server,
-                                                                           browser, tmp_path):
-    """The page holds two panels (the two-hand view and the App): each has one toolbar,
-    and their Save HTML boxes offer different file names; the Record exercise's Check is
-    in the App's exercise slot and answers there."""
-    page = browser.new_page(viewport={"width": 1250, "height": 900})
-    page.goto(lesson03_server.url, timeout=240_000)
-    page.locator(".graspviz-exercise:visible").first.wait_for(timeout=240_000)
-    panels = page.locator(".graspviz-lesson-panel")
-    assert panels.count() == 2
-    names = [panels.nth(i).locator(".graspviz-toolbar .graspviz-save-name input").input_value()
-             for i in range(2)]
-    assert all(panels.nth(i).locator(".graspviz-toolbar").count() == 1 for i in range(2))
-    assert len(set(names)) == 2 and all(n.endswith(".html") for n in names), names
-    app = page.locator(".graspviz-lesson-panel", has=page.locator("button", has_text="Record"))
-    slot = app.locator(".graspviz-exercise")
-    # the two-hand view has no exercise: its slot stays hidden
-    assert page.locator(".graspviz-exercise:visible").count() == 1 and slot.count() == 1
-    slot.scroll_into_view_if_needed()
-    slot.locator("button", has_text="Check").click()
-    slot.locator("text=Not answered yet").first.wait_for(timeout=30_000)
-    assert "ctrl.record" not in slot.inner_text()  # the solution waits to be asked for
-    slot.screenshot(path=str(tmp_path / "lesson03_exercise_slot.png"))
-    page.close()

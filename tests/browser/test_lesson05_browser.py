@@ -21,12 +21,21 @@ def arm_left_home(before: np.ndarray, after: np.ndarray) -> int:
     return int(np.sum(white & sky))
 
 
-def test_run_button_moves_the_arm_in_the_3d_view(lesson05_server, browser):
-    from PIL import Image
-
+@pytest.fixture(scope="module")
+def lesson05_page(lesson05_server, browser):
+    """One page of lesson 05 for this module's tests (a page load starts a kernel and runs
+    the whole notebook); a test run alone gets a fresh page."""
     page = browser.new_page(viewport={"width": 1300, "height": 1000})
     page.goto(lesson05_server.url, timeout=300_000)
     assert_page_cells_ran(page)
+    yield page
+    page.close()
+
+
+def test_run_button_moves_the_arm_in_the_3d_view(lesson05_page):
+    from PIL import Image
+
+    page = lesson05_page
     page.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=300_000)
     button = page.locator("button", has_text="Run reach and grasp")
     button.scroll_into_view_if_needed()
@@ -58,14 +67,12 @@ def test_run_button_moves_the_arm_in_the_3d_view(lesson05_server, browser):
     assert left > 500, f"the arm did not leave its home pose ({left} px)"
     assert page.locator("text=Traceback").count() == 0
     assert page.locator("div[style*='color:#a00']").count() == 0  # the panels' error box
-    page.close()
 
 
-def test_lesson05_dmp_plots_have_the_panels_toolbar(lesson05_server, browser, tmp_path):
+def test_lesson05_dmp_plots_have_the_panels_toolbar(lesson05_page, browser, tmp_path):
     """The DMP explorer's 2-D plots have the toolbar of every panel: Save HTML downloads
     both plots and the summary as a page, Reset view redraws them with no error."""
-    page = browser.new_page(viewport={"width": 1300, "height": 1000})
-    page.goto(lesson05_server.url, timeout=300_000)
+    page = lesson05_page
     panel = page.locator(".graspviz-lesson-panel", has=page.locator(
         ".widget-label", has_text="basis functions N"))
     panel.locator("img").first.wait_for(timeout=300_000)
@@ -88,4 +95,3 @@ def test_lesson05_dmp_plots_have_the_panels_toolbar(lesson05_server, browser, tm
     assert "RMS error" in figure.locator("body").inner_text()
     figure.screenshot(path=str(tmp_path / "lesson05_saved_plots.png"), full_page=True)
     figure.close()
-    page.close()
