@@ -1,22 +1,29 @@
 """The class server opened to a room (issue 20): hostile-client probes and the whole course.
 
-One ``graspviz class`` server serving the whole course (a warm tour kernel, a cap of
-:data:`CAP` kernels, short grace and idle times) answers, in order:
+One ``graspviz class`` server serving the whole course (a warm tour kernel, no warm
+kernel for the other lessons, so that each lesson runs once, for the student who opens it;
+a cap of :data:`CAP` kernels, short grace and idle times) answers, in order:
 
 * HTTP probes as a client with no login sends them: the URLs it answers with 200 are
   exactly :data:`SERVED`; everything else (template files, ``/voila/files/``, Jupyter's
   own pages, path traversal, a symbolic link, a notebook outside the course) is 403 or 404
-  from our template, with no outside link; the kernel REST endpoints refuse writes;
+  from our template, with no outside link; the kernel REST endpoints refuse writes (on
+  the kernel of one tour page, :func:`tour_page`, which the next probe drives too);
 * a websocket client that drives Save HTML as the page would (the widgets' comm messages,
   in the page's websocket protocol; a client offering no subprotocol is refused): the
   kernel sends the page back as a download and no file appears on the server; code sent
   in an ``execute_request`` is dropped;
-* a student in Chromium who opens the course index, the tour, follows every lesson link
-  and comes back by the lesson's link to the tour: every page draws, no request leaves the
-  machine and no request fails;
-* a storm of 50 parallel page loads and 30 reloads: kernels stay at or under the cap (the
-  rest get the "class is full" page, 503), memory stays bounded, and afterwards the server
-  serves a real page again.
+* a student in Chromium who opens the course index, then the tour (from its warm kernel),
+  clicks every lesson link of the tour (each lesson in a tab of its own, as a student
+  keeping the tour open does), finds in each lesson a link back to the tour (its target is
+  the tour's own address) and comes back by the last lesson's: every page draws, each on
+  a kernel of its own, no request leaves the machine and no request fails.
+
+A second server, :data:`LIGHT_PAGE` with a cap of :data:`STORM_CAP` kernels, takes a
+storm of twice the cap in parallel page loads and the cap's number of reloads: kernels
+reach the cap and never pass it (the rest get the "class is full" page, 503), memory
+stays bounded, and after the connect grace the server serves a real page again. The cap
+counts kernels whatever notebook they run, so the storm's page is a light one.
 """
 
 from __future__ import annotations
@@ -36,14 +43,17 @@ from pathlib import Path
 import pytest
 from harness import REPO, VIEWER, _descendants, class_fixture, wait_until
 from harness import page_kernel_id as page_kernel
+from test_class_kernels import LIGHT_PAGE
 from test_class_offline import guarded_page
 
 from graspviz import classroom
 
-# serial: a memory cap under a storm, and no file changing in the served folder
-pytestmark = [pytest.mark.browser, pytest.mark.serial]
+pytestmark = pytest.mark.browser
+#: the course's tests: no file may change in the served folder while they run (the Save
+#: HTML probe compares it), so no other test runs meanwhile
+SERIAL = pytest.mark.serial
 
-CAP = 14  # kernels: the nine warm ones (one per notebook) and room for the walk
+CAP = 8  # kernels: the warm tour, its refill, and room for the walk's pages
 GRACE = 30  # s: a kernel no page connected to (a loaded 2-core machine needs it)
 CULL_IDLE = 5  # s: a closed page's kernel
 LESSONS = classroom.lessons()
@@ -63,7 +73,7 @@ SERVED = [
 
 
 course = class_fixture(None, pool=1, cull_idle=CULL_IDLE, refill_delay=0, max_kernels=CAP,
-                       connect_grace=GRACE, lesson_pool=1)
+                       connect_grace=GRACE, lesson_pool=0)
 
 
 def get(url: str, timeout: float = 120.0, method: str = "GET",
@@ -89,6 +99,7 @@ def files_under(*roots: Path) -> dict[str, float]:
 
 
 # -- HTTP probes ------------------------------------------------------------------------------
+@SERIAL
 def test_only_the_course_is_served(course):
     base = course.url
     nb = REPO / "notebooks"
@@ -145,10 +156,20 @@ def _kernel_of(page_html: str) -> str:
     return json.loads(config.group(1))["kernelId"]
 
 
-def test_kernel_rest_endpoints_refuse_writes(course):
+@pytest.fixture(scope="module")
+def tour_page(course) -> tuple[str, str]:
+    """One tour page fetched over HTTP (no browser): its HTML and its kernel's id. The
+    kernel is the tour's warm one, so its widgets exist before any page connects."""
     status, _, page = get(course.url + TOUR)
     assert status == 200
     kernel = _kernel_of(page)
+    assert f"Using pre-heated kernel: {kernel} for 00_tour.ipynb" in course.log_text()
+    return page, kernel
+
+
+@SERIAL
+def test_kernel_rest_endpoints_refuse_writes(course, tour_page):
+    _, kernel = tour_page
     assert course.kernel_exists(kernel)
     for method, path in [("DELETE", f"api/kernels/{kernel}"),
                          ("POST", f"api/kernels/{kernel}/restart"),
@@ -234,15 +255,14 @@ class Channels:
                 yield got
 
 
-def test_save_html_through_the_websocket_writes_no_file(course):
-    status, _, page = get(course.url + TOUR)
-    assert status == 200
+@SERIAL
+def test_save_html_through_the_websocket_writes_no_file(course, tour_page):
     watched = (REPO / "notebooks", REPO / "tests", Path.home())
     before = files_under(REPO / "notebooks", REPO / "tests")
     top = set(os.listdir(REPO)) | set(os.listdir(Path.home()))
     import websocket
 
-    kernel = _kernel_of(page)
+    _, kernel = tour_page
     with pytest.raises(websocket.WebSocketBadStatusException) as legacy:
         Channels(course.url, kernel, protocol=None)  # Jupyter's legacy protocol: refused
     assert legacy.value.status_code == 400
@@ -272,15 +292,17 @@ def test_save_html_through_the_websocket_writes_no_file(course):
         ch.send("execute_request", {"code": "open('/tmp/graspviz_probe_pwned', 'w')",
                                     "silent": False, "store_history": False,
                                     "user_expressions": {}, "allow_stdin": False})
-        downloads, seen = [], []
+        downloads, refusals, seen = [], [], []
         names = ["probe_one.html", "../probe_up.html", "x\u202elmth.exe.html", "con.html",
                  "/tmp/probe_abs.html"]
         for typed in names:
             ch.send("comm_msg", {"comm_id": name[0], "data": {
                 "method": "update", "state": {"value": typed}, "buffer_paths": []}})
-            ch.send("comm_msg", {"comm_id": save[0], "data": {
+            click = ch.send("comm_msg", {"comm_id": save[0], "data": {
                 "method": "custom", "content": {"event": "click"}}})
-            for msg, buffers in ch.messages(20):
+            # the kernel has handled the click once it reports idle for it: a download
+            # came, or the panel's error area said why the name was refused
+            for msg, buffers in ch.messages(60):
                 content = msg.get("content", {})
                 seen.append((msg["msg_type"], str(content)[:300], len(buffers)))
                 if msg["msg_type"] == "execute_reply":
@@ -289,15 +311,23 @@ def test_save_html_through_the_websocket_writes_no_file(course):
                 if (msg["msg_type"] == "comm_msg" and data.get("method") == "custom"
                         and data.get("content", {}).get("type") == "download"):
                     downloads.append((data["content"]["name"], buffers))
+                if (msg["msg_type"] == "comm_msg" and data.get("method") == "update"
+                        and "file name" in str(data.get("state", {}).get("value", ""))):
+                    refusals.append(typed)
+                if (msg["msg_type"] == "status" and content.get("execution_state") == "idle"
+                        and msg["parent_header"].get("msg_id") == click):
                     break
+            else:
+                pytest.fail(f"the kernel did not finish the click for {typed!r}: {seen[-5:]}")
         # the valid names came back as downloads holding the page; the others were refused
         sent = [n for n, _ in downloads]
         assert sent == ["probe_one.html", "con.html"], (sent, [x for x in seen if x[0] != "status"])
+        assert refusals == [n for n in names if n not in sent], (refusals, seen)
         for _, buffers in downloads:
             assert b"<html" in buffers[0][:3000].lower() and len(buffers[0]) > 10_000
     finally:
         ch.ws.close()
-    time.sleep(1)
+    # every click was handled (idle) before this point: a write would be on disk already
     after = files_under(REPO / "notebooks", REPO / "tests")
     assert after == before, set(after) ^ set(before)
     assert set(os.listdir(REPO)) | set(os.listdir(Path.home())) == top, watched
@@ -306,43 +336,70 @@ def test_save_html_through_the_websocket_writes_no_file(course):
 
 
 # -- the course in a browser -----------------------------------------------------------------
+@SERIAL
 def test_a_student_follows_the_whole_course(course, browser):
     page, outside = guarded_page(browser)
+    context = page.context  # its tabs share the guard (a route on the context)
     failed: list[str] = []
-    page.on("response", lambda r: failed.append(f"{r.status} {r.url}")
-            if r.status >= 400 else None)
+    context.on("response", lambda r: failed.append(f"{r.status} {r.url}")
+               if r.status >= 400 else None)
     t0 = time.monotonic()
     page.goto(course.url, timeout=60_000)
     page.click("a[href$='/voila/render/00_tour.ipynb']")
     page.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=120_000)
+    tour_url = page.url
+    assert tour_url == course.url + TOUR
+    # the tour comes from its warm pool, in the course's folder mode (the pools are keyed
+    # by the lessons' names, as Voila names them)
+    assert f"Using pre-heated kernel: {page_kernel(page)} for 00_tour.ipynb" in course.log_text()
     hrefs = page.eval_on_selector_all(
         "a[href$='.ipynb']", "els => [...new Set(els.map(e => e.getAttribute('href')))]")
     lessons = [h for h in hrefs if h != "00_tour.ipynb"]
     assert lessons == LESSONS[1:], hrefs  # the tour links every lesson, in order
-    drawn = {}
-    for href in lessons:
-        page.click(f"a[href='{href}'] >> nth=0")
-        page.wait_for_url(re.compile(rf"/voila/render/{re.escape(href)}$"), timeout=60_000,
-                          wait_until="commit")
-        page.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=150_000)
-        # served from the lesson's own warm pool
-        assert f"Using pre-heated kernel: {page_kernel(page)} for {href}" in course.log_text()
+    drawn, kernels = {}, {page_kernel(page)}
+    for i, href in enumerate(lessons):
+        with context.expect_page() as opened:  # the student's click opens a tab
+            page.click(f"a[href='{href}'] >> nth=0", modifiers=["Control"])
+        tab = opened.value
+        tab.bring_to_front()  # the student looks at it (a background tab does not draw)
+        tab.wait_for_url(re.compile(rf"/voila/render/{re.escape(href)}$"), timeout=60_000,
+                         wait_until="commit")
+        tab.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=150_000)
+        kernels.add(page_kernel(tab))
         drawn[href] = round(time.monotonic() - t0, 1)
-        back = page.locator("a[href='00_tour.ipynb']")
+        back = tab.locator("a[href='00_tour.ipynb']")
         assert back.count() >= 1, f"{href} has no link back to the tour"
-        back.last.click()
-        page.wait_for_url(re.compile(r"/voila/render/00_tour\.ipynb$"), timeout=60_000,
-                          wait_until="commit")
-        page.wait_for_selector("a[href='01_meet_the_hands.ipynb']", timeout=120_000)
-    page.wait_for_timeout(1000)
+        # the link's target as the browser resolves it: the tour the student came from
+        assert back.last.evaluate("a => a.href") == tour_url, href
+        if i < len(lessons) - 1:
+            tab.close(run_before_unload=True)
+            continue
+        back.last.click()  # back to the tour by the lesson's link
+        tab.wait_for_url(tour_url, timeout=60_000, wait_until="commit")
+        tab.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=150_000)
+        kernels.add(page_kernel(tab))
+        tab.wait_for_load_state("networkidle")  # what the last page loads is in the lists
     print(f"course walk: lessons drawn at {drawn} s; {time.monotonic() - t0:.0f} s in all")
+    assert len(kernels) == len(lessons) + 2, kernels  # a kernel of its own for every page
     assert outside == [], outside
     assert failed == [], failed
     assert "the class is full" not in course.log_text()
-    page.close()
+    context.close()
 
 
 # -- the storm -------------------------------------------------------------------------------
+#: The storm's server: the cap is a count of kernels whatever notebook they run, so its page
+#: is ``light_page.ipynb`` (one widget: a kernel costs its start only, not a lesson's run),
+#: one warm kernel, room for STORM_CAP kernels, and a connect grace that holds them through
+#: the storm (its pages never open their websocket).
+STORM_CAP = 4  # kernels: the warm one and three more
+STORM_GRACE = 10  # s: an unconnected kernel lives this long after the first tick sees it
+STORM_LOADS, STORM_RELOADS = 2 * STORM_CAP, STORM_CAP  # the smallest storms past the cap
+
+storm_server = class_fixture(LIGHT_PAGE, pool=1, cull_idle=STORM_GRACE, refill_delay=0,
+                             max_kernels=STORM_CAP, connect_grace=STORM_GRACE)
+
+
 def _memory_bytes(pids: list[int]) -> int:
     total = 0
     for pid in pids:
@@ -354,28 +411,35 @@ def _memory_bytes(pids: list[int]) -> int:
     return total
 
 
-def test_a_storm_of_page_loads_stays_under_the_cap(course):
-    wait_until(lambda: len(course.kernel_pids()) <= course.warm, GRACE + CULL_IDLE + 40,
-               "the walk's kernels were not culled")
+def test_a_storm_of_page_loads_stays_under_the_cap(storm_server):
+    """Twice the cap in parallel page loads, then the cap's number of reloads two at a
+    time: the kernels reach the cap and never pass it (sampled in /proc every 0.2 s), every
+    other load gets the "class is full" page (503, one refusal in the server's log each),
+    memory stays bounded; after the grace the storm's kernels end and a real page is served
+    from the refilled warm pool. Counts, not timings: safe on a loaded machine."""
+    server = storm_server
     samples: list[tuple[int, int]] = []
     stop = threading.Event()
 
     def sample():
         while not stop.is_set():
-            kernels = course.kernel_pids()
-            pids = [course.proc.pid] + _descendants(course.proc.pid)
+            kernels = server.kernel_pids()
+            pids = [server.proc.pid] + _descendants(server.proc.pid)
             samples.append((len(kernels), _memory_bytes(pids)))
             time.sleep(0.2)
 
+    url = server.url
     sampler = threading.Thread(target=sample, daemon=True)
     sampler.start()
     t0 = time.monotonic()
     try:
-        with ThreadPoolExecutor(50) as pool:
-            first = list(pool.map(lambda _: get(course.url + TOUR, timeout=150), range(50)))
-        with ThreadPoolExecutor(10) as pool:  # 30 reloads, ten students at a time
-            reloads = list(pool.map(lambda _: get(course.url + TOUR, timeout=150),
-                                    range(30)))
+        with ThreadPoolExecutor(STORM_LOADS) as pool:
+            first = list(pool.map(lambda _: get(url, timeout=150), range(STORM_LOADS)))
+        with ThreadPoolExecutor(2) as pool:  # reloads, two students at a time
+            reloads = list(pool.map(lambda _: get(url, timeout=150), range(STORM_RELOADS)))
+        # the cap is held: kernels at the cap for a while (the sampler sees them)
+        wait_until(lambda: any(k == STORM_CAP for k, _ in samples), 30,
+                   "the kernels never reached the cap")
     finally:
         stop.set()
         sampler.join()
@@ -384,19 +448,25 @@ def test_a_storm_of_page_loads_stays_under_the_cap(course):
     full = [b for s, _, b in first + reloads if s == 503]
     peak_kernels = max(k for k, _ in samples)
     peak_gb = max(m for _, m in samples) / 1e9
-    print(f"storm: 50 parallel loads + 30 reloads in {took:.0f} s: "
-          f"{answers.count(200)} pages, {answers.count(503)} 'class is full'; "
-          f"kernels at most {peak_kernels} (cap {CAP}); server + kernels memory at most "
-          f"{peak_gb:.2f} GB (RSS)")
+    refusals = len(re.findall(r"the class is full \(\d+ kernels, the cap\)", server.log_text()))
+    print(f"storm: {STORM_LOADS} parallel loads + {STORM_RELOADS} reloads in {took:.0f} s: "
+          f"{answers.count(200)} pages, {answers.count(503)} 'class is full' "
+          f"({refusals} refusals logged); kernels at most {peak_kernels} (cap {STORM_CAP}); "
+          f"server + kernels memory at most {peak_gb:.2f} GB (RSS)")
     assert set(answers) <= {200, 503}, answers
-    assert peak_kernels <= CAP and full and answers.count(200) >= 1
+    assert peak_kernels == STORM_CAP, samples  # the cap was hit and never passed
+    # more loads than the cap: some were refused, each by the cap (the log's count)
+    assert full and answers.count(200) >= 1 and refusals >= len(full), (answers, refusals)
     assert all("The class is full: ask your teacher" in b and "https://" not in b
                for b in full)
-    assert peak_gb < (CAP + 1) * 0.6, peak_gb  # at most ~0.6 GB a kernel, + the server
+    assert peak_gb < (STORM_CAP + 1) * 0.6, peak_gb  # at most ~0.6 GB a kernel + the server
     # the unconnected kernels end after the grace; then a real page again, from the pool
-    wait_until(lambda: len(course.kernel_pids()) <= course.warm, GRACE + 40,
+    storm = {_kernel_of(b) for s, _, b in first + reloads if s == 200}
+    wait_until(lambda: not storm & set(server.kernel_pids())
+               and len(server.kernel_pids()) == server.warm, 3 * STORM_GRACE + 30,
                "the storm's kernels did not end after the connect grace")
-    status, _, page = get(course.url + TOUR)
+    status, _, page = get(url)
     assert status == 200 and "jupyter-config-data" in page
-    assert "Meet the hands" in page and "application/vnd.jupyter.widget-view+json" in page
-    assert course.kernel_exists(_kernel_of(page))
+    assert "application/vnd.jupyter.widget-view+json" in page
+    assert server.kernel_exists(_kernel_of(page))
+    assert f"Using pre-heated kernel: {_kernel_of(page)}" in server.log_text()

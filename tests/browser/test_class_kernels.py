@@ -1,25 +1,29 @@
 """Kernel hygiene of ``graspviz class`` (issue 15): closed pages leave no kernel behind.
 
-Five students open a page, then close it. Voila's own shutdown on close fails
-(``403 '_xsrf' argument missing``, voila#1458); Jupyter Server's idle culling, as
-``graspviz class`` configures it, must end those kernels, while it spares the open pages
-and the warm pool. Checked two independent ways: Jupyter Server's REST API
+Three students, one more than the warm pool holds, open a page, then close it. Voila's own
+shutdown on close fails (``403 '_xsrf' argument missing``, voila#1458); Jupyter Server's
+idle culling, as ``graspviz class`` configures it, must end those kernels, while it spares
+the open pages and the warm pool. Checked two independent ways: Jupyter Server's REST API
 (``GET /api/kernels/<id>``: Voila serves no kernel list) and the server's kernel processes
 in ``/proc``.
 
 :class:`harness.ClassServerProcess` (the class server started exactly as ``graspviz class``
 starts it, stopped with its kernels by PID) is also imported from here by
 ``benchmarks/bench_class.py``.
+
+The page is :data:`LIGHT_PAGE` (one widget): culling counts kernels and connections,
+whatever notebook a kernel ran, so a kernel here costs its start only. A student's page
+has connected to its kernel once the widget is drawn (its state comes over the kernel's
+websocket).
 """
 
 from __future__ import annotations
 
 import re
+from pathlib import Path
 
 import pytest
 from harness import (  # noqa: F401  ClassServerProcess, page_kernel_id: benchmarks/bench_class.py
-    DEMO_NOTEBOOK,
-    VIEWER,
     ClassServerProcess,
     class_fixture,
     holds_for,
@@ -29,30 +33,36 @@ from harness import (  # noqa: F401  ClassServerProcess, page_kernel_id: benchma
 
 from graspviz import classroom
 
-# serial: culling timers of a few seconds
-pytestmark = [pytest.mark.browser, pytest.mark.serial]
+# not serial: every wait polls with a deadline and every check counts kernels, so a busy
+# machine makes it slower, never wrong
+pytestmark = pytest.mark.browser
 
 
+#: A page with one widget and nothing else (also the storm's, test_class_course.py).
+LIGHT_PAGE = Path(__file__).parent / "light_page.ipynb"
+WIDGET = "button:has-text('a light page')"
 POOL = 2
-CULL_IDLE = 4  # s; the culler then looks every 2 s
+STUDENTS = POOL + 1  # more than the pool holds
+CULL_IDLE = 2  # s; the culler then looks every second
 
 
-class_server = class_fixture(DEMO_NOTEBOOK, pool=POOL, cull_idle=CULL_IDLE)
+class_server = class_fixture(LIGHT_PAGE, pool=POOL, cull_idle=CULL_IDLE, refill_delay=0)
 
 
 def test_closed_pages_leave_no_kernel_beyond_the_warm_pool(class_server, browser):
     assert len(class_server.kernel_pids()) == POOL
     context = browser.new_context(viewport={"width": 900, "height": 700})
-    pages = [context.new_page() for _ in range(5)]
+    pages = [context.new_page() for _ in range(STUDENTS)]
     for page in pages:
         page.goto(class_server.url, wait_until="commit", timeout=90_000)
     ids = []
     for page in pages:
-        page.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=120_000)
+        page.wait_for_selector(WIDGET, timeout=120_000)
         ids.append(page_kernel_id(page))
-    assert len(set(ids)) == 5, ids  # one kernel per student
+    assert len(set(ids)) == STUDENTS, ids  # one kernel per student
     assert "Using pre-heated kernel" in class_server.log_text()
-    # open pages are never culled, however long the students read (here: 3 cull periods)
+    # open pages are never culled, however long the students read (here: 3 idle timeouts,
+    # 6 cull ticks)
     holds_for(lambda: all(class_server.kernel_exists(k) for k in ids)
               and set(ids) <= set(class_server.kernel_pids()), 3 * CULL_IDLE,
               "an open page's kernel was culled")

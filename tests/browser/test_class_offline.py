@@ -23,7 +23,8 @@ LOCAL_HOSTS = {"127.0.0.1", "localhost"}
 
 
 def guarded_page(browser):
-    """A page whose requests to anywhere but this machine are aborted and listed."""
+    """A page whose requests to anywhere but this machine are aborted and listed (a route
+    on the page's own browser context: tabs the page opens are guarded too)."""
     page = browser.new_page(viewport={"width": 1200, "height": 900})
     outside: list[str] = []
 
@@ -35,7 +36,7 @@ def guarded_page(browser):
             outside.append(url)
             r.abort()
 
-    page.route("**/*", route)
+    page.context.route("**/*", route)
     return page, outside
 
 
