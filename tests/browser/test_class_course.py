@@ -1,8 +1,9 @@
 """The class server opened to a room (issue 20): hostile-client probes and the whole course.
 
-One ``graspviz class`` server serving the whole course (a warm tour kernel, no warm
-kernel for the other lessons, so that each lesson runs once, for the student who opens it;
-a cap of :data:`CAP` kernels, short grace and idle times) answers, in order:
+One ``graspviz class`` server serving the whole course (a warm tour kernel for each of
+the :data:`TOUR_PAGES` tour pages opened, no warm kernel for the other lessons, so that
+each lesson runs once, for the student who opens it; a cap of :data:`CAP` kernels, short
+grace and idle times) answers, in order:
 
 * HTTP probes as a client with no login sends them: the URLs it answers with 200 are
   exactly :data:`SERVED`; everything else (template files, ``/voila/files/``, Jupyter's
@@ -43,8 +44,7 @@ from pathlib import Path
 import pytest
 from harness import REPO, VIEWER, _descendants, class_fixture, wait_until
 from harness import page_kernel_id as page_kernel
-from test_class_kernels import LIGHT_PAGE
-from test_class_offline import guarded_page
+from test_class_offline import LIGHT_PAGE, guarded_page
 
 from graspviz import classroom
 
@@ -53,7 +53,11 @@ pytestmark = pytest.mark.browser
 #: HTML probe compares it), so no other test runs meanwhile
 SERIAL = pytest.mark.serial
 
-CAP = 8  # kernels: the warm tour, its refill, and room for the walk's pages
+#: Tour pages the module opens: one over HTTP (the probes), the walk's first and its last
+#: (back from a lesson). The tour's warm pool holds that many, and is not refilled (the
+#: longest refill delay): every tour page is served warm and no tour runs for nobody.
+TOUR_PAGES = 3
+CAP = 8  # kernels: the warm tours and room for the walk's lesson pages
 GRACE = 30  # s: a kernel no page connected to (a loaded 2-core machine needs it)
 CULL_IDLE = 5  # s: a closed page's kernel
 LESSONS = classroom.lessons()
@@ -72,7 +76,8 @@ SERVED = [
 ]
 
 
-course = class_fixture(None, pool=1, cull_idle=CULL_IDLE, refill_delay=0, max_kernels=CAP,
+course = class_fixture(None, pool=TOUR_PAGES, cull_idle=CULL_IDLE,
+                       refill_delay=classroom.REFILL_RANGE[1], max_kernels=CAP,
                        connect_grace=GRACE, lesson_pool=0)
 
 

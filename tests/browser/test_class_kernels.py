@@ -20,7 +20,6 @@ websocket).
 from __future__ import annotations
 
 import re
-from pathlib import Path
 
 import pytest
 from harness import (  # noqa: F401  ClassServerProcess, page_kernel_id: benchmarks/bench_class.py
@@ -30,6 +29,7 @@ from harness import (  # noqa: F401  ClassServerProcess, page_kernel_id: benchma
     page_kernel_id,
     wait_until,
 )
+from test_class_offline import LIGHT_PAGE, LIGHT_WIDGET
 
 from graspviz import classroom
 
@@ -38,9 +38,6 @@ from graspviz import classroom
 pytestmark = pytest.mark.browser
 
 
-#: A page with one widget and nothing else (also the storm's, test_class_course.py).
-LIGHT_PAGE = Path(__file__).parent / "light_page.ipynb"
-WIDGET = "button:has-text('a light page')"
 POOL = 2
 STUDENTS = POOL + 1  # more than the pool holds
 CULL_IDLE = 2  # s; the culler then looks every second
@@ -57,7 +54,7 @@ def test_closed_pages_leave_no_kernel_beyond_the_warm_pool(class_server, browser
         page.goto(class_server.url, wait_until="commit", timeout=90_000)
     ids = []
     for page in pages:
-        page.wait_for_selector(WIDGET, timeout=120_000)
+        page.wait_for_selector(LIGHT_WIDGET, timeout=120_000)
         ids.append(page_kernel_id(page))
     assert len(set(ids)) == STUDENTS, ids  # one kernel per student
     assert "Using pre-heated kernel" in class_server.log_text()

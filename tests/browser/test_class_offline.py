@@ -10,16 +10,20 @@ A control run with Voila's stock template shows the same check does catch a CDN 
 from __future__ import annotations
 
 import re
+from pathlib import Path
 from urllib.parse import urlsplit
 
 import pytest
-from harness import DEMO_NOTEBOOK, TOUR, VIEWER, VoilaServer, class_fixture
+from harness import TOUR, VIEWER, VoilaServer, class_fixture
 
 from graspviz import classroom
 
 pytestmark = pytest.mark.browser
 
 LOCAL_HOSTS = {"127.0.0.1", "localhost"}
+#: A page with one widget and nothing else (the class tests' light page).
+LIGHT_PAGE = Path(__file__).parent / "light_page.ipynb"
+LIGHT_WIDGET = "button:has-text('a light page')"
 
 
 def guarded_page(browser):
@@ -45,8 +49,10 @@ def button(page, text: str):
                         has_text=re.compile(rf"^\s*{re.escape(text)}\s*$")).first
 
 
-#: The tour, served as ``bash scripts/class`` serves it (one warm kernel).
-class_tour = class_fixture(TOUR, pool=1)
+#: The tour, served as ``bash scripts/class`` serves it (one warm kernel). The test takes
+#: that kernel only, so its refill waits past the module's end (the longest delay allowed)
+#: rather than run the tour again for nobody.
+class_tour = class_fixture(TOUR, pool=1, refill_delay=classroom.REFILL_RANGE[1])
 
 
 ICONS = """async () => {
@@ -89,11 +95,13 @@ def test_the_class_page_makes_no_request_off_the_machine(class_tour, browser):
 
 def test_the_check_catches_voila_s_stock_cdn_link(browser):
     """Control: the same guard on Voila's stock template records its Font Awesome CDN
-    request (so an empty list above means no request, not a blind guard)."""
-    with VoilaServer(DEMO_NOTEBOOK) as server:
+    request (so an empty list above means no request, not a blind guard). The template
+    links Font Awesome in every page's head, so the page is the light one (one widget)."""
+    with VoilaServer(LIGHT_PAGE) as server:
         page, outside = guarded_page(browser)
         page.goto(server.url, timeout=120_000)
-        page.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=120_000)
+        page.wait_for_selector(LIGHT_WIDGET, timeout=120_000)
+        page.wait_for_load_state("networkidle")  # the page's requests have all been made
         page.close()
     cdn = urlsplit(classroom.FONT_AWESOME_CDN).hostname
     assert any(urlsplit(u).hostname == cdn and "fontawesome" in u for u in outside), outside
