@@ -369,7 +369,9 @@ def test_a_student_follows_the_whole_course(course, browser):
         tab.bring_to_front()  # the student looks at it (a background tab does not draw)
         tab.wait_for_url(re.compile(rf"/voila/render/{re.escape(href)}$"), timeout=60_000,
                          wait_until="commit")
-        tab.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=150_000)
+        # the lesson runs in a kernel started for this page (a heavy lesson on a loaded
+        # machine needs minutes; the bound is for a hang, not a speed target)
+        tab.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=360_000)
         kernels.add(page_kernel(tab))
         drawn[href] = round(time.monotonic() - t0, 1)
         back = tab.locator("a[href='00_tour.ipynb']")
