@@ -57,7 +57,7 @@ SERIAL = pytest.mark.serial
 #: (back from a lesson). The tour's warm pool holds that many, and is not refilled (the
 #: longest refill delay): every tour page is served warm and no tour runs for nobody.
 TOUR_PAGES = 3
-CAP = 8  # kernels: the warm tours and room for the walk's lesson pages
+CAP = 10  # kernels: the warm tours and room for the walk's lesson pages (two at a time)
 GRACE = 30  # s: a kernel no page connected to (a loaded 2-core machine needs it)
 CULL_IDLE = 5  # s: a closed page's kernel
 LESSONS = classroom.lessons()
@@ -362,30 +362,36 @@ def test_a_student_follows_the_whole_course(course, browser):
     lessons = [h for h in hrefs if h != "00_tour.ipynb"]
     assert lessons == LESSONS[1:], hrefs  # the tour links every lesson, in order
     drawn, kernels = {}, {page_kernel(page)}
-    for i, href in enumerate(lessons):
-        with context.expect_page() as opened:  # the student's click opens a tab
-            page.click(f"a[href='{href}'] >> nth=0", modifiers=["Control"])
-        tab = opened.value
-        tab.bring_to_front()  # the student looks at it (a background tab does not draw)
-        tab.wait_for_url(re.compile(rf"/voila/render/{re.escape(href)}$"), timeout=60_000,
-                         wait_until="commit")
-        # the lesson runs in a kernel started for this page (a heavy lesson on a loaded
-        # machine needs minutes; the bound is for a hang, not a speed target)
-        tab.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=360_000)
-        kernels.add(page_kernel(tab))
-        drawn[href] = round(time.monotonic() - t0, 1)
-        back = tab.locator("a[href='00_tour.ipynb']")
-        assert back.count() >= 1, f"{href} has no link back to the tour"
-        # the link's target as the browser resolves it: the tour the student came from
-        assert back.last.evaluate("a => a.href") == tour_url, href
-        if i < len(lessons) - 1:
+    # two tabs at a time: one lesson's kernel runs while the other's page draws
+    batches = [lessons[i:i + 2] for i in range(0, len(lessons), 2)]
+    for batch in batches:
+        tabs = []
+        for href in batch:
+            with context.expect_page() as opened:  # the student's click opens a tab
+                page.click(f"a[href='{href}'] >> nth=0", modifiers=["Control"])
+            tabs.append((href, opened.value))
+        for href, tab in tabs:
+            tab.bring_to_front()  # the student looks at it (a background tab does not draw)
+            tab.wait_for_url(re.compile(rf"/voila/render/{re.escape(href)}$"),
+                             timeout=60_000, wait_until="commit")
+            # the lesson runs in a kernel started for this page (a heavy lesson on a loaded
+            # machine needs minutes; the bound is for a hang, not a speed target)
+            tab.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=360_000)
+            kernels.add(page_kernel(tab))
+            drawn[href] = round(time.monotonic() - t0, 1)
+            back = tab.locator("a[href='00_tour.ipynb']")
+            assert back.count() >= 1, f"{href} has no link back to the tour"
+            # the link's target as the browser resolves it: the tour the student came from
+            assert back.last.evaluate("a => a.href") == tour_url, href
+        last = batch is batches[-1]
+        for _, tab in tabs[:-1] if last else tabs:
             tab.close(run_before_unload=True)
-            continue
-        back.last.click()  # back to the tour by the lesson's link
-        tab.wait_for_url(tour_url, timeout=60_000, wait_until="commit")
-        tab.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=150_000)
-        kernels.add(page_kernel(tab))
-        tab.wait_for_load_state("networkidle")  # what the last page loads is in the lists
+    tab = tabs[-1][1]
+    tab.locator("a[href='00_tour.ipynb']").last.click()  # back by the last lesson's link
+    tab.wait_for_url(tour_url, timeout=60_000, wait_until="commit")
+    tab.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=150_000)
+    kernels.add(page_kernel(tab))
+    tab.wait_for_load_state("networkidle")  # what the last page loads is in the lists
     print(f"course walk: lessons drawn at {drawn} s; {time.monotonic() - t0:.0f} s in all")
     assert len(kernels) == len(lessons) + 2, kernels  # a kernel of its own for every page
     assert outside == [], outside
