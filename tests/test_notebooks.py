@@ -50,5 +50,6 @@ def test_every_served_lesson_is_a_notebook_with_a_browser_fixture():
     assert {p.name for p in SERVED_LESSONS.values()} <= {p.name for p in NOTEBOOKS}
     for name in SERVED_LESSONS:
         assert f"{name} = voila_fixture(" in conftest, name
-        assert re.search(rf"def test_\w+\([^)]*\b{name}\b", tests), f"no test uses {name}"
+        # a test, or a module fixture its tests share (one page per lesson module)
+        assert re.search(rf"def \w+\([^)]*\b{name}\b", tests), f"no test uses {name}"
 
