@@ -82,33 +82,33 @@ def test_with_the_mug_as_obstacle_the_fit_keeps_the_links_out(hand):
     assert held.mean_error < 5e-3
 
 
-#: Table I's trial 30 (seed 0) of the surrounding space: the target mug and the warped
-#: reference contacts on it (inputs), where every start of the fit at the default penalty
-#: ended with a link 7.2 mm inside the mug.
-TRIAL_30_MUG = Mug(radius=0.043910091621558386, height=0.11333441605054156,
-                   handle_radius=0.03526057230826876, handle_thickness=0.010555726716480791,
-                   wall=0.004821103088394639).with_pose(np.array(
-                       [[0.8884437400785341, 0.4589855343202725, 0.0, 0.5963656645743587],
-                        [-0.4589855343202725, 0.8884437400785341, 0.0, 0.13751622494749072],
-                        [0.0, 0.0, 1.0, 0.04948760079616153], [0.0, 0.0, 0.0, 1.0]]))
-TRIAL_30_CONTACTS = np.array([[0.6065145607694933, 0.1023108552794645, 0.10932237123343252],
-                              [0.5502698516705808, 0.14783671066698953, 0.092699975185466],
-                              [0.5498102515160046, 0.14514722436964436, 0.06531604384260013],
-                              [0.549586556184231, 0.14323095037103337, 0.03782562384009615]])
+#: Table I's trial 14 (seed 0) of the multi space: the target mug and the warped reference
+#: contacts on it (inputs), where every start of the fit at the default penalty ends with a
+#: link 7.5 mm inside the mug.
+TRIAL_14_MUG = Mug(radius=0.04620989313054688, height=0.08516412427877959,
+                   handle_radius=0.02784430035312953, handle_thickness=0.010498218823341135,
+                   wall=0.0045861230648127325, handle_shape="square").with_pose(np.array(
+                       [[0.9286714555034268, -0.3709033940706756, 0.0, 0.5108181004346536],
+                        [0.3709033940706756, 0.9286714555034268, 0.0, 0.1238843103651111],
+                        [0.0, 0.0, 1.0, 0.03551379198214442], [0.0, 0.0, 0.0, 1.0]]))
+TRIAL_14_CONTACTS = np.array([[0.5475834798722623, 0.11436889353314036, 0.07845040689208574],
+                              [0.4744235964841666, 0.08918596417628784, 0.07509434928049818],
+                              [0.4799848917606145, 0.08454745728594304, 0.047209111077125734],
+                              [0.48356188440991466, 0.08225105720007334, 0.028512864196144155]])
 
 
 def test_a_fit_that_ends_inside_the_mug_is_run_again_with_a_stiffer_penalty(hand):
     from graspviz.goal.collisions import DEFAULT_PENETRATION_LIMIT
 
-    space = grasp_space("surrounding", "allegro")
+    space = grasp_space("multi", "allegro")
     names = ("thumb", "index", "middle", "ring")
-    goal = estimate_goal(hand, space, TRIAL_30_CONTACTS, fingers=names, obstacle=TRIAL_30_MUG)
-    deep = max(penetration(hand, goal.q, goal.T_hand_to_world, TRIAL_30_MUG).values())
+    goal = estimate_goal(hand, space, TRIAL_14_CONTACTS, fingers=names, obstacle=TRIAL_14_MUG)
+    deep = max(penetration(hand, goal.q, goal.T_hand_to_world, TRIAL_14_MUG).values())
     assert deep <= DEFAULT_PENETRATION_LIMIT
     assert goal.starts > 4                      # the four starts, then again
     # without the escalation (a limit of a metre) the same fit stays deep
-    stiff_off = estimate_goal(hand, space, TRIAL_30_CONTACTS, fingers=names,
-                              obstacle=TRIAL_30_MUG, penetration_limit=1.0)
+    stiff_off = estimate_goal(hand, space, TRIAL_14_CONTACTS, fingers=names,
+                              obstacle=TRIAL_14_MUG, penetration_limit=1.0)
     assert stiff_off.starts == 4
     assert max(penetration(hand, stiff_off.q, stiff_off.T_hand_to_world,
-                           TRIAL_30_MUG).values()) > 2e-3
+                           TRIAL_14_MUG).values()) > 2e-3
