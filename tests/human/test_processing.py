@@ -52,16 +52,22 @@ def test_segmentation_brackets_the_transport(processed):
         assert g.is_synthetic and "seed=0" in g.source
 
 
-def test_movement_thresholds_on_a_noiseless_minimum_jerk_reach():
-    # D = 0.3 m in T = 1 s: the 0.1 m/s threshold is crossed at 0.11975 s and 0.88025 s
-    rate = 240.0
+def minimum_jerk_reach(rate: float) -> Recording:
+    """A noiseless minimum-jerk reach of D = 0.3 m in T = 1 s starting at 0.3 s, sampled at
+    ``rate`` (Hz), the fingertips 5 cm off the wrist."""
     t = np.arange(0, 1.6, 1 / rate)
     s = np.clip((t - 0.3) / 1.0, 0, 1)
     y = 0.3 * s ** 3 * (10 - 15 * s + 6 * s ** 2)
     wrist = np.column_stack([0 * t, y, 0 * t])
     tips = np.repeat(wrist[:, None, :], 5, axis=1) + 0.05
-    rec = Recording(wrist, tips, objects.Sphere(radius=0.01),
-                    objects.pose_xyz_yaw(0, 1.0, 0, 0), rate=rate, source="recorded: test")
+    return Recording(wrist, tips, objects.Sphere(radius=0.01),
+                     objects.pose_xyz_yaw(0, 1.0, 0, 0), rate=rate, source="recorded: test")
+
+
+def test_movement_thresholds_on_a_noiseless_minimum_jerk_reach():
+    # D = 0.3 m in T = 1 s: the 0.1 m/s threshold is crossed at 0.11975 s and 0.88025 s
+    rate = 240.0
+    rec = minimum_jerk_reach(rate)
     g = process(rec)
     assert abs(g.movement_start / rate - (0.3 + 0.11975)) <= 1.5 / rate
     assert abs(g.movement_end / rate - (0.3 + 0.88025)) <= 1.5 / rate
@@ -128,13 +134,7 @@ def test_the_one_pass_thresholds_on_a_noiseless_minimum_jerk_reach():
     # advance by round(2 x 3.55) = 7 frames leaves 0.11 frame of lag and the second pass's
     # phase at the reach's frequencies, so within 1.5 frames
     rate = 240.0
-    t = np.arange(0, 1.6, 1 / rate)
-    s = np.clip((t - 0.3) / 1.0, 0, 1)
-    y = 0.3 * s ** 3 * (10 - 15 * s + 6 * s ** 2)
-    wrist = np.column_stack([0 * t, y, 0 * t])
-    tips = np.repeat(wrist[:, None, :], 5, axis=1) + 0.05
-    rec = Recording(wrist, tips, objects.Sphere(radius=0.01),
-                    objects.pose_xyz_yaw(0, 1.0, 0, 0), rate=rate, source="recorded: test")
+    rec = minimum_jerk_reach(rate)
     g = process(rec, zero_phase=False)
     assert abs(g.movement_start / rate - (0.3 + 0.11975)) <= 1.5 / rate
     assert abs(g.movement_end / rate - (0.3 + 0.88025)) <= 1.5 / rate
