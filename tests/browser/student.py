@@ -207,10 +207,10 @@ class Student:
     def type_value(self, label: str, value: str) -> None:
         """Type ``value`` into a slider's readout, as a student does, and press Enter."""
         box = self.slider(label).locator(".widget-readout")
-        box.click()
-        self.page.keyboard.press("Control+A")
-        self.page.keyboard.type(value)
-        self.page.keyboard.press("Enter")
+        # one edit of the readout's text (as typing over its selected text does), not a
+        # key event per character: each waits for a page whose software renderer is busy
+        box.fill(value)
+        box.press("Enter")
 
     def drive_slider(self, label: str, min_changed: int = 1) -> None:
         """Move slider ``label`` to its right end, its left end, then back (typed).
