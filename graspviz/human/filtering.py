@@ -27,7 +27,6 @@ from the data stream."
 from __future__ import annotations
 
 import numpy as np
-from scipy import signal
 
 from .._checks import check_int, check_real
 from ..errors import InputError
@@ -68,8 +67,17 @@ def butterworth(rate: float, cutoff: float = CUTOFF, order: int = ORDER,
     if design >= rate / 2.0:
         raise InputError(f"cutoff must be below the Nyquist frequency {rate / 2:g} Hz (design "
                          f"frequency {design:g} Hz), got {cutoff!r}", "cutoff", cutoff)
-    b, a = signal.butter(order, design, fs=rate)
+    b, a = _signal().butter(order, design, fs=rate)
     return np.asarray(b), np.asarray(a)
+
+
+def _signal():
+    """``scipy.signal``, imported on first use: with ``scipy.stats``, which it imports, it
+    is the heaviest import of graspviz, and only recordings are filtered (every lesson
+    kernel and test process imports this module through the stages)."""
+    from scipy import signal
+
+    return signal
 
 
 def group_delay(rate: float, cutoff: float = CUTOFF, order: int = ORDER,
@@ -104,9 +112,10 @@ def lowpass(x: np.ndarray, rate: float, cutoff: float = CUTOFF, order: int = ORD
         if len(x) <= padlen:
             raise InputError(f"a zero-phase filter needs more than {padlen} samples, got "
                              f"{len(x)}", "x", len(x))
-        return signal.filtfilt(b, a, x, axis=0)
+        return _signal().filtfilt(b, a, x, axis=0)
     if len(x) == 0:
         return x.copy()
+    signal = _signal()
     zi = signal.lfilter_zi(b, a).reshape((-1,) + (1,) * (x.ndim - 1)) * x[0]
     y, _state = signal.lfilter(b, a, x, axis=0, zi=zi)
     return y

@@ -19,7 +19,6 @@ from collections.abc import Sequence
 
 import numpy as np
 from matplotlib.figure import Figure
-from scipy import signal
 
 from graspviz.human import FINGERS, HumanGrasp, Recording, butterworth
 from graspviz.scene import FINGER_COLORS
@@ -110,6 +109,8 @@ def finger_trajectories(recording: Recording, grasp: HumanGrasp, ax=None) -> Fig
 def filter_response(rate: float = 240.0, cutoff: float = 15.0, ax=None) -> Figure:
     """Gain against frequency of the filter run once, run zero-phase, and with Winter's
     correction (zero-phase)."""
+    from scipy import signal  # on first use, as in graspviz.human.filtering
+
     fig, ax = _figure(ax, (6.0, 3.8))
     f = np.linspace(0.1, 60.0, 600)
     b, a = butterworth(rate, cutoff)
