@@ -58,6 +58,7 @@ from __future__ import annotations
 
 import functools
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -65,7 +66,11 @@ from ..errors import InputError
 from ..objects import Mug
 from .category import SOURCE_MUG
 
-__all__ = ["MU", "REFERENCE_DEMOS", "TOUCH", "ReferenceGrasp", "reference_grasps"]
+__all__ = ["MU", "REFERENCE_DEMOS", "TOUCH", "ReferenceGrasp", "compute_reference_grasps",
+           "load_reference_grasps", "reference_grasps", "save_reference_grasps",
+           "shipped_path"]
+
+_DATA = Path(__file__).resolve().parents[1] / "data"
 
 #: Per grasp type: the generator's type, the mug part it grasps (a prop of
 #: :data:`graspviz.demos.PROPS`) and the synthetic subject whose trial it is.
@@ -235,19 +240,89 @@ def _grasp(hand, grasp_type: str) -> ReferenceGrasp:
         tip_epsilon=float(quality.epsilon(contacts, normals, MU)), demo=(gen, part, subject))
 
 
-@functools.lru_cache(maxsize=1)
-def _all() -> dict[str, ReferenceGrasp]:
+def compute_reference_grasps() -> dict[str, ReferenceGrasp]:
+    """The seven reference grasps made anew by the generator (what
+    the file of :func:`shipped_path` holds; ``tools/make_reference_grasps.py`` writes it)."""
     from ..robots import load_hand
 
     hand = load_hand("humanlike")
     return {t: _grasp(hand, t) for t in REFERENCE_DEMOS}
 
 
+def shipped_path(model: int | None = None) -> Path:
+    """The file of the reference grasps made by generator ``model`` (default: the
+    current :data:`graspviz.demos.synthetic.MODEL_VERSION`)."""
+    from ..demos.synthetic import MODEL_VERSION
+
+    return _DATA / f"reference_grasps_model{MODEL_VERSION if model is None else model}.npz"
+
+
+#: The arrays of one grasp in the shipped file, each stored as ``"<type>/<field>"``.
+_ARRAYS = ("q", "T_hand_to_world", "contacts", "normals", "fingertips", "tip_clearance",
+           "on_handle", "hold_points", "hold_normals", "epsilon", "tip_epsilon", "fingers",
+           "demo_part", "demo_type", "demo_subject")
+
+
+def save_reference_grasps(grasps: dict[str, ReferenceGrasp], path: Path) -> None:
+    """Write ``grasps`` to the ``.npz`` at ``path`` (plain arrays and strings, no pickle)."""
+    out = {}
+    for t, g in grasps.items():
+        gen, part, subject = g.demo
+        fields = dict(q=g.q, T_hand_to_world=g.T_hand_to_world, contacts=g.contacts,
+                      normals=g.normals, fingertips=g.fingertips,
+                      tip_clearance=g.tip_clearance, on_handle=g.on_handle,
+                      hold_points=g.hold_points, hold_normals=g.hold_normals,
+                      epsilon=np.float64(g.epsilon), tip_epsilon=np.float64(g.tip_epsilon),
+                      fingers=np.array(g.fingers, dtype=str), demo_type=np.array(gen),
+                      demo_part=np.array(part), demo_subject=np.int64(subject))
+        out.update({f"{t}/{k}": np.asarray(v) for k, v in fields.items()})
+    np.savez_compressed(path, **out)
+
+
+def load_reference_grasps(path: Path) -> dict[str, ReferenceGrasp]:
+    """The reference grasps that ``path`` holds (read with :func:`graspviz._files.read_npz`:
+    its size limits, no pickle; a missing array is a :class:`graspviz.errors.DataFileError`
+    naming the file)."""
+    from .._files import read_npz
+    from ..errors import DataFileError
+
+    keys = [f"{t}/{k}" for t in REFERENCE_DEMOS for k in _ARRAYS]
+    data = read_npz(path, keys, DataFileError)
+    missing = [k for k in keys if k not in data]
+    if missing:
+        raise DataFileError(path, f"lacks the arrays {missing[:4]}")
+    grasps = {}
+    for t in REFERENCE_DEMOS:
+        a = {k: data[f"{t}/{k}"] for k in _ARRAYS}
+        for v in a.values():
+            v.flags.writeable = False
+        grasps[t] = ReferenceGrasp(
+            grasp_type=t, object=SOURCE_MUG, hand="humanlike", q=a["q"],
+            T_hand_to_world=a["T_hand_to_world"], fingers=tuple(str(f) for f in a["fingers"]),
+            contacts=a["contacts"], normals=a["normals"], fingertips=a["fingertips"],
+            tip_clearance=a["tip_clearance"], on_handle=a["on_handle"].astype(bool),
+            hold_points=a["hold_points"], hold_normals=a["hold_normals"],
+            epsilon=float(a["epsilon"]), tip_epsilon=float(a["tip_epsilon"]),
+            demo=(str(a["demo_type"]), str(a["demo_part"]), int(a["demo_subject"])))
+    return grasps
+
+
+@functools.lru_cache(maxsize=1)
+def _all() -> dict[str, ReferenceGrasp]:
+    # the shipped file when it is the current generator's (its name carries the model),
+    # else the generator: the same grasps either way (tests/warping compares them)
+    path = shipped_path()
+    return load_reference_grasps(path) if path.is_file() else compute_reference_grasps()
+
+
 def reference_grasps(grasp_type: str | None = None):
     """The reference grasps on the source mug: a dict ``{grasp type: ReferenceGrasp}`` in
     the order of :data:`graspviz.synergies.GRASP_TYPES`, or one grasp for ``grasp_type``.
 
-    Computed once per session (seven trials of the synthetic generator on the mug).
+    Read once per session from the file of :func:`shipped_path` (the generator's seven trials
+    on the mug, :func:`compute_reference_grasps`, written by
+    ``tools/make_reference_grasps.py``), or computed when no file holds the current
+    generator model's.
     """
     grasps = _all()
     if grasp_type is None:
