@@ -9,8 +9,8 @@ import numpy as np
 
 from .. import robots
 
-#: Height of the palm of the hand alone above the table (metres): palm facing down
-#: (world -z), fingers along world +x, the palm 10 cm behind the origin.
+#: Height above the table (metres) of the palm frame's origin of the hand alone: palm
+#: facing down (world -z), fingers along world +x, 10 cm behind the origin.
 HAND_HEIGHT = 0.2
 #: Where a robot's base sits (world x, y, z in metres) so that objects near the origin are
 #: in reach: arms stand behind the object; the humanoid's root (its hip) is raised so its
