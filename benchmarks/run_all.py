@@ -8,7 +8,9 @@ A benchmark that is skipped (:data:`SKIP`, ``--skip``) or runs out of time gets 
 that says so, so the file always lists every benchmark (``tests/test_figures.py`` checks).
 
 Run: ``nice python benchmarks/run_all.py --write docs/figures.md`` (``--only NAME ...`` runs
-some and keeps the other sections of the file as they were).
+some and keeps the other sections of the file as they were). ``--note TEXT`` puts a note
+under the header (e.g. that the machine was shared and loaded); later runs keep it until
+another ``--note`` replaces it (``--note ""`` removes it).
 """
 
 from __future__ import annotations
@@ -92,6 +94,17 @@ def section(name: str, status: str, output: str, started: str = "") -> str:
     return body
 
 
+def note_of(text: str) -> str:
+    """The note under the header of an existing ``figures.md`` (``""`` if none)."""
+    head = re.split(r"^## ", text, maxsplit=1, flags=re.M)[0]
+    return head[len(HEADER):].strip() if head.startswith(HEADER) else ""
+
+
+def preamble(note: str) -> str:
+    """The header, and the note under it if there is one."""
+    return HEADER + (f"\n{note.strip()}\n" if note.strip() else "")
+
+
 def sections_of(text: str) -> dict[str, str]:
     """The sections of an existing ``figures.md``, by benchmark name."""
     parts = re.split(r"^## ", text, flags=re.M)[1:]
@@ -105,9 +118,13 @@ def main() -> None:
     parser.add_argument("--skip", nargs="+", default=[], help="skip these benchmarks too")
     parser.add_argument("--timeout", type=float, default=300.0,
                         help="seconds each benchmark may take (default 300)")
+    parser.add_argument("--note", default=None,
+                        help="a note under the header (default: the file's note, kept)")
     args = parser.parse_args()
     names = benchmarks()
-    old = sections_of(args.write.read_text()) if args.write and args.write.exists() else {}
+    text = args.write.read_text() if args.write and args.write.exists() else ""
+    old = sections_of(text)
+    note = note_of(text) if args.note is None else args.note
     out: dict[str, str] = {}
     for name in names:
         if args.only is not None and name not in args.only:
@@ -123,7 +140,7 @@ def main() -> None:
         print(out[name], flush=True)
     if args.write:
         args.write.parent.mkdir(parents=True, exist_ok=True)
-        args.write.write_text(HEADER + "\n" + "\n".join(out[n] for n in names))
+        args.write.write_text(preamble(note) + "\n" + "\n".join(out[n] for n in names))
         print(f"wrote {args.write}")
 
 

@@ -45,7 +45,7 @@ def test_no_docstring_of_graspviz_carries_a_machine_timing():
     for path in sorted((REPO / "graspviz").rglob("*.py")):
         rel = path.relative_to(REPO / "graspviz")
         if rel.parts[0] in owned_elsewhere or rel.name in ("synthetic.py", "pipeline.py",
-                                                           "controller.py", "classroom.py",
+                                                           "classroom.py",
                                                            "classroom_app.py",
                                                            "classroom_kernels.py",
                                                            "filtering.py"):
@@ -54,3 +54,34 @@ def test_no_docstring_of_graspviz_carries_a_machine_timing():
             if pattern.search(line) and "f\"" not in line and "ms=" not in line:
                 bad.append(f"{rel}:{k}: {line.strip()}")
     assert bad == []
+
+
+def test_a_note_under_the_header_is_kept_by_later_runs_until_replaced():
+    run_all = _run_all()
+    a = run_all.section("bench_a", "`python benchmarks/bench_a.py`: 3 s:", "x = 1\n")
+    text = run_all.preamble("Taken on a shared, loaded machine.") + "\n" + a
+    assert run_all.note_of(text) == "Taken on a shared, loaded machine."
+    assert list(run_all.sections_of(text)) == ["bench_a"]        # the note is no section
+    assert run_all.note_of(run_all.preamble("") + "\n" + a) == ""
+    assert run_all.preamble("") == run_all.HEADER
+    assert run_all.note_of("# Some other file\n\nno header\n") == ""
+
+
+def test_run_all_writes_the_note_and_keeps_it_on_a_later_run(tmp_path):
+    import subprocess
+    import sys
+
+    out = tmp_path / "figures.md"
+    script = str(REPO / "benchmarks" / "run_all.py")
+
+    def write(*extra):  # --only a name that is no benchmark: nothing runs
+        subprocess.run([sys.executable, script, "--write", str(out), "--only", "none", *extra],
+                       check=True, capture_output=True, timeout=60)
+        return out.read_text()
+
+    run_all = _run_all()
+    assert run_all.note_of(write("--note", "Shared machine.")) == "Shared machine."
+    kept = write()
+    assert run_all.note_of(kept) == "Shared machine."
+    assert re.findall(r"^## (\S+)$", kept, flags=re.M) == run_all.benchmarks()
+    assert run_all.note_of(write("--note", "")) == ""
