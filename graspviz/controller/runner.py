@@ -2,7 +2,7 @@
 
 :class:`StageRunner` runs a stage on the :class:`~graspviz.pipeline.StageContext` that
 serves only what it declares (after the upstream stages it needs), checks the result's
-type, records it and how long it took (seconds, :attr:`Controller.timings`), and applies
+type, records it and how long it took (seconds, in ``Controller.timings``), and applies
 what the result does to the state: the hand shows the result's posture, and the inputs
 the stage follows are derived from it (:meth:`graspviz.pipeline.Stage.follow`).
 """

@@ -1,6 +1,6 @@
 """A new capability is one stage file: a toy stage defined here, with its own input,
 option, result dataclass, published attribute, action and drawing, runs through an
-unmodified :class:`graspviz.Controller` (``controller.py`` knows no stage by name)."""
+unmodified :class:`graspviz.Controller` (``graspviz.controller`` knows no stage by name)."""
 
 from dataclasses import dataclass
 
