@@ -143,13 +143,16 @@ def test_bad_input_is_named():
         space_variant(grasp_space("multi", "allegro"), "loose")
 
 
-def test_the_shipped_table_lesson_06_shows_is_the_commands_output():
+def test_the_shipped_table_lesson_06_shows_is_the_commands_output(table):
     """Lesson 06 reads graspviz/data/table1.json (``graspviz table1 --n 50 --no-rollout``):
-    its first trial and its no-warp controls must be what the same command gives now."""
+    its first trial and its no-warp controls must be what the same command gives now (the
+    module's table: the same seed and settings, and trial 0's target is the first draw of
+    the seed's generator whatever ``n``)."""
     shipped = shipped_table1()
     assert shipped["n_trials"] == 50 and shipped["seed"] == 0
     assert shipped["end_posture"] == GOAL_POSTURE
-    fresh = json.loads(fingertip_error_table(n=1, seed=0, rollout=False).to_json())
+    fresh = json.loads(table.to_json())
+    assert fresh["seed"] == 0 and fresh["end_posture"] == GOAL_POSTURE
     for a, b in zip(shipped["rows"], fresh["rows"], strict=True):
         assert a["grasp_type"] == b["grasp_type"]
         assert len(a["errors_m"]) == 50
@@ -167,7 +170,7 @@ def test_the_cli_prints_the_table_as_json(capsys):
     assert main(["table1", "--n", "1", "--seed", "2", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert data["seed"] == 2 and [r["grasp_type"] for r in data["rows"]] == list(TABLE1_TYPES)
-    assert main(["table1", "--n", "1"]) == 0
+    assert main(["table1", "--n", "1", "--no-rollout"]) == 0  # the text form; no Panda
     assert "paper" in capsys.readouterr().out
     with pytest.raises(SystemExit) as info:
         main(["table1", "--n", "-3"])
