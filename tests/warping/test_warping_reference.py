@@ -86,6 +86,32 @@ def touching(hand, g, n=40, tol=1e-3, palm=True, fingers=None):
     return p, outward(p)
 
 
+def epsilon_at_least(points, normals, mu=0.5, most=30):
+    """A lower bound of ``quality.epsilon(points, normals, mu)``: the epsilon of every k-th
+    contact (at most ``most`` of them), its torques taken about the whole set's centroid
+    and scaled by the whole set's radius (epsilon's defaults for the whole set). Fewer
+    wrenches span a smaller convex hull, whose largest ball about the origin is no larger,
+    so a bound above a threshold shows the whole set's epsilon is above it. (The whole
+    set of a power grasp has hundreds of points; its epsilon costs seconds.)"""
+    from graspviz import quality
+
+    centre = points.mean(axis=0)
+    rho = float(np.max(np.linalg.norm(points - centre, axis=1)))
+    k = -(-len(points) // most)
+    return quality.epsilon(points[::k], normals[::k], mu, centre=centre, torque_scale=rho)
+
+
+@pytest.mark.parametrize("grasp_type, most", [("tripod", 4), ("surrounding", 30)])
+def test_the_thinned_epsilon_is_a_lower_bound(grasps, hand, grasp_type, most):
+    """On two touching hands whose whole epsilon is cheap (8 and 233 points)."""
+    from graspviz import quality
+
+    p, n = touching(hand, grasps[grasp_type])
+    whole = quality.epsilon(p, n, 0.5)
+    assert epsilon_at_least(p, n, most=len(p)) == pytest.approx(whole, rel=1e-9)
+    assert 0.0 < epsilon_at_least(p, n, most=most) < whole
+
+
 def test_one_grasp_per_type_each_a_generator_demonstration_on_the_source_mug(grasps, hand):
     from graspviz.demos.feasible import grasp_faults
 
@@ -142,9 +168,9 @@ def test_force_closure_at_mu_one_half_from_the_touching_hand(grasps, hand, grasp
     g = grasps[grasp_type]
     p, n = touching(hand, g)
     assert quality.force_closure(p, n, 0.5)
-    eps = quality.epsilon(p, n, 0.5)
-    assert eps > 0.01
-    assert g.epsilon > 0.01 and quality.epsilon(g.hold_points, g.hold_normals, 0.5) > 0
+    assert epsilon_at_least(p, n) > 0.01      # so the whole touching hand's epsilon is
+    # epsilon > 0 is decided by the exact closure test (graspviz.quality.epsilon)
+    assert g.epsilon > 0.01 and quality.force_closure(g.hold_points, g.hold_normals, 0.5)
 
 
 def holds_pull(points, normals, direction, mu=0.5):
@@ -171,7 +197,7 @@ def test_the_hook_hangs_the_mug_from_fingers_through_its_handle(grasps, hand):
 
     g = grasps["hook"]
     p, n = touching(hand, g)
-    assert quality.epsilon(p, n, 0.5) > 0.05
+    assert epsilon_at_least(p, n) > 0.05       # so the whole touching hand's epsilon is
     on = SOURCE_MUG.on_handle(p)
     assert on.any() and (~on).any()
     assert not SOURCE_MUG.on_handle(g.contacts).any()        # the pads on the body
