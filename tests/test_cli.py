@@ -159,10 +159,15 @@ def test_preshape_every_documented_inclination_works(capsys, degrees):
     (["--radius", "0.5", "--hand", "humanlike"], "too large for this hand to wrap"),
     (["--radius", "nan"], "radius must be"),
 ])
-def test_preshape_refuses_what_it_would_ignore_or_cannot_do(args, words):
-    proc = subprocess.run([sys.executable, "-m", "graspviz.cli", "preshape", *args, "--json"],
-                          capture_output=True, text=True)
-    assert proc.returncode == 2, proc.stdout
-    assert words in proc.stderr and "Traceback" not in proc.stderr
-    assert proc.stdout == "" and "Infinity" not in proc.stderr and "NaN" not in proc.stderr
-    assert all(len(run) < 10 for run in re.findall(r"\d+", proc.stderr))
+def test_preshape_refuses_what_it_would_ignore_or_cannot_do(args, words, capsys):
+    # in this process (test_bad_input_exits_2_with_a_message runs the entry point): an
+    # exception other than the parser's exit would fail the test as a traceback would
+    try:
+        status = cli.main(["preshape", *args, "--json"])
+    except SystemExit as exc:
+        status = exc.code
+    out, err = capsys.readouterr()
+    assert status == 2, out
+    assert words in err and "Traceback" not in err
+    assert out == "" and "Infinity" not in err and "NaN" not in err
+    assert all(len(run) < 10 for run in re.findall(r"\d+", err))
