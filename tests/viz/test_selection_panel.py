@@ -1,16 +1,31 @@
 """Lesson 08's selection explorer, driven headless: move the object until the choice changes."""
 
+import copy
+
 import numpy as np
 import pytest
 
 from graspviz.controller import Controller
 
 
+def _lesson08_controller() -> Controller:
+    return Controller(robot="alex_psyonic", object="box", object_z=0.2, plan_grasps=True,
+                      options={"hypotheses": {"spacing": 0.04}})
+
+
+@pytest.fixture(scope="module")
+def planned() -> Controller:
+    """Lesson 08's controller with its hypotheses rated and a grasp selected; tests take a
+    deep copy (the hypotheses are the expensive part, the same for every copy)."""
+    c = _lesson08_controller()
+    c.run_stage("select")
+    return c
+
+
 def test_moving_the_object_changes_the_selected_grasp_and_the_view_follows():
     from graspviz.viz.lessons import SelectionExplorer
 
-    c = Controller(robot="alex_psyonic", object="box", object_z=0.2, plan_grasps=True,
-                   options={"hypotheses": {"spacing": 0.04}})
+    c = _lesson08_controller()  # fresh: the explorer runs the stages, as in the lesson
     view = SelectionExplorer(controller=c)
     assert view.error_area.value == "" and view.selection.found
     first = view.selection.rank
@@ -45,13 +60,12 @@ def test_moving_the_object_changes_the_selected_grasp_and_the_view_follows():
     assert view.error_area.value == "" and c.scene().animation is not None
 
 
-def test_the_view_frames_the_object_and_its_hypotheses_not_the_humanoid():
+def test_the_view_frames_the_object_and_its_hypotheses_not_the_humanoid(planned):
     from graspviz.viz import framing
     from graspviz.viz.lessons import SelectionExplorer
     from graspviz.viz.lessons.selection import figure3_part
 
-    c = Controller(robot="alex_psyonic", object="box", object_z=0.2, plan_grasps=True,
-                   options={"hypotheses": {"spacing": 0.04}})
+    c = copy.deepcopy(planned)
     view = SelectionExplorer(controller=c)
     scene = c.scene()
     part = figure3_part(scene)
@@ -69,13 +83,12 @@ def test_the_view_frames_the_object_and_its_hypotheses_not_the_humanoid():
     assert view.viewer.camera["seq"] == seq + 1 and view.viewer.frames(figure3_part(c.scene()))
 
 
-def test_the_figure3_labels_stand_in_a_column_above_the_object():
+def test_the_figure3_labels_stand_in_a_column_above_the_object(planned):
     from graspviz.hypotheses import label_position
     from graspviz.hypotheses.figure3 import LABEL_ROW
     from graspviz.objects import Box, pose_xyz_yaw
 
-    c = Controller(robot="alex_psyonic", object="box", object_z=0.2, plan_grasps=True,
-                   options={"hypotheses": {"spacing": 0.04}})
+    c = copy.deepcopy(planned)
     c.run_stage("select")
     labels = {item.name: item for item in c.scene().labels}
     assert set(labels) == {"hypotheses/label", "rate/label", "select/label"}
