@@ -23,7 +23,7 @@ from graspviz import hub
 CHROMIUM = "/usr/bin/chromium"
 USERS = ["ada", "ben", "cleo"]
 LESSON = "01_meet_the_hands.ipynb"
-CULL_S = 20  # the culler's idle timeout in this test (seconds)
+CULL_S = 14  # the culler's idle timeout in this test (seconds)
 
 pytestmark = pytest.mark.browser
 if not os.path.exists(CHROMIUM):
@@ -112,6 +112,7 @@ def test_hub_three_students_then_culled_then_stopped(tmp_path):
                 st.changed_pixels()
                 st.update = st.update_id()
                 students[name] = st
+                phases[f"{name} drawn"] = time.monotonic() - t0
 
             phases["views drawn"] = time.monotonic() - t0
             # ada's slider moves ada's view, not ben's nor cleo's
