@@ -59,10 +59,11 @@ def test_the_parts_compile_disjoint_kernels_that_cover_the_public_calls_then_loa
     out, err = public.communicate(timeout=600)
     assert public.returncode == 0, err
     used = _kernels(out)
-    assert {k for k, (n, _, _) in used.items() if n > 0} <= walks | proofs
+    # the parts compile what the public calls run, no more and no less (numba loads a
+    # cached kernel with its callees inside, so only the entry kernels have signatures)
+    assert {k for k, (n, _, _) in used.items() if n > 0} == walks | proofs
     # after the warm-up the public calls load every kernel from the cache
     assert all(misses == 0 and hits == n for n, hits, misses in used.values()), used
-    assert any(n > 0 for n, _, _ in used.values())
 
 
 def test_a_part_that_does_not_exist_is_named():
