@@ -11,6 +11,7 @@ and palm point within 1 mm, projected onto the surface) is in force closure at m
 import numpy as np
 import pinocchio as pin
 import pytest
+from epsilon_bounds import epsilon_at_least
 from scipy.optimize import linprog
 
 from graspviz import demos, quality, robots
@@ -111,7 +112,7 @@ def test_every_hook_of_a_handle_is_in_force_closure_and_the_palm_is_why(hand, ho
     d, rows = hooks
     for i in rows:
         p, n, labels = _touching(hand, d, i)
-        eps = quality.epsilon(p, n, 0.5)
+        eps = epsilon_at_least(p, n, groups=labels)  # so the whole set's epsilon is above
         assert quality.force_closure(p, n, 0.5) and eps > 0.05, (i, eps)
         # the four fingers alone (the backs on the tube push it out, the pads push the body
         # in and towards the wrist): nothing pushes the mug away from the wrist, along the

@@ -4,6 +4,7 @@ the square handle (checked against the signed distance and a grid integration)."
 
 import numpy as np
 import pytest
+from epsilon_bounds import epsilon_at_least
 
 from graspviz import objects as O
 from graspviz import robots
@@ -86,21 +87,6 @@ def touching(hand, g, n=40, tol=1e-3, palm=True, fingers=None):
     return p, outward(p)
 
 
-def epsilon_at_least(points, normals, mu=0.5, most=30):
-    """A lower bound of ``quality.epsilon(points, normals, mu)``: the epsilon of every k-th
-    contact (at most ``most`` of them), its torques taken about the whole set's centroid
-    and scaled by the whole set's radius (epsilon's defaults for the whole set). Fewer
-    wrenches span a smaller convex hull, whose largest ball about the origin is no larger,
-    so a bound above a threshold shows the whole set's epsilon is above it. (The whole
-    set of a power grasp has hundreds of points; its epsilon costs seconds.)"""
-    from graspviz import quality
-
-    centre = points.mean(axis=0)
-    rho = float(np.max(np.linalg.norm(points - centre, axis=1)))
-    k = -(-len(points) // most)
-    return quality.epsilon(points[::k], normals[::k], mu, centre=centre, torque_scale=rho)
-
-
 @pytest.mark.parametrize("grasp_type, most", [("tripod", 4), ("surrounding", 30)])
 def test_the_thinned_epsilon_is_a_lower_bound(grasps, hand, grasp_type, most):
     """On two touching hands whose whole epsilon is cheap (8 and 233 points)."""
@@ -110,6 +96,10 @@ def test_the_thinned_epsilon_is_a_lower_bound(grasps, hand, grasp_type, most):
     whole = quality.epsilon(p, n, 0.5)
     assert epsilon_at_least(p, n, most=len(p)) == pytest.approx(whole, rel=1e-9)
     assert 0.0 < epsilon_at_least(p, n, most=most) < whole
+    halves = np.arange(len(p)) % 2                   # every k-th of each of two groups
+    assert epsilon_at_least(p, n, most=len(p), groups=halves) == pytest.approx(whole,
+                                                                                rel=1e-9)
+    assert epsilon_at_least(p, n, most=most, groups=halves) <= whole * (1 + 1e-9)
 
 
 def test_one_grasp_per_type_each_a_generator_demonstration_on_the_source_mug(grasps, hand):
