@@ -148,7 +148,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         what = f"part {args.part!r}"
     else:
         seconds = warm_up_parallel(args.jobs)
-        what = f"compiled loops ({args.jobs} processes)"
+        what = f"compiled loops ({args.jobs} process{'es' if args.jobs > 1 else ''})"
     if args.list:
         for name, (n, hits, misses) in sorted(compiled_kernels().items()):
             print(f"{name}: {n} signatures, {hits} loaded, {misses} compiled")
