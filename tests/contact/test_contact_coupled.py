@@ -50,9 +50,12 @@ def test_closing_matches_a_fine_brute_force_reference(hand, rates):
     T = _pose(-0.09, 0.0325)  # the axis across the palm, 20 mm radius, the palm on it
     closed = close_coupled(hand, cyl, T, hand.q_open, rates=np.array(rates)[None],
                            fingers=["middle"])
-    ref = _reference(hand, cyl, T, hand.q_open, "middle", rates)
+    # the reference steps 1 mrad per unit rate: it is within 1.5 mrad (0.086 deg) of the
+    # true closing, so 0.4 deg from it bounds the error by 0.49 deg (the former 0.2 mrad
+    # steps and 0.5 deg: 0.52 deg)
+    ref = _reference(hand, cyl, T, hand.q_open, "middle", rates, step=1e-3)
     idx = [hand.q_index(j) for j in hand.finger_joints["middle"][1:]]
-    assert np.degrees(np.abs(closed.q[0, idx] - ref[idx])).max() < 0.5
+    assert np.degrees(np.abs(closed.q[0, idx] - ref[idx])).max() < 0.4
     assert closed.touching[0, 0] and closed.clearance.min() >= -1e-6
 
 
