@@ -45,18 +45,24 @@ print(json.dumps({"f": f, "fc": force_closure(p, n, 0.6).tolist(),
 
 def test_the_same_source_gives_the_same_numbers_run_as_plain_python():
     # NUMBA_DISABLE_JIT=1: every njit kernel runs as the Python it is written in
+    import contextlib
+    import io
     import json
     import os
     import subprocess
     import sys
 
-    def run(disable: bool) -> dict:
-        env = dict(os.environ, NUMBA_DISABLE_JIT="1" if disable else "0")
-        out = subprocess.run([sys.executable, "-c", CODE], env=env, capture_output=True,
-                             text=True, check=True, timeout=120)
-        return json.loads(out.stdout)
+    from numba.core import config
 
-    plain, compiled = run(True), run(False)
+    env = dict(os.environ, NUMBA_DISABLE_JIT="1")  # read at import: a fresh process
+    out = subprocess.run([sys.executable, "-c", CODE], env=env, capture_output=True,
+                         text=True, check=True, timeout=120)
+    plain = json.loads(out.stdout)
+    assert not config.DISABLE_JIT    # this process compiles: the compiled numbers here
+    here = io.StringIO()
+    with contextlib.redirect_stdout(here):
+        exec(CODE, {})
+    compiled = json.loads(here.getvalue())
     assert plain["fc"] == compiled["fc"] and 0 < sum(plain["fc"]) < 6
     np.testing.assert_allclose(plain["f"], compiled["f"], rtol=1e-13)
     np.testing.assert_allclose(plain["eps"], compiled["eps"], rtol=1e-10, atol=0.0)
