@@ -44,17 +44,21 @@ def _run(args: list[str]) -> subprocess.Popen:
 
 
 def test_the_parts_compile_disjoint_kernels_that_cover_the_public_calls_then_load():
-    procs = {part: _run(["-m", "graspviz.warm_up", "--part", part, "--list"])
-             for part in warm_up.PARTS}
-    ready = {}
-    for part, proc in procs.items():
-        out, err = proc.communicate(timeout=600)
-        assert proc.returncode == 0, err
-        assert f"part {part!r} ready in" in out
-        ready[part] = {k for k, (n, _, _) in _kernels(out).items() if n > 0}
-        assert ready[part], (part, out)
+    # twice: the first run may compile (an empty cache: a kernel's callees then get
+    # signatures too, in each part that calls them); the second loads, and lists the
+    # entry kernels of each part alone, whatever the cache held before the test
+    for _ in range(2):
+        procs = {part: _run(["-m", "graspviz.warm_up", "--part", part, "--list"])
+                 for part in warm_up.PARTS}
+        ready = {}
+        for part, proc in procs.items():
+            out, err = proc.communicate(timeout=600)
+            assert proc.returncode == 0, err
+            assert f"part {part!r} ready in" in out
+            ready[part] = {k for k, (n, _, _) in _kernels(out).items() if n > 0}
+            assert ready[part], (part, out)
     walks, proofs = ready["walks"], ready["proofs"]
-    assert not walks & proofs                    # each kernel compiled by one process
+    assert not walks & proofs                    # each entry kernel in one part
     public = _run(["-c", PUBLIC_CALLS])
     out, err = public.communicate(timeout=600)
     assert public.returncode == 0, err
