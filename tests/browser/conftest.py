@@ -4,6 +4,14 @@ Tests here are marked ``browser`` and skip only when ``/usr/bin/chromium`` is mi
 (CI installs it with ``apt-get install -y chromium``). Every server fixture is declared
 with :func:`harness.voila_fixture`: the lessons' here (names in
 :data:`harness.SERVED_LESSONS`), a test module's own in that module.
+
+The tour and the lessons are served as a class gets them: by ``course_server``, one
+``graspviz class`` server per pytest session (per xdist worker) serving the whole course,
+with no warm kernel; ``lessonNN_server.url`` is that server's
+``voila/render/NN_name.ipynb``, the address the tour's link to the lesson resolves to
+(``test_class_course.py`` checks the links against it). Each page a test opens runs its
+notebook once; a cell that fails fails the lesson module's fixture (the server's log
+written meanwhile) and the session's.
 """
 
 from __future__ import annotations
@@ -23,6 +31,7 @@ from harness import (
     LESSON07,
     LESSON08,
     TOUR,
+    course_server,
     launch_chromium,
     voila_fixture,
 )
@@ -45,16 +54,19 @@ def pytest_collection_modifyitems(config, items):
 
 #: ``viewer_demo.ipynb`` (the viewer alone, one slider).
 voila_server = voila_fixture(DEMO_NOTEBOOK)
-#: The course overview and the lessons, as :data:`harness.SERVED_LESSONS` lists them.
-tour_server = voila_fixture(TOUR)
-lesson01_server = voila_fixture(LESSON01)
-lesson02_server = voila_fixture(LESSON02)
-lesson03_server = voila_fixture(LESSON03)
-lesson04_server = voila_fixture(LESSON04)
-lesson05_server = voila_fixture(LESSON05)
-lesson06_server = voila_fixture(LESSON06)
-lesson07_server = voila_fixture(LESSON07)
-lesson08_server = voila_fixture(LESSON08)
+#: The whole course, ``graspviz class`` as a class gets it, once per session (worker).
+course_server = pytest.fixture(scope="session")(course_server)
+#: The course overview and the lessons, as :data:`harness.SERVED_LESSONS` lists them,
+#: each at its address on ``course_server``.
+tour_server = voila_fixture(TOUR, on_course=True)
+lesson01_server = voila_fixture(LESSON01, on_course=True)
+lesson02_server = voila_fixture(LESSON02, on_course=True)
+lesson03_server = voila_fixture(LESSON03, on_course=True)
+lesson04_server = voila_fixture(LESSON04, on_course=True)
+lesson05_server = voila_fixture(LESSON05, on_course=True)
+lesson06_server = voila_fixture(LESSON06, on_course=True)
+lesson07_server = voila_fixture(LESSON07, on_course=True)
+lesson08_server = voila_fixture(LESSON08, on_course=True)
 
 
 @pytest.fixture(scope="module")

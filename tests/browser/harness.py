@@ -12,6 +12,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import io
 import json
 import os
@@ -194,29 +195,94 @@ def cell_errors(log: str) -> list[str]:
     return [line for line in log.splitlines() if _CELL_ERROR.search(line)]
 
 
-def voila_fixture(notebook: Path, start: Any = None, **kwargs: Any) -> Any:
+def voila_fixture(notebook: Path, start: Any = None, *, on_course: bool = False,
+                  **kwargs: Any) -> Any:
     """The one way to declare a server fixture: module-scoped, Voila serving ``notebook``
     (``start(notebook, **kwargs)`` builds the server, :class:`VoilaServer` by default),
     stopped with its kernels. Its log is printed at teardown (pytest shows it if a test
     failed), and the teardown fails if a notebook cell raised in any page it served
-    (``lesson05_server = voila_fixture(LESSON05)``)."""
+    (``lesson05_server = voila_fixture(LESSON05)``).
+
+    ``on_course=True``: the notebook is a lesson of the course, served by the session's
+    one course server (the ``course_server`` fixture, ``graspviz class`` serving the
+    whole course, :func:`course_server`); the fixture is a :class:`CourseLesson`, whose
+    ``url`` is the address the tour's link opens, and whose log is the course server's
+    log written while the module ran."""
     import pytest
 
     @pytest.fixture(scope="module")
-    def server():
-        running = (start or VoilaServer)(notebook, **kwargs).start()
-        try:
+    def server(request):
+        if on_course:
+            running = CourseLesson(request.getfixturevalue("course_server"), notebook).start()
+        else:
+            running = (start or VoilaServer)(notebook, **kwargs).start()
+        with serving(running, Path(notebook).name):
             if isinstance(running, ClassServerProcess):
                 running.wait_pool()
             yield running
-        finally:
-            log = running.log_text()
-            print(log[-6000:])
-            running.stop()
-        assert not running.cell_errors, (
-            f"{Path(notebook).name}: a cell failed in a served page:\n" + log[-6000:])
 
     return server
+
+
+@contextlib.contextmanager
+def serving(running: Any, name: str) -> Any:
+    """Run the body, then print the server's log and stop it; fail if a notebook cell
+    raised or timed out in a page it served (its ``cell_errors`` after ``stop``)."""
+    try:
+        yield running
+    finally:
+        log = running.log_text()
+        print(log[-6000:])
+        running.stop()
+    assert not running.cell_errors, f"{name}: a cell failed in a served page:\n" + log[-6000:]
+
+
+class CourseLesson:
+    """One notebook of the course as the course server serves it (a module's view of the
+    session's :class:`ClassServerProcess`): ``url`` is the server's
+    ``voila/render/<notebook>``, the address the tour's link to it resolves to.
+    :meth:`log_text` is the part of the server's log written since :meth:`start` (with
+    ``pytest --dist loadfile`` a worker runs one module at a time, so that part is this
+    module's pages); :meth:`stop` keeps its cell errors in :attr:`cell_errors` and leaves
+    the server running."""
+
+    def __init__(self, course: ClassServerProcess, notebook: Path) -> None:
+        self.course, self.notebook = course, Path(notebook)
+        self.url = f"{course.url}voila/render/{self.notebook.name}"
+        self.cell_errors: list[str] = []
+        self._offset = 0
+
+    def start(self) -> CourseLesson:
+        self._offset = len(self.course.log_text())
+        return self
+
+    def log_text(self) -> str:
+        return self.course.log_text()[self._offset:]
+
+    def stop(self) -> None:
+        self.cell_errors = cell_errors(self.log_text())
+
+
+#: The session's course server (one per pytest worker) that serves the lessons' browser
+#: tests: no warm kernel (each page runs its lesson once, for its test), room for
+#: :data:`COURSE_CAP` kernels (the most pages a lesson module holds at once, and the
+#: closed pages' kernels until the culler ends them :data:`COURSE_CULL` s later), and a
+#: connect grace longer than the slowest lesson's run on a loaded machine (a page connects
+#: to its kernel after every cell ran).
+COURSE_CAP = 12
+COURSE_CULL = 5  # s
+COURSE_GRACE = 900  # s
+
+
+def course_server() -> Any:
+    """The generator behind the session-scoped ``course_server`` fixture
+    (``tests/browser/conftest.py``): ``graspviz class`` serving the whole course
+    (``notebooks/``), stopped with its kernels at the session's end; the teardown fails
+    if a cell failed in any page it served."""
+    running = ClassServerProcess(None, pool=0, lesson_pool=0, cull_idle=COURSE_CULL,
+                                 max_kernels=COURSE_CAP, connect_grace=COURSE_GRACE).start()
+    with serving(running, "the course server"):
+        yield running
 
 
 #: What a page's HTML holds when a cell raised, or left a figure as its value undrawn.
@@ -265,7 +331,8 @@ def holds_for(condition: Any, seconds: float, what: str, step: float = 0.5) -> N
 
 class ClassServerProcess(VoilaServer):
     """``graspviz class [NOTEBOOK] --pool POOL --cull-idle CULL ...`` on 127.0.0.1, a free
-    port; ``notebook=None`` serves the whole course (the lessons' folder).
+    port; ``notebook=None`` serves the whole course (the lessons' folder, or ``root``: a
+    folder of notebooks such as a copy of the lessons).
 
     The command and environment are :func:`graspviz.classroom.build`'s, run as a child
     (instead of ``exec``) so that the test can stop it and its kernels by PID. A notebook
@@ -278,11 +345,13 @@ class ClassServerProcess(VoilaServer):
                  refill_delay: float = classroom.REFILL_DELAY, *,
                  max_kernels: int | None = None,
                  connect_grace: int = classroom.CONNECT_GRACE,
-                 lesson_pool: int = 0) -> None:
-        super().__init__(notebook or classroom.LESSONS_DIR / "00_tour.ipynb", port or free_port())
+                 lesson_pool: int = 0, root: Path | None = None) -> None:
+        folder = Path(root) if root is not None else classroom.LESSONS_DIR
+        super().__init__(notebook or folder / "00_tour.ipynb", port or free_port())
         self.course = notebook is None
         lessons = classroom.LESSONS_DIR.resolve()
-        self.root = None if self.notebook.parent.resolve() == lessons else self.notebook.parent
+        self.root = (Path(root) if root is not None else None if
+                     self.notebook.parent.resolve() == lessons else self.notebook.parent)
         self.pool, self.cull_idle, self.refill_delay = pool, cull_idle, refill_delay
         self.max_kernels, self.connect_grace = max_kernels, connect_grace
         self.lesson_pool = lesson_pool
