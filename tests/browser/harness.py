@@ -4,7 +4,9 @@
   and stops it *and its kernels* by PID; :class:`ClassServerProcess` starts
   ``graspviz class`` the same way.
 * :func:`voila_fixture` (and :func:`class_fixture`) is the one way a test declares a
-  server fixture; :func:`wait_until` and :func:`holds_for` poll with a deadline.
+  server fixture; with ``on_course=True`` the notebook is served by the session's one
+  course server (:func:`course_server`, a :class:`CourseLesson` view of it);
+  :func:`wait_until` and :func:`holds_for` poll with a deadline.
 * :func:`launch_chromium` starts Debian's Chromium through Playwright (SwiftShader GL).
 * :func:`open_demo`, :func:`viewer_pixels`, :func:`measure_slider_latency` do the
   measuring on the ``viewer_demo.ipynb`` page.

@@ -1,24 +1,39 @@
 """The class server opened to a room (issue 20): hostile-client probes and the whole course.
 
-One ``graspviz class`` server serving the whole course (a warm tour kernel for each of
-the :data:`TOUR_PAGES` tour pages opened, no warm kernel for the other lessons, so that
-each lesson runs once, for the student who opens it; a cap of :data:`CAP` kernels, short
-grace and idle times) answers, in order:
+What is proven where (each notebook runs once per CI run: no page here runs a lesson):
 
-* HTTP probes as a client with no login sends them: the URLs it answers with 200 are
-  exactly :data:`SERVED`; everything else (template files, ``/voila/files/``, Jupyter's
-  own pages, path traversal, a symbolic link, a notebook outside the course) is 403 or 404
-  from our template, with no outside link; the kernel REST endpoints refuse writes (on
-  the kernel of one tour page, :func:`tour_page`, which the next probe drives too);
-* a websocket client that drives Save HTML as the page would (the widgets' comm messages,
-  in the page's websocket protocol; a client offering no subprotocol is refused): the
-  kernel sends the page back as a download and no file appears on the server; code sent
-  in an ``execute_request`` is dropped;
-* a student in Chromium who opens the course index, then the tour (from its warm kernel),
-  clicks every lesson link of the tour (each lesson in a tab of its own, as a student
-  keeping the tour open does), finds in each lesson a link back to the tour (its target is
-  the tour's own address) and comes back by the last lesson's: every page draws, each on
-  a kernel of its own, no request leaves the machine and no request fails.
+* **Each lesson on a course server** (the lessons' own browser tests,
+  ``test_lessonNN_browser.py`` and ``test_tour_browser.py``): their fixtures are
+  ``graspviz class`` serving the whole course (``conftest.py``'s ``course_server``), and
+  each drives its lesson at ``voila/render/NN_name.ipynb`` of that server: that address
+  serves a working lesson whose cells all ran.
+* **The links between the lessons** (this module, :func:`test_a_student_follows_the_whole_course`):
+  one ``graspviz class`` server serving a copy of the course (the same command, built the
+  same way, its folder a copy so that the probes' planted files disturb no other test)
+  with a warm tour kernel for each of the :data:`TOUR_PAGES` tour pages opened and no warm
+  lesson. A student in Chromium opens the course index, then the tour (warm), and
+  ctrl-clicks every lesson link of the tour, each opening a tab: the request each click
+  makes is recorded by a route and answered with a stub (the lesson's own Markdown cells
+  as nbconvert renders them to HTML, no kernel). The requests are exactly
+  ``course.url + "voila/render/" + lesson``, every lesson in order: the addresses the
+  lessons' own tests drive. In each stub tab the browser resolves the lesson's link back
+  to the tour to the tour's own address (:func:`test_every_lesson_links_back_to_the_tour`
+  checks the same links statically from the notebooks, without a browser), and the last
+  lesson's link is clicked for real: the tour opens again from its warm pool, draws, its
+  Font Awesome icons come from this server, and a Step press comes back from its kernel.
+  No request leaves the machine and none fails.
+* **What a client with no login can reach** (this module, on the same server): the URLs
+  it answers with 200 are exactly :data:`SERVED`; everything else (template files,
+  ``/voila/files/``, Jupyter's own pages, path traversal, a symbolic link, a notebook
+  outside the course) is 403 or 404 from our template, with no outside link; the kernel
+  REST endpoints refuse writes (on the kernel of one tour page, :func:`tour_page`, which
+  the next probe drives too);
+* **Save HTML over the websocket** (the widgets' comm messages, in the page's websocket
+  protocol; a client offering no subprotocol is refused): the kernel sends the page back
+  as a download; no file of the (unique, uuid) names asked for appears under the repo,
+  the served folder, the server's working folder or the temp folder; code sent in an
+  ``execute_request`` is dropped. The names are unique, so other tests writing files
+  meanwhile cannot disturb the check: nothing here is ``serial``.
 
 A second server, :data:`LIGHT_PAGE` with a cap of :data:`STORM_CAP` kernels, takes a
 storm of twice the cap in parallel page loads and the cap's number of reloads: kernels
@@ -33,6 +48,8 @@ import json
 import os
 import queue
 import re
+import shutil
+import tempfile
 import threading
 import time
 import urllib.error
@@ -40,24 +57,33 @@ import urllib.request
 import uuid
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
+from urllib.parse import urljoin
 
+import nbformat
 import pytest
-from harness import REPO, VIEWER, _descendants, class_fixture, wait_until
+from harness import (
+    REPO,
+    VIEWER,
+    ClassServerProcess,
+    _descendants,
+    class_fixture,
+    serving,
+    wait_until,
+)
 from harness import page_kernel_id as page_kernel
-from test_class_offline import LIGHT_PAGE, guarded_page
+from test_class_offline import ICONS, LIGHT_PAGE, button, guarded_page
 
 from graspviz import classroom
 
 pytestmark = pytest.mark.browser
-#: the course's tests: no file may change in the served folder while they run (the Save
-#: HTML probe compares it), so no other test runs meanwhile
-SERIAL = pytest.mark.serial
 
 #: Tour pages the module opens: one over HTTP (the probes), the walk's first and its last
 #: (back from a lesson). The tour's warm pool holds that many, and is not refilled (the
 #: longest refill delay): every tour page is served warm and no tour runs for nobody.
 TOUR_PAGES = 3
-CAP = 10  # kernels: the warm tours and room for the walk's lesson pages (two at a time)
+#: kernels: the warm tours, and a kernel for each lesson page the walk opens (each of
+#: them runs no code: they are not all culled yet when the next opens)
+CAP = TOUR_PAGES + len(classroom.lessons()) - 1
 GRACE = 30  # s: a kernel no page connected to (a loaded 2-core machine needs it)
 CULL_IDLE = 5  # s: a closed page's kernel
 LESSONS = classroom.lessons()
@@ -76,9 +102,38 @@ SERVED = [
 ]
 
 
-course = class_fixture(None, pool=TOUR_PAGES, cull_idle=CULL_IDLE,
-                       refill_delay=classroom.REFILL_RANGE[1], max_kernels=CAP,
-                       connect_grace=GRACE, lesson_pool=0)
+def copy_of_the_course() -> Path:
+    """A temporary folder laid out as the repository around the course: ``notebooks/``
+    (a copy of every lesson), ``README.md``, ``pyproject.toml`` and
+    ``tests/browser/viewer_demo.ipynb`` (copies: what the path-traversal probes aim at
+    exists beside the served folder, as in the repository). Returns the folder."""
+    top = Path(tempfile.mkdtemp(prefix="graspviz-course-"))
+    (top / "notebooks").mkdir()
+    for name in LESSONS:
+        shutil.copy2(classroom.LESSONS_DIR / name, top / "notebooks" / name)
+    for rel in ("README.md", "pyproject.toml", "tests/browser/viewer_demo.ipynb"):
+        (top / rel).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(REPO / rel, top / rel)
+    return top
+
+
+@pytest.fixture(scope="module")
+def course():
+    """``graspviz class`` serving a copy of the whole course (:func:`copy_of_the_course`):
+    :data:`TOUR_PAGES` warm tours (never refilled), no warm lesson, a cap of :data:`CAP`
+    kernels; its ``top`` is the copy's folder, removed at the end."""
+    top = copy_of_the_course()
+    try:
+        running = ClassServerProcess(None, pool=TOUR_PAGES, cull_idle=CULL_IDLE,
+                                     refill_delay=classroom.REFILL_RANGE[1],
+                                     max_kernels=CAP, connect_grace=GRACE, lesson_pool=0,
+                                     root=top / "notebooks").start()
+        running.top = top
+        with serving(running, "the course (a copy)"):
+            running.wait_pool()
+            yield running
+    finally:
+        shutil.rmtree(top, ignore_errors=True)
 
 
 def get(url: str, timeout: float = 120.0, method: str = "GET",
@@ -92,22 +147,21 @@ def get(url: str, timeout: float = 120.0, method: str = "GET",
         return exc.code, exc.url, exc.read().decode(errors="replace")
 
 
-def files_under(*roots: Path) -> dict[str, float]:
-    """Every file (and link) under ``roots`` with its modification time."""
-    out = {}
+def files_named(names: set[str], *roots: Path) -> set[str]:
+    """Every file (or link) under ``roots`` whose name is one of ``names`` (``.git``
+    folders skipped)."""
+    out = set()
     for root in roots:
-        for dirpath, _dirs, names in os.walk(root):
-            for n in names:
-                p = os.path.join(dirpath, n)
-                out[p] = os.lstat(p).st_mtime
+        for dirpath, dirs, files in os.walk(root):
+            dirs[:] = [d for d in dirs if d != ".git"]
+            out |= {os.path.join(dirpath, n) for n in files if n in names}
     return out
 
 
 # -- HTTP probes ------------------------------------------------------------------------------
-@SERIAL
 def test_only_the_course_is_served(course):
     base = course.url
-    nb = REPO / "notebooks"
+    nb = course.root  # the copy's notebooks/: the planted files disturb no other test
     planted = [nb / "probe_secret.svg", nb / "probe_sub" / "secret.png", nb / "probe_link.ipynb"]
     status, _, index = get(base)
     assert status == 200 and "https://" not in index
@@ -172,7 +226,6 @@ def tour_page(course) -> tuple[str, str]:
     return page, kernel
 
 
-@SERIAL
 def test_kernel_rest_endpoints_refuse_writes(course, tour_page):
     _, kernel = tour_page
     assert course.kernel_exists(kernel)
@@ -260,13 +313,21 @@ class Channels:
                 yield got
 
 
-@SERIAL
 def test_save_html_through_the_websocket_writes_no_file(course, tour_page):
-    watched = (REPO / "notebooks", REPO / "tests", Path.home())
-    before = files_under(REPO / "notebooks", REPO / "tests")
-    top = set(os.listdir(REPO)) | set(os.listdir(Path.home()))
     import websocket
 
+    token = uuid.uuid4().hex[:12]  # names no other test writes: parallel runs cannot disturb
+    names = [f"probe_{token}.html", f"../probe_up_{token}.html",
+             f"x{token}\u202elmth.exe.html", "con.html", f"/tmp/probe_abs_{token}.html"]
+    pwned = f"/tmp/graspviz_probe_pwned_{token}"
+    bases = {os.path.basename(n) for n in names} | {os.path.basename(pwned)}
+    # where a write could land: the repo, the served folder and the copy around it, the
+    # server's (and its kernels') working folder, the temp folder, the home folder's top
+    roots = [REPO, course.top, course.root, course.notebook.parent,
+             Path(tempfile.gettempdir())]
+    before = files_named(bases, *roots)
+    assert before <= {p for p in before if p.endswith("con.html")}, before
+    home_before = set(os.listdir(Path.home())) & bases
     _, kernel = tour_page
     with pytest.raises(websocket.WebSocketBadStatusException) as legacy:
         Channels(course.url, kernel, protocol=None)  # Jupyter's legacy protocol: refused
@@ -294,12 +355,10 @@ def test_save_html_through_the_websocket_writes_no_file(course, tour_page):
         name = [c for c, s in states.items() if "graspviz-save-name" in s.get("_dom_classes", [])]
         assert save and name, "the tour's Save HTML widgets were not found"
         # code sent to the kernel is dropped by the server (no reply, no file)
-        ch.send("execute_request", {"code": "open('/tmp/graspviz_probe_pwned', 'w')",
+        ch.send("execute_request", {"code": f"open({pwned!r}, 'w')",
                                     "silent": False, "store_history": False,
                                     "user_expressions": {}, "allow_stdin": False})
         downloads, refusals, seen = [], [], []
-        names = ["probe_one.html", "../probe_up.html", "x\u202elmth.exe.html", "con.html",
-                 "/tmp/probe_abs.html"]
         for typed in names:
             ch.send("comm_msg", {"comm_id": name[0], "data": {
                 "method": "update", "state": {"value": typed}, "buffer_paths": []}})
@@ -326,28 +385,58 @@ def test_save_html_through_the_websocket_writes_no_file(course, tour_page):
                 pytest.fail(f"the kernel did not finish the click for {typed!r}: {seen[-5:]}")
         # the valid names came back as downloads holding the page; the others were refused
         sent = [n for n, _ in downloads]
-        assert sent == ["probe_one.html", "con.html"], (sent, [x for x in seen if x[0] != "status"])
+        assert sent == [names[0], "con.html"], (sent, [x for x in seen if x[0] != "status"])
         assert refusals == [n for n in names if n not in sent], (refusals, seen)
         for _, buffers in downloads:
             assert b"<html" in buffers[0][:3000].lower() and len(buffers[0]) > 10_000
     finally:
         ch.ws.close()
     # every click was handled (idle) before this point: a write would be on disk already
-    after = files_under(REPO / "notebooks", REPO / "tests")
-    assert after == before, set(after) ^ set(before)
-    assert set(os.listdir(REPO)) | set(os.listdir(Path.home())) == top, watched
-    assert not Path("/tmp/graspviz_probe_pwned").exists()
-    assert not Path("/tmp/probe_abs.html").exists()
+    after = files_named(bases, *roots)
+    assert after == before, after - before
+    assert set(os.listdir(Path.home())) & bases == home_before
+    assert not Path(pwned).exists()
 
 
 # -- the course in a browser -----------------------------------------------------------------
-@SERIAL
+def markdown_only(lesson: str) -> nbformat.NotebookNode:
+    """``lesson``'s notebook with its Markdown cells only (its text and links, as written;
+    no code cell): what the walk's copy of the course serves under the lesson's name."""
+    nb = nbformat.read(classroom.LESSONS_DIR / lesson, as_version=4)
+    nb.cells = [c for c in nb.cells if c.cell_type == "markdown"]
+    return nb
+
+
+def test_every_lesson_links_back_to_the_tour():
+    """Statically, from the notebooks: each lesson's Markdown, rendered to HTML by
+    nbconvert (as Voila renders it), holds a link whose target, resolved against the
+    lesson's address on a course server, is the tour's address."""
+    from nbconvert.filters.markdown import markdown2html
+
+    base = "http://127.0.0.1:8866/"
+    for lesson in LESSONS[1:]:
+        html = markdown2html("\n\n".join(c.source for c in markdown_only(lesson).cells))
+        hrefs = re.findall(r'<a\s[^>]*href="([^"]+)"', html)
+        targets = {urljoin(base + "voila/render/" + lesson, h) for h in hrefs}
+        assert base + TOUR in targets, (lesson, hrefs)
+
+
 def test_a_student_follows_the_whole_course(course, browser):
+    """The walk: the tour's links, the lessons' links back, one real click back to the
+    tour. In the walk's copy of the course each lesson is its Markdown cells only
+    (:func:`markdown_only`, written before the walk): Voila serves and renders it as the
+    lesson (its name, its text and links) but runs no lesson code. (A route cannot stand in
+    for the lesson's page: Playwright does not see the first request of a tab a ctrl-click
+    opens.)"""
+    for lesson in LESSONS[1:]:
+        nbformat.write(markdown_only(lesson), course.root / lesson)
     page, outside = guarded_page(browser)
     context = page.context  # its tabs share the guard (a route on the context)
     failed: list[str] = []
     context.on("response", lambda r: failed.append(f"{r.status} {r.url}")
                if r.status >= 400 else None)
+    loaded: list[str] = []
+    context.on("request", lambda r: loaded.append(r.url))
     t0 = time.monotonic()
     page.goto(course.url, timeout=60_000)
     page.click("a[href$='/voila/render/00_tour.ipynb']")
@@ -356,44 +445,53 @@ def test_a_student_follows_the_whole_course(course, browser):
     assert tour_url == course.url + TOUR
     # the tour comes from its warm pool, in the course's folder mode (the pools are keyed
     # by the lessons' names, as Voila names them)
-    assert f"Using pre-heated kernel: {page_kernel(page)} for 00_tour.ipynb" in course.log_text()
+    first = page_kernel(page)
+    assert f"Using pre-heated kernel: {first} for 00_tour.ipynb" in course.log_text()
     hrefs = page.eval_on_selector_all(
         "a[href$='.ipynb']", "els => [...new Set(els.map(e => e.getAttribute('href')))]")
     lessons = [h for h in hrefs if h != "00_tour.ipynb"]
     assert lessons == LESSONS[1:], hrefs  # the tour links every lesson, in order
-    drawn, kernels = {}, {page_kernel(page)}
-    # two tabs at a time: one lesson's kernel runs while the other's page draws
-    batches = [lessons[i:i + 2] for i in range(0, len(lessons), 2)]
-    for batch in batches:
-        tabs = []
-        for href in batch:
-            with context.expect_page() as opened:  # the student's click opens a tab
-                page.click(f"a[href='{href}'] >> nth=0", modifiers=["Control"])
-            tabs.append((href, opened.value))
-        for href, tab in tabs:
-            tab.bring_to_front()  # the student looks at it (a background tab does not draw)
-            tab.wait_for_url(re.compile(rf"/voila/render/{re.escape(href)}$"),
-                             timeout=60_000, wait_until="commit")
-            # the lesson runs in a kernel started for this page (a heavy lesson on a loaded
-            # machine needs minutes; the bound is for a hang, not a speed target)
-            tab.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=360_000)
-            kernels.add(page_kernel(tab))
-            drawn[href] = round(time.monotonic() - t0, 1)
-            back = tab.locator("a[href='00_tour.ipynb']")
-            assert back.count() >= 1, f"{href} has no link back to the tour"
-            # the link's target as the browser resolves it: the tour the student came from
-            assert back.last.evaluate("a => a.href") == tour_url, href
-        last = batch is batches[-1]
-        for _, tab in tabs[:-1] if last else tabs:
+    mark = len(course.log_text())
+    opened_at, tab = [], None
+    for href in lessons:
+        with context.expect_page() as opened:  # the student's click opens a tab
+            page.click(f"a[href='{href}'] >> nth=0", modifiers=["Control"])
+        if tab is not None:
             tab.close(run_before_unload=True)
-    tab = tabs[-1][1]
+        tab = opened.value
+        tab.bring_to_front()  # the student looks at it
+        tab.wait_for_load_state("load", timeout=120_000)  # Voila has sent every cell
+        opened_at.append(tab.url)
+        back = tab.locator("a[href='00_tour.ipynb']")
+        assert back.count() >= 1, f"{href} has no link back to the tour"
+        # the link's target as the browser resolves it: the tour the student came from
+        assert back.last.evaluate("a => a.href") == tour_url, href
+    # each click opened exactly the address the lesson's own test drives, in order, and
+    # the server was asked for each lesson once (it logs every notebook it renders)
+    assert opened_at == [course.url + "voila/render/" + h for h in lessons], opened_at
+    rendered = re.findall(r"Notebook (\S+\.ipynb) is not trusted", course.log_text()[mark:])
+    assert rendered == lessons, rendered
     tab.locator("a[href='00_tour.ipynb']").last.click()  # back by the last lesson's link
     tab.wait_for_url(tour_url, timeout=60_000, wait_until="commit")
     tab.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=150_000)
-    kernels.add(page_kernel(tab))
+    again = page_kernel(tab)
+    assert again != first  # a page of its own, from the warm pool too
+    assert f"Using pre-heated kernel: {again} for 00_tour.ipynb" in course.log_text()
+    # the class page works offline: Font Awesome from this server, loaded and drawn ...
+    icons = tab.evaluate(ICONS)
+    assert len(icons) >= 4, icons
+    for icon in icons:
+        assert icon["family"].startswith("Font Awesome") and icon["loaded"], icon
+        assert icon["glyph"] not in ("none", "normal", '""') and icon["width"] > 4, icon
+    # ... and a button press reaches the kernel and comes back (Step runs the first stage)
+    button(tab, "Reset").click()
+    button(tab, "Step").click()
+    tab.wait_for_selector("text=/step: .*: done in/", timeout=60_000)
     tab.wait_for_load_state("networkidle")  # what the last page loads is in the lists
-    print(f"course walk: lessons drawn at {drawn} s; {time.monotonic() - t0:.0f} s in all")
-    assert len(kernels) == len(lessons) + 2, kernels  # a kernel of its own for every page
+    print(f"course walk: {len(lessons)} lesson links and back in "
+          f"{time.monotonic() - t0:.0f} s")
+    local_css = f"voila/templates/{classroom.TEMPLATE_NAME}/static/fontawesome/css/"
+    assert any(local_css in u for u in loaded) and any(".woff2" in u for u in loaded)
     assert outside == [], outside
     assert failed == [], failed
     assert "the class is full" not in course.log_text()

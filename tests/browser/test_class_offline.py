@@ -1,10 +1,12 @@
-"""No request leaves the machine (issue 15): the class server's page works offline.
+"""No request leaves the machine (issue 15): the guard, and its control.
 
-Every request the page makes goes through ``page.route("**/*")``: those to 127.0.0.1 /
-localhost go on, any other is aborted and recorded, and the test fails on any. The page is
-the tour as ``bash scripts/class`` serves it; it must render its viewer, take a button
-press (its kernel answers), and draw the buttons' Font Awesome icons from the local copy.
-A control run with Voila's stock template shows the same check does catch a CDN request.
+:func:`guarded_page` sends every request a page (and the tabs it opens) makes through a
+route: those to 127.0.0.1 / localhost go on, any other is aborted and recorded, and a
+test fails on any. ``test_class_course.py``'s walk opens the class server's tour in such
+a page (it renders its viewer, takes a button press, and draws the buttons' Font Awesome
+icons, :data:`ICONS`, from the server's local copy), so the class page works offline.
+Here a control run with Voila's stock template shows the same guard does catch a CDN
+request.
 """
 
 from __future__ import annotations
@@ -14,7 +16,7 @@ from pathlib import Path
 from urllib.parse import urlsplit
 
 import pytest
-from harness import TOUR, VIEWER, VoilaServer, class_fixture
+from harness import VoilaServer
 
 from graspviz import classroom
 
@@ -49,12 +51,6 @@ def button(page, text: str):
                         has_text=re.compile(rf"^\s*{re.escape(text)}\s*$")).first
 
 
-#: The tour, served as ``bash scripts/class`` serves it (one warm kernel). The test takes
-#: that kernel only, so its refill waits past the module's end (the longest delay allowed)
-#: rather than run the tour again for nobody.
-class_tour = class_fixture(TOUR, pool=1, refill_delay=classroom.REFILL_RANGE[1])
-
-
 ICONS = """async () => {
   await document.fonts.ready;
   const loaded = new Set(Array.from(document.fonts).filter(f => f.status === 'loaded')
@@ -66,31 +62,6 @@ ICONS = """async () => {
             width: i.getBoundingClientRect().width};
   });
 }"""
-
-
-def test_the_class_page_makes_no_request_off_the_machine(class_tour, browser):
-    page, outside = guarded_page(browser)
-    requests: list[str] = []
-    page.on("request", lambda r: requests.append(r.url))
-    page.goto(class_tour.url, timeout=120_000)
-    page.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=120_000)
-    assert "Using pre-heated kernel" in class_tour.log_text()  # the warm pool served it
-    # the buttons' icons: Font Awesome from this server, loaded, drawn with a width
-    icons = page.evaluate(ICONS)
-    assert len(icons) >= 4, icons
-    for icon in icons:
-        assert icon["family"].startswith("Font Awesome") and icon["loaded"], icon
-        assert icon["glyph"] not in ("none", "normal", '""') and icon["width"] > 4, icon
-    local_css = f"voila/templates/{classroom.TEMPLATE_NAME}/static/fontawesome/css/"
-    assert any(local_css in u for u in requests) and any(".woff2" in u for u in requests)
-    # a button press reaches the kernel and comes back (Step runs the first stage)
-    button(page, "Reset").click()
-    button(page, "Step").click()
-    page.wait_for_selector("text=/step: .*: done in/", timeout=60_000)
-    page.wait_for_load_state("networkidle")  # whatever the press triggers has loaded
-    assert outside == [], outside
-    assert len(requests) > 20  # the page did load its scripts (through the route)
-    page.close()
 
 
 def test_the_check_catches_voila_s_stock_cdn_link(browser):
