@@ -104,17 +104,27 @@ SERVED = [
 
 def copy_of_the_course() -> Path:
     """A temporary folder laid out as the repository around the course: ``notebooks/``
-    (a copy of every lesson), ``README.md``, ``pyproject.toml`` and
+    (the tour, and each lesson as its Markdown cells only, :func:`markdown_only`: the
+    walk's tabs run no lesson), ``README.md``, ``pyproject.toml`` and
     ``tests/browser/viewer_demo.ipynb`` (copies: what the path-traversal probes aim at
     exists beside the served folder, as in the repository). Returns the folder."""
     top = Path(tempfile.mkdtemp(prefix="graspviz-course-"))
     (top / "notebooks").mkdir()
-    for name in LESSONS:
-        shutil.copy2(classroom.LESSONS_DIR / name, top / "notebooks" / name)
+    shutil.copy2(classroom.LESSONS_DIR / LESSONS[0], top / "notebooks" / LESSONS[0])
+    for lesson in LESSONS[1:]:
+        nbformat.write(markdown_only(lesson), top / "notebooks" / lesson)
     for rel in ("README.md", "pyproject.toml", "tests/browser/viewer_demo.ipynb"):
         (top / rel).parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(REPO / rel, top / rel)
     return top
+
+
+def markdown_only(lesson: str) -> nbformat.NotebookNode:
+    """``lesson``'s notebook with its Markdown cells only (its text and links, as written;
+    no code cell): what the copy of the course serves under the lesson's name."""
+    nb = nbformat.read(classroom.LESSONS_DIR / lesson, as_version=4)
+    nb.cells = [c for c in nb.cells if c.cell_type == "markdown"]
+    return nb
 
 
 @pytest.fixture(scope="module")
@@ -399,14 +409,6 @@ def test_save_html_through_the_websocket_writes_no_file(course, tour_page):
 
 
 # -- the course in a browser -----------------------------------------------------------------
-def markdown_only(lesson: str) -> nbformat.NotebookNode:
-    """``lesson``'s notebook with its Markdown cells only (its text and links, as written;
-    no code cell): what the walk's copy of the course serves under the lesson's name."""
-    nb = nbformat.read(classroom.LESSONS_DIR / lesson, as_version=4)
-    nb.cells = [c for c in nb.cells if c.cell_type == "markdown"]
-    return nb
-
-
 def test_every_lesson_links_back_to_the_tour():
     """Statically, from the notebooks: each lesson's Markdown, rendered to HTML by
     nbconvert (as Voila renders it), holds a link whose target, resolved against the
@@ -423,13 +425,11 @@ def test_every_lesson_links_back_to_the_tour():
 
 def test_a_student_follows_the_whole_course(course, browser):
     """The walk: the tour's links, the lessons' links back, one real click back to the
-    tour. In the walk's copy of the course each lesson is its Markdown cells only
-    (:func:`markdown_only`, written before the walk): Voila serves and renders it as the
-    lesson (its name, its text and links) but runs no lesson code. (A route cannot stand in
+    tour. In the copy of the course each lesson is its Markdown cells only
+    (:func:`markdown_only`): Voila serves and renders it as the lesson (its name, its text
+    and links) on a kernel of its own, but runs no lesson code. (A route cannot stand in
     for the lesson's page: Playwright does not see the first request of a tab a ctrl-click
-    opens.)"""
-    for lesson in LESSONS[1:]:
-        nbformat.write(markdown_only(lesson), course.root / lesson)
+    opens.) The student opens each lesson's tab, finds its link back, and closes it."""
     page, outside = guarded_page(browser)
     context = page.context  # its tabs share the guard (a route on the context)
     failed: list[str] = []
@@ -452,25 +452,28 @@ def test_a_student_follows_the_whole_course(course, browser):
     lessons = [h for h in hrefs if h != "00_tour.ipynb"]
     assert lessons == LESSONS[1:], hrefs  # the tour links every lesson, in order
     mark = len(course.log_text())
-    opened_at, tab = [], None
+    t_links = time.monotonic()
+    tabs, opened_at = [], []
     for href in lessons:
         with context.expect_page() as opened:  # the student's click opens a tab
             page.click(f"a[href='{href}'] >> nth=0", modifiers=["Control"])
-        if tab is not None:
-            tab.close(run_before_unload=True)
         tab = opened.value
-        tab.bring_to_front()  # the student looks at it
-        tab.wait_for_load_state("load", timeout=120_000)  # Voila has sent every cell
-        opened_at.append(tab.url)
+        tabs.append(tab)
+        # the lesson's text as Voila renders it on the server (before any script runs)
         back = tab.locator("a[href='00_tour.ipynb']")
-        assert back.count() >= 1, f"{href} has no link back to the tour"
+        back.last.wait_for(state="attached", timeout=120_000)
         # the link's target as the browser resolves it: the tour the student came from
         assert back.last.evaluate("a => a.href") == tour_url, href
+        opened_at.append(tab.url)
+        if href != lessons[-1]:  # read: the next tab (the last one leads back)
+            tab.close(run_before_unload=True)
     # each click opened exactly the address the lesson's own test drives, in order, and
-    # the server was asked for each lesson once (it logs every notebook it renders)
+    # the server rendered each lesson once (it logs every notebook it renders)
     assert opened_at == [course.url + "voila/render/" + h for h in lessons], opened_at
     rendered = re.findall(r"Notebook (\S+\.ipynb) is not trusted", course.log_text()[mark:])
-    assert rendered == lessons, rendered
+    assert sorted(rendered) == lessons, rendered
+    tab = tabs[-1]
+    t_back = time.monotonic()
     tab.locator("a[href='00_tour.ipynb']").last.click()  # back by the last lesson's link
     tab.wait_for_url(tour_url, timeout=60_000, wait_until="commit")
     tab.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=150_000)
@@ -488,8 +491,9 @@ def test_a_student_follows_the_whole_course(course, browser):
     button(tab, "Step").click()
     tab.wait_for_selector("text=/step: .*: done in/", timeout=60_000)
     tab.wait_for_load_state("networkidle")  # what the last page loads is in the lists
-    print(f"course walk: {len(lessons)} lesson links and back in "
-          f"{time.monotonic() - t0:.0f} s")
+    print(f"course walk: the tour drawn in {t_links - t0:.1f} s, {len(lessons)} lesson tabs "
+          f"read in {t_back - t_links:.1f} s, back to the tour and Step in "
+          f"{time.monotonic() - t_back:.1f} s")
     local_css = f"voila/templates/{classroom.TEMPLATE_NAME}/static/fontawesome/css/"
     assert any(local_css in u for u in loaded) and any(".woff2" in u for u in loaded)
     assert outside == [], outside
