@@ -235,6 +235,9 @@ def serving(running: Any, name: str) -> Any:
     finally:
         log = running.log_text()
         print(log[-6000:])
+        # every kernel a Voila server starts runs one notebook (a page's, or a warm one)
+        print(f"{name}: {len(re.findall(r'Kernel started: ', log))} kernel(s) started, each "
+              f"running its notebook once")
         running.stop()
     assert not running.cell_errors, f"{name}: a cell failed in a served page:\n" + log[-6000:]
 
