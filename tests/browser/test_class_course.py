@@ -26,8 +26,8 @@ What is proven where (each notebook runs once per CI run: no page here runs a le
   it answers with 200 are exactly :data:`SERVED`; everything else (template files,
   ``/voila/files/``, Jupyter's own pages, path traversal, a symbolic link, a notebook
   outside the course) is 403 or 404 from our template, with no outside link; the kernel
-  REST endpoints refuse writes (on the kernel of one tour page, :func:`tour_page`, which
-  the next probe drives too);
+  REST endpoints refuse writes (on the kernel of the student's tour page,
+  :func:`student`, which the next probe drives too and the walk starts from);
 * **Save HTML over the websocket** (the widgets' comm messages, in the page's websocket
   protocol; a client offering no subprotocol is refused): the kernel sends the page back
   as a download; no file of the (unique, uuid) names asked for appears under the repo,
@@ -56,7 +56,9 @@ import urllib.error
 import urllib.request
 import uuid
 from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 from urllib.parse import urljoin
 
 import nbformat
@@ -77,10 +79,11 @@ from graspviz import classroom
 
 pytestmark = pytest.mark.browser
 
-#: Tour pages the module opens: one over HTTP (the probes), the walk's first and its last
-#: (back from a lesson). The tour's warm pool holds that many, and is not refilled (the
-#: longest refill delay): every tour page is served warm and no tour runs for nobody.
-TOUR_PAGES = 3
+#: Tour pages the module opens: the student's (:func:`student`: the probes drive its
+#: kernel, the walk starts on it) and the walk's last (back from a lesson). The tour's
+#: warm pool holds that many, and is not refilled (the longest refill delay): every tour
+#: page is served warm and no tour runs for nobody.
+TOUR_PAGES = 2
 #: kernels: the warm tours, and a kernel for each lesson page the walk opens (each of
 #: them runs no code: they are not all culled yet when the next opens)
 CAP = TOUR_PAGES + len(classroom.lessons()) - 1
@@ -225,15 +228,47 @@ def _kernel_of(page_html: str) -> str:
     return json.loads(config.group(1))["kernelId"]
 
 
+@dataclass
+class TourTab:
+    """The student's first page: the course index, then the tour by its link (guarded:
+    requests off the machine are aborted and listed in ``outside``); ``failed`` lists
+    the responses >= 400 of the page and the tabs it opens, ``loaded`` every request."""
+
+    page: Any
+    outside: list[str]
+    failed: list[str]
+    loaded: list[str]
+    kernel: str
+    seconds: float  # the index, then the tour drawn (s)
+
+
 @pytest.fixture(scope="module")
-def tour_page(course) -> tuple[str, str]:
-    """One tour page fetched over HTTP (no browser): its HTML and its kernel's id. The
-    kernel is the tour's warm one, so its widgets exist before any page connects."""
-    status, _, page = get(course.url + TOUR)
-    assert status == 200
-    kernel = _kernel_of(page)
+def student(course, browser) -> TourTab:
+    """The student's tour page, which the probes and the walk share (a tour page runs the
+    tour: one page, one run). Its kernel is one of the tour's warm ones. Downloads are
+    refused (the Save HTML probe's downloads reach the page too: none is saved)."""
+    page, outside = guarded_page(browser, accept_downloads=False)
+    context = page.context  # its tabs share the guard (a route on the context)
+    failed: list[str] = []
+    loaded: list[str] = []
+    context.on("response", lambda r: failed.append(f"{r.status} {r.url}")
+               if r.status >= 400 else None)
+    context.on("request", lambda r: loaded.append(r.url))
+    t0 = time.monotonic()
+    page.goto(course.url, timeout=60_000)
+    page.click("a[href$='/voila/render/00_tour.ipynb']")
+    page.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=120_000)
+    yield TourTab(page, outside, failed, loaded, page_kernel(page), time.monotonic() - t0)
+    context.close()
+
+
+@pytest.fixture(scope="module")
+def tour_page(course, student) -> tuple[str, str]:
+    """The student's tour page as the probes use it: its HTML and its kernel's id. The
+    kernel is the tour's warm one (its widgets existed before the page connected)."""
+    kernel = student.kernel
     assert f"Using pre-heated kernel: {kernel} for 00_tour.ipynb" in course.log_text()
-    return page, kernel
+    return student.page.content(), kernel
 
 
 def test_kernel_rest_endpoints_refuse_writes(course, tour_page):
@@ -423,30 +458,22 @@ def test_every_lesson_links_back_to_the_tour():
         assert base + TOUR in targets, (lesson, hrefs)
 
 
-def test_a_student_follows_the_whole_course(course, browser):
+def test_a_student_follows_the_whole_course(course, student):
     """The walk: the tour's links, the lessons' links back, one real click back to the
     tour. In the copy of the course each lesson is its Markdown cells only
     (:func:`markdown_only`): Voila serves and renders it as the lesson (its name, its text
     and links) on a kernel of its own, but runs no lesson code. (A route cannot stand in
     for the lesson's page: Playwright does not see the first request of a tab a ctrl-click
     opens.) The student opens each lesson's tab, finds its link back, and closes it."""
-    page, outside = guarded_page(browser)
-    context = page.context  # its tabs share the guard (a route on the context)
-    failed: list[str] = []
-    context.on("response", lambda r: failed.append(f"{r.status} {r.url}")
-               if r.status >= 400 else None)
-    loaded: list[str] = []
-    context.on("request", lambda r: loaded.append(r.url))
-    t0 = time.monotonic()
-    page.goto(course.url, timeout=60_000)
-    page.click("a[href$='/voila/render/00_tour.ipynb']")
-    page.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=120_000)
+    page, outside, failed, loaded = student.page, student.outside, student.failed, student.loaded
+    context = page.context
     tour_url = page.url
     assert tour_url == course.url + TOUR
     # the tour comes from its warm pool, in the course's folder mode (the pools are keyed
     # by the lessons' names, as Voila names them)
-    first = page_kernel(page)
+    first = student.kernel
     assert f"Using pre-heated kernel: {first} for 00_tour.ipynb" in course.log_text()
+    t0 = time.monotonic() - student.seconds
     hrefs = page.eval_on_selector_all(
         "a[href$='.ipynb']", "els => [...new Set(els.map(e => e.getAttribute('href')))]")
     lessons = [h for h in hrefs if h != "00_tour.ipynb"]
@@ -499,7 +526,6 @@ def test_a_student_follows_the_whole_course(course, browser):
     assert outside == [], outside
     assert failed == [], failed
     assert "the class is full" not in course.log_text()
-    context.close()
 
 
 # -- the storm -------------------------------------------------------------------------------

@@ -28,10 +28,11 @@ LIGHT_PAGE = Path(__file__).parent / "light_page.ipynb"
 LIGHT_WIDGET = "button:has-text('a light page')"
 
 
-def guarded_page(browser):
+def guarded_page(browser, **options):
     """A page whose requests to anywhere but this machine are aborted and listed (a route
-    on the page's own browser context: tabs the page opens are guarded too)."""
-    page = browser.new_page(viewport={"width": 1200, "height": 900})
+    on the page's own browser context: tabs the page opens are guarded too); ``options``
+    go to ``browser.new_page``."""
+    page = browser.new_page(viewport={"width": 1200, "height": 900}, **options)
     outside: list[str] = []
 
     def route(r):
