@@ -8,20 +8,23 @@ What is proven where (each notebook runs once per CI run: no page here runs a le
   each drives its lesson at ``voila/render/NN_name.ipynb`` of that server: that address
   serves a working lesson whose cells all ran.
 * **The links between the lessons** (this module, :func:`test_a_student_follows_the_whole_course`):
-  one ``graspviz class`` server serving a copy of the course (the same command, built the
-  same way, its folder a copy so that the probes' planted files disturb no other test)
-  with a warm tour kernel for each of the :data:`TOUR_PAGES` tour pages opened and no warm
-  lesson. A student in Chromium opens the course index, then the tour (warm), and
-  ctrl-clicks every lesson link of the tour, each opening a tab: the request each click
-  makes is recorded by a route and answered with a stub (the lesson's own Markdown cells
-  as nbconvert renders them to HTML, no kernel). The requests are exactly
-  ``course.url + "voila/render/" + lesson``, every lesson in order: the addresses the
-  lessons' own tests drive. In each stub tab the browser resolves the lesson's link back
-  to the tour to the tour's own address (:func:`test_every_lesson_links_back_to_the_tour`
-  checks the same links statically from the notebooks, without a browser), and the last
-  lesson's link is clicked for real: the tour opens again from its warm pool, draws, its
-  Font Awesome icons come from this server, and a Step press comes back from its kernel.
-  No request leaves the machine and none fails.
+  one ``graspviz class`` server (the same command, built the same way) serving a copy of
+  the course in a temporary folder: the tour as it is, and each lesson as its Markdown
+  cells only (:func:`markdown_only`: its name, text and links, no code cell), so that no
+  lesson runs here and the probes' planted files disturb no other test. It keeps a warm
+  tour kernel for each of the :data:`TOUR_PAGES` tour pages opened and no warm lesson. A
+  student in Chromium opens the course index, then the tour (warm), and ctrl-clicks every
+  lesson link of the tour, each opening a tab: each tab's address is exactly
+  ``course.url + "voila/render/" + lesson``, every lesson in order (the address the
+  lesson's own test drives on the session's course server), and the server renders each
+  lesson once. (A Playwright route cannot record these: it does not see the first request
+  of a tab a ctrl-click opens.) In each tab, as Voila renders the lesson's Markdown, the
+  browser resolves the lesson's link back to the tour to the tour's own address
+  (:func:`test_every_lesson_links_back_to_the_tour` checks the same links statically
+  from the real notebooks, without a server), and the last lesson's link is clicked for
+  real: the tour opens again from its warm pool, draws, its Font Awesome icons come from
+  this server, and a Step press comes back from its kernel. No request leaves the machine
+  and none fails.
 * **What a client with no login can reach** (this module, on the same server): the URLs
   it answers with 200 are exactly :data:`SERVED`; everything else (template files,
   ``/voila/files/``, Jupyter's own pages, path traversal, a symbolic link, a notebook
