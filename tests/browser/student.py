@@ -24,23 +24,79 @@ from harness import VIEWER, assert_page_cells_ran
 
 SLIDER = ".widget-slider"
 
-# the time of the view's latest batch, in the page's clock
-_PROBES = """([sel]) => {
-  if (window.__gvProbe) return;
-  window.__gvProbe = true;
-  window.__gvChanged = performance.now();
+# One call per check: wait (in the page) until the view settled, then read the error box,
+# the traceback, Python's report and the batch shown, and diff the canvas against the copy
+# kept at the last check. A Playwright call waits for a page whose main thread software
+# rendering (SwiftShader) holds after each frame, so each call saved is worth a frame.
+# ``readout``/``before``: a slider's readout element and its text before the move; the
+# move brought a new value if the text changed (it changes in the key's or the Enter's
+# handler: waited for at most ``readoutMs``), and then a new batch must come.
+_CHECK = """async ([sel, keys, opts]) => {
+  const [changedKey, thumbKey] = keys;
+  const {after, quiet, timeoutMs, readout, before, readoutMs, pixels} = opts;
   const el = document.querySelector(sel);
-  new MutationObserver(() => { window.__gvChanged = performance.now(); })
-    .observe(el, {attributes: true, attributeFilter: ['data-graspviz-update']});
+  const tick = () => new Promise(r => requestAnimationFrame(() => r()));
+  const t0 = performance.now();
+  if (el && window[changedKey] === undefined) {  // the time of the view's latest batch
+    window[changedKey] = performance.now();
+    new MutationObserver(() => { window[changedKey] = performance.now(); })
+      .observe(el, {attributes: true, attributeFilter: ['data-graspviz-update']});
+  }
+  let text = null, moved = null, since = after;
+  if (readout) {
+    while (readout.textContent.trim() === before && performance.now() - t0 < readoutMs)
+      await new Promise(r => setTimeout(r, 4));
+    text = readout.textContent.trim();
+    moved = text !== before;
+    since = moved ? after : -1;
+  }
+  const settled = () => {
+    if (!el || !el.dataset.graspvizScene) return false;
+    const r = JSON.parse(el.dataset.graspvizScene);
+    const shown = Number(el.dataset.graspvizUpdate);
+    return shown > since && r.settled && r.update_id === r.latest_update_id
+      && r.update_id === shown && !document.querySelector('.graspviz-busy')
+      && performance.now() - window[changedKey] > quiet;
+  };
+  while (!settled()) {
+    if (performance.now() - t0 > timeoutMs) return {timeout: true, text, moved, since};
+    await tick();
+  }
+  const t1 = performance.now();
+  const box = document.querySelector('.graspviz-error');
+  const out = {text, moved, since, report: JSON.parse(el.dataset.graspvizScene),
+               update: Number(el.dataset.graspvizUpdate),
+               error: box ? box.innerText.slice(0, 500) : '',
+               traceback: document.body.innerText.includes('Traceback')};
+  const t2 = performance.now();
+  out.ms = [t1 - t0, t2 - t1, 0];
+  if (!pixels) return out;
+  el.graspvizKeepFrames = true;  // each frame keeps its pixels: no second render here
+  el.graspvizCapture();
+  const now = el.graspvizThumb, was = window[thumbKey];
+  let n = 0;
+  if (now && was && now.length === was.length) {
+    for (let i = 0; i < now.length; i += 4) {
+      const d = Math.abs(now[i] - was[i]) + Math.abs(now[i + 1] - was[i + 1])
+        + Math.abs(now[i + 2] - was[i + 2]);
+      if (d > 12) n++;
+    }
+  } else if (now && was) {
+    n = now.length / 4;  // the view changed size
+  }
+  window[thumbKey] = now;
+  out.changed = n;
+  out.ms = [t1 - t0, t2 - t1, performance.now() - t2];
+  return out;
 }"""
 
 # changed pixels between the view's frame now and the one kept at the last call
-_DIFF = """([sel, reset]) => {
+_DIFF = """([sel, key, reset]) => {
   const el = document.querySelector(sel);
   el.graspvizKeepFrames = true;  // each frame keeps its pixels: no second render here
   el.graspvizCapture();
   const now = el.graspvizThumb;
-  const before = window.__gvThumb;
+  const before = window[key];
   let n = 0;
   if (now && before && now.length === before.length) {
     for (let i = 0; i < now.length; i += 4) {
@@ -51,8 +107,29 @@ _DIFF = """([sel, reset]) => {
   } else if (now && before) {
     n = now.length / 4;  // the view changed size
   }
-  if (reset) window.__gvThumb = now;
+  if (reset) window[key] = now;
   return n;
+}"""
+
+# the readout of the slider described exactly ``label``: the ``nth`` if there are several
+_FIND_READOUT = """([label, nth]) => {
+  const norm = t => t.replace(/\\s+/g, ' ').trim();
+  const found = Array.from(document.querySelectorAll('.widget-slider')).filter(s => {
+    const l = s.querySelector('.widget-label');
+    return l && norm(l.textContent) === label; });
+  const s = found.length > 1 ? found[nth] : found[0];
+  return s ? s.querySelector('.widget-readout') : null;
+}"""
+
+# until a batch newer than ``before`` is shown, or ``ms`` passed: whether one came
+_BATCH_OR_TIMEOUT = """async ([sel, before, ms]) => {
+  const el = document.querySelector(sel);
+  const t0 = performance.now();
+  while (performance.now() - t0 < ms) {
+    if (el && Number(el.dataset.graspvizUpdate) > before) return true;
+    await new Promise(r => setTimeout(r, 10));
+  }
+  return !!el && Number(el.dataset.graspvizUpdate) > before;
 }"""
 
 
@@ -66,6 +143,14 @@ class Student:
     timings: dict[str, float] = field(default_factory=dict)
     #: seconds spent in each phase of :meth:`check`, summed over its calls
     phases: dict[str, float] = field(default_factory=dict)
+    #: the view this student watches (a CSS selector; its first match)
+    sel: str = VIEWER
+    #: how long a check waits for the page to settle (s)
+    settle_timeout_s: float = 30.0
+    #: no batch for this long before a check counts the page as settled (ms)
+    quiet_ms: float = 80.0
+    #: which of several controls with the same label this student uses (several panels)
+    nth: int = 0
 
     # -- opening and waiting -----------------------------------------------------------
     @classmethod
@@ -92,7 +177,12 @@ class Student:
 
     @property
     def view(self) -> Any:
-        return self.page.locator(VIEWER).first
+        return self.page.locator(self.sel).first
+
+    def _keys(self) -> list[str]:
+        """The page globals holding this view's latest-batch time and kept pixels."""
+        tag = re.sub(r"[^a-z]", "", self.sel)
+        return [f"__gvChanged{tag}", f"__gvThumb{tag}"]
 
     def update_id(self) -> int:
         return int(self.view.get_attribute("data-graspviz-update") or -1)
@@ -100,40 +190,45 @@ class Student:
     def report(self) -> dict:
         return json.loads(self.view.get_attribute("data-graspviz-scene") or "{}")
 
-    def settle(self, after: int = -1, timeout_s: float = 30.0, quiet_ms: float = 80.0) -> dict:
+    def settle(self, after: int = -1, timeout_s: float | None = None,
+               quiet_ms: float | None = None) -> dict:
         """Wait until the view rendered a batch newer than ``after`` and the kernel's
         latest, Python compared the view's tree with the current Scene, no action is busy,
         and no batch came for ``quiet_ms``. Returns Python's comparison."""
-        self.page.evaluate(_PROBES, [VIEWER])
-        try:
-            self._wait_settled(after, timeout_s, quiet_ms)
-        except Exception as exc:
+        return self._settle_and_read(after, timeout_s, quiet_ms, pixels=False)["report"]
+
+    def _settle_and_read(self, after: int, timeout_s: float | None = None,
+                         quiet_ms: float | None = None, readout: Any = None,
+                         before: str = "", pixels: bool = True) -> dict:
+        """:data:`_CHECK` in one call; raises ``TimeoutError`` with the view's state if the
+        page does not settle. ``pixels``: also diff the canvas (and keep its copy)."""
+        timeout_s = self.settle_timeout_s if timeout_s is None else timeout_s
+        opts = {"after": after, "quiet": self.quiet_ms if quiet_ms is None else quiet_ms,
+                "timeoutMs": timeout_s * 1000, "readout": readout, "before": before,
+                "readoutMs": 30, "pixels": pixels}
+        t0 = time.monotonic()
+        out = self.page.evaluate(_CHECK, [self.sel, self._keys(), opts])
+        out["wall"] = time.monotonic() - t0
+        if out.get("timeout"):
             state = self.view.evaluate("e => [e.graspvizTicks, e.graspvizState]")
             self.page.wait_for_timeout(500)
             state2 = self.view.evaluate("e => [e.graspvizTicks, e.graspvizState]")
-            raise TimeoutError(f"the page did not settle (after batch {after}): view shows "
-                               f"batch {self.update_id()}, report {self.report()}, busy "
+            raise TimeoutError(f"the page did not settle (after batch {out['since']}): view "
+                               f"shows batch {self.update_id()}, report {self.report()}, busy "
                                f"{self.page.locator('.graspviz-busy').count()}, frames "
                                f"(ticks, [needs_render, pending, applied, lost]) {state} "
-                               f"then {state2}") from exc
-        return self.report()
-
-    def _wait_settled(self, after: int, timeout_s: float, quiet_ms: float) -> None:
-        self.page.wait_for_function(
-            """([sel, quiet, after]) => {
-              const el = document.querySelector(sel);
-              if (!el || !el.dataset.graspvizScene) return false;
-              const r = JSON.parse(el.dataset.graspvizScene);
-              const shown = Number(el.dataset.graspvizUpdate);
-              return shown > after && r.settled && r.update_id === r.latest_update_id
-                && r.update_id === shown && !document.querySelector('.graspviz-busy')
-                && performance.now() - window.__gvChanged > quiet;
-            }""", arg=[VIEWER, quiet_ms, after], timeout=timeout_s * 1000)
+                               f"then {state2}")
+        return out
 
     def changed_pixels(self, reset: bool = True) -> int:
         """Pixels of the view that changed (summed RGB difference above 12) since the last
         call."""
-        return int(self.page.evaluate(_DIFF, [VIEWER, reset]))
+        return int(self.page.evaluate(_DIFF, [self.sel, self._keys()[1], reset]))
+
+    def wait_for_batch(self, before: int, max_ms: float) -> bool:
+        """Wait until the view shows a batch newer than ``before`` (True), at most
+        ``max_ms`` (then False if none came)."""
+        return bool(self.page.evaluate(_BATCH_OR_TIMEOUT, [self.sel, before, max_ms]))
 
     # -- the three checks -----------------------------------------------------------------
     def check(self, what: str, scene_changes: bool = False, min_changed: int = 1) -> dict:
@@ -143,27 +238,28 @@ class Student:
         waited for). Whenever a new batch came, the canvas must have changed by at least
         ``min_changed`` pixels.
         """
+        out = self._settle_and_read(self.update if scene_changes else -1)
+        return self._judge(what, out, min_changed)
+
+    def _judge(self, what: str, out: dict, min_changed: int) -> dict:
+        """The three checks on one :data:`_CHECK` result."""
         self.actions += 1
-        t0 = time.monotonic()
-        report = self.settle(after=self.update if scene_changes else -1)
-        t1 = time.monotonic()
-        problems = self.page.evaluate("""() => {
-          const box = document.querySelector('.graspviz-error');
-          const text = document.body.innerText;
-          return [box ? box.innerText.slice(0, 500) : '', text.includes('Traceback')]; }""")
-        assert not problems[0], f"after {what}: error box: {problems[0]}"
-        assert not problems[1], f"after {what}: a traceback on the page"
+        # in the page: settle, page checks, pixel diff; the rest of the call's wall time is
+        # the round trip (Playwright's, waiting for the page's main thread)
+        in_page = [ms / 1000 for ms in out["ms"]]
+        split = zip(("settle", "page checks", "pixel diff", "round trip"),
+                    [*in_page, max(0.0, out["wall"] - sum(in_page))], strict=True)
+        for name, dt in split:
+            self.phases[name] = self.phases.get(name, 0.0) + dt
+        report = out["report"]
+        assert not out["error"], f"after {what}: error box: {out['error']}"
+        assert not out["traceback"], f"after {what}: a traceback on the page"
         assert not self.page_errors, f"after {what}: page errors {self.page_errors}"
         assert report.get("matches"), (
             f"after {what}: the viewer's tree differs from the Scene: stale "
             f"{report.get('stale')[:8]}, missing {report.get('missing')[:8]}, "
             f"error {report.get('error')!r}")
-        update = self.update_id()
-        t2 = time.monotonic()
-        changed = self.changed_pixels()
-        t3 = time.monotonic()
-        for name, dt in (("settle", t1 - t0), ("page checks", t2 - t1), ("pixel diff", t3 - t2)):
-            self.phases[name] = self.phases.get(name, 0.0) + dt
+        update, changed = out["update"], out["changed"]
         self.last_changed = changed if update != self.update else 0
         if update != self.update:
             assert changed >= min_changed, (
@@ -199,44 +295,56 @@ class Student:
                          && !s.querySelector('.noUi-target[disabled]'))
             .map(s => s.querySelector('.widget-label').textContent.trim()); }""", [within])
 
+    def _readout_element(self, label: str) -> Any:
+        """The readout element of the slider described exactly ``label`` (the ``nth`` if
+        several panels have one), found in one call (an element handle)."""
+        found = self.page.evaluate_handle(_FIND_READOUT, [label, self.nth])
+        element = found.as_element()
+        assert element is not None, f"no slider {label!r} on the page"
+        return element
+
     def readout(self, label: str) -> str:
         """A slider's readout text (ipywidgets writes minus signs as U+2212)."""
-        text = self.slider(label).locator(".widget-readout").inner_text().strip()
+        text = self._readout_element(label).evaluate("e => e.textContent.trim()")
         return text.replace("\u2212", "-")
 
-    def type_value(self, label: str, value: str) -> None:
-        """Type ``value`` into a slider's readout, as a student does, and press Enter."""
-        box = self.slider(label).locator(".widget-readout")
+    def type_value(self, label: str, value: str, readout: Any = None) -> None:
+        """Type ``value`` into a slider's readout, as a student does, and press Enter
+        (``readout``: the readout element, if already found)."""
+        box = readout if readout is not None else self._readout_element(label)
         # one edit of the readout's text (as typing over its selected text does), not a
         # key event per character: each waits for a page whose software renderer is busy
         box.fill(value)
         box.press("Enter")
 
-    def drive_slider(self, label: str, min_changed: int = 1) -> None:
-        """Move slider ``label`` to its right end, its left end, then back (typed).
+    def drive_slider(self, label: str, min_changed: int = 1, back: bool = True) -> None:
+        """Move slider ``label`` to its right end, its left end, then back (typed into its
+        readout; without ``back`` the slider stays at its left end).
 
         Each move that changes the readout must bring a new batch (and pass the checks);
-        the canvas must change on at least one of the three moves (``min_changed`` pixels:
-        a single move may be hidden, e.g. a thumb tip behind the palm)."""
+        the canvas must change on at least one of the moves (``min_changed`` pixels: a
+        single move may be hidden, e.g. a thumb tip behind the palm). The slider is found
+        once; after each move one call waits for the page and runs the checks."""
         t0 = time.monotonic()
-        start = self.readout(label)
-        handle = self.slider(label).locator(".noUi-handle")
+        readout = self._readout_element(label)
+        handle = readout.evaluate_handle(
+            "r => r.closest('.widget-slider').querySelector('.noUi-handle')").as_element()
+        before = readout.evaluate("e => e.textContent.trim()")
+        start = before.replace("\u2212", "-")
         moves = []
-        for key in ("End", "Home", None):
-            before = self.readout(label)
+        for key in ("End", "Home", None) if back else ("End", "Home"):
             if key is None:
-                self.type_value(label, start)
+                self.type_value(label, start, readout)
             else:
-                handle.focus()
-                self.page.keyboard.press(key)
-            self.page.wait_for_timeout(30)
+                handle.press(key)  # focuses the handle, then the key
             what = f"{label} -> {dict(End='right end', Home='left end').get(key, 'back')}"
-            moved = self.readout(label) != before
             self.phases["slider moves"] = self.phases.get("slider moves", 0.0) + (
                 time.monotonic() - t0)
-            self.check(what, moved, min_changed=0)
+            out = self._settle_and_read(self.update, readout=readout, before=before)
+            self._judge(what, out, min_changed=0)
             t0 = time.monotonic()
-            if moved:
+            before = out["text"]
+            if out["moved"]:
                 moves.append(self.last_changed)
         if moves:
             assert max(moves) >= min_changed, (
@@ -299,8 +407,9 @@ class Student:
         self.button(button).click()
         self.page.wait_for_function("() => !document.querySelector('.graspviz-busy')",
                                     timeout=60_000)
-        self.page.wait_for_timeout(300)
-        self.check(what or button, scene_changes=self.update_id() != before)
+        # a batch may follow the end of busy: until it is shown, or at most 300 ms
+        came = self.wait_for_batch(before, 300)
+        self.check(what or button, scene_changes=came)
         done = self.page.locator(".graspviz-done")
         return done.last.inner_text() if done.count() else ""
 

@@ -24,66 +24,14 @@ pytestmark = pytest.mark.browser
 
 PAIR, APP = ".gv-pair-view", ".gv-app-view"
 
-_PROBES = """([sel, key]) => {
-  if (window[key]) return;
-  window[key] = {changed: performance.now()};
-  const el = document.querySelector(sel);
-  new MutationObserver(() => { window[key].changed = performance.now(); })
-    .observe(el, {attributes: true, attributeFilter: ['data-graspviz-update']});
-}"""
-
-_DIFF = """([sel, key, reset]) => {
-  const el = document.querySelector(sel);
-  el.graspvizKeepFrames = true;  // each frame keeps its pixels: no second render here
-  el.graspvizCapture();
-  const now = el.graspvizThumb;
-  const before = window[key];
-  let n = 0;
-  if (now && before && now.length === before.length) {
-    for (let i = 0; i < now.length; i += 4) {
-      const d = Math.abs(now[i] - before[i]) + Math.abs(now[i + 1] - before[i + 1])
-        + Math.abs(now[i + 2] - before[i + 2]);
-      if (d > 12) n++;
-    }
-  } else if (now && before) {
-    n = now.length / 4;
-  }
-  if (reset) window[key] = now;
-  return n;
-}"""
-
 
 @dataclass
 class ViewStudent(Student):
     """A :class:`Student` watching one of several views (``sel``); labels that several
-    panels share (``synergy 1``, ``grasp type``, ``Reset view``) mean the ``nth``."""
+    panels share (``synergy 1``, ``grasp type``, ``Reset view``) mean the ``nth``
+    (:class:`Student` finds a slider's readout so already; the locators here do too)."""
 
-    sel: str = VIEWER
-    nth: int = 0
-
-    @property
-    def view(self):
-        return self.page.locator(self.sel).first
-
-    def _key(self, what: str) -> str:
-        return f"__gv{what}{re.sub(r'[^a-z]', '', self.sel)}"
-
-    def settle(self, after: int = -1, timeout_s: float = 60.0, quiet_ms: float = 80.0) -> dict:
-        self.page.evaluate(_PROBES, [self.sel, self._key("probe")])
-        self.page.wait_for_function(
-            """([sel, quiet, after, key]) => {
-              const el = document.querySelector(sel);
-              if (!el || !el.dataset.graspvizScene) return false;
-              const r = JSON.parse(el.dataset.graspvizScene);
-              const shown = Number(el.dataset.graspvizUpdate);
-              return shown > after && r.settled && r.update_id === r.latest_update_id
-                && r.update_id === shown && !document.querySelector('.graspviz-busy')
-                && performance.now() - window[key].changed > quiet;
-            }""", arg=[self.sel, quiet_ms, after, self._key("probe")], timeout=timeout_s * 1000)
-        return self.report()
-
-    def changed_pixels(self, reset: bool = True) -> int:
-        return int(self.page.evaluate(_DIFF, [self.sel, self._key("thumb"), reset]))
+    settle_timeout_s: float = 60.0
 
     def _nth(self, locator):
         return locator.nth(self.nth) if locator.count() > 1 else locator.first
@@ -212,8 +160,8 @@ def test_lesson03_every_control(lesson03_students):
     for grasp_type in app_types[1:] + app_types[:1]:
         before = app.update_id()
         app.select("grasp type", grasp_type)
-        page.wait_for_timeout(300)
-        app.check(f"App: {grasp_type}", scene_changes=app.update_id() != before)
+        came = app.wait_for_batch(before, 300)  # until the batch, or at most 300 ms
+        app.check(f"App: {grasp_type}", scene_changes=came)
     # every joint to both ends and back
     joints = [s for s in app.slider_labels() if " · " in s]
     assert len(joints) == 20 and joints[0].startswith("thumb"), joints
