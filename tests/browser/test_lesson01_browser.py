@@ -1,7 +1,9 @@
 """Lesson 01 in a real page (Voila + headless Chromium), driven the way a student does.
 
 Every control of the lesson's panel is used: every choice of every menu, every button, each
-slider to both ends and back (every model's joints, switching models in one page). After
+slider to both ends and back (every model's joints, switching models in one page: each to
+both ends; typed back on every arm and thumb joint and one index joint per model, since
+the readout is one widget for every joint). After
 each action the student checks the page (no error, no traceback), the canvas (it changed
 if the scene did) and the viewer's scene tree as the widget reports it back to Python
 (exactly the current Scene's paths); see ``student.py``.
@@ -148,8 +150,9 @@ def text_box(page, label: str):
 
 def test_lesson01_joints_of_every_model(lesson01_page, tmp_path):
     """Every model of the menu, switched to in one page: every joint slider (arm and hand)
-    to both ends and back; the joints in anatomical order, named by finger and role,
-    degrees beside radians. (Slider -> redraw latency: ``benchmarks/bench_latency.py``.)"""
+    to both ends, and back (typed) on the arm's, the thumb's and one index joint; the joints in
+    anatomical order, named by finger and role, degrees beside radians. (Slider -> redraw
+    latency: ``benchmarks/bench_latency.py``.)"""
     t0 = time.monotonic()
     st = lesson01_page
     assert st.options("model") == MODELS
@@ -167,8 +170,15 @@ def test_lesson01_joints_of_every_model(lesson01_page, tmp_path):
         assert sorted(set(fingers), key=fingers.index) == order, f"{model}: {fingers}"
         assert not any(re.search(r"joint_\d", j) for j in joints), "raw Allegro names shown"
         assert bool(arm) == ("+" in model or "Alex" in model), (model, arm)
+        # each joint to both ends; typed back on every arm joint (an arm left at a joint's
+        # limit can carry the hand out of the view: the next moves would show nothing),
+        # every thumb joint (a thumb left at its limits hid its distal joint's moves behind
+        # the palm) and the first index joint; the other fingers' joints stay at their left
+        # ends (typing into a readout is one widget for every joint)
+        index = [j for j in hand if j.startswith("index")]
+        typed = set(arm + [j for j in hand if j.startswith("thumb")] + index[:1])
         for label in arm + hand:
-            st.drive_slider(label)
+            st.drive_slider(label, back=label in typed)
         row = st.slider(hand[1]).locator("xpath=..").inner_text()
         assert "°" in row, f"no degrees beside {hand[1]}: {row!r}"
     print(f"\nlesson 01 joints of every model: {st.actions} actions checked in "
