@@ -28,12 +28,13 @@ SLIDER = ".widget-slider"
 # the traceback, Python's report and the batch shown, and diff the canvas against the copy
 # kept at the last check. A Playwright call waits for a page whose main thread software
 # rendering (SwiftShader) holds after each frame, so each call saved is worth a frame.
-# ``readout``/``before``: a slider's readout element and its text before the move; the
-# move brought a new value if the text changed (it changes in the key's or the Enter's
-# handler: waited for at most ``readoutMs``), and then a new batch must come.
+# ``slider``: a slider's handle as :data:`_FIND_READOUT` marked it (its readout, the
+# readout's text before the move): the move brought a new value if the text changed (it
+# changes in the key's or the Enter's handler: waited for at most ``readoutMs``), and then a
+# new batch must come.
 _CHECK = """async ([sel, keys, opts]) => {
   const [changedKey, thumbKey] = keys;
-  const {after, quiet, timeoutMs, readout, before, readoutMs, pixels} = opts;
+  const {after, quiet, timeoutMs, slider, readoutMs, pixels} = opts;
   const el = document.querySelector(sel);
   const tick = () => new Promise(r => requestAnimationFrame(() => r()));
   const t0 = performance.now();
@@ -43,10 +44,12 @@ _CHECK = """async ([sel, keys, opts]) => {
       .observe(el, {attributes: true, attributeFilter: ['data-graspviz-update']});
   }
   let text = null, moved = null, since = after;
-  if (readout) {
+  if (slider) {
+    const readout = slider.__gvReadout, before = slider.__gvText;
     while (readout.textContent.trim() === before && performance.now() - t0 < readoutMs)
       await new Promise(r => setTimeout(r, 4));
     text = readout.textContent.trim();
+    slider.__gvText = text;
     moved = text !== before;
     since = moved ? after : -1;
   }
@@ -64,7 +67,8 @@ _CHECK = """async ([sel, keys, opts]) => {
   }
   const t1 = performance.now();
   const box = document.querySelector('.graspviz-error');
-  const out = {text, moved, since, report: JSON.parse(el.dataset.graspvizScene),
+  const out = {text, moved, since, start: slider ? slider.__gvStart : null,
+               report: JSON.parse(el.dataset.graspvizScene),
                update: Number(el.dataset.graspvizUpdate),
                error: box ? box.innerText.slice(0, 500) : '',
                traceback: document.body.innerText.includes('Traceback')};
@@ -111,15 +115,26 @@ _DIFF = """([sel, key, reset]) => {
   return n;
 }"""
 
-# the readout of the slider described exactly ``label``: the ``nth`` if there are several
-_FIND_READOUT = """([label, nth]) => {
+# the readout of the slider described exactly ``label``: the ``nth`` if there are several;
+# with ``handle``, its handle instead, which keeps the readout and its text (for _CHECK)
+_FIND_READOUT = """([label, nth, handle]) => {
   const norm = t => t.replace(/\\s+/g, ' ').trim();
   const found = Array.from(document.querySelectorAll('.widget-slider')).filter(s => {
     const l = s.querySelector('.widget-label');
     return l && norm(l.textContent) === label; });
   const s = found.length > 1 ? found[nth] : found[0];
-  return s ? s.querySelector('.widget-readout') : null;
+  if (!s) return null;
+  const r = s.querySelector('.widget-readout');
+  if (!handle) return r;
+  const h = s.querySelector('.noUi-handle');
+  h.__gvReadout = r;
+  h.__gvText = h.__gvStart = r.textContent.trim();
+  return h;
 }"""
+
+_READOUT_TEXT = f"""([label, nth]) => {{
+  const r = ({_FIND_READOUT})([label, nth, false]);
+  return r ? r.textContent.trim() : null; }}"""
 
 # until a batch newer than ``before`` is shown, or ``ms`` passed: whether one came
 _BATCH_OR_TIMEOUT = """async ([sel, before, ms]) => {
@@ -198,14 +213,14 @@ class Student:
         return self._settle_and_read(after, timeout_s, quiet_ms, pixels=False)["report"]
 
     def _settle_and_read(self, after: int, timeout_s: float | None = None,
-                         quiet_ms: float | None = None, readout: Any = None,
-                         before: str = "", pixels: bool = True) -> dict:
+                         quiet_ms: float | None = None, slider: Any = None,
+                         pixels: bool = True) -> dict:
         """:data:`_CHECK` in one call; raises ``TimeoutError`` with the view's state if the
         page does not settle. ``pixels``: also diff the canvas (and keep its copy)."""
         timeout_s = self.settle_timeout_s if timeout_s is None else timeout_s
         opts = {"after": after, "quiet": self.quiet_ms if quiet_ms is None else quiet_ms,
-                "timeoutMs": timeout_s * 1000, "readout": readout, "before": before,
-                "readoutMs": 30, "pixels": pixels}
+                "timeoutMs": timeout_s * 1000, "slider": slider, "readoutMs": 30,
+                "pixels": pixels}
         t0 = time.monotonic()
         out = self.page.evaluate(_CHECK, [self.sel, self._keys(), opts])
         out["wall"] = time.monotonic() - t0
@@ -298,14 +313,15 @@ class Student:
     def _readout_element(self, label: str) -> Any:
         """The readout element of the slider described exactly ``label`` (the ``nth`` if
         several panels have one), found in one call (an element handle)."""
-        found = self.page.evaluate_handle(_FIND_READOUT, [label, self.nth])
+        found = self.page.evaluate_handle(_FIND_READOUT, [label, self.nth, False])
         element = found.as_element()
         assert element is not None, f"no slider {label!r} on the page"
         return element
 
     def readout(self, label: str) -> str:
         """A slider's readout text (ipywidgets writes minus signs as U+2212)."""
-        text = self._readout_element(label).evaluate("e => e.textContent.trim()")
+        text = self.page.evaluate(_READOUT_TEXT, [label, self.nth])
+        assert text is not None, f"no slider {label!r} on the page"
         return text.replace("\u2212", "-")
 
     def type_value(self, label: str, value: str, readout: Any = None) -> None:
@@ -326,24 +342,23 @@ class Student:
         single move may be hidden, e.g. a thumb tip behind the palm). The slider is found
         once; after each move one call waits for the page and runs the checks."""
         t0 = time.monotonic()
-        readout = self._readout_element(label)
-        handle = readout.evaluate_handle(
-            "r => r.closest('.widget-slider').querySelector('.noUi-handle')").as_element()
-        before = readout.evaluate("e => e.textContent.trim()")
-        start = before.replace("\u2212", "-")
-        moves = []
+        handle = self.page.evaluate_handle(_FIND_READOUT, [label, self.nth, True]).as_element()
+        assert handle is not None, f"no slider {label!r} on the page"
+        moves, start = [], ""
         for key in ("End", "Home", None) if back else ("End", "Home"):
             if key is None:
-                self.type_value(label, start, readout)
+                readout = handle.evaluate_handle("h => h.__gvReadout").as_element()
+                self.type_value(label, start.replace("\u2212", "-"), readout)
             else:
                 handle.press(key)  # focuses the handle, then the key
             what = f"{label} -> {dict(End='right end', Home='left end').get(key, 'back')}"
             self.phases["slider moves"] = self.phases.get("slider moves", 0.0) + (
                 time.monotonic() - t0)
-            out = self._settle_and_read(self.update, readout=readout, before=before)
+            out = self._settle_and_read(self.update, slider=handle)
             self._judge(what, out, min_changed=0)
             t0 = time.monotonic()
-            before = out["text"]
+            if key == "End":
+                start = out["start"]
             if out["moved"]:
                 moves.append(self.last_changed)
         if moves:

@@ -1,10 +1,11 @@
 """The course overview (lesson 00) in a real page: the full App, driven like a student.
 
 Every control of the full App is used (every choice of every menu, every button, each slider
-to both ends and back; the joints of the human-like hand, whose sliders lesson 01's tests
-drive for every model), with the three checks of ``student.py`` after each action; the
-Record sequence of issue 10 as a test of its own; Step times; and a page where a headless
-cell runs the pipeline after the panel is shown (the panel must show it).
+to both ends and back; the joints of the human-like hand to both ends, typed back on the
+thumb's and one index joint, as lesson 01's tests drive them), with the three checks of
+``student.py`` after each action; the Record sequence of issue 10 as a test of its own;
+Step times; and a page where a headless cell runs the pipeline after the panel is shown
+(the panel must show it).
 """
 
 from __future__ import annotations
@@ -140,8 +141,14 @@ def test_tour_full_app_every_control(tour_page, tmp_path):
             st.drive_slider(label)
     for label in ("object x (m)", "object y (m)", "object z (m)", "object yaw (rad)"):
         st.drive_slider(label, min_changed=0 if "yaw" in label else 1)
-    for label in [s for s in st.slider_labels() if " · " in s]:
-        st.drive_slider(label)
+    # the joints to both ends; typed back on the thumb's and the first index joint (a
+    # thumb left at its limits can hide the next thumb joint's moves; lesson 01 types into
+    # these readouts for every model: one widget for every joint)
+    joints = [s for s in st.slider_labels() if " · " in s]
+    typed = [j for j in joints if j.startswith("thumb")] + [
+        j for j in joints if j.startswith("index")][:1]
+    for label in joints:
+        st.drive_slider(label, back=label in typed)
     st.button("Reset view").click()
     st.check("Reset view")
     # Save HTML under Voila: a download in the browser, no file on the server
