@@ -4,10 +4,11 @@ chosen; the 3-D view follows.
 
 The expected selections come from an independent headless run of the same controller
 (``Controller(robot="alex_psyonic", object="box", object_z=0.2, plan_grasps=True)``, as the
-lesson builds it), started in a thread while the page loads. After each move the student
-(``student.py``) checks the page (no error box, no traceback), the canvas (it changed when a
-new batch came) and the viewer's scene tree as the widget reported it back to Python
-(exactly the current Scene's paths).
+lesson builds it), built (and its selection at x = 0 made) in a thread while the page
+loads; each further x is selected by the test when its walk reaches it. After each move the
+student (``student.py``) checks the page (no error box, no traceback), the canvas (it
+changed when a new batch came) and the viewer's scene tree as the widget reported it back
+to Python (exactly the current Scene's paths).
 """
 
 from __future__ import annotations
@@ -29,17 +30,32 @@ STEPS = [round(0.10 + 0.02 * k, 2) for k in range(11)]
 LOAD_TIMEOUT_MS = 900_000
 
 
-def headless_ranks(xs: list[float]) -> dict[float, int]:
-    """The selected hypothesis's rank (0-based) at each object x, without a browser."""
-    from graspviz.controller import Controller
+class HeadlessRanks:
+    """The selected hypothesis's rank (0-based) at an object x, without a browser: the same
+    controller as the lesson's, each x selected once, when first asked for (the page's
+    walk stops at the first change of choice: the x values after it are never computed)."""
 
-    c = Controller(robot="alex_psyonic", object="box", object_z=0.2, plan_grasps=True)
-    out = {}
-    for x in xs:
-        c.set(object_x=x)
-        c.run_stage("select")
-        out[x] = c.selection.rank if c.selection.found else -1
-    return out
+    def __init__(self) -> None:
+        from graspviz.controller import Controller
+
+        self.controller = Controller(robot="alex_psyonic", object="box", object_z=0.2,
+                                     plan_grasps=True)
+        self.ranks: dict[float, int] = {}
+
+    def __getitem__(self, x: float) -> int:
+        if x not in self.ranks:
+            c = self.controller
+            c.set(object_x=x)
+            c.run_stage("select")
+            self.ranks[x] = c.selection.rank if c.selection.found else -1
+        return self.ranks[x]
+
+
+def headless_truth() -> HeadlessRanks:
+    """:class:`HeadlessRanks` with the rank at x = 0 computed (while the page loads)."""
+    truth = HeadlessRanks()
+    truth[0.0]  # noqa: B018 - computed now, in the loader's thread
+    return truth
 
 
 def shown_rank(st: Student) -> int:
@@ -61,7 +77,7 @@ def no_explorer_error(st: Student) -> None:
 def test_moving_the_box_changes_the_selected_grasp_and_the_view_follows(lesson08_server,
                                                                          browser):
     with ThreadPoolExecutor(1) as pool:
-        truth_job = pool.submit(headless_ranks, [0.0, *STEPS])
+        truth_job = pool.submit(headless_truth)
         st = open_patient(browser, lesson08_server.url, LOAD_TIMEOUT_MS)
         truth = truth_job.result(timeout=900)
     report = st.check("page opened")
