@@ -16,6 +16,8 @@
 //   view sends the paths of its scene tree under /meshcat to Python after every batch it
 //   rendered; Python answers with a "scene_report" message (its comparison with the
 //   current Scene), which the view writes into data-graspviz-scene (JSON) for tests.
+// * On a software WebGL renderer (no GPU) the view draws without multisampling, the
+//   costliest part of a software frame; data-graspviz-renderer names the renderer.
 
 const G = globalThis;
 const LIB_KEY = "__graspvizMeshCat";
@@ -192,10 +194,32 @@ function render({ model, el }) {
     }
   }
 
+  // On a software renderer (a machine without a GPU: SwiftShader, llvmpipe) multisampling is
+  // most of each frame's work: draw without it there. A GPU keeps meshcat's antialiasing.
+  // The orbit controls listen on the pane, not the canvas, so the renderer can be swapped.
+  function withoutSoftwareMultisampling(viewer) {
+    const old = viewer.renderer;
+    const gl = old.getContext();
+    const debug = gl.getExtension("WEBGL_debug_renderer_info");
+    const name = String(gl.getParameter(debug ? debug.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+    wrapper.dataset.graspvizRenderer = name;
+    if (!/swiftshader|llvmpipe|softpipe|software/i.test(name)) return;
+    const renderer = new old.constructor({ antialias: false, alpha: true });
+    renderer.shadowMap.enabled = old.shadowMap.enabled;
+    renderer.shadowMap.type = old.shadowMap.type;
+    renderer.setPixelRatio(old.getPixelRatio());
+    old.domElement.replaceWith(renderer.domElement);
+    viewer.renderer = renderer;
+    old.dispose();
+    old.forceContextLoss();  // Chromium caps the WebGL contexts of a page
+    wrapper.dataset.graspvizAntialias = "off (software renderer)";
+  }
+
   function start(MeshCat) {
     if (disposed || viewer) return;
     // animate=false: we run (and can stop) the render loop ourselves.
     viewer = new MeshCat.Viewer(pane, false);
+    withoutSoftwareMultisampling(viewer);
     graspvizExtras.safeDisposal(viewer);
     // The stock viewer sizes itself from window.innerHeight: use the element instead.
     const setSize = viewer.set_3d_pane_size.bind(viewer);

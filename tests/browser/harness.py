@@ -64,6 +64,8 @@ CHROMIUM_ARGS = [
     "--disable-background-networking",
     "--disable-component-update",
     "--no-first-run",
+    # the page composited in software: SwiftShader draws the WebGL views alone
+    "--disable-gpu-compositing",
 ]
 VIEWER = ".graspviz-viewer"
 HANDLE = ".widget-slider .noUi-handle"

@@ -28,6 +28,15 @@ def test_hand_renders_and_follows_the_slider(voila_server, browser):
     assert h > 300 and w > 300, "viewer should take the widget's size (height 420px)"
     hand = hand_pixel_count(before)
     assert hand > 0.01 * h * w, f"canvas does not show the hand ({hand} grey pixels)"
+    # SwiftShader is a software renderer: the view draws it without multisampling, on the
+    # one canvas of its pane (meshcat's multisampled one replaced, its context released)
+    drawn = page.evaluate("""() => { const el = document.querySelector('.graspviz-viewer');
+      const canvases = el.querySelectorAll('canvas');
+      const gl = canvases[0].getContext('webgl2') || canvases[0].getContext('webgl');
+      return [el.dataset.graspvizRenderer, el.dataset.graspvizAntialias || '',
+              gl.getContextAttributes().antialias, canvases.length]; }""")
+    assert "SwiftShader" in drawn[0] and drawn[1].startswith("off"), drawn
+    assert drawn[2:] == [False, 1], drawn
 
     # each press must bring a frame within 10 s (how fast: benchmarks/bench_viewer.py)
     latencies = measure_slider_latency(page, moves=20)
