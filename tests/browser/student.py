@@ -32,7 +32,22 @@ SLIDER = ".widget-slider"
 # readout's text before the move): the move brought a new value if the text changed (it
 # changes in the key's or the Enter's handler: waited for at most ``readoutMs``), and then a
 # new batch must come.
+# pixels of the view's copy ``now`` that differ from ``was`` (summed RGB difference above
+# 12; all of them when the view changed size): both page functions below count with it
+_CHANGED_PIXELS = """  function changedPixels(now, was) {
+    if (!now || !was) return 0;
+    if (now.length !== was.length) return now.length / 4;
+    let n = 0;
+    for (let i = 0; i < now.length; i += 4) {
+      const d = Math.abs(now[i] - was[i]) + Math.abs(now[i + 1] - was[i + 1])
+        + Math.abs(now[i + 2] - was[i + 2]);
+      if (d > 12) n++;
+    }
+    return n;
+  }"""
+
 _CHECK = """async ([sel, keys, opts]) => {
+/*CHANGED*/
   const [changedKey, thumbKey] = keys;
   const {after, quiet, timeoutMs, slider, readoutMs, pixels} = opts;
   const el = document.querySelector(sel);
@@ -77,43 +92,25 @@ _CHECK = """async ([sel, keys, opts]) => {
   if (!pixels) return out;
   el.graspvizKeepFrames = true;  // each frame keeps its pixels: no second render here
   el.graspvizCapture();
-  const now = el.graspvizThumb, was = window[thumbKey];
-  let n = 0;
-  if (now && was && now.length === was.length) {
-    for (let i = 0; i < now.length; i += 4) {
-      const d = Math.abs(now[i] - was[i]) + Math.abs(now[i + 1] - was[i + 1])
-        + Math.abs(now[i + 2] - was[i + 2]);
-      if (d > 12) n++;
-    }
-  } else if (now && was) {
-    n = now.length / 4;  // the view changed size
-  }
+  const now = el.graspvizThumb;
+  out.changed = changedPixels(now, window[thumbKey]);
   window[thumbKey] = now;
-  out.changed = n;
   out.ms = [t1 - t0, t2 - t1, performance.now() - t2];
   return out;
 }"""
 
 # changed pixels between the view's frame now and the one kept at the last call
 _DIFF = """([sel, key, reset]) => {
+/*CHANGED*/
   const el = document.querySelector(sel);
   el.graspvizKeepFrames = true;  // each frame keeps its pixels: no second render here
   el.graspvizCapture();
   const now = el.graspvizThumb;
-  const before = window[key];
-  let n = 0;
-  if (now && before && now.length === before.length) {
-    for (let i = 0; i < now.length; i += 4) {
-      const d = Math.abs(now[i] - before[i]) + Math.abs(now[i + 1] - before[i + 1])
-        + Math.abs(now[i + 2] - before[i + 2]);
-      if (d > 12) n++;
-    }
-  } else if (now && before) {
-    n = now.length / 4;  // the view changed size
-  }
+  const n = changedPixels(now, window[key]);
   if (reset) window[key] = now;
   return n;
 }"""
+_CHECK, _DIFF = (f.replace("/*CHANGED*/", _CHANGED_PIXELS) for f in (_CHECK, _DIFF))
 
 # the readout of the slider described exactly ``label``: the ``nth`` if there are several;
 # with ``handle``, its handle instead, which keeps the readout and its text (for _CHECK)
