@@ -152,7 +152,8 @@ def run(n: int, pool: int, notebook: Path, moves: int, timeout_s: float,
         with sync_playwright() as p:
             # a browser per 8 students: Chromium keeps at most 16 WebGL contexts alive per
             # browser and drops the oldest (students have a browser each)
-            browsers = [launch_chromium(p) for _ in range(-(-n // PAGES_PER_BROWSER))]
+            browsers = [launch_chromium(p, device_scale=1.0)
+                        for _ in range(-(-n // PAGES_PER_BROWSER))]
             pages, starts, page_errors = [], [], []
             for i in range(n):
                 ctx = browsers[i // PAGES_PER_BROWSER].new_context(
@@ -221,7 +222,7 @@ def record_paths(notebook: Path, timeout_s: float) -> list[str]:
     try:
         server.wait_pool(timeout=90)
         with sync_playwright() as p:
-            browser = launch_chromium(p)
+            browser = launch_chromium(p, device_scale=1.0)
             page = browser.new_page()
             requests: list[tuple[str, str]] = []
             page.on("request", lambda r: requests.append((r.method, r.url)))
@@ -254,7 +255,7 @@ def run_one_browser(n: int, pool: int, notebook: Path, moves: int, timeout_s: fl
         server.wait_pool(timeout=60 + 30 * pool)
         time.sleep(3)
         with sync_playwright() as p:
-            browser = launch_chromium(p)
+            browser = launch_chromium(p, device_scale=1.0)
             page = browser.new_page(viewport={"width": 1150, "height": 900})
             go = threading.Event()
 

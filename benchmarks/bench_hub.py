@@ -52,7 +52,7 @@ def one_class(n: int, notebook: str | None = None, timeout_s: float = 600.0,
         h = HubProcess(Path(tmp)).start()
         try:
             with sync_playwright() as p:
-                pool = [launch_chromium(p) for _ in range(browsers)]
+                pool = [launch_chromium(p, device_scale=1.0) for _ in range(browsers)]
                 started: dict[str, float] = {}
                 lock = threading.Lock()
 

@@ -119,7 +119,7 @@ def main() -> None:
 
     print(f"load average at start: {os.getloadavg()[0]:.2f} ({os.cpu_count()} cores)")
     with sync_playwright() as p:
-        browser = launch_chromium(p)
+        browser = launch_chromium(p, device_scale=1.0)
         try:
             for name in args.lessons:
                 t0 = time.monotonic()

@@ -114,7 +114,7 @@ def bench_browser() -> None:
         print(f"browser: skipped ({CHROMIUM} missing)")
         return
     with VoilaServer() as server, sync_playwright() as p:
-        browser = launch_chromium(p)
+        browser = launch_chromium(p, device_scale=1.0)
         try:
             demo = open_demo(browser, server.url)
             print(f"cold start: cell executed -> first frame with the hand "

@@ -106,6 +106,7 @@ function render({ model, el }) {
     if (!force && cam.seq === cameraSeq) return;
     cameraSeq = cam.seq;
     graspvizExtras.frame(viewer, cam);
+    wrapper.dataset.graspvizCamera = String(cam.seq); // the framing applied (tests wait on it)
   }
   const onCamera = () => applyCamera(false);
   model.on("change:camera", onCamera);

@@ -466,10 +466,43 @@ def page_kernel_id(page: Any) -> str:
 
 
 
-def launch_chromium(playwright: Any, headless: bool = True) -> Any:
-    """Debian Chromium via Playwright (never ``playwright install``)."""
-    return playwright.chromium.launch(executable_path=CHROMIUM, headless=headless,
-                                      args=CHROMIUM_ARGS)
+#: The device pixel ratio of the browser tests' pages. SwiftShader (WebGL on the CPU) spends
+#: its time per pixel drawn, so at 0.5 a frame costs about a third of its CPU; the layout,
+#: in CSS pixels, is the same at any ratio (a student's browser zoomed out to 50 % draws
+#: like this). ``GRASPVIZ_DEVICE_SCALE`` sets it; with ``GRASPVIZ_SHOTS`` (screenshots kept
+#: for a person to look at) it is 1. The benchmarks draw at 1, as a student's screen does.
+DEVICE_SCALE = float(os.environ.get("GRASPVIZ_DEVICE_SCALE")
+                     or ("1" if os.environ.get("GRASPVIZ_SHOTS") else "0.5"))
+#: Pixel counts of a view (changed pixels, coloured pixels) scale with its area.
+AREA = DEVICE_SCALE ** 2
+
+
+class ScaledBrowser:
+    """A Playwright ``Browser`` whose new pages and contexts draw at ``device_scale``
+    device pixels per CSS pixel unless told otherwise (everything else is the browser's)."""
+
+    def __init__(self, browser: Any, device_scale: float) -> None:
+        self._browser, self.device_scale = browser, device_scale
+
+    def new_page(self, **options: Any) -> Any:
+        options.setdefault("device_scale_factor", self.device_scale)
+        return self._browser.new_page(**options)
+
+    def new_context(self, **options: Any) -> Any:
+        options.setdefault("device_scale_factor", self.device_scale)
+        return self._browser.new_context(**options)
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._browser, name)
+
+
+def launch_chromium(playwright: Any, headless: bool = True,
+                    device_scale: float = DEVICE_SCALE) -> ScaledBrowser:
+    """Debian Chromium via Playwright (never ``playwright install``), its pages at
+    ``device_scale`` (:data:`DEVICE_SCALE`)."""
+    return ScaledBrowser(playwright.chromium.launch(executable_path=CHROMIUM,
+                                                    headless=headless, args=CHROMIUM_ARGS),
+                         device_scale)
 
 
 @dataclass

@@ -17,7 +17,7 @@ import time
 from pathlib import Path
 
 import pytest
-from harness import REPO
+from harness import AREA, REPO
 from student import Student
 
 pytestmark = pytest.mark.browser
@@ -98,8 +98,12 @@ def test_lesson01_panel_every_control(lesson01_page, tmp_path):
     page.mouse.up()
     page.wait_for_timeout(300)
     orbited = st.changed_pixels(reset=False)
-    assert orbited > framed + 2000, f"orbiting did not move the view ({orbited} px)"
+    assert orbited > framed + 2000 * AREA, f"orbiting did not move the view ({orbited} px)"
+    seq = st.view.get_attribute("data-graspviz-camera") or ""
     st.button("Reset view").click()
+    # the framing comes from the kernel (the camera property): wait until the page applied it
+    page.wait_for_function("s => (document.querySelector('.graspviz-viewer')"
+                           ".dataset.graspvizCamera || '') !== s", arg=seq, timeout=20_000)
     st.check("Reset view")
     back = page.evaluate("""() => { const el = document.querySelector('.graspviz-viewer');
         el.graspvizCapture(); const now = el.graspvizThumb, was = window.__gvFramed; let n = 0;

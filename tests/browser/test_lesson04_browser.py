@@ -8,7 +8,7 @@ import statistics
 
 import numpy as np
 import pytest
-from harness import VIEWER, assert_page_cells_ran, changed_pixels, non_background_pixels
+from harness import AREA, VIEWER, assert_page_cells_ran, changed_pixels, non_background_pixels
 
 pytestmark = pytest.mark.browser
 
@@ -34,7 +34,7 @@ def test_target_mug_slider_redraws_the_correspondences(lesson04_server, browser)
         return int(view.get_attribute("data-graspviz-update") or -1)
 
     before, first_update = pixels(), update_id()
-    assert non_background_pixels(before) > 5000, "the view shows no mugs"
+    assert non_background_pixels(before) > 5000 * AREA, "the view shows no mugs"
     readout = slider.locator(".widget-readout")
     start = float(readout.inner_text())
     handle = slider.locator(".noUi-handle")
@@ -56,7 +56,7 @@ def test_target_mug_slider_redraws_the_correspondences(lesson04_server, browser)
     changed = changed_pixels(after, before)
     print(f"\nlesson 04 radius slider -> warp redrawn: median {statistics.median(times):.0f} ms "
           f"over {len(times)} moves; {changed} px changed")
-    assert changed > 300, f"the correspondences were not redrawn ({changed} px changed)"
+    assert changed > 300 * AREA, f"the correspondences were not redrawn ({changed} px changed)"
     assert page.locator("text=Traceback").count() == 0
     assert page.locator("text=WarpError").count() == 0
     page.close()

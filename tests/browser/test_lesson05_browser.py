@@ -7,7 +7,7 @@ import io
 
 import numpy as np
 import pytest
-from harness import VIEWER, assert_page_cells_ran, changed_pixels, non_background_pixels
+from harness import AREA, VIEWER, assert_page_cells_ran, changed_pixels, non_background_pixels
 
 pytestmark = pytest.mark.browser
 
@@ -50,7 +50,7 @@ def test_run_button_moves_the_arm_in_the_3d_view(lesson05_page):
         return int(view.get_attribute("data-graspviz-update") or -1)
 
     before, n = pixels(), update_id()
-    assert non_background_pixels(before) > 5000, "the view shows no robot"
+    assert non_background_pixels(before) > 5000 * AREA, "the view shows no robot"
     assert arm_left_home(before, before) == 0
     button.click()
     page.wait_for_function(
@@ -63,8 +63,8 @@ def test_run_button_moves_the_arm_in_the_3d_view(lesson05_page):
     changed, left = changed_pixels(after, before), arm_left_home(before, after)
     print(f"\nlesson 05 Run reach and grasp: {changed} px changed; {left} px of the arm's "
           f"home pose now show the sky")
-    assert changed > 1000, f"the view did not change ({changed} px)"
-    assert left > 500, f"the arm did not leave its home pose ({left} px)"
+    assert changed > 1000 * AREA, f"the view did not change ({changed} px)"
+    assert left > 500 * AREA, f"the arm did not leave its home pose ({left} px)"
     assert page.locator("text=Traceback").count() == 0
     assert page.locator("div[style*='color:#a00']").count() == 0  # the panels' error box
 

@@ -14,7 +14,7 @@ import re
 
 import numpy as np
 import pytest
-from harness import REPO
+from harness import AREA, REPO
 from student import Student, open_patient
 
 pytestmark = pytest.mark.browser
@@ -96,7 +96,7 @@ def test_medial_explorer_sliders_to_both_ends_and_back_and_every_object(lesson07
     st.check("min radius -> 10 mm", scene_changes=True)
     for kind in ("box", "sphere", "cylinder"):
         st.select("object", kind)
-        st.check(f"object -> {kind}", scene_changes=True, min_changed=200)
+        st.check(f"object -> {kind}", scene_changes=True, min_changed=round(200 * AREA))
         check_counts(st, kind, f"object -> {kind}")
     print(f"\nlesson 07: page ready in {st.timings['page ready (s)']:.0f} s; {st.actions} "
           f"actions checked; {st.log}")

@@ -17,7 +17,7 @@ import re
 from concurrent.futures import ThreadPoolExecutor
 
 import pytest
-from harness import REPO
+from harness import AREA, REPO
 from student import Student, open_patient
 
 pytestmark = pytest.mark.browser
@@ -108,7 +108,7 @@ def test_moving_the_box_changes_the_selected_grasp_and_the_view_follows(lesson08
     # the move that changed the choice redrew the arm at another grasp (measured: 164,160
     # px of the canvas changed; a move that keeps the choice also moves box and arm, and
     # its IK solution may change branch: 25,000 to 187,000 px, so no ratio is asserted)
-    assert st.last_changed > 2000, f"the view did not follow: {st.log}"
+    assert st.last_changed > 2000 * AREA, f"the view did not follow: {st.log}"
     assert "select/skipped" in report["items"]  # the skipped better-rated ones are drawn
     print(f"\nlesson 08: page ready in {st.timings['page ready (s)']:.0f} s; selection "
           f"changed from rank {first} to {shown_rank(st)} at x = {changed_at} m; {st.log}")

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from harness import (
+    DEVICE_SCALE,
     changed_pixels,
     hand_pixel_count,
     measure_slider_latency,
@@ -25,7 +26,7 @@ def test_hand_renders_and_follows_the_slider(voila_server, browser):
     page.wait_for_timeout(300)
     before = viewer_pixels(page)
     h, w, _ = before.shape
-    assert h > 300 and w > 300, "viewer should take the widget's size (height 420px)"
+    assert min(h, w) > 300 * DEVICE_SCALE, "viewer should take the widget's size (height 420px)"
     hand = hand_pixel_count(before)
     assert hand > 0.01 * h * w, f"canvas does not show the hand ({hand} grey pixels)"
     # SwiftShader is a software renderer: the view draws it without multisampling, on the
