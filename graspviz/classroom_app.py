@@ -1,7 +1,7 @@
 """The Voila application of ``graspviz class``: Voila's own, tightened.
 
 ``python -m graspviz.classroom_app`` takes Voila's command line (``graspviz.classroom``
-builds it) and runs :class:`ClassVoila`, a :class:`voila.app.Voila` that differs in five
+builds it) and runs :class:`ClassVoila`, a :class:`voila.app.Voila` that differs in six
 places only:
 
 * **Template URLs**: Voila's template static handler answers a URL of the template folder
@@ -27,6 +27,11 @@ places only:
   Voila's template environment, hence the class template's own ``error.html`` (local
   styles, no CDN) instead of Jupyter Server's or Voila's stock page (which links Font
   Awesome from a CDN).
+* **Templates compiled once**: Voila builds a Jinja environment for every page it renders,
+  so every page compiled the class template and all it extends again (more of a page's
+  server time than the rest of the rendering). :class:`CompiledTemplates` keeps the
+  compiled code in memory for the server's life, for environments of the same options;
+  a template whose source changes is compiled again (Jinja checks the source's checksum).
 
 Nothing else in graspviz imports this module; Voila's settings stay Voila's.
 """
@@ -38,15 +43,17 @@ import posixpath
 import warnings
 from typing import Any
 
+import jinja2
 import tornado.web
 from voila.app import Voila
+from voila.exporter import VoilaExporter
 from voila.static_file_handler import TemplateStaticFileHandler
 from voila.tornado.contentshandler import VoilaContentsHandler
 from voila.tornado.handler import TornadoVoilaHandler
 from voila.tornado.kernel_websocket_handler import VoilaKernelWebsocketHandler
 
-__all__ = ["PAGE_PROTOCOL", "ClassVoila", "CourseNotebooks", "PageProtocolWebsocket",
-           "TemplateStaticFiles", "main"]
+__all__ = ["PAGE_PROTOCOL", "ClassVoila", "CompiledTemplates", "CourseNotebooks",
+           "PageProtocolWebsocket", "TemplateStaticFiles", "main"]
 
 #: The kernel websocket subprotocol the Voila page speaks (JupyterLab's services).
 PAGE_PROTOCOL = "v1.kernel.websocket.jupyter.org"
@@ -89,6 +96,39 @@ class PageProtocolWebsocket(VoilaKernelWebsocketHandler):
         return await super().get(*args, **kwargs)
 
 
+class CompiledTemplates(jinja2.BytecodeCache):
+    """Jinja's compiled templates, in memory, shared by every template environment of the
+    same options (async or not, and the extensions: what the compiled code depends on)."""
+
+    def __init__(self) -> None:
+        self.code: dict[tuple, bytes] = {}
+
+    @staticmethod
+    def _key(bucket: jinja2.bccache.Bucket) -> tuple:
+        env = bucket.environment
+        return env.is_async, tuple(sorted(env.extensions)), bucket.key
+
+    def load_bytecode(self, bucket: jinja2.bccache.Bucket) -> None:
+        code = self.code.get(self._key(bucket))
+        if code is not None:
+            bucket.bytecode_from_string(code)  # reset by Jinja if the checksum differs
+
+    def dump_bytecode(self, bucket: jinja2.bccache.Bucket) -> None:
+        self.code[self._key(bucket)] = bucket.bytecode_to_string()
+
+
+#: The server's compiled templates (:class:`CompiledTemplates`).
+COMPILED_TEMPLATES = CompiledTemplates()
+_voila_environment = VoilaExporter.environment
+
+
+def _page_environment(exporter: VoilaExporter) -> jinja2.Environment:
+    """Voila's environment of a page, with :data:`COMPILED_TEMPLATES`."""
+    env = _voila_environment.fget(exporter)
+    env.bytecode_cache = COMPILED_TEMPLATES
+    return env
+
+
 class ClassVoila(Voila):
     """Voila with :class:`TemplateStaticFiles` and one template environment for every
     error page (see the module docstring)."""
@@ -118,6 +158,7 @@ def main() -> None:
     # an empty list option (file_allowlist=[]) is the only way to say "nothing" on
     # Voila's command line; traitlets warns that list literals are old style
     warnings.filterwarnings("ignore", message=r"--\S+=.* is deprecated in traitlets 5")
+    VoilaExporter.environment = property(_page_environment)  # this server process only
     ClassVoila.launch_instance()
 
 
