@@ -65,4 +65,3 @@ class RecordingViewer:
 def recording_viewer() -> type[RecordingViewer]:
     """The :class:`RecordingViewer` class (``recording_viewer()`` makes a fresh one)."""
     return RecordingViewer
-

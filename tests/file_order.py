@@ -5,10 +5,11 @@ from __future__ import annotations
 
 import pytest
 
-#: The suite's longest files, longest first (``.ci/durations.py`` prints what each took). The
-#: parallel pass hands out whole files (``--dist loadfile --no-loadscope-reorder``) in
-#: collection order: with these first, the many short files fill the end, and neither core
-#: waits long for the other's last file. A file not listed keeps its place after them.
+#: The suite's longest files, longest first (the JUnit files that ``GRASPVIZ_JUNIT_DIR``
+#: collects give what each took). The parallel pass hands out whole files (``--dist
+#: loadfile --no-loadscope-reorder``) in collection order: with these first, the many short
+#: files fill the end, and neither core waits long for the other's last file. A file not
+#: listed keeps its place after them.
 LONGEST_FIRST = (
     "browser/test_lesson01_browser.py", "browser/test_tour_browser.py",
     "browser/test_class_course.py", "hub/test_hub.py", "browser/test_lesson02_browser.py",

@@ -466,11 +466,12 @@ def page_kernel_id(page: Any) -> str:
 
 
 
-#: The device pixel ratio of the browser tests' pages. SwiftShader (WebGL on the CPU) spends
-#: its time per pixel drawn, so at 0.5 a frame costs about a third of its CPU; the layout,
-#: in CSS pixels, is the same at any ratio (a student's browser zoomed out to 50 % draws
-#: like this). ``GRASPVIZ_DEVICE_SCALE`` sets it; with ``GRASPVIZ_SHOTS`` (screenshots kept
-#: for a person to look at) it is 1. The benchmarks draw at 1, as a student's screen does.
+#: The device pixel ratio of the browser tests' pages. SwiftShader (WebGL on the CPU)
+#: spends its time per pixel drawn, so at 0.5 (a quarter of the pixels) a frame costs far
+#: less CPU; the layout, in CSS pixels, is the same at any ratio (a student's browser
+#: zoomed out to 50 % draws like this). ``GRASPVIZ_DEVICE_SCALE`` sets it; with
+#: ``GRASPVIZ_SHOTS`` (screenshots kept for a person to look at) it is 1. The benchmarks
+#: draw at 1, as a student's screen does.
 DEVICE_SCALE = float(os.environ.get("GRASPVIZ_DEVICE_SCALE")
                      or ("1" if os.environ.get("GRASPVIZ_SHOTS") else "0.5"))
 #: Pixel counts of a view (changed pixels, coloured pixels) scale with its area.
