@@ -33,10 +33,11 @@ from ..errors import InputError
 from ..geometry import rotate_about
 from .surface import project_to_surface
 
-__all__ = ["ClosedHand", "ClosingFinger", "close_hand", "close_joint_by_joint"]
+__all__ = ["ClosedHand", "ClosingFinger", "close_hand", "close_hands", "close_joint_by_joint"]
 
-#: What fingers close on (see :func:`close_joint_by_joint`).
-Clearance = Callable[[list[tuple[np.ndarray, np.ndarray, np.ndarray]]], list[np.ndarray]]
+#: What fingers close on (see :func:`close_joint_by_joint`): ``clearance(starts (N, 3),
+#: ends (N, 3), half_t (N,)) -> (N,)``, m.
+Clearance = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]
 
 
 @dataclass(frozen=True)
@@ -117,36 +118,27 @@ def _fingers(hand, q: np.ndarray, T_hand_to_world: np.ndarray,
     return out
 
 
-def _clearance(obj, starts: np.ndarray, ends: np.ndarray, half_t: np.ndarray,
-               n_link_samples: int, refine: int = 6) -> np.ndarray:
-    """``min(signed_distance - t/2)`` along segments ``(..., L, 3)``: ``(...)``.
+def _segment_clearance(obj, starts: np.ndarray, ends: np.ndarray, half_t: np.ndarray,
+                       n_link_samples: int, refine: int = 6) -> np.ndarray:
+    """``min(signed_distance - t/2)`` along each segment ``starts -> ends (N, 3)`` with half
+    thicknesses ``half_t (N,)``: ``(N,)``, m.
 
     The distance is sampled at ``n_link_samples`` points per segment. A signed distance is
     1-Lipschitz, so between samples ``h`` apart it cannot drop more than ``h / 2`` below
     them: only segments whose sampled clearance is under ``h / 2`` can touch between
     samples, and for those the smallest sample's neighbourhood is narrowed by ``refine``
     ternary-search steps (the distance along a segment near a smooth convex surface is
-    unimodal), which finds the closest point to a small fraction of the spacing.
+    unimodal), which finds the closest point to a small fraction of the spacing. Each
+    segment's arithmetic is its own: a batch gives the values of separate calls.
     """
-    return _clearances(obj, [(starts, ends, half_t)], n_link_samples, refine)[0]
-
-
-def _clearances(obj, parts: Sequence[tuple[np.ndarray, np.ndarray, np.ndarray]],
-                n_link_samples: int, refine: int = 6) -> list[np.ndarray]:
-    """:func:`_clearance` of several ``(starts, ends, half_t)`` at once: one signed-distance
-    call per step for all of them (each segment's arithmetic is its own, so the values are
-    those of separate calls, bit for bit)."""
     u = np.linspace(0.0, 1.0, n_link_samples)
-    shapes = [st.shape[:-1] for st, _, _ in parts]  # (..., L) each
-    a = np.concatenate([st.reshape(-1, 3) for st, _, _ in parts])
-    delta = np.concatenate([(en - st).reshape(-1, 3) for st, en, _ in parts])
-    ht = np.concatenate([np.broadcast_to(h, shape).reshape(-1)
-                         for (_, _, h), shape in zip(parts, shapes, strict=True)])
+    a = starts
+    delta = ends - starts
     points = a[:, None, :] + delta[:, None, :] * u[:, None]
     d = obj.signed_distance(points.reshape(-1, 3)).reshape(len(a), n_link_samples)
     best = d.min(axis=1)
     spacing = np.linalg.norm(delta, axis=1) / (n_link_samples - 1)
-    near = np.flatnonzero(best - ht <= spacing / 2.0)
+    near = np.flatnonzero(best - half_t <= spacing / 2.0)
     if near.size:
         k = np.argmin(d[near], axis=1)
         step = 1.0 / (n_link_samples - 1)
@@ -159,69 +151,22 @@ def _clearances(obj, parts: Sequence[tuple[np.ndarray, np.ndarray, np.ndarray]],
             hi, lo = np.where(left, m[:, 1], hi), np.where(left, lo, m[:, 0])
         mid = obj.signed_distance(a[near] + delta[near] * ((lo + hi) / 2.0)[:, None])
         best[near] = np.minimum(best[near], mid)
-    out, at = [], 0
-    for shape in shapes:
-        n = int(np.prod(shape))
-        out.append(np.min((best[at:at + n] - ht[at:at + n]).reshape(shape), axis=-1))
-        at += n
-    return out
+    return best - half_t
 
 
-class _Closing:
-    """One finger's closing, joint by joint (see :func:`_close_fingers`)."""
-
-    def __init__(self, f: ClosingFinger, n_samples: int, n_rounds: int) -> None:
-        self.f, self.n_rounds = f, n_rounds
-        self.points, self.axes = f.points.copy(), f.axes.copy()
-        self.thetas = np.zeros(len(f.q_index))
-        self.contact = np.zeros(len(f.q_index), dtype=bool)
-        self.grid = np.linspace(0.0, 1.0, n_samples)
-        self.j = -1
-        self._next_joint()
-
-    @property
-    def done(self) -> bool:
-        return self.j >= len(self.f.q_index)
-
-    def _next_joint(self) -> None:
-        self.j += 1
-        if not self.done:
-            self.lo, self.hi, self.found, self.round = 0.0, float(self.f.spans[self.j]), False, 0
-
-    def request(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """The segments of this round's samples of the joint's range: ``(starts, ends,
-        half_t)``, ``(S, P, 3)``."""
-        j, p = self.j, self.points
-        self.ts = self.lo + (self.hi - self.lo) * self.grid
-        moved = rotate_about(p[j + 1:], p[j], self.axes[j], self.ts)  # (S, P, 3)
-        starts = np.concatenate([np.broadcast_to(p[j], (len(self.ts), 1, 3)),
-                                 moved[:, :-1]], axis=1)
-        return starts, moved, self.f.half_t[j:]
-
-    def answer(self, clearance: np.ndarray) -> None:
-        """Narrow the range by this round's clearances ``(S,)``; the joint is set when its
-        range is free, it touches at the start, or the rounds are used up."""
-        touch = clearance <= 0.0
-        finished = False
-        if not touch.any():
-            if not self.found:  # free over the whole range: the joint goes to its limit
-                self.lo = self.hi = float(self.f.spans[self.j])
-            finished = True
-        else:
-            first = int(touch.argmax())
-            self.lo, self.hi = float(self.ts[max(first - 1, 0)]), float(self.ts[first])
-            self.found = True
-            self.round += 1
-            finished = first == 0 or self.round >= self.n_rounds  # touching at the start
-        if finished:
-            j, lo = self.j, self.lo
-            self.thetas[j] = lo
-            self.contact[j] = self.found
-            self.points[j + 1:] = rotate_about(self.points[j + 1:], self.points[j],
-                                            self.axes[j], np.array([lo]))[0]
-            self.axes[j + 1:] = rotate_about(self.axes[j + 1:], np.zeros(3), self.axes[j],
-                                          np.array([lo]))[0]
-            self._next_joint()
+def _padded(fingers: Sequence[ClosingFinger]) -> tuple[np.ndarray, ...]:
+    """The fingers' chains padded to the longest one's ``K`` joints: joint counts ``(F,)``,
+    points ``(F, K + 1, 3)`` (a short chain's tip repeated), axes ``(F, K, 3)``, spans and
+    half thicknesses ``(F, K)``."""
+    counts = np.array([len(f.q_index) for f in fingers], dtype=int)
+    k = int(counts.max())
+    points = np.zeros((len(fingers), k + 1, 3))
+    axes = np.zeros((len(fingers), k, 3))
+    spans, half_t = np.zeros((len(fingers), k)), np.zeros((len(fingers), k))
+    for i, (f, n) in enumerate(zip(fingers, counts, strict=True)):
+        points[i, :n + 1], points[i, n + 1:] = f.points, f.points[-1]
+        axes[i, :n], spans[i, :n], half_t[i, :n] = f.axes, f.spans, f.half_t
+    return counts, points, axes, spans, half_t
 
 
 def close_joint_by_joint(fingers: Sequence[ClosingFinger], clearance: Clearance,
@@ -232,36 +177,118 @@ def close_joint_by_joint(fingers: Sequence[ClosingFinger], clearance: Clearance,
     closing angles ``(K,)`` rad relative to its start (the last sample free of contact)
     and whether each joint touched ``(K,)`` bool.
 
-    ``clearance`` measures what the fingers close on: given one request per live finger,
-    ``(starts (S, P, 3), ends (S, P, 3), half_t (P,))`` (the ``P`` link segments distal to
-    the joint at each of ``S`` sampled angles, and their half thicknesses, m), it returns
-    for each the smallest clearance per sample ``(S,)``, m (``<= 0``: touching). The
-    fingers close independently; their rounds run side by side, one ``clearance`` call per
-    step for all of them.
+    ``clearance`` measures what the fingers close on: given link segments ``starts (N, 3)``
+    to ``ends (N, 3)`` and their half thicknesses ``half_t (N,)`` (m), it returns the
+    smallest clearance along each ``(N,)``, m (``<= 0``: touching). The fingers close
+    independently, each at its own joint and round; one ``clearance`` call per step
+    measures the links distal to the closing joint of every live finger at each of
+    ``n_samples`` angles of its bracket.
     """
-    closing = [_Closing(f, n_samples, n_rounds) for f in fingers]
+    if not fingers:
+        return []
+    counts, points, axes, spans, half_t = _padded(fingers)
+    n_fingers, k_max = spans.shape
+    grid = np.linspace(0.0, 1.0, n_samples)
+    links, joints = np.arange(k_max), np.arange(k_max + 1)
+    thetas, contact = np.zeros((n_fingers, k_max)), np.zeros((n_fingers, k_max), dtype=bool)
+    j = np.zeros(n_fingers, dtype=int)        # each finger's closing joint
+    lo, hi = np.zeros(n_fingers), spans[:, 0].copy() if k_max else np.zeros(n_fingers)
+    found, rounds = np.zeros(n_fingers, dtype=bool), np.zeros(n_fingers, dtype=int)
     while True:
-        live = [c for c in closing if not c.done]
-        if not live:
-            return [(c.thetas, c.contact) for c in closing]
-        for c, gap in zip(live, clearance([c.request() for c in live]), strict=True):
-            c.answer(gap)
+        live = np.flatnonzero(j < counts)
+        if not live.size:
+            return [(thetas[i, :n].copy(), contact[i, :n].copy())
+                    for i, n in enumerate(counts)]
+        jl, rows = j[live], np.arange(len(live))
+        ts = lo[live, None] + (hi[live] - lo[live])[:, None] * grid                # (L, S)
+        # every point turned about the closing joint; links from it on are measured
+        moved = rotate_about(points[live], points[live, jl], axes[live, jl], ts)  # (L, S, K+1, 3)
+        measured = (links >= jl[:, None]) & (links < counts[live, None])          # (L, K)
+        at = np.broadcast_to(measured[:, None, :], (len(live), n_samples, k_max))
+        gaps = np.full(at.shape, np.inf)
+        gaps[at] = clearance(moved[:, :, :-1][at], moved[:, :, 1:][at],
+                             np.broadcast_to(half_t[live, None, :], at.shape)[at])
+        touch = gaps.min(axis=2) <= 0.0                                           # (L, S)
+        touched = touch.any(axis=1)
+        first = touch.argmax(axis=1)
+        span = spans[live, jl]
+        # touching: bracket the first touching sample; free over the whole range: the joint
+        # goes to its limit (unless an earlier round had found the contact)
+        untouched_lo = np.where(found[live], lo[live], span)
+        lo[live] = np.where(touched, ts[rows, np.maximum(first - 1, 0)], untouched_lo)
+        hi[live] = np.where(touched, ts[rows, first], np.where(found[live], hi[live], span))
+        found[live] |= touched
+        rounds[live] += touched
+        # set when its range is free, it touches at the start, or the rounds are used up
+        done = live[~touched | (first == 0) | (rounds[live] >= n_rounds)]
+        if not done.size:
+            continue
+        jd, angle = j[done], lo[done]
+        thetas[done, jd], contact[done, jd] = angle, found[done]
+        pivot, axis = points[done, jd], axes[done, jd]
+        turned = rotate_about(points[done], pivot, axis, angle[:, None])[:, 0]
+        points[done] = np.where((joints > jd[:, None])[..., None], turned, points[done])
+        turned = rotate_about(axes[done], np.zeros_like(pivot), axis, angle[:, None])[:, 0]
+        axes[done] = np.where((links > jd[:, None])[..., None], turned, axes[done])
+        j[done] += 1
+        lo[done], found[done], rounds[done] = 0.0, False, 0
+        hi[done] = spans[done, np.minimum(j[done], k_max - 1)]
 
 
-def _close_fingers(obj, fingers: Sequence[ClosingFinger], n_samples: int, n_rounds: int,
-                   n_link_samples: int) -> list[np.ndarray]:
-    """Closing angles ``(K,)`` rad relative to ``q_start`` of each finger on the object's
-    signed distance (:func:`close_joint_by_joint`)."""
-    closed = close_joint_by_joint(
-        fingers, lambda requests: _clearances(obj, requests, n_link_samples), n_samples,
-        n_rounds)
-    return [thetas for thetas, _ in closed]
+def _check_options(n_samples: int, n_rounds: int, n_link_samples: int) -> tuple[int, int, int]:
+    return (check_int("n_samples", n_samples, 2, 1000), check_int("n_rounds", n_rounds, 1, 20),
+            check_int("n_link_samples", n_link_samples, 2, 100))
 
 
-def _close_finger(obj, f: ClosingFinger, n_samples: int, n_rounds: int, n_link_samples: int
-                  ) -> np.ndarray:
-    """Closing angles ``(K,)`` rad relative to ``q_start`` (see the module docstring)."""
-    return _close_fingers(obj, [f], n_samples, n_rounds, n_link_samples)[0]
+def close_hands(hand, obj, poses: Sequence[tuple[np.ndarray, np.ndarray | None]],
+                fingers: Sequence[str] | None = None, tolerance: float = 1e-3,
+                n_samples: int = 16, n_rounds: int = 4, n_link_samples: int = 6
+                ) -> list[ClosedHand]:
+    """:func:`close_hand` at each of several ``poses``, ``(T_hand_to_world (4, 4), q_start
+    (nq,) or None)`` pairs, in one batch: the fingers of every pose close side by side
+    (each on its own, so each result equals that of :func:`close_hand`)."""
+    names = list(hand.finger_names if fingers is None else fingers)
+    unknown = [n for n in names if n not in hand.finger_names]
+    if unknown:
+        raise InputError(f"unknown fingers {unknown}; the hand's fingers are "
+                         f"{hand.finger_names}", "fingers", unknown)
+    n_samples, n_rounds, n_link_samples = _check_options(n_samples, n_rounds, n_link_samples)
+    poses = [(check_transform("T_hand_to_world", T),
+              hand.check_q(hand.q_open if q is None else q).copy()) for T, q in poses]
+    if not poses:
+        return []
+    chains = [f for T, q in poses for f in _fingers(hand, q, T, names)]
+    closing = close_joint_by_joint(
+        chains, lambda a, b, ht: _segment_clearance(obj, a, b, ht, n_link_samples),
+        n_samples, n_rounds)
+    for (_, q), at in zip(poses, range(0, len(chains), len(names)), strict=True):
+        for f, (theta, _) in zip(chains[at:at + len(names)], closing[at:at + len(names)],
+                                 strict=True):
+            q[f.q_index] += theta
+    closed = [_fingers(hand, q, T, names) for T, q in poses]
+    flat = [f for hand_fingers in closed for f in hand_fingers]
+    # every link of every closed finger in one distance call; a finger's clearance is its
+    # links' smallest, its tip clearance its distal link's
+    link_counts = [len(f.points) - 1 for f in flat]
+    values = np.split(_segment_clearance(
+        obj, np.concatenate([f.points[:-1] for f in flat]),
+        np.concatenate([f.points[1:] for f in flat]),
+        np.concatenate([f.half_t for f in flat]), n_link_samples),
+        np.cumsum(link_counts)[:-1])
+    u = np.linspace(0.0, 1.0, n_link_samples)[:, None]
+    distal = np.array([f.points[-2] + (f.points[-1] - f.points[-2]) * u for f in flat])
+    d = obj.signed_distance(distal.reshape(-1, 3)).reshape(len(flat), -1)
+    contacts, normals = project_to_surface(obj, distal[np.arange(len(flat)), np.argmin(d, 1)])
+    out = []
+    for n, ((T, q), hand_fingers) in enumerate(zip(poses, closed, strict=True)):
+        at = slice(n * len(names), (n + 1) * len(names))
+        clearance = np.array([v.min() for v in values[at]])
+        out.append(ClosedHand(
+            q=q, T_hand_to_world=T, finger_names=tuple(names),
+            fingertips=np.array([f.points[-1] for f in hand_fingers]), clearance=clearance,
+            tip_clearance=np.array([v[-1] for v in values[at]]),
+            touching=clearance <= tolerance, contacts=contacts[at], normals=normals[at]))
+    return out
 
 
 def close_hand(hand, obj, T_hand_to_world: np.ndarray, q_start: np.ndarray | None = None,
@@ -287,40 +314,8 @@ def close_hand(hand, obj, T_hand_to_world: np.ndarray, q_start: np.ndarray | Non
         Sampling of each joint's range (see the module docstring).
     n_link_samples : int
         Points per link segment at which the distance is sampled before the closest point
-        is refined (see ``_clearance``); on seed 000's cylinder the closed joints then
-        agree with the closed-form contacts to a few hundredths of a degree.
+        is refined (see ``_segment_clearance``); on seed 000's cylinder the closed joints
+        then agree with the closed-form contacts to a few hundredths of a degree.
     """
-    T = check_transform("T_hand_to_world", T_hand_to_world)
-    q = hand.check_q(hand.q_open if q_start is None else q_start).copy()
-    names = list(hand.finger_names if fingers is None else fingers)
-    unknown = [n for n in names if n not in hand.finger_names]
-    if unknown:
-        raise InputError(f"unknown fingers {unknown}; the hand's fingers are "
-                         f"{hand.finger_names}", "fingers", unknown)
-    n_samples = check_int("n_samples", n_samples, 2, 1000)
-    n_rounds = check_int("n_rounds", n_rounds, 1, 20)
-    n_link_samples = check_int("n_link_samples", n_link_samples, 2, 100)
-    chains = _fingers(hand, q, T, names)
-    for f, theta in zip(chains, _close_fingers(obj, chains, n_samples, n_rounds,
-                                               n_link_samples), strict=True):
-        q[f.q_index] += theta
-    closed = _fingers(hand, q, T, names)
-    u = np.linspace(0.0, 1.0, n_link_samples)[:, None]
-    parts = []
-    for f in closed:
-        starts, ends = f.points[:-1], f.points[1:]
-        parts += [(starts[None], ends[None], f.half_t),
-                  (starts[None, -1:], ends[None, -1:], f.half_t[-1:])]
-    values = [v[0] for v in _clearances(obj, parts, n_link_samples)]
-    clearance, tip_clearance = values[0::2], values[1::2]
-    distal = np.array([f.points[-2] + (f.points[-1] - f.points[-2]) * u for f in closed])
-    d = obj.signed_distance(distal.reshape(-1, 3)).reshape(len(closed), -1)
-    tip_points = distal[np.arange(len(closed)), np.argmin(d, axis=1)]
-    contacts, normals = project_to_surface(obj, np.array(tip_points))
-    clearance_a = np.array(clearance)
-    return ClosedHand(
-        q=q, T_hand_to_world=T, finger_names=tuple(names),
-        fingertips=np.array([f.points[-1] for f in closed]), clearance=clearance_a,
-        tip_clearance=np.array(tip_clearance), touching=clearance_a <= tolerance,
-        contacts=contacts, normals=normals,
-    )
+    return close_hands(hand, obj, [(T_hand_to_world, q_start)], fingers, tolerance,
+                       n_samples, n_rounds, n_link_samples)[0]

@@ -10,7 +10,9 @@ spheres' local symmetry):
    collision sphere of the preshaped hand clears the object by ``margin`` (the paper's
    "placed back until collision-free");
 3. its fingers are closed until contact (:func:`graspviz.contact.close_hand`, joint by
-   joint, proximal to distal);
+   joint, proximal to distal; the placements the next approaches will need are closed
+   together by :func:`graspviz.contact.close_hands`, which gives each the closing it gets
+   alone);
 4. the touching fingers' contacts (the surface point nearest each distal link, with the
    outward normal there) are tested for force closure and rated by epsilon
    (:mod:`graspviz.quality`: ``mu`` = 0.5 by default, 8 cone edges, torques about the
@@ -33,7 +35,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .._checks import check_int, check_real
-from ..contact import close_hand
+from ..contact import close_hands
 from ..errors import InputError
 from ..medial import local_symmetry, medial_spheres
 from ..quality import epsilon, force_closure
@@ -54,6 +56,8 @@ BACKOFFS = (0.0, 0.02)
 #: Grasps with a smaller epsilon are on the boundary of force closure (round-off decides
 #: whether they are in it) and count as not in closure.
 MIN_EPSILON = 1e-6
+#: Approaches whose next placements are closed together (:func:`close_hands`).
+CLOSING_BATCH = 48
 
 
 @dataclass(frozen=True)
@@ -184,22 +188,24 @@ def place_hand(geom: HandGeometry, obj, approach: Approach, shift: float = 0.0,
     return T, float(t[k])
 
 
-def _placements(geom: HandGeometry, obj, app: Approach, order, margin=0.001):
-    """Candidate ``(T_hand_to_object, backoff, q_start, (shift, extra))`` along one approach,
-    for the ``(shift, extra)`` pairs of ``order`` in turn."""
-    placed_at: dict[float, tuple | None] = {}
-    for shift, extra in order:
-        if shift not in placed_at:
-            placed_at[shift] = place_hand(geom, obj, app, shift=shift, margin=margin)
-        placed = placed_at[shift]
-        if placed is None:
-            continue
-        T = placed[0].copy()
-        T[:3, 3] -= extra * app.direction
-        for q in geom.thumb_options:
-            if thumb_clearance(geom, obj, q, T) >= margin:
-                yield T, placed[1] + extra, q, (shift, extra)
-                break
+def _placement(geom: HandGeometry, obj, app: Approach, pair: tuple[float, float],
+               placed_at: dict, margin: float = 0.001) -> tuple | None:
+    """The candidate ``(T_hand_to_object, backoff, q_start)`` of one ``(shift, extra)`` pair
+    along an approach: the hand placed (:func:`place_hand`, kept per shift in
+    ``placed_at``), moved back ``extra`` more, with the most opposed thumb that clears the
+    object; ``None`` if there is no such pose."""
+    shift, extra = pair
+    if shift not in placed_at:
+        placed_at[shift] = place_hand(geom, obj, app, shift=shift, margin=margin)
+    placed = placed_at[shift]
+    if placed is None:
+        return None
+    T = placed[0].copy()
+    T[:3, 3] -= extra * app.direction
+    for q in geom.thumb_options:
+        if thumb_clearance(geom, obj, q, T) >= margin:
+            return T, placed[1] + extra, q
+    return None
 
 
 def generate(obj, hand, resolution: float = 0.004, min_radius: float | None = None,
@@ -265,32 +271,81 @@ def generate(obj, hand, resolution: float = 0.004, min_radius: float | None = No
     rejected = {"no_free_pose": 0, "no_contact": 0, "no_force_closure": 0}
     pairs = [(s, b) for s in shifts for b in backoffs]
     wins = dict.fromkeys(pairs, 0)
+    placed_at: list[dict] = [{} for _ in todo]
+    candidates: dict[tuple[int, tuple], tuple | None] = {}
+    closings: dict[tuple[int, tuple], object] = {}
+    rated: dict[tuple[int, tuple], tuple] = {}
+
+    def candidate(k: int, pair: tuple) -> tuple | None:
+        if (k, pair) not in candidates:
+            candidates[k, pair] = _placement(geom, local, todo[k], pair, placed_at[k])
+        return candidates[k, pair]
+
+    def rating(k: int, pair: tuple) -> tuple:
+        """``(enough contacts, in force closure, epsilon, contacts, normals)`` of a closing."""
+        if (k, pair) not in rated:
+            closed = closings[k, pair]
+            touching = np.asarray(closed.touching, dtype=bool)
+            pts, nrm = closed.contacts[touching], closed.normals[touching]
+            fc = eps = None
+            if touching.sum() >= min_contacts:
+                fc = bool(force_closure(pts, nrm, mu, centre=np.zeros(3), torque_scale=rho))
+                eps = float(epsilon(pts, nrm, mu, centre=np.zeros(3), torque_scale=rho)) \
+                    if fc else 0.0
+                if eps < MIN_EPSILON:  # on the boundary of closure, to round-off: not in it
+                    fc, eps = False, 0.0
+            rated[k, pair] = (fc is not None, fc, eps, pts, nrm)
+        return rated[k, pair]
+
+    def keeps(k: int, pair: tuple) -> bool:
+        enough, fc = rating(k, pair)[:2]
+        return enough and (fc or not require_force_closure)
+
+    def needed(k: int, order: list) -> tuple | None:
+        """The first placement of approach ``k`` tried in ``order`` that is not closed yet,
+        unless one closed already is kept before it."""
+        for pair in order:
+            if candidate(k, pair) is None:
+                continue
+            if (k, pair) not in closings:
+                return pair
+            if keeps(k, pair):
+                return None
+        return None
+
     for k, app in enumerate(todo):
         if progress is not None and k % 20 == 0:
             progress(k / max(len(todo), 1), f"hypothesis {k}/{len(todo)}")
         found, why = None, "no_free_pose"
         # placements that worked for earlier approaches of this object go first
         order = sorted(pairs, key=lambda pair: -wins[pair])
-        for T, backoff, q_start, pair in _placements(geom, local, app, order):
-            closed = close_hand(geom.closing, local, T, q_start=q_start)
-            touching = np.asarray(closed.touching, dtype=bool)
-            if touching.sum() < min_contacts:
+        for pair in order:
+            placed = candidate(k, pair)
+            if placed is None:
+                continue
+            if (k, pair) not in closings:
+                # close this one together with what the next approaches will need if the
+                # order stays: each closing is the same alone or in a batch
+                batch = [(j, p) for j in range(k, min(k + CLOSING_BATCH, len(todo)))
+                         if (p := needed(j, order)) is not None]
+                closed = close_hands(geom.closing, local,
+                                     [candidate(j, p)[::2] for j, p in batch])
+                closings.update(zip(batch, closed, strict=True))
+            T, backoff, q_start = placed
+            enough, fc, eps, pts, nrm = rating(k, pair)
+            if not enough:
                 why = "no_contact" if why == "no_free_pose" else why
                 continue
-            pts, nrm = closed.contacts[touching], closed.normals[touching]
-            fc = bool(force_closure(pts, nrm, mu, centre=np.zeros(3), torque_scale=rho))
-            eps = float(epsilon(pts, nrm, mu, centre=np.zeros(3), torque_scale=rho)) if fc \
-                else 0.0
-            if eps < MIN_EPSILON:  # on the boundary of closure, to round-off: not in it
-                fc, eps = False, 0.0
             if not fc:
                 why = "no_force_closure"
                 if require_force_closure:
                     continue
+            closed = closings[k, pair]
             found = GraspHypothesis(
                 T_hand_to_object=T, q=closed.q, q_preshape=q_start, approach=app.direction,
                 orientation=app.orientation, centre=app.centre, fingertips=closed.fingertips,
-                finger_names=tuple(closed.finger_names), touching=touching, contacts=pts,
+                finger_names=tuple(closed.finger_names),
+                touching=np.asarray(closed.touching, dtype=bool), contacts=pts,
                 normals=nrm, force_closure=fc, epsilon=eps, kind=app.kind, backoff=backoff,
                 tcp=app.centre - backoff * app.direction)
             wins[pair] += 1

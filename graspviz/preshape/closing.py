@@ -79,10 +79,8 @@ def close_sampling(chains: ClosingChains, rows: Sequence[int], c0: np.ndarray, e
                              half_t=0.5 * np.asarray(chains.thickness[r], dtype=float))
                for r in rows]
 
-    def clearance(requests: list[tuple[np.ndarray, np.ndarray, np.ndarray]]
-                  ) -> list[np.ndarray]:
-        return [np.min(_segment_axis_gap(a, b, c0, e, radius + half_t), axis=1)
-                for a, b, half_t in requests]
+    def clearance(a: np.ndarray, b: np.ndarray, half_t: np.ndarray) -> np.ndarray:
+        return _segment_axis_gap(a, b, c0, e, radius + half_t)
 
     closed = close_joint_by_joint(fingers, clearance, n_samples, n_rounds)
     K = chains.axes.shape[1]

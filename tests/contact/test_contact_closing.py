@@ -102,9 +102,8 @@ def test_closing_joint_by_joint_stops_just_before_an_analytic_contact():
                            half_t=np.array([half_t]))
 
     def wall(h):
-        def clearance(requests):
-            return [np.min(h - np.maximum(a[..., 1], b[..., 1]) - t, axis=1)
-                    for a, b, t in requests]
+        def clearance(a, b, t):
+            return h - np.maximum(a[..., 1], b[..., 1]) - t
         return clearance
 
     for h in (0.01, 0.03, 0.045):
@@ -113,3 +112,55 @@ def test_closing_joint_by_joint_stops_just_before_an_analytic_contact():
         assert touched[0] and expected - span / 15**4 <= theta[0] <= expected
     (theta, touched), = close_joint_by_joint([finger], wall(1.0))     # out of reach
     assert not touched[0] and theta[0] == span
+
+
+def test_closing_many_poses_in_one_batch_gives_each_pose_its_own_closing(hand):
+    # a ball under the palm at poses scattered around the one of the test above: some
+    # fingers touch, some close to their limits, some start inside; the batch must give
+    # every pose exactly (bit for bit) what closing it alone gives
+    from graspviz.contact import close_hands
+
+    sphere = objects.Sphere(radius=0.035)
+    rng = np.random.default_rng(7)
+    poses = []
+    for n in range(6):
+        T = np.eye(4)
+        T[:3, :3] = np.diag([1.0, -1.0, -1.0])
+        T[:3, 3] = [-0.075, 0.0, -0.0476] + rng.uniform(-0.02, 0.02, 3)
+        q = None if n % 2 else hand.q_open + rng.uniform(0.0, 0.2, hand.nq) * (
+            hand.upper - hand.q_open)
+        poses.append((T, q))
+    batch = close_hands(hand, sphere, poses)
+    alone = [close_hand(hand, sphere, T, q_start=q) for T, q in poses]
+    assert len({int(c.touching.sum()) for c in alone}) > 1  # the poses differ in outcome
+    for b, a in zip(batch, alone, strict=True):
+        for field in ("q", "fingertips", "clearance", "tip_clearance", "touching",
+                      "contacts", "normals"):
+            assert np.array_equal(getattr(b, field), getattr(a, field)), field
+    assert close_hands(hand, sphere, []) == []
+
+
+def test_fingers_of_different_lengths_close_side_by_side_as_alone():
+    # a one-joint and a three-joint finger turning towards the wall y = h: the short one is
+    # padded in the batch, which must change neither
+    from graspviz.contact.closing import ClosingFinger, close_joint_by_joint
+
+    def finger(n):
+        return ClosingFinger(name=f"f{n}", q_index=list(range(n)),
+                             points=np.array([[0.02 * i, 0.0, 0.0] for i in range(n + 1)]),
+                             axes=np.tile([0.0, 0.0, 1.0], (n, 1)), spans=np.full(n, 1.2),
+                             half_t=np.full(n, 0.002))
+
+    def clearance(a, b, t):
+        return 0.025 - np.maximum(a[..., 1], b[..., 1]) - t
+
+    short, long = finger(1), finger(3)
+    together = close_joint_by_joint([short, long], clearance)
+    for f, (theta, touched) in zip((short, long), together, strict=True):
+        (alone_theta, alone_touched), = close_joint_by_joint([f], clearance)
+        assert theta.shape == (len(f.q_index),)
+        assert np.array_equal(theta, alone_theta) and np.array_equal(touched, alone_touched)
+    # the short finger's tip reaches y = 0.025 - t/2 at sin(theta) = 0.023 / 0.02: out of
+    # reach, so it turns to its limit; the long one's first joint touches
+    assert not together[0][1][0] and together[0][0][0] == 1.2
+    assert together[1][1][0]

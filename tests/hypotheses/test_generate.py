@@ -107,3 +107,23 @@ def test_the_torque_scale_is_half_the_bounding_box_diagonal_not_the_largest_radi
         pytest.approx(h.epsilon, rel=1e-6)
     assert epsilon(on, normals, 0.5, centre=np.zeros(3), torque_scale=largest) != \
         pytest.approx(h.epsilon, rel=1e-3)
+
+
+def test_closing_placements_in_batches_keeps_the_one_at_a_time_result(psyonic, monkeypatch):
+    # generate closes the placements the next approaches will need in batches, guessing
+    # from the current order; one approach at a time (a batch of one) is the plain
+    # algorithm of the module notes, and must give the same hypotheses bit for bit. The
+    # box needs it most: about half its approaches close no placement in force closure
+    import importlib
+
+    module = importlib.import_module("graspviz.hypotheses.generate")
+    obj = paper_object("box")
+    batched = generate(obj, psyonic, spacing=0.08, n_directions=4)
+    monkeypatch.setattr(module, "CLOSING_BATCH", 1)
+    plain = generate(obj, psyonic, spacing=0.08, n_directions=4)
+    assert batched.rejected == plain.rejected and batched.rejected["no_force_closure"] > 0
+    assert len(batched) == len(plain) > 0
+    for b, p in zip(batched, plain, strict=True):
+        for field in ("T_hand_to_object", "q", "q_preshape", "contacts", "normals", "tcp"):
+            assert np.array_equal(getattr(b, field), getattr(p, field)), field
+        assert b.epsilon == p.epsilon and b.backoff == p.backoff
