@@ -20,9 +20,9 @@ module                    lesson
 The engine never imports this package.
 """
 
-from .dmp import FORCING_EXERCISE, check_forcing_target, forcing_exercise_demo
-from .goal import EQ8_CASE, check_eq8_step, eq8_case
-from .human_like_selection import D_Z_CASES, check_d_z
+from .dmp import FORCING_EXERCISE, check_forcing_target, check_forcing_value, forcing_exercise_demo
+from .goal import EQ8_CASE, check_eq8_damping, check_eq8_step, eq8_case
+from .human_like_selection import D_Z_CASES, check_d_z, check_d_z_value
 from .medial_spheres import check_medial_filter
 from .meet_the_hands import MEET_THE_HANDS_ANGLES, check_meet_the_hands
 from .preshaping import PRESHAPE_TREND_RADII, check_preshape_trend, preshape_trend
@@ -33,6 +33,7 @@ from .warping import check_normal_constraint_exercise
 __all__ = ["MEET_THE_HANDS_ANGLES", "PRESHAPE_TREND_RADII", "ExerciseResult",
            "check_meet_the_hands", "check_normal_constraint_exercise", "check_preshape_trend",
            "check_record_exercise", "preshape_trend"]
-__all__ += ["D_Z_CASES", "check_d_z", "check_medial_filter"]
-__all__ += ["EQ8_CASE", "check_eq8_step", "eq8_case"]
-__all__ += ["FORCING_EXERCISE", "check_forcing_target", "forcing_exercise_demo"]
+__all__ += ["D_Z_CASES", "check_d_z", "check_d_z_value", "check_medial_filter"]
+__all__ += ["EQ8_CASE", "check_eq8_damping", "check_eq8_step", "eq8_case"]
+__all__ += ["FORCING_EXERCISE", "check_forcing_target", "check_forcing_value",
+            "forcing_exercise_demo"]

@@ -4,6 +4,10 @@ The student gets the lesson's case (:func:`eq8_case`: the Jacobian ``J``, the pr
 ``c``, the damping ``w`` and the error ``e = x_C - phi_W(y)`` at the downward start) and
 computes ``dy = (J^T C J + W)^-1 J^T C e``. :func:`check_eq8_step` grades it, with hints
 for the usual mistakes: the sign of the error, ``C`` left out or inverted, ``W`` left out.
+
+Where no code can be typed (Voila), :func:`check_eq8_damping` asks what the damping does
+to the step: with ``W`` a hundred times larger, is the step shorter, longer or as long?
+It grades the choice on the lesson's case (both steps computed by :func:`eq8_step`).
 """
 
 from __future__ import annotations
@@ -14,10 +18,15 @@ import numpy as np
 
 from .result import ExerciseResult, not_answered
 
-__all__ = ["EQ8_CASE", "check_eq8_step", "eq8_case", "eq8_step"]
+__all__ = ["DAMPING_CHOICES", "EQ8_CASE", "check_eq8_damping", "check_eq8_step",
+           "eq8_case", "eq8_step"]
 
 #: The lesson's case: grasp type, seed of the synthetic goal, precision (1/m²), damping.
 EQ8_CASE = {"grasp_type": "multi", "seed": 0, "precision": 1e4, "damping": 1.0}
+#: The answers :func:`check_eq8_damping` offers.
+DAMPING_CHOICES = ("shorter", "longer", "as long")
+#: How much larger the damping of :func:`check_eq8_damping` is.
+DAMPING_FACTOR = 100.0
 
 
 def eq8_step(J: np.ndarray, c: np.ndarray, w: np.ndarray, e: np.ndarray) -> np.ndarray:
@@ -96,3 +105,32 @@ def check_eq8_step(step, **case) -> ExerciseResult:
             return ExerciseResult(False, f"Not yet: {hint}", value=ref)
     return ExerciseResult(False, "Not yet: compare with np.linalg.solve(J.T @ (c[:, None] * J) "
                                  "+ np.diag(w), J.T @ (c * e))", value=ref)
+
+
+def check_eq8_damping(choice: str | None, **case) -> ExerciseResult:
+    """Grade the student's answer (one of :data:`DAMPING_CHOICES`) to: with the damping
+    ``W`` :data:`DAMPING_FACTOR` times larger, Eq. 8's step on :func:`eq8_case` (``case``
+    its arguments) is shorter, longer or as long? ``value`` holds both step lengths."""
+    if choice is None:
+        return not_answered("choose what a larger damping W does to the step")
+    if choice not in DAMPING_CHOICES:
+        return ExerciseResult(False, f"Not yet: choose one of {', '.join(DAMPING_CHOICES)}; "
+                                     f"got {choice!r}")
+    try:
+        data = eq8_case(**case)
+    except Exception as exc:  # noqa: BLE001 - a checker never raises
+        return ExerciseResult(False, f"Not yet: the case could not be built ({exc})")
+    J, c, w, e = data["J"], data["c"], data["w"], data["e"]
+    lengths = {"W": float(np.linalg.norm(eq8_step(J, c, w, e))),
+               "100 W": float(np.linalg.norm(eq8_step(J, c, DAMPING_FACTOR * w, e)))}
+    ratio = lengths["100 W"] / lengths["W"]
+    truth = "shorter" if ratio < 0.99 else "longer" if ratio > 1.01 else "as long"
+    measured = (f"on the lesson's case the step's length goes from {lengths['W']:.3g} to "
+                f"{lengths['100 W']:.3g} ({ratio:.2f} times)")
+    if choice == truth:
+        return ExerciseResult(True, f"Correct: {measured}. W is added to J^T C J, the matrix "
+                                    "that is inverted: more damping, smaller steps.",
+                              value=lengths)
+    hint = ("look at where W enters Eq. 8: it is added to J^T C J, inside the inverse; then "
+            "move the panel's W slider and watch the fingertips' paths over the iterations")
+    return ExerciseResult(False, f"Not yet: {hint}", value=lengths)

@@ -3,18 +3,23 @@
 The student writes ``my_d_z(grasp_fingertips (5, 3), human_mean (5, 3)) -> float``; the
 checker compares it with values computed by hand and with :func:`graspviz.human.d_z` on
 random grasps, and checks it ignores ``x`` and ``y`` (the point of the paper's criterion).
+
+Where no code can be typed (Voila), :func:`check_d_z_value` grades ``d_z`` of the first
+of :data:`D_Z_CASES` worked out by hand, in millimetres, with hints for the usual
+mistakes (every coordinate counted, no square root, a sum or a mean of the differences).
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
+from numbers import Real
 
 import numpy as np
 
 from ..human import d_z
 from .result import ExerciseResult, not_answered
 
-__all__ = ["D_Z_CASES", "check_d_z"]
+__all__ = ["D_Z_CASES", "check_d_z", "check_d_z_value", "d_z_case_table"]
 
 #: ``(grasp (5, 3), human (5, 3), d_z by hand)``: differences in z of 1, 0, 2, 1, 0 cm give
 #: sqrt(1 + 0 + 4 + 1 + 0) cm; equal heights give 0.
@@ -62,3 +67,53 @@ def check_d_z(fn: Callable | None) -> ExerciseResult:
                                                    "then the square root)"))
     summary = "Correct: that is Eq. 3" if ok else "Not yet: see the details"
     return ExerciseResult(ok, summary, tuple(msgs))
+
+
+def d_z_case_table() -> str:
+    """The first of :data:`D_Z_CASES` as a plain-text table, millimetres: per finger, the
+    grasp's fingertip and the human mean."""
+    g, h, _ = D_Z_CASES[0]
+    rows = ["finger  grasp (x, y, z)        human mean (x, y, z)"]
+    for k, (a, b) in enumerate(zip(1000 * g, 1000 * h, strict=True)):
+        rows.append(f"{k + 1:>6}  ({a[0]:4.0f}, {a[1]:4.0f}, {a[2]:4.0f})    "
+                    f"({b[0]:4.0f}, {b[1]:4.0f}, {b[2]:4.0f})")
+    return "\n".join(rows)
+
+
+def check_d_z_value(value_mm) -> ExerciseResult:
+    """Grade ``d_z`` (Eq. 3) of the first of :data:`D_Z_CASES`, given in millimetres,
+    within 0.05 mm. ``value`` holds the answer in millimetres."""
+    if value_mm is None:
+        return not_answered("enter d_z of the table's grasp, in millimetres")
+    g, h, expected = D_Z_CASES[0]
+    ref = 1000 * expected
+    if isinstance(value_mm, bool) or not isinstance(value_mm, Real) \
+            or not np.isfinite(value_mm):
+        return ExerciseResult(False, f"Not yet: the answer must be one finite number of "
+                                     f"millimetres, got {value_mm!r}", value=ref)
+    got = float(value_mm)
+    dz = 1000 * (g[:, 2] - h[:, 2])
+    if abs(got - ref) <= 0.05:
+        squares = " + ".join(f"{abs(d):.0f}²" for d in dz)
+        return ExerciseResult(True, f"Correct: d_z = sqrt({squares}) = {ref:.2f} mm; x and y "
+                                    "do not count.", value=ref)
+    mistakes = [
+        (1000 * float(np.sqrt(np.sum((g - h) ** 2))), "only the heights count: leave x and y "
+                                                      "out of the differences"),
+        (1000 * float(np.sum(np.linalg.norm(g - h, axis=1))), "only the heights count, and "
+                                                              "Eq. 3 is a root of a sum of "
+                                                              "squares"),
+        (float(np.sum(dz ** 2)), "take the square root of the sum of squares"),
+        (float(np.sum(np.abs(dz))), "Eq. 3 squares the differences, sums them, then takes "
+                                    "the square root"),
+        (float(np.mean(np.abs(dz))), "Eq. 3 squares each finger's height difference, sums "
+                                     "the squares (no mean), then takes the root"),
+        (float(np.sqrt(np.mean(dz ** 2))), "Eq. 3 sums the squares over the fingers; it does "
+                                           "not average them"),
+    ]
+    for wrong, hint in mistakes:
+        if abs(got - wrong) <= 0.05:
+            return ExerciseResult(False, f"Not yet: {hint}", value=ref)
+    return ExerciseResult(False, f"Not yet: {got:g} mm is not d_z of the table's grasp; "
+                                 "subtract the human mean's z from the grasp's z per finger",
+                          value=ref)

@@ -64,7 +64,8 @@ def human_diagonal(result: OptimumFields) -> str:
 def readings_by_radius(radii: Sequence[float] = (0.015, 0.020, RADIUS, 0.035, 0.045),
                        models: Sequence[str] = preshape.MODELS) -> str:
     """The minima of each reading (``model``) at each cylinder radius (m); a radius the
-    reading's fingers cannot wrap is reported with the :class:`CannotWrapError` message."""
+    reading's fingers cannot wrap is said so, with the largest radius they wrap (the
+    :class:`CannotWrapError` message, without the exception's name)."""
     lines = []
     for model in models:
         lines.append(f"--- {model} reading")
@@ -73,7 +74,7 @@ def readings_by_radius(radii: Sequence[float] = (0.015, 0.020, RADIUS, 0.035, 0.
             try:
                 lines.append(minima(preshape.optimize_power_grasp(radius, model=model)))
             except preshape.CannotWrapError as exc:
-                lines.append(f"    CannotWrapError: {exc}")
+                lines.append(f"    the fingers cannot wrap it: {exc}")
     return "\n".join(lines)
 
 

@@ -153,11 +153,11 @@ def kink_reason(fun: Callable[[float, float], float], x: float, alpha: float,
         if (math.isfinite(d[0]) and d[0] > max(_KINK_MIN, 50.0 * noise)
                 and d[1] - 4.0 * noise > d[0] / 8.0):
             what = "x" if da == 0.0 else "alpha"
+            # (measured by second differences that shrink as h, not h², module notes)
             return (f"at a kink of the objective: its slope along {what} jumps within "
-                    f"{1e3 * hx:.0f} mm / {math.degrees(ha):.2f} deg of this point (second "
-                    f"differences shrink as h, not h²), where a joint switches between "
-                    f"touching the object and its flexion limit; Nelder-Mead may stop short "
-                    f"of the minimum at such a corner")
+                    f"{1e3 * hx:.0f} mm / {math.degrees(ha):.2f} deg of this point, where "
+                    f"a joint switches between touching the object and its flexion limit; "
+                    f"Nelder-Mead may stop short of the minimum at such a corner")
     return ""
 
 

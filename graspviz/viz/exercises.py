@@ -17,16 +17,26 @@ JupyterLab, without typing code.
   in the lesson's App (the name in its Record box);
 * lesson 04, :func:`normal_constraint_count`: the number of pairs more than 90° apart in
   the warp without the normal constraint, in the warp explorer's slot;
+* lesson 05, :func:`forcing_value`: the forcing target at ``t = 1`` s (worked out by hand
+  from the minimum-jerk formula), in the DMP explorer's slot;
+* lesson 06, :func:`eq8_damping`: what a hundred times more damping does to Eq. 8's step
+  (a menu), in the goal explorer's slot;
 * lesson 07, :func:`medial_filter`: the filter's ``min_radius`` (mm) and ``min_angle``
-  (degrees), in the medial explorer's slot (the checker takes metres and radians).
+  (degrees), in the medial explorer's slot (the checker takes metres and radians);
+* lesson 08, :func:`d_z_value`: Eq. 3's ``d_z`` of a grasp given as a table (mm), in the
+  selection explorer's slot.
 
-Lessons 05, 06 and 08 ask for an array or a function: they are answered in code.
+Lessons 05, 06 and 08 also ask, in code, for the whole array or function; those code
+cells are for JupyterLab.
 """
 
 from __future__ import annotations
 
+import html
 import math
 from typing import Any
+
+import ipywidgets as W
 
 from graspviz.exercises import (
     check_medial_filter,
@@ -35,15 +45,19 @@ from graspviz.exercises import (
     check_preshape_trend,
     check_record_exercise,
 )
+from graspviz.exercises.dmp import FORCING_AT, check_forcing_value
+from graspviz.exercises.goal import DAMPING_CHOICES, DAMPING_FACTOR, check_eq8_damping
+from graspviz.exercises.human_like_selection import check_d_z_value, d_z_case_table
 from graspviz.exercises.meet_the_hands import MEET_THE_HANDS_SOLUTION
 from graspviz.exercises.preshaping import CHOICES, PRESHAPE_TREND_SOLUTION
 from graspviz.exercises.synergies import RECORD_SOLUTION
 
 from .lessons.answers import AnswerBox, CheckButton, ChoiceBox
 
-__all__ = ["MEDIAL_FILTER_SOLUTION", "NORMAL_COUNT_SOLUTION", "medial_filter",
-           "meet_the_hands", "normal_constraint_count", "preshape_trend",
-           "record_grasp_type"]
+__all__ = ["D_Z_SOLUTION", "EQ8_DAMPING_SOLUTION", "FORCING_VALUE_SOLUTION",
+           "MEDIAL_FILTER_SOLUTION", "NORMAL_COUNT_SOLUTION", "d_z_value", "eq8_damping",
+           "forcing_value", "medial_filter", "meet_the_hands", "normal_constraint_count",
+           "preshape_trend", "record_grasp_type"]
 
 #: Lesson 04's worked solution (shown only on request).
 NORMAL_COUNT_SOLUTION = """\
@@ -61,6 +75,39 @@ import numpy as np
 # the sheets towards edges and corners have an angle near 90 degrees
 print(check_medial_filter(0.012, np.radians(120)))   # passes
 print(check_medial_filter(0.012, np.radians(60)))    # too small an angle: edges remain"""
+
+
+#: Lesson 05's worked solution (shown only on request).
+FORCING_VALUE_SOLUTION = """\
+# at t = 1 s the minimum-jerk demonstration is half-way (s = t / tau = 0.5):
+#   y   = 0.2 + 0.5 * (10 s^3 - 15 s^4 + 6 s^5)          = 0.45
+#   dy  = 0.5 / tau * 30 s^2 (1 - s)^2                     = 0.46875 (m/s)
+#   ddy = 0.5 / tau^2 * 60 s (1 - s)(1 - 2 s)              = 0
+# f = (tau^2 ddy - alpha_z (beta_z (g - y) - tau dy)) / (g - y0)
+#   = (4 * 0 - 25 * (6.25 * 0.25 - 2 * 0.46875)) / 0.5    = -31.25
+print(check_forcing_value(-31.25))"""
+
+#: Lesson 06's worked solution (shown only on request).
+EQ8_DAMPING_SOLUTION = """\
+import numpy as np
+from graspviz.exercises import eq8_case
+from graspviz.exercises.goal import eq8_step
+
+case = eq8_case()
+J, c, w, e = case["J"], case["c"], case["w"], case["e"]
+print(np.linalg.norm(eq8_step(J, c, w, e)), np.linalg.norm(eq8_step(J, c, 100 * w, e)))
+print(check_eq8_damping("shorter"))"""
+
+#: Lesson 08's worked solution (shown only on request).
+D_Z_SOLUTION = """\
+import numpy as np
+
+def my_d_z(grasp_fingertips, human_mean):
+    return float(np.sqrt(np.sum((grasp_fingertips[:, 2] - human_mean[:, 2]) ** 2)))
+
+# the table's heights differ by 10, 0, 20, 10 and 0 mm: sqrt(100 + 0 + 400 + 100 + 0)
+print(check_d_z_value(np.sqrt(600.0)))
+print(check_d_z(my_d_z))"""
 
 
 def meet_the_hands(panel: Any) -> AnswerBox:
@@ -119,6 +166,40 @@ def medial_filter(panel: Any) -> AnswerBox:
                     step=0.5, explanation="Try thresholds in the explorer first; in code:")
     panel.set_exercise(box, title="thresholds that keep only the cylinder's axis and the "
                                   "box's mid-plane (five spheres or more each)")
+    return box
+
+
+def forcing_value(panel: Any) -> AnswerBox:
+    """Lesson 05: put the forcing target at ``t = 1`` s in ``panel``'s slot (the DMP
+    explorer's); returns its box."""
+    box = AnswerBox(lambda a: check_forcing_value(float(a[0])),
+                    [f"f_target at t = {FORCING_AT:g} s"], solution=FORCING_VALUE_SOLUTION,
+                    step=0.01, explanation="By hand, from the minimum-jerk formula:")
+    panel.set_exercise(box, title=f"the forcing target of the lesson's demonstration "
+                                  f"(τ = 2 s, y0 = 0.2, g = 0.7, αz = 25, βz = 6.25) at "
+                                  f"t = {FORCING_AT:g} s")
+    return box
+
+
+def eq8_damping(panel: Any) -> ChoiceBox:
+    """Lesson 06: put the damping question in ``panel``'s slot (the goal explorer's);
+    returns its box."""
+    box = ChoiceBox(check_eq8_damping, DAMPING_CHOICES, solution=EQ8_DAMPING_SOLUTION,
+                    explanation="Both steps on the lesson's case, in code:")
+    panel.set_exercise(box, title=f"with the damping W {DAMPING_FACTOR:.0f} times larger, "
+                                  "one step of Eq. 8 (from the same start) is …")
+    return box
+
+
+def d_z_value(panel: Any) -> AnswerBox:
+    """Lesson 08: put Eq. 3 on a grasp given as a table in ``panel``'s slot (the selection
+    explorer's); returns its box."""
+    table = W.HTML("<pre style='margin:2px 0'>" + html.escape(d_z_case_table()) + "</pre>")
+    box = AnswerBox(lambda a: check_d_z_value(float(a[0])), ["d_z (mm)"],
+                    solution=D_Z_SOLUTION, step=0.01,
+                    explanation="Eq. 3 on the table's heights, and the function in code:")
+    panel.set_exercise(table, box, title="d_z (Eq. 3) of this grasp against this human mean "
+                                         "(fingertips in mm, object frame)")
     return box
 
 

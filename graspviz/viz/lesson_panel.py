@@ -435,7 +435,9 @@ class LessonPanel:
                 with open(path, "x", encoding="utf-8") as fh:  # O_EXCL: never follows a link
                     fh.write(page)
             except FileExistsError:
-                raise FileExistsError(f"{path.name} exists in {path.parent}; tick "
+                folder = ("the notebook's folder" if str(path.parent) in ("", ".")
+                          else str(path.parent))
+                raise FileExistsError(f"{path.name} exists already in {folder}; tick "
                                       f"'overwrite' (overwrite=True) to replace it, or choose "
                                       f"another name") from None
             return path

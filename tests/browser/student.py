@@ -495,3 +495,32 @@ def done_seconds(status: str) -> float:
     m = re.search(r"done in ([0-9.]+) s", status)
     assert m, status
     return float(m.group(1))
+
+
+def answer_exercise(page: Any, answers: list[tuple[str, str]], solution_text: str,
+                    timeout_ms: float = 30_000) -> list[str]:
+    """Answer the exercise in the page's panel slot (the one visible ``.graspviz-exercise``)
+    as a student does: for each ``(answer, expected words)`` type the number in its box, or
+    choose it in its menu, press Check and wait for the words in the slot; then check that
+    ``solution_text`` shows only after Show solution. Returns the slot's text after each
+    answer."""
+    slot = page.locator(".graspviz-lesson-panel .graspviz-exercise:visible")
+    assert slot.count() == 1, f"{slot.count()} exercise slots visible"
+    slot.scroll_into_view_if_needed()
+    messages = []
+    for answer, expect in answers:
+        menu = slot.locator("select")
+        if menu.count():
+            menu.first.select_option(answer)
+        else:
+            field = slot.locator("input").first
+            field.fill(answer)
+            field.press("Enter")
+        slot.locator("button", has_text="Check").click()
+        slot.locator(f"text={expect}").first.wait_for(timeout=timeout_ms)
+        messages.append(slot.inner_text())
+    assert solution_text not in slot.inner_text()  # hidden until asked for
+    slot.locator("button", has_text="Show solution").click()
+    slot.locator(f"text={solution_text}").first.wait_for(timeout=timeout_ms)
+    slot.locator("button", has_text="Hide solution").click()
+    return messages

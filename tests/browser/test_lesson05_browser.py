@@ -95,3 +95,18 @@ def test_lesson05_dmp_plots_have_the_panels_toolbar(lesson05_page, browser, tmp_
     assert "RMS error" in figure.locator("body").inner_text()
     figure.screenshot(path=str(tmp_path / "lesson05_saved_plots.png"), full_page=True)
     figure.close()
+
+
+def test_lesson05_exercise_is_answered_by_hand_in_the_explorers_slot(lesson05_page):
+    """The forcing target at t = 1 s, typed in the DMP explorer's exercise box: the amplitude
+    forgotten (-15.625) is named, the value worked out by hand (-31.25) is correct, and
+    the worked solution shows only when asked for."""
+    from student import answer_exercise
+
+    page = lesson05_page
+    page.locator(".graspviz-exercise:visible").wait_for(timeout=300_000)
+    wrong, right = answer_exercise(page, [("-15.625", "Not yet"), ("-31.25", "Correct")],
+                                   solution_text="half-way")
+    assert "amplitude" in wrong and "Correct" not in wrong
+    assert "-31.25" in right
+    assert page.locator("text=Traceback").count() == 0

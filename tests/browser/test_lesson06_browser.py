@@ -1,7 +1,8 @@
 """Lesson 06 in a real page (Voila + headless Chromium): the goal explorer loads with its
 3-D view at least 560 px wide beside its controls, and moving the damping ``W`` reruns
 the goal stage: the slider's label, the summary's run and the convergence plot change,
-a new scene is drawn, and no error box appears.
+a new scene is drawn, and no error box appears. Then the exercise in the panel's slot is
+answered wrongly once and rightly once.
 
 The student (``student.py``) checks the page after each action: no error box, no
 traceback, the viewer's scene tree as the widget reported it back to Python (exactly the
@@ -12,7 +13,7 @@ from __future__ import annotations
 
 import pytest
 from harness import REPO, VIEWER
-from student import Student
+from student import Student, answer_exercise
 
 pytestmark = pytest.mark.browser
 
@@ -50,6 +51,12 @@ def test_lesson06_loads_wide_and_damping_reruns_the_goal(lesson06_server, browse
     assert red.count() == 0, red.first.inner_text()
     st.page.wait_for_selector("text=mean error", timeout=30_000)
     assert figure_src(st) != before["plot"]
+    # the exercise in the panel's slot: a wrong choice, then the right one
+    wrong, right = answer_exercise(st.page, [("longer", "Not yet"), ("shorter", "Correct")],
+                                   solution_text="eq8_step(J, c, 100 * w, e)")
+    assert "inside the inverse" in wrong and "Correct" not in wrong
+    assert "times)" in right  # the measured lengths of both steps
+    st.check("the exercise")
     print(f"\nlesson 06: page ready in {st.timings['page ready (s)']:.0f} s; view "
           f"{box['width']:.0f} px wide; {st.actions} actions checked")
     st.page.close()

@@ -18,7 +18,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 import pytest
 from harness import AREA, REPO
-from student import Student, open_patient
+from student import Student, answer_exercise, open_patient
 
 pytestmark = pytest.mark.browser
 
@@ -131,4 +131,11 @@ def test_moving_the_box_changes_the_selected_grasp_and_the_view_follows(lesson08
     report = st.check("Execute", scene_changes=True)
     no_explorer_error(st)
     assert "robot" in report["items"], report["items"]
+
+    # the exercise in the explorer's slot: the table's d_z by hand, summed without the
+    # squares first (named), then right; the solution only on request
+    wrong, right = answer_exercise(st.page, [("40", "Not yet"), ("24.49", "Correct")],
+                                   solution_text="def my_d_z")
+    assert "squares the differences" in wrong and "Correct" not in wrong
+    st.check("the exercise")
     st.page.close()

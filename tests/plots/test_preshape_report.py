@@ -72,7 +72,8 @@ def test_finger_shares_sum_to_eq1(model):
 def test_readings_by_radius_reports_a_radius_the_fingers_cannot_wrap():
     assert not ps.can_wrap(0.08)
     text = report.readings_by_radius((0.0255, 0.08), models=("exact",))
-    assert text.count("r = ") == 2 and "r = 80.0 mm\n    CannotWrapError:" in text
+    assert text.count("r = ") == 2 and "r = 80.0 mm\n    the fingers cannot wrap it:" in text
+    assert "Error" not in text  # said in words, not as an exception's name
     assert report.minima(ps.optimize_power_grasp(0.0255)) in text
 
 

@@ -47,3 +47,11 @@ def test_per_finger_precisions_weight_the_contacts(panel):
     loose = c.run_stage("goal").goal
     k = loose.fingers.index("middle")
     assert loose.errors[k] > even.errors[k]
+
+
+def test_latent_coordinates_at_their_bound_are_named_as_the_sliders_are():
+    from graspviz.viz.lessons import goal as panel
+
+    assert panel._at_bound((0, 1, 2, 3, 4)).startswith("g1, g2, g3, g4 and g5 sit at the edge")
+    assert panel._at_bound((2,)).startswith("g3 sits at the edge")
+    assert "[" not in panel._at_bound((0, 4))  # never a bare Python list

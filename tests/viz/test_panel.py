@@ -261,3 +261,19 @@ def test_viewer_save_html_refuses_symlinks(tmp_path):
     assert target.read_text() == "keep" and not (tmp_path / "nowhere.html").exists()
     written = Viewer().save_html(tmp_path / "ok.html")  # a plain file is written
     assert "<html" in written.read_text()[:2000].lower()
+
+
+def test_a_file_that_exists_beside_the_notebook_is_named_in_words(boxed, tmp_path,
+                                                                    monkeypatch):
+    # a bare file name is relative to the notebook's folder: the message says so (never
+    # a bare ".")
+    app, _, _ = boxed
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "page.html").write_text("mine")
+    with pytest.raises(FileExistsError) as info:
+        app.save_html("page.html")
+    message = str(info.value)
+    assert "page.html exists already in the notebook's folder" in message
+    assert " in .;" not in message and (tmp_path / "page.html").read_text() == "mine"
+    with pytest.raises(FileExistsError, match=f"in {tmp_path}"):
+        app.save_html(tmp_path / "page.html")

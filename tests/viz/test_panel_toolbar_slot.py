@@ -308,3 +308,33 @@ def test_lesson07_exercise_takes_millimetres_and_degrees_in_the_slot():
     box.check_button.click()
     assert "Correct" in box.result.value
     assert box.solution.layout.display == "none"
+
+
+@pytest.mark.parametrize("make, right, wrong, words", [
+    ("forcing_value", -31.25, -15.625, "amplitude"),
+    ("d_z_value", 24.49, 40.0, "squares the differences"),
+])
+def test_lessons_05_and_08_exercises_are_answered_by_hand_in_the_slot(make, right, wrong,
+                                                                      words):
+    panel = _bare_panel()
+    box = getattr(exercises, make)(panel)
+    assert box in panel.exercise and len(box.boxes) == 1
+    box.boxes[0].value = wrong
+    box.check_button.click()
+    assert words in box.result.value and "Correct" not in box.result.value
+    box.boxes[0].value = right
+    box.check_button.click()
+    assert "Correct" in box.result.value
+    assert box.solution.layout.display == "none"  # the answer only on request
+
+
+def test_lesson06_exercise_is_a_menu_in_the_slot():
+    panel = _bare_panel()
+    box = exercises.eq8_damping(panel)
+    assert panel.exercise == (box,)
+    box.menu.value = "longer"
+    box.check_button.click()
+    assert "Not yet" in box.result.value
+    box.menu.value = "shorter"
+    box.check_button.click()
+    assert "Correct" in box.result.value

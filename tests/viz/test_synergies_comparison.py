@@ -54,3 +54,20 @@ def test_reset_view_frames_again_and_notes_do_not_narrow_the_view(view):
     view.sliders[0].value = 1.0
     view.sliders[1].value = 1.0
     assert "human-like hand" in view.info.value and "Allegro hand" in view.info.value
+
+
+def test_clipped_joints_are_named_in_words(view):
+    # every slider at an end: some joint of some hand leaves its limits and is listed, by
+    # its finger and role, never by a model name such as "joint_12.0"
+    listed = ""
+    for grasp_type in ("surrounding", "tripod", "lateral"):
+        view.grasp_type.value = grasp_type
+        for end in (1.0, -1.0):
+            for s in view.sliders:
+                s.value = end
+            if "clipped at limits" in view.info.value:
+                listed = view.info.value
+    for s in view.sliders:
+        s.value = 0.0
+    assert "clipped at limits" in listed
+    assert "joint_" not in listed and " · " in listed

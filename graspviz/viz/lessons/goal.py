@@ -125,8 +125,7 @@ class GoalExplorer(LessonPanel):
             f"{'' if goal.converged else ' (not converged)'}, "
             f"{'reached' if goal.reached else 'not reached'} (every fingertip within "
             f"{1000 * goal.reach_tol:g} mm), {goal.starts} start(s)"
-            + (f"; latent coordinates at the range bound: {list(goal.at_latent_bound)}"
-               if goal.at_latent_bound else ""))
+            + (f"; {_at_bound(goal.at_latent_bound)}" if goal.at_latent_bound else ""))
         fig = Figure(figsize=(5.4, 3.4))
         plots.convergence(self.runs, ax=fig.add_subplot(1, 1, 1))
         fig.tight_layout()
@@ -134,3 +133,13 @@ class GoalExplorer(LessonPanel):
         fig.savefig(buffer, format="png", dpi=80)
         self.figure.value = buffer.getvalue()
         return result
+
+
+def _at_bound(indices) -> str:
+    """Which latent coordinates (0-based ``indices``) sit at the edge of the grasp space's
+    range, in words, numbered from 1 as the synergy sliders are."""
+    names = [f"g{k + 1}" for k in indices]
+    listed = names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
+    verb = "sits" if len(names) == 1 else "sit"
+    return (f"{listed} {verb} at the edge of the grasp space's range (the demonstrations' "
+            f"range, widened by 10 %): the fit would go further")

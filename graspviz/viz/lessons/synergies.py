@@ -26,6 +26,7 @@ from graspviz.controller import Controller, hand_pose_facing_down
 from graspviz.scene import Scene
 from graspviz.stages.synergy_pair import HANDS, LABEL_HEIGHT, SynergyPairStage
 
+from ..joints import joint_label
 from ..lesson_panel import CONTROLS_WIDTH, MIN_VIEW_WIDTH, LessonPanel
 from ..viewer import Viewer
 
@@ -134,7 +135,8 @@ class SynergyComparison(LessonPanel):
             note = (f"<b>{HAND_LABELS[name]}</b>: PC1 {100 * ratio[0]:.0f} %, PC1-5 "
                     f"{100 * ratio.sum():.0f} % of the variance")
             if clipped:
-                note += f"; clipped at limits: {html.escape(', '.join(clipped))}"
+                shown = ", ".join(joint_label(j) for j in clipped)
+                note += f"; clipped at limits: {html.escape(shown)}"
             notes.append(note)
         self.viewer.draw(self.stage_scene(STAGE))
         self.info.value = ("<br>".join(notes)
