@@ -67,19 +67,19 @@ def check_preshape_trend(answer: str | None) -> ExerciseResult:
     shown = ", ".join(f"{np.degrees(t):.1f}" for t in tilts)
     radii = ", ".join(f"{1000 * r:.0f}" for r in PRESHAPE_TREND_RADII)
     if word == truth:
+        why = ("tilting the axis shortens how far the fingers reach round it (with its MCP "
+               "over the axis, the middle finger's sweep drops from 155° to 150° at 25.5 mm "
+               "and from 103° to 95° at 45 mm as α goes from 0 to 34°), and a thick cylinder "
+               "needs all the reach the fingers have")
         return ExerciseResult(True, f"Correct: the optimal tilt {truth} ({shown} degrees for "
-                                    f"radii {radii} mm).", value=tilts)
+                                    f"radii {radii} mm): {why}.", value=tilts)
     change = np.degrees(tilts[-1] - tilts[0])
-    why = ("tilting the axis shortens how far the fingers reach round it (with its MCP over "
-           "the axis, the middle finger's sweep drops from 155° to 150° at 25.5 mm and from "
-           "103° to 95° at 45 mm as α goes from 0 to 34°), and a thick cylinder needs all "
-           "the reach the fingers have")
     if word == "stays":
         hint = (f"it changes by {abs(change):.1f} degrees from {radii.split(', ')[0]} to "
                 f"{radii.split(', ')[-1]} mm, more than the 1 degree that counts as staying")
-    elif word == "grows":
-        hint = (f"you read the trend backwards: |α| {truth} as the radius grows; {why}")
-    else:
-        hint = f"|α| {truth}, it does not shrink; {why}"
+    else:  # the opposite trend: where to look, without the answer
+        hint = ("that is not the trend the optimiser finds; think of how far the fingers "
+                "reach round an axis that is tilted, and how much reach a thick cylinder "
+                "needs")
     return ExerciseResult(False, f"Not yet: {hint}. Run the explorer at 25, 35 and 45 mm and "
                                  "read α.", value=tilts)

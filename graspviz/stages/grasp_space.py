@@ -33,6 +33,9 @@ from ..synergies import FITTED_ON, GRASP_TYPES, GraspLibrary, GraspSpace, mapped
 if TYPE_CHECKING:  # pragma: no cover
     from ..controller import Controller
 
+#: A posture within this many degrees of the open hand at every joint counts as unposed.
+UNPOSED_DEG = 1.0
+
 #: Number of synergy coordinates the ``synergy`` input holds (seed 001: five).
 N_SYNERGIES = 5
 #: Largest magnitude of a ``synergy`` coordinate (rad). The grasp space's basis is
@@ -145,7 +148,9 @@ class GraspSpaceStage(Stage[GraspSpaceResult]):
     def record(self, controller, grasp_type: str) -> list[str]:
         """Record the human-like hand's current posture as a demonstration of ``grasp_type``.
 
-        A new name creates a custom grasp type. The grasp space is refitted on the spot
+        A new name creates a custom grasp type; a built-in name (they are fitted on
+        synthetic demonstrations) and the hand's open posture, unposed (every joint within
+        :data:`UNPOSED_DEG` of it), are refused. The grasp space is refitted on the spot
         and ``grasp_type`` switches to it; the student's posture stays. Returns the
         invalidated stages.
         """
@@ -157,7 +162,16 @@ class GraspSpaceStage(Stage[GraspSpaceResult]):
             raise InputError(f"a recorded grasp type needs a non-empty name, got "
                              f"{grasp_type!r}", "grasp_type", grasp_type)
         name = grasp_type.strip()
-        self.library(controller).record(name, controller.hand_q.copy())
+        if name in GRASP_TYPES:
+            raise InputError(f"{name!r} is a built-in grasp type, fitted on synthetic "
+                             f"demonstrations ({', '.join(GRASP_TYPES)}); record yours under a "
+                             f"new name, e.g. 'my_{name}'", "grasp_type", name)
+        q = controller.hand_q
+        if np.degrees(np.max(np.abs(q - controller.hand.q_open))) < UNPOSED_DEG:
+            raise InputError("the hand is in its open posture, as it starts: pose it with the "
+                             "joint sliders (or a synergy) first, then record",
+                             "q", short_repr(q))
+        self.library(controller).record(name, q.copy())
         invalidated = controller.set(q=controller.hand_q.copy())  # the posture stays
         invalidated += controller.invalidate("library")
         invalidated += controller.set(grasp_type=name)

@@ -249,7 +249,7 @@ def test_lesson02_every_control(lesson02_student):
     # the exercise: every choice, Check, the solution on request
     menu = st.dropdown("your answer")
     menu.scroll_into_view_if_needed()
-    for choice, expect in (("grows", "backwards"), ("stays", "changes by"),
+    for choice, expect in (("grows", "not the trend"), ("stays", "changes by"),
                            ("shrinks", "Correct")):
         menu.select_option(choice)
         st.button("Check").click()
@@ -301,7 +301,8 @@ def test_lesson02_explorer_toolbar_and_exercise_slot(lesson02_student, browser, 
     # the exercise, answered in the explorer's slot
     slot = panel.locator(".graspviz-exercise")
     slot.scroll_into_view_if_needed()
-    for choice, expect in (("grows", "backwards"), ("shrinks", "Correct")):
+    for choice, expect in (("(choose)", "choose an answer"), ("grows", "not the trend"),
+                           ("shrinks", "Correct")):
         slot.locator("select").select_option(choice)
         slot.locator("button", has_text="Check").click()
         slot.locator(f"text={expect}").first.wait_for(timeout=30_000)

@@ -18,7 +18,8 @@ def test_each_wrong_answer_gets_its_own_hint():
     truth, tilts = preshape_trend()
     assert truth == "shrinks" and tilts[0] > tilts[-1] + np.radians(1.0)
     grows = check_preshape_trend("grows")
-    assert not grows and "backwards" in grows.summary
+    assert not grows and "not the trend the optimiser finds" in grows.summary
+    assert "shrink" not in grows.summary  # the hint does not give the answer away
     stays = check_preshape_trend("stays")
     change = abs(np.degrees(tilts[-1] - tilts[0]))
     assert not stays and f"changes by {change:.1f} degrees" in stays.summary

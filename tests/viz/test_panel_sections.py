@@ -222,3 +222,22 @@ def test_view_frames_what_is_drawn_on_model_and_object_changes(full):
     seq = full.viewer.camera["seq"]
     full.reset_view_button.click()
     assert full.viewer.camera["seq"] == seq + 1
+
+
+def test_record_refuses_a_built_in_name_and_the_unposed_hand_at_the_button(tmp_path):
+    app = App(Controller(hand="humanlike", object="box"), Viewer(), html_dir=tmp_path)
+    record = app.sections["record"]
+    library = app.controller.grasp_library
+    before = library.demonstrations("tripod").q.shape
+    record.name_box.value = "mine"
+    record.button.click()  # the hand as it starts: nothing posed yet
+    assert "open posture" in record.message.value and "pose it" in record.message.value
+    app.joint_sliders["index_pip"].value = 1.0
+    record.name_box.value = "tripod"
+    record.button.click()
+    assert "built-in grasp type" in record.message.value and "my_tripod" in record.message.value
+    assert library.demonstrations("tripod").q.shape == before  # the built-in type unchanged
+    assert library.recorded("mine") is None and library.recorded("tripod") is None
+    record.name_box.value = "my_tripod"
+    record.button.click()
+    assert "1 of 3 recorded" in record.result.value, record.result.value

@@ -148,11 +148,12 @@ def test_lesson02_exercise_is_answered_in_the_explorers_slot():
     explorer = PreshapeExplorer()
     box = exercises.preshape_trend(explorer)
     assert explorer.exercise == (box,) and box.widget in explorer.exercise_area.children
-    box.check_button.click()  # nothing chosen yet
-    assert "Correct" not in box.result.value and box.result.value
+    box.check_button.click()  # nothing chosen yet: asked to choose, in Voila as elsewhere
+    assert "choose an answer in the menu" in box.result.value
+    assert "Voila" not in box.result.value and "Correct" not in box.result.value
     box.menu.value = "grows"
     box.check_button.click()
-    assert "backwards" in box.result.value
+    assert "not the trend" in box.result.value and "shrink" not in box.result.value
     box.menu.value = "shrinks"
     box.check_button.click()
     assert "Correct" in box.result.value
