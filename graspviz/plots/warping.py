@@ -122,9 +122,10 @@ def contacts(warp: Warp, source_contacts: np.ndarray, warped: np.ndarray,
     return fig
 
 
-def pair_angles(warps: Mapping[str, Warp], ax=None) -> Figure:
+def pair_angles(warps: Mapping[str, Warp], ax=None, counts: bool = True) -> Figure:
     """Histograms of the angle between the normals of each pair, one per warp (degrees);
-    the paper's constraint allows up to 90."""
+    the paper's constraint allows up to 90. ``counts``: the legend says how many pairs
+    are above 90 degrees (a lesson whose exercise asks for that count leaves it out)."""
     if ax is None:
         fig = Figure(figsize=(6.0, 3.5), layout="constrained")
         ax = fig.add_subplot()
@@ -133,7 +134,7 @@ def pair_angles(warps: Mapping[str, Warp], ax=None) -> Figure:
     for label, w in warps.items():
         angles = np.degrees(w.pair_angles)
         ax.hist(angles, bins=bins, histtype="step", lw=1.5,
-                label=f"{label}: {np.sum(angles > 90)} pairs above 90°")
+                label=f"{label}: {np.sum(angles > 90)} pairs above 90°" if counts else label)
     ax.axvline(90, color="k", ls=":")
     ax.set_xlabel("angle between the paired normals (°)")
     ax.set_ylabel("pairs")

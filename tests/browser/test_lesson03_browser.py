@@ -181,7 +181,7 @@ def test_lesson03_every_control(lesson03_students):
         expect = f"{n} of 3 recorded" if n < 3 else f"{n} recorded"
         assert expect in note, note
         # the count sits right at the button, not far below it
-        gap = (page.locator(".graspviz-recorded").first.bounding_box()["y"]
+        gap = (page.locator(".graspviz-recorded:visible").first.bounding_box()["y"]
                - app.button("Record").bounding_box()["y"])
         assert 0 < gap < 120, f"the Record message is {gap:.0f} px below the button"
         assert "my_hook" in app.options("grasp type")

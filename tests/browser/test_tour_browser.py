@@ -182,7 +182,9 @@ def test_record_sequence_in_the_full_app(tour_server, browser):
         page.wait_for_selector(f".graspviz-recorded >> text=/{n} (of 3 )?recorded for my_hook/",
                                timeout=20_000)
         st.check(f"Record {n}")
-        message = page.locator(".graspviz-recorded").first
+        # the message's widget may be drawn again meanwhile: its box is read once it shows
+        message = page.locator(".graspviz-recorded:visible").first
+        message.wait_for(timeout=10_000)
         button, note = st.button("Record").bounding_box(), message.bounding_box()
         assert abs(note["y"] - (button["y"] + button["height"])) < 60, (button, note)
         assert st.options("grasp type") == GRASP_TYPES + ["my_hook"]

@@ -32,6 +32,9 @@ def test_the_plots_draw(small_warp):
         fig.canvas.draw()  # renders without error (Agg)
     assert len(figures[0].axes) == 6  # Figure 4: two rows, three coordinates
     assert "above 90" in figures[3].axes[0].get_legend().get_texts()[1].get_text()
+    # lesson 04's histogram, under the exercise that asks for that count, leaves it out
+    quiet = plots.pair_angles({"with": w, "without": free}, counts=False)
+    assert [t.get_text() for t in quiet.axes[0].get_legend().get_texts()] == ["with", "without"]
 
 
 def test_the_normal_constraint_checker_grades_and_names_mistakes():
