@@ -29,9 +29,14 @@ def test_sliders_change_the_stage_options_and_the_plot_keeps_runs(panel):
     assert goal.fingers[0] == "thumb"
     panel.adaptive.value = False
     assert panel.controller.options_for("goal")["adaptive"] is False
+    assert "the paper's fixed W" in panel.summary.value
     panel.grasp_type.value = "tripod"
     assert panel.result.grasp_type == "tripod"
     assert len(panel.runs) <= 4 and np.isfinite(panel.result.goal.mean_error)
+    # each kept run is named by its grasp type and its damping, so a switch reads right
+    last, *earlier = reversed(list(panel.runs))
+    assert last.startswith("tripod, W=100 fixed")
+    assert any(label.startswith("multi, ") and " adaptive" in label for label in earlier)
 
 
 def test_per_finger_precisions_weight_the_contacts(panel):

@@ -114,8 +114,9 @@ class ChoiceBox(_SolutionToggle):
                  solution: str = "", explanation: str = "",
                  description: str = "your answer") -> None:
         self.checker = checker
-        self.menu = W.Dropdown(options=[("(choose)", None), *[(c, c) for c in choices]],
-                               value=None, description=description,
+        # "" stands for no choice yet: a Dropdown shows nothing at all for the value None
+        self.menu = W.Dropdown(options=[("(choose)", ""), *[(c, c) for c in choices]],
+                               value="", description=description,
                                style={"description_width": "90px"})
         self._build_solution(solution, explanation)
         self.widget = W.VBox([W.HBox([self.menu, self.check_button, self.solution_button]),
@@ -124,7 +125,7 @@ class ChoiceBox(_SolutionToggle):
     @property
     def answer(self) -> str | None:
         """The choice in the menu (``None`` before one is made)."""
-        return self.menu.value
+        return self.menu.value or None
 
     def check(self) -> Any:
         """Run the checker on the menu's choice and show its message; returns its result.

@@ -69,8 +69,8 @@ class GoalExplorer(LessonPanel):
         self.precisions = [self.slider(f"C {f} (1/m²)", 1e4, *LOG_PRECISION, 0.25,
                                        fmt=".3g", kind="log")
                            for f in c.hand.finger_names]
-        self.adaptive = self.checkbox("adaptive damping (graspviz); off: the paper's "
-                                      "fixed W", defaults["adaptive"])
+        self.adaptive = self.checkbox("adaptive W (graspviz); off: the paper's fixed W",
+                                      defaults["adaptive"])
         self.grasp_type = W.Dropdown(options=list(TYPES), value=grasp_type,
                                      description="grasp type",
                                      style={"description_width": "150px"})
@@ -111,8 +111,11 @@ class GoalExplorer(LessonPanel):
         self.result = result
         self.viewer.draw(c.scene())
         goal = result.goal
-        c_text = "/".join(f"{p:.0e}" for p in self.precision_vector())
-        label = f"W={self.damping.value:.3g}, C={c_text}{'' if self.adaptive.value else ' fixed'}"
+        precision = self.precision_vector()
+        c_text = (f"{precision[0]:.0e}" if np.all(precision == precision[0])
+                  else "/".join(f"{p:.0e}" for p in precision))
+        damping = "adaptive" if self.adaptive.value else "fixed"
+        label = f"{result.grasp_type}, W={self.damping.value:.3g} {damping}, C={c_text}"
         self.runs.pop(label, None)
         self.runs[label] = goal
         while len(self.runs) > KEEP_RUNS:
@@ -124,7 +127,9 @@ class GoalExplorer(LessonPanel):
             f"</b> ({errors} mm) after <b>{goal.iterations}</b> iterations"
             f"{'' if goal.converged else ' (not converged)'}, "
             f"{'reached' if goal.reached else 'not reached'} (every fingertip within "
-            f"{1000 * goal.reach_tol:g} mm), {goal.starts} start(s)"
+            f"{1000 * goal.reach_tol:g} mm), {goal.starts} start(s); "
+            + ("graspviz's adaptive damping" if self.adaptive.value
+               else "the paper's fixed W")
             + (f"; {_at_bound(goal.at_latent_bound)}" if goal.at_latent_bound else ""))
         fig = Figure(figsize=(5.4, 3.4))
         plots.convergence(self.runs, ax=fig.add_subplot(1, 1, 1))
