@@ -19,7 +19,7 @@ import numpy as np
 from ..human import d_z
 from .result import ExerciseResult, not_answered
 
-__all__ = ["D_Z_CASES", "check_d_z", "check_d_z_value", "d_z_case_table"]
+__all__ = ["D_Z_CASES", "check_d_z", "check_d_z_value"]
 
 #: ``(grasp (5, 3), human (5, 3), d_z by hand)``: differences in z of 1, 0, 2, 1, 0 cm give
 #: sqrt(1 + 0 + 4 + 1 + 0) cm; equal heights give 0.
@@ -67,17 +67,6 @@ def check_d_z(fn: Callable | None) -> ExerciseResult:
                                                    "then the square root)"))
     summary = "Correct: that is Eq. 3" if ok else "Not yet: see the details"
     return ExerciseResult(ok, summary, tuple(msgs))
-
-
-def d_z_case_table() -> str:
-    """The first of :data:`D_Z_CASES` as a plain-text table, millimetres: per finger, the
-    grasp's fingertip and the human mean."""
-    g, h, _ = D_Z_CASES[0]
-    rows = ["finger  grasp (x, y, z)        human mean (x, y, z)"]
-    for k, (a, b) in enumerate(zip(1000 * g, 1000 * h, strict=True)):
-        rows.append(f"{k + 1:>6}  ({a[0]:4.0f}, {a[1]:4.0f}, {a[2]:4.0f})    "
-                    f"({b[0]:4.0f}, {b[1]:4.0f}, {b[2]:4.0f})")
-    return "\n".join(rows)
 
 
 def check_d_z_value(value_mm) -> ExerciseResult:

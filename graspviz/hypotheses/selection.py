@@ -60,6 +60,9 @@ class Selection:
         Wall time of the selection, s.
     T_hand_to_world : ndarray, shape (4, 4) or None
         The selected grasp's palm pose.
+    support_height : float or None
+        World ``z`` of the supporting surface the hands were checked against, m (``None``:
+        no support test).
     """
 
     selected: object | None
@@ -71,6 +74,7 @@ class Selection:
     skipped: list = field(default_factory=list)
     seconds: float = 0.0
     T_hand_to_world: np.ndarray | None = None
+    support_height: float | None = None
 
     @property
     def found(self) -> bool:
@@ -177,5 +181,6 @@ def select(ranked: Sequence, robot, T_object_to_world: np.ndarray,
         execution = plan_execution(robot, hyp, ik.q, T_obj, T_base, **ik_options) \
             if plan else None
         return Selection(hyp, k, ik.q, ik, execution, tried, skipped,
-                         time.perf_counter() - start, T_hand)
-    return Selection(None, -1, None, None, None, tried, skipped, time.perf_counter() - start)
+                         time.perf_counter() - start, T_hand, support_height)
+    return Selection(None, -1, None, None, None, tried, skipped, time.perf_counter() - start,
+                     support_height=support_height)

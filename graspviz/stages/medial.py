@@ -83,20 +83,30 @@ class MedialStage(Stage[MedialResult]):
         return MedialResult(kind, spheres, kept, local_symmetry(kept))
 
     def draw(self, ctx: StageContext, result: MedialResult, scene) -> None:
-        vertices, faces = medial_object(result.kind).mesh()
-        scene.add_mesh("medial/object", vertices, faces, color="object", opacity=0.25)
+        shape = medial_object(result.kind)
+        # the object rests on the floor (z = 0): everything is drawn lifted by its lowest
+        # point's depth below its centre (the result stays in the object's frame)
+        lift = np.array([0.0, 0.0, -float(shape.bounds()[0][2])])
+        T_object = np.eye(4)
+        T_object[:3, 3] = lift
+        vertices, faces = shape.mesh()
+        scene.add_mesh("medial/object", vertices, faces, T_object, color="object",
+                       opacity=0.25)
         m, f, sym = result.spheres, result.kept, result.symmetry
         if len(m):
-            scene.add_points("medial/all", m.centres, angle_colors(m.angles), size=0.002)
+            scene.add_points("medial/all", m.centres + lift, angle_colors(m.angles),
+                             size=0.002)
         if len(f):
-            scene.add_points("medial/kept", f.centres, angle_colors(f.angles), size=0.005)
+            scene.add_points("medial/kept", f.centres + lift, angle_colors(f.angles),
+                             size=0.005)
             ball_v, ball_f = Sphere(radius=1.0).mesh(16)
             for k, i in enumerate(np.argsort(-f.radii, kind="stable")[:N_BALLS]):
                 T = np.eye(4)
                 T[:3, :3] *= f.radii[i]
-                T[:3, 3] = f.centres[i]
+                T[:3, 3] = f.centres[i] + lift
                 scene.add_mesh(f"medial/ball_{k}", ball_v, ball_f, T, color="blue",
                                opacity=0.15)
             half = np.where(sym.kinds == "axis", 1.0, 0.4)[:, None] * m.resolution
             ends = sym.directions * half
-            scene.add_lines("medial/symmetry", f.centres - ends, f.centres + ends, "black")
+            scene.add_lines("medial/symmetry", f.centres + lift - ends,
+                            f.centres + lift + ends, "black")

@@ -32,7 +32,6 @@ cells are for JupyterLab.
 
 from __future__ import annotations
 
-import html
 import math
 from typing import Any
 
@@ -47,7 +46,7 @@ from graspviz.exercises import (
 )
 from graspviz.exercises.dmp import FORCING_AT, check_forcing_value
 from graspviz.exercises.goal import DAMPING_CHOICES, DAMPING_FACTOR, check_eq8_damping
-from graspviz.exercises.human_like_selection import check_d_z_value, d_z_case_table
+from graspviz.exercises.human_like_selection import D_Z_CASES, check_d_z_value
 from graspviz.exercises.meet_the_hands import MEET_THE_HANDS_SOLUTION
 from graspviz.exercises.preshaping import CHOICES, PRESHAPE_TREND_SOLUTION
 from graspviz.exercises.synergies import RECORD_SOLUTION
@@ -194,13 +193,31 @@ def eq8_damping(panel: Any) -> ChoiceBox:
 def d_z_value(panel: Any) -> AnswerBox:
     """Lesson 08: put Eq. 3 on a grasp given as a table in ``panel``'s slot (the selection
     explorer's); returns its box."""
-    table = W.HTML("<pre style='margin:2px 0'>" + html.escape(d_z_case_table()) + "</pre>")
+    table = W.HTML(_d_z_table())
     box = AnswerBox(lambda a: check_d_z_value(float(a[0])), ["d_z (mm)"],
                     solution=D_Z_SOLUTION, step=0.01,
                     explanation="Eq. 3 on the table's heights, and the function in code:")
     panel.set_exercise(table, box, title="d_z (Eq. 3) of this grasp against this human mean "
                                          "(fingertips in mm, object frame)")
     return box
+
+
+def _d_z_table() -> str:
+    """The grasp and the human mean of lesson 08's exercise (the first of
+    :data:`graspviz.exercises.D_Z_CASES`) as an HTML table, per finger, millimetres."""
+    grasp, human, _ = D_Z_CASES[0]
+    cell = "padding:1px 12px;text-align:right;font-variant-numeric:tabular-nums"
+
+    def triple(p) -> str:
+        return "(" + ", ".join(f"{1000 * v:.0f}" for v in p) + ")"
+
+    rows = "".join(f"<tr><td style='{cell}'>{k + 1}</td><td style='{cell}'>{triple(g)}</td>"
+                   f"<td style='{cell}'>{triple(h)}</td></tr>"
+                   for k, (g, h) in enumerate(zip(grasp, human, strict=True)))
+    head = "".join(f"<th style='{cell}'>{t}</th>" for t in ("finger", "grasp (x, y, z)",
+                                                             "human mean (x, y, z)"))
+    return (f"<table style='border-collapse:collapse;margin:2px 0'><tr>{head}</tr>{rows}"
+            "</table>")
 
 
 def _whole(x: float) -> float | int:

@@ -497,13 +497,13 @@ def done_seconds(status: str) -> float:
     return float(m.group(1))
 
 
-def answer_exercise(page: Any, answers: list[tuple[str, str]], solution_text: str,
-                    timeout_ms: float = 30_000) -> list[str]:
+def answer_exercise(page: Any, answers: list[tuple[str | tuple[str, ...], str]],
+                    solution_text: str, timeout_ms: float = 30_000) -> list[str]:
     """Answer the exercise in the page's panel slot (the one visible ``.graspviz-exercise``)
-    as a student does: for each ``(answer, expected words)`` type the number in its box, or
-    choose it in its menu, press Check and wait for the words in the slot; then check that
-    ``solution_text`` shows only after Show solution. Returns the slot's text after each
-    answer."""
+    as a student does: for each ``(answer, expected words)`` type the number in its box (a
+    tuple: one per box, in order), or choose it in its menu, press Check and wait for the
+    words in the slot; then check that ``solution_text`` shows only after Show solution.
+    Returns the slot's text after each answer."""
     slot = page.locator(".graspviz-lesson-panel .graspviz-exercise:visible")
     assert slot.count() == 1, f"{slot.count()} exercise slots visible"
     slot.scroll_into_view_if_needed()
@@ -513,9 +513,10 @@ def answer_exercise(page: Any, answers: list[tuple[str, str]], solution_text: st
         if menu.count():
             menu.first.select_option(answer)
         else:
-            field = slot.locator("input").first
-            field.fill(answer)
-            field.press("Enter")
+            values = (answer,) if isinstance(answer, str) else answer
+            for box, value in zip(slot.locator("input").all(), values, strict=False):
+                box.fill(value)
+                box.press("Enter")
         slot.locator("button", has_text="Check").click()
         slot.locator(f"text={expect}").first.wait_for(timeout=timeout_ms)
         messages.append(slot.inner_text())

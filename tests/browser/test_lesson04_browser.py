@@ -59,4 +59,18 @@ def test_target_mug_slider_redraws_the_correspondences(lesson04_server, browser)
     assert changed > 300 * AREA, f"the correspondences were not redrawn ({changed} px changed)"
     assert page.locator("text=Traceback").count() == 0
     assert page.locator("text=WarpError").count() == 0
+
+    # the exercise in the explorer's slot: a count far off (named as too few), the count
+    # of the warp with the constraint (named), then the answer; the page shows it nowhere
+    # before it is found (the histogram under the exercise leaves it out)
+    from student import answer_exercise
+
+    from graspviz.exercises.warping import NORMAL_EXERCISE, _counts
+
+    free, kept, _, _ = _counts(NORMAL_EXERCISE["target"], NORMAL_EXERCISE["n_points"],
+                               NORMAL_EXERCISE["seed"])
+    assert f"{free} pairs above 90" not in page.locator("body").inner_text()
+    messages = answer_exercise(page, [("50", "too few"), (str(kept), "with* the constraint"),
+                                      (str(free), "Correct")], solution_text="pair_angles")
+    assert "Correct" not in messages[0] + messages[1]
     page.close()

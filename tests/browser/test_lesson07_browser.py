@@ -15,7 +15,7 @@ import re
 import numpy as np
 import pytest
 from harness import AREA, REPO
-from student import Student, open_patient
+from student import Student, answer_exercise, open_patient
 
 pytestmark = pytest.mark.browser
 
@@ -98,6 +98,12 @@ def test_medial_explorer_sliders_to_both_ends_and_back_and_every_object(lesson07
         st.select("object", kind)
         st.check(f"object -> {kind}", scene_changes=True, min_changed=round(200 * AREA))
         check_counts(st, kind, f"object -> {kind}")
+    # the exercise in the explorer's slot (mm and degrees): an angle too small, then right
+    wrong, right = answer_exercise(st.page, [(("12", "60"), "Not yet"),
+                                             (("12", "120"), "Correct")],
+                                   solution_text="np.radians(120)")
+    assert "min_angle" in wrong
+    st.check("the exercise")
     print(f"\nlesson 07: page ready in {st.timings['page ready (s)']:.0f} s; {st.actions} "
           f"actions checked; {st.log}")
     st.page.close()

@@ -59,10 +59,11 @@ def test_preshape_trend_checker_agrees_with_grid_search_on_both_minima():
     assert not check_preshape_trend(None).answered
 
 
-def test_preshape_hint_is_what_the_model_gives():
-    """The hint: tilting shortens the fingers' reach round the axis. With the middle finger's
-    MCP over the axis (x = 95 - 75 mm), its sweep at alpha = 0 and at 34 degrees."""
-    hint = check_preshape_trend("grows").summary
+def test_preshape_reason_is_what_the_model_gives():
+    """The reason given with the right answer: tilting shortens the fingers' reach round the
+    axis. With the middle finger's MCP over the axis (x = 95 - 75 mm), its sweep at
+    alpha = 0 and at 34 degrees."""
+    hint = check_preshape_trend("shrinks").summary
     assert "155° to 150° at 25.5 mm" in hint and "103° to 95° at 45 mm" in hint
     for radius, flat, tilted in ((0.0255, 155, 150), (0.045, 103, 95)):
         sweeps = [math.degrees(preshape.wrap_hand(0.02, a, radius).sweep[1])

@@ -1,8 +1,10 @@
 """Lesson 07's plots, checker and explorer, driven headless."""
 
 import numpy as np
+import pytest
 from matplotlib.figure import Figure
 
+from graspviz.controller import Controller
 from graspviz.exercises import check_medial_filter
 from graspviz.human import paper_object
 from graspviz.medial import medial_spheres
@@ -47,3 +49,21 @@ def test_explorer_sliders_recompute_and_redraw():
     assert view.symmetry.count("plane") > 0
     view.resolution.value = 10.0
     assert len(view.spheres) < 1539 and view.error_area.value == ""
+
+
+@pytest.mark.parametrize("kind", ["cylinder", "box", "sphere"])
+def test_the_object_is_drawn_resting_on_the_floor(kind):
+    # every drawn point at or above z = 0, the object's lowest point on it, and the
+    # spheres inside the object as drawn (the same lift for all)
+    from graspviz.stages.medial import MedialStage
+
+    c = Controller(stages=[MedialStage()], medial_object=kind)
+    c.run_stage("medial")
+    scene = c.scene(include_hand=False)
+    obj = scene.get("medial/object")
+    z = (obj.vertices @ obj.T_mesh_to_world[:3, :3].T + obj.T_mesh_to_world[:3, 3])[:, 2]
+    assert z.min() == pytest.approx(0.0, abs=1e-9)
+    lift = obj.T_mesh_to_world[:3, 3]
+    kept = c.results["medial"].kept
+    np.testing.assert_allclose(scene.get("medial/kept").positions, kept.centres + lift)
+    assert scene.get("medial/all").positions[:, 2].min() > 0.0

@@ -77,6 +77,27 @@ def test_the_scene_draws_figure_3(planned):
     assert "synthetic" in scene.get("rate/label").text
 
 
+def test_the_object_stands_on_a_drawn_table_at_the_support_height(planned):
+    c = planned
+    scene = c.scene()
+    parts = [scene.get(n) for n in scene.names() if n.startswith("select/table/")]
+    assert len(parts) == 5  # the top and four legs
+
+    def z_range(item):
+        z = (item.vertices @ item.T_mesh_to_world[:3, :3].T + item.T_mesh_to_world[:3, 3])[:, 2]
+        return z.min(), z.max()
+
+    obj = c.object
+    low = obj.T_object_to_world[2, 3] - obj.size_z / 2  # the box upright: its bottom face
+    assert c.selection.support_height == pytest.approx(low)
+    top = scene.get("select/table/top")
+    assert z_range(top)[1] == pytest.approx(low)  # the box rests on the table top
+    for leg in parts[1:]:
+        assert z_range(leg)[0] == pytest.approx(0.0, abs=1e-12)  # the legs reach the floor
+    centre = top.T_mesh_to_world[:2, 3]
+    assert np.allclose(centre, obj.T_object_to_world[:2, 3])
+
+
 def test_moving_the_object_reruns_only_selection_and_execution(planned):
     c = planned
     before = c.selection

@@ -82,7 +82,8 @@ class MedialExplorer(LessonPanel):
         self.attempt(self._update)
 
     def scene(self) -> Scene:
-        """What the view shows now: the stage's drawing (object frame = world)."""
+        """What the view shows now: the stage's drawing (the object's frame lifted so that
+        it rests on the floor)."""
         return self.stage_scene(STAGE)
 
     def _update(self) -> None:
