@@ -406,7 +406,8 @@ class PoseSection(Section):
 
 
 class FingertipsSection(Section):
-    """The fingertip positions in the world (mm)."""
+    """The fingertip positions in the hand's palm frame (mm), the frame lesson 01's
+    exercise uses (for a robot: the palm frame at the end of its arm)."""
 
     name = "fingertips"
 
@@ -416,11 +417,12 @@ class FingertipsSection(Section):
         self.widget = self.box(self.view)
 
     def sync(self) -> None:
-        tips = self.app.fingertips()
+        T = self.c.T_hand_to_world
+        tips = (self.app.fingertips() - T[:3, 3]) @ T[:3, :3]  # world -> palm frame
         rows = "".join(f"<tr><td>{html.escape(f)}</td>" + "".join(
             f"<td style='text-align:right;padding:0 6px'>{1000 * v:.1f}</td>" for v in p)
             + "</tr>" for f, p in zip(self.c.hand.finger_names, tips, strict=True))
-        value = ("<b>Fingertips</b> (world, mm)<table><tr><th></th><th>x</th><th>y</th>"
+        value = ("<b>Fingertips</b> (palm frame, mm)<table><tr><th></th><th>x</th><th>y</th>"
                  f"<th>z</th></tr>{rows}</table>")
         if self.view.value != value:
             self.view.value = value

@@ -241,3 +241,27 @@ def test_record_refuses_a_built_in_name_and_the_unposed_hand_at_the_button(tmp_p
     record.name_box.value = "my_tripod"
     record.button.click()
     assert "1 of 3 recorded" in record.result.value, record.result.value
+
+
+def test_the_fingertip_table_is_in_the_palm_frame_as_the_exercise(tmp_path):
+    # lesson 01's table: the hand's own fingertips (Hand.fingertips without a pose), not
+    # the world's, wherever the hand is shown and for a robot at the end of its arm
+    import re
+
+    from graspviz.viz import LESSON_01
+
+    app = App(Controller(), Viewer(), html_dir=tmp_path, sections=LESSON_01)
+    table = app.sections["fingertips"]
+
+    def shown() -> np.ndarray:
+        cells = re.findall(r"<td style='text-align:right;padding:0 6px'>(-?[\d.]+)</td>",
+                           table.view.value)
+        return np.array(cells, dtype=float).reshape(-1, 3)
+
+    c = app.controller
+    assert "palm frame, mm" in table.view.value
+    np.testing.assert_allclose(shown(), 1000 * c.hand.fingertips(c.hand_q), atol=0.051)
+    assert np.abs(c.T_hand_to_world[:3, 3]).max() > 0.05  # the world is elsewhere
+    app.sections["model"].dropdown.value = "Panda + Allegro"
+    table.sync()
+    np.testing.assert_allclose(shown(), 1000 * c.hand.fingertips(c.hand_q), atol=0.051)
