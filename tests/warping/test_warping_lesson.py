@@ -85,8 +85,13 @@ def test_the_explorer_sliders_redraw_the_warp(recording_viewer):
     assert panel.controller.object.handle_shape == "square"
     panel.n_points.value = 300
     assert len(panel.result.warp.source_points) == 300
+    assert "normal constraint <b>on</b>" in panel.summary.value
+    assert "<b>0</b> pairs more than 90° apart" in panel.summary.value  # what it forbids
     panel.normal_constraint.value = False
     assert panel.controller.options_for("warp")["normal_constraint"] is False
+    flipped = int(np.sum(panel.result.warp.pair_angles > np.pi / 2))
+    assert "normal constraint <b>off</b>" in panel.summary.value
+    assert f"<b>{flipped}</b> pairs more than 90° apart" in panel.summary.value
     panel.grasp_type.value = "hook"
     assert panel.result.grasp_type == "hook"
     panel.height.value = 80.0

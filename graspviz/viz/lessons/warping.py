@@ -17,6 +17,7 @@ from __future__ import annotations
 from typing import Any
 
 import ipywidgets as W
+import numpy as np
 
 from graspviz.controller import Controller
 from graspviz.stages.warp import HANDLE_SHAPES
@@ -107,7 +108,11 @@ class WarpExplorer(LessonPanel):
         self.viewer.draw(c.scene(include_hand=False))  # the object and the warp, no hand
         w = result.warp
         moved = 1000 * result.contacts.projection_distance.max()
+        flipped = int(np.sum(w.pair_angles > np.pi / 2))
+        constraint = ("normal constraint <b>on</b> (pairs at most 90° apart)"
+                      if self.normal_constraint.value else "normal constraint <b>off</b>")
         self.summary.value = (
+            f"{constraint}: <b>{flipped}</b> pairs more than 90° apart; "
             f"<b>{len(w.pairs)}</b> pairs, <b>{len(w.unassigned_source)}</b> + "
             f"<b>{len(w.unassigned_target)}</b> unassigned (grey); alignment "
             f"{1000 * w.timings['alignment']:.0f} ms, assignment "
