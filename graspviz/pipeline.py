@@ -118,6 +118,9 @@ class Stage(Generic[R]):
 
     name: ClassVar[str] = "stage"
     title: ClassVar[str] = "Stage"
+    #: When the stage applies (:meth:`applies`), in a student's words: what the view says
+    #: about a stage that does not apply to the current inputs.
+    needs: ClassVar[str] = ""
     #: Controller inputs the result depends on (a change drops the result).
     inputs: ClassVar[tuple[str, ...]] = ()
     #: Other changes that drop the result (``controller.invalidate(name)``), e.g. "library".

@@ -42,6 +42,11 @@ class ResultTracker:
     def _applies(self, stage: Stage) -> bool:
         return bool(stage.applies(self._context(stage, "applies")))
 
+    def waiting(self) -> dict[str, str]:
+        """The stages that do not apply to the current inputs, each with what it needs
+        (:attr:`graspviz.pipeline.Stage.needs`), in pipeline order."""
+        return {s.name: s.needs for s in self._all_stages if not self._applies(s)}
+
     def stage(self, name: str) -> Stage:
         """The stage object called ``name``."""
         for s in self._all_stages:

@@ -35,6 +35,7 @@ class ExecuteStage(Stage[ExecuteStageResult]):
     """Pre-pose, grasp pose, close, lift: the selected grasp, animated."""
 
     name = "execute"
+    needs = "plan_grasps on, a robot, and the cylinder or the box"
     title = "Execute the selected grasp (seed 002)"
     inputs = SelectStage.inputs
     after = (SelectStage,)

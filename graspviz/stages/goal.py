@@ -94,6 +94,7 @@ class GoalStage(Stage[GoalStageResult]):
     """Wrist pose and grasp-space posture that put the fingertips on the warped contacts."""
 
     name = "goal"
+    needs = "the mug as the object and estimate_goal on"
     title = "Goal estimation (seed 001 D)"
     inputs = (*HAND_INPUTS, "estimate_goal")
     after = (WarpStage,)

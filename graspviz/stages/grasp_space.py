@@ -69,6 +69,7 @@ class GraspSpaceStage(Stage[GraspSpaceResult]):
     """PCA grasp space (5 synergies) of the current grasp type for the current hand."""
 
     name = "grasp_space"
+    needs = "the human-like or the Allegro hand (the hands with grasp spaces)"
     title = "Grasp space (seed 001 A)"
     inputs = (*HAND_INPUTS, "grasp_type")
     # "library" changes when the student records a demonstration (the record action)

@@ -66,6 +66,7 @@ class HypothesesStage(Stage[HypothesesStageResult]):
     """Grasp hypotheses from medial spheres, in force closure (seed 002 Sec. III-A)."""
 
     name = "hypotheses"
+    needs = "plan_grasps on, and a cylinder, a box or a sphere"
     title = "Grasp hypotheses (seed 002)"
     inputs = (*HAND_INPUTS, "object", "object_size", "plan_grasps")
     option_specs = (

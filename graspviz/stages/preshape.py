@@ -29,6 +29,9 @@ from ..scene import COLORS, FINGER_COLORS, Animation, AnimationFrame
 
 #: Seconds per Nelder-Mead iteration in the animation.
 FRAME_TIME = 0.08
+#: With a robot, the optimum is drawn as a hand apart from the arm's own: this colour and
+#: opacity (a ghost beside it).
+GHOST_COLOR, GHOST_OPACITY = (0.55, 0.75, 1.0), 0.4
 
 def wraps_a_cylinder(hand) -> bool:
     """Whether ``hand`` wraps some cylinder at all (:func:`largest_wrappable_radius_3d`
@@ -72,6 +75,7 @@ class PreshapeStage(Stage[PreshapeStageResult]):
     """Minimise Eq. 1 (sum of finger-joint distances to the axis) over ``(x, alpha)``."""
 
     name = "preshape"
+    needs = "a cylinder, and a hand whose fingers wrap one (the human-like or the Allegro hand)"
     title = "Preshape optimisation (seed 000)"
     inputs = (*HAND_INPUTS, *OBJECT_INPUTS)
     option_specs = (
@@ -123,8 +127,9 @@ class PreshapeStage(Stage[PreshapeStageResult]):
     def draw(self, ctx: StageContext, result: PreshapeStageResult, scene) -> None:
         wrap = result.wrap
         if ctx.robot is not None and ctx.hand.name in HAND_NAMES:
-            # a robot's arm stays put: show the optimum as a hand of its own
-            scene.add_robot("preshape/hand", ctx.hand.name, wrap.q, wrap.T_hand_to_world)
+            # a robot's arm stays put: the optimum is a translucent hand of its own, said so
+            scene.add_robot("preshape/hand", ctx.hand.name, wrap.q, wrap.T_hand_to_world,
+                            color=GHOST_COLOR, opacity=GHOST_OPACITY)
         points, colors = [], []
         cmc = wrap.T_hand_to_world[:3, 3]
         points.append(cmc)
@@ -151,6 +156,8 @@ class PreshapeStage(Stage[PreshapeStageResult]):
                                 wrap.joints[k, -1] + np.array([0.0, 0.0, 0.02]))
         text = (f"objective {1000 * result.objective:.0f} mm, α = "
                 f"{np.degrees(result.alpha):.1f}°, {result.n_evaluations} evaluations")
+        if ctx.robot is not None:
+            text = f"preshape optimum (translucent: the arm keeps its hand), {text}"
         if result.on_bound:
             text += " — on a bound or kink (see bound_reason)"
         scene.add_label("preshape/label", text, cmc + np.array([0.0, 0.0, 0.08]))

@@ -64,6 +64,7 @@ class RateStage(Stage[RateStageResult]):
     """Rate and rank the hypotheses by their likeness to one participant's grasps."""
 
     name = "rate"
+    needs = "plan_grasps on, and the cylinder or the box (the objects with human data)"
     title = "Human-likeness rating (seed 002, Eq. 3)"
     inputs = ("object", "object_size", "plan_grasps", "criterion", "participant")
     after = (HypothesesStage,)

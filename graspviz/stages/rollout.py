@@ -89,6 +89,7 @@ class RolloutStage(Stage[RolloutStageResult]):
     """Reach and grasp with latent-space DMPs on an arm (seed 001 Sec. II-C)."""
 
     name = "rollout"
+    needs = "an arm with the Allegro hand (Panda or UR5 + Allegro), plan_grasps off"
     title = "Reach and grasp with latent DMPs (seed 001)"
     # q: the reach starts from the hand's current posture (its latent coordinates); arm_q:
     # the arm's joints where the reach starts

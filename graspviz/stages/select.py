@@ -53,6 +53,7 @@ class SelectStage(Stage[SelectStageResult]):
     """The most human-like hypothesis the robot can reach."""
 
     name = "select"
+    needs = "plan_grasps on, a robot, and the cylinder or the box"
     title = "Select the first reachable grasp (seed 002)"
     inputs = ("robot", *OBJECT_INPUTS, "plan_grasps")
     after = (RateStage,)

@@ -111,6 +111,7 @@ class WarpStage(Stage[WarpStageResult]):
     """Warp a reference grasp's contacts from a source mug onto the controller's mug."""
 
     name = "warp"
+    needs = "the mug as the object"
     title = "Contact warping (seed 001 B)"
     inputs = (*OBJECT_INPUTS, "warp_source", "warp_grasp")
     option_specs = (

@@ -235,8 +235,14 @@ class StagesSection(Section):
             if name == c.next_stage:
                 mark += " &larr; next"
             marks.append(mark)
-        value = ("<b>Stages</b><br>" + "<br>".join(marks)) if marks else (
-            "<b>Stages</b><br><i>no stage applies to these inputs</i>")
+        if marks:
+            value = "<b>Stages</b><br>" + "<br>".join(marks)
+        else:  # say what each stage would need, so the student knows what to change
+            needs = "".join(f"<li>{html.escape(name)}: needs {html.escape(what)}</li>"
+                            for name, what in c.waiting().items() if what)
+            value = ("<b>Stages</b><br><i>no stage applies to these inputs</i>"
+                     + (f"<ul style='margin:2px 0;padding-left:18px'>{needs}</ul>"
+                        if needs else ""))
         if self.stage_view.value != value:
             self.stage_view.value = value
         if self._had_results and not c.results:  # results forgotten (Reset, a cell)

@@ -157,6 +157,21 @@ def test_tour_full_app_every_control(tour_page, tmp_path):
     st.check("Save HTML")
     assert "<html" in downloaded[:2000].lower() and len(downloaded) > 10_000
     assert not saved.exists(), saved
+
+    # on Panda + Allegro: Step to the grasp space, then one press on synergy 1 moves
+    # synergy 1 only (the others keep what they showed)
+    st.select("model", "Panda + Allegro")
+    st.check("model Panda + Allegro", scene_changes=True)  # a new model: nothing run yet
+    step(st, "preshape")
+    step(st, "grasp_space")
+    others = [f"synergy {k}" for k in range(2, 6)]
+    before = {label: st.readout(label) for label in ["synergy 1", *others]}
+    st.slider("synergy 1").locator(".noUi-handle").focus()
+    st.page.keyboard.press("ArrowRight")
+    st.check("synergy 1, one step", scene_changes=True)
+    assert st.readout("synergy 1") != before["synergy 1"]
+    after = {label: st.readout(label) for label in others}
+    assert after == {label: before[label] for label in others}, (before, after)
     print(f"tour, full App: {st.actions} actions checked in {time.monotonic() - t0:.1f} s "
           f"(checks: {st.phase_summary()})")
 
