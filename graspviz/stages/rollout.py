@@ -166,9 +166,12 @@ class RolloutStage(Stage[RolloutStageResult]):
         for axis, color in enumerate(("red", "green", "blue")):
             scene.add_lines(f"rollout/goal_{'xyz'[axis]}", T[:3, 3][None],
                             (T[:3, 3] + 0.05 * T[:3, axis])[None], color)
-        text = (f"reach and grasp ({result.goal_source}): wrist error at the grasp "
-                f"{1000 * reach.position_error:.2f} mm, {np.degrees(reach.rotation_error):.2f}°"
-                f"{'' if reach.reached else ' (goal not reached)'}")
+        # short: the goal's source is in the result (and the panels' text), not the view
+        goal = "estimated goal" if result.goal_source.startswith("goal estimation") else \
+            "default goal"
+        text = (f"reach and grasp to the {goal}: wrist {1000 * reach.position_error:.2f} mm, "
+                f"{np.degrees(reach.rotation_error):.2f}° off"
+                f"{'' if reach.reached else ' (not reached)'}")
         scene.add_label("rollout/label", text, T[:3, 3] + np.array([0.0, 0.0, 0.12]))
         if result.animation is not None:
             scene.animation = result.animation

@@ -129,6 +129,16 @@ def test_tour_full_app_every_control(tour_page, tmp_path):
     slider_latency(st, "synergy 1", moves=8, pause_s=0.2)
 
     # every model (the joints are lesson 01's), every object with its sizes, the pose
+    # the model menu shows its longest entry whole: its text, in the menu's own font, fits
+    # between the menu's paddings (the right one holds the arrow)
+    room = st.dropdown("model").evaluate("""s => {
+        const c = document.createElement('canvas').getContext('2d');
+        const style = getComputedStyle(s);
+        c.font = style.font;
+        const widest = Math.max(...Array.from(s.options).map(o => c.measureText(o.text).width));
+        return s.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight)
+               - widest; }""")
+    assert room >= 0, f"the model menu cuts its longest entry by {-room:.0f} px"
     for model in ["Allegro hand", "Panda + Allegro", "UR5 + Allegro", "Alex (Psyonic hands)",
                   "human-like hand"]:
         st.select("model", model)

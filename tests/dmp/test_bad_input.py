@@ -206,7 +206,7 @@ def test_the_rollout_stage_label_says_when_the_goal_was_not_reached():
                                 T_wrist_target=np.tile(np.eye(4), (4, 1, 1)), reach_end=3,
                                 position_error=0.0101, rotation_error=0.0, reached=reached)
         RolloutStage().draw(None, RolloutStageResult(reach, None, "default", None), Scene())
-        assert ("(goal not reached)" in labels["rollout/label"]) != reached
+        assert ("(not reached)" in labels["rollout/label"]) != reached
         assert "10.10 mm" in labels["rollout/label"]
 
 
