@@ -258,7 +258,7 @@ class ModelSection(Section):
         label = model_label(self.c)
         options = list(MODELS) + ([label] if label not in MODELS else [])
         self.dropdown = W.Dropdown(options=options, value=label, description="model",
-                                   style=STYLE, layout=W.Layout(width="100%"))  # uncut
+                                   style=STYLE, layout=W.Layout(width="430px", max_width="100%"))
         self.bind(self.dropdown, self._on_change)
         self.widget = self.box(self.dropdown)
 

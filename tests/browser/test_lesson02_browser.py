@@ -213,7 +213,11 @@ def test_lesson02_every_control(lesson02_student):
     for label in EXPLORER_SLIDERS:  # arrow keys: one consistent drawing per key
         explorer_latency(st, label, moves=4)
 
-    # the App: Reset, then every object and its sizes (no result to invalidate)
+    # the App, as the lesson leaves it: nothing run yet, Step ready ("Press Step"); Step,
+    # Reset, then every object and its sizes (no result to invalidate)
+    assert "○ preshape" in st.stage_text() and not st.button("Step").is_disabled()
+    st.press("Step", "Step at load")
+    assert "✓ preshape" in st.stage_text()
     st.press("Reset")
     assert "○ preshape" in st.stage_text()
     assert st.options("object") == ["cylinder", "box", "sphere", "mug"]

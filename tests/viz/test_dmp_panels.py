@@ -27,8 +27,10 @@ def test_reach_explorer_runs_the_rollout_stage_and_moves_the_arm():
 
     ex = ReachExplorer()
     assert ex.result is None
+    assert ex.viewer.frames()  # framed at once on the arm and the object
     ex.run()
     assert ex.error_area.value == "", ex.error_area.value
+    assert ex.viewer.frames()  # and again with the wrist's path
     r = ex.result.reach
     assert r.reached and "mm" in ex.summary.value
     assert np.abs(r.q[-1] - r.q[0]).max() > 0.1

@@ -71,3 +71,20 @@ def test_clipped_joints_are_named_in_words(view):
         s.value = 0.0
     assert "clipped at limits" in listed
     assert "joint_" not in listed and " · " in listed
+
+
+def test_the_two_hands_never_overlap(view):
+    # each hand's visual box over synergy 1 at both ends (the framing's range): the
+    # human-like hand's reaches less far in x than where the Allegro hand's begins
+    from graspviz.scene import Scene
+
+    view.grasp_type.value = "surrounding"
+    result = view._run()
+    boxes = {}
+    for name in ("humanlike", "allegro"):
+        scene = Scene()
+        for end, postures in result.ends.items():
+            scene.add_robot(f"{name}/{end}", name, postures[name], view.poses[name])
+        pts = view.viewer.scene_points(scene)
+        boxes[name] = (pts[:, 0].min(), pts[:, 0].max())
+    assert boxes["humanlike"][1] < boxes["allegro"][0] - 0.01, boxes

@@ -162,6 +162,7 @@ class ReachExplorer(LessonPanel):
         self.grasp_type.observe(lambda _change: self.reset(), names="value")
         self.build([self.grasp_type, self.run_button, self.summary])
         self.viewer.draw(c.scene())
+        self.attempt(self.frame)  # the arm and the object fill the view
 
     @property
     def result(self) -> Any:
@@ -183,6 +184,7 @@ class ReachExplorer(LessonPanel):
             c.set(grasp_type=self.grasp_type.value)
             result = c.run_stage("rollout")
             self.viewer.draw(c.scene())
+            self.frame()  # the wrist's path too
             r = result.reach
             self.summary.value = (
                 f"{html.escape(result.goal_source)}<br>wrist at the grasp: "

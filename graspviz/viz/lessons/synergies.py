@@ -35,7 +35,7 @@ __all__ = ["CONTROLS_WIDTH", "HAND_LABELS", "HAND_OFFSETS", "LABEL_HEIGHT", "MIN
 
 #: World x of each hand's palm origin in the shared view, metres (the camera looks along
 #: +y, so the human-like hand is on the left and the Allegro hand on the right).
-HAND_OFFSETS = {"humanlike": -0.21, "allegro": 0.03}
+HAND_OFFSETS = {"humanlike": -0.27, "allegro": 0.05}
 #: Each hand's label in the 3-D view.
 HAND_LABELS = HANDS
 #: Viewing direction (world, target to camera): from the front (-y), a little above.
