@@ -29,6 +29,8 @@ from ..scene import COLORS, FINGER_COLORS, Animation, AnimationFrame
 
 #: Seconds per Nelder-Mead iteration in the animation.
 FRAME_TIME = 0.08
+#: The joint centres' beads are this much thicker than the hand's thickest link, m.
+JOINT_BEAD_MARGIN = 0.004
 #: With a robot, the optimum is drawn as a hand apart from the arm's own: this colour and
 #: opacity (a ghost beside it).
 GHOST_COLOR, GHOST_OPACITY = (0.55, 0.75, 1.0), 0.4
@@ -138,7 +140,9 @@ class PreshapeStage(Stage[PreshapeStageResult]):
             for p in chain[:-1]:  # joint centres; the tip is not a joint
                 points.append(p)
                 colors.append(FINGER_COLORS.get(finger, COLORS["grey"]))
-        scene.add_points("preshape/joints", np.array(points), np.array(colors), size=0.004)
+        # beads a little thicker than the fingers, so that they show through the links
+        bead = max(max(t) for t in ctx.hand.link_thickness.values()) + JOINT_BEAD_MARGIN
+        scene.add_points("preshape/joints", np.array(points), np.array(colors), size=bead)
         # a finger that does not reach round the object: its tip marked and labelled
         loose = [k for k, ok in enumerate(wrap.finger_wrapped) if not ok]
         if loose:

@@ -45,6 +45,8 @@ DEFAULT_CLEARANCE = 0.05
 DEFAULT_BACK = 0.10
 #: The wrist path is drawn in this many pieces, each coloured by its mean phase.
 PHASE_BINS = 8
+#: Beads along the wrist's path, coloured by phase, and their diameter (m).
+PHASE_BEADS, BEAD_SIZE = 30, 0.012
 #: The stage's ranges (graspviz's choice): basis functions per latent DMP, and steps of
 #: the reach (each one a differential inverse-kinematics step; at 2 or 3 steps the
 #: explicit integration diverged).
@@ -162,6 +164,11 @@ class RolloutStage(Stage[RolloutStageResult]):
                 continue
             scene.add_trajectory(f"rollout/wrist/{b}", path[lo:hi + 1],
                                  phase_color(float(reach.phase[lo:hi + 1].mean())))
+        # a line is one pixel wide in the browser: beads along the path show the phase
+        beads = np.unique(np.linspace(0, len(path) - 1, PHASE_BEADS).round().astype(int))
+        scene.add_points("rollout/wrist/phase", path[beads],
+                         np.array([phase_color(float(reach.phase[k])) for k in beads]),
+                         size=BEAD_SIZE)
         T = reach.T_wrist_target[reach.reach_end]
         for axis, color in enumerate(("red", "green", "blue")):
             scene.add_lines(f"rollout/goal_{'xyz'[axis]}", T[:3, 3][None],

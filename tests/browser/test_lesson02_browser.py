@@ -20,7 +20,7 @@ import re
 import time
 
 import pytest
-from harness import LESSON02, REPO
+from harness import AREA, LESSON02, REPO
 from student import Student, done_seconds
 
 pytestmark = pytest.mark.browser
@@ -150,6 +150,20 @@ def explorer_latency(st: Student, label: str, moves: int = 16,
     return out
 
 
+def figure4_pixels(st: Student) -> dict[str, int]:
+    """Pixels of the 3-D view in Figure 4's index green and ring magenta (by hue: the
+    shading changes their brightness; skin, cylinder, floor and sky have neither)."""
+    import io
+
+    import numpy as np
+    from PIL import Image
+
+    rgb = np.asarray(Image.open(io.BytesIO(st.view.screenshot())).convert("RGB")).astype(int)
+    r, g, b = rgb[..., 0], rgb[..., 1], rgb[..., 2]
+    return {"green": int(np.sum((g > r + 50) & (g > b + 50))),
+            "magenta": int(np.sum((r > g + 80) & (b > g + 80)))}
+
+
 def shoot(st: Student, name: str) -> None:
     """With GRASPVIZ_EXPLORER_SHOTS set to a folder, a screenshot of the explorer there."""
     folder = os.environ.get("GRASPVIZ_EXPLORER_SHOTS")
@@ -216,8 +230,15 @@ def test_lesson02_every_control(lesson02_student):
     # the App, as the lesson leaves it: nothing run yet, Step ready ("Press Step"); Step,
     # Reset, then every object and its sizes (no result to invalidate)
     assert "○ preshape" in st.stage_text() and not st.button("Step").is_disabled()
+    st.view.scroll_into_view_if_needed()
+    before = figure4_pixels(st)
     st.press("Step", "Step at load")
     assert "✓ preshape" in st.stage_text()
+    # the joint centres show in Figure 4's colours (index green, ring magenta), as promised
+    after = figure4_pixels(st)
+    print(f"\nlesson 02, Figure-4 coloured pixels before and after Step: {before} -> {after}")
+    assert before == {"green": 0, "magenta": 0}, before
+    assert min(after.values()) > 30 * AREA, after
     st.press("Reset")
     assert "○ preshape" in st.stage_text()
     assert st.options("object") == ["cylinder", "box", "sphere", "mug"]

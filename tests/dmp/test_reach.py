@@ -121,7 +121,7 @@ def test_rollout_stage_default_goal_and_scene(ran):
     T = result.reach.T_wrist[result.reach.reach_end]
     assert T[2, 3] == pytest.approx(top + 0.05, abs=1e-3)
     scene = ctrl.scene()
-    pieces = [n for n in scene.names() if n.startswith("rollout/wrist/")]
+    pieces = [n for n in scene.names() if n.startswith("rollout/wrist/") and n[-1].isdigit()]
     assert len(pieces) == 8
     colors = [scene.get(n).color for n in pieces]
     assert colors[0][2] > colors[0][0] and colors[-1][0] > colors[-1][2]  # blue to red

@@ -31,6 +31,11 @@ def test_reach_explorer_runs_the_rollout_stage_and_moves_the_arm():
     ex.run()
     assert ex.error_area.value == "", ex.error_area.value
     assert ex.viewer.frames()  # and again with the wrist's path
+    beads = ex.viewer.last_scene.get("rollout/wrist/phase")  # the phase, from blue to red
+    assert len(beads.positions) >= 20
+    blue_minus_red = beads.colors[:, 2] - beads.colors[:, 0]
+    assert blue_minus_red[0] > 0.5 and blue_minus_red[-1] < -0.5
+    assert np.all(np.diff(blue_minus_red) <= 1e-12)  # the phase only decays
     r = ex.result.reach
     assert r.reached and "mm" in ex.summary.value
     assert np.abs(r.q[-1] - r.q[0]).max() > 0.1
