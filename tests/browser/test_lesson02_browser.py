@@ -195,10 +195,11 @@ def test_lesson02_every_control(lesson02_student):
         assert absent not in body, f"lesson 02's panel shows {absent!r}"
     assert "where code cannot be typed" in body and "Correct" not in body
     assert "lesson 05" not in body and "Lesson 03" in body  # the link to the next lesson
-    # the headless cell ran the stage: the panel says so and shows the hand at the optimum
+    # the headless cell ran on a controller of its own: the panel waits for the student's
+    # Step, as the lesson tells them (pressed below)
     stages = st.stage_text()
-    assert "✓ preshape" in stages and "next" not in stages, stages
-    assert any(i.startswith("preshape") for i in report["items"]), report["items"]
+    assert "○ preshape ← next" in stages and "✓" not in stages, stages
+    assert not any(i.startswith("preshape") for i in report["items"]), report["items"]
 
     # the explorer: each slider to both ends and back
     shoot(st, "browser_r25.5.png")
@@ -237,8 +238,8 @@ def test_lesson02_every_control(lesson02_student):
     # the joint centres show in Figure 4's colours (index green, ring magenta), as promised
     after = figure4_pixels(st)
     print(f"\nlesson 02, Figure-4 coloured pixels before and after Step: {before} -> {after}")
-    assert before == {"green": 0, "magenta": 0}, before
-    assert min(after.values()) > 30 * AREA, after
+    for colour, n in after.items():  # (a world axis is green, one pixel wide)
+        assert n > 30 * AREA and n > 10 * max(before[colour], 1), (before, after)
     st.press("Reset")
     assert "○ preshape" in st.stage_text()
     assert st.options("object") == ["cylinder", "box", "sphere", "mug"]

@@ -65,8 +65,8 @@ def test_run_button_moves_the_arm_in_the_3d_view(lesson05_page):
           f"home pose now show the sky")
     assert changed > 1000 * AREA, f"the view did not change ({changed} px)"
     # the wrist's path shows its phase: red beads where it has decayed (none before)
-    red = [int(np.sum((im[..., 0].astype(int) > im[..., 1] + 80)
-                      & (im[..., 0].astype(int) > im[..., 2] + 80))) for im in (before, after)]
+    red = [int(np.sum((im[..., 0] > im[..., 1] + 80) & (im[..., 0] > im[..., 2] + 80)))
+           for im in (before.astype(int), after.astype(int))]
     assert red[0] < 20 * AREA and red[1] > 100 * AREA, red
     assert left > 500 * AREA, f"the arm did not leave its home pose ({left} px)"
     assert page.locator("text=Traceback").count() == 0
