@@ -128,15 +128,15 @@ class ChoiceBox(_SolutionToggle):
         return self.menu.value or None
 
     def check(self) -> Any:
-        """Run the checker on the menu's choice and show its message; returns its result.
-        With nothing chosen yet, the message asks for a choice (the checker's own message
-        for a missing answer speaks of code, which a student using the menu has none of)."""
+        """Run the checker on the menu's choice and show its message; returns its result
+        (``None`` with nothing chosen yet: the message asks for a choice; the checker's own
+        message for a missing answer speaks of code, which a student using the menu has
+        none of)."""
         if self.answer is None:
-            from graspviz.exercises import ExerciseResult
-
-            return self._show(lambda: ExerciseResult(
-                False, "Not answered yet: choose an answer in the menu, then press Check",
-                answered=False))
+            self.result.value = ("<div style='border-left:4px solid #555;padding:4px 8px'>"
+                                 "<b style='color:#555'>Not answered yet: choose an answer in "
+                                 "the menu, then press Check</b></div>")
+            return None
         return self._show(lambda: self.checker(self.answer))
 
 

@@ -36,9 +36,9 @@ VIEW = (1.0, -0.45, 0.6)
 
 def figure3_part(scene: Scene) -> Scene:
     """What the view frames: the object and the paper's Figure 3 (rays, orientations,
-    wrists, human fingertips), not the whole humanoid or the labels."""
-    return Scene(meshes=list(scene.meshes), points=list(scene.points),
-                 lines=list(scene.lines))
+    wrists, human fingertips), not the whole humanoid, the table or the labels."""
+    return Scene(meshes=[m for m in scene.meshes if not m.name.startswith("select/table/")],
+                 points=list(scene.points), lines=list(scene.lines))
 
 
 class SelectionExplorer(LessonPanel):
