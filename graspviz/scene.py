@@ -131,11 +131,14 @@ class TrajectoryItem:
 
 @dataclass
 class LabelItem:
-    """A short text shown at ``position (3,)`` metres."""
+    """A short text shown at ``position (3,)`` metres, or, with ``corner``, a status line:
+    shown in the view's top-left corner, under the earlier ones, so that it never lies over
+    the geometry (its position is then unused)."""
 
     name: str
     text: str
     position: np.ndarray
+    corner: bool = False
 
 
 @dataclass
@@ -282,11 +285,14 @@ class Scene:
         self.trajectories.append(item)
         return item
 
-    def add_label(self, name: str, text: str, position: np.ndarray) -> LabelItem:
-        """Add a text label at ``position (3,)`` metres."""
-        item = LabelItem(
-            self._check_name(name), str(text), _as_points(position, f"label {name!r}")[0]
-        )
+    def add_label(self, name: str, text: str, position: np.ndarray | None = None,
+                  corner: bool = False) -> LabelItem:
+        """Add a text label at ``position (3,)`` metres, or, with ``corner``, a status line
+        in the view's corner (see :class:`LabelItem`; ``position`` is then optional)."""
+        if position is None and not corner:
+            raise ValueError(f"label {name!r} needs a position (or corner=True)")
+        at = np.zeros(3) if position is None else _as_points(position, f"label {name!r}")[0]
+        item = LabelItem(self._check_name(name), str(text), at, bool(corner))
         self.labels.append(item)
         return item
 

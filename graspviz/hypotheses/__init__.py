@@ -12,7 +12,7 @@
 
 from .approach import MAX_SPACING, MIN_SPACING, Approach, approaches, thin
 from .execution import PHASES, ExecutionPlan, plan_execution
-from .figure3 import FIGURE3_COLORS, Figure3, figure3, label_position, surface_entry
+from .figure3 import FIGURE3_COLORS, Figure3, figure3, surface_entry
 from .generate import (
     BACKOFFS,
     DEFAULT_MU,
@@ -33,7 +33,7 @@ from .hand_geometry import (
 from .reach import IKResult, solve_ik
 from .selection import Selection, select
 
-__all__ = ["FIGURE3_COLORS", "Figure3", "figure3", "label_position", "surface_entry"]
+__all__ = ["FIGURE3_COLORS", "Figure3", "figure3", "surface_entry"]
 __all__ += ["MAX_SPACING", "MIN_SPACING"]
 __all__ += ["BACKOFFS", "DEFAULT_MU", "PALM_LENGTH", "PHASES", "PRESHAPES", "SHIFTS",
            "THUMB_OPENINGS", "Approach", "ExecutionPlan", "GraspHypothesis", "HandGeometry",

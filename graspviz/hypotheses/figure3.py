@@ -68,25 +68,6 @@ class Figure3:
     human: np.ndarray
 
 
-#: Height of the lowest Figure-3 label above the object's top, and between labels (m).
-LABEL_GAP, LABEL_ROW = 0.05, 0.05
-
-
-def label_position(obj, row: int) -> np.ndarray:
-    """Where a Figure-3 label goes, ``(3,)`` world m: a column above the object's centre,
-    ``row`` 0 lowest, ``LABEL_ROW`` apart, so that the hypotheses', the rating's and the
-    selection's labels never cover each other (they stood at the object and at the wrists
-    they named, a few centimetres apart)."""
-    lo, hi = (np.asarray(b, dtype=float) for b in obj.bounds())
-    corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
-                        for z in (lo[2], hi[2])])
-    T = np.asarray(obj.T_object_to_world, dtype=float)
-    world = corners @ T[:3, :3].T + T[:3, 3]
-    centre = world.mean(axis=0)
-    return np.array([centre[0], centre[1],
-                     world[:, 2].max() + LABEL_GAP + LABEL_ROW * int(row)])
-
-
 def surface_entry(obj, centre: np.ndarray, direction: np.ndarray, far: float = 0.5,
                   iterations: int = 40) -> np.ndarray:
     """Where the line ``centre - s direction`` (``s >= 0``) leaves ``obj`` (object frame):

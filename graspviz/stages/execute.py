@@ -70,9 +70,8 @@ class ExecuteStage(Stage[ExecuteStageResult]):
 
     def draw(self, ctx: StageContext, result: ExecuteStageResult, scene) -> None:
         if result.plan is None:
-            T = ctx.object.T_object_to_world
             scene.add_label("execute/label", "nothing to execute: no hypothesis is reachable",
-                            T[:3, 3] + np.array([0.0, 0.0, 0.25]))
+                            corner=True)
             return
         scene.add_trajectory("execute/palm", result.palm_path, "blue")
         scene.animation = result.animation

@@ -192,6 +192,6 @@ class GoalStage(Stage[GoalStageResult]):
         text = (f"goal ({result.grasp_type} space): mean error {1000 * goal.mean_error:.1f} mm, "
                 f"{goal.iterations} iterations, "
                 f"{'converged' if goal.converged else 'not converged'}, {reached}")
-        scene.add_label("goal/label", text, goal.contacts.mean(axis=0) + [0.0, 0.0, 0.14])
+        scene.add_label("goal/label", text, corner=True)
         if result.animation is not None:
             scene.animation = result.animation

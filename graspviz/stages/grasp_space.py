@@ -182,8 +182,6 @@ class GraspSpaceStage(Stage[GraspSpaceResult]):
 
     def draw(self, ctx: StageContext, result: GraspSpaceResult, scene) -> None:
         ratio = result.explained_variance_ratio
-        T = ctx.T_hand_to_world
         scene.add_label("grasp_space/label",
                         f"{result.grasp_type}: PC1 {100 * ratio[0]:.0f} %, "
-                        f"PC1+2 {100 * ratio[:2].sum():.0f} % (synthetic data)",
-                        T[:3, 3] + np.array([0.0, 0.0, 0.12]))
+                        f"PC1+2 {100 * ratio[:2].sum():.0f} % (synthetic data)", corner=True)

@@ -25,7 +25,6 @@ from ..hypotheses import (
     Hypotheses,
     figure3,
     generate,
-    label_position,
 )
 from ..inputs import InputSpec
 from ..pipeline import HAND_INPUTS, Stage, StageContext
@@ -111,7 +110,7 @@ class HypothesesStage(Stage[HypothesesStageResult]):
         T = obj.T_object_to_world
         if not hyps:
             scene.add_label("hypotheses/label", "no grasp hypothesis in force closure",
-                            label_position(obj, 0))
+                            corner=True)
             return
         fig = figure3(hyps, obj, T)
         for up, tag in ((True, "index_up"), (False, "index_down")):
@@ -123,5 +122,4 @@ class HypothesesStage(Stage[HypothesesStageResult]):
                         FIGURE3_COLORS["orientation"])
         scene.add_points(WRISTS, fig.wrists, FIGURE3_COLORS["wrist"], size=0.005)
         scene.add_label("hypotheses/label", f"{len(hyps)} hypotheses in force closure "
-                        f"({result.hypotheses.tried} approaches)",
-                        label_position(obj, 0))
+                        f"({result.hypotheses.tried} approaches)", corner=True)

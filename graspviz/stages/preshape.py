@@ -164,6 +164,6 @@ class PreshapeStage(Stage[PreshapeStageResult]):
             text = f"preshape optimum (translucent: the arm keeps its hand), {text}"
         if result.on_bound:
             text += " — on a bound or kink (see bound_reason)"
-        scene.add_label("preshape/label", text, cmc + np.array([0.0, 0.0, 0.08]))
+        scene.add_label("preshape/label", text, corner=True)
         if result.animation is not None and ctx.robot is None:
             scene.animation = result.animation

@@ -31,7 +31,7 @@ from ..human import (
     rank,
     synthetic_recordings,
 )
-from ..hypotheses import FIGURE3_COLORS, figure3, label_position
+from ..hypotheses import FIGURE3_COLORS, figure3
 from ..inputs import InputSpec
 from ..pipeline import Stage, StageContext
 from .hypotheses import WRISTS, HypothesesStage
@@ -142,4 +142,4 @@ class RateStage(Stage[RateStageResult]):
         scene.add_label("rate/label", f"most human-like: {result.criterion} = "
                         f"{1000 * ranking.ratings[0]:.1f} mm (synthetic human data: "
                         f"synthetic_recordings seed {seed}, participant {result.participant})",
-                        label_position(ctx.object, 1))
+                        corner=True)

@@ -179,7 +179,7 @@ class RolloutStage(Stage[RolloutStageResult]):
         text = (f"reach and grasp to the {goal}: wrist {1000 * reach.position_error:.2f} mm, "
                 f"{np.degrees(reach.rotation_error):.2f}° off"
                 f"{'' if reach.reached else ' (not reached)'}")
-        scene.add_label("rollout/label", text, T[:3, 3] + np.array([0.0, 0.0, 0.12]))
+        scene.add_label("rollout/label", text, corner=True)
         if result.animation is not None:
             scene.animation = result.animation
 

@@ -20,7 +20,7 @@ from typing import Any
 
 import numpy as np
 
-from ..hypotheses import FIGURE3_COLORS, Selection, figure3, label_position, select
+from ..hypotheses import FIGURE3_COLORS, Selection, figure3, select
 from ..inputs import InputSpec
 from ..objects import Box
 from ..pipeline import OBJECT_INPUTS, Stage, StageContext
@@ -93,7 +93,7 @@ class SelectStage(Stage[SelectStageResult]):
             scene.add_points("select/skipped", fig.wrists, FIGURE3_COLORS["selected"],
                              size=0.004)
         if not s.found:
-            scene.add_label("select/label", s.summary, label_position(obj, 2))
+            scene.add_label("select/label", s.summary, corner=True)
             return
         robot = ctx.robot_model
         item = scene.get("robot")
@@ -101,7 +101,7 @@ class SelectStage(Stage[SelectStageResult]):
         fig = figure3([s.selected], obj, T)
         scene.add_lines("select/ray", fig.ray_starts, fig.ray_ends, FIGURE3_COLORS["selected"])
         scene.add_points("select/wrist", fig.wrists, FIGURE3_COLORS["selected"], size=0.02)
-        scene.add_label("select/label", s.summary, label_position(obj, 2))
+        scene.add_label("select/label", s.summary, corner=True)
 
 
 def _add_table(scene, centre: np.ndarray, top: float) -> None:

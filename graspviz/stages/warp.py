@@ -208,4 +208,4 @@ class WarpStage(Stage[WarpStageResult]):
         scene.add_label("warp/label",
                         f"{result.grasp_type}: {len(w.pairs)} pairs, "
                         f"{len(w.unassigned_source)} + {len(w.unassigned_target)} unassigned",
-                        ctx.object.centre_of_mass + np.array([0.0, 0.0, 0.1]))
+                        corner=True)

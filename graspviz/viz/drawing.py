@@ -249,8 +249,8 @@ class SceneDrawer:
 
     def _draw_label(self, item: LabelItem) -> None:
         path = self._path(item.name)
-        if self._needs_object(item.name, "label", (item.text,)):
-            self._set_object(path, TextSprite(item.text))
+        if self._needs_object(item.name, "label", (item.text, item.corner)):
+            self._set_object(path, TextSprite(item.text, corner=item.corner))
         T = np.eye(4)
         T[:3, 3] = item.position
         self._set_transform(path, T)

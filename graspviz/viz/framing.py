@@ -51,7 +51,8 @@ def scene_points(scene: Scene, robot_corners: Callable[[RobotItem], np.ndarray])
     for t in scene.trajectories:
         pts.append(t.positions)
     for label in scene.labels:  # its anchor at least: the text keeps its size on screen
-        pts.append(np.asarray(label.position, dtype=float).reshape(1, 3))
+        if not label.corner:  # a status line sits in the view's corner, not in the world
+            pts.append(np.asarray(label.position, dtype=float).reshape(1, 3))
     pts = [p for p in pts if len(p)]
     return np.concatenate(pts) if pts else np.zeros((0, 3))
 

@@ -155,12 +155,16 @@ class TextSprite(mg.SceneElement):
 
     The object carries ``userData.graspviz_label`` (its text): graspviz's viewer front end
     redraws such sprites on a canvas sized to the text and keeps them at a fixed height on
-    screen (``viewer_extras.js``); a plain meshcat viewer shows meshcat's own texture.
+    screen (``viewer_extras.js``); a plain meshcat viewer shows meshcat's own texture. With
+    ``corner`` (``userData.graspviz_corner``) the front end shows the text in the view's
+    top-left corner instead, as a status line.
     """
 
-    def __init__(self, text: str, height: float = 0.05, font_size: int = 48) -> None:
+    def __init__(self, text: str, height: float = 0.05, font_size: int = 48,
+                 corner: bool = False) -> None:
         super().__init__()
         self.text, self.height, self.font_size = text, height, font_size
+        self.corner = corner
 
     def lower(self) -> dict[str, Any]:
         tex = mg.SceneElement()
@@ -176,5 +180,6 @@ class TextSprite(mg.SceneElement):
                            "transparent": True, "depthTest": False}],
             "object": {"uuid": self.uuid, "type": "Sprite", "material": mat.uuid,
                        "matrix": lower_matrix(np.diag([s, s, s, 1.0])),
-                       "userData": {"graspviz_label": self.text}},
+                       "userData": {"graspviz_label": self.text,
+                                    "graspviz_corner": bool(self.corner)}},
         }

@@ -6,7 +6,9 @@
 //   orbit target; its controls are viewer.controls).
 // * styleLabels / scaleLabels: text sprites carrying userData.graspviz_label are redrawn
 //   on a canvas sized to their text (dark on a light box) and kept at a fixed height on
-//   screen (sizeAttenuation off), so they read at any zoom.
+//   screen (sizeAttenuation off), so they read at any zoom; those that also carry
+//   userData.graspviz_corner (status lines) are hidden and listed in a column of boxes in
+//   the view's top-left corner instead.
 // * scenePaths(viewer): the viewer's own scene tree under /meshcat, as lists of paths.
 // * safeDisposal(viewer): deleting an object never throws half-way (stale geometry).
 //
@@ -97,15 +99,49 @@ var graspvizExtras = (function () {
     sprite.userData.graspvizHeightPx = h / LABEL_RATIO;
   }
 
+  function showStatus(viewer, lines) {
+    // status lines (userData.graspviz_corner): a column of boxes in the view's top-left
+    // corner, over the canvas, never over the geometry
+    const canvas = viewer.renderer && viewer.renderer.domElement;
+    const host = canvas && canvas.parentElement;
+    if (!host) return;
+    let box = viewer.__graspvizStatus;
+    if (!box || box.parentElement !== host) {
+      box = document.createElement("div");
+      box.className = "graspviz-status";
+      box.style.cssText = "position:absolute;top:6px;left:6px;max-width:calc(100% - 200px);" +
+        "pointer-events:none;z-index:2;font:13px sans-serif;color:#111";
+      if (getComputedStyle(host).position === "static") host.style.position = "relative";
+      host.appendChild(box);
+      viewer.__graspvizStatus = box;
+    }
+    box.replaceChildren(...lines.map((text) => {
+      const line = document.createElement("div");
+      line.textContent = text;
+      line.style.cssText = "background:rgba(255,255,255,0.88);border:1px solid " +
+        "rgba(60,60,60,0.7);border-radius:5px;padding:2px 6px;margin-bottom:3px;" +
+        "width:fit-content;max-width:100%;overflow-wrap:anywhere";
+      return line;
+    }));
+    box.style.display = lines.length ? "block" : "none";
+  }
+
   function styleLabels(viewer) {
     const labels = [];
+    const status = [];
     viewer.scene.traverse((obj) => {
       if (obj.isSprite && obj.userData && obj.userData.graspviz_label !== undefined) {
+        if (obj.userData.graspviz_corner) {
+          obj.visible = false; // shown as a status line instead
+          status.push(String(obj.userData.graspviz_label));
+          return;
+        }
         if (!obj.userData.graspvizStyled) styleLabel(obj);
         labels.push(obj);
       }
     });
     viewer.__graspvizLabels = labels;
+    showStatus(viewer, status);
     return labels.length;
   }
 

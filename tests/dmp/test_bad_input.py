@@ -195,7 +195,7 @@ def test_the_rollout_stage_label_says_when_the_goal_was_not_reached():
     labels = {}
 
     class Scene:
-        def add_label(self, name, text, where):
+        def add_label(self, name, text, where=None, corner=False):
             labels[name] = text
 
         def __getattr__(self, name):

@@ -104,7 +104,7 @@ def test_the_goal_stage_label_shows_both_flags():
         def names(self):
             return ["warp/contacts"]
 
-        def add_label(self, name, text, where):
+        def add_label(self, name, text, where=None, corner=False):
             labels[name] = text
 
         def __getattr__(self, name):

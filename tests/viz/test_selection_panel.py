@@ -83,20 +83,12 @@ def test_the_view_frames_the_object_and_its_hypotheses_not_the_humanoid(planned)
     assert view.viewer.camera["seq"] == seq + 1 and view.viewer.frames(figure3_part(c.scene()))
 
 
-def test_the_figure3_labels_stand_in_a_column_above_the_object(planned):
-    from graspviz.hypotheses import label_position
-    from graspviz.hypotheses.figure3 import LABEL_ROW
-    from graspviz.objects import Box, pose_xyz_yaw
-
+def test_the_figure3_labels_are_status_lines_in_pipeline_order(planned):
+    # the hypotheses', the rating's and the selection's one-line summaries are status
+    # lines in the view's corner (never over the humanoid or the box), in pipeline order
     c = copy.deepcopy(planned)
     c.run_stage("select")
-    labels = {item.name: item for item in c.scene().labels}
-    assert set(labels) == {"hypotheses/label", "rate/label", "select/label"}
-    z = [labels[n].position[2] for n in ("hypotheses/label", "rate/label", "select/label")]
-    assert np.allclose(np.diff(z), LABEL_ROW)              # a row apart, in this order
-    top = c.object.T_object_to_world[2, 3] + c.object.size_z / 2
-    assert z[0] > top
-    # on a moved, turned box the column stays above its centre, at the same heights
-    box = Box(T_object_to_world=pose_xyz_yaw(0.3, -0.1, 0.2, 0.7))
-    p = label_position(box, 1)
-    assert np.allclose(p[:2], (0.3, -0.1)) and p[2] == pytest.approx(z[1])
+    labels = c.scene().labels
+    assert [item.name for item in labels] == ["hypotheses/label", "rate/label",
+                                              "select/label"]
+    assert all(item.corner for item in labels)

@@ -139,7 +139,8 @@ def test_floor_and_readable_labels(viewer):
     scene.add_label("label", "surrounding: PC1 64 %", np.zeros(3))
     viewer.draw(scene)
     cmd = umsgpack.unpackb(viewer.cache.get(("set_object", "/meshcat/label", "")))
-    assert cmd["object"]["object"]["userData"] == {"graspviz_label": "surrounding: PC1 64 %"}
+    assert cmd["object"]["object"]["userData"] == {"graspviz_label": "surrounding: PC1 64 %",
+                                                   "graspviz_corner": False}
     # the standalone page carries the code that redraws labels and frames the view
     viewer.frame()
     page = viewer.static_html()
@@ -202,3 +203,19 @@ def test_frame_holds_the_scene_and_fits_tests_it(viewer, allegro):
     far = Scene()
     far.add_points("far", np.array([[2.0, 0.0, 0.0]]))
     assert not viewer.frames(far)
+
+
+def test_a_status_line_is_sent_as_one_and_framed_nowhere(viewer):
+    # a corner label reaches the front end marked as a status line, and its (unused)
+    # position does not pull the framing towards the origin
+    scene = Scene()
+    scene.add_points("far", np.array([[2.0, 2.0, 2.0], [2.2, 2.0, 2.0]]), size=0.01)
+    scene.add_label("status", "3 hypotheses", corner=True)
+    viewer.draw(scene)
+    cmd = umsgpack.unpackb(viewer.cache.get(("set_object", "/meshcat/status", "")))
+    assert cmd["object"]["object"]["userData"] == {"graspviz_label": "3 hypotheses",
+                                                   "graspviz_corner": True}
+    pts = viewer.scene_points(scene)
+    assert len(pts) == 2 and np.all(pts[:, 0] >= 2.0)
+    with pytest.raises(ValueError, match="needs a position"):
+        Scene().add_label("where", "no position")
