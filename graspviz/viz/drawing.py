@@ -145,8 +145,8 @@ class SceneDrawer:
                 self._draw_lines(item)
             for item in scene.trajectories:
                 self._draw_trajectory(item)
-            for item in scene.labels:
-                self._draw_label(item)
+            for k, item in enumerate(scene.labels):
+                self._draw_label(item, k)
             self._update_animation(scene)
         self.last_scene = scene
 
@@ -247,10 +247,13 @@ class SceneDrawer:
         self._set_object(self._path(item.name), obj)
         self._set_transform(self._path(item.name), np.eye(4))
 
-    def _draw_label(self, item: LabelItem) -> None:
+    def _draw_label(self, item: LabelItem, order: int = 0) -> None:
+        """A label; ``order``: its place among the scene's labels (status lines are listed
+        in it)."""
         path = self._path(item.name)
-        if self._needs_object(item.name, "label", (item.text, item.corner)):
-            self._set_object(path, TextSprite(item.text, corner=item.corner))
+        key = (item.text, item.corner, order if item.corner else 0)
+        if self._needs_object(item.name, "label", key):
+            self._set_object(path, TextSprite(item.text, corner=item.corner, order=order))
         T = np.eye(4)
         T[:3, 3] = item.position
         self._set_transform(path, T)

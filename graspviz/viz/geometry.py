@@ -157,14 +157,14 @@ class TextSprite(mg.SceneElement):
     redraws such sprites on a canvas sized to the text and keeps them at a fixed height on
     screen (``viewer_extras.js``); a plain meshcat viewer shows meshcat's own texture. With
     ``corner`` (``userData.graspviz_corner``) the front end shows the text in the view's
-    top-left corner instead, as a status line.
+    top-left corner instead, as a status line, the lines sorted by ``order``.
     """
 
     def __init__(self, text: str, height: float = 0.05, font_size: int = 48,
-                 corner: bool = False) -> None:
+                 corner: bool = False, order: int = 0) -> None:
         super().__init__()
         self.text, self.height, self.font_size = text, height, font_size
-        self.corner = corner
+        self.corner, self.order = corner, order
 
     def lower(self) -> dict[str, Any]:
         tex = mg.SceneElement()
@@ -181,5 +181,7 @@ class TextSprite(mg.SceneElement):
             "object": {"uuid": self.uuid, "type": "Sprite", "material": mat.uuid,
                        "matrix": lower_matrix(np.diag([s, s, s, 1.0])),
                        "userData": {"graspviz_label": self.text,
-                                    "graspviz_corner": bool(self.corner)}},
+                                    "graspviz_corner": bool(self.corner),
+                                    **({"graspviz_order": int(self.order)} if self.corner
+                                       else {})}},
         }

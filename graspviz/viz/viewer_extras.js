@@ -133,7 +133,8 @@ var graspvizExtras = (function () {
       if (obj.isSprite && obj.userData && obj.userData.graspviz_label !== undefined) {
         if (obj.userData.graspviz_corner) {
           obj.visible = false; // shown as a status line instead
-          status.push(String(obj.userData.graspviz_label));
+          status.push([Number(obj.userData.graspviz_order) || 0,
+                       String(obj.userData.graspviz_label)]);
           return;
         }
         if (!obj.userData.graspvizStyled) styleLabel(obj);
@@ -141,7 +142,8 @@ var graspvizExtras = (function () {
       }
     });
     viewer.__graspvizLabels = labels;
-    showStatus(viewer, status);
+    status.sort((a, b) => a[0] - b[0]); // the scene's order: the pipeline's
+    showStatus(viewer, status.map((s) => s[1]));
     return labels.length;
   }
 

@@ -83,6 +83,14 @@ def test_moving_the_box_changes_the_selected_grasp_and_the_view_follows(lesson08
     report = st.check("page opened")
     assert report["source"] == str(REPO / "graspviz"), report["source"]  # this tree's code
     assert {"select/wrist", "robot", "object"} <= set(report["items"]), report["items"]
+    # the stages' one-line summaries are status lines in the view's top-left corner, in
+    # pipeline order, off the geometry (not sprites over the humanoid and the box)
+    status = st.view.locator(".graspviz-status")
+    lines = status.locator("div").all_inner_texts()
+    assert len(lines) == 3 and "hypotheses in force closure" in lines[0], lines
+    assert lines[1].startswith("most human-like") and lines[2].startswith("selected"), lines
+    view_box, status_box = st.view.bounding_box(), status.bounding_box()
+    assert status_box["x"] - view_box["x"] < 20 and status_box["y"] - view_box["y"] < 20
     # the lesson's last cell before the explorer puts the box back at x = 0
     assert float(st.readout(X)) == pytest.approx(0.0)
     assert shown_rank(st) == truth[0.0] + 1

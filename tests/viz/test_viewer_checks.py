@@ -214,7 +214,8 @@ def test_a_status_line_is_sent_as_one_and_framed_nowhere(viewer):
     viewer.draw(scene)
     cmd = umsgpack.unpackb(viewer.cache.get(("set_object", "/meshcat/status", "")))
     assert cmd["object"]["object"]["userData"] == {"graspviz_label": "3 hypotheses",
-                                                   "graspviz_corner": True}
+                                                   "graspviz_corner": True,
+                                                   "graspviz_order": 0}
     pts = viewer.scene_points(scene)
     assert len(pts) == 2 and np.all(pts[:, 0] >= 2.0)
     with pytest.raises(ValueError, match="needs a position"):
