@@ -95,6 +95,11 @@ _CHECK = """async ([sel, keys, opts]) => {
   const now = el.graspvizThumb;
   out.changed = changedPixels(now, window[thumbKey]);
   window[thumbKey] = now;
+  // the status lines are drawn over the canvas, not in it: a change there counts too
+  const status = el.querySelector('.graspviz-status');
+  const lines = status && status.style.display !== 'none' ? status.innerText : '';
+  out.statusChanged = lines !== window[thumbKey + 'Status'];
+  window[thumbKey + 'Status'] = lines;
   out.ms = [t1 - t0, t2 - t1, performance.now() - t2];
   return out;
 }"""
@@ -273,8 +278,8 @@ class Student:
             f"error {report.get('error')!r}")
         update, changed = out["update"], out["changed"]
         self.last_changed = changed if update != self.update else 0
-        if update != self.update:
-            assert changed >= min_changed, (
+        if update != self.update:  # a new batch: the canvas or the status lines changed
+            assert changed >= min_changed or out.get("statusChanged"), (
                 f"after {what}: the scene changed (batch {self.update} -> {update}) but the "
                 f"canvas did not ({changed} pixels); commands "
                 f"{self.view.evaluate('e => (e.graspvizBatchLog || []).slice(-12)')}")

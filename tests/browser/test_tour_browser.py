@@ -75,8 +75,14 @@ def test_tour_links_every_lesson_and_shows_the_whole_pipeline(tour_page, tmp_pat
       v.scene.traverse(o => { if (o.isSprite && o.userData.graspvizStyled)
         out.push(o.userData.graspvizHeightPx); });
       return out; }""")
-    # the preshape's and the grasp space's labels, and one per finger that does not wrap
-    assert len(heights) >= 2 and min(heights) >= 20, heights
+    # one per finger that does not wrap (the thumb here)
+    assert len(heights) >= 1 and min(heights) >= 20, heights
+    # the preshape's and the grasp space's summaries: status lines in the view's corner,
+    # in pipeline order, at least 12 px high
+    status = st.view.locator(".graspviz-status div")
+    lines = status.all_inner_texts()
+    assert len(lines) == 2 and lines[0].startswith("objective") and "PC1" in lines[1], lines
+    assert min(status.nth(k).bounding_box()["height"] for k in range(2)) >= 12
 
 
 def test_tour_full_app_every_control(tour_page, tmp_path):
