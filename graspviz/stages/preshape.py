@@ -30,7 +30,7 @@ from ..scene import COLORS, FINGER_COLORS, Animation, AnimationFrame
 #: Seconds per Nelder-Mead iteration in the animation.
 FRAME_TIME = 0.08
 #: The joint centres' beads are this much thicker than the hand's thickest link, m.
-JOINT_BEAD_MARGIN = 0.004
+JOINT_BEAD_MARGIN = 0.002
 #: With a robot, the optimum is drawn as a hand apart from the arm's own: this colour and
 #: opacity (a ghost beside it).
 GHOST_COLOR, GHOST_OPACITY = (0.55, 0.75, 1.0), 0.4
@@ -158,8 +158,9 @@ class PreshapeStage(Stage[PreshapeStageResult]):
                             f"round, needs > 90°)")
                 scene.add_label(f"preshape/not_wrapped/{name}", text,
                                 wrap.joints[k, -1] + np.array([0.0, 0.0, 0.02]))
-        text = (f"objective {1000 * result.objective:.0f} mm, α = "
-                f"{np.degrees(result.alpha):.1f}°, {result.n_evaluations} evaluations")
+        alpha = round(float(np.degrees(result.alpha)), 1) + 0.0  # + 0.0: no "-0.0°"
+        text = (f"objective {1000 * result.objective:.0f} mm, α = {alpha:.1f}°, "
+                f"{result.n_evaluations} evaluations")
         if ctx.robot is not None:
             text = f"preshape optimum (translucent: the arm keeps its hand), {text}"
         if result.on_bound:
