@@ -530,3 +530,16 @@ def answer_exercise(page: Any, answers: list[tuple[str | tuple[str, ...], str]],
     slot.locator(f"text={solution_text}").first.wait_for(timeout=timeout_ms)
     slot.locator("button", has_text="Hide solution").click()
     return messages
+
+
+def boxes_once_drawn(page, *locators, timeout_ms: int = 10_000):
+    """The bounding boxes of ``locators`` read at one moment when all are drawn.
+
+    A widget redrawn between ``wait_for`` and ``bounding_box`` has no box for that
+    instant (``None``); the boxes are read again until all are there."""
+    for _ in range(timeout_ms // 50):
+        boxes = [loc.bounding_box() if loc.count() else None for loc in locators]
+        if all(box is not None for box in boxes):
+            return boxes
+        page.wait_for_timeout(50)
+    raise AssertionError(f"not all drawn within {timeout_ms} ms: {locators}")

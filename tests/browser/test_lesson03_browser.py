@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import pytest
 from harness import REPO, VIEWER
-from student import SLIDER, Student, done_seconds
+from student import SLIDER, Student, boxes_once_drawn, done_seconds
 
 pytestmark = pytest.mark.browser
 
@@ -181,8 +181,9 @@ def test_lesson03_every_control(lesson03_students):
         expect = f"{n} of 3 recorded" if n < 3 else f"{n} recorded"
         assert expect in note, note
         # the count sits right at the button, not far below it
-        gap = (page.locator(".graspviz-recorded:visible").first.bounding_box()["y"]
-               - app.button("Record").bounding_box()["y"])
+        message, button = boxes_once_drawn(page, page.locator(".graspviz-recorded:visible").first,
+                                           app.button("Record"))
+        gap = message["y"] - button["y"]
         assert 0 < gap < 120, f"the Record message is {gap:.0f} px below the button"
         assert "my_hook" in app.options("grasp type")
     assert app.dropdown("grasp type").evaluate("s => s.value") == "my_hook"

@@ -15,7 +15,7 @@ import time
 
 import pytest
 from harness import HERE, REPO, VoilaServer
-from student import Student, slider_latency
+from student import Student, boxes_once_drawn, slider_latency
 from test_lesson01_browser import shots_dir
 
 from graspviz import synergies
@@ -192,19 +192,6 @@ def test_tour_full_app_every_control(tour_page, tmp_path):
           f"(checks: {st.phase_summary()})")
 
 
-def _boxes_once_drawn(page, *locators, timeout_ms: int = 10_000):
-    """The bounding boxes of ``locators`` read at one moment when all are drawn.
-
-    A widget redrawn between ``wait_for`` and ``bounding_box`` has no box for that
-    instant (``None``); the boxes are read again until all are there."""
-    for _ in range(timeout_ms // 50):
-        boxes = [loc.bounding_box() if loc.count() else None for loc in locators]
-        if all(box is not None for box in boxes):
-            return boxes
-        page.wait_for_timeout(50)
-    raise AssertionError(f"not all drawn within {timeout_ms} ms: {locators}")
-
-
 def test_record_sequence_in_the_full_app(tour_server, browser):
     """Issue 10, item 1: pose a hook with the joint sliders, name it, Record, change the
     pose, four times; then the synergy sliders of the new space (item 2)."""
@@ -228,7 +215,7 @@ def test_record_sequence_in_the_full_app(tour_server, browser):
         st.check(f"Record {n}")
         # the message's widget may be drawn again meanwhile: its box is read once it shows
         message = page.locator(".graspviz-recorded:visible").first
-        button, note = _boxes_once_drawn(page, st.button("Record"), message)
+        button, note = boxes_once_drawn(page, st.button("Record"), message)
         assert abs(note["y"] - (button["y"] + button["height"])) < 60, (button, note)
         assert st.options("grasp type") == GRASP_TYPES + ["my_hook"]
         selected = st.dropdown("grasp type").evaluate("s => s.selectedOptions[0].textContent")
