@@ -81,6 +81,8 @@ class MeshItem:
     T_mesh_to_world: np.ndarray = field(default_factory=lambda: np.eye(4))
     color: Color = COLORS["object"]
     opacity: float = 1.0
+    #: Drawn over everything else, never hidden (a frame's axes inside the palm).
+    on_top: bool = False
 
 
 @dataclass
@@ -202,8 +204,10 @@ class Scene:
         T_mesh_to_world: np.ndarray | None = None,
         color: Color | str = "object",
         opacity: float = 1.0,
+        on_top: bool = False,
     ) -> MeshItem:
-        """Add a triangle mesh (``vertices (V, 3)`` metres, ``faces (F, 3)`` indices)."""
+        """Add a triangle mesh (``vertices (V, 3)`` metres, ``faces (F, 3)`` indices);
+        ``on_top``: drawn over everything else."""
         faces = np.asarray(faces, dtype=np.int64)
         vertices = _as_points(vertices, f"mesh {name!r} vertices")
         if faces.ndim != 2 or faces.shape[1] != 3:
@@ -217,6 +221,7 @@ class Scene:
             _as_transform(T_mesh_to_world, f"mesh {name!r} pose"),
             _as_color(color),
             float(opacity),
+            bool(on_top),
         )
         self.meshes.append(item)
         return item
@@ -284,6 +289,24 @@ class Scene:
         )
         self.trajectories.append(item)
         return item
+
+    def add_axes(self, name: str, T_frame_to_world: np.ndarray, length: float = 0.04,
+                 thickness: float = 0.003) -> list[MeshItem]:
+        """Add a frame's axes as three bars ``length`` m long and ``thickness`` m thick from
+        its origin: ``name/x`` red, ``name/y`` green, ``name/z`` blue (the usual RGB), drawn
+        over everything else (a palm frame's origin lies inside the palm)."""
+        from .objects import Box  # a box's mesh, written once there
+
+        T = _as_transform(T_frame_to_world, f"axes {name!r} pose")
+        items = []
+        for k, (axis, color) in enumerate(zip("xyz", ("red", "green", "blue"), strict=True)):
+            size = np.full(3, float(thickness))
+            size[k] = float(length)
+            vertices, faces = Box(*size).mesh()
+            vertices = vertices + size * np.eye(3)[k] / 2  # from the origin along the axis
+            items.append(self.add_mesh(f"{name}/{axis}", vertices, faces, T, color=color,
+                                       on_top=True))
+        return items
 
     def add_label(self, name: str, text: str, position: np.ndarray | None = None,
                   corner: bool = False) -> LabelItem:

@@ -20,6 +20,7 @@ from graspviz.preshape import (
     HandParams,
     PreshapeResult,
     objective_grid,
+    wrap_shortfall,
 )
 from graspviz.scene import FINGER_COLORS
 
@@ -33,7 +34,7 @@ NOT_WRAPPED = "red"
 def _finger_label(result: PreshapeResult, k: int) -> str:
     finger = FINGER_NAMES[k]
     if result.wrapped.size and not result.wrapped[k]:
-        return f"{finger} (does not wrap: {math.degrees(result.wrap.sweep[k]):.0f}° round)"
+        return f"{finger} (does not wrap: {wrap_shortfall(result.wrap.sweep[k])})"
     return finger
 
 

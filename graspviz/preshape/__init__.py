@@ -26,7 +26,7 @@ module                     holds (and our reading of the paper it documents)
                            is the human diagonal volar grasp
 :mod:`.minimize`           the search over ``(x, alpha)`` for checked inputs
 :mod:`.wrappable`          "can the hand wrap it?" (:func:`can_wrap`,
-                           :func:`largest_wrappable_radius`)
+                           :func:`largest_wrappable_radius`, :func:`wrap_shortfall`)
 :mod:`.optimize`           the paper's optimisation, checked: :func:`optimize_power_grasp`
 :mod:`.hand3d`             beyond the paper, any Pinocchio hand in 3-D:
                            :func:`optimize_power_grasp_3d`, built on :mod:`.chains` (a hand's
@@ -76,7 +76,7 @@ from .params import (
 )
 from .planar import PlanarProblem, Wrap, objective, objective_grid, wrap_hand
 from .result import OptimumFields, PreshapeConvergenceWarning, PreshapeResult
-from .wrappable import can_wrap, largest_wrappable_radius
+from .wrappable import can_wrap, largest_wrappable_radius, wrap_shortfall
 
 __all__ = [
     "ALPHA_DOMAIN",
@@ -112,6 +112,7 @@ __all__ = [
     "finger_inclinations",
     "largest_wrappable_radius",
     "largest_wrappable_radius_3d",
+    "wrap_shortfall",
     "nelder_mead",
     "objective",
     "objective_grid",

@@ -31,10 +31,25 @@ from .models import check_model
 from .params import RADIUS_MAX, HandParams
 from .planar import PlanarProblem
 
-__all__ = ["can_wrap", "largest_wrappable_radius"]
+__all__ = ["can_wrap", "largest_wrappable_radius", "wrap_shortfall"]
+
+#: A finger wraps when its sweep round the axis from its palm contact exceeds this (degrees).
+WRAP_SWEEP_DEG = 90.0
 
 #: Smallest bisection tolerance, m (a nanometre: far below any physical meaning).
 _TOL_MIN = 1e-9
+
+
+def wrap_shortfall(sweep: float) -> str:
+    """How far round a finger that does not wrap got, in words, from its ``sweep`` (rad)
+    round the axis from its palm contact: ``"40° round, needs > 90°"``. A negative sweep
+    (the tip still behind the palm contact, on the side the fingers come from) is named
+    so rather than shown as a negative angle round."""
+    deg = math.degrees(float(sweep))
+    if deg < 0:
+        return (f"its tip stays {-deg:.0f}° behind its palm contact, needs > "
+                f"{WRAP_SWEEP_DEG:.0f}° round")
+    return f"{deg:.0f}° round, needs > {WRAP_SWEEP_DEG:.0f}°"
 
 
 def can_wrap(radius: float, params: HandParams | None = None, *, model: str = "exact") -> bool:

@@ -23,6 +23,7 @@ from ..preshape import (
     largest_wrappable_radius_3d,
     optimize_power_grasp_3d,
     wrap_hand_3d,
+    wrap_shortfall,
 )
 from ..robots import HAND_NAMES
 from ..scene import COLORS, FINGER_COLORS, Animation, AnimationFrame
@@ -154,8 +155,7 @@ class PreshapeStage(Stage[PreshapeStageResult]):
                 if wrap.penetrating is not None and wrap.penetrating[k]:
                     text = f"{name} does not wrap: the object cuts through it"
                 else:
-                    text = (f"{name} does not wrap (reaches {np.degrees(wrap.sweep[k]):.0f}° "
-                            f"round, needs > 90°)")
+                    text = f"{name} does not wrap ({wrap_shortfall(wrap.sweep[k])})"
                 scene.add_label(f"preshape/not_wrapped/{name}", text,
                                 wrap.joints[k, -1] + np.array([0.0, 0.0, 0.02]))
         alpha = round(float(np.degrees(result.alpha)), 1) + 0.0  # + 0.0: no "-0.0°"

@@ -205,11 +205,11 @@ class SceneDrawer:
 
     def _draw_mesh(self, item: MeshItem) -> None:
         fp = (item.vertices.shape, item.faces.shape, crc(item.vertices), crc(item.faces),
-              tuple(item.color), item.opacity)
+              tuple(item.color), item.opacity, item.on_top)
         path = self._path(item.name)
         if self._needs_object(item.name, "mesh", fp):
             geom = mg.TriangularMeshGeometry(item.vertices, item.faces)
-            self._set_object(path, geom, phong(item.color, item.opacity))
+            self._set_object(path, geom, phong(item.color, item.opacity, on_top=item.on_top))
         self._set_transform(path, item.T_mesh_to_world)
 
     def _draw_points(self, item: PointsItem) -> None:

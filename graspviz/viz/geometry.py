@@ -21,13 +21,18 @@ def rgb_int(rgb: Any) -> int:
     return (r << 16) + (g << 8) + b
 
 
-def phong(rgb: Any, opacity: float = 1.0, vertex_colors: bool = False) -> mg.MeshPhongMaterial:
+def phong(rgb: Any, opacity: float = 1.0, vertex_colors: bool = False,
+          on_top: bool = False) -> mg.MeshPhongMaterial:
+    """A Phong material; ``on_top``: drawn over everything else (three.js draws transparent
+    objects after the opaque ones, and without a depth test nothing hides it)."""
     opacity = float(opacity)
+    extra = {"depthTest": False, "depthWrite": False} if on_top else {}
     return mg.MeshPhongMaterial(
         color=rgb_int(rgb) if not vertex_colors else 0xFFFFFF,
         opacity=opacity,
-        transparent=opacity < 1.0,
+        transparent=opacity < 1.0 or on_top,
         vertexColors=vertex_colors,
+        **extra,
     )
 
 

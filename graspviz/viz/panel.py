@@ -214,8 +214,12 @@ class App(LessonPanel):
     # -- state ----------------------------------------------------------------------------
     def current_scene(self) -> Scene:
         """What the view shows: the controller's scene without the results it says are
-        stale (:meth:`graspviz.controller.Controller.stale`)."""
-        return self.controller.scene(include_stale=False)
+        stale (:meth:`graspviz.controller.Controller.stale`), and what the sections draw
+        (the fingertip table's palm frame)."""
+        scene = self.controller.scene(include_stale=False)
+        for section in self.sections.values():
+            section.draw(scene)
+        return scene
 
     def fingertips(self) -> np.ndarray:
         """Fingertip positions ``(F, 3)`` metres in the world

@@ -27,7 +27,7 @@ import anywidget
 import numpy as np
 import traitlets
 
-from graspviz.preshape import FINGER_NAMES, PreshapeResult
+from graspviz.preshape import FINGER_NAMES, PreshapeResult, wrap_shortfall
 from graspviz.scene import FINGER_COLORS
 
 _HERE = Path(__file__).parent
@@ -52,7 +52,7 @@ def finger_label(result: PreshapeResult, k: int) -> str:
     """Legend text of finger ``k``: its name, and how far round it got if it does not wrap."""
     name = FINGER_NAMES[k]
     if result.wrapped.size and not result.wrapped[k]:
-        return f"{name} (does not wrap: {math.degrees(result.wrap.sweep[k]):.0f}° round)"
+        return f"{name} (does not wrap: {wrap_shortfall(result.wrap.sweep[k])})"
     return name
 
 

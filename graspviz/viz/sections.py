@@ -24,6 +24,7 @@ import numpy as np
 from graspviz import objects
 from graspviz.controller import INPUTS
 from graspviz.robots import catalog
+from graspviz.scene import Scene
 
 if TYPE_CHECKING:  # pragma: no cover
     from .panel import App
@@ -247,6 +248,9 @@ class Section:
     def sync(self) -> None:
         """Show the controller's state."""
 
+    def draw(self, scene: Scene) -> None:
+        """Add what this section shows in the 3-D view to ``scene`` (nothing by default)."""
+
 
 class ModelSection(Section):
     """The hand or robot menu."""
@@ -405,6 +409,12 @@ class PoseSection(Section):
                 show_value(s, self.c.inputs[name])
 
 
+#: Length of the palm frame's axes drawn with the fingertip table (m).
+PALM_AXES_LENGTH = 0.05
+#: The status line that says which axis is which.
+PALM_FRAME_STATUS = "palm frame (the fingertip table's): x red, y green, z blue"
+
+
 class FingertipsSection(Section):
     """The fingertip positions in the hand's palm frame (mm), the frame lesson 01's
     exercise uses (for a robot: the palm frame at the end of its arm)."""
@@ -415,6 +425,11 @@ class FingertipsSection(Section):
         super().__init__(app)
         self.view = W.HTML()
         self.widget = self.box(self.view)
+
+    def draw(self, scene: Scene) -> None:
+        """The palm frame the table is in, as red, green and blue axes (x, y, z)."""
+        scene.add_axes("palm_frame", self.c.T_hand_to_world, length=PALM_AXES_LENGTH)
+        scene.add_label("palm_frame/label", PALM_FRAME_STATUS, corner=True)
 
     def sync(self) -> None:
         T = self.c.T_hand_to_world

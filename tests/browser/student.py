@@ -119,6 +119,81 @@ _CHECK, _DIFF = (f.replace("/*CHANGED*/", _CHANGED_PIXELS) for f in (_CHECK, _DI
 
 # the readout of the slider described exactly ``label``: the ``nth`` if there are several;
 # with ``handle``, its handle instead, which keeps the readout and its text (for _CHECK)
+# The view's layout as the student sees it, in CSS pixels of the canvas (origin top-left):
+# the screen box of everything drawn under the scene paths ``prefixes`` (each visible mesh,
+# line or point set's bounding box, projected with the view's camera), the boxes of the
+# 3-D labels (sprites; a status line is not one) and of the status lines over the canvas.
+_LAYOUT = """([sel, prefixes]) => {
+  const wrapper = document.querySelector(sel);
+  const viewer = wrapper && wrapper.graspvizViewer;
+  if (!viewer) return null;
+  const canvas = viewer.renderer.domElement;
+  const W = canvas.clientWidth, H = canvas.clientHeight;
+  const camera = viewer.camera;
+  camera.updateMatrixWorld();
+  viewer.scene.updateMatrixWorld(true);
+  const v = camera.position.clone();
+  const subject = {x0: Infinity, y0: Infinity, x1: -Infinity, y1: -Infinity, n: 0};
+  const seen = [];
+  function add(x, y, z, m) {
+    v.set(x, y, z).applyMatrix4(m).project(camera);
+    if (v.z > 1 || v.z < -1) return;  // behind the camera or past its far plane
+    const px = (v.x + 1) / 2 * W, py = (1 - v.y) / 2 * H;
+    subject.x0 = Math.min(subject.x0, px); subject.x1 = Math.max(subject.x1, px);
+    subject.y0 = Math.min(subject.y0, py); subject.y1 = Math.max(subject.y1, py);
+    subject.n += 1;
+  }
+  function visible(o) {
+    for (let a = o; a; a = a.parent) if (!a.visible) return false;
+    return true;
+  }
+  const labels = [];
+  viewer.scene.traverse((o) => {
+    if (o.isSprite) {
+      const u = o.userData || {};
+      if (u.graspviz_label === undefined || u.graspviz_corner || !visible(o)) return;
+      v.setFromMatrixPosition(o.matrixWorld).project(camera);
+      const h = u.graspvizHeightPx || 24, w = h * (u.graspvizAspect || 1);
+      const cx = (v.x + 1) / 2 * W, cy = (1 - v.y) / 2 * H;
+      labels.push({text: String(u.graspviz_label), x0: cx - w / 2, x1: cx + w / 2,
+                   y0: cy - h / 2, y1: cy + h / 2});
+    }
+  });
+  const top = viewer.scene_tree.children["meshcat"];
+  function walk(node, path) {
+    for (const name of Object.keys(node.children)) {
+      if (name === "<object>") continue;
+      const p = `${path}/${name}`;
+      const child = node.children[name];
+      if (prefixes.some((q) => p === q || p.startsWith(q + "/"))) {
+        child.object.traverse((o) => {
+          if (!(o.isMesh || o.isLine || o.isPoints) || o.isSprite || !visible(o)) return;
+          const g = o.geometry;
+          if (!g) return;
+          if (!g.boundingBox) g.computeBoundingBox();
+          const b = g.boundingBox;
+          if (!b || !isFinite(b.min.x)) return;
+          for (const x of [b.min.x, b.max.x]) for (const y of [b.min.y, b.max.y])
+            for (const z of [b.min.z, b.max.z]) add(x, y, z, o.matrixWorld);
+          seen.push(p);
+        });
+      } else {
+        walk(child, p);
+      }
+    }
+  }
+  if (top) walk(top, "");
+  const c = canvas.getBoundingClientRect();
+  const status = [...wrapper.querySelectorAll(".graspviz-status > div")].map((d) => {
+    const r = d.getBoundingClientRect();
+    return {text: d.textContent, x0: r.left - c.left, x1: r.right - c.left,
+            y0: r.top - c.top, y1: r.bottom - c.top};
+  }).filter((r) => r.x1 > r.x0);
+  return {width: W, height: H, subject: subject.n ? subject : null, labels, status,
+          paths: [...new Set(seen)]};
+}"""
+
+
 _FIND_READOUT = """([label, nth, handle]) => {
   const norm = t => t.replace(/\\s+/g, ' ').trim();
   const found = Array.from(document.querySelectorAll('.widget-slider')).filter(s => {
@@ -295,6 +370,30 @@ class Student:
     def screenshot(self, path: str) -> None:
         """The view as a PNG (to look at)."""
         self.view.screenshot(path=path)
+
+    def layout(self, prefixes: list[str]) -> dict:
+        """The view's layout (:data:`_LAYOUT`): the screen box of the scene paths
+        ``prefixes`` (as ``/preshape/hand``), the labels' and status lines' boxes."""
+        out = self.page.evaluate(_LAYOUT, [self.sel, list(prefixes)])
+        assert out is not None, "the view has no viewer (not in test mode?)"
+        return out
+
+    def assert_framed(self, prefixes: list[str], what: str, min_share: float = 0.25) -> dict:
+        """The subject (what is drawn under ``prefixes``) covers at least ``min_share`` of
+        the view, and no label or status line lies over its screen box."""
+        out = self.layout(prefixes)
+        box = out["subject"]
+        assert box is not None, f"{what}: nothing drawn under {prefixes}: {out['paths']}"
+        view = {"x0": 0, "y0": 0, "x1": out["width"], "y1": out["height"]}
+        share = overlap(box, view) / (out["width"] * out["height"])
+        out["share"] = share
+        assert share >= min_share, (
+            f"{what}: the subject {prefixes} covers {share:.0%} of the view, under "
+            f"{min_share:.0%} (its box {_rect(box)} in {out['width']}x{out['height']})")
+        over = [(r["text"], overlap(r, box)) for r in out["labels"] + out["status"]]
+        over = [(t, a) for t, a in over if a > 0]
+        assert not over, f"{what}: labels over the subject {_rect(box)}: {over}"
+        return out
 
     # -- controls -------------------------------------------------------------------------
     def slider(self, label: str) -> Any:
@@ -543,3 +642,14 @@ def boxes_once_drawn(page, *locators, timeout_ms: int = 10_000):
             return boxes
         page.wait_for_timeout(50)
     raise AssertionError(f"not all drawn within {timeout_ms} ms: {locators}")
+
+
+def overlap(a: dict, b: dict) -> float:
+    """The area (px²) where rectangles ``a`` and ``b`` (``x0, y0, x1, y1``) overlap."""
+    w = min(a["x1"], b["x1"]) - max(a["x0"], b["x0"])
+    h = min(a["y1"], b["y1"]) - max(a["y0"], b["y0"])
+    return max(w, 0.0) * max(h, 0.0)
+
+
+def _rect(r: dict) -> str:
+    return f"({r['x0']:.0f}, {r['y0']:.0f})-({r['x1']:.0f}, {r['y1']:.0f})"

@@ -20,6 +20,11 @@ import pytest
 from harness import AREA, REPO
 from student import Student
 
+from graspviz.viz.sections import PALM_FRAME_STATUS
+
+#: The palm frame's scene items (its three axes and its status line).
+PALM_FRAME = ["palm_frame/label", "palm_frame/x", "palm_frame/y", "palm_frame/z"]
+
 pytestmark = pytest.mark.browser
 
 MODELS = ["human-like hand", "Allegro hand", "Panda + Allegro", "UR5 + Allegro",
@@ -44,14 +49,33 @@ def lesson01_page(lesson01_server, browser):
     st.page.close()
 
 
+def axis_pixels(st: Student) -> dict[str, int]:
+    """Pixels of the 3-D view in the axes' red, green and blue, by hue (shading changes
+    their brightness; the skin, the objects' orange, the floor and the sky have none)."""
+    import io
+
+    import numpy as np
+    from PIL import Image
+
+    rgb = np.asarray(Image.open(io.BytesIO(st.view.screenshot())).convert("RGB")).astype(int)
+    r, g, b = rgb[..., 0], rgb[..., 1], rgb[..., 2]
+    return {"red": int(np.sum((r > g + 80) & (r > b + 80))),
+            "green": int(np.sum((g > r + 50) & (g > b + 50))),
+            "blue": int(np.sum((b > r + 80) & (b > g + 80)))}
+
+
 def test_lesson01_panel_every_control(lesson01_page, tmp_path):
     t0 = time.monotonic()
     st = lesson01_page
     report = st.report()
     # the served notebook runs this checkout's graspviz
     assert report["source"] == str(REPO / "graspviz"), report["source"]
-    assert report["matches"] and report["items"] == ["hand", "object"]
+    assert report["matches"] and report["items"] == sorted(["hand", "object", *PALM_FRAME])
     page = st.page
+    # the palm frame the fingertip table is in: its three axes, drawn over the palm
+    axes = axis_pixels(st)
+    assert min(axes.values()) >= 30 * AREA, axes
+    assert PALM_FRAME_STATUS in st.view.locator(".graspviz-status").inner_text()
     # one lesson, one panel: no synergy, Record or Stages controls; the shared toolbar
     body = page.locator("body").inner_text()
     for absent in ("synergy 1", "grasp type", "Record", "Stages"):
@@ -208,15 +232,15 @@ def test_model_switching_leaves_no_stale_geometry(lesson01_page):
         st.select("model", model)
         report = st.check(f"model {model}", scene_changes=True)
         robot = "robot" if ("+" in model or "Alex" in model) else "hand"
-        assert report["items"] == sorted(["object", robot]), report["items"]
+        assert report["items"] == sorted(["object", robot, *PALM_FRAME]), report["items"]
     for model in sequence[::-1] + sequence[1:] + ["human-like hand"]:  # no waiting
         st.select("model", model)
     # the kernel works through the queued switches (slow on a loaded machine), passing through
     # hand-only models on the way: wait until the view has held a hand and an object, with no
     # new report, for 3 s; then the last switch must be the one shown, nothing stale left
-    st.wait_for_items(["hand", "object"], stable_s=3.0)
+    st.wait_for_items(sorted(["hand", "object", *PALM_FRAME]), stable_s=3.0)
     report = st.check("fast switching", scene_changes=True)
-    assert report["items"] == ["hand", "object"]
+    assert report["items"] == sorted(["hand", "object", *PALM_FRAME])
     assert selected(st, "model") == "human-like hand"
     print(f"\nmodel switching: {st.actions} checks, {report['n_objects']} objects at the end")
 

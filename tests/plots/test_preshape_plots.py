@@ -44,7 +44,7 @@ def test_a_finger_that_does_not_wrap_is_drawn_and_labelled_so(small):
         ax = fig.axes[0]
         labels = _legend(ax)
         assert [t for t in labels if "does not wrap" in t] == [
-            f"little (does not wrap: {math.degrees(low.wrap.sweep[3]):.0f}° round)"]
+            f"little (does not wrap: {math.degrees(low.wrap.sweep[3]):.0f}° round, needs > 90°)"]
         dashed = [line for line in ax.get_lines() if line.get_linestyle() == "--"]
         assert len(dashed) == 1  # the little finger's links
         assert tuple(dashed[0].get_color()[:3]) == plots.FIGURE4_COLORS["little"]

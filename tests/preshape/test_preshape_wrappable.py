@@ -72,3 +72,13 @@ def test_cannot_wrap_message_has_no_runaway_digits():
         ps.optimize_power_grasp(1e300)
     with pytest.raises(ps.CannotWrapError, match="900.00 mm"):
         ps.optimize_power_grasp(0.9)
+
+
+@pytest.mark.parametrize(("sweep_deg", "text"), [
+    (40.0, "40° round, needs > 90°"),
+    (0.0, "0° round, needs > 90°"),
+    # a tip still behind the palm contact: said so, not "-71° round"
+    (-71.0, "its tip stays 71° behind its palm contact, needs > 90° round"),
+])
+def test_the_shortfall_of_a_finger_that_does_not_wrap_reads_as_a_sentence(sweep_deg, text):
+    assert ps.wrap_shortfall(math.radians(sweep_deg)) == text
