@@ -60,6 +60,17 @@ class RecordingViewer:
     def draw(self, scene) -> None:
         self.scenes.append(scene)
 
+    @property
+    def last_scene(self):
+        return self.scenes[-1] if self.scenes else None
+
+    def frame(self, scene=None, direction=None) -> dict:
+        self.framed = (scene, direction)  # what the panel asked to frame
+        return {}
+
+    def frames(self, scene=None) -> bool:
+        return hasattr(self, "framed")
+
 
 @pytest.fixture(scope="session")
 def recording_viewer() -> type[RecordingViewer]:

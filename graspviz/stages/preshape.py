@@ -144,20 +144,12 @@ class PreshapeStage(Stage[PreshapeStageResult]):
         # beads a little thicker than the fingers, so that they show through the links
         bead = max(max(t) for t in ctx.hand.link_thickness.values()) + JOINT_BEAD_MARGIN
         scene.add_points("preshape/joints", np.array(points), np.array(colors), size=bead)
-        # a finger that does not reach round the object: its tip marked and labelled
+        # a finger that does not reach round the object: its tip marked, and said so
         loose = [k for k, ok in enumerate(wrap.finger_wrapped) if not ok]
         if loose:
             tips = np.array([wrap.joints[k, -1] for k in loose])
             scene.add_points("preshape/not_wrapped", tips,
                              np.tile(COLORS["red"], (len(loose), 1)), size=0.008)
-            for k in loose:
-                name = wrap.finger_names[k]
-                if wrap.penetrating is not None and wrap.penetrating[k]:
-                    text = f"{name} does not wrap: the object cuts through it"
-                else:
-                    text = f"{name} does not wrap ({wrap_shortfall(wrap.sweep[k])})"
-                scene.add_label(f"preshape/not_wrapped/{name}", text,
-                                wrap.joints[k, -1] + np.array([0.0, 0.0, 0.02]))
         alpha = round(float(np.degrees(result.alpha)), 1) + 0.0  # + 0.0: no "-0.0°"
         text = (f"objective {1000 * result.objective:.0f} mm, α = {alpha:.1f}°, "
                 f"{result.n_evaluations} evaluations")
@@ -166,5 +158,14 @@ class PreshapeStage(Stage[PreshapeStageResult]):
         if result.on_bound:
             text += " — on a bound or kink (see bound_reason)"
         scene.add_label("preshape/label", text, corner=True)
+        # each finger that does not wrap, a status line under the summary (its red tip marks
+        # it): text over the hand would hide what it speaks of
+        for k in loose:
+            name = wrap.finger_names[k]
+            if wrap.penetrating is not None and wrap.penetrating[k]:
+                why = f"{name} does not wrap: the object cuts through it"
+            else:
+                why = f"{name} does not wrap ({wrap_shortfall(wrap.sweep[k])})"
+            scene.add_label(f"preshape/not_wrapped/{name}", why, corner=True)
         if result.animation is not None and ctx.robot is None:
             scene.animation = result.animation

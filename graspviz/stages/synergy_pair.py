@@ -124,8 +124,12 @@ class SynergyPairStage(Stage[SynergyPairResult]):
         return out
 
     def label_position(self, name: str) -> np.ndarray:
-        """Where hand ``name``'s label stands (world, m)."""
-        return self.poses[name][:3, 3] + np.array([0.0, 0.0, LABEL_HEIGHT])
+        """Where hand ``name``'s label stands (world, m): :data:`LABEL_HEIGHT` above the
+        middle of the open hand (between its palm frame's origin and its fingertips), not
+        above its wrist, so that it stays inside a view framed on the hands."""
+        hand, T = self.hand(name), self.poses[name]
+        middle = (T[:3, 3] + hand.fingertips(hand.q_open, T).mean(axis=0)) / 2
+        return np.array([middle[0], middle[1], T[2, 3] + LABEL_HEIGHT])
 
     def draw(self, ctx: StageContext, result: SynergyPairResult, scene) -> None:
         for name, (q, _clipped) in result.postures.items():

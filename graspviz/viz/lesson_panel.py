@@ -64,6 +64,7 @@ from graspviz.controller import Controller
 from graspviz.errors import InputError
 from graspviz.scene import Scene
 
+from . import framing
 from .download import DownloadSender
 from .sections import STYLE, error_box, slider
 from .viewer import Viewer
@@ -138,6 +139,8 @@ class LessonPanel:
     error_class = EXPLORER_ERROR
     #: The file name Save HTML offers first (each panel of a page offers its own).
     save_default = "graspviz_scene.html"
+    #: Where the 3-D view looks from (world, from the subject towards the camera).
+    view_direction: tuple[float, float, float] = framing.DEFAULT_VIEW
     #: What Save HTML saves, in its tooltip.
     view_kind = "the current scene"
 
@@ -319,11 +322,26 @@ class LessonPanel:
                 c.stage(name).draw(c, c.results[name], scene)
         return scene
 
+    def frame_scene(self) -> Scene | None:
+        """What the view frames: all it shows (the last scene drawn); a panel whose subject
+        is a part of it returns that part."""
+        return None if self.viewer is None else self.viewer.last_scene
+
     def frame(self) -> None:
-        """Aim the view at what it shows (the Reset view button); a 2-D panel redraws its
-        figure instead (see the module docstring)."""
+        """Aim the view at :meth:`frame_scene` along :attr:`view_direction` (the Reset view
+        button); a 2-D panel redraws its figure instead (see the module docstring)."""
         if self.viewer is not None:
-            self.viewer.frame(self.viewer.last_scene)
+            self.viewer.frame(self.frame_scene(), direction=self.view_direction)
+            self._framed = True
+
+    def frame_if_needed(self) -> None:
+        """Frame the view the first time it draws, then again only when the subject
+        (:meth:`frame_scene`) leaves the framing: a student's own turn of the camera stays
+        otherwise."""
+        if self.viewer is None:
+            return
+        if not getattr(self, "_framed", False) or not self.viewer.frames(self.frame_scene()):
+            self.frame()
 
     def view_page(self) -> str:
         """What Save HTML saves: the view as a standalone HTML page that opens from

@@ -252,13 +252,18 @@ class Viewer(SceneDrawer):
         """Aim the camera at everything in ``scene`` (default: the last drawn).
 
         The view looks along ``direction`` (world, target to camera) at the centre of the
-        scene's box, far enough back for its bounding sphere to fit. Returns the framing
-        ``{"center", "radius", "direction", "seq"}``.
+        scene, as close as lets all of it show below the status lines (the notebook
+        widget, from the outline of the scene's points; meshcat's own server frames the
+        bounding sphere). Returns the framing ``{"center", "radius", "box", "points",
+        "min_radius", "direction", "seq"}``.
         """
-        centre, radius = framing.bounding_sphere(self.scene_points(scene))
+        points = self.scene_points(scene)
+        centre, radius = framing.bounding_sphere(points)
         d = np.asarray(direction, dtype=float).reshape(3)
         seq = int(self.camera.get("seq", 0)) + 1
         self.camera = {"center": [float(c) for c in centre], "radius": float(radius),
+                       "box": framing.bounding_box(points), "points": framing.outline(points),
+                       "min_radius": framing.MIN_RADIUS,
                        "direction": [float(c) for c in d / np.linalg.norm(d)], "seq": seq}
         if self.widget is not None:
             self.widget.camera = dict(self.camera)

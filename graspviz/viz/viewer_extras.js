@@ -22,20 +22,91 @@ var graspvizExtras = (function () {
     return [Number(p[0]), Number(p[2]), -Number(p[1])];
   }
 
+  // Fraction of the view's half-size left free around a framed box (each side).
+  const FRAME_MARGIN = 0.06;
+  // Vertical field of view of a framed view (degrees): narrower than meshcat's 75, so that
+  // a subject filling the view is seen from further back, without a wide angle's
+  // distortion (what is near the camera blown up).
+  const FRAME_FOV = 40;
+
+  function statusBand(viewer) {
+    // CSS pixels the status lines take at the view's top (they are never drawn over)
+    const box = viewer.__graspvizStatus;
+    if (!box || box.style.display === "none" || !box.offsetHeight) return 0;
+    return box.offsetTop + box.offsetHeight + 4;
+  }
+
   function frame(viewer, cam) {
+    // Aim the camera along cam.direction (world, target to camera) at the framed subject:
+    // with cam.points ((N, 3) world m; or cam.box's corners, [lo, hi]) centred on screen
+    // and as close as lets each point show inside the view below the status lines, else
+    // far enough back for the sphere (cam.center, cam.radius) to fit.
     const camera = viewer.camera;
     const controls = viewer.controls;
     if (!camera || !controls || !cam || !cam.center) return;
-    const c = toThree(cam.center);
+    let c = toThree(cam.center);
     let d = toThree(cam.direction || [1, -1, 0.8]);
     const n = Math.hypot(d[0], d[1], d[2]) || 1;
     d = d.map((x) => x / n);
+    if (cam.points || cam.box) camera.fov = FRAME_FOV;
     const vfov = ((camera.fov || 75) * Math.PI) / 180;
     const aspect = camera.aspect || 1;
-    const hfov = 2 * Math.atan(Math.tan(vfov / 2) * aspect);
-    const fov = Math.min(vfov, hfov);
+    const ty = Math.tan(vfov / 2);
+    const tx = ty * aspect;
+    const fov = Math.min(vfov, 2 * Math.atan(tx));
     const r = Math.max(Number(cam.radius) || 0.1, 0.02);
-    const dist = r / Math.sin(fov / 2);
+    let dist = r / Math.sin(fov / 2);
+    const height = (viewer.renderer && viewer.renderer.domElement.clientHeight) || 480;
+    // the status lines' band, as a fraction of the view's half-height
+    const b = Math.min(statusBand(viewer) / height, 0.4);
+    let pts = null;
+    if (cam.points && cam.points.length) pts = cam.points;
+    else if (cam.box && cam.box.length === 2) {
+      const lo = cam.box[0], hi = cam.box[1];
+      pts = [];
+      for (const X of [lo[0], hi[0]]) for (const Y of [lo[1], hi[1]]) for (const Z of [lo[2], hi[2]]) {
+        pts.push([X, Y, Z]);
+      }
+    }
+    if (pts) {
+      const P = pts.map(toThree);
+      // camera basis (three.js is y-up): right u, up v, back d
+      let u = [d[2], 0, -d[0]]; // forward x up, with forward = -d and up = (0, 1, 0)
+      const nu = Math.hypot(u[0], u[2]) || 1;
+      u = u.map((x) => x / nu);
+      const v = [d[1] * u[2] - d[2] * u[1], d[2] * u[0] - d[0] * u[2],
+                 d[0] * u[1] - d[1] * u[0]];
+      const dot = (a, e) => a[0] * e[0] + a[1] * e[1] + a[2] * e[2];
+      // the window the points must show in, in tangent units: x within +-hx; y from -yb
+      // (the bottom margin) up to yt (below the status lines)
+      const hx = tx * (1 - FRAME_MARGIN);
+      const yt = ty * (1 - FRAME_MARGIN - 2 * b);
+      const yb = ty * (1 - FRAME_MARGIN);
+      const least = Number(cam.min_radius || 0.08) / Math.sin(fov / 2);
+      c = [0, 1, 2].map((k) => P.reduce((acc, p) => acc + p[k], 0) / P.length);
+      for (let round = 0; round < 5; round++) {
+        // the distance at which every point shows in the window, seen from c along d ...
+        let need = 0;
+        for (const p of P) {
+          const q = [p[0] - c[0], p[1] - c[1], p[2] - c[2]];
+          const z = dot(q, d), y = dot(q, v);
+          need = Math.max(need, z + Math.abs(dot(q, u)) / hx, z + (y > 0 ? y / yt : -y / yb));
+        }
+        dist = Math.max(need, least);
+        // ... then the target moved so that what shows sits in the window's middle
+        let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
+        for (const p of P) {
+          const q = [p[0] - c[0], p[1] - c[1], p[2] - c[2]];
+          const depth = dist - dot(q, d);
+          const sx = dot(q, u) / depth, sy = dot(q, v) / depth;
+          x0 = Math.min(x0, sx); x1 = Math.max(x1, sx);
+          y0 = Math.min(y0, sy); y1 = Math.max(y1, sy);
+        }
+        const mx = ((x0 + x1) / 2) * dist, my = ((y0 + y1) / 2 - (yt - yb) / 2) * dist;
+        c = [c[0] + u[0] * mx + v[0] * my, c[1] + u[1] * mx + v[1] * my,
+             c[2] + u[2] * mx + v[2] * my];
+      }
+    }
     controls.target.set(c[0], c[1], c[2]);
     camera.position.set(c[0] + d[0] * dist, c[1] + d[1] * dist, c[2] + d[2] * dist);
     camera.zoom = 1;
@@ -43,6 +114,7 @@ var graspvizExtras = (function () {
     camera.far = Math.max(20, dist * 20);
     camera.updateProjectionMatrix();
     controls.update();
+    viewer.__graspvizBand = b;
     viewer.set_dirty();
   }
 
@@ -210,5 +282,5 @@ var graspvizExtras = (function () {
     SceneNode.prototype.__graspvizSafe = true;
   }
 
-  return { frame, styleLabels, scaleLabels, scenePaths, toThree, safeDisposal };
+  return { frame, statusBand, styleLabels, scaleLabels, scenePaths, toThree, safeDisposal };
 })();

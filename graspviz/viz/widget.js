@@ -100,13 +100,16 @@ function render({ model, el }) {
   model.on("change:height", onHeight);
 
 
+  let userMoved = false; // the student turned, zoomed or panned since the last framing
   function applyCamera(force) {
     const cam = model.get("camera") || {};
     if (!viewer || !cam.center) return;
     if (!force && cam.seq === cameraSeq) return;
     cameraSeq = cam.seq;
+    userMoved = false;
     graspvizExtras.frame(viewer, cam);
     wrapper.dataset.graspvizCamera = String(cam.seq); // the framing applied (tests wait on it)
+    if (testMode()) wrapper.graspvizFraming = cam; // what it framed (tests project it)
   }
   const onCamera = () => applyCamera(false);
   model.on("change:camera", onCamera);
@@ -130,8 +133,14 @@ function render({ model, el }) {
         console.error("graspviz: meshcat command failed", err);
       }
     }
+    const band = graspvizExtras.statusBand(viewer);
     graspvizExtras.styleLabels(viewer);
     if (msg.replay) applyCamera(true); // a replayed camera property must not win
+    // the status lines grew or shrank: frame again below them, unless the student has
+    // moved the camera since (their view stays theirs)
+    else if (cameraSeq !== null && !userMoved && graspvizExtras.statusBand(viewer) !== band) {
+      applyCamera(true);
+    }
     pendingUpdate = msg.update_id;
     appliedUpdate = msg.update_id;
     reportPending = reporting();
@@ -232,6 +241,7 @@ function render({ model, el }) {
     };
     viewer.set_3d_pane_size();
     viewer.gui.close(); // meshcat's control panel starts collapsed
+    viewer.controls.addEventListener("start", () => { userMoved = true; });
     if (testMode()) {
       // for browser tests only
       const handle = viewer.handle_command.bind(viewer);
@@ -264,9 +274,12 @@ function render({ model, el }) {
     if (viewer && !disposed) {
       const had = pane.dataset.graspvizSized;
       viewer.set_3d_pane_size();
-      // a view first drawn while hidden (size 0) frames again once it has a size
+      // a view first drawn while hidden (size 0) frames again once it has a size, and a
+      // view whose shape changed frames again for it (unless the student moved the camera)
       if (!had && pane.clientWidth > 0) {
         pane.dataset.graspvizSized = "1";
+        applyCamera(true);
+      } else if (pane.clientWidth > 0 && !userMoved) {
         applyCamera(true);
       }
     }

@@ -120,11 +120,11 @@ _CHECK, _DIFF = (f.replace("/*CHANGED*/", _CHANGED_PIXELS) for f in (_CHECK, _DI
 # the readout of the slider described exactly ``label``: the ``nth`` if there are several;
 # with ``handle``, its handle instead, which keeps the readout and its text (for _CHECK)
 # The view's layout as the student sees it, in CSS pixels of the canvas (origin top-left):
-# the screen box of everything drawn under the scene paths ``prefixes`` (each visible mesh,
-# line or point set's bounding box, projected with the view's camera), the boxes of the
-# 3-D labels (sprites; a status line is not one) and of the status lines over the canvas.
-_LAYOUT = """([sel, prefixes]) => {
-  const wrapper = document.querySelector(sel);
+# the screen box of everything drawn under the scene paths ``prefixes`` (each vertex of
+# every visible mesh, line or point set, projected with the view's camera), the boxes of
+# the 3-D labels (sprites; a status line is not one) and of the status lines over it.
+_LAYOUT = """([sel, index, prefixes]) => {
+  const wrapper = document.querySelectorAll(sel)[index];
   const viewer = wrapper && wrapper.graspvizViewer;
   if (!viewer) return null;
   const canvas = viewer.renderer.domElement;
@@ -168,13 +168,11 @@ _LAYOUT = """([sel, prefixes]) => {
       if (prefixes.some((q) => p === q || p.startsWith(q + "/"))) {
         child.object.traverse((o) => {
           if (!(o.isMesh || o.isLine || o.isPoints) || o.isSprite || !visible(o)) return;
-          const g = o.geometry;
-          if (!g) return;
-          if (!g.boundingBox) g.computeBoundingBox();
-          const b = g.boundingBox;
-          if (!b || !isFinite(b.min.x)) return;
-          for (const x of [b.min.x, b.max.x]) for (const y of [b.min.y, b.max.y])
-            for (const z of [b.min.z, b.max.z]) add(x, y, z, o.matrixWorld);
+          const pos = o.geometry && o.geometry.attributes && o.geometry.attributes.position;
+          if (!pos) return;
+          // every vertex (a box's corners would claim more than is drawn)
+          for (let k = 0; k < pos.count; k++) add(pos.getX(k), pos.getY(k), pos.getZ(k),
+                                                  o.matrixWorld);
           seen.push(p);
         });
       } else {
@@ -371,17 +369,20 @@ class Student:
         """The view as a PNG (to look at)."""
         self.view.screenshot(path=path)
 
-    def layout(self, prefixes: list[str]) -> dict:
-        """The view's layout (:data:`_LAYOUT`): the screen box of the scene paths
-        ``prefixes`` (as ``/preshape/hand``), the labels' and status lines' boxes."""
-        out = self.page.evaluate(_LAYOUT, [self.sel, list(prefixes)])
+    def layout(self, prefixes: list[str], index: int = 0) -> dict:
+        """The layout (:data:`_LAYOUT`) of the ``index``-th view matching :attr:`sel`: the
+        screen box of the scene paths ``prefixes`` (as ``/preshape/hand``), the labels' and
+        status lines' boxes."""
+        out = self.page.evaluate(_LAYOUT, [self.sel, index, list(prefixes)])
         assert out is not None, "the view has no viewer (not in test mode?)"
         return out
 
-    def assert_framed(self, prefixes: list[str], what: str, min_share: float = 0.25) -> dict:
-        """The subject (what is drawn under ``prefixes``) covers at least ``min_share`` of
-        the view, and no label or status line lies over its screen box."""
-        out = self.layout(prefixes)
+    def assert_framed(self, prefixes: list[str], what: str, min_share: float = 0.25,
+                      index: int = 0) -> dict:
+        """The subject (what is drawn under ``prefixes`` in the ``index``-th view) covers at
+        least ``min_share`` of the view, and no label or status line lies over its screen
+        box."""
+        out = self.layout(prefixes, index)
         box = out["subject"]
         assert box is not None, f"{what}: nothing drawn under {prefixes}: {out['paths']}"
         view = {"x0": 0, "y0": 0, "x1": out["width"], "y1": out["height"]}

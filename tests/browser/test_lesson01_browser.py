@@ -71,6 +71,8 @@ def test_lesson01_panel_every_control(lesson01_page, tmp_path):
     # the served notebook runs this checkout's graspviz
     assert report["source"] == str(REPO / "graspviz"), report["source"]
     assert report["matches"] and report["items"] == sorted(["hand", "object", *PALM_FRAME])
+    # the view is framed on the hand, the object and the palm frame, its status line above
+    st.assert_framed(["/hand", "/object", "/palm_frame"], "lesson 01 at load")
     page = st.page
     # the palm frame the fingertip table is in: its three axes, drawn over the palm
     axes = axis_pixels(st)

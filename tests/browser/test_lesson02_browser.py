@@ -189,6 +189,7 @@ def test_lesson02_every_control(lesson02_student):
     page = st.page
     report = st.report()
     assert report["source"] == str(REPO / "graspviz"), report["source"]
+    st.assert_framed(["/hand", "/object", "/palm_frame"], "lesson 02 at load")
     body = page.locator("body").inner_text()
     # one lesson, one panel: no synergy, Record or joint controls; the shared toolbar
     for absent in ("synergy 1", "Record", "index · MCP"):
@@ -238,8 +239,9 @@ def test_lesson02_every_control(lesson02_student):
     # the joint centres show in Figure 4's colours (index green, ring magenta), as promised
     after = figure4_pixels(st)
     print(f"\nlesson 02, Figure-4 coloured pixels before and after Step: {before} -> {after}")
-    for colour, n in after.items():  # (a world axis is green, one pixel wide)
-        assert n > 30 * AREA and n > 10 * max(before[colour], 1), (before, after)
+    # (before: the palm frame's green y axis, and a world axis one pixel wide)
+    for colour, n in after.items():
+        assert n - before[colour] > 30 * AREA and n > 3 * max(before[colour], 1), (before, after)
     st.press("Reset")
     assert "○ preshape" in st.stage_text()
     assert st.options("object") == ["cylinder", "box", "sphere", "mug"]

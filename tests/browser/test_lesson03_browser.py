@@ -124,6 +124,9 @@ def test_lesson03_every_control(lesson03_students):
     assert "Lesson 04" in body
     assert "Stages" in body and "PASSED" not in body
     assert app.report()["source"] == str(REPO / "graspviz")
+    # each view framed on its subject: the two hands, and the App's hand and object
+    pair.assert_framed(["/humanlike", "/allegro"], "lesson 03's two hands at load")
+    app.assert_framed(["/hand", "/object"], "lesson 03's App at load")
     # one lesson, one panel: no model or object menu in the App
     for absent in ("model", "object"):
         assert app.page.locator(".widget-dropdown .widget-label",

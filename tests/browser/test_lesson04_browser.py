@@ -9,6 +9,7 @@ import statistics
 import numpy as np
 import pytest
 from harness import AREA, VIEWER, assert_page_cells_ran, changed_pixels, non_background_pixels
+from student import Student
 
 pytestmark = pytest.mark.browser
 
@@ -17,7 +18,7 @@ def test_target_mug_slider_redraws_the_correspondences(lesson04_server, browser)
     from PIL import Image
 
     page = browser.new_page(viewport={"width": 1300, "height": 1000})
-    page.goto(lesson04_server.url, timeout=180_000)
+    page.goto(lesson04_server.url + "?graspviz-test=1", timeout=180_000)
     assert_page_cells_ran(page)
     page.wait_for_selector(f"{VIEWER}[data-graspviz-first-render]", timeout=180_000)
     slider = page.locator(".widget-slider", has_text="radius (mm)").first
@@ -35,6 +36,9 @@ def test_target_mug_slider_redraws_the_correspondences(lesson04_server, browser)
 
     before, first_update = pixels(), update_id()
     assert non_background_pixels(before) > 5000 * AREA, "the view shows no mugs"
+    # framed on both mugs and their correspondences, the status line above them
+    Student(page).assert_framed(["/object", "/warp"], "lesson 04 at load",
+                                index=page.locator(VIEWER).count() - 1)
     readout = slider.locator(".widget-readout")
     start = float(readout.inner_text())
     handle = slider.locator(".noUi-handle")

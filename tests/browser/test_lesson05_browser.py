@@ -8,6 +8,7 @@ import io
 import numpy as np
 import pytest
 from harness import AREA, VIEWER, assert_page_cells_ran, changed_pixels, non_background_pixels
+from student import Student
 
 pytestmark = pytest.mark.browser
 
@@ -26,7 +27,7 @@ def lesson05_page(lesson05_server, browser):
     """One page of lesson 05 for this module's tests (a page load starts a kernel and runs
     the whole notebook); a test run alone gets a fresh page."""
     page = browser.new_page(viewport={"width": 1300, "height": 1000})
-    page.goto(lesson05_server.url, timeout=300_000)
+    page.goto(lesson05_server.url + "?graspviz-test=1", timeout=300_000)
     assert_page_cells_ran(page)
     yield page
     page.close()
@@ -42,6 +43,9 @@ def test_run_button_moves_the_arm_in_the_3d_view(lesson05_page):
     view = page.locator(VIEWER).last
     view.scroll_into_view_if_needed()
     page.wait_for_timeout(1500)
+    # framed on the arm, its hand and the object it reaches for
+    Student(page).assert_framed(["/robot", "/object"], "lesson 05's reach at load",
+                                index=page.locator(VIEWER).count() - 1)
 
     def pixels():
         return np.asarray(Image.open(io.BytesIO(view.screenshot())).convert("RGB"))

@@ -30,6 +30,7 @@ def test_lesson06_loads_wide_and_damping_reruns_the_goal(lesson06_server, browse
     report = st.check("page opened")
     assert report["source"] == str(REPO / "graspviz"), report["source"]
     assert "goal/fingertips" in report["items"], report["items"]
+    st.assert_framed(["/goal", "/hand", "/object", "/warp"], "lesson 06 at load")
     view = st.page.locator(f".graspviz-lesson-panel {VIEWER}").first
     box = view.bounding_box()
     assert box is not None and box["width"] >= 560, box  # the layout rule

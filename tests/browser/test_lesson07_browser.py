@@ -83,6 +83,7 @@ def test_medial_explorer_sliders_to_both_ends_and_back_and_every_object(lesson07
     assert {"medial/object", "medial/all", "medial/kept", "medial/symmetry"} <= set(
         report["items"])
     assert st.options("object") == ["cylinder", "box", "sphere"]
+    st.assert_framed(["/medial"], "lesson 07 at load")
     check_counts(st, "cylinder", "opening")
     st.view.scroll_into_view_if_needed()
     for label in SLIDERS:

@@ -91,6 +91,8 @@ def test_moving_the_box_changes_the_selected_grasp_and_the_view_follows(lesson08
     assert lines[1].startswith("most human-like") and lines[2].startswith("selected"), lines
     view_box, status_box = st.view.bounding_box(), status.bounding_box()
     assert status_box["x"] - view_box["x"] < 20 and status_box["y"] - view_box["y"] < 20
+    # framed on the box and its grasp hypotheses (Figure 3), below the status lines
+    st.assert_framed(["/hypotheses", "/object", "/rate"], "lesson 08 at load")
     # the lesson's last cell before the explorer puts the box back at x = 0
     assert float(st.readout(X)) == pytest.approx(0.0)
     assert shown_rank(st) == truth[0.0] + 1

@@ -19,6 +19,7 @@ from student import Student, boxes_once_drawn, slider_latency
 from test_lesson01_browser import shots_dir
 
 from graspviz import synergies
+from graspviz.viz.sections import PALM_FRAME_STATUS
 
 pytestmark = pytest.mark.browser
 
@@ -68,21 +69,18 @@ def test_tour_links_every_lesson_and_shows_the_whole_pipeline(tour_page, tmp_pat
     stages = st.stage_text()
     assert "✓ preshape" in stages and "✓ grasp_space" in stages and "next" not in stages
     st.screenshot(str(shots_dir(tmp_path) / "tour_start.png"))
-    # the labels are readable: at least 12 px of text, drawn as sprites of their own
-    heights = page.evaluate("""() => {
-      const v = document.querySelector('.graspviz-viewer').graspvizViewer;
-      const out = [];
-      v.scene.traverse(o => { if (o.isSprite && o.userData.graspvizStyled)
-        out.push(o.userData.graspvizHeightPx); });
-      return out; }""")
-    # one per finger that does not wrap (the thumb here)
-    assert len(heights) >= 1 and min(heights) >= 20, heights
-    # the preshape's and the grasp space's summaries: status lines in the view's corner,
-    # in pipeline order, at least 12 px high
+    # the preshape's summary, the finger that does not wrap (the thumb here), the grasp
+    # space's summary and the palm frame's key: status lines in the view's corner, in
+    # pipeline order, at least 12 px high; no text over the geometry
     status = st.view.locator(".graspviz-status div")
     lines = status.all_inner_texts()
-    assert len(lines) == 2 and lines[0].startswith("objective") and "PC1" in lines[1], lines
-    assert min(status.nth(k).bounding_box()["height"] for k in range(2)) >= 12
+    assert len(lines) == 4 and lines[0].startswith("objective"), lines
+    assert lines[1].startswith("thumb does not wrap") and "PC1" in lines[2], lines
+    assert lines[3] == PALM_FRAME_STATUS, lines
+    assert min(status.nth(k).bounding_box()["height"] for k in range(4)) >= 12
+    layout = st.assert_framed(["/hand", "/object", "/preshape", "/palm_frame"],
+                              "the tour at load")
+    assert not layout["labels"], layout["labels"]
 
 
 def test_tour_full_app_every_control(tour_page, tmp_path):

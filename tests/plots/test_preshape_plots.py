@@ -84,6 +84,7 @@ def test_stage_marks_and_labels_each_finger_that_does_not_wrap():
     for f in loose:
         label = scene.get(f"preshape/not_wrapped/{f}")
         assert label.text.startswith(f"{f} does not wrap")
+        assert label.corner  # a status line, never text over the hand
     assert "on a bound or kink" in scene.get("preshape/label").text
     # at 25.5 mm the four fingers wrap; the thumb, not in the objective, is cut by the
     # object at its open pose, and labelled so

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from graspviz import robots
 from graspviz.viz import framing
 
 
@@ -26,8 +27,14 @@ def test_both_hands_are_labelled_in_3d(view):
     # each label above its own hand: the human-like one on the left (smaller x)
     assert labels["human-like hand"][0] < labels["Allegro hand"][0]
     for name, text in (("humanlike", "human-like hand"), ("allegro", "Allegro hand")):
-        assert np.allclose(labels[text][:2], view.poses[name][:2, 3])
-        assert labels[text][2] > view.poses[name][2, 3]
+        # above the open hand: between its wrist and its fingertips, not at one end
+        T = view.poses[name]
+        tips = robots.load_hand(name).fingertips(robots.load_hand(name).q_open, T)
+        span = np.vstack([T[:3, 3], tips])
+        for k in (0, 1):
+            lo, hi = span[:, k].min(), span[:, k].max()
+            assert lo + 0.25 * (hi - lo) - 1e-9 <= labels[text][k] <= hi - 0.25 * (hi - lo) + 1e-9
+        assert labels[text][2] > span[:, 2].max()
 
 
 @pytest.mark.parametrize("grasp_type", ["surrounding", "tripod"])

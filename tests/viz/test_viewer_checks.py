@@ -217,6 +217,53 @@ def test_a_status_line_is_sent_as_one_and_framed_nowhere(viewer):
                                                    "graspviz_corner": True,
                                                    "graspviz_order": 0}
     pts = viewer.scene_points(scene)
-    assert len(pts) == 2 and np.all(pts[:, 0] >= 2.0)
+    # the two spheres (centre and extent along each axis, radius 5 mm), nothing else
+    assert len(pts) == 14 and np.all(pts[:, 0] >= 2.0 - 0.005 - 1e-12)
+    np.testing.assert_allclose(pts.min(axis=0), [1.995, 1.995, 1.995])
+    np.testing.assert_allclose(pts.max(axis=0), [2.205, 2.005, 2.005])
     with pytest.raises(ValueError, match="needs a position"):
         Scene().add_label("where", "no position")
+
+
+def test_the_framing_holds_the_scene_s_box_and_judges_points_by_it(viewer):
+    from graspviz.viz import framing
+
+    scene = Scene()
+    pts = np.array([[0.1, -0.2, 0.3], [0.4, 0.1, 0.5], [0.2, 0.0, 0.35]])
+    scene.add_points("p", pts, size=0.01)
+    viewer.draw(scene)
+    cam = viewer.frame(scene)
+    # the points' box, each sphere's radius (5 mm) around its centre included
+    np.testing.assert_allclose(cam["box"], [pts.min(axis=0) - 0.005, pts.max(axis=0) + 0.005])
+    assert cam["min_radius"] == framing.MIN_RADIUS
+    assert viewer.frames(scene)
+    hi = np.asarray(cam["box"][1])
+    diag = np.linalg.norm(hi - np.asarray(cam["box"][0]))
+    inside = hi + 0.9 * framing.FIT_SLACK * diag  # within the slack
+    outside = hi + np.array([1.1 * framing.FIT_SLACK * diag, 0.0, 0.0])
+    assert framing.fits(inside[None], cam) and not framing.fits(outside[None], cam)
+    # a framing without a box (an older widget state) is judged by its sphere
+    sphere = {k: cam[k] for k in ("center", "radius")}
+    far = np.asarray(cam["center"]) + np.array([0.0, 0.0, 0.99 * cam["radius"]])
+    assert framing.fits(far[None], sphere) and not framing.fits(far[None], cam)
+
+
+def test_the_outline_keeps_the_hull_s_vertices_only():
+    from scipy.spatial import ConvexHull
+
+    from graspviz.viz import framing
+
+    rng = np.random.default_rng(7)
+    cloud = rng.normal(size=(400, 3)) * [0.1, 0.05, 0.2]
+    hull = np.array(framing.outline(cloud))
+    assert 4 <= len(hull) < 60  # a few points stand for the cloud
+    # every vertex is a point of the cloud (to 0.1 mm), every point inside their hull
+    assert np.all(np.min(np.linalg.norm(hull[:, None] - cloud[None], axis=2), axis=1) < 1e-4)
+    # (inside the hull's faces, to the rounding: no face has a point 0.1 mm beyond it)
+    faces = ConvexHull(hull).equations
+    assert (cloud @ faces[:, :3].T + faces[:, 3]).max() < 1e-4
+    # flat, or too few: the box's corners
+    flat = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0.0]])
+    np.testing.assert_allclose(np.unique(np.array(framing.outline(flat)), axis=0),
+                               np.unique(flat, axis=0))
+    assert framing.outline(np.zeros((0, 3))) == []

@@ -35,6 +35,7 @@ LOG_DAMPING, LOG_PRECISION = (-3.0, 3.0), (2.0, 6.0)
 KEEP_RUNS = 4
 #: Grasp types offered (Table I's).
 TYPES = ("multi", "tripod", "surrounding", "lateral")
+#: Where the camera looks from (world, from the mug towards the camera).
 CAMERA = (0.25, -0.45, 0.35)
 
 
@@ -54,6 +55,7 @@ class GoalExplorer(LessonPanel):
     """
 
     save_default = "goal_explorer.html"
+    view_direction = CAMERA
 
     def __init__(self, controller: Controller | None = None, viewer: Viewer | None = None,
                  grasp_type: str = "multi", n_points: int = 400) -> None:
@@ -110,6 +112,7 @@ class GoalExplorer(LessonPanel):
             return None
         self.result = result
         self.viewer.draw(c.scene())
+        self.frame_if_needed()
         goal = result.goal
         precision = self.precision_vector()
         c_text = (f"{precision[0]:.0e}" if np.all(precision == precision[0])

@@ -36,6 +36,9 @@ class MedialExplorer(LessonPanel):
     """Sliders bound to the ``medial`` stage (see the module docstring)."""
 
     save_default = "medial_spheres.html"
+    #: From a little higher than the other views: the spheres inside show from above, and
+    #: a tall object fills more of a wide view.
+    view_direction = (0.55, -1.0, 0.9)
 
     def __init__(self, kind: str = "cylinder", viewer: Viewer | None = None) -> None:
         super().__init__(Controller(stages=[MedialStage()], medial_object=kind),

@@ -31,7 +31,7 @@ CAMERA = (0.7, -0.8, 0.75)
 #: Direction (target to camera, world) the view frames the object and its hypotheses from:
 #: the side of the object away from the robot, a little above: the arm reaching for it
 #: does not hide it, and the rays stay apart.
-VIEW = (1.0, -0.45, 0.6)
+VIEW = (0.5, -1.0, 1.0)
 
 
 def figure3_part(scene: Scene) -> Scene:
@@ -45,6 +45,7 @@ class SelectionExplorer(LessonPanel):
     """Object-pose sliders and a criterion dropdown bound to the selection stage."""
 
     save_default = "grasp_selection.html"
+    view_direction = VIEW
 
     def __init__(self, obj: str = "box", controller: Controller | None = None,
                  viewer: Viewer | None = None, object_z: float = 0.2) -> None:
@@ -89,10 +90,9 @@ class SelectionExplorer(LessonPanel):
         """Run the execution stage and draw its animation."""
         self.attempt(self._execute)
 
-    def frame(self) -> None:
-        """Frame the object and its hypotheses (the Reset view button)."""
-        self.viewer.frame(figure3_part(self.viewer.last_scene), direction=VIEW)
-        self._framed = True
+    def frame_scene(self) -> Scene:
+        """What the view frames (and Reset view): the object and its hypotheses."""
+        return figure3_part(self.viewer.last_scene)
 
     def _update(self) -> None:
         c = self.controller
@@ -103,7 +103,7 @@ class SelectionExplorer(LessonPanel):
         self.history.append((self.x.value, self.y.value, self.yaw.value, s.rank))
         scene = c.scene()
         self.viewer.draw(scene)
-        self._frame(scene)
+        self.frame_if_needed()
         ranking = c.ranking
         if s.found:
             why = {}
@@ -118,16 +118,9 @@ class SelectionExplorer(LessonPanel):
         else:
             self.summary.value = f"<b>{html.escape(s.summary)}</b>"
 
-    def _frame(self, scene: Scene) -> None:
-        """Frame the object and its hypotheses the first time, then again only when they
-        leave the view (a student's own turn of the camera stays otherwise)."""
-        part = figure3_part(scene)
-        if not self._framed or not self.viewer.frames(part):
-            self.frame()
-
     def _execute(self) -> None:
         c = self.controller
         c.run_stage("execute")
         scene = c.scene()
         self.viewer.draw(scene)
-        self._frame(scene)
+        self.frame_if_needed()

@@ -50,6 +50,7 @@ class WarpExplorer(LessonPanel):
     """
 
     save_default = "warp_explorer.html"
+    view_direction = CAMERA
 
     def __init__(self, controller: Controller | None = None, viewer: Viewer | None = None,
                  grasp_type: str = "surrounding", n_points: int = 500) -> None:
@@ -106,6 +107,7 @@ class WarpExplorer(LessonPanel):
             return None
         self.result = result
         self.viewer.draw(c.scene(include_hand=False))  # the object and the warp, no hand
+        self.frame_if_needed()
         w = result.warp
         moved = 1000 * result.contacts.projection_distance.max()
         flipped = int(np.sum(w.pair_angles > np.pi / 2))
