@@ -107,7 +107,10 @@ def test_hub_three_students_then_culled_then_stopped(tmp_path):
                 st.page_errors = page.errors
                 st.settle(timeout_s=60)
                 report = st.report()
-                assert report["matches"] and report["items"] == ["hand", "object"], report
+                # lesson 01's App: the hand, the object and the palm frame of its table
+                assert report["matches"] and report["items"] == [
+                    "hand", "object", "palm_frame/label", "palm_frame/x", "palm_frame/y",
+                    "palm_frame/z"], report
                 assert page.url.startswith(f"{h.url}/user/{name}/voila/render/{LESSON}")
                 st.changed_pixels()
                 st.update = st.update_id()
