@@ -148,6 +148,7 @@ class LessonPanel:
                  html_dir: str | Path = ".", save_mode: str | None = None) -> None:
         self.controller = controller
         self.viewer = viewer
+        self._framed = False  # the view has been framed once (frame_if_needed)
         self.html_dir = Path(html_dir)
         self.save_mode = default_save_mode() if save_mode is None else save_mode
         if self.save_mode not in SAVE_MODES:
@@ -340,7 +341,7 @@ class LessonPanel:
         otherwise."""
         if self.viewer is None:
             return
-        if not getattr(self, "_framed", False) or not self.viewer.frames(self.frame_scene()):
+        if not self._framed or not self.viewer.frames(self.frame_scene()):
             self.frame()
 
     def view_page(self) -> str:

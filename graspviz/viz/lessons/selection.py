@@ -72,7 +72,6 @@ class SelectionExplorer(LessonPanel):
             w.observe(lambda _change: self.update(), names="value")
         self.criterion.observe(lambda _change: self.update(), names="value")
         self.execute_button.on_click(lambda _b: self.execute())
-        self._framed = False
         self.build([self.x, self.y, self.yaw, self.criterion, self.execute_button,
                     self.summary])
         self.update()
