@@ -22,6 +22,9 @@ from graspviz.scene import RobotItem, Scene
 DEFAULT_VIEW = (0.55, -1.0, 0.6)
 #: Smallest radius framed (m), so that a single small object is not blown up.
 MIN_RADIUS = 0.08
+#: The least a framed outline's view shows above and below its target (m): the same
+#: guard when the widget fits the outline itself.
+MIN_HALF_HEIGHT = 0.04
 #: Radius added around the box's sphere, as a fraction (a margin on screen).
 MARGIN = 0.04
 #: At most about this many vertices of each mesh are framed (every k-th beyond it).

@@ -255,7 +255,7 @@ class Viewer(SceneDrawer):
         scene, as close as lets all of it show below the status lines (the notebook
         widget, from the outline of the scene's points; meshcat's own server frames the
         bounding sphere). Returns the framing ``{"center", "radius", "box", "points",
-        "min_radius", "direction", "seq"}``.
+        "min_radius", "min_half", "direction", "seq"}``.
         """
         points = self.scene_points(scene)
         centre, radius = framing.bounding_sphere(points)
@@ -263,7 +263,7 @@ class Viewer(SceneDrawer):
         seq = int(self.camera.get("seq", 0)) + 1
         self.camera = {"center": [float(c) for c in centre], "radius": float(radius),
                        "box": framing.bounding_box(points), "points": framing.outline(points),
-                       "min_radius": framing.MIN_RADIUS,
+                       "min_radius": framing.MIN_RADIUS, "min_half": framing.MIN_HALF_HEIGHT,
                        "direction": [float(c) for c in d / np.linalg.norm(d)], "seq": seq}
         if self.widget is not None:
             self.widget.camera = dict(self.camera)

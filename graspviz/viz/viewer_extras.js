@@ -82,7 +82,9 @@ var graspvizExtras = (function () {
       const hx = tx * (1 - FRAME_MARGIN);
       const yt = ty * (1 - FRAME_MARGIN - 2 * b);
       const yb = ty * (1 - FRAME_MARGIN);
-      const least = Number(cam.min_radius || 0.08) / Math.sin(fov / 2);
+      // never closer than shows min_half (m) above and below the target: a lone small
+      // object is not blown up
+      const least = Number(cam.min_half || 0.04) / ty;
       c = [0, 1, 2].map((k) => P.reduce((acc, p) => acc + p[k], 0) / P.length);
       for (let round = 0; round < 5; round++) {
         // the distance at which every point shows in the window, seen from c along d ...

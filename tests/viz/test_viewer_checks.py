@@ -236,6 +236,7 @@ def test_the_framing_holds_the_scene_s_box_and_judges_points_by_it(viewer):
     # the points' box, each sphere's radius (5 mm) around its centre included
     np.testing.assert_allclose(cam["box"], [pts.min(axis=0) - 0.005, pts.max(axis=0) + 0.005])
     assert cam["min_radius"] == framing.MIN_RADIUS
+    assert cam["min_half"] == framing.MIN_HALF_HEIGHT
     assert viewer.frames(scene)
     hi = np.asarray(cam["box"][1])
     diag = np.linalg.norm(hi - np.asarray(cam["box"][0]))
