@@ -116,7 +116,6 @@ var graspvizExtras = (function () {
     camera.far = Math.max(20, dist * 20);
     camera.updateProjectionMatrix();
     controls.update();
-    viewer.__graspvizBand = b;
     viewer.set_dirty();
   }
 

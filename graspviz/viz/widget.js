@@ -109,7 +109,6 @@ function render({ model, el }) {
     userMoved = false;
     graspvizExtras.frame(viewer, cam);
     wrapper.dataset.graspvizCamera = String(cam.seq); // the framing applied (tests wait on it)
-    if (testMode()) wrapper.graspvizFraming = cam; // what it framed (tests project it)
   }
   const onCamera = () => applyCamera(false);
   model.on("change:camera", onCamera);
