@@ -62,9 +62,10 @@ package / module           holds                                             pap
 =========================  ================================================  ============
 """
 
-from . import objects, robots, scene
-from .controller import Controller
-
+# before the subpackages: data files shipped by a version are named by it
 __version__ = "0.1.0"
+
+from . import objects, robots, scene  # noqa: E402
+from .controller import Controller  # noqa: E402
 
 __all__ = ["Controller", "objects", "robots", "scene", "__version__"]

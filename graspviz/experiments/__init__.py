@@ -13,6 +13,7 @@ from .table1 import (
     CONTROLS,
     END_POSTURE,
     GOAL_POSTURE,
+    LATENT_RANGE_SETTINGS,
     PAPER_SECONDS,
     PAPER_TABLE1,
     TABLE1_TYPES,
@@ -20,6 +21,7 @@ from .table1 import (
     Table1Row,
     after_grasp_fingertips,
     fingertip_error_table,
+    shipped_latent_range,
     shipped_table1,
 )
 from .targets import TARGET_RANGES, random_target_mug, random_target_mugs
@@ -29,5 +31,6 @@ __all__ = ["CONTROLS", "END_POSTURE", "GOAL_POSTURE", "PAPER_SECONDS", "PAPER_TA
            "TABLE1_TYPES", "TARGET_RANGES",
            "Table1", "Table1Row", "after_grasp_fingertips", "fingertip_error_table",
            "random_target_mug", "random_target_mugs", "SPACE_VARIANTS", "shipped_table1",
+           "LATENT_RANGE_SETTINGS", "shipped_latent_range",
            "table1_findings",
            "space_variant"]

@@ -48,6 +48,7 @@ from typing import Any
 
 import numpy as np
 
+from .. import __version__
 from .._checks import check_int, check_seed
 from .._files import read_json
 from ..errors import DataFileError, InputError
@@ -55,12 +56,24 @@ from .targets import TARGET_RANGES, random_target_mug
 from .variants import space_variant
 
 __all__ = ["BASE_DISTANCE", "BASE_YAWS", "CONTROLS", "END_POSTURE", "GOAL_POSTURE",
-           "PAPER_SECONDS", "PAPER_TABLE1", "SHIPPED_TABLE1", "TABLE1_ARM",
-           "TABLE1_TYPES", "Table1", "Table1Row", "after_grasp_fingertips",
-           "fingertip_error_table", "shipped_table1"]
+           "LATENT_RANGE_SETTINGS", "PAPER_SECONDS", "PAPER_TABLE1",
+           "SHIPPED_LATENT_RANGE", "SHIPPED_TABLE1", "TABLE1_ARM", "TABLE1_TYPES", "Table1",
+           "Table1Row", "after_grasp_fingertips", "fingertip_error_table",
+           "shipped_latent_range", "shipped_table1"]
 
 #: ``graspviz table1 --n 50 --no-rollout`` (seed 0) as JSON, by ``tools/make_table1.py``.
 SHIPPED_TABLE1 = Path(__file__).resolve().parents[1] / "data" / "table1.json"
+
+
+#: Lesson 06's comparison of the rows above the paper without their latent range:
+#: :func:`fingertip_error_table`'s arguments (the first three trials of the shipped table,
+#: goal postures, the ``"unbounded"`` space variant, every grasp space of Table I).
+LATENT_RANGE_SETTINGS: dict[str, Any] = {"n": 3, "seed": 0, "variant": "unbounded",
+                                         "rollout": False, "controls": False}
+#: That table as JSON, by ``tools/make_latent_range.py``; the file is named by the version
+#: of graspviz that computed it.
+SHIPPED_LATENT_RANGE = (Path(__file__).resolve().parents[1] / "data"
+                        / f"table1_unbounded_{__version__}.json")
 
 
 def shipped_table1() -> dict:
@@ -68,6 +81,13 @@ def shipped_table1() -> dict:
     (:data:`SHIPPED_TABLE1`): what lesson 06 shows; a test checks it against a fresh run of
     its first trial."""
     return read_json(SHIPPED_TABLE1, DataFileError)
+
+def shipped_latent_range() -> dict:
+    """The shipped :data:`LATENT_RANGE_SETTINGS` table (:data:`SHIPPED_LATENT_RANGE`, the
+    ``--json`` form of :class:`Table1`): what lesson 06 shows beside the shipped Table I; a
+    test checks it against a fresh run of its first trial."""
+    return read_json(SHIPPED_LATENT_RANGE, DataFileError)
+
 
 #: Seed 001's Table I: mean distance between warped contacts and fingertips, metres.
 PAPER_TABLE1 = {"multi": 0.007, "tripod": 0.013, "surrounding": 0.0157, "lateral": 0.014}

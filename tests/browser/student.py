@@ -238,7 +238,7 @@ class Student:
     #: how long a check waits for the page to settle (s)
     settle_timeout_s: float = 30.0
     #: no batch for this long before a check counts the page as settled (ms)
-    quiet_ms: float = 80.0
+    quiet_ms: float = 40.0
     #: which of several controls with the same label this student uses (several panels)
     nth: int = 0
 

@@ -180,12 +180,15 @@ def text_box(page, label: str):
 
 def test_lesson01_joints_of_every_model(lesson01_page, tmp_path):
     """Every model of the menu, switched to in one page: every joint slider (arm and hand)
-    to both ends, and back (typed) on the arm's, the thumb's and one index joint; the joints in
-    anatomical order, named by finger and role, degrees beside radians. (Slider -> redraw
+    to both ends, and back (typed) on the arm's, the thumb's and one index joint (a hand
+    already driven in full on an earlier model: its thumb's joints and each other finger's
+    first); the joints in anatomical order, named by finger and role, degrees beside
+    radians. (Slider -> redraw
     latency: ``benchmarks/bench_latency.py``.)"""
     t0 = time.monotonic()
     st = lesson01_page
     assert st.options("model") == MODELS
+    hands_driven: set[str] = set()  # the hands whose every joint went to both ends already
     for model in MODELS:
         if selected(st, "model") != model:
             st.select("model", model)
@@ -207,6 +210,14 @@ def test_lesson01_joints_of_every_model(lesson01_page, tmp_path):
         # ends (typing into a readout is one widget for every joint)
         index = [j for j in hand if j.startswith("index")]
         typed = set(arm + [j for j in hand if j.startswith("thumb")] + index[:1])
+        # a hand driven in full on an earlier model (the Allegro hand, then on the Panda
+        # and the UR5): its sliders are the same controls, built by the same code for that
+        # hand; on the arm, every thumb joint and each other finger's first one
+        hand_name = "Allegro" if "Allegro" in model else model
+        if hand_name in hands_driven:
+            firsts = {j.split(" · ")[0]: j for j in reversed(hand)}
+            hand = [j for j in hand if j.startswith("thumb") or j in firsts.values()]
+        hands_driven.add(hand_name)
         for label in arm + hand:
             st.drive_slider(label, back=label in typed)
         row = st.slider(hand[1]).locator("xpath=..").inner_text()

@@ -17,10 +17,12 @@ from graspviz.cli import main
 from graspviz.errors import InputError
 from graspviz.experiments import (
     GOAL_POSTURE,
+    LATENT_RANGE_SETTINGS,
     PAPER_TABLE1,
     TABLE1_TYPES,
     fingertip_error_table,
     random_target_mugs,
+    shipped_latent_range,
     shipped_table1,
     space_variant,
 )
@@ -164,6 +166,41 @@ def test_the_shipped_table_lesson_06_shows_is_the_commands_output(table):
     for a, b in zip(shipped["controls"]["all joints"], fresh["controls"]["all joints"],
                     strict=True):
         assert a["errors_m"][0] == pytest.approx(b["errors_m"][0], abs=1e-6)
+
+
+def test_the_shipped_first_trials_are_the_modules_table(table):
+    """Lesson 06 reads the shipped table's first ``LATENT_RANGE_SETTINGS["n"]`` trials as
+    the grasp spaces' errors on the targets of its latent-range comparison: they are the
+    module's table (the same seed, trial by trial)."""
+    n = LATENT_RANGE_SETTINGS["n"]
+    assert n <= N
+    for a in shipped_table1()["rows"]:
+        fresh = table.rows[a["grasp_type"]].errors[:n]
+        assert a["errors_m"][:n] == pytest.approx(fresh, abs=1e-6), a["grasp_type"]
+
+
+def test_the_shipped_latent_range_comparison_is_a_fresh_computation():
+    """Lesson 06's precomputed comparison (``shipped_latent_range``, written by
+    ``tools/make_latent_range.py`` with ``LATENT_RANGE_SETTINGS``, named by the version of
+    graspviz that computed it): its first trial is what the same call gives now; its
+    targets are the shipped Table I's."""
+    import graspviz
+    from graspviz.experiments.table1 import SHIPPED_LATENT_RANGE
+
+    assert SHIPPED_LATENT_RANGE.name == f"table1_unbounded_{graspviz.__version__}.json"
+    shipped = shipped_latent_range()
+    settings = LATENT_RANGE_SETTINGS
+    assert (shipped["n_trials"], shipped["seed"]) == (settings["n"], settings["seed"])
+    assert shipped["end_posture"] == GOAL_POSTURE and shipped["controls"] == {}
+    assert any("space variant 'unbounded'" in note for note in shipped["notes"])
+    assert [r["grasp_type"] for r in shipped["rows"]] == list(TABLE1_TYPES)
+    assert shipped["targets"] == shipped_table1()["targets"]
+    fresh = fingertip_error_table(**{**settings, "n": 1})
+    for a in shipped["rows"]:
+        assert len(a["errors_m"]) == settings["n"]
+        assert a["errors_m"][0] == pytest.approx(fresh.rows[a["grasp_type"]].errors[0],
+                                                 abs=1e-6), a["grasp_type"]
+        assert a["mean_m"] == pytest.approx(np.mean(a["errors_m"]))
 
 
 def test_the_cli_prints_the_table_as_json(capsys):

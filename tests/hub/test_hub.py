@@ -23,7 +23,7 @@ from graspviz import hub
 CHROMIUM = "/usr/bin/chromium"
 USERS = ["ada", "ben", "cleo"]
 LESSON = "01_meet_the_hands.ipynb"
-CULL_S = 20  # the culler's idle timeout in this test (seconds)
+CULL_S = 10  # the culler's idle timeout in this test (seconds)
 
 pytestmark = pytest.mark.browser
 if not os.path.exists(CHROMIUM):
