@@ -56,6 +56,9 @@ BACKOFFS = (0.0, 0.02)
 #: Grasps with a smaller epsilon are on the boundary of force closure (round-off decides
 #: whether they are in it) and count as not in closure.
 MIN_EPSILON = 1e-6
+#: How much more than the distance it moves a clearance must exceed the margin to prove a
+#: pose free unmeasured, m (round-off of the distances).
+_PROVEN_SLACK = 1e-9
 #: Approaches whose next placements are closed together (:func:`close_hands`).
 CLOSING_BATCH = 48
 
@@ -173,15 +176,23 @@ def place_hand(geom: HandGeometry, obj, approach: Approach, shift: float = 0.0,
     base = approach.centre - R @ (geom.grasp_centre + shift * geom.distal)
     t = np.arange(0.0, MAX_BACKOFF + 1e-12, step)
     keep = np.ones(len(geom.radii), dtype=bool) if with_thumb else ~geom.is_thumb
-    spheres = geom.spheres[keep] @ R.T                                 # (P, 3)
-    pts = base + spheres[None] - t[:, None, None] * approach.direction  # (S, P, 3)
-    clear = obj.signed_distance(pts.reshape(-1, 3)).reshape(pts.shape[:2]) - geom.radii[keep]
-    free = np.all(clear >= margin, axis=1)
-    # the first pose free from there on (a pose free only between two touching ones is not)
-    later_free = np.flip(np.logical_and.accumulate(np.flip(free)))
-    if not later_free.any():
+    spheres = base + geom.spheres[keep] @ R.T                          # (P, 3)
+    radii = geom.radii[keep]
+    # the first pose free from there on (a pose free only between two touching ones is
+    # not): one past the farthest pose that is not free. Walked from the farthest pose in
+    # (sphere tracing): a signed distance is 1-Lipschitz and the hand moves |t - t'| between
+    # poses t and t', so a pose whose clearance exceeds the margin by c proves every pose
+    # less than c nearer free without measuring it
+    s = len(t) - 1
+    while s >= 0:
+        clear = float(np.min(obj.signed_distance(spheres - t[s] * approach.direction) - radii))
+        if clear < margin:
+            break
+        s = int(np.searchsorted(t, t[s] - (clear - margin) + _PROVEN_SLACK, side="left")) - 1 \
+            if clear - margin > step else s - 1
+    k = s + 1
+    if k >= len(t):
         return None
-    k = int(np.argmax(later_free))
     T = np.eye(4)
     T[:3, :3] = R
     T[:3, 3] = base - t[k] * approach.direction

@@ -60,7 +60,8 @@ class Sphere(Shape):
         return np.full(3, -r), np.full(3, r)
 
     def _sdf(self, p):
-        return np.linalg.norm(p, axis=1) - self.radius
+        x, y, z = p.T  # see Box._sdf
+        return np.sqrt(x * x + y * y + z * z) - self.radius
 
     def _sample(self, n, rng):
         normals = unit_vectors(rng.normal(size=(n, 3)))
@@ -98,7 +99,12 @@ class Box(Shape):
 
     def _sdf(self, p):
         q = np.abs(p) - self.half_extents
-        return np.linalg.norm(np.maximum(q, 0.0), axis=1) + np.minimum(q.max(axis=1), 0.0)
+        # per column: numpy's reductions over a row of three are slow on many points (the
+        # values are those of ``norm(axis=1)`` and ``max(axis=1)``, bit for bit)
+        x, y, z = q.T
+        m = np.maximum(q, 0.0).T
+        return (np.sqrt(m[0] * m[0] + m[1] * m[1] + m[2] * m[2])
+                + np.minimum(np.maximum(np.maximum(x, y), z), 0.0))
 
     def _sample(self, n, rng):
         h = self.half_extents
