@@ -43,7 +43,12 @@ SIZE_LABELS = {"radius": "radius (m)", "height": "height (m)", "size_x": "size x
                "size_y": "size y (m)", "size_z": "size z (m)",
                "handle_radius": "handle radius (m)", "handle_thickness": "handle thickness (m)",
                "wall": "wall (m)"}
-SIZE_STEP = 0.001
+#: The size sliders' step, m: half a millimetre, so that seed 000's 25.5 mm cylinder and
+#: the mugs' half-millimetre walls sit on the grid (a default off the grid made the first
+#: key a snap that reads as an echo: the slider moved, the object did not).
+SIZE_STEP = 0.0005
+#: The size sliders' readout: a tenth of a millimetre shows every value of the grid.
+SIZE_FORMAT = ".4f"
 
 STYLE = {"description_width": "150px"}
 WIDE = W.Layout(width="100%")
@@ -299,7 +304,7 @@ class ObjectSection(Section):
         self.sizes = {}
         for name, (low, high) in self.ranges().items():
             value = float(getattr(obj, name))
-            s = slider(SIZE_LABELS[name], value, low, high, SIZE_STEP)
+            s = slider(SIZE_LABELS[name], value, low, high, SIZE_STEP, fmt=SIZE_FORMAT)
             self.bind(s, functools.partial(self._on_size, name))
             self.sizes[name] = s
         self.size_box.children = list(self.sizes.values())

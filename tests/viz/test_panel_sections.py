@@ -204,6 +204,26 @@ def test_every_size_slider_end_is_a_valid_object(tmp_path, kind):
     assert all(not lab.endswith("_") and "_" not in lab for lab in labels), labels
 
 
+@pytest.mark.parametrize("kind", objects.OBJECT_TYPES)
+def test_one_step_from_each_default_size_moves_the_object(tmp_path, kind):
+    """Every default size lies on its slider's grid, so the first key a student presses
+    (one step, as noUiSlider moves) is a move, not a snap the echo filter drops; and the
+    readout shows the value, not a rounding of it (seed 000's 25.5 mm cylinder read
+    0.025)."""
+    app = App(Controller(object=kind), Viewer(), html_dir=tmp_path)
+    section = app.sections["object"]
+    for name, slider in section.sizes.items():
+        default = getattr(app.controller.object, name)
+        steps = (default - slider.min) / slider.step
+        assert steps == pytest.approx(round(steps), abs=1e-6), (kind, name, default)
+        assert float(format(default, slider.readout_format)) == pytest.approx(default), name
+        up = slider.max > default + slider.step / 2
+        slider.value = round(default + (slider.step if up else -slider.step), 6)
+        assert getattr(app.controller.object, name) == pytest.approx(slider.value), (
+            kind, name, default, slider.value)
+        slider.value = default
+
+
 def test_view_frames_what_is_drawn_on_model_and_object_changes(full):
     seq = full.viewer.camera["seq"]
     full.sections["model"].dropdown.value = "Alex (Psyonic hands)"
