@@ -36,6 +36,7 @@ ARGS: dict[str, list[str]] = {
     "bench_viewer": ["--no-browser"],
     # a Chromium per student: five pages in one Chromium stalled here (README's hub section)
     "bench_hub": ["--sizes", "1", "3", "5", "--browsers", "5"],
+    "bench_lessons": ["--moves", "4"],
 }
 #: Benchmarks not run by default, and why (the section says so).
 SKIP: dict[str, str] = {

@@ -4,8 +4,8 @@ synergies?" comparison, precomputed.
 `fingertip_error_table(n=3, seed=0, variant="unbounded", rollout=False, controls=False)`
 for Table I's four grasp spaces: the first three trials of the shipped Table I
 (graspviz/data/table1.json, the same seed and targets) with the goal estimated in each grasp
-space without its latent range. Every student would compute the same figures, in about a
-minute of the lesson's page load; lesson 06 reads this file
+space without its latent range. Every student's page would compute the same figures at
+load; lesson 06 reads this file
 (graspviz.experiments.shipped_latent_range) and tests/experiments/test_experiments_table1.py
 checks its first trial against a fresh computation.
 Run after any change to goal estimation, warping, the reference grasps or the
