@@ -161,13 +161,6 @@ def _act(page: Any, kind: str, el: Any, k: int) -> None:
         el.query_selector("input").click()
 
 
-def _first_key(el: Any) -> int:
-    """0 if a slider's first arrow key is Right (it is not at its upper end), else 1."""
-    handle = el.query_selector(".noUi-handle")
-    now, high = (float(handle.get_attribute(a) or 0) for a in ("aria-valuenow", "aria-valuemax"))
-    return 1 if now >= high else 0
-
-
 def measure_lesson(browser: Any, number: str, moves: int) -> dict:
     """Open lesson ``number`` in Voila; its page-ready time and each control's timings."""
     from harness import NOTEBOOKS as NOTEBOOK_DIR
@@ -187,7 +180,7 @@ def measure_lesson(browser: Any, number: str, moves: int) -> dict:
             if el is None or not el.is_visible():
                 continue
             el.scroll_into_view_if_needed()
-            first = _first_key(el) if kind == "slider" else 0
+            first = 0  # Right first; a slider at its upper end turns at the first key
             times, none, slow = [], 0, 0
             for k in range(moves if kind == "slider" else 2 * max(1, moves // 4)):
                 before = _readout(el)
