@@ -16,6 +16,8 @@
 //   view sends the paths of its scene tree under /meshcat to Python after every batch it
 //   rendered; Python answers with a "scene_report" message (its comparison with the
 //   current Scene), which the view writes into data-graspviz-scene (JSON) for tests.
+// * Frames on demand: the view requests an animation frame only when meshcat marks it
+//   dirty or an animation plays, so an idle page costs no CPU.
 // * On a software WebGL renderer (no GPU) the view draws without multisampling, the
 //   costliest part of a software frame; data-graspviz-renderer names the renderer.
 
@@ -184,9 +186,16 @@ function render({ model, el }) {
     }
   }
 
+  // Frames on demand: one is requested when meshcat marks the view dirty, an animation
+  // plays or a scene report is due, so an idle page draws nothing (a continuous loop kept
+  // the compositor producing frames, a few per cent of a core per open view).
+  function schedule() {
+    if (!raf && !disposed && viewer) raf = requestAnimationFrame(frame);
+  }
+
   function frame() {
+    raf = 0;
     if (disposed) return;
-    raf = requestAnimationFrame(frame);
     if (thumb) {
       wrapper.graspvizTicks = (wrapper.graspvizTicks || 0) + 1;
       wrapper.graspvizState = [viewer.needs_render, pendingUpdate, appliedUpdate,
@@ -201,6 +210,27 @@ function render({ model, el }) {
       clearTimeout(recheck);
       recheck = setTimeout(() => sendReport(false), 400);
     }
+    if (viewer.animator.playing || viewer.needs_render) schedule();
+  }
+
+  // meshcat sets needs_render wherever the view changes (commands, orbit controls, its
+  // GUI, loaded textures) and starts animations with play(): both request a frame
+  function onDemand(viewer) {
+    let dirty = Boolean(viewer.needs_render);
+    Object.defineProperty(viewer, "needs_render", {
+      configurable: true,
+      get: () => dirty,
+      set: (value) => {
+        dirty = value;
+        if (value) schedule();
+      },
+    });
+    const play = viewer.animator.play.bind(viewer.animator);
+    viewer.animator.play = (...args) => {
+      const out = play(...args);
+      schedule();
+      return out;
+    };
   }
 
   // On a software renderer (a machine without a GPU: SwiftShader, llvmpipe) multisampling is
@@ -228,6 +258,7 @@ function render({ model, el }) {
     if (disposed || viewer) return;
     // animate=false: we run (and can stop) the render loop ourselves.
     viewer = new MeshCat.Viewer(pane, false);
+    onDemand(viewer);
     withoutSoftwareMultisampling(viewer);
     graspvizExtras.safeDisposal(viewer);
     // The stock viewer sizes itself from window.innerHeight: use the element instead.
@@ -266,7 +297,7 @@ function render({ model, el }) {
       applyBatch(msg, buffers);
     }
     applyCamera(true);
-    raf = requestAnimationFrame(frame);
+    schedule();
   }
 
   const resizeObserver = new ResizeObserver(() => {

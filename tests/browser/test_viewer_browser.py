@@ -86,6 +86,39 @@ def test_slider_burst_coalesces_and_ends_in_final_state(voila_server, browser):
     page.close()
 
 
+def test_an_idle_view_draws_no_frames(voila_server, browser):
+    """Frames on demand: once the view has drawn, an idle page requests no animation frame
+    (a continuous loop cost an open view a few per cent of a core); a slider key brings
+    frames again, and the view is idle after them."""
+    from harness import HANDLE
+
+    page = browser.new_page(viewport={"width": 900, "height": 700})
+    page.goto(voila_server.url + "?graspviz-test=1", timeout=90_000)
+    view = page.locator(".graspviz-viewer[data-graspviz-update]")
+    view.wait_for(timeout=90_000)
+
+    def ticks_over(ms: float) -> tuple[int, int]:
+        first = view.evaluate("e => e.graspvizTicks")
+        page.wait_for_timeout(ms)
+        return first, view.evaluate("e => e.graspvizTicks")
+
+    page.wait_for_timeout(500)  # late frames of the first draw (textures, resize)
+    first, later = ticks_over(1000)
+    assert first > 0 and later == first, f"idle: {first} -> {later} frames in 1 s"
+    update = int(view.get_attribute("data-graspviz-update"))
+    page.focus(HANDLE)
+    page.keyboard.press("ArrowRight")
+    page.wait_for_function(
+        f"() => +document.querySelector('.graspviz-viewer').dataset.graspvizUpdate > {update}",
+        timeout=10_000)
+    moved = view.evaluate("e => e.graspvizTicks")
+    assert moved > later, "the key's batch drew without a frame"
+    page.wait_for_timeout(300)
+    first, later = ticks_over(1000)
+    assert later == first, f"idle after the key: {first} -> {later} frames in 1 s"
+    page.close()
+
+
 def test_static_html_renders_from_file(browser, tmp_path):
     """``Viewer.save_html`` opens from file:// with no kernel; every item type draws."""
     import example_robot_data as erd
