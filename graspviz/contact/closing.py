@@ -90,30 +90,51 @@ class ClosingFinger:
     half_t: np.ndarray      # (K,): half the thickness of the link each joint moves, m
 
 
-def _fingers(hand, q: np.ndarray, T_hand_to_world: np.ndarray,
-             names: Sequence[str]) -> list[ClosingFinger]:
+@dataclass(frozen=True)
+class _RootChains:
+    """The closing chains at one ``q`` in the hand model's root frame (what
+    :func:`_fingers` places in the world for each palm pose)."""
+
+    T_palm_to_root: np.ndarray
+    chains: list  # per finger: (name, centres [(3,)], tip (3,), axes [(3,)], q_index, half_t)
+
+
+def _root_chains(hand, q: np.ndarray, names: Sequence[str]) -> _RootChains:
     model = hand.model
     data = model.createData()
     pin.computeJointJacobians(model, data, q)  # also runs forward kinematics
     pin.updateFramePlacements(model, data)
-    T_palm_to_root = data.oMf[model.getFrameId(hand.palm_frame)].homogeneous
-    T_root_to_world = T_hand_to_world @ np.linalg.inv(T_palm_to_root)
-    R, p = T_root_to_world[:3, :3], T_root_to_world[:3, 3]
-    upper = model.upperPositionLimit
-    out = []
+    chains = []
     for name in names:
         joints = hand.finger_joints[name][1:]  # the first joint (abduction) keeps its value
         ids = [model.getJointId(j) for j in joints]
-        centres = [R @ data.oMi[j].translation + p for j in ids]
         tip = data.oMf[model.getFrameId(hand.fingertip_frames[hand.finger_names.index(name)])]
-        axes = np.array([R @ data.J[3:, model.idx_vs[j]] for j in ids])
-        q_index = [int(model.idx_qs[j]) for j in ids]
+        chains.append((name, [data.oMi[j].translation.copy() for j in ids],
+                       tip.translation.copy(),
+                       [data.J[3:, model.idx_vs[j]].copy() for j in ids],
+                       [int(model.idx_qs[j]) for j in ids],
+                       0.5 * np.asarray(hand.link_thickness[name][1:], dtype=float)))
+    return _RootChains(data.oMf[model.getFrameId(hand.palm_frame)].homogeneous.copy(), chains)
+
+
+def _fingers(hand, q: np.ndarray, T_hand_to_world: np.ndarray, names: Sequence[str],
+             root: _RootChains | None = None) -> list[ClosingFinger]:
+    """The closing chains of ``names`` at ``q`` with the palm at ``T_hand_to_world``
+    (``root``: :func:`_root_chains` of the same ``q``, when the caller keeps it)."""
+    if root is None:
+        root = _root_chains(hand, q, names)
+    T_root_to_world = T_hand_to_world @ np.linalg.inv(root.T_palm_to_root)
+    R, p = T_root_to_world[:3, :3], T_root_to_world[:3, 3]
+    upper = hand.model.upperPositionLimit
+    out = []
+    for name, centres, tip, axes, q_index, half_t in root.chains:
+        axes = np.array([R @ a for a in axes])
         out.append(ClosingFinger(
             name=name, q_index=q_index,
-            points=np.array([*centres, R @ tip.translation + p]),
+            points=np.array([*(R @ c + p for c in centres), R @ tip + p]),
             axes=axes / np.linalg.norm(axes, axis=1, keepdims=True),
             spans=np.maximum(upper[q_index] - q[q_index], 0.0),
-            half_t=0.5 * np.asarray(hand.link_thickness[name][1:], dtype=float),
+            half_t=half_t,
         ))
     return out
 
@@ -257,7 +278,13 @@ def close_hands(hand, obj, poses: Sequence[tuple[np.ndarray, np.ndarray | None]]
               hand.check_q(hand.q_open if q is None else q).copy()) for T, q in poses]
     if not poses:
         return []
-    chains = [f for T, q in poses for f in _fingers(hand, q, T, names)]
+    # the start postures repeat across poses (a planner's few preshapes): their chains in
+    # the hand's root frame are computed once per posture
+    roots: dict[bytes, _RootChains] = {}
+    for _, q in poses:
+        if q.tobytes() not in roots:
+            roots[q.tobytes()] = _root_chains(hand, q, names)
+    chains = [f for T, q in poses for f in _fingers(hand, q, T, names, roots[q.tobytes()])]
     closing = close_joint_by_joint(
         chains, lambda a, b, ht: _segment_clearance(obj, a, b, ht, n_link_samples),
         n_samples, n_rounds)

@@ -28,6 +28,8 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
+from ..geometry import cross
+
 __all__ = ["PALM_LENGTH", "PRESHAPES", "THUMB_OPENINGS", "HandGeometry", "hand_geometry",
            "thumb_clearance"]
 
@@ -81,6 +83,16 @@ class HandGeometry:
     radii: np.ndarray
     is_thumb: np.ndarray
     thumb_options: tuple = ()
+    #: The thumb's joint centres then tip ``(k + 1, 3)`` in the palm frame, per preshape
+    #: (``q.tobytes()``): the planner asks for the same few thumb openings at every pose.
+    _thumb_chains: dict = dataclasses.field(default_factory=dict, repr=False, compare=False)
+
+    def thumb_chain(self, q: np.ndarray) -> np.ndarray:
+        """The thumb's joint centres then its tip at ``q``, ``(k + 1, 3)``, palm frame, m."""
+        key = np.asarray(q, dtype=float).tobytes()
+        if key not in self._thumb_chains:
+            self._thumb_chains[key] = self.hand.joint_centres(q)["thumb"]
+        return self._thumb_chains[key]
 
     @property
     def finger_names(self) -> tuple[str, ...]:
@@ -93,7 +105,7 @@ class HandGeometry:
         d = np.asarray(approach, dtype=float)
         o = np.asarray(orientation, dtype=float)
         palm = np.column_stack([self.normal, self.distal, self.lateral])
-        target = np.column_stack([d, np.cross(o, d), o])
+        target = np.column_stack([d, cross(o, d), o])
         return target @ palm.T
 
 
@@ -171,14 +183,14 @@ def thumb_clearance(geom: HandGeometry, obj, q: np.ndarray, T_hand_to_object: np
     """Smallest ``signed_distance - t / 2`` (m) over the thumb's links at ``q``, the hand at
     ``T_hand_to_object`` (``obj`` in its own frame)."""
     hand = geom.hand
-    chain = hand.joint_centres(q, T_hand_to_object)["thumb"]
-    thickness = list(hand.link_thickness["thumb"])[-(len(chain) - 1):]
+    T = np.asarray(T_hand_to_object, dtype=float)
+    chain = geom.thumb_chain(q) @ T[:3, :3].T + T[:3, 3]
+    thickness = np.asarray(list(hand.link_thickness["thumb"])[-(len(chain) - 1):])
     u = np.linspace(0.0, 1.0, 8)[:, None]
-    best = np.inf
-    for k in range(len(chain) - 1):
-        pts = chain[k] + (chain[k + 1] - chain[k]) * u
-        best = min(best, float(np.min(obj.signed_distance(pts))) - thickness[k] / 2)
-    return best
+    # every link's 8 points in one distance call: (links, 8)
+    pts = chain[:-1, None, :] + (chain[1:] - chain[:-1])[:, None, :] * u
+    d = obj.signed_distance(pts.reshape(-1, 3)).reshape(len(chain) - 1, len(u))
+    return float(np.min(d.min(axis=1) - thickness / 2))
 
 
 _CACHE: dict[int, tuple[object, HandGeometry]] = {}

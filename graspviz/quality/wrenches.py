@@ -34,6 +34,7 @@ import numpy as np
 
 from .._checks import check_array, check_int, check_real
 from ..errors import InputError
+from ..geometry import cross
 
 __all__ = ["DEFAULT_EDGES", "MAX_MU", "check_mu", "contact_wrenches", "friction_cone_edges",
            "tangent_basis"]
@@ -66,8 +67,8 @@ def tangent_basis(n: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     n = np.asarray(n, dtype=float)
     pick_y = np.abs(n[..., 0:1]) >= 0.9
     e = np.where(pick_y, np.array([0.0, 1.0, 0.0]), np.array([1.0, 0.0, 0.0]))
-    t1 = _unit(np.cross(n, e))
-    t2 = np.cross(n, t1)
+    t1 = _unit(cross(n, e))
+    t2 = cross(n, t1)
     return t1, t2
 
 
@@ -147,7 +148,7 @@ def _cone_wrenches(r: np.ndarray, n: np.ndarray, mu: float, n_edges: int,
     V = np.empty((G, K, 6, 3))      # per contact: the wrenches of n_in, t1 and t2
     for k, v in enumerate((n_in, t1, t2)):
         V[..., :3, k] = v
-        V[..., 3:, k] = np.cross(r, v) * inv
+        V[..., 3:, k] = cross(r, v) * inv
     w = V.reshape(-1, 3) @ C.T      # one product for all edges: (G K 6, E)
     return np.ascontiguousarray(w.reshape(G, K, 6, n_edges).transpose(0, 1, 3, 2))
 
@@ -210,7 +211,7 @@ def contact_wrenches(points: np.ndarray, normals: np.ndarray, mu: float,
         w = _cone_wrenches(r, n, mu, n_edges, rho)
         if torsion > 0.0:
             n_in = -n
-            base = np.cross(r, n_in)
+            base = cross(r, n_in)
             spin = np.stack([base + torsion * n_in, base - torsion * n_in], axis=2)
             soft = np.concatenate([np.repeat(n_in[:, :, None], 2, axis=2),
                                    spin / rho[:, None, None, None]], axis=-1)
