@@ -26,6 +26,8 @@ from the data stream."
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from .._checks import check_int, check_real
@@ -67,8 +69,16 @@ def butterworth(rate: float, cutoff: float = CUTOFF, order: int = ORDER,
     if design >= rate / 2.0:
         raise InputError(f"cutoff must be below the Nyquist frequency {rate / 2:g} Hz (design "
                          f"frequency {design:g} Hz), got {cutoff!r}", "cutoff", cutoff)
+    b, a = _design(order, design, rate)
+    return b.copy(), a.copy()
+
+
+@functools.lru_cache(maxsize=64)
+def _design(order: int, design: float, rate: float) -> tuple[np.ndarray, np.ndarray]:
+    """``scipy.signal.butter`` once per ``(order, design frequency, rate)``: every recording
+    of a session is filtered with the same few designs."""
     b, a = _signal().butter(order, design, fs=rate)
-    return np.asarray(b), np.asarray(a)
+    return np.asarray(b, dtype=float), np.asarray(a, dtype=float)
 
 
 def _signal():

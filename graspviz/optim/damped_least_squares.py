@@ -120,6 +120,16 @@ def _weighted_step(A: np.ndarray, b: np.ndarray, w: np.ndarray, x: np.ndarray,
     return dx
 
 
+def _norm(r: np.ndarray) -> float:
+    """``|r|`` (``numpy.linalg.norm``'s value for a real vector, without its overhead)."""
+    return float(np.sqrt(r @ r))
+
+
+def _clip(v: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
+    """``numpy.clip(v, lo, hi)`` for finite bounds or infinite ones, without its overhead."""
+    return np.minimum(np.maximum(v, lo), hi)
+
+
 def _solve(H: np.ndarray, b: np.ndarray) -> np.ndarray:
     """``H^-1 b`` (a least-squares solution if ``H`` is singular)."""
     try:
@@ -198,21 +208,22 @@ def damped_least_squares(
     if weighted:
         c = np.ones(r.size) if c is None else c
         w = np.full(n, lam ** 2) if w is None else w
-    norms = [float(np.linalg.norm(r))]
+    norms = [_norm(r)]
     path = [x.copy()] if record else None
     k = 0
     mu = 1.0
     small_step = False
+    damping_matrix = None if weighted else lam ** 2 * np.eye(r.size)
     while norms[-1] > tol and not small_step and k < max_iterations:
         J = np.asarray(J, dtype=float).reshape(r.size, n)
         if weighted:
             JC = J.T * c
             dx = _weighted_step(JC @ J, JC @ r, mu * w, x, lo, hi)
         else:
-            A = J @ J.T + lam ** 2 * np.eye(r.size)
-            dx = -J.T @ np.linalg.lstsq(A, r, rcond=None)[0]
+            A = J @ J.T + damping_matrix
+            dx = -J.T @ _solve(A, r)
         alpha = step
-        x_new = np.clip(add(x, alpha * dx), lo, hi)
+        x_new = _clip(add(x, alpha * dx), lo, hi)
         r_new, J_new = residual(x_new)
         r_new = np.asarray(r_new, dtype=float).reshape(-1)
         if adaptive:
@@ -222,7 +233,7 @@ def damped_least_squares(
                 mu *= ADAPT_UP
                 tries += 1
                 dx = _weighted_step(JC @ J, JC @ r, mu * w, x, lo, hi)
-                x_new = np.clip(add(x, alpha * dx), lo, hi)
+                x_new = _clip(add(x, alpha * dx), lo, hi)
                 r_new, J_new = residual(x_new)
                 r_new = np.asarray(r_new, dtype=float).reshape(-1)
             if float(r_new @ (c * r_new)) >= cost:  # no decrease: a local minimum
@@ -230,7 +241,7 @@ def damped_least_squares(
                 break
             mu = max(mu / ADAPT_DOWN, MU_MIN)
         x, r, J = x_new, r_new, J_new
-        norms.append(float(np.linalg.norm(r)))
+        norms.append(_norm(r))
         if path is not None:
             path.append(x.copy())
         small_step = step_tol is not None and float(np.max(np.abs(alpha * dx))) <= step_tol
