@@ -26,10 +26,17 @@ from graspviz.scene import COLORS
 __all__ = ["figure5", "forcing_and_basis", "rollouts", "synchronisation"]
 
 
+#: Margins of the two-row figures that lesson 05's explorer redraws on every change
+#: (fractions of the figure): fixed, since a constrained layout measures every label first,
+#: which cost more than the drawing.
+TWO_ROWS = {"left": 0.11, "right": 0.98, "bottom": 0.1, "top": 0.95, "hspace": 0.32}
+
+
 def forcing_and_basis(dmp: DMP, t: np.ndarray, y: np.ndarray, dim: int = 0) -> Figure:
     """Top: forcing target of the demonstration ``(t (T,), y (T, D))`` and the learned
     ``f(x)`` of dimension ``dim``; bottom: the normalised basis functions, against time."""
-    fig = Figure(figsize=(7.0, 4.8), layout="constrained")
+    fig = Figure(figsize=(7.0, 4.8))
+    fig.subplots_adjust(**TWO_ROWS)
     top, bottom = fig.subplots(2, 1, sharex=True)
     x, f, _ = dmp.forcing_target(t, y)
     tt = np.asarray(t) - t[0]
@@ -51,7 +58,8 @@ def forcing_and_basis(dmp: DMP, t: np.ndarray, y: np.ndarray, dim: int = 0) -> F
 def rollouts(t: np.ndarray, y: np.ndarray, trajectories: Sequence[tuple[str, Trajectory]],
              dim: int = 0) -> Figure:
     """The demonstration and labelled rollouts: position (top) and velocity (bottom)."""
-    fig = Figure(figsize=(7.0, 4.8), layout="constrained")
+    fig = Figure(figsize=(7.0, 4.8))
+    fig.subplots_adjust(**{**TWO_ROWS, "top": 0.97, "hspace": 0.12})
     top, bottom = fig.subplots(2, 1, sharex=True)
     tt = np.asarray(t) - t[0]
     y = np.asarray(y).reshape(len(tt), -1)

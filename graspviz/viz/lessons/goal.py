@@ -135,8 +135,10 @@ class GoalExplorer(LessonPanel):
                else "the paper's fixed W")
             + (f"; {_at_bound(goal.at_latent_bound)}" if goal.at_latent_bound else ""))
         fig = Figure(figsize=(5.4, 3.4))
+        # fixed margins: a tight layout measured every tick label first, which cost more
+        # than drawing the plot
+        fig.subplots_adjust(left=0.12, right=0.98, bottom=0.15, top=0.97)
         plots.convergence(self.runs, ax=fig.add_subplot(1, 1, 1))
-        fig.tight_layout()
         buffer = io.BytesIO()
         fig.savefig(buffer, format="png", dpi=80)
         self.figure.value = buffer.getvalue()
