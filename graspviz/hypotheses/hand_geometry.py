@@ -46,6 +46,10 @@ THUMB_OPENINGS: dict[str, tuple[str, tuple[float, ...]]] = {
 SPHERE_SPACING = 0.006
 
 
+#: Thumb chains a :class:`HandGeometry` keeps (the planner uses a handful of openings).
+MAX_THUMB_CHAINS = 64
+
+
 @dataclass(frozen=True)
 class HandGeometry:
     """A hand as the grasp planner sees it (see the module docstring).
@@ -91,6 +95,8 @@ class HandGeometry:
         """The thumb's joint centres then its tip at ``q``, ``(k + 1, 3)``, palm frame, m."""
         key = np.asarray(q, dtype=float).tobytes()
         if key not in self._thumb_chains:
+            if len(self._thumb_chains) >= MAX_THUMB_CHAINS:  # bounded for any caller
+                self._thumb_chains.clear()
             self._thumb_chains[key] = self.hand.joint_centres(q)["thumb"]
         return self._thumb_chains[key]
 

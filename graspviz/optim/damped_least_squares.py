@@ -221,7 +221,9 @@ def damped_least_squares(
             dx = _weighted_step(JC @ J, JC @ r, mu * w, x, lo, hi)
         else:
             A = J @ J.T + damping_matrix
-            dx = -J.T @ _solve(A, r)
+            # with lambda > 0, A is symmetric positive definite: a solve is exact and cheap;
+            # undamped, A may be singular and lstsq gives the least-norm step
+            dx = -J.T @ (_solve(A, r) if lam > 0 else np.linalg.lstsq(A, r, rcond=None)[0])
         alpha = step
         x_new = _clip(add(x, alpha * dx), lo, hi)
         r_new, J_new = residual(x_new)

@@ -15,6 +15,32 @@ def test_a_linear_system_is_solved_in_one_undamped_step():
     assert np.allclose(res.x, np.linalg.solve(A, b))
 
 
+def test_a_rank_deficient_system_undamped_takes_the_least_norm_step():
+    """Undamped, ``J J^T`` is singular when two equations repeat: the step is the
+    least-norm solution (the pseudo-inverse's), and the system is solved in one step."""
+    rng = np.random.default_rng(1)
+    row = rng.normal(size=3)
+    A = np.vstack([row, row, rng.normal(size=3)])     # rank 2, three equations
+    b = A @ rng.normal(size=3)                         # consistent
+    res = damped_least_squares(lambda x: (A @ x - b, A), np.zeros(3), damping=0.0, tol=1e-10)
+    assert res.converged and res.iterations == 1
+    assert np.allclose(res.x, np.linalg.pinv(A) @ b)
+
+
+def test_one_damped_step_is_the_damped_gauss_newton_formula():
+    """``dx = -J^T (J J^T + lambda^2 I)^-1 r``, for a redundant system (2 equations, 5
+    unknowns), against the same formula through the SVD."""
+    rng = np.random.default_rng(2)
+    J = rng.normal(size=(2, 5))
+    b = rng.normal(size=2)
+    lam = 0.3
+    res = damped_least_squares(lambda x: (J @ x - b, J), np.zeros(5), damping=lam, tol=0.0,
+                               max_iterations=1)
+    U, s, Vt = np.linalg.svd(J, full_matrices=False)
+    expected = Vt.T @ ((s / (s ** 2 + lam ** 2)) * (U.T @ b))   # -J^T (J J^T + l^2 I)^-1 r
+    assert res.iterations == 1 and np.allclose(res.x, expected, rtol=1e-12, atol=1e-14)
+
+
 def test_rosenbrock_residuals_converge_to_the_minimum():
     def r(x):
         return (np.array([10 * (x[1] - x[0] ** 2), 1 - x[0]]),
