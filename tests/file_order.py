@@ -19,7 +19,7 @@ LONGEST_FIRST = (
     "browser/test_class_kernels.py", "experiments/test_experiments_table1.py",
     "viz/test_selection_panel.py", "browser/test_plain_voila_links.py",
     "browser/test_lesson07_browser.py",
-    "browser/test_harness.py", "hub/test_hub_login.py", "quality/test_polar.py",
+    "browser/test_harness.py", "quality/test_polar.py",
     "stages/test_stages_bad_input.py", "warping/test_warping_reference_shipped.py",
 )
 

@@ -100,6 +100,7 @@ class HubProcess:
                                cull_idle=cull_idle, state_parent=state_parent,
                                api_port=free_port(), proxy_api_port=free_port())
         self.url = self.built.url.rstrip("/")
+        self.password = password  # the class password (shared-password), else None
         self.log = self.built.state / "hub.log"
         self.proc: subprocess.Popen | None = None
         self.sessions: dict[str, requests.Session] = {}
@@ -130,8 +131,11 @@ class HubProcess:
     def log_text(self) -> str:
         return self.log.read_text(errors="replace") if self.log.exists() else ""
 
-    def login(self, name: str, password: str = "any") -> requests.Session:
-        """Log ``name`` in through the hub's login form (HTTP), as a browser does."""
+    def login(self, name: str, password: str | None = None) -> requests.Session:
+        """Log ``name`` in through the hub's login form (HTTP), as a browser does, with
+        ``password`` (default: the class password, or any for the dummy authenticator)."""
+        if password is None:
+            password = self.password if self.password is not None else "any"
         s = requests.Session()
         r = s.get(self.url + "/hub/login", timeout=10)
         r.raise_for_status()

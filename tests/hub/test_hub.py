@@ -1,8 +1,10 @@
-"""The hub on this machine, end to end (issue 27): ``graspviz hub`` with the dummy
-authenticator on 127.0.0.1, three students, headless Chromium.
+"""The hub on this machine, end to end (issue 27): ``graspviz hub`` with its default, the
+shared-password authenticator, on 127.0.0.1, three students, headless Chromium.
 
-One test, in the order a class goes: the hub starts on loopback; three students log in
-over HTTP (the hub's login form) and their servers start; each lands on the tour
+One test, in the order a class goes: the hub starts on loopback; nobody gets in without
+the class password (a wrong one, none, one character short, the wrong case), any name
+gets in with it and is no admin, and a student cannot read another's account; three
+students log in over HTTP (the hub's login form) and their servers start; each lands on the tour
 (``default_url``) and opens lesson 01 as a Voila app, whose 3-D view draws with no request
 leaving 127.0.0.1; one student's slider moves that student's view only; a student cannot
 open another's server (403); once the pages close, the idle culler stops every server
@@ -24,6 +26,7 @@ CHROMIUM = "/usr/bin/chromium"
 USERS = ["ada", "ben", "cleo"]
 LESSON = "01_meet_the_hands.ipynb"
 CULL_S = 10  # the culler's idle timeout in this test (seconds)
+PASSWORD = "a class password"
 
 pytestmark = pytest.mark.browser
 if not os.path.exists(CHROMIUM):
@@ -61,8 +64,10 @@ def test_hub_three_students_then_culled_then_stopped(tmp_path):
     from student import Student
 
     t0 = time.monotonic()
-    h = HubProcess(tmp_path, cull_servers=CULL_S).start()
+    h = HubProcess(tmp_path, cull_servers=CULL_S, auth="shared-password",
+                   password=PASSWORD).start()
     outside: list[str] = []
+    phases: dict[str, float] = {"hub started": time.monotonic() - t0}
     try:
         state = h.built.state
         # the secrets are in this run's state folder, private, not in the course
@@ -72,12 +77,24 @@ def test_hub_three_students_then_culled_then_stopped(tmp_path):
         assert not list(hub.LESSONS_DIR.glob("*secret*")) and not list(
             hub.LESSONS_DIR.glob("*.sqlite"))
         assert urlsplit(h.url).hostname == "127.0.0.1"
+        # the class password lets in any name and nobody without it
+        for name, password in [("ada", "wrong password"), ("ada", ""),
+                               ("ben", PASSWORD[:-1]), ("ben", PASSWORD.upper())]:
+            with pytest.raises(PermissionError):
+                h.login(name, password)
+        for name in ("ada", "ben"):
+            h.login(name, PASSWORD)
+            me = h.api(name, "GET", "/user")
+            assert me.status_code == 200 and me.json()["name"] == name
+            assert me.json()["admin"] is False
+        assert h.api("ada", "GET", "/users/ben").status_code in (403, 404)
+        phases["logins checked"] = time.monotonic() - t0
 
         with sync_playwright() as p:
             browser = launch_chromium(p)  # before the servers start: they idle meanwhile
             h.spawn_all(USERS)  # three students log in over HTTP at once, servers start
             h.wait_ready(USERS, timeout=90)
-            phases = {"servers ready": time.monotonic() - t0}
+            phases["servers ready"] = time.monotonic() - t0
             # the proxy (the hub's address) and its API, the hub's API, the servers: all on
             # loopback only
             sockets = listening([h.proc.pid, *descendants(h.proc.pid)])
