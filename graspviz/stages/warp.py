@@ -20,7 +20,7 @@ It publishes ``controller.warp`` (the :class:`graspviz.warping.Warp`, or ``None`
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from typing import Any
 
 import numpy as np
@@ -107,8 +107,30 @@ def _transform(T: np.ndarray, points: np.ndarray, normals: np.ndarray | None = N
     return p if normals is None else (p, np.asarray(normals) @ T[:3, :3].T)
 
 
+def _shape_key(shape: Any) -> tuple:
+    """A value key of a shape: its class and every field (arrays by shape and bytes)."""
+    out: list = [type(shape).__name__]
+    for f in fields(shape):
+        v = getattr(shape, f.name)
+        if isinstance(v, np.ndarray):
+            v = (v.shape, np.ascontiguousarray(v, dtype=float).tobytes())
+        out.append((f.name, v))
+    return tuple(out)
+
+
 class WarpStage(Stage[WarpStageResult]):
-    """Warp a reference grasp's contacts from a source mug onto the controller's mug."""
+    """Warp a reference grasp's contacts from a source mug onto the controller's mug.
+
+    A warp depends on the two mugs and the options, not on the grasp whose contacts it
+    maps: the last :data:`KEEP_WARPS` are kept (by value), so choosing another grasp type
+    maps its contacts through the same correspondences at once."""
+
+    #: Warps kept per stage instance (a warp of 1000 + 1000 surflets is about 0.1 MB).
+    KEEP_WARPS = 4
+
+    def __init__(self) -> None:
+        super().__init__()
+        self._warps: dict[tuple, Any] = {}  # oldest first
 
     name = "warp"
     needs = "the mug as the object"
@@ -137,6 +159,19 @@ class WarpStage(Stage[WarpStageResult]):
     def applies(self, ctx: StageContext) -> bool:
         return ctx.inputs["object"] == "mug"
 
+    def _warp(self, source: Any, target: Any, options: dict) -> Any:
+        """:func:`graspviz.warping.warp` of ``source`` onto ``target`` with ``options``,
+        computed once per value of the three (the last :attr:`KEEP_WARPS` kept)."""
+        settings = {k: options[k] for k in ("n_points", "seed", "normal_constraint",
+                                             "assignment")}
+        key = (_shape_key(source), _shape_key(target), tuple(sorted(settings.items())))
+        kept = self._warps
+        if key not in kept:
+            if len(kept) >= self.KEEP_WARPS:
+                kept.pop(next(iter(kept)))
+            kept[key] = warp(source, target, **settings)
+        return kept[key]
+
     def attribute(self, controller, name: str) -> Any:
         result = controller.results.get(self.name)
         return None if result is None else result.warp
@@ -163,15 +198,11 @@ class WarpStage(Stage[WarpStageResult]):
         else:  # the grasp is known on the reference mug: warp it onto this source first
             progress(0.1, f"moving the {grasp.grasp_type} grasp onto the "
                           f"{ctx.warp_source!r} mug")
-            first = warp(grasp.object, source, n_points=options["n_points"],
-                         seed=options["seed"], normal_constraint=options["normal_constraint"],
-                         assignment=options["assignment"])
+            first = self._warp(grasp.object, source, options)
             moved = first.map_contacts(grasp)
             contacts, normals = moved.points, moved.normals
         progress(0.3, f"warping {options['n_points']} + {options['n_points']} surflets")
-        result = warp(source, target, n_points=options["n_points"], seed=options["seed"],
-                      normal_constraint=options["normal_constraint"],
-                      assignment=options["assignment"])
+        result = self._warp(source, target, options)
         warped = result.map_contacts(contacts, normals)
         return WarpStageResult(result, grasp.grasp_type, ctx.warp_source, source, T,
                                grasp.fingers, contacts, normals,

@@ -79,6 +79,31 @@ def test_changing_the_target_or_the_grasp_invalidates_the_warp(warped):
     assert len(result.warp.source_points) == 300
 
 
+def test_another_grasp_type_maps_its_contacts_through_the_same_warp():
+    """The correspondences depend on the two mugs and the options, not on the grasp: a
+    new grasp type reuses the warp (the same object), and its contacts are those a fresh
+    controller computes; a new mug or new options warp again."""
+    ctrl = Controller(object="mug", options={"warp": {"n_points": 300}},
+                      warp_grasp="hook")
+    first = ctrl.run_stage("warp").warp
+    ctrl.set(warp_grasp="tripod")
+    result = ctrl.run_stage("warp")
+    assert result.warp is first
+    fresh = Controller(object="mug", options={"warp": {"n_points": 300}},
+                       warp_grasp="tripod").run_stage("warp")
+    assert fresh.warp is not first
+    assert result.grasp_type == fresh.grasp_type == "tripod"
+    assert np.array_equal(result.contacts.points, fresh.contacts.points)
+    assert np.array_equal(result.contacts.normals, fresh.contacts.normals)
+    ctrl.set(object_size={"radius": 0.046, "height": 0.1})
+    assert ctrl.run_stage("warp").warp is not first
+    ctrl.set(object_size={"radius": 0.04, "height": 0.095},
+             options={"warp": {"n_points": 300, "seed": 1}})
+    assert ctrl.run_stage("warp").warp is not first
+    ctrl.set(options={"warp": {"n_points": 300, "seed": 0}})  # the first mug and options
+    assert ctrl.run_stage("warp").warp is first
+
+
 def test_another_source_mug_carries_the_reference_grasp_warped_onto_it():
     ctrl = Controller(object="mug", warp_source="big handle", warp_grasp="lateral",
                       options={"warp": {"n_points": 300}})
