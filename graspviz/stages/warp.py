@@ -125,7 +125,7 @@ class WarpStage(Stage[WarpStageResult]):
     maps: the last :data:`KEEP_WARPS` are kept (by value), so choosing another grasp type
     maps its contacts through the same correspondences at once."""
 
-    #: Warps kept per stage instance (a warp of 1000 + 1000 surflets is about 0.1 MB).
+    #: Warps kept per stage instance (a warp of 2000 + 2000 surflets holds about 0.4 MB).
     KEEP_WARPS = 4
 
     def __init__(self) -> None:
