@@ -147,25 +147,10 @@ class HandCollisions:
         who = np.array(who)
         self._pairs = np.nonzero(who[:, None] < who[None])
 
-    def centres_and_jacobian(self, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """The links' end points (joint centres and fingertips) ``(C, 3)`` m, world, and
-        their Jacobian ``(3 C, 6 + k)`` (:meth:`LatentHand.fingertips_and_jacobian` over
-        them)."""
-        return self._centres.fingertips_and_jacobian(np.asarray(y, dtype=float))
-
-    def tip_rows(self, lh: Any) -> np.ndarray | None:
-        """Where the fingertip frames of ``lh`` are among :meth:`centres_and_jacobian`'s
-        points ``(F,)``, or ``None`` if one is not (a fingertip at its last joint's
-        centre), so that one kinematics pass serves the fit and the penalty."""
-        ids = list(self._centres._frame_ids)
-        if not all(f in ids for f in lh._frame_ids):
-            return None
-        return np.array([ids.index(f) for f in lh._frame_ids])
-
-    def _points(self, y: np.ndarray, jacobian: bool, centres=None):
+    def _points(self, y: np.ndarray, jacobian: bool):
         if not jacobian:
             return self._M @ self._centres.fingertips(y), None
-        c, J = self._centres.fingertips_and_jacobian(y) if centres is None else centres
+        c, J = self._centres.fingertips_and_jacobian(y)
         Jc = J.reshape(len(c), 3, -1)
         return self._M @ c, np.einsum("pc,cin->pin", self._M, Jc)
 
@@ -173,15 +158,13 @@ class HandCollisions:
         """Penetration depths ``(m,)`` metres at ``y`` (0 where clear)."""
         return self.residual_and_jacobian(y, jacobian=False)[0]
 
-    def residual_and_jacobian(self, y: np.ndarray, jacobian: bool = True,
-                              centres: tuple[np.ndarray, np.ndarray] | None = None
+    def residual_and_jacobian(self, y: np.ndarray, jacobian: bool = True
                               ) -> tuple[np.ndarray, np.ndarray | None]:
         """Depths ``(m,)`` and their Jacobian ``(m, 6 + k)`` for the step of
         :meth:`LatentHand.integrate` (the depth's gradient, the object's outward normal or
-        the unit vector between two points, times the points' Jacobian). ``centres``:
-        :meth:`centres_and_jacobian` at ``y``, when the caller has it."""
+        the unit vector between two points, times the points' Jacobian)."""
         y = np.asarray(y, dtype=float)
-        p, Jp = self._points(y, jacobian, centres)
+        p, Jp = self._points(y, jacobian)
         r = self._r
         rows, jac = [], []
         if self.obstacle is not None:

@@ -401,20 +401,9 @@ def estimate_goal(hand: Any, space: Any, contacts: Any, weights: Any = None,
         seen[y.tobytes()] = tips_w
         return tips_w.reshape(-1) - target, J
 
-    tip_rows = None if penalty is None else penalty.tip_rows(lh)
-
     def penalised(y):
-        if tip_rows is None:
-            r, J = residual(y)
-            d, Jd = penalty.residual_and_jacobian(y)
-        else:  # one kinematics pass: the fingertips are among the links' end points
-            centres = penalty.centres_and_jacobian(y)
-            points, Jc = centres
-            tips_w = points[tip_rows]
-            seen[y.tobytes()] = tips_w
-            r = tips_w.reshape(-1) - target
-            J = Jc.reshape(len(points), 3, -1)[tip_rows].reshape(3 * len(tip_rows), -1)
-            d, Jd = penalty.residual_and_jacobian(y, centres=centres)
+        r, J = residual(y)
+        d, Jd = penalty.residual_and_jacobian(y)
         return np.concatenate([r, d]), np.vstack([J, Jd])
 
     res, tried, best, c_kept = None, 0, None, c
