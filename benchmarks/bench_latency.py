@@ -15,11 +15,8 @@ figure like this depends on the machine's load, so it is measured here, not asse
 
 from __future__ import annotations
 
-import argparse
-import os
 import statistics
 import sys
-import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -107,27 +104,11 @@ LESSONS = {"01": lesson01, "02": lesson02, "03": lesson03, "00": tour}
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--lessons", nargs="+", choices=sorted(LESSONS),
-                        default=["01", "02", "03", "00"], help="lessons to measure")
-    parser.add_argument("--moves", type=int, default=15, help="arrow keys per slider")
-    args = parser.parse_args()
-    if args.moves < 2:
-        parser.error(f"--moves must be at least 2, got {args.moves}")
-    from harness import launch_chromium
-    from playwright.sync_api import sync_playwright
+    from harness import lesson_benchmark_args, measure_each_lesson
 
-    print(f"load average at start: {os.getloadavg()[0]:.2f} ({os.cpu_count()} cores)")
-    with sync_playwright() as p:
-        browser = launch_chromium(p, device_scale=1.0)
-        try:
-            for name in args.lessons:
-                t0 = time.monotonic()
-                LESSONS[name](browser, args.moves)
-                print(f"(lesson {name}: {time.monotonic() - t0:.0f} s, load average "
-                      f"{os.getloadavg()[0]:.2f})")
-        finally:
-            browser.close()
+    args = lesson_benchmark_args(__doc__, sorted(LESSONS), ["01", "02", "03", "00"], 15,
+                                 "arrow keys per slider")
+    measure_each_lesson(args.lessons, lambda browser, name: LESSONS[name](browser, args.moves))
 
 
 if __name__ == "__main__":

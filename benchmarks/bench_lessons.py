@@ -25,8 +25,6 @@ not asserted.
 
 from __future__ import annotations
 
-import argparse
-import os
 import statistics
 import sys
 import time
@@ -223,28 +221,12 @@ def report(result: dict) -> list[str]:
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--lessons", nargs="+", choices=sorted(NOTEBOOKS),
-                        default=sorted(NOTEBOOKS), help="lessons to measure")
-    parser.add_argument("--moves", type=int, default=6, help="actions per slider")
-    args = parser.parse_args()
-    if args.moves < 2:
-        parser.error(f"--moves must be at least 2, got {args.moves}")
-    from harness import launch_chromium
-    from playwright.sync_api import sync_playwright
+    from harness import lesson_benchmark_args, measure_each_lesson
 
-    print(f"load average at start: {os.getloadavg()[0]:.2f} ({os.cpu_count()} cores)")
-    with sync_playwright() as p:
-        browser = launch_chromium(p, device_scale=1.0)
-        try:
-            for number in args.lessons:
-                t0 = time.monotonic()
-                result = measure_lesson(browser, number, args.moves)
-                print("\n".join(report(result)))
-                print(f"  (lesson {number}: {time.monotonic() - t0:.0f} s, load average "
-                      f"{os.getloadavg()[0]:.2f})", flush=True)
-        finally:
-            browser.close()
+    args = lesson_benchmark_args(__doc__, sorted(NOTEBOOKS), sorted(NOTEBOOKS), 6,
+                                 "actions per slider")
+    measure_each_lesson(args.lessons, lambda browser, number: print(
+        "\n".join(report(measure_lesson(browser, number, args.moves)))))
 
 
 if __name__ == "__main__":

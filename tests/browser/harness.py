@@ -497,6 +497,41 @@ class ScaledBrowser:
         return getattr(self._browser, name)
 
 
+def lesson_benchmark_args(doc: str, choices: list[str], default: list[str],
+                          moves: int, moves_help: str) -> Any:
+    """The command line of a per-lesson browser benchmark: ``--lessons`` (of ``choices``)
+    and ``--moves`` (at least 2)."""
+    import argparse
+
+    parser = argparse.ArgumentParser(description=doc.splitlines()[0])
+    parser.add_argument("--lessons", nargs="+", choices=choices, default=default,
+                        help="lessons to measure")
+    parser.add_argument("--moves", type=int, default=moves, help=moves_help)
+    args = parser.parse_args()
+    if args.moves < 2:
+        parser.error(f"--moves must be at least 2, got {args.moves}")
+    return args
+
+
+def measure_each_lesson(names: list[str], measure: Any) -> None:
+    """A per-lesson browser benchmark's run: one headless Chromium at device scale 1,
+    ``measure(browser, name)`` for each lesson in turn, each followed by its wall time and
+    the load average (printed)."""
+    from playwright.sync_api import sync_playwright
+
+    print(f"load average at start: {os.getloadavg()[0]:.2f} ({os.cpu_count()} cores)")
+    with sync_playwright() as p:
+        browser = launch_chromium(p, device_scale=1.0)
+        try:
+            for name in names:
+                t0 = time.monotonic()
+                measure(browser, name)
+                print(f"  (lesson {name}: {time.monotonic() - t0:.0f} s, load average "
+                      f"{os.getloadavg()[0]:.2f})", flush=True)
+        finally:
+            browser.close()
+
+
 def launch_chromium(playwright: Any, headless: bool = True,
                     device_scale: float = DEVICE_SCALE) -> ScaledBrowser:
     """Debian Chromium via Playwright (never ``playwright install``), its pages at
