@@ -180,8 +180,13 @@ def test_lesson03_every_control(lesson03_students):
             app.type_value(label, f"{value + 0.04 * (n - 2) * (1 if 'PIP' in label else -1):.2f}")
         app.check(f"hook pose {n}", scene_changes=True)
         app.press("Record", f"Record {n}")
-        note = page.locator(".graspviz-recorded").first.inner_text()
         expect = f"{n} of 3 recorded" if n < 3 else f"{n} recorded"
+        # the click's effect, not a race with it: under load the kernel may take the click
+        # after press() saw no busy marker yet (ci42: the note still read "1 of 3")
+        deadline = time.monotonic() + 30
+        while (expect not in (note := page.locator(".graspviz-recorded").first.inner_text())
+               and time.monotonic() < deadline):
+            page.wait_for_timeout(100)
         assert expect in note, note
         # the count sits right at the button, not far below it
         message, button = boxes_once_drawn(page, page.locator(".graspviz-recorded:visible").first,
